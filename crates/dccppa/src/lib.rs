@@ -1,0 +1,1 @@
+//! dccppa planners: built in issue 3 (not yet implemented).

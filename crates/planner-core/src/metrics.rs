@@ -1,0 +1,210 @@
+//! Path metrics, computed by the core from the path alone, the same way for every planner.
+//!
+//! Definitions (a path is the polyline through its points, in order):
+//! - **nodes**: the number of points.
+//! - **length**: the sum of the Euclidean lengths of its segments.
+//! - **min clearance**: the smallest distance from any segment (or, for a one-point path, the
+//!   point) to any obstacle; zero when the path touches one, infinite without obstacles. The
+//!   bounds do not count as an obstacle here.
+//! - **max turn**: the largest heading change, in degrees, between consecutive segments
+//!   (0 = straight on, 180 = reversal). Zero-length segments are dropped first; a path with fewer
+//!   than three distinct points does not turn.
+//! - **max curvature**: the largest discrete (Menger) curvature `4·area / (|ab|·|bc|·|ca|)`
+//!   (the inverse radius of the circle through three consecutive distinct points). A triple whose
+//!   first and last points coincide is skipped (the circle is undefined); its reversal still
+//!   shows in max turn. Collinear points, even folding back, give zero.
+//! - **paper κ max**: the largest value over the path's points of the paper's proximity score
+//!   `κ(p) = Σ_j 1/(r_j + d_j)` ([`paper_kappa`]).
+//! - **objective J**: the paper's `J(p) = length + β · Σ_i κ(p_i)`, summing κ over every point
+//!   of the path (our reading of the paper's CurvatureDeviation, which gives neither β nor a
+//!   consistent index).
+
+use glam::DVec2;
+
+use crate::obstacle::Obstacle;
+
+/// The paper's default weight β of the curvature term in J (the paper gives none).
+pub const DEFAULT_BETA: f64 = 1.0;
+
+/// Metrics of one path; see the module documentation for each definition.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathMetrics {
+    /// Number of points.
+    pub nodes: usize,
+    /// Polyline length.
+    pub length: f64,
+    /// Smallest distance from the path to an obstacle.
+    pub min_clearance: f64,
+    /// Largest heading change between consecutive segments, degrees.
+    pub max_turn_deg: f64,
+    /// Largest Menger curvature over consecutive triples, 1/length unit.
+    pub max_curvature: f64,
+    /// Largest paper κ over the path's points.
+    pub paper_kappa_max: f64,
+    /// The paper's objective J with the given β.
+    pub objective_j: f64,
+}
+
+impl PathMetrics {
+    /// Metrics of the path through `points` among `obstacles`, with weight `beta` in J.
+    /// `None` for an empty path.
+    pub fn compute(points: &[DVec2], obstacles: &[Obstacle], beta: f64) -> Option<Self> {
+        if points.is_empty() {
+            return None;
+        }
+        let distinct = without_repeats(points);
+        let kappas = points.iter().map(|&p| paper_kappa(p, obstacles));
+        let (kappa_sum, paper_kappa_max) =
+            kappas.fold((0.0, 0.0f64), |(sum, max), k| (sum + k, max.max(k)));
+        let length = path_length(points);
+        Some(Self {
+            nodes: points.len(),
+            length,
+            min_clearance: min_clearance(points, obstacles),
+            max_turn_deg: distinct
+                .windows(3)
+                .map(|w| turn_angle_deg(w[0], w[1], w[2]))
+                .fold(0.0, f64::max),
+            max_curvature: distinct
+                .windows(3)
+                .filter_map(|w| menger_curvature(w[0], w[1], w[2]))
+                .fold(0.0, f64::max),
+            paper_kappa_max,
+            objective_j: length + beta * kappa_sum,
+        })
+    }
+}
+
+/// The paper's proximity score `κ(p) = Σ_j 1/(r_j + d_j)`, with `r_j` and the centre for `d_j`
+/// from [`Obstacle::kappa_disk`]. It grows near obstacles; it is not a curvature of the path.
+pub fn paper_kappa(p: DVec2, obstacles: &[Obstacle]) -> f64 {
+    obstacles
+        .iter()
+        .map(|o| {
+            let (center, radius) = o.kappa_disk();
+            1.0 / (radius + (p - center).length())
+        })
+        .sum()
+}
+
+/// Total Euclidean length of the polyline.
+pub fn path_length(points: &[DVec2]) -> f64 {
+    points.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+}
+
+/// Heading change at `b` between `a → b` and `b → c`, in degrees in `[0, 180]`.
+pub fn turn_angle_deg(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    let (u, v) = (b - a, c - b);
+    u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees()
+}
+
+/// Menger curvature of three points, `None` when two of them coincide.
+pub fn menger_curvature(a: DVec2, b: DVec2, c: DVec2) -> Option<f64> {
+    let product = (b - a).length() * (c - b).length() * (a - c).length();
+    (product > 0.0).then(|| 2.0 * (b - a).perp_dot(c - a).abs() / product)
+}
+
+fn min_clearance(points: &[DVec2], obstacles: &[Obstacle]) -> f64 {
+    let nearest = |a: DVec2, b: DVec2| {
+        obstacles
+            .iter()
+            .map(|o| o.segment_distance(a, b))
+            .fold(f64::INFINITY, f64::min)
+    };
+    match points {
+        [p] => nearest(*p, *p),
+        _ => points
+            .windows(2)
+            .map(|w| nearest(w[0], w[1]))
+            .fold(f64::INFINITY, f64::min),
+    }
+}
+
+fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
+    let mut out: Vec<DVec2> = Vec::with_capacity(points.len());
+    for &p in points {
+        if out.last() != Some(&p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-12 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn right_angle_path() {
+        // (0,0) → (3,0) → (3,4): length 7, one 90° turn, circle through the three points has the
+        // hypotenuse (length 5) as diameter, so curvature 1/2.5 = 0.4.
+        let obstacles = [Obstacle::circle(v(6.0, 0.0), 1.0)];
+        let m = PathMetrics::compute(&[v(0.0, 0.0), v(3.0, 0.0), v(3.0, 4.0)], &obstacles, 2.0).unwrap();
+        assert_eq!(m.nodes, 3);
+        assert_eq!(m.length, 7.0);
+        assert!(close(m.max_turn_deg, 90.0));
+        assert!(close(m.max_curvature, 0.4));
+        // Nearest approach: the segment x = 3 passes 3 from the centre, radius 1 → clearance 2.
+        assert_eq!(m.min_clearance, 2.0);
+        // κ at the points: 1/(1+6), 1/(1+3), 1/(1+5).
+        let kappas = [1.0 / 7.0, 1.0 / 4.0, 1.0 / 6.0];
+        assert!(close(m.paper_kappa_max, 0.25));
+        assert!(close(m.objective_j, 7.0 + 2.0 * kappas.iter().sum::<f64>()));
+    }
+
+    #[test]
+    fn straight_path_has_no_turn_or_curvature() {
+        let m = PathMetrics::compute(&[v(0.0, 0.0), v(1.0, 1.0), v(2.0, 2.0)], &[], 1.0).unwrap();
+        assert_eq!(m.max_turn_deg, 0.0);
+        assert_eq!(m.max_curvature, 0.0);
+        assert_eq!(m.min_clearance, f64::INFINITY);
+        assert_eq!(m.paper_kappa_max, 0.0);
+        assert!(close(m.length, 2.0 * 2f64.sqrt()));
+    }
+
+    #[test]
+    fn reversal_turns_180_and_repeats_are_ignored() {
+        let m = PathMetrics::compute(&[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 0.0)], &[], 1.0).unwrap();
+        assert_eq!(m.nodes, 4);
+        assert_eq!(m.length, 2.0);
+        assert!(close(m.max_turn_deg, 180.0));
+        assert_eq!(m.max_curvature, 0.0); // a == c after dropping the repeat: skipped
+    }
+
+    #[test]
+    fn equilateral_triangle_curvature() {
+        // Circumradius of a unit equilateral triangle is 1/√3.
+        let k = menger_curvature(v(0.0, 0.0), v(1.0, 0.0), v(0.5, 3f64.sqrt() / 2.0)).unwrap();
+        assert!(close(k, 3f64.sqrt()));
+        assert!(close(turn_angle_deg(v(0.0, 0.0), v(1.0, 0.0), v(0.5, 3f64.sqrt() / 2.0)), 120.0));
+        assert_eq!(menger_curvature(v(0.0, 0.0), v(0.0, 0.0), v(1.0, 0.0)), None);
+    }
+
+    #[test]
+    fn single_point_and_empty_paths() {
+        assert_eq!(PathMetrics::compute(&[], &[], 1.0), None);
+        let obstacles = [Obstacle::rect(v(2.0, 0.0), v(3.0, 1.0))];
+        let m = PathMetrics::compute(&[v(0.0, 0.0)], &obstacles, 1.0).unwrap();
+        assert_eq!((m.nodes, m.length, m.min_clearance), (1, 0.0, 2.0));
+    }
+
+    #[test]
+    fn paper_kappa_on_the_papers_map() {
+        // REFERENCE.md: κ(start) = 0.5506 on the code's map (three unit circles).
+        let obstacles = [
+            Obstacle::circle(v(2.0, 4.0), 1.0),
+            Obstacle::circle(v(4.0, 6.0), 1.0),
+            Obstacle::circle(v(6.0, 2.0), 1.0),
+        ];
+        let k = paper_kappa(v(1.0, 1.0), &obstacles);
+        assert!((k - 0.5506).abs() < 5e-5, "{k}");
+    }
+}

@@ -1,0 +1,75 @@
+//! Property test: the exact segment-obstacle test agrees with dense sampling along the segment.
+//!
+//! Sampling can only miss a hit (a sample that lies inside proves the segment intersects), and the
+//! exact test must never invent one (when it reports a hit, some sample lies within one sample
+//! spacing of the obstacle). Distances must agree with the verdict too.
+
+use planner_core::{DVec2, Obstacle, Polygon};
+use proptest::prelude::*;
+
+const SAMPLES: usize = 400;
+
+fn point() -> impl Strategy<Value = DVec2> {
+    (-10.0..10.0f64, -10.0..10.0f64).prop_map(|(x, y)| DVec2::new(x, y))
+}
+
+/// A star-shaped polygon: vertices at increasing angles around a centre, every gap below π (each
+/// share is at least 0.6 of the largest, with 3 or more spokes), so it is always simple and often
+/// non-convex.
+fn star_polygon() -> impl Strategy<Value = Obstacle> {
+    (point(), prop::collection::vec((0.6..1.0f64, 0.3..4.0f64), 3..9)).prop_map(|(center, spokes)| {
+        let total: f64 = spokes.iter().map(|s| s.0).sum();
+        let mut angle = 0.0;
+        let points = spokes
+            .iter()
+            .map(|&(share, radius)| {
+                angle += share / total * std::f64::consts::TAU;
+                center + radius * DVec2::from_angle(angle)
+            })
+            .collect();
+        Obstacle::Polygon(Polygon::new(points).expect("star polygons are simple"))
+    })
+}
+
+fn obstacle() -> impl Strategy<Value = Obstacle> {
+    prop_oneof![
+        (point(), 0.1..5.0f64).prop_map(|(c, r)| Obstacle::circle(c, r)),
+        (point(), 0.1..5.0f64, 0.1..5.0f64)
+            .prop_map(|(min, w, h)| Obstacle::rect(min, min + DVec2::new(w, h))),
+        star_polygon(),
+    ]
+}
+
+proptest! {
+    // A fixed seed: the suite is the same on every run and every machine.
+    #![proptest_config(ProptestConfig {
+        cases: 4000,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5EED_0001),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn exact_test_agrees_with_dense_sampling(obstacle in obstacle(), a in point(), b in point()) {
+        let samples: Vec<DVec2> = (0..=SAMPLES).map(|i| a.lerp(b, i as f64 / SAMPLES as f64)).collect();
+        let hit = obstacle.intersects_segment(a, b);
+        let spacing = (b - a).length() / SAMPLES as f64;
+
+        if samples.iter().any(|&p| obstacle.contains(p)) {
+            prop_assert!(hit, "a sample lies inside but the exact test says no hit");
+        }
+        if hit {
+            let nearest = samples.iter().map(|&p| obstacle.distance(p)).fold(f64::INFINITY, f64::min);
+            prop_assert!(nearest <= spacing + 1e-9, "exact hit, but the nearest sample is {nearest} away");
+            prop_assert_eq!(obstacle.segment_distance(a, b), 0.0);
+        } else {
+            let d = obstacle.segment_distance(a, b);
+            prop_assert!(d > 0.0, "no hit but distance {d}");
+            for &p in &samples {
+                prop_assert!(obstacle.distance(p) >= d - 1e-9, "a sample is closer than the segment distance");
+            }
+        }
+        // The degenerate segment is the point test.
+        prop_assert_eq!(obstacle.intersects_segment(a, a), obstacle.contains(a));
+    }
+}

@@ -1,0 +1,1 @@
+//! prm planners: built in issue 3 (not yet implemented).

@@ -1,0 +1,1 @@
+//! rrt planners: built in issue 3 (not yet implemented).
