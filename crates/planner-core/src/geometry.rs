@@ -208,36 +208,91 @@ mod tests {
 
     #[test]
     fn crossing_segments_intersect() {
-        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)));
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 2.0),
+            v(0.0, 2.0),
+            v(2.0, 0.0)
+        ));
     }
 
     #[test]
     fn parallel_disjoint_segments_do_not_intersect() {
-        assert!(!segments_intersect(v(0.0, 0.0), v(2.0, 0.0), v(0.0, 1.0), v(2.0, 1.0)));
+        assert!(!segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 0.0),
+            v(0.0, 1.0),
+            v(2.0, 1.0)
+        ));
     }
 
     #[test]
     fn endpoint_touching_counts() {
         // T-junction: the end of one segment lies in the middle of the other.
-        assert!(segments_intersect(v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0), v(2.0, 1.0)));
+        assert!(segments_intersect(
+            v(1.0, 0.0),
+            v(1.0, 1.0),
+            v(0.0, 1.0),
+            v(2.0, 1.0)
+        ));
         // Shared endpoint.
-        assert!(segments_intersect(v(0.0, 0.0), v(1.0, 1.0), v(1.0, 1.0), v(2.0, 0.0)));
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 1.0),
+            v(1.0, 1.0),
+            v(2.0, 0.0)
+        ));
     }
 
     #[test]
     fn collinear_overlap_and_gap() {
-        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.0), v(3.0, 0.0)));
-        assert!(segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(3.0, 0.0)));
-        assert!(!segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(1.5, 0.0), v(3.0, 0.0)));
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 0.0),
+            v(1.0, 0.0),
+            v(3.0, 0.0)
+        ));
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 0.0),
+            v(3.0, 0.0)
+        ));
+        assert!(!segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(1.5, 0.0),
+            v(3.0, 0.0)
+        ));
     }
 
     #[test]
     fn zero_length_segments() {
         // A point on a segment, off it, and two coincident points.
-        assert!(segments_intersect(v(1.0, 0.0), v(1.0, 0.0), v(0.0, 0.0), v(2.0, 0.0)));
-        assert!(!segments_intersect(v(1.0, 0.5), v(1.0, 0.5), v(0.0, 0.0), v(2.0, 0.0)));
-        assert!(segments_intersect(v(1.0, 1.0), v(1.0, 1.0), v(1.0, 1.0), v(1.0, 1.0)));
-        assert!(!segments_intersect(v(1.0, 1.0), v(1.0, 1.0), v(1.0, 2.0), v(1.0, 2.0)));
+        assert!(segments_intersect(
+            v(1.0, 0.0),
+            v(1.0, 0.0),
+            v(0.0, 0.0),
+            v(2.0, 0.0)
+        ));
+        assert!(!segments_intersect(
+            v(1.0, 0.5),
+            v(1.0, 0.5),
+            v(0.0, 0.0),
+            v(2.0, 0.0)
+        ));
+        assert!(segments_intersect(
+            v(1.0, 1.0),
+            v(1.0, 1.0),
+            v(1.0, 1.0),
+            v(1.0, 1.0)
+        ));
+        assert!(!segments_intersect(
+            v(1.0, 1.0),
+            v(1.0, 1.0),
+            v(1.0, 2.0),
+            v(1.0, 2.0)
+        ));
     }
 
     #[test]
@@ -245,16 +300,28 @@ mod tests {
         // Perpendicular foot inside the segment, beyond each end, and a degenerate segment.
         assert_eq!(point_segment_distance(v(1.0, 2.0), v(0.0, 0.0), v(2.0, 0.0)), 2.0);
         assert_eq!(point_segment_distance(v(5.0, 4.0), v(0.0, 0.0), v(2.0, 0.0)), 5.0);
-        assert_eq!(point_segment_distance(v(-3.0, -4.0), v(0.0, 0.0), v(2.0, 0.0)), 5.0);
+        assert_eq!(
+            point_segment_distance(v(-3.0, -4.0), v(0.0, 0.0), v(2.0, 0.0)),
+            5.0
+        );
         assert_eq!(point_segment_distance(v(3.0, 4.0), v(0.0, 0.0), v(0.0, 0.0)), 5.0);
     }
 
     #[test]
     fn segment_segment_distance_cases() {
-        assert_eq!(segment_segment_distance(v(0.0, 0.0), v(2.0, 0.0), v(0.0, 3.0), v(2.0, 3.0)), 3.0);
-        assert_eq!(segment_segment_distance(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)), 0.0);
+        assert_eq!(
+            segment_segment_distance(v(0.0, 0.0), v(2.0, 0.0), v(0.0, 3.0), v(2.0, 3.0)),
+            3.0
+        );
+        assert_eq!(
+            segment_segment_distance(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)),
+            0.0
+        );
         // Nearest points are an endpoint of one and the interior of the other.
-        assert_eq!(segment_segment_distance(v(1.0, 1.0), v(1.0, 5.0), v(0.0, 0.0), v(2.0, 0.0)), 1.0);
+        assert_eq!(
+            segment_segment_distance(v(1.0, 1.0), v(1.0, 5.0), v(0.0, 0.0), v(2.0, 0.0)),
+            1.0
+        );
     }
 
     #[test]

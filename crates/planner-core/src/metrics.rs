@@ -54,8 +54,7 @@ impl PathMetrics {
         }
         let distinct = without_repeats(points);
         let kappas = points.iter().map(|&p| paper_kappa(p, obstacles));
-        let (kappa_sum, paper_kappa_max) =
-            kappas.fold((0.0, 0.0f64), |(sum, max), k| (sum + k, max.max(k)));
+        let (kappa_sum, paper_kappa_max) = kappas.fold((0.0, 0.0f64), |(sum, max), k| (sum + k, max.max(k)));
         let length = path_length(points);
         Some(Self {
             nodes: points.len(),
@@ -172,7 +171,8 @@ mod tests {
 
     #[test]
     fn reversal_turns_180_and_repeats_are_ignored() {
-        let m = PathMetrics::compute(&[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 0.0)], &[], 1.0).unwrap();
+        let m =
+            PathMetrics::compute(&[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 0.0)], &[], 1.0).unwrap();
         assert_eq!(m.nodes, 4);
         assert_eq!(m.length, 2.0);
         assert!(close(m.max_turn_deg, 180.0));
@@ -184,7 +184,10 @@ mod tests {
         // Circumradius of a unit equilateral triangle is 1/√3.
         let k = menger_curvature(v(0.0, 0.0), v(1.0, 0.0), v(0.5, 3f64.sqrt() / 2.0)).unwrap();
         assert!(close(k, 3f64.sqrt()));
-        assert!(close(turn_angle_deg(v(0.0, 0.0), v(1.0, 0.0), v(0.5, 3f64.sqrt() / 2.0)), 120.0));
+        assert!(close(
+            turn_angle_deg(v(0.0, 0.0), v(1.0, 0.0), v(0.5, 3f64.sqrt() / 2.0)),
+            120.0
+        ));
         assert_eq!(menger_curvature(v(0.0, 0.0), v(0.0, 0.0), v(1.0, 0.0)), None);
     }
 

@@ -167,7 +167,10 @@ impl Obstacle {
             Self::Circle(c) => ((p - c.center).length() - c.radius).abs(),
             Self::Rect(r) => {
                 if r.contains(p) {
-                    (p.x - r.min.x).min(r.max.x - p.x).min(p.y - r.min.y).min(r.max.y - p.y)
+                    (p.x - r.min.x)
+                        .min(r.max.x - p.x)
+                        .min(p.y - r.min.y)
+                        .min(r.max.y - p.y)
                 } else {
                     rect_outside_distance(r, p)
                 }
@@ -280,8 +283,15 @@ mod tests {
     /// A non-convex "L" polygon, clockwise, with a reflex corner at (1, 1).
     fn ell() -> Obstacle {
         Obstacle::Polygon(
-            Polygon::new(vec![v(0.0, 0.0), v(0.0, 2.0), v(1.0, 2.0), v(1.0, 1.0), v(2.0, 1.0), v(2.0, 0.0)])
-                .unwrap(),
+            Polygon::new(vec![
+                v(0.0, 0.0),
+                v(0.0, 2.0),
+                v(1.0, 2.0),
+                v(1.0, 1.0),
+                v(2.0, 1.0),
+                v(2.0, 0.0),
+            ])
+            .unwrap(),
         )
     }
 
@@ -290,7 +300,7 @@ mod tests {
         let c = unit_circle();
         assert!(c.contains(v(1.0, 0.0)));
         assert!(c.contains(v(0.0, -1.0)));
-                assert!(!c.contains(v(1.0, 1e-7)));
+        assert!(!c.contains(v(1.0, 1e-7)));
         assert_eq!(c.boundary_distance(v(1.0, 0.0)), 0.0);
     }
 
@@ -319,7 +329,11 @@ mod tests {
     fn zero_length_segment_is_a_point_test() {
         for obstacle in [unit_circle(), unit_square(), ell()] {
             for p in [v(0.5, 0.5), v(1.0, 0.0), v(1.5, 1.5), v(3.0, 3.0), v(0.0, 1.0)] {
-                assert_eq!(obstacle.intersects_segment(p, p), obstacle.contains(p), "{obstacle:?} at {p}");
+                assert_eq!(
+                    obstacle.intersects_segment(p, p),
+                    obstacle.contains(p),
+                    "{obstacle:?} at {p}"
+                );
             }
         }
     }
@@ -389,7 +403,10 @@ mod tests {
 
     #[test]
     fn polygon_validation() {
-        assert_eq!(Polygon::new(vec![v(0.0, 0.0), v(1.0, 0.0)]), Err(PolygonError::TooFewPoints(2)));
+        assert_eq!(
+            Polygon::new(vec![v(0.0, 0.0), v(1.0, 0.0)]),
+            Err(PolygonError::TooFewPoints(2))
+        );
         assert_eq!(
             Polygon::new(vec![v(0.0, 0.0), v(1.0, 1.0), v(2.0, 2.0)]),
             Err(PolygonError::Collinear)
@@ -416,7 +433,10 @@ mod tests {
     #[test]
     fn kappa_disk_of_each_kind() {
         assert_eq!(unit_circle().kappa_disk(), (v(0.0, 0.0), 1.0));
-        assert_eq!(Obstacle::rect(v(0.0, 0.0), v(6.0, 8.0)).kappa_disk(), (v(3.0, 4.0), 5.0));
+        assert_eq!(
+            Obstacle::rect(v(0.0, 0.0), v(6.0, 8.0)).kappa_disk(),
+            (v(3.0, 4.0), 5.0)
+        );
         let tri = Obstacle::Polygon(Polygon::new(vec![v(0.0, 0.0), v(3.0, 0.0), v(0.0, 3.0)]).unwrap());
         let (c, r) = tri.kappa_disk();
         assert_eq!(c, v(1.0, 1.0));

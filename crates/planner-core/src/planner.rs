@@ -137,7 +137,10 @@ mod tests {
         assert_eq!(Failure::NoSample.to_string(), "no_sample");
         assert_eq!(Failure::Disconnected.to_string(), "disconnected");
         assert_eq!(Failure::Timeout.to_string(), "timeout");
-        assert_eq!(Failure::Panic("index out of bounds".into()).to_string(), "panic: index out of bounds");
+        assert_eq!(
+            Failure::Panic("index out of bounds".into()).to_string(),
+            "panic: index out of bounds"
+        );
     }
 
     #[test]

@@ -55,11 +55,14 @@ struct RawScenario {
     obstacles: Vec<Spanned<RawObstacle>>,
 }
 
+/// `[x, y]` with the position of each number and of the pair.
+type RawPoint = Spanned<[Spanned<Real>; 2]>;
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawBounds {
-    min: Spanned<[Spanned<Real>; 2]>,
-    max: Spanned<[Spanned<Real>; 2]>,
+    min: RawPoint,
+    max: RawPoint,
 }
 
 /// Every key any obstacle kind may have; which ones a kind needs is checked afterwards, so a
@@ -69,11 +72,11 @@ struct RawBounds {
 struct RawObstacle {
     #[serde(rename = "type")]
     kind: Spanned<String>,
-    center: Option<Spanned<[Spanned<Real>; 2]>>,
+    center: Option<RawPoint>,
     radius: Option<Spanned<Real>>,
-    min: Option<Spanned<[Spanned<Real>; 2]>>,
-    max: Option<Spanned<[Spanned<Real>; 2]>>,
-    points: Option<Spanned<Vec<Spanned<[Spanned<Real>; 2]>>>>,
+    min: Option<RawPoint>,
+    max: Option<RawPoint>,
+    points: Option<Spanned<Vec<RawPoint>>>,
 }
 
 const OBSTACLE_KINDS: &str = "\"circle\", \"rect\" or \"polygon\"";
@@ -108,7 +111,8 @@ struct Checker<'a> {
 
 impl Checker<'_> {
     fn report<T>(&mut self, value: &Spanned<T>, field: &str, message: String) {
-        self.diagnostics.push(self.source.diagnostic(value, field, message));
+        self.diagnostics
+            .push(self.source.diagnostic(value, field, message));
     }
 
     fn finite(&mut self, value: &Spanned<Real>, field: &str) -> Option<f64> {
@@ -121,7 +125,7 @@ impl Checker<'_> {
         }
     }
 
-    fn point(&mut self, value: &Spanned<[Spanned<Real>; 2]>, field: &str) -> Option<DVec2> {
+    fn point(&mut self, value: &RawPoint, field: &str) -> Option<DVec2> {
         let [x, y] = value.get_ref();
         let x = self.finite(x, &format!("{field}[0]"));
         let y = self.finite(y, &format!("{field}[1]"));
@@ -161,8 +165,15 @@ impl Checker<'_> {
                 continue;
             };
             if bounds.is_some_and(|b| !b.contains(p)) {
-                self.report(raw_pose, field, format!("({}, {}) lies outside the bounds", p.x, p.y));
-            } else if let Some(i) = obstacles.iter().position(|o| o.as_ref().is_some_and(|o| o.contains(p))) {
+                self.report(
+                    raw_pose,
+                    field,
+                    format!("({}, {}) lies outside the bounds", p.x, p.y),
+                );
+            } else if let Some(i) = obstacles
+                .iter()
+                .position(|o| o.as_ref().is_some_and(|o| o.contains(p)))
+            {
                 self.report(
                     raw_pose,
                     field,
@@ -245,7 +256,10 @@ impl Checker<'_> {
             self.report(
                 raw,
                 field,
-                format!("must be [x, y] or [x, y, heading in radians], got {} numbers", values.len()),
+                format!(
+                    "must be [x, y] or [x, y, heading in radians], got {} numbers",
+                    values.len()
+                ),
             );
             return None;
         }
@@ -293,13 +307,20 @@ impl Checker<'_> {
                     let d = self.source.diagnostic_at(
                         span,
                         format!("{field}.{key}"),
-                        format!("a {kind} obstacle has no `{key}`; it takes {}", allowed.join(" and ")),
+                        format!(
+                            "a {kind} obstacle has no `{key}`; it takes {}",
+                            allowed.join(" and ")
+                        ),
                     );
                     self.diagnostics.push(d);
                 }
                 None if needed.contains(&key) => {
                     complete = false;
-                    self.report(raw, &format!("{field}.{key}"), format!("a {kind} obstacle needs `{key}`"));
+                    self.report(
+                        raw,
+                        &format!("{field}.{key}"),
+                        format!("a {kind} obstacle needs `{key}`"),
+                    );
                 }
                 _ => {}
             }
@@ -404,11 +425,19 @@ points = [[1.0, 3.0], [2.0, 3.0], [1.5, 4.0]]
         );
         let s = load(&text).unwrap();
         assert_eq!(s.problem.world.obstacles.len(), 3);
-        assert_eq!(s.problem.world.obstacles[0], Obstacle::circle(DVec2::new(5.0, 2.0), 1.0));
+        assert_eq!(
+            s.problem.world.obstacles[0],
+            Obstacle::circle(DVec2::new(5.0, 2.0), 1.0)
+        );
     }
 
     fn messages(text: &str) -> Vec<String> {
-        load(text).unwrap_err().to_string().lines().map(str::to_owned).collect()
+        load(text)
+            .unwrap_err()
+            .to_string()
+            .lines()
+            .map(str::to_owned)
+            .collect()
     }
 
     #[test]
@@ -428,23 +457,47 @@ radius = 0.5
         .replace("goal_tolerance = 0.1", "goal_tolerance = 0");
         let m = messages(&text);
         assert_eq!(m.len(), 3, "{m:#?}");
-        assert!(m[0].starts_with("dir/test-map.toml:10:10: field `obstacles[0].radius`: must be positive"), "{}", m[0]);
-        assert!(m[1].contains("field `goal_tolerance`: must be positive, got 0"), "{}", m[1]);
-        assert!(m[2].contains("field `goal`: (9, 9) lies inside or on obstacles[1]"), "{}", m[2]);
+        assert!(
+            m[0].starts_with("dir/test-map.toml:10:10: field `obstacles[0].radius`: must be positive"),
+            "{}",
+            m[0]
+        );
+        assert!(
+            m[1].contains("field `goal_tolerance`: must be positive, got 0"),
+            "{}",
+            m[1]
+        );
+        assert!(
+            m[2].contains("field `goal`: (9, 9) lies inside or on obstacles[1]"),
+            "{}",
+            m[2]
+        );
     }
 
     #[test]
     fn misplaced_and_missing_obstacle_keys() {
         let text = format!("{BASE}\n[[obstacles]]\ntype = \"rect\"\nmin = [1, 1]\nradius = 2\n");
         let m = messages(&text);
-        assert!(m.iter().any(|l| l.contains("field `obstacles[0].radius`: a rect obstacle has no `radius`")), "{m:#?}");
-        assert!(m.iter().any(|l| l.contains("field `obstacles[0].max`: a rect obstacle needs `max`")), "{m:#?}");
+        assert!(
+            m.iter()
+                .any(|l| l.contains("field `obstacles[0].radius`: a rect obstacle has no `radius`")),
+            "{m:#?}"
+        );
+        assert!(
+            m.iter()
+                .any(|l| l.contains("field `obstacles[0].max`: a rect obstacle needs `max`")),
+            "{m:#?}"
+        );
     }
 
     #[test]
     fn start_outside_bounds() {
         let m = messages(&BASE.replace("start = [1.0, 1.0]", "start = [11, 1]"));
         assert_eq!(m.len(), 1);
-        assert!(m[0].contains(":3:9: field `start`: (11, 1) lies outside the bounds"), "{}", m[0]);
+        assert!(
+            m[0].contains(":3:9: field `start`: (11, 1) lies outside the bounds"),
+            "{}",
+            m[0]
+        );
     }
 }

@@ -148,12 +148,22 @@ impl SourceFile {
     }
 
     /// A diagnostic about a value read as `Spanned`, naming `field`.
-    pub fn diagnostic<T>(&self, value: &Spanned<T>, field: impl Into<String>, message: impl Into<String>) -> Diagnostic {
+    pub fn diagnostic<T>(
+        &self,
+        value: &Spanned<T>,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Diagnostic {
         self.diagnostic_at(value.span(), field, message)
     }
 
     /// A diagnostic about the bytes `span` of the file, naming `field`.
-    pub fn diagnostic_at(&self, span: Range<usize>, field: impl Into<String>, message: impl Into<String>) -> Diagnostic {
+    pub fn diagnostic_at(
+        &self,
+        span: Range<usize>,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Diagnostic {
         Diagnostic {
             location: Some(self.locate(span.start)),
             field: Some(field.into()),
@@ -213,13 +223,16 @@ fn table_field_at(table: &DeTable<'_>, span: &Range<usize>) -> Option<String> {
 fn value_field_at(value: &DeValue<'_>, span: &Range<usize>) -> Option<String> {
     match value {
         DeValue::Table(table) => table_field_at(table, span),
-        DeValue::Array(items) => items.iter().enumerate().find_map(|(i, item)| {
-            match value_field_at(item.get_ref(), span) {
-                Some(inner) if inner.starts_with('[') => Some(format!("[{i}]{inner}")),
-                Some(inner) => Some(format!("[{i}].{inner}")),
-                None => holds(&item.span(), span).then(|| format!("[{i}]")),
-            }
-        }),
+        DeValue::Array(items) => {
+            items
+                .iter()
+                .enumerate()
+                .find_map(|(i, item)| match value_field_at(item.get_ref(), span) {
+                    Some(inner) if inner.starts_with('[') => Some(format!("[{i}]{inner}")),
+                    Some(inner) => Some(format!("[{i}].{inner}")),
+                    None => holds(&item.span(), span).then(|| format!("[{i}]")),
+                })
+        }
         _ => None,
     }
 }
@@ -285,7 +298,10 @@ mod tests {
 
     #[test]
     fn type_error_names_the_nested_field() {
-        let src = SourceFile::new("x.toml", "title = \"t\"\n[[items]]\nsize = 1\n[[items]]\nsize = \"big\"\n");
+        let src = SourceFile::new(
+            "x.toml",
+            "title = \"t\"\n[[items]]\nsize = 1\n[[items]]\nsize = \"big\"\n",
+        );
         let d = first(src.parse::<Doc>().unwrap_err());
         assert_eq!(d.field.as_deref(), Some("items[1].size"));
         assert_eq!(d.location, Some(Location { line: 5, column: 8 }));

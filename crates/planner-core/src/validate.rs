@@ -132,12 +132,18 @@ mod tests {
     }
 
     fn path(points: &[(f64, f64)]) -> Vec<Pose> {
-        points.iter().map(|&(x, y)| Pose::point(DVec2::new(x, y))).collect()
+        points
+            .iter()
+            .map(|&(x, y)| Pose::point(DVec2::new(x, y)))
+            .collect()
     }
 
     #[test]
     fn detour_around_the_circle_is_valid() {
-        assert_eq!(validate_path(&problem(), &path(&[(1.0, 1.0), (9.0, 1.0), (9.0, 8.95)])), Ok(()));
+        assert_eq!(
+            validate_path(&problem(), &path(&[(1.0, 1.0), (9.0, 1.0), (9.0, 8.95)])),
+            Ok(())
+        );
     }
 
     #[test]
@@ -146,7 +152,10 @@ mod tests {
         assert_eq!(validate_path(&p, &[]), Err(Violation::Empty));
         assert_eq!(
             validate_path(&p, &path(&[(1.0, 1.0), (9.0, 9.0)])),
-            Err(Violation::Collision { segment: 0, obstacle: 0 })
+            Err(Violation::Collision {
+                segment: 0,
+                obstacle: 0
+            })
         );
         assert!(matches!(
             validate_path(&p, &path(&[(1.5, 1.0), (9.0, 1.0), (9.0, 9.0)])),
@@ -172,7 +181,10 @@ mod tests {
         let p = problem();
         assert_eq!(
             validate_path(&p, &path(&[(1.0, 1.0), (1.0, 6.0), (9.0, 6.0), (9.0, 9.0)])),
-            Err(Violation::Collision { segment: 1, obstacle: 0 })
+            Err(Violation::Collision {
+                segment: 1,
+                obstacle: 0
+            })
         );
     }
 }

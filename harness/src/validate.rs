@@ -1,0 +1,65 @@
+//! `harness validate FILE...`: checks scenario and experiment files and reports every problem.
+//!
+//! A file with a top-level `planners`, `scenarios` or `trials` key is read as an experiment, any
+//! other as a scenario.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use planner_core::{LoadError, Scenario, SourceFile};
+
+use crate::experiment::{Experiment, is_experiment};
+
+/// What one file turned out to be.
+#[derive(Debug)]
+pub enum Checked {
+    /// A valid scenario.
+    Scenario(Scenario),
+    /// A valid experiment.
+    Experiment(Experiment),
+}
+
+/// Loads one file as whichever kind it is.
+pub fn check_file(path: &Path) -> Result<Checked, Vec<LoadError>> {
+    let source = SourceFile::read(path).map_err(|e| vec![e])?;
+    if is_experiment(source.text()) {
+        Experiment::load(path).map(Checked::Experiment)
+    } else {
+        Scenario::from_source(&source)
+            .map(Checked::Scenario)
+            .map_err(|e| vec![e])
+    }
+}
+
+/// Checks every file, writing one line per valid file to `out` and one per problem to `err`.
+/// Returns whether all were valid.
+pub fn run(paths: &[PathBuf], out: &mut impl Write, err: &mut impl Write) -> std::io::Result<bool> {
+    let mut all_valid = true;
+    for path in paths {
+        match check_file(path) {
+            Ok(Checked::Scenario(s)) => writeln!(
+                out,
+                "ok  {}: scenario {:?}, {} obstacles",
+                path.display(),
+                s.name,
+                s.problem.world.obstacles.len()
+            )?,
+            Ok(Checked::Experiment(e)) => writeln!(
+                out,
+                "ok  {}: experiment {:?}, {} scenarios x {} planners x {} trials",
+                path.display(),
+                e.name,
+                e.scenarios.len(),
+                e.planners.len(),
+                e.trials
+            )?,
+            Err(errors) => {
+                all_valid = false;
+                for e in errors {
+                    writeln!(err, "{e}")?;
+                }
+            }
+        }
+    }
+    Ok(all_valid)
+}
