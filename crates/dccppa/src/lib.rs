@@ -1,1 +1,64 @@
-//! dccppa planners: built in issue 3 (not yet implemented).
+//! DCCPPA, the planner of "Dynamic Curvature-Constrained Path Planning", twice:
+//!
+//! - [`DccppaCode`] (`dccppa-code`): exactly what the paper's original script does, defects
+//!   included, so the paper's experiment can be reproduced and audited.
+//! - [`Dccppa`] (`dccppa`): the algorithm as the paper describes it, with those defects fixed, so
+//!   it can be compared fairly.
+//!
+//! Both walk from the start toward the goal in short local steps and, when the paper's proximity
+//! score κ (see [`planner_core::metrics::paper_kappa`]) says a point is too close to obstacles,
+//! make a "global search" jump. They share [`local_step`].
+
+mod code;
+mod fair;
+
+pub use code::DccppaCode;
+pub use fair::Dccppa;
+
+use planner_core::{DVec2, Edge, EdgeKind, Graph};
+
+/// One local step: from `p` toward `goal` by `min(step, |goal − p|)`, landing exactly on the goal
+/// when it is within one step. Returns `p` itself when `p == goal`.
+pub fn local_step(p: DVec2, goal: DVec2, step: f64) -> DVec2 {
+    let to_goal = goal - p;
+    let d = to_goal.length();
+    if d <= step { goal } else { p + to_goal * (step / d) }
+}
+
+/// The path as a graph whose edges say whether each is a local step or a jump
+/// (`jumps[i]` describes the edge from point `i` to point `i + 1`).
+fn path_graph(path: &[DVec2], jumps: &[bool]) -> Graph {
+    Graph {
+        vertices: path.to_vec(),
+        edges: jumps
+            .iter()
+            .enumerate()
+            .map(|(i, &jump)| Edge {
+                from: i as u32,
+                to: i as u32 + 1,
+                kind: if jump { EdgeKind::Jump } else { EdgeKind::LocalStep },
+            })
+            .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_local_step() {
+        // From (1,1) toward (4,5): distance 5, so a step of 0.1 moves (0.06, 0.08).
+        let p = local_step(DVec2::new(1.0, 1.0), DVec2::new(4.0, 5.0), 0.1);
+        assert!((p - DVec2::new(1.06, 1.08)).length() < 1e-15, "{p}");
+        // Within one step the goal itself is reached.
+        assert_eq!(
+            local_step(DVec2::new(3.95, 5.0), DVec2::new(4.0, 5.0), 0.1),
+            DVec2::new(4.0, 5.0)
+        );
+        assert_eq!(
+            local_step(DVec2::new(4.0, 5.0), DVec2::new(4.0, 5.0), 0.1),
+            DVec2::new(4.0, 5.0)
+        );
+    }
+}

@@ -7,7 +7,9 @@
 //! - [`scenario`]: scenario files, their validation, and the [`Problem`] a planner solves.
 //! - [`source`]: TOML input with errors that name file, line, column and field.
 //! - [`planner`]: the [`Planner`] trait and its [`Outcome`].
+//! - [`sampling`]: random draws in a documented order.
 //! - [`metrics`]: path metrics, the same for every planner.
+//! - [`nearest`]: an incremental nearest-neighbour grid for tree and roadmap planners.
 //! - [`validate`]: the independent path validator.
 //! - [`seed`]: per-trial seeds and generators.
 //!
@@ -36,8 +38,10 @@
 
 pub mod geometry;
 pub mod metrics;
+pub mod nearest;
 pub mod obstacle;
 pub mod planner;
+pub mod sampling;
 pub mod scenario;
 pub mod seed;
 pub mod source;
@@ -47,11 +51,15 @@ pub mod world;
 pub use geometry::{Aabb, Pose};
 pub use metrics::PathMetrics;
 pub use obstacle::{Circle, Obstacle, Polygon};
-pub use planner::{Counters, Failure, Graph, Outcome, PlanOptions, Planner, Status};
+pub use planner::{
+    Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Status,
+};
 pub use scenario::{Problem, Scenario};
 pub use source::{Diagnostic, LoadError, LoadErrorKind, Location, SourceFile};
 pub use validate::{Violation, validate_path};
 pub use world::World;
 
 pub use glam::DVec2;
+pub use nearest::PointGrid;
 pub use rand_chacha::ChaCha8Rng;

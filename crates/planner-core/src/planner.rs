@@ -12,6 +12,8 @@ use std::time::Instant;
 
 use glam::DVec2;
 use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
 
 use crate::geometry::Pose;
 use crate::scenario::Problem;
@@ -24,6 +26,91 @@ pub trait Planner: Send + Sync {
     /// `options.deadline`, if set; running out is a [`Status::Failed`] with its reason, never a
     /// panic or a hang.
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome;
+}
+
+/// A planner that is its own parameter set, read from experiment files.
+///
+/// `Default` gives the documented defaults; serde reads and writes the parameters by name (the
+/// type should use `#[serde(default, deny_unknown_fields)]`), so the harness can list them, merge
+/// a file's values over the defaults and record the full set it ran with.
+pub trait PlannerConfig: Planner + Default + Serialize + DeserializeOwned + 'static {
+    /// Checks the parameter values (types are checked by serde already).
+    fn check(&self) -> Result<(), ParamError>;
+}
+
+/// A parameter value a planner cannot run with.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("parameter `{param}` {message}")]
+pub struct ParamError {
+    /// The parameter's name.
+    pub param: &'static str,
+    /// What is wrong with its value ("must be positive, got -1").
+    pub message: String,
+}
+
+impl ParamError {
+    /// Fails unless `value` is finite and positive.
+    pub fn positive(param: &'static str, value: f64) -> Result<(), Self> {
+        if value.is_finite() && value > 0.0 {
+            Ok(())
+        } else {
+            Err(Self {
+                param,
+                message: format!("must be a positive number, got {value}"),
+            })
+        }
+    }
+
+    /// Fails unless `value` lies in `[lo, hi]`.
+    pub fn within(param: &'static str, value: f64, lo: f64, hi: f64) -> Result<(), Self> {
+        if (lo..=hi).contains(&value) {
+            Ok(())
+        } else {
+            Err(Self {
+                param,
+                message: format!("must lie in [{lo}, {hi}], got {value}"),
+            })
+        }
+    }
+
+    /// Fails unless `value` is at least 1.
+    pub fn at_least_one(param: &'static str, value: u64) -> Result<(), Self> {
+        if value >= 1 {
+            Ok(())
+        } else {
+            Err(Self {
+                param,
+                message: "must be at least 1, got 0".to_string(),
+            })
+        }
+    }
+}
+
+/// A per-trial time limit that is cheap to poll in an inner loop: it reads the clock only every
+/// 64th call.
+#[derive(Clone, Debug)]
+pub struct Deadline {
+    at: Option<Instant>,
+    calls: u32,
+}
+
+impl Deadline {
+    /// The deadline of `options` (none: never passes).
+    pub fn new(options: &PlanOptions) -> Self {
+        Self {
+            at: options.deadline,
+            calls: 0,
+        }
+    }
+
+    /// Whether the deadline has passed (checked on every 64th call).
+    pub fn passed(&mut self) -> bool {
+        let Some(at) = self.at else {
+            return false;
+        };
+        self.calls = self.calls.wrapping_add(1);
+        self.calls.is_multiple_of(64) && Instant::now() >= at
+    }
 }
 
 /// Requests that hold for every planner, set by the harness per trial.
@@ -90,13 +177,35 @@ pub struct Counters {
     pub iterations: u64,
 }
 
-/// The explored structure, for figures: vertices and the edges between them (by index).
+/// What an edge of the explored graph is, for drawing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EdgeKind {
+    /// A tree or roadmap connection.
+    Connection,
+    /// A DCCPPA local step toward the goal.
+    LocalStep,
+    /// A DCCPPA global-search jump.
+    Jump,
+}
+
+/// One edge of the explored graph, between vertex indices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Edge {
+    /// Index of the first vertex.
+    pub from: u32,
+    /// Index of the second vertex.
+    pub to: u32,
+    /// What kind of move it is.
+    pub kind: EdgeKind,
+}
+
+/// The explored structure, for figures: vertices and the edges between them.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Graph {
     /// Vertex positions.
     pub vertices: Vec<DVec2>,
-    /// Edges as pairs of vertex indices.
-    pub edges: Vec<(u32, u32)>,
+    /// Edges by vertex index.
+    pub edges: Vec<Edge>,
 }
 
 /// Everything a planner returns from one trial.

@@ -1,1 +1,16 @@
-//! prm planners: built in issue 3 (not yet implemented).
+//! PRM, the probabilistic roadmap, twice:
+//!
+//! - [`PrmCode`] (`prm-code`): exactly what the paper's original PRM script does, defects
+//!   included.
+//! - [`Prm`] (`prm`): standard PRM with exact edge checks, a query and a budget.
+//!
+//! Both answer the query with [`shortest_path`], A* over the roadmap with the Euclidean
+//! heuristic.
+
+mod code;
+mod fair;
+mod search;
+
+pub use code::PrmCode;
+pub use fair::Prm;
+pub use search::shortest_path;

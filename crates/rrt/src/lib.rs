@@ -1,1 +1,54 @@
-//! rrt planners: built in issue 3 (not yet implemented).
+//! RRT, the rapidly-exploring random tree, twice:
+//!
+//! - [`RrtCode`] (`rrt-code`): exactly what the paper's original RRT script does, defects included.
+//! - [`Rrt`] (`rrt`): standard RRT with exact edge checks, a goal test and a budget.
+//!
+//! Both grow a tree from the start: draw a sample (the goal itself with probability `goal_bias`,
+//! else uniform over the bounds, x then y), find the nearest vertex, [`steer`] from it toward the
+//! sample by at most `step`, and add the new point if it passes the collision test.
+
+mod code;
+mod fair;
+mod tree;
+
+pub use code::RrtCode;
+pub use fair::Rrt;
+
+use planner_core::DVec2;
+
+/// The point at most `step` from `from` toward `toward`: `toward` itself when it is closer than
+/// `step`, else the point `step` along the segment.
+pub fn steer(from: DVec2, toward: DVec2, step: f64) -> DVec2 {
+    let delta = toward - from;
+    let d = delta.length();
+    if d < step {
+        toward
+    } else {
+        from + delta * (step / d)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steer_cases() {
+        // Far sample: a 0.5 step along (3, 4)/5.
+        assert_eq!(
+            steer(DVec2::new(1.0, 1.0), DVec2::new(4.0, 5.0), 0.5),
+            DVec2::new(1.3, 1.4)
+        );
+        // Near sample: the sample itself.
+        assert_eq!(
+            steer(DVec2::new(1.0, 1.0), DVec2::new(1.2, 1.0), 0.5),
+            DVec2::new(1.2, 1.0)
+        );
+        // Exactly one step away: the original code's test is `d < step`, so it steps, landing on
+        // the sample up to rounding.
+        let p = steer(DVec2::new(0.0, 0.0), DVec2::new(0.3, 0.4), 0.5);
+        assert!((p - DVec2::new(0.3, 0.4)).length() < 1e-15);
+        // Coincident points.
+        assert_eq!(steer(DVec2::ONE, DVec2::ONE, 0.5), DVec2::ONE);
+    }
+}

@@ -1,0 +1,111 @@
+//! `dccppa-code`: the paper's original DCCPPA script, reproduced exactly, defects included.
+//!
+//! Each pass of its loop, while the current point is farther than the goal tolerance from the
+//! goal: if κ(current) > threshold, a "global search" draws up to `attempts` uniform points over
+//! the whole map (x, then y) and jumps to the first with κ ≤ threshold, ignoring where the
+//! current point is and where the goal lies; otherwise one local step of `min(step, d)` toward
+//! the goal. Every new point is appended without any collision test, so jumps and steps may cross
+//! obstacles. The reported count is the number of points in the path, start included (the goal is
+//! not appended: the last point is within the tolerance of it).
+//!
+//! Where the script would crash (all draws of one search rejected) this returns
+//! [`Failure::NoSample`]; where it would loop forever, it stops after `max_iterations` passes with
+//! [`Failure::Budget`]. It makes no collision checks, so `collision_checks` is 0.
+//!
+//! Cost: O(iterations · obstacles + draws · obstacles).
+
+use planner_core::metrics::paper_kappa;
+use planner_core::sampling::uniform_point;
+use planner_core::{
+    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
+    Problem, Status,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::{local_step, path_graph};
+
+/// Parameters of `dccppa-code`; the defaults are the original script's constants.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DccppaCode {
+    /// κ above which the script jumps (0.5).
+    pub threshold: f64,
+    /// Local step length (0.1).
+    pub step: f64,
+    /// Draws per global search before the script would crash (100).
+    pub attempts: u64,
+    /// Loop passes before giving up (the script has no cap; 100 000).
+    pub max_iterations: u64,
+}
+
+impl Default for DccppaCode {
+    fn default() -> Self {
+        Self {
+            threshold: 0.5,
+            step: 0.1,
+            attempts: 100,
+            max_iterations: 100_000,
+        }
+    }
+}
+
+impl PlannerConfig for DccppaCode {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::positive("threshold", self.threshold)?;
+        ParamError::positive("step", self.step)?;
+        ParamError::at_least_one("attempts", self.attempts)?;
+        ParamError::at_least_one("max_iterations", self.max_iterations)
+    }
+}
+
+impl Planner for DccppaCode {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let obstacles = &problem.world.obstacles;
+        let goal = problem.goal.position;
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut current = problem.start.position;
+        let mut path = vec![current];
+        let mut jumps = Vec::new();
+
+        let failure = loop {
+            if (goal - current).length() <= problem.goal_tolerance {
+                break None;
+            }
+            if counters.iterations >= self.max_iterations {
+                break Some(Failure::Budget);
+            }
+            if deadline.passed() {
+                break Some(Failure::Timeout);
+            }
+            counters.iterations += 1;
+            if paper_kappa(current, obstacles) > self.threshold {
+                let found = (0..self.attempts).find_map(|_| {
+                    counters.samples += 1;
+                    let p = uniform_point(rng, &problem.world.bounds);
+                    (paper_kappa(p, obstacles) <= self.threshold).then_some(p)
+                });
+                let Some(p) = found else {
+                    break Some(Failure::NoSample);
+                };
+                jumps.push(true);
+                current = p;
+            } else {
+                jumps.push(false);
+                current = local_step(current, goal, self.step);
+            }
+            path.push(current);
+        };
+
+        counters.vertices = path.len() as u64;
+        counters.edges = path.len() as u64 - 1;
+        let graph = options.record_graph.then(|| path_graph(&path, &jumps));
+        Outcome {
+            status: failure.map_or(Status::Solved, Status::Failed),
+            reported_nodes: path.len() as u64,
+            path: path.into_iter().map(Pose::point).collect(),
+            counters,
+            graph,
+        }
+    }
+}

@@ -1,0 +1,189 @@
+//! `dccppa`: DCCPPA as the paper describes it, with the original code's defects fixed.
+//!
+//! From the current point it takes a local step of `min(step, d)` toward the goal when that step
+//! is acceptable: its end has κ ≤ threshold (the goal itself is exempt) and the segment is
+//! collision-free by the exact test. Otherwise it runs a directional global search: up to
+//! `attempts` candidates `current + r · (cos θ, sin θ)`, with θ uniform within a cone around the
+//! direction to the goal and r uniform in `[min(step, d), d]` (so a jump never overshoots the
+//! goal's distance). The cone's half-angle starts at `cone_deg` and widens linearly to 180° over
+//! the attempts, so a blocked planner looks sideways and then backwards only after failing
+//! ahead. The first candidate inside the bounds, with κ ≤ threshold and a collision-free segment
+//! from the current point, becomes the next node.
+//!
+//! Choices where the paper is silent, and why:
+//! - *When to jump.* The paper jumps when κ(current) > threshold. Since every node this planner
+//!   adds satisfies κ ≤ threshold, that rule could only fire at the start; it is applied to the
+//!   step's end instead, which is what the rule protects against.
+//! - *Start and goal are exempt* from the threshold: they are given, not chosen.
+//! - *Cone, widening, jump length* stand in for the paper's "directional" global search, which it
+//!   describes in words only.
+//! - *No orientation, graph, perimeter nodes or adaptive density*: the paper describes them but
+//!   neither defines them precisely nor do they appear in its code; they are left out rather
+//!   than invented. A real curvature constraint belongs to the Dubins variant.
+//! - *Failure*: a search whose every candidate is rejected ends the run with
+//!   [`Failure::NoSample`] (the code crashes there); running out of iterations or samples is
+//!   [`Failure::Budget`].
+//!
+//! Guarantee: every edge of a solved path is collision-free and inside the bounds, and every
+//! node but the start and the goal has κ ≤ threshold. It is not complete: a search can fail in a
+//! pocket that a wider search would escape.
+
+use std::f64::consts::PI;
+
+use planner_core::metrics::paper_kappa;
+use planner_core::sampling::uniform;
+use planner_core::{
+    ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Pose, Problem, Status,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::{local_step, path_graph};
+
+/// Parameters of `dccppa`; threshold, step and attempts default to the original code's values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Dccppa {
+    /// Largest κ allowed at a node other than start and goal (0.5).
+    pub threshold: f64,
+    /// Local step length (0.1).
+    pub step: f64,
+    /// Candidates per global search (100).
+    pub attempts: u64,
+    /// Initial half-angle of the search cone around the goal direction, degrees (30).
+    pub cone_deg: f64,
+    /// Loop passes before giving up (100 000).
+    pub max_iterations: u64,
+    /// Global-search candidates drawn before giving up (1 000 000).
+    pub max_samples: u64,
+}
+
+impl Default for Dccppa {
+    fn default() -> Self {
+        Self {
+            threshold: 0.5,
+            step: 0.1,
+            attempts: 100,
+            cone_deg: 30.0,
+            max_iterations: 100_000,
+            max_samples: 1_000_000,
+        }
+    }
+}
+
+impl PlannerConfig for Dccppa {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::positive("threshold", self.threshold)?;
+        ParamError::positive("step", self.step)?;
+        ParamError::at_least_one("attempts", self.attempts)?;
+        ParamError::within("cone_deg", self.cone_deg, 0.0, 180.0)?;
+        ParamError::at_least_one("max_iterations", self.max_iterations)?;
+        ParamError::at_least_one("max_samples", self.max_samples)
+    }
+}
+
+impl Dccppa {
+    /// The half-angle (radians) of the cone for the `attempt`-th candidate of a search.
+    fn cone_half_angle(&self, attempt: u64) -> f64 {
+        let start = self.cone_deg.to_radians();
+        if self.attempts <= 1 {
+            return start;
+        }
+        start + (PI - start) * attempt as f64 / (self.attempts - 1) as f64
+    }
+}
+
+impl Planner for Dccppa {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let world = &problem.world;
+        let goal = problem.goal.position;
+        let acceptable = |p: DVec2| p == goal || paper_kappa(p, &world.obstacles) <= self.threshold;
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut current = problem.start.position;
+        let mut path = vec![current];
+        let mut jumps = Vec::new();
+
+        let failure = 'search: loop {
+            let to_goal = goal - current;
+            let d = to_goal.length();
+            if d <= problem.goal_tolerance {
+                break None;
+            }
+            if counters.iterations >= self.max_iterations {
+                break Some(Failure::Budget);
+            }
+            if deadline.passed() {
+                break Some(Failure::Timeout);
+            }
+            counters.iterations += 1;
+
+            let step_end = local_step(current, goal, self.step);
+            if acceptable(step_end) {
+                counters.collision_checks += 1;
+                if world.segment_free(current, step_end) {
+                    jumps.push(false);
+                    current = step_end;
+                    path.push(current);
+                    continue;
+                }
+            }
+
+            let heading = to_goal.y.atan2(to_goal.x);
+            let shortest = self.step.min(d);
+            let mut found = None;
+            for attempt in 0..self.attempts {
+                if counters.samples >= self.max_samples {
+                    break 'search Some(Failure::Budget);
+                }
+                counters.samples += 1;
+                let half = self.cone_half_angle(attempt);
+                let angle = heading + uniform(rng, -half, half);
+                let r = uniform(rng, shortest, d);
+                let candidate = current + r * DVec2::from_angle(angle);
+                if !world.bounds.contains(candidate) || !acceptable(candidate) {
+                    continue;
+                }
+                counters.collision_checks += 1;
+                if world.segment_free(current, candidate) {
+                    found = Some(candidate);
+                    break;
+                }
+            }
+            let Some(next) = found else {
+                break Some(Failure::NoSample);
+            };
+            jumps.push(true);
+            current = next;
+            path.push(current);
+        };
+
+        counters.vertices = path.len() as u64;
+        counters.edges = path.len() as u64 - 1;
+        let graph = options.record_graph.then(|| path_graph(&path, &jumps));
+        Outcome {
+            status: failure.map_or(Status::Solved, Status::Failed),
+            reported_nodes: path.len() as u64,
+            path: path.into_iter().map(Pose::point).collect(),
+            counters,
+            graph,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cone_widens_from_its_start_to_a_half_turn() {
+        let p = Dccppa::default();
+        assert!((p.cone_half_angle(0) - 30f64.to_radians()).abs() < 1e-15);
+        assert!((p.cone_half_angle(99) - PI).abs() < 1e-15);
+        let single = Dccppa {
+            attempts: 1,
+            ..Dccppa::default()
+        };
+        assert_eq!(single.cone_half_angle(0), 30f64.to_radians());
+    }
+}

@@ -1,0 +1,150 @@
+//! `prm-code`: the paper's original PRM script, reproduced exactly, defects included.
+//!
+//! It draws `samples` (200) uniform points (x, then y), drops those inside an obstacle, and takes
+//! the vertices `[start, goal, kept samples...]`. For every vertex `v` and every vertex `n` with
+//! `|v − n| ≤ radius` (2.0), `n = v` included, it stores the directed edge `(v, n)`: so each pair
+//! is stored twice and every vertex has a self-loop. No edge is collision-checked and no query
+//! is run. The reported count is the number of stored edges.
+//!
+//! Afterwards, without touching the counters or the reported count, this runs the shortest-path
+//! query the script never ran, on that same unchecked roadmap, for validation and plotting; no
+//! path is [`Failure::Disconnected`].
+//!
+//! Cost: O(samples · obstacles + vertices²).
+
+use planner_core::sampling::uniform_point;
+use planner_core::{
+    ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, Pose, Problem, Status,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::shortest_path;
+
+/// Parameters of `prm-code`; the defaults are the original script's constants.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PrmCode {
+    /// Points drawn (200).
+    pub samples: u64,
+    /// Connection radius, inclusive (2.0).
+    pub radius: f64,
+}
+
+impl Default for PrmCode {
+    fn default() -> Self {
+        Self {
+            samples: 200,
+            radius: 2.0,
+        }
+    }
+}
+
+impl PlannerConfig for PrmCode {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::at_least_one("samples", self.samples)?;
+        ParamError::positive("radius", self.radius)
+    }
+}
+
+impl Planner for PrmCode {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let world = &problem.world;
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut points = vec![problem.start.position, problem.goal.position];
+        for _ in 0..self.samples {
+            if deadline.passed() {
+                return Outcome::failed(Failure::Timeout, counters);
+            }
+            counters.samples += 1;
+            counters.iterations += 1;
+            counters.collision_checks += 1;
+            let p = uniform_point(rng, &world.bounds);
+            if !world.obstacles.iter().any(|o| o.contains(p)) {
+                points.push(p);
+            }
+        }
+
+        let radius2 = self.radius * self.radius;
+        let mut adjacency: Vec<Vec<u32>> = vec![Vec::new(); points.len()];
+        for (v, &p) in points.iter().enumerate() {
+            for (n, &q) in points.iter().enumerate() {
+                if (p - q).length_squared() <= radius2 {
+                    adjacency[v].push(n as u32);
+                }
+            }
+        }
+        counters.vertices = points.len() as u64;
+        counters.edges = adjacency.iter().map(|a| a.len() as u64).sum();
+
+        let (status, path) = match shortest_path(&points, &adjacency, 0, 1) {
+            Some(route) => (
+                Status::Solved,
+                route.iter().map(|&v| Pose::point(points[v as usize])).collect(),
+            ),
+            None => (Status::Failed(Failure::Disconnected), Vec::new()),
+        };
+        let graph = options.record_graph.then(|| Graph {
+            edges: adjacency
+                .iter()
+                .enumerate()
+                .flat_map(|(v, ns)| {
+                    ns.iter().map(move |&n| Edge {
+                        from: v as u32,
+                        to: n,
+                        kind: EdgeKind::Connection,
+                    })
+                })
+                .collect(),
+            vertices: points,
+        });
+        Outcome {
+            status,
+            path,
+            reported_nodes: counters.edges,
+            counters,
+            graph,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use planner_core::seed::trial_rng;
+    use planner_core::{Aabb, DVec2, World};
+
+    #[test]
+    fn connection_rule_counts_self_loops_and_both_directions() {
+        // No obstacles, one sample: vertices start (0,0), goal (1,0) and the sample. Every pair
+        // is within radius 100, so 3 × 3 = 9 directed edges, self-loops included.
+        let problem = Problem {
+            world: World {
+                bounds: Aabb::new(DVec2::ZERO, DVec2::splat(2.0)),
+                obstacles: Vec::new(),
+            },
+            start: Pose::point(DVec2::ZERO),
+            goal: Pose::point(DVec2::new(1.0, 0.0)),
+            goal_tolerance: 0.1,
+        };
+        let planner = PrmCode {
+            samples: 1,
+            radius: 100.0,
+        };
+        let mut rng = trial_rng(1);
+        let out = planner.plan(&problem, &mut rng, &PlanOptions::default());
+        assert_eq!(out.counters.vertices, 3);
+        assert_eq!(out.reported_nodes, 9);
+        // No samples and a radius of exactly |start − goal| = 1, which is inclusive: two
+        // self-loops and both directions of the one pair.
+        let tight = PrmCode {
+            samples: 0,
+            radius: 1.0,
+        };
+        let out = tight.plan(&problem, &mut trial_rng(1), &PlanOptions::default());
+        assert_eq!(out.reported_nodes, 4);
+        assert_eq!(out.status, Status::Solved);
+        assert_eq!(out.path.len(), 2);
+    }
+}

@@ -1,0 +1,198 @@
+//! `prm`: standard PRM (Kavraki et al. 1996) with exact edge checks, a query and a budget.
+//!
+//! The roadmap starts with the start and the goal and grows one collision-free sample at a time
+//! (samples inside an obstacle are drawn and discarded). Every new vertex is connected to its
+//! `neighbors` nearest vertices (from a uniform grid, [`planner_core::PointGrid`]) by each edge
+//! that passes the exact segment test. A union-find structure tracks components, so the A* query
+//! runs once, as soon as start and goal share one; growing by batches of one sample makes the
+//! first solution as early as possible at no extra cost. When `max_samples` draws pass without
+//! that, it fails with [`Failure::Budget`].
+//!
+//! Guarantee: every edge of a solved path is collision-free and inside the bounds, and the path is
+//! the shortest on the roadmap built so far. Probabilistically complete; not optimal (see
+//! `prm-star` for the asymptotically optimal variant).
+
+use planner_core::sampling::uniform_point;
+use planner_core::{
+    ChaCha8Rng, Counters, DVec2, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, PointGrid, Pose, Problem, Status, World,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::shortest_path;
+
+/// Parameters of `prm`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Prm {
+    /// Nearest vertices each new vertex tries to connect to (10).
+    pub neighbors: u64,
+    /// Draws before giving up (10 000).
+    pub max_samples: u64,
+}
+
+impl Default for Prm {
+    fn default() -> Self {
+        Self {
+            neighbors: 10,
+            max_samples: 10_000,
+        }
+    }
+}
+
+impl PlannerConfig for Prm {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::at_least_one("neighbors", self.neighbors)?;
+        ParamError::at_least_one("max_samples", self.max_samples)
+    }
+}
+
+/// Union-find with path halving.
+struct Components(Vec<u32>);
+
+impl Components {
+    fn add(&mut self) {
+        let n = self.0.len() as u32;
+        self.0.push(n);
+    }
+    fn find(&mut self, mut v: u32) -> u32 {
+        while self.0[v as usize] != v {
+            let grand = self.0[self.0[v as usize] as usize];
+            self.0[v as usize] = grand;
+            v = grand;
+        }
+        v
+    }
+    fn union(&mut self, a: u32, b: u32) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        self.0[ra.max(rb) as usize] = ra.min(rb);
+    }
+}
+
+/// The roadmap under construction.
+struct Roadmap<'a> {
+    world: &'a World,
+    grid: PointGrid,
+    adjacency: Vec<Vec<u32>>,
+    components: Components,
+    neighbours: Vec<(f64, u32)>,
+    k: usize,
+}
+
+impl Roadmap<'_> {
+    /// Adds `p` and its collision-free edges to its nearest vertices.
+    fn insert(&mut self, p: DVec2, counters: &mut Counters) -> u32 {
+        self.grid.k_nearest(p, self.k, &mut self.neighbours);
+        let v = self.grid.insert(p);
+        self.adjacency.push(Vec::new());
+        self.components.add();
+        for &(_, u) in &self.neighbours {
+            counters.collision_checks += 1;
+            if self.world.segment_free(self.grid.points()[u as usize], p) {
+                self.adjacency[v as usize].push(u);
+                self.adjacency[u as usize].push(v);
+                self.components.union(u, v);
+                counters.edges += 1;
+            }
+        }
+        v
+    }
+}
+
+impl Planner for Prm {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let world = &problem.world;
+        let (start, goal) = (problem.start.position, problem.goal.position);
+        let mut counters = Counters::default();
+        if (start - goal).length() <= problem.goal_tolerance {
+            counters.vertices = 1;
+            return Outcome {
+                status: Status::Solved,
+                path: vec![problem.start],
+                counters,
+                reported_nodes: 1,
+                graph: None,
+            };
+        }
+        let mut deadline = Deadline::new(options);
+        let mut roadmap = Roadmap {
+            world,
+            grid: PointGrid::new(&world.bounds, world.bounds.size().max_element() / 32.0),
+            adjacency: Vec::new(),
+            components: Components(Vec::new()),
+            neighbours: Vec::new(),
+            k: self.neighbors as usize,
+        };
+        roadmap.insert(start, &mut counters);
+        roadmap.insert(goal, &mut counters);
+
+        let result = loop {
+            if roadmap.components.find(0) == roadmap.components.find(1) {
+                break Ok(());
+            }
+            if counters.samples >= self.max_samples {
+                break Err(Failure::Budget);
+            }
+            if deadline.passed() {
+                break Err(Failure::Timeout);
+            }
+            counters.iterations += 1;
+            counters.samples += 1;
+            let p = uniform_point(rng, &world.bounds);
+            counters.collision_checks += 1;
+            if world.point_free(p) {
+                roadmap.insert(p, &mut counters);
+            }
+        };
+
+        let points = roadmap.grid.points();
+        counters.vertices = points.len() as u64;
+        let path: Vec<Pose> = match result {
+            Ok(()) => shortest_path(points, &roadmap.adjacency, 0, 1)
+                .expect("start and goal share a component")
+                .iter()
+                .map(|&v| Pose::point(points[v as usize]))
+                .collect(),
+            Err(_) => Vec::new(),
+        };
+        let graph = options.record_graph.then(|| Graph {
+            vertices: points.to_vec(),
+            edges: roadmap
+                .adjacency
+                .iter()
+                .enumerate()
+                .flat_map(|(v, ns)| {
+                    ns.iter().filter(move |&&u| u > v as u32).map(move |&u| Edge {
+                        from: v as u32,
+                        to: u,
+                        kind: EdgeKind::Connection,
+                    })
+                })
+                .collect(),
+        });
+        Outcome {
+            status: result.map_or_else(Status::Failed, |()| Status::Solved),
+            reported_nodes: path.len() as u64,
+            path,
+            counters,
+            graph,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn union_find_joins_components() {
+        let mut c = Components(Vec::new());
+        (0..5).for_each(|_| c.add());
+        c.union(3, 4);
+        c.union(1, 3);
+        assert_eq!(c.find(4), c.find(1));
+        assert_ne!(c.find(0), c.find(4));
+        c.union(0, 4);
+        assert_eq!(c.find(0), c.find(1));
+    }
+}

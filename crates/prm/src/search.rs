@@ -1,0 +1,105 @@
+//! A* shortest path over an undirected roadmap given as adjacency lists.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use planner_core::DVec2;
+
+/// A heap entry ordered by smallest estimated total cost, ties by smallest vertex index, so the
+/// search is deterministic.
+#[derive(PartialEq)]
+struct Entry {
+    estimate: f64,
+    vertex: u32,
+}
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .estimate
+            .total_cmp(&self.estimate)
+            .then_with(|| other.vertex.cmp(&self.vertex))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The shortest path (by Euclidean edge length) from `start` to `goal` as vertex indices, or
+/// `None` when they are not connected. `adjacency[v]` lists `v`'s neighbours; self-loops and
+/// repeated edges are harmless.
+///
+/// A* with the straight-line distance to the goal as heuristic, which is admissible and
+/// consistent for Euclidean edge costs, so the first time the goal is settled its cost is optimal.
+/// O((V + E) log V).
+pub fn shortest_path(points: &[DVec2], adjacency: &[Vec<u32>], start: u32, goal: u32) -> Option<Vec<u32>> {
+    let n = points.len();
+    let target = points[goal as usize];
+    let mut cost = vec![f64::INFINITY; n];
+    let mut parent = vec![u32::MAX; n];
+    let mut settled = vec![false; n];
+    let mut heap = BinaryHeap::new();
+    cost[start as usize] = 0.0;
+    heap.push(Entry {
+        estimate: (points[start as usize] - target).length(),
+        vertex: start,
+    });
+    while let Some(Entry { vertex, .. }) = heap.pop() {
+        let v = vertex as usize;
+        if settled[v] {
+            continue;
+        }
+        settled[v] = true;
+        if vertex == goal {
+            let mut path = vec![goal];
+            while *path.last().unwrap() != start {
+                path.push(parent[*path.last().unwrap() as usize]);
+            }
+            path.reverse();
+            return Some(path);
+        }
+        for &u in &adjacency[v] {
+            let c = cost[v] + (points[u as usize] - points[v]).length();
+            if c < cost[u as usize] {
+                cost[u as usize] = c;
+                parent[u as usize] = vertex;
+                heap.push(Entry {
+                    estimate: c + (points[u as usize] - target).length(),
+                    vertex: u,
+                });
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_the_shorter_of_two_routes() {
+        // 0 → 1 → 3 costs 2 + 2 = 4; 0 → 2 → 3 costs √2 + √2 ≈ 2.83.
+        let points = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(0.0, 2.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(2.0, 2.0),
+        ];
+        let adjacency = vec![vec![1, 2], vec![0, 3], vec![0, 3], vec![1, 2]];
+        assert_eq!(shortest_path(&points, &adjacency, 0, 3), Some(vec![0, 2, 3]));
+    }
+
+    #[test]
+    fn disconnected_and_trivial_queries() {
+        let points = [DVec2::ZERO, DVec2::ONE, DVec2::new(5.0, 5.0)];
+        let adjacency = vec![vec![0, 1], vec![0], vec![2]];
+        assert_eq!(shortest_path(&points, &adjacency, 0, 2), None);
+        assert_eq!(shortest_path(&points, &adjacency, 0, 0), Some(vec![0]));
+    }
+}

@@ -1,0 +1,132 @@
+//! `rrt-code`: the paper's original RRT script, reproduced exactly, defects included.
+//!
+//! It runs all `iterations` (1000) with no goal test and no early stop, so the goal, drawn with
+//! probability `goal_bias` (0.1), is added again and again. The nearest vertex is found by a
+//! linear scan (ties to the earliest vertex). Only the new point is collision-tested, against the
+//! obstacles alone, never the edge to it. The reported count is the number of stored edges.
+//!
+//! The script extracts no path; afterwards, without touching the counters or the reported count,
+//! this takes the tree path to the first vertex within the goal tolerance, for validation and
+//! plotting. No such vertex: [`Failure::Budget`] (the iterations ran out).
+//!
+//! Cost: O(iterations² + iterations · obstacles), the quadratic term from the linear scan.
+
+use planner_core::sampling::{chance, uniform_point};
+use planner_core::{
+    ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem, Status,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::steer;
+use crate::tree::Tree;
+
+/// Parameters of `rrt-code`; the defaults are the original script's constants.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RrtCode {
+    /// Iterations, all of which run (1000).
+    pub iterations: u64,
+    /// Largest extension (0.5).
+    pub step: f64,
+    /// Probability of drawing the goal as the sample (0.1).
+    pub goal_bias: f64,
+}
+
+impl Default for RrtCode {
+    fn default() -> Self {
+        Self {
+            iterations: 1000,
+            step: 0.5,
+            goal_bias: 0.1,
+        }
+    }
+}
+
+impl PlannerConfig for RrtCode {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::at_least_one("iterations", self.iterations)?;
+        ParamError::positive("step", self.step)?;
+        ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)
+    }
+}
+
+/// Index of the nearest point, scanning in order and keeping the earliest of equals.
+fn linear_nearest(points: &[DVec2], q: DVec2) -> u32 {
+    let mut best = (f64::INFINITY, 0);
+    for (i, p) in points.iter().enumerate() {
+        let d2 = (*p - q).length_squared();
+        if d2 < best.0 {
+            best = (d2, i as u32);
+        }
+    }
+    best.1
+}
+
+impl Planner for RrtCode {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let world = &problem.world;
+        let goal = problem.goal.position;
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut tree = Tree::new(problem.start.position);
+        let mut timed_out = false;
+
+        for _ in 0..self.iterations {
+            if deadline.passed() {
+                timed_out = true;
+                break;
+            }
+            counters.iterations += 1;
+            counters.samples += 1;
+            let sample = if chance(rng, self.goal_bias) {
+                goal
+            } else {
+                uniform_point(rng, &world.bounds)
+            };
+            let nearest = linear_nearest(&tree.points, sample);
+            let new = steer(tree.points[nearest as usize], sample, self.step);
+            counters.collision_checks += 1;
+            if world.obstacles.iter().any(|o| o.contains(new)) {
+                continue;
+            }
+            tree.add(new, nearest);
+        }
+
+        counters.vertices = tree.len() as u64;
+        counters.edges = tree.len() as u64 - 1;
+        let reached = tree
+            .points
+            .iter()
+            .position(|p| (*p - goal).length() <= problem.goal_tolerance);
+        let (status, path) = match (reached, timed_out) {
+            (_, true) => (Status::Failed(Failure::Timeout), Vec::new()),
+            (Some(end), false) => (Status::Solved, tree.path_to(end as u32)),
+            (None, false) => (Status::Failed(Failure::Budget), Vec::new()),
+        };
+        Outcome {
+            status,
+            path,
+            reported_nodes: counters.edges,
+            counters,
+            graph: options.record_graph.then(|| tree.graph()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn linear_nearest_keeps_the_earliest_tie() {
+        let points = [
+            DVec2::new(2.0, 0.0),
+            DVec2::new(0.0, 2.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 1.0),
+        ];
+        assert_eq!(linear_nearest(&points, DVec2::ZERO), 2);
+        assert_eq!(linear_nearest(&points, DVec2::new(1.0, 1.0)), 2);
+    }
+}

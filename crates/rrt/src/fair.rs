@@ -1,0 +1,118 @@
+//! `rrt`: standard RRT (LaValle 1998) with exact edge checks, a goal test and a budget.
+//!
+//! Each iteration draws a sample (the goal with probability `goal_bias`, else uniform over the
+//! bounds), extends the nearest vertex toward it by at most `step`, and adds the new vertex when
+//! the edge is collision-free by the exact segment test. It stops at the first solution: a new
+//! vertex within the goal tolerance, or one within `step` of the goal whose straight connection
+//! to the goal is free (the goal is then added). The nearest vertex comes from a uniform grid with
+//! cells of `step` ([`planner_core::PointGrid`]), not a linear scan.
+//!
+//! Guarantee: every edge of a solved path is collision-free and inside the bounds.
+//! Probabilistically complete; not optimal. Cost per iteration: a grid query plus one segment
+//! test against each obstacle.
+
+use planner_core::sampling::{chance, uniform_point};
+use planner_core::{
+    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    PointGrid, Pose, Problem, Status,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::steer;
+use crate::tree::Tree;
+
+/// Parameters of `rrt`; step and goal bias default to the paper's code.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Rrt {
+    /// Largest extension (0.5).
+    pub step: f64,
+    /// Probability of drawing the goal as the sample (0.1).
+    pub goal_bias: f64,
+    /// Iterations before giving up (100 000).
+    pub max_iterations: u64,
+}
+
+impl Default for Rrt {
+    fn default() -> Self {
+        Self {
+            step: 0.5,
+            goal_bias: 0.1,
+            max_iterations: 100_000,
+        }
+    }
+}
+
+impl PlannerConfig for Rrt {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::positive("step", self.step)?;
+        ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
+        ParamError::at_least_one("max_iterations", self.max_iterations)
+    }
+}
+
+impl Planner for Rrt {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let world = &problem.world;
+        let (start, goal) = (problem.start.position, problem.goal.position);
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut tree = Tree::new(start);
+        let mut grid = PointGrid::new(&world.bounds, self.step);
+        grid.insert(start);
+
+        let result = if (start - goal).length() <= problem.goal_tolerance {
+            Ok(0)
+        } else {
+            loop {
+                if counters.iterations >= self.max_iterations {
+                    break Err(Failure::Budget);
+                }
+                if deadline.passed() {
+                    break Err(Failure::Timeout);
+                }
+                counters.iterations += 1;
+                counters.samples += 1;
+                let sample = if chance(rng, self.goal_bias) {
+                    goal
+                } else {
+                    uniform_point(rng, &world.bounds)
+                };
+                let (nearest, _) = grid.nearest(sample).expect("the tree has its root");
+                let from = tree.points[nearest as usize];
+                let new = steer(from, sample, self.step);
+                counters.collision_checks += 1;
+                if !world.segment_free(from, new) {
+                    continue;
+                }
+                let v = tree.add(new, nearest);
+                grid.insert(new);
+                let to_goal = (goal - new).length();
+                if to_goal <= problem.goal_tolerance {
+                    break Ok(v);
+                }
+                if to_goal <= self.step {
+                    counters.collision_checks += 1;
+                    if world.segment_free(new, goal) {
+                        break Ok(tree.add(goal, v));
+                    }
+                }
+            }
+        };
+
+        counters.vertices = tree.len() as u64;
+        counters.edges = tree.len() as u64 - 1;
+        let graph = options.record_graph.then(|| tree.graph());
+        let (status, path): (Status, Vec<Pose>) = match result {
+            Ok(end) => (Status::Solved, tree.path_to(end)),
+            Err(reason) => (Status::Failed(reason), Vec::new()),
+        };
+        Outcome {
+            status,
+            reported_nodes: path.len() as u64,
+            path,
+            counters,
+            graph,
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! The tree both RRT variants grow: vertex positions and parent links, and the path back to the
+//! root.
+
+use planner_core::{DVec2, Edge, EdgeKind, Graph, Pose};
+
+/// Vertices with parent indices; vertex 0 is the root.
+#[derive(Debug, Default)]
+pub(crate) struct Tree {
+    pub(crate) points: Vec<DVec2>,
+    parents: Vec<u32>,
+}
+
+impl Tree {
+    pub(crate) fn new(root: DVec2) -> Self {
+        Self {
+            points: vec![root],
+            parents: vec![0],
+        }
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    pub(crate) fn add(&mut self, p: DVec2, parent: u32) -> u32 {
+        self.points.push(p);
+        self.parents.push(parent);
+        self.points.len() as u32 - 1
+    }
+
+    /// The path from the root to vertex `end`.
+    pub(crate) fn path_to(&self, end: u32) -> Vec<Pose> {
+        let mut path = vec![Pose::point(self.points[end as usize])];
+        let mut v = end;
+        while v != 0 {
+            v = self.parents[v as usize];
+            path.push(Pose::point(self.points[v as usize]));
+        }
+        path.reverse();
+        path
+    }
+
+    pub(crate) fn graph(&self) -> Graph {
+        Graph {
+            vertices: self.points.clone(),
+            edges: (1..self.points.len() as u32)
+                .map(|v| Edge {
+                    from: self.parents[v as usize],
+                    to: v,
+                    kind: EdgeKind::Connection,
+                })
+                .collect(),
+        }
+    }
+}
