@@ -5,6 +5,7 @@
 //! mirror and then validated as a whole; the scenarios it names are loaded (paths relative to the
 //! experiment file) and their own problems reported under their own file names.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use planner_core::{Diagnostic, LoadError, Scenario, SourceFile};
@@ -37,7 +38,7 @@ pub struct PlannerEntry {
     pub id: String,
     /// Display name (defaults to the id).
     pub label: String,
-    /// Parameters given in the file (every key except `id` and `label`).
+    /// Every parameter the planner runs with: the file's values over the defaults.
     pub params: toml::Table,
 }
 
@@ -48,8 +49,11 @@ struct RawExperiment {
     seed: Spanned<i64>,
     trials: Spanned<i64>,
     scenarios: Spanned<Vec<Spanned<String>>>,
-    planners: Spanned<Vec<Spanned<toml::Table>>>,
+    planners: Spanned<Vec<Spanned<RawPlanner>>>,
 }
+
+/// A `[[planners]]` table with the position of every key and value.
+type RawPlanner = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 
 /// Whether a TOML document looks like an experiment file rather than a scenario file: it has a
 /// top-level `planners`, `scenarios` or `trials` key.
@@ -160,42 +164,50 @@ fn whole_number(
 
 fn planner_entry(
     source: &SourceFile,
-    table: &Spanned<toml::Table>,
+    table: &Spanned<RawPlanner>,
     index: usize,
 ) -> Result<PlannerEntry, Diagnostic> {
     let field = format!("planners[{index}]");
-    let mut params = table.get_ref().clone();
-    let id = match params.remove("id") {
-        Some(toml::Value::String(id)) => id,
-        Some(other) => {
-            return Err(source.diagnostic(
-                table,
-                format!("{field}.id"),
+    let mut id = None;
+    let mut label = None;
+    let mut params = toml::Table::new();
+    let mut spans = BTreeMap::new();
+    for (key, value) in table.get_ref() {
+        let name = key.get_ref().as_str();
+        let as_string = || match value.get_ref() {
+            toml::Value::String(s) => Ok(s.clone()),
+            other => Err(source.diagnostic(
+                value,
+                format!("{field}.{name}"),
                 format!("must be a string, got {other}"),
-            ));
+            )),
+        };
+        match name {
+            "id" => id = Some((as_string()?, value.span())),
+            "label" => label = Some(as_string()?),
+            _ => {
+                params.insert(name.to_string(), value.get_ref().clone());
+                spans.insert(name.to_string(), key.span());
+            }
         }
-        None => return Err(source.diagnostic(table, format!("{field}.id"), "every planner needs an `id`")),
-    };
-    if registry::find(&id).is_none() {
-        return Err(source.diagnostic(
-            table,
-            format!("{field}.id"),
-            format!(
-                "unknown planner {id:?}; known planners: {}",
-                registry::known_ids()
-            ),
-        ));
     }
-    let label = match params.remove("label") {
-        Some(toml::Value::String(label)) => label,
-        Some(other) => {
-            return Err(source.diagnostic(
-                table,
-                format!("{field}.label"),
-                format!("must be a string, got {other}"),
-            ));
-        }
-        None => id.clone(),
+    let Some((id, id_span)) = id else {
+        return Err(source.diagnostic(table, format!("{field}.id"), "every planner needs an `id`"));
     };
-    Ok(PlannerEntry { id, label, params })
+    let Some(spec) = registry::find(&id) else {
+        return Err(source.diagnostic_at(
+            id_span,
+            format!("{field}.id"),
+            format!("unknown planner {id:?}; known planners: {}", registry::known_ids()),
+        ));
+    };
+    let built = spec.build(&params).map_err(|problem| {
+        let span = spans.get(problem.param()).cloned().unwrap_or_else(|| table.span());
+        source.diagnostic_at(span, format!("{field}.{}", problem.param()), problem.to_string())
+    })?;
+    Ok(PlannerEntry {
+        label: label.unwrap_or_else(|| id.clone()),
+        id,
+        params: built.params,
+    })
 }

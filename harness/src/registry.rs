@@ -1,19 +1,101 @@
-//! The planner registry: every planner id the harness can run, with a one-line summary.
+//! The planner registry: every planner id the harness can run, its parameters and defaults.
 //!
-//! Design choice: the registry is the only place that names concrete planner types; a new planner
-//! is one entry here. The core and the planners know nothing of it.
+//! Design choice: the registry is the only place that names concrete planner types, and a new
+//! planner is one line in [`PLANNERS`]. Each planner type is its own parameter set
+//! ([`PlannerConfig`]), so defaults, checking, merging a file's values and recording the full set
+//! all come from serde and the type's `Default`, never from a second hand-written list.
+
+use dccppa::{Dccppa, DccppaCode};
+use planner_core::{Planner, PlannerConfig};
+use prm::{Prm, PrmCode};
+use rrt::{Rrt, RrtCode};
 
 /// One runnable planner.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy)]
 pub struct PlannerSpec {
     /// The id used in experiment files and outputs (`dccppa-code`, `rrt`, ...).
     pub id: &'static str,
     /// What it is, in one line.
     pub summary: &'static str,
+    defaults: fn() -> toml::Table,
+    build: fn(&toml::Table) -> Result<Built, ParamProblem>,
 }
 
-/// Every registered planner, in display order. Planners arrive with their crates.
-pub const PLANNERS: &[PlannerSpec] = &[];
+/// A planner ready to run, with the full parameter set it runs with.
+pub struct Built {
+    /// The planner.
+    pub planner: Box<dyn Planner>,
+    /// Every parameter, defaults included.
+    pub params: toml::Table,
+}
+
+/// Why a planner's parameters were refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamProblem {
+    /// A key the planner does not have.
+    Unknown {
+        /// The key as written.
+        param: String,
+        /// The nearest valid name, if one is close.
+        suggestion: Option<String>,
+        /// Every valid name.
+        known: Vec<String>,
+    },
+    /// A value of the wrong type or out of range.
+    Invalid {
+        /// The key.
+        param: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl ParamProblem {
+    /// The parameter concerned.
+    pub fn param(&self) -> &str {
+        match self {
+            Self::Unknown { param, .. } | Self::Invalid { param, .. } => param,
+        }
+    }
+}
+
+impl std::fmt::Display for ParamProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Unknown {
+                param,
+                suggestion,
+                known,
+            } => {
+                write!(f, "unknown parameter `{param}`")?;
+                if let Some(s) = suggestion {
+                    write!(f, "; did you mean `{s}`?")?;
+                }
+                write!(f, " (parameters: {})", known.join(", "))
+            }
+            Self::Invalid { param, message } => write!(f, "parameter `{param}`: {message}"),
+        }
+    }
+}
+
+const fn spec<P: PlannerConfig>(id: &'static str, summary: &'static str) -> PlannerSpec {
+    PlannerSpec {
+        id,
+        summary,
+        defaults: defaults_of::<P>,
+        build: build_as::<P>,
+    }
+}
+
+/// Every registered planner, in display order.
+pub const PLANNERS: &[PlannerSpec] = &[
+    spec::<DccppaCode>("dccppa-code", "DCCPPA exactly as the paper's original code behaves (no collision checks)"),
+    spec::<RrtCode>("rrt-code", "RRT exactly as the paper's original code behaves (1000 iterations, edges unchecked)"),
+    spec::<PrmCode>("prm-code", "PRM exactly as the paper's original code behaves (200 samples, edges unchecked)"),
+    spec::<Dccppa>("dccppa", "DCCPPA as the paper describes it, defects fixed: exact checks, directional search"),
+    spec::<Rrt>("rrt", "standard RRT: exact edge checks, goal test, stops at the first solution"),
+    spec::<Prm>("prm", "standard PRM: k nearest neighbours, exact edge checks, A* query"),
+];
 
 /// The planner with this id.
 pub fn find(id: &str) -> Option<&'static PlannerSpec> {
@@ -22,9 +104,137 @@ pub fn find(id: &str) -> Option<&'static PlannerSpec> {
 
 /// The registered ids, comma-separated, for error messages.
 pub fn known_ids() -> String {
-    if PLANNERS.is_empty() {
-        "none are registered yet".to_string()
-    } else {
-        PLANNERS.iter().map(|p| p.id).collect::<Vec<_>>().join(", ")
+    PLANNERS.iter().map(|p| p.id).collect::<Vec<_>>().join(", ")
+}
+
+impl PlannerSpec {
+    /// Every parameter with its default value.
+    pub fn defaults(&self) -> toml::Table {
+        (self.defaults)()
+    }
+
+    /// The planner with `params` (a subset of its parameters) over its defaults.
+    pub fn build(&self, params: &toml::Table) -> Result<Built, ParamProblem> {
+        (self.build)(params)
+    }
+}
+
+fn defaults_of<P: PlannerConfig>() -> toml::Table {
+    toml::Table::try_from(P::default()).expect("planner parameters serialize to a TOML table")
+}
+
+fn build_as<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProblem> {
+    let defaults = defaults_of::<P>();
+    let known: Vec<String> = defaults.keys().cloned().collect();
+    for key in params.keys() {
+        if !defaults.contains_key(key) {
+            return Err(ParamProblem::Unknown {
+                param: key.clone(),
+                suggestion: nearest_name(key, &known),
+                known,
+            });
+        }
+    }
+    // Each value alone over the defaults, so a type error names its own parameter.
+    for (key, value) in params {
+        let mut single = defaults.clone();
+        single.insert(key.clone(), value.clone());
+        if let Err(e) = single.try_into::<P>() {
+            return Err(ParamProblem::Invalid {
+                param: key.clone(),
+                message: e.message().trim_end().to_string(),
+            });
+        }
+    }
+    let mut merged = defaults;
+    merged.extend(params.iter().map(|(k, v)| (k.clone(), v.clone())));
+    let planner: P = merged.try_into().map_err(|e: toml::de::Error| ParamProblem::Invalid {
+        param: String::new(),
+        message: e.message().to_string(),
+    })?;
+    planner.check().map_err(|e| ParamProblem::Invalid {
+        param: e.param.to_string(),
+        message: e.message,
+    })?;
+    let params = toml::Table::try_from(&planner).expect("planner parameters serialize to a TOML table");
+    Ok(Built {
+        planner: Box::new(planner),
+        params,
+    })
+}
+
+/// The known name closest to `name` by edit distance, if it is within a third of its length.
+fn nearest_name(name: &str, known: &[String]) -> Option<String> {
+    known
+        .iter()
+        .map(|k| (edit_distance(name, k), k))
+        .min()
+        .filter(|(d, _)| *d <= name.chars().count().div_ceil(3).max(1))
+        .map(|(_, k)| k.clone())
+}
+
+/// Levenshtein distance over characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let above = row[j + 1];
+            row[j + 1] = (above + 1).min(row[j] + 1).min(diagonal + usize::from(ca != cb));
+            diagonal = above;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(text: &str) -> toml::Table {
+        toml::from_str(text).unwrap()
+    }
+
+    #[test]
+    fn ids_are_unique_and_every_default_set_builds() {
+        for (i, p) in PLANNERS.iter().enumerate() {
+            assert!(PLANNERS[..i].iter().all(|q| q.id != p.id), "duplicate {}", p.id);
+            let built = p.build(&toml::Table::new()).unwrap_or_else(|e| panic!("{}: {e}", p.id));
+            assert_eq!(built.params, p.defaults());
+        }
+    }
+
+    #[test]
+    fn values_override_defaults_and_are_recorded() {
+        let rrt = find("rrt").unwrap();
+        let built = rrt.build(&table("step = 5.0\ngoal_bias = 0.05")).unwrap();
+        assert_eq!(built.params["step"].as_float(), Some(5.0));
+        assert_eq!(built.params["goal_bias"].as_float(), Some(0.05));
+        assert_eq!(built.params["max_iterations"], rrt.defaults()["max_iterations"]);
+    }
+
+    #[test]
+    fn unknown_parameter_suggests_the_nearest_name() {
+        let e = find("rrt").unwrap().build(&table("stpe = 1.0")).err().unwrap();
+        assert_eq!(e.to_string(), "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, max_iterations, step)");
+        let e = find("rrt").unwrap().build(&table("colour = 1")).err().unwrap();
+        assert!(matches!(e, ParamProblem::Unknown { suggestion: None, .. }), "{e}");
+    }
+
+    #[test]
+    fn wrong_type_and_out_of_range_name_the_parameter() {
+        let e = find("prm").unwrap().build(&table("neighbors = \"ten\"")).err().unwrap();
+        assert_eq!(e.param(), "neighbors");
+        let e = find("dccppa").unwrap().build(&table("step = -0.1")).err().unwrap();
+        assert_eq!(e.to_string(), "parameter `step`: must be a positive number, got -0.1");
+    }
+
+    #[test]
+    fn edit_distances() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("step", "step"), 0);
     }
 }

@@ -44,6 +44,15 @@ fn shipped_scenarios_are_valid() {
 }
 
 #[test]
+fn valid_experiment_is_described() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/valid/small-experiment.toml");
+    let out = harness(&[&file]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("experiment \"small\", 2 scenarios x 2 planners x 3 trials"), "{stdout}");
+}
+
+#[test]
 fn every_broken_file_fails_with_its_message() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/invalid");
     let mut checked = 0;
@@ -73,7 +82,7 @@ fn every_broken_file_fails_with_its_message() {
         assert!(stderr.starts_with(&path.display().to_string()), "{stderr}");
         checked += 1;
     }
-    assert!(checked >= 20, "only {checked} fixtures");
+    assert!(checked >= 27, "only {checked} fixtures");
 }
 
 #[test]

@@ -12,6 +12,7 @@
 //! - [`nearest`]: an incremental nearest-neighbour grid for tree and roadmap planners.
 //! - [`validate`]: the independent path validator.
 //! - [`seed`]: per-trial seeds and generators.
+//! - [`stats`]: running moments and agreement with a published mean.
 //!
 //! ```
 //! use planner_core::{seed, Scenario, SourceFile, validate_path, Pose};
@@ -45,6 +46,7 @@ pub mod sampling;
 pub mod scenario;
 pub mod seed;
 pub mod source;
+pub mod stats;
 pub mod validate;
 pub mod world;
 
