@@ -198,11 +198,17 @@ fn planner_entry(
         return Err(source.diagnostic_at(
             id_span,
             format!("{field}.id"),
-            format!("unknown planner {id:?}; known planners: {}", registry::known_ids()),
+            format!(
+                "unknown planner {id:?}; known planners: {}",
+                registry::known_ids()
+            ),
         ));
     };
     let built = spec.build(&params).map_err(|problem| {
-        let span = spans.get(problem.param()).cloned().unwrap_or_else(|| table.span());
+        let span = spans
+            .get(problem.param())
+            .cloned()
+            .unwrap_or_else(|| table.span());
         source.diagnostic_at(span, format!("{field}.{}", problem.param()), problem.to_string())
     })?;
     Ok(PlannerEntry {

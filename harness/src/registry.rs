@@ -89,12 +89,30 @@ const fn spec<P: PlannerConfig>(id: &'static str, summary: &'static str) -> Plan
 
 /// Every registered planner, in display order.
 pub const PLANNERS: &[PlannerSpec] = &[
-    spec::<DccppaCode>("dccppa-code", "DCCPPA exactly as the paper's original code behaves (no collision checks)"),
-    spec::<RrtCode>("rrt-code", "RRT exactly as the paper's original code behaves (1000 iterations, edges unchecked)"),
-    spec::<PrmCode>("prm-code", "PRM exactly as the paper's original code behaves (200 samples, edges unchecked)"),
-    spec::<Dccppa>("dccppa", "DCCPPA as the paper describes it, defects fixed: exact checks, directional search"),
-    spec::<Rrt>("rrt", "standard RRT: exact edge checks, goal test, stops at the first solution"),
-    spec::<Prm>("prm", "standard PRM: k nearest neighbours, exact edge checks, A* query"),
+    spec::<DccppaCode>(
+        "dccppa-code",
+        "DCCPPA exactly as the paper's original code behaves (no collision checks)",
+    ),
+    spec::<RrtCode>(
+        "rrt-code",
+        "RRT exactly as the paper's original code behaves (1000 iterations, edges unchecked)",
+    ),
+    spec::<PrmCode>(
+        "prm-code",
+        "PRM exactly as the paper's original code behaves (200 samples, edges unchecked)",
+    ),
+    spec::<Dccppa>(
+        "dccppa",
+        "DCCPPA as the paper describes it, defects fixed: exact checks, directional search",
+    ),
+    spec::<Rrt>(
+        "rrt",
+        "standard RRT: exact edge checks, goal test, stops at the first solution",
+    ),
+    spec::<Prm>(
+        "prm",
+        "standard PRM: k nearest neighbours, exact edge checks, A* query",
+    ),
 ];
 
 /// The planner with this id.
@@ -148,10 +166,12 @@ fn build_as<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProble
     }
     let mut merged = defaults;
     merged.extend(params.iter().map(|(k, v)| (k.clone(), v.clone())));
-    let planner: P = merged.try_into().map_err(|e: toml::de::Error| ParamProblem::Invalid {
-        param: String::new(),
-        message: e.message().to_string(),
-    })?;
+    let planner: P = merged
+        .try_into()
+        .map_err(|e: toml::de::Error| ParamProblem::Invalid {
+            param: String::new(),
+            message: e.message().to_string(),
+        })?;
     planner.check().map_err(|e| ParamProblem::Invalid {
         param: e.param.to_string(),
         message: e.message,
@@ -201,7 +221,9 @@ mod tests {
     fn ids_are_unique_and_every_default_set_builds() {
         for (i, p) in PLANNERS.iter().enumerate() {
             assert!(PLANNERS[..i].iter().all(|q| q.id != p.id), "duplicate {}", p.id);
-            let built = p.build(&toml::Table::new()).unwrap_or_else(|e| panic!("{}: {e}", p.id));
+            let built = p
+                .build(&toml::Table::new())
+                .unwrap_or_else(|e| panic!("{}: {e}", p.id));
             assert_eq!(built.params, p.defaults());
         }
     }
@@ -218,17 +240,31 @@ mod tests {
     #[test]
     fn unknown_parameter_suggests_the_nearest_name() {
         let e = find("rrt").unwrap().build(&table("stpe = 1.0")).err().unwrap();
-        assert_eq!(e.to_string(), "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, max_iterations, step)");
+        assert_eq!(
+            e.to_string(),
+            "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, max_iterations, step)"
+        );
         let e = find("rrt").unwrap().build(&table("colour = 1")).err().unwrap();
         assert!(matches!(e, ParamProblem::Unknown { suggestion: None, .. }), "{e}");
     }
 
     #[test]
     fn wrong_type_and_out_of_range_name_the_parameter() {
-        let e = find("prm").unwrap().build(&table("neighbors = \"ten\"")).err().unwrap();
+        let e = find("prm")
+            .unwrap()
+            .build(&table("neighbors = \"ten\""))
+            .err()
+            .unwrap();
         assert_eq!(e.param(), "neighbors");
-        let e = find("dccppa").unwrap().build(&table("step = -0.1")).err().unwrap();
-        assert_eq!(e.to_string(), "parameter `step`: must be a positive number, got -0.1");
+        let e = find("dccppa")
+            .unwrap()
+            .build(&table("step = -0.1"))
+            .err()
+            .unwrap();
+        assert_eq!(
+            e.to_string(),
+            "parameter `step`: must be a positive number, got -0.1"
+        );
     }
 
     #[test]

@@ -49,7 +49,10 @@ fn valid_experiment_is_described() {
     let out = harness(&[&file]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(stdout.contains("experiment \"small\", 2 scenarios x 2 planners x 3 trials"), "{stdout}");
+    assert!(
+        stdout.contains("experiment \"small\", 2 scenarios x 2 planners x 3 trials"),
+        "{stdout}"
+    );
 }
 
 #[test]

@@ -20,13 +20,14 @@
 //! - *No orientation, graph, perimeter nodes or adaptive density*: the paper describes them but
 //!   neither defines them precisely nor do they appear in its code; they are left out rather
 //!   than invented. A real curvature constraint belongs to the Dubins variant.
-//! - *Failure*: a search whose every candidate is rejected ends the run with
-//!   [`Failure::NoSample`] (the code crashes there); running out of iterations or samples is
-//!   [`Failure::Budget`].
+//! - *Dead ends*: when every candidate of a search is rejected (the original code crashes
+//!   there), the planner backtracks: it drops the current node and searches again from the one
+//!   before it (from the start, it simply searches again). Only running out of iterations or
+//!   samples ends a run, with [`Failure::Budget`].
 //!
 //! Guarantee: every edge of a solved path is collision-free and inside the bounds, and every
-//! node but the start and the goal has κ ≤ threshold. It is not complete: a search can fail in a
-//! pocket that a wider search would escape.
+//! node but the start and the goal has κ ≤ threshold. It is not complete: the threshold can close
+//! every way to the goal, and the search is random.
 
 use std::f64::consts::PI;
 
@@ -150,12 +151,19 @@ impl Planner for Dccppa {
                     break;
                 }
             }
-            let Some(next) = found else {
-                break Some(Failure::NoSample);
-            };
-            jumps.push(true);
-            current = next;
-            path.push(current);
+            match found {
+                Some(next) => {
+                    jumps.push(true);
+                    current = next;
+                    path.push(current);
+                }
+                None if path.len() > 1 => {
+                    path.pop();
+                    jumps.pop();
+                    current = *path.last().expect("the start stays");
+                }
+                None => {}
+            }
         };
 
         counters.vertices = path.len() as u64;

@@ -1,6 +1,7 @@
 //! Core of curvature-bench: everything planners and the harness share, and nothing that belongs
 //! to one planner.
 //!
+//! - [`generate`]: random maps and problems from a seed.
 //! - [`geometry`]: poses, boxes and segment primitives on `glam::DVec2`.
 //! - [`obstacle`]: circles, rectangles and simple polygons with exact predicates.
 //! - [`world`]: bounds plus obstacles, the collision queries planners call.
@@ -37,6 +38,7 @@
 //! assert_ne!(seed::trial_seed(7, 0), seed::trial_seed(7, 1));
 //! ```
 
+pub mod generate;
 pub mod geometry;
 pub mod metrics;
 pub mod nearest;

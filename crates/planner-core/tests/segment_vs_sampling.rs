@@ -4,7 +4,9 @@
 //! exact test must never invent one (when it reports a hit, some sample lies within one sample
 //! spacing of the obstacle). Distances must agree with the verdict too.
 
-use planner_core::{DVec2, Obstacle, Polygon};
+use planner_core::generate;
+use planner_core::seed::trial_rng;
+use planner_core::{DVec2, Obstacle};
 use proptest::prelude::*;
 
 const SAMPLES: usize = 400;
@@ -13,21 +15,9 @@ fn point() -> impl Strategy<Value = DVec2> {
     (-10.0..10.0f64, -10.0..10.0f64).prop_map(|(x, y)| DVec2::new(x, y))
 }
 
-/// A star-shaped polygon: vertices at increasing angles around a centre, every gap below π (each
-/// share is at least 0.6 of the largest, with 3 or more spokes), so it is always simple and often
-/// non-convex.
 fn star_polygon() -> impl Strategy<Value = Obstacle> {
-    (point(), prop::collection::vec((0.6..1.0f64, 0.3..4.0f64), 3..9)).prop_map(|(center, spokes)| {
-        let total: f64 = spokes.iter().map(|s| s.0).sum();
-        let mut angle = 0.0;
-        let points = spokes
-            .iter()
-            .map(|&(share, radius)| {
-                angle += share / total * std::f64::consts::TAU;
-                center + radius * DVec2::from_angle(angle)
-            })
-            .collect();
-        Obstacle::Polygon(Polygon::new(points).expect("star polygons are simple"))
+    (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
+        Obstacle::Polygon(generate::star_polygon(&mut trial_rng(seed), center, radius, n))
     })
 }
 
