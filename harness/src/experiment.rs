@@ -1,21 +1,27 @@
-//! Experiment files: which scenarios, which planners (with parameters), how many trials, which
-//! master seed.
+//! Experiments: which scenarios, which planners (with parameters), how many trials, which master
+//! seed; loaded from an experiment file or assembled from command-line flags.
 //!
 //! Design choice: like scenario files, an experiment file is deserialized into a raw, spanned
 //! mirror and then validated as a whole; the scenarios it names are loaded (paths relative to the
-//! experiment file) and their own problems reported under their own file names.
+//! experiment file) and their own problems reported under their own file names. Each scenario
+//! keeps a digest of its file's text, so a results directory can tell whether it was made by the
+//! same experiment.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use planner_core::source::Real;
 use planner_core::{Diagnostic, LoadError, Scenario, SourceFile};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::registry;
 
+/// The paper's default weight β of κ in the objective J.
+pub const DEFAULT_BETA: f64 = planner_core::metrics::DEFAULT_BETA;
+
 /// A validated experiment.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Experiment {
     /// Identifier used in outputs.
     pub name: String,
@@ -23,20 +29,33 @@ pub struct Experiment {
     pub seed: u64,
     /// Trials per (scenario, planner).
     pub trials: u64,
+    /// Weight β of κ in the objective J reported for every planner.
+    pub beta: f64,
+    /// Per-trial time limit in milliseconds, if any.
+    pub time_limit_ms: Option<u64>,
     /// The scenarios, in file order.
-    pub scenarios: Vec<Scenario>,
-    /// The scenario files, as resolved against the experiment file.
-    pub scenario_paths: Vec<PathBuf>,
+    pub scenarios: Vec<ScenarioEntry>,
     /// The planners, in file order.
     pub planners: Vec<PlannerEntry>,
 }
 
-/// One planner of an experiment.
+/// One scenario of an experiment.
 #[derive(Debug, Clone)]
+pub struct ScenarioEntry {
+    /// The scenario file, as resolved.
+    pub path: PathBuf,
+    /// FNV-1a 64 digest of the file's text, in hex.
+    pub digest: String,
+    /// The loaded scenario.
+    pub scenario: Scenario,
+}
+
+/// One planner of an experiment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlannerEntry {
     /// Registry id.
     pub id: String,
-    /// Display name (defaults to the id).
+    /// Name in outputs (the `planner` column); defaults to the id, unique within an experiment.
     pub label: String,
     /// Every parameter the planner runs with: the file's values over the defaults.
     pub params: toml::Table,
@@ -48,6 +67,8 @@ struct RawExperiment {
     name: Option<Spanned<String>>,
     seed: Spanned<i64>,
     trials: Spanned<i64>,
+    beta: Option<Spanned<Real>>,
+    time_limit_ms: Option<Spanned<i64>>,
     scenarios: Spanned<Vec<Spanned<String>>>,
     planners: Spanned<Vec<Spanned<RawPlanner>>>,
 }
@@ -59,12 +80,28 @@ type RawPlanner = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 /// top-level `planners`, `scenarios` or `trials` key.
 pub fn is_experiment(text: &str) -> bool {
     toml::from_str::<toml::Table>(text)
-        .map(|t| {
-            ["planners", "scenarios", "trials"]
-                .iter()
-                .any(|k| t.contains_key(*k))
-        })
+        .map(|t| ["planners", "scenarios", "trials"].iter().any(|k| t.contains_key(*k)))
         .unwrap_or(false)
+}
+
+/// FNV-1a, 64 bits: a stable digest (unlike std's hasher, it never changes between releases).
+pub fn fnv1a64(bytes: &[u8]) -> String {
+    let hash = bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    format!("{hash:016x}")
+}
+
+impl ScenarioEntry {
+    /// Loads and validates a scenario file.
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        let source = SourceFile::read(path)?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            digest: fnv1a64(source.text().as_bytes()),
+            scenario: Scenario::from_source(&source)?,
+        })
+    }
 }
 
 impl Experiment {
@@ -86,31 +123,44 @@ impl Experiment {
         };
         let seed = whole_number(&source, &raw.seed, "seed", 0, &mut diagnostics);
         let trials = whole_number(&source, &raw.trials, "trials", 1, &mut diagnostics);
+        let time_limit_ms = match &raw.time_limit_ms {
+            Some(t) => whole_number(&source, t, "time_limit_ms", 1, &mut diagnostics).map(Some),
+            None => Some(None),
+        };
+        let beta = match &raw.beta {
+            Some(b) if b.get_ref().0.is_finite() && b.get_ref().0 >= 0.0 => b.get_ref().0,
+            Some(b) => {
+                let message = format!("must be a finite number ≥ 0, got {}", b.get_ref().0);
+                diagnostics.push(source.diagnostic(b, "beta", message));
+                DEFAULT_BETA
+            }
+            None => DEFAULT_BETA,
+        };
 
         if raw.scenarios.get_ref().is_empty() {
             diagnostics.push(source.diagnostic(&raw.scenarios, "scenarios", "names no scenario file"));
         }
         let base = path.parent().unwrap_or(Path::new(""));
-        let mut scenarios = Vec::new();
-        let mut scenario_paths = Vec::new();
+        let mut scenarios: Vec<ScenarioEntry> = Vec::new();
         for (i, entry) in raw.scenarios.get_ref().iter().enumerate() {
             let resolved = base.join(entry.get_ref());
             if !resolved.is_file() {
                 diagnostics.push(source.diagnostic(
                     entry,
                     format!("scenarios[{i}]"),
-                    format!(
-                        "no scenario file at {} (paths are relative to this file)",
-                        resolved.display()
-                    ),
+                    format!("no scenario file at {} (paths are relative to this file)", resolved.display()),
                 ));
                 continue;
             }
-            match Scenario::load(&resolved) {
-                Ok(s) => {
-                    scenarios.push(s);
-                    scenario_paths.push(resolved);
+            match ScenarioEntry::load(&resolved) {
+                Ok(s) if scenarios.iter().any(|t| t.scenario.name == s.scenario.name) => {
+                    diagnostics.push(source.diagnostic(
+                        entry,
+                        format!("scenarios[{i}]"),
+                        format!("a second scenario named {:?}; scenario names must be unique", s.scenario.name),
+                    ));
                 }
+                Ok(s) => scenarios.push(s),
                 Err(e) => scenario_errors.push(e),
             }
         }
@@ -118,9 +168,19 @@ impl Experiment {
         if raw.planners.get_ref().is_empty() {
             diagnostics.push(source.diagnostic(&raw.planners, "planners", "names no planner"));
         }
-        let mut planners = Vec::new();
+        let mut planners: Vec<PlannerEntry> = Vec::new();
         for (i, table) in raw.planners.get_ref().iter().enumerate() {
             match planner_entry(&source, table, i) {
+                Ok(p) if planners.iter().any(|q| q.label == p.label) => {
+                    diagnostics.push(source.diagnostic(
+                        table,
+                        format!("planners[{i}].label"),
+                        format!(
+                            "a second planner named {:?}; give each entry a distinct `label`",
+                            p.label
+                        ),
+                    ));
+                }
                 Ok(p) => planners.push(p),
                 Err(d) => diagnostics.push(d),
             }
@@ -131,17 +191,54 @@ impl Experiment {
             errors.push(source.invalid(diagnostics));
         }
         errors.extend(scenario_errors);
-        match (seed, trials) {
-            (Some(seed), Some(trials)) if errors.is_empty() => Ok(Self {
+        match (seed, trials, time_limit_ms) {
+            (Some(seed), Some(trials), Some(time_limit_ms)) if errors.is_empty() => Ok(Self {
                 name,
                 seed,
                 trials,
+                beta,
+                time_limit_ms,
                 scenarios,
-                scenario_paths,
                 planners,
             }),
             _ => Err(errors),
         }
+    }
+
+    /// An experiment from command-line flags: scenario files, planner ids with default
+    /// parameters, trials and seed.
+    pub fn from_flags(scenario_files: &[PathBuf], planner_ids: &[String], trials: u64, seed: u64) -> anyhow::Result<Self> {
+        let mut scenarios: Vec<ScenarioEntry> = Vec::new();
+        for path in scenario_files {
+            let entry = ScenarioEntry::load(path).map_err(|e| anyhow::anyhow!("{e}"))?;
+            if scenarios.iter().any(|s| s.scenario.name == entry.scenario.name) {
+                anyhow::bail!("two scenarios are named {:?}; scenario names must be unique", entry.scenario.name);
+            }
+            scenarios.push(entry);
+        }
+        let mut planners: Vec<PlannerEntry> = Vec::new();
+        for id in planner_ids {
+            let spec = registry::find(id)
+                .ok_or_else(|| anyhow::anyhow!("unknown planner {id:?}; known planners: {}", registry::known_ids()))?;
+            if planners.iter().any(|p| &p.id == id) {
+                anyhow::bail!("planner {id:?} is named twice");
+            }
+            planners.push(PlannerEntry {
+                id: id.clone(),
+                label: id.clone(),
+                params: spec.defaults(),
+            });
+        }
+        anyhow::ensure!(trials >= 1, "--trials must be at least 1");
+        Ok(Self {
+            name: "cli".to_string(),
+            seed,
+            trials,
+            beta: DEFAULT_BETA,
+            time_limit_ms: None,
+            scenarios,
+            planners,
+        })
     }
 }
 

@@ -3,8 +3,16 @@
 //!
 //! - [`registry`]: every planner the harness can run, by id, with its parameters.
 //! - [`experiment`]: experiment files and their validation.
+//! - [`trial`]: one seeded, timed, validated trial.
+//! - [`record`]: the `trials.csv` and `paths.csv` rows.
+//! - [`run`]: parallel, resumable, shardable experiment runs.
+//! - [`merge`]: shard directories into one result.
 //! - [`validate`]: the `harness validate` command over scenario and experiment files.
 
 pub mod experiment;
+pub mod merge;
+pub mod record;
 pub mod registry;
+pub mod run;
+pub mod trial;
 pub mod validate;

@@ -1,18 +1,20 @@
-//! The `harness` command-line tool: validate inputs, list planners and their parameters
-//! (running trials, reports, replays and merges arrive with the harness issue).
+//! The `harness` command-line tool: run experiments, replay one trial, merge shards, validate
+//! inputs and list planners. The command line is a contract (DESIGN.md): keep it stable.
 
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use anyhow::Context;
+use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
+use harness::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry};
+use harness::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
+use harness::registry;
+use harness::run::{RunOptions, Shard};
+use harness::trial::{TrialInput, run_trial};
 
 #[derive(Parser)]
-#[command(
-    name = "harness",
-    version,
-    about = "Seeded, reproducible benchmarks of curvature-constrained path planners"
-)]
+#[command(name = "harness", version, about = "Seeded, reproducible benchmarks of curvature-constrained path planners")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -20,6 +22,38 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run an experiment (from a file, or from --scenario/--planner/--trials/--seed) into DIR.
+    Run(RunArgs),
+    /// Rerun one trial from its scenario, planner and seed; print its row and its path.
+    Replay {
+        /// Scenario file.
+        #[arg(long)]
+        scenario: PathBuf,
+        /// Planner id.
+        #[arg(long)]
+        planner: String,
+        /// The trial's seed (the `seed` column of trials.csv).
+        #[arg(long)]
+        seed: u64,
+        /// The trial index to print in the row (the seed alone decides the result).
+        #[arg(long, default_value_t = 0)]
+        trial: u64,
+        /// A planner parameter as NAME=VALUE (TOML value), repeatable.
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
+        /// β of the objective J.
+        #[arg(long, default_value_t = DEFAULT_BETA)]
+        beta: f64,
+    },
+    /// Merge shard directories into one result, as if the experiment had run whole.
+    Merge {
+        /// Shard directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Check scenario and experiment files; exit 1 if any has a problem.
     Validate {
         /// Scenario or experiment files (TOML).
@@ -30,15 +64,55 @@ enum Command {
     Planners,
 }
 
+#[derive(clap::Args)]
+struct RunArgs {
+    /// Experiment file.
+    #[arg(long, conflicts_with_all = ["scenario", "planner", "trials", "seed"])]
+    experiment: Option<PathBuf>,
+    /// Scenario file (repeatable), when no experiment file is given.
+    #[arg(long)]
+    scenario: Vec<PathBuf>,
+    /// Planner ids, comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    planner: Vec<String>,
+    /// Trials per (scenario, planner).
+    #[arg(long)]
+    trials: Option<u64>,
+    /// Master seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Results directory.
+    #[arg(long)]
+    out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Also write paths.csv.
+    #[arg(long)]
+    paths: bool,
+    /// Run only shard K of N: trials with i % N == K - 1.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<Shard>,
+    /// Continue an interrupted run in DIR.
+    #[arg(long)]
+    resume: bool,
+    /// Replace another experiment's results in DIR.
+    #[arg(long)]
+    force: bool,
+    /// Hide the progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Per-trial time limit in milliseconds (overrides the experiment file's).
+    #[arg(long, value_name = "MS")]
+    time_limit_ms: Option<u64>,
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(cli) {
+    match dispatch(cli) {
         Ok(code) => code,
         // A closed pipe (`harness planners | head`) is the reader's choice, not an error.
-        Err(e)
-            if e.downcast_ref::<std::io::Error>()
-                .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) =>
-        {
+        Err(e) if e.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) => {
             ExitCode::SUCCESS
         }
         Err(e) => {
@@ -48,19 +122,69 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+fn usage_error(message: &str) -> ! {
+    Cli::command().error(ErrorKind::MissingRequiredArgument, message).exit()
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     let mut out = std::io::stdout().lock();
     match cli.command {
+        Command::Run(args) => run(args),
+        Command::Replay {
+            scenario,
+            planner,
+            seed,
+            trial,
+            params,
+            beta,
+        } => {
+            let entry = ScenarioEntry::load(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let spec = registry::find(&planner)
+                .with_context(|| format!("unknown planner {planner:?}; known planners: {}", registry::known_ids()))?;
+            let mut table = toml::Table::new();
+            for param in &params {
+                let (name, value) = param
+                    .split_once('=')
+                    .with_context(|| format!("--param {param:?}: expected NAME=VALUE"))?;
+                let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
+                    .ok()
+                    .and_then(|mut t| t.remove("v"))
+                    .unwrap_or_else(|| toml::Value::String(value.to_string()));
+                table.insert(name.trim().to_string(), value);
+            }
+            let built = spec.build(&table).map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
+            let result = run_trial(&TrialInput {
+                scenario: &entry.scenario.name,
+                problem: &entry.scenario.problem,
+                planner_label: &planner,
+                planner: built.planner.as_ref(),
+                trial,
+                seed,
+                beta,
+                time_limit: None,
+                keep_path: true,
+            });
+            write_csv(std::slice::from_ref(&result.record), &TRIAL_HEADER, &mut out)?;
+            writeln!(out)?;
+            write_csv(&result.path, &PATH_HEADER, &mut out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Merge { dirs, out: target } => {
+            let report = harness::merge::merge(&dirs, &target, std::env::args().collect())?;
+            eprintln!(
+                "merged {} shards, {} trials -> {}",
+                report.shards,
+                report.trials,
+                target.join(harness::run::TRIALS_FILE).display()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Validate { files } => {
             let valid = harness::validate::run(&files, &mut out, &mut std::io::stderr())?;
-            Ok(if valid {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::FAILURE
-            })
+            Ok(if valid { ExitCode::SUCCESS } else { ExitCode::FAILURE })
         }
         Command::Planners => {
-            for p in harness::registry::PLANNERS {
+            for p in registry::PLANNERS {
                 writeln!(out, "{}\n    {}", p.id, p.summary)?;
                 for (name, default) in p.defaults() {
                     writeln!(out, "    {name} = {default}")?;
@@ -70,4 +194,60 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
+    let mut experiment = match &args.experiment {
+        Some(file) => match Experiment::load(file) {
+            Ok(e) => e,
+            Err(errors) => {
+                for e in errors {
+                    eprintln!("{e}");
+                }
+                return Ok(ExitCode::FAILURE);
+            }
+        },
+        None => {
+            let (Some(trials), Some(seed)) = (args.trials, args.seed) else {
+                usage_error("without --experiment, give --scenario, --planner, --trials and --seed");
+            };
+            if args.scenario.is_empty() || args.planner.is_empty() {
+                usage_error("without --experiment, give --scenario, --planner, --trials and --seed");
+            }
+            Experiment::from_flags(&args.scenario, &args.planner, trials, seed)?
+        }
+    };
+    if args.time_limit_ms == Some(0) {
+        usage_error("--time-limit-ms must be at least 1");
+    }
+    if args.threads == Some(0) {
+        usage_error("--threads must be at least 1");
+    }
+    if args.time_limit_ms.is_some() {
+        experiment.time_limit_ms = args.time_limit_ms;
+    }
+    let options = RunOptions {
+        out: args.out.clone(),
+        threads: args.threads,
+        paths: args.paths,
+        shard: args.shard,
+        resume: args.resume,
+        force: args.force,
+        quiet: args.quiet,
+        command: std::env::args().collect(),
+    };
+    let report = harness::run::run(&experiment, &options)?;
+    let rate = report.ran as f64 / report.elapsed.as_secs_f64().max(1e-9);
+    if !args.quiet {
+        eprintln!(
+            "{} trials ({} run now, {} resumed) in {:.2} s, {:.0} trials/s -> {}",
+            report.total,
+            report.ran,
+            report.resumed,
+            report.elapsed.as_secs_f64(),
+            rate,
+            args.out.join(harness::run::TRIALS_FILE).display()
+        );
+    }
+    Ok(ExitCode::SUCCESS)
 }

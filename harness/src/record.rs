@@ -1,0 +1,210 @@
+//! The rows of `trials.csv` and `paths.csv`, exactly as DESIGN.md fixes their columns.
+//!
+//! Design choice: a row is a plain serde struct whose field order is the column order, so the
+//! CSV header, the writer, the reader used by `merge` and the resume journal can never disagree.
+//! Numbers are written in Rust's shortest round-trip form, so a value read back and written again
+//! is byte-identical.
+
+use serde::{Deserialize, Serialize};
+
+/// One row of `trials.csv`: one (scenario, planner, trial).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label (its id unless the experiment renamed it).
+    pub planner: String,
+    /// Trial index, from 0.
+    pub trial: u64,
+    /// The trial's seed, `trial_seed(master, trial)`.
+    pub seed: u64,
+    /// `solved` or `failed`.
+    pub status: String,
+    /// Why it failed (`budget`, `no_sample`, `disconnected`, `timeout`, `panic: ...`); empty when
+    /// solved.
+    pub failure: Option<String>,
+    /// The count the planner's own publication reports.
+    pub reported_nodes: u64,
+    /// Points in the returned path.
+    pub path_nodes: u64,
+    /// Path length; empty without a path.
+    pub path_length: Option<f64>,
+    /// Samples drawn.
+    pub samples: u64,
+    /// Vertices of the planner's structure.
+    pub vertices: u64,
+    /// Edges stored.
+    pub edges: u64,
+    /// Collision queries.
+    pub collision_checks: u64,
+    /// Main-loop iterations.
+    pub iterations: u64,
+    /// The independent validator's verdict on the path.
+    pub valid: bool,
+    /// Smallest distance from the path to an obstacle.
+    pub min_clearance: Option<f64>,
+    /// Largest heading change between segments, degrees.
+    pub max_turn_deg: Option<f64>,
+    /// Largest discrete (Menger) curvature.
+    pub max_curvature: Option<f64>,
+    /// Largest paper κ over the path's points.
+    pub paper_kappa_max: Option<f64>,
+    /// The paper's objective J with the experiment's β.
+    pub objective_j: Option<f64>,
+    /// CPU time of the planning thread during `plan`, microseconds (nanosecond resolution);
+    /// empty where the platform has no thread clock.
+    pub cpu_us: Option<f64>,
+    /// Wall time of `plan`, microseconds (nanosecond resolution).
+    pub wall_us: f64,
+}
+
+/// One row of `paths.csv`: one point of one trial's path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PathRow {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label.
+    pub planner: String,
+    /// Trial index.
+    pub trial: u64,
+    /// Point index along the path, from 0.
+    pub index: u64,
+    /// x coordinate.
+    pub x: f64,
+    /// y coordinate.
+    pub y: f64,
+    /// Heading in radians, when the path has one.
+    pub heading: Option<f64>,
+}
+
+/// The columns that depend on the machine, not on the experiment.
+pub const TIMING_COLUMNS: [&str; 2] = ["cpu_us", "wall_us"];
+
+/// Writes rows as CSV with a header (an empty table still gets its header).
+pub fn write_csv<T: Serialize>(rows: &[T], header: &[&str], out: impl std::io::Write) -> csv::Result<()> {
+    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(out);
+    writer.write_record(header)?;
+    for row in rows {
+        writer.serialize(row)?;
+    }
+    writer.flush()?;
+    Ok(())
+}
+
+/// The `trials.csv` header.
+pub const TRIAL_HEADER: [&str; 22] = [
+    "scenario",
+    "planner",
+    "trial",
+    "seed",
+    "status",
+    "failure",
+    "reported_nodes",
+    "path_nodes",
+    "path_length",
+    "samples",
+    "vertices",
+    "edges",
+    "collision_checks",
+    "iterations",
+    "valid",
+    "min_clearance",
+    "max_turn_deg",
+    "max_curvature",
+    "paper_kappa_max",
+    "objective_j",
+    "cpu_us",
+    "wall_us",
+];
+
+/// The `paths.csv` header.
+pub const PATH_HEADER: [&str; 7] = ["scenario", "planner", "trial", "index", "x", "y", "heading"];
+
+/// Rows as CSV text without a header, one line per row.
+pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
+    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
+    for row in rows {
+        writer.serialize(row).expect("rows serialize to CSV");
+    }
+    String::from_utf8(writer.into_inner().expect("writing to memory cannot fail")).expect("CSV of UTF-8 fields")
+}
+
+/// Parses header-less CSV text whose columns are `header`.
+pub fn parse_csv_lines<T: serde::de::DeserializeOwned>(text: &str, header: &[&str]) -> csv::Result<Vec<T>> {
+    let header = csv::StringRecord::from(header.to_vec());
+    let mut reader = csv::ReaderBuilder::new().has_headers(false).from_reader(text.as_bytes());
+    reader.records().map(|r| r?.deserialize(Some(&header))).collect()
+}
+
+/// Reads every row of a CSV file with a header.
+pub fn read_csv<T: serde::de::DeserializeOwned>(path: &std::path::Path) -> anyhow::Result<Vec<T>> {
+    use anyhow::Context;
+    let mut reader = csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+    reader
+        .deserialize()
+        .enumerate()
+        .map(|(i, row)| row.with_context(|| format!("{}: row {} is malformed", path.display(), i + 2)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record() -> TrialRecord {
+        TrialRecord {
+            scenario: "paper-code".into(),
+            planner: "rrt".into(),
+            trial: 3,
+            seed: 18_446_744_073_709_551_615,
+            status: "failed".into(),
+            failure: Some("panic: a, b".into()),
+            reported_nodes: 0,
+            path_nodes: 0,
+            path_length: None,
+            samples: 10,
+            vertices: 1,
+            edges: 0,
+            collision_checks: 7,
+            iterations: 10,
+            valid: false,
+            min_clearance: Some(f64::INFINITY),
+            max_turn_deg: Some(0.1),
+            max_curvature: Some(1e-7),
+            paper_kappa_max: Some(1.0),
+            objective_j: Some(11.313708498984761),
+            cpu_us: Some(12.5),
+            wall_us: 13.0,
+        }
+    }
+
+    #[test]
+    fn header_matches_the_struct_and_rows_round_trip_byte_for_byte() {
+        let rows = vec![record()];
+        let mut first = Vec::new();
+        write_csv(&rows, &TRIAL_HEADER, &mut first).unwrap();
+        let text = String::from_utf8(first.clone()).unwrap();
+        assert_eq!(
+            text.lines().nth(1).unwrap(),
+            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0"
+        );
+        let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("t.csv");
+        std::fs::write(&file, &first).unwrap();
+        let back: Vec<TrialRecord> = read_csv(&file).unwrap();
+        assert_eq!(back, rows);
+        let mut second = Vec::new();
+        write_csv(&back, &TRIAL_HEADER, &mut second).unwrap();
+        assert_eq!(first, second);
+        // Header-less lines, as the resume journal stores them, round-trip too.
+        let lines = csv_lines(&rows);
+        assert_eq!(parse_csv_lines::<TrialRecord>(&lines, &TRIAL_HEADER).unwrap(), rows);
+        // serde's own header order is the declared one.
+        let mut serde_header = csv::Writer::from_writer(Vec::new());
+        serde_header.serialize(record()).unwrap();
+        let with_header = String::from_utf8(serde_header.into_inner().unwrap()).unwrap();
+        assert_eq!(with_header.lines().next().unwrap(), TRIAL_HEADER.join(","));
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}

@@ -1,0 +1,627 @@
+//! `harness run`: every (scenario, planner, trial) of an experiment, in parallel, into a results
+//! directory that survives interruption.
+//!
+//! Design choices:
+//! - Trials run on a rayon pool in any order; each result goes through a channel to this thread,
+//!   which appends it to `journal.jsonl` and keeps it. At the end the rows are sorted by
+//!   (scenario, planner, trial) in the experiment's order and written, so the files do not depend
+//!   on the thread count or the schedule.
+//! - Every final file is written to a temporary name and renamed into place: a crash never
+//!   leaves a truncated `trials.csv`.
+//! - The journal holds one JSON line per finished trial, whose payload is the trial's CSV text.
+//!   JSON makes a line torn by a kill unparseable (so it is dropped, and that trial rerun), and
+//!   CSV keeps every number exactly as `trials.csv` writes it (JSON has no infinity).
+//! - `meta.json` carries the experiment's identity (names, seed, trials, β, time limit, paths flag,
+//!   shard, scenario digests, every planner parameter), which decides whether a directory may be
+//!   resumed, must be replaced (`--force`), or is refused.
+
+use std::collections::HashSet;
+use std::fs::{self, File, OpenOptions};
+use std::io::{BufRead, BufReader, BufWriter, IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, bail};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use planner_core::seed::trial_seed;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::experiment::{Experiment, PlannerEntry};
+use crate::record::{
+    PATH_HEADER, PathRow, TRIAL_HEADER, TrialRecord, csv_lines, parse_csv_lines, read_csv, write_csv,
+};
+use crate::registry;
+use crate::trial::{TrialInput, TrialResult, run_trial};
+
+/// Names of the files a run owns in its directory.
+pub const TRIALS_FILE: &str = "trials.csv";
+/// Path points, with `--paths`.
+pub const PATHS_FILE: &str = "paths.csv";
+/// Run description and experiment identity.
+pub const META_FILE: &str = "meta.json";
+/// Finished trials of a run in progress.
+pub const JOURNAL_FILE: &str = "journal.jsonl";
+/// Files derived from `trials.csv` by `harness report`; a new run removes them.
+pub const DERIVED_FILES: [&str; 2] = ["summary.csv", "comparisons.csv"];
+
+/// Which part of the trials a run does: `K/N` runs trials with `i % N == K − 1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    /// This shard, from 1.
+    pub index: u64,
+    /// Number of shards.
+    pub count: u64,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    fn from_str(text: &str) -> Result<Self, String> {
+        let err = || format!("expected K/N with 1 ≤ K ≤ N, for example 2/8; got {text:?}");
+        let (k, n) = text.split_once('/').ok_or_else(err)?;
+        let (index, count): (u64, u64) = (k.trim().parse().map_err(|_| err())?, n.trim().parse().map_err(|_| err())?);
+        if index == 0 || index > count {
+            return Err(err());
+        }
+        Ok(Self { index, count })
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl Shard {
+    /// Whether trial `trial` belongs to this shard.
+    pub fn holds(&self, trial: u64) -> bool {
+        trial % self.count == self.index - 1
+    }
+}
+
+/// How to run.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// Results directory.
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    pub threads: Option<usize>,
+    /// Write `paths.csv`.
+    pub paths: bool,
+    /// Run one shard only.
+    pub shard: Option<Shard>,
+    /// Continue an interrupted run.
+    pub resume: bool,
+    /// Replace another experiment's results.
+    pub force: bool,
+    /// No progress bar.
+    pub quiet: bool,
+    /// The command line, for `meta.json`.
+    pub command: Vec<String>,
+}
+
+/// What defines the results of a run; two runs with equal identities write identical files
+/// (timing aside).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Identity {
+    /// Experiment name.
+    pub name: String,
+    /// Master seed.
+    pub seed: u64,
+    /// Trials per (scenario, planner).
+    pub trials: u64,
+    /// β of the objective J.
+    pub beta: f64,
+    /// Per-trial time limit.
+    pub time_limit_ms: Option<u64>,
+    /// Whether `paths.csv` is written.
+    pub paths: bool,
+    /// The shard, if only part of the trials run.
+    pub shard: Option<Shard>,
+    /// Scenario names and digests of their files, in order.
+    pub scenarios: Vec<ScenarioIdentity>,
+    /// Planners with every parameter, in order.
+    pub planners: Vec<PlannerEntry>,
+}
+
+/// A scenario as far as results depend on it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ScenarioIdentity {
+    /// Name.
+    pub name: String,
+    /// FNV-1a 64 digest of the file.
+    pub digest: String,
+}
+
+/// The contents of `meta.json`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Meta {
+    /// What the results depend on.
+    pub identity: Identity,
+    /// The command line that made them.
+    pub command: Vec<String>,
+    /// Worker threads.
+    pub threads: usize,
+    /// `harness` version.
+    pub harness_version: String,
+    /// The source tree's git commit, when it could be read (with `-dirty` for local changes).
+    pub git_commit: Option<String>,
+    /// Scenario files as given.
+    pub scenario_files: Vec<PathBuf>,
+    /// Trials this run (or shard) holds in all.
+    pub trials_total: u64,
+    /// Whether every trial is done and the tables are written.
+    pub complete: bool,
+}
+
+/// What a run did.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RunReport {
+    /// Trials this run or shard holds.
+    pub total: usize,
+    /// Trials taken from the journal of an interrupted run.
+    pub resumed: usize,
+    /// Trials run now.
+    pub ran: usize,
+    /// Wall time of the trials.
+    pub elapsed: Duration,
+}
+
+impl Identity {
+    /// The identity of `experiment` run with `options`.
+    pub fn of(experiment: &Experiment, options: &RunOptions) -> Self {
+        Self {
+            name: experiment.name.clone(),
+            seed: experiment.seed,
+            trials: experiment.trials,
+            beta: experiment.beta,
+            time_limit_ms: experiment.time_limit_ms,
+            paths: options.paths,
+            shard: options.shard,
+            scenarios: experiment
+                .scenarios
+                .iter()
+                .map(|s| ScenarioIdentity {
+                    name: s.scenario.name.clone(),
+                    digest: s.digest.clone(),
+                })
+                .collect(),
+            planners: experiment.planners.clone(),
+        }
+    }
+}
+
+/// The (scenario, planner, trial) coordinates of a trial, as indices into the experiment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+struct Key {
+    scenario: usize,
+    planner: usize,
+    trial: u64,
+}
+
+/// One journal line.
+#[derive(Serialize, Deserialize)]
+struct JournalLine {
+    key: Key,
+    /// The trial's `trials.csv` row, as CSV text.
+    row: String,
+    /// Its `paths.csv` rows, as CSV text.
+    path: String,
+}
+
+/// Writes `bytes` to `dir/name` through a temporary file and a rename.
+pub fn write_atomically(dir: &Path, name: &str, write: impl FnOnce(&mut BufWriter<File>) -> anyhow::Result<()>) -> anyhow::Result<()> {
+    let tmp = dir.join(format!(".{name}.tmp"));
+    let target = dir.join(name);
+    let result = (|| {
+        let mut out = BufWriter::new(File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?);
+        write(&mut out)?;
+        let file = out.into_inner().map_err(|e| e.into_error())?;
+        file.sync_all()?;
+        fs::rename(&tmp, &target).with_context(|| format!("cannot move {} into place", target.display()))
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    result.with_context(|| format!("writing {}", target.display()))
+}
+
+fn read_meta(dir: &Path) -> anyhow::Result<Option<Meta>> {
+    let path = dir.join(META_FILE);
+    match fs::read_to_string(&path) {
+        Ok(text) => serde_json::from_str(&text)
+            .map(Some)
+            .with_context(|| format!("{} is not a harness meta.json", path.display())),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
+    }
+}
+
+/// Reads `meta.json` of a results directory.
+pub fn load_meta(dir: &Path) -> anyhow::Result<Meta> {
+    read_meta(dir)?.with_context(|| format!("{} has no {META_FILE}: it is not a harness results directory", dir.display()))
+}
+
+/// Writes `meta.json` atomically.
+pub fn write_meta(dir: &Path, meta: &Meta) -> anyhow::Result<()> {
+    write_atomically(dir, META_FILE, |out| {
+        serde_json::to_writer_pretty(&mut *out, meta)?;
+        writeln!(out)?;
+        Ok(())
+    })
+}
+
+fn git_commit() -> Option<String> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .current_dir(dir)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let commit = git(&["rev-parse", "HEAD"])?;
+    let dirty = git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
+    Some(if dirty { format!("{commit}-dirty") } else { commit })
+}
+
+/// Reads the journal's complete lines, truncating a torn last line so appends start clean.
+fn read_journal(path: &Path) -> anyhow::Result<Vec<JournalLine>> {
+    let file = match File::open(path) {
+        Ok(f) => f,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    let mut reader = BufReader::new(file);
+    let mut lines = Vec::new();
+    let mut good_bytes = 0u64;
+    let mut buffer = String::new();
+    loop {
+        buffer.clear();
+        let n = reader.read_line(&mut buffer)?;
+        if n == 0 || !buffer.ends_with('\n') {
+            break;
+        }
+        match serde_json::from_str::<JournalLine>(&buffer) {
+            Ok(line) => {
+                lines.push(line);
+                good_bytes += n as u64;
+            }
+            Err(_) => break,
+        }
+    }
+    let file = OpenOptions::new().write(true).open(path)?;
+    if file.metadata()?.len() != good_bytes {
+        file.set_len(good_bytes)?;
+    }
+    Ok(lines)
+}
+
+fn remove_if_present(path: &Path) -> anyhow::Result<()> {
+    match fs::remove_file(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("cannot remove {}", path.display()))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Removes every file a run owns, leaving other files in the directory alone.
+fn clear_results(dir: &Path) -> anyhow::Result<()> {
+    for name in [TRIALS_FILE, PATHS_FILE, META_FILE, JOURNAL_FILE].into_iter().chain(DERIVED_FILES) {
+        remove_if_present(&dir.join(name))?;
+    }
+    Ok(())
+}
+
+/// Removes temporary files left by a crash during a final write.
+fn clear_temporaries(dir: &Path) -> anyhow::Result<()> {
+    for entry in fs::read_dir(dir)? {
+        let path = entry?.path();
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        if name.starts_with('.') && name.ends_with(".tmp") {
+            remove_if_present(&path)?;
+        }
+    }
+    Ok(())
+}
+
+/// How a run starts, given what its directory holds.
+#[derive(Debug, PartialEq, Eq)]
+enum Start {
+    /// From nothing (any earlier results of this run's files are gone).
+    Fresh,
+    /// From the journal of an interrupted run of the same experiment.
+    Continue,
+    /// Not at all: the same experiment is already complete and `--resume` asked only to finish.
+    AlreadyComplete,
+}
+
+/// Decides, from what the directory holds and the flags, how the run starts.
+fn prepare_directory(dir: &Path, identity: &Identity, options: &RunOptions) -> anyhow::Result<Start> {
+    let Some(meta) = read_meta(dir)? else {
+        return Ok(Start::Fresh);
+    };
+    if meta.identity != *identity && !options.force {
+        bail!(
+            "{} holds the results of a different experiment ({:?}, seed {}, {} trials); \
+             use --force to replace them, or choose another --out",
+            dir.display(),
+            meta.identity.name,
+            meta.identity.seed,
+            meta.identity.trials
+        );
+    }
+    let interrupted = !meta.complete && dir.join(JOURNAL_FILE).exists();
+    if options.force || meta.identity != *identity {
+        clear_results(dir)?;
+        return Ok(Start::Fresh);
+    }
+    match (meta.complete, interrupted, options.resume) {
+        (true, _, true) => Ok(Start::AlreadyComplete),
+        (false, true, true) => Ok(Start::Continue),
+        (false, true, false) => bail!(
+            "{} holds an interrupted run of this experiment; continue it with --resume, or start over with --force",
+            dir.display()
+        ),
+        _ => Ok(Start::Fresh),
+    }
+}
+
+/// Runs the experiment into `options.out`.
+pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunReport> {
+    let dir = &options.out;
+    fs::create_dir_all(dir).with_context(|| format!("cannot create the results directory {}", dir.display()))?;
+    clear_temporaries(dir)?;
+    let identity = Identity::of(experiment, options);
+    let start = prepare_directory(dir, &identity, options)?;
+
+    let threads = options.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let keys: Vec<Key> = (0..experiment.scenarios.len())
+        .flat_map(|scenario| {
+            (0..experiment.planners.len()).flat_map(move |planner| {
+                (0..experiment.trials).map(move |trial| Key {
+                    scenario,
+                    planner,
+                    trial,
+                })
+            })
+        })
+        .filter(|k| options.shard.is_none_or(|s| s.holds(k.trial)))
+        .collect();
+    let mut meta = Meta {
+        identity,
+        command: options.command.clone(),
+        threads,
+        harness_version: env!("CARGO_PKG_VERSION").to_string(),
+        git_commit: git_commit(),
+        scenario_files: experiment.scenarios.iter().map(|s| s.path.clone()).collect(),
+        trials_total: keys.len() as u64,
+        complete: false,
+    };
+
+    if start == Start::AlreadyComplete {
+        return Ok(RunReport {
+            total: keys.len(),
+            resumed: keys.len(),
+            ran: 0,
+            elapsed: Duration::ZERO,
+        });
+    }
+
+    let journal_path = dir.join(JOURNAL_FILE);
+    let mut finished: Vec<(Key, TrialResult)> = Vec::new();
+    if start == Start::Continue {
+        for line in read_journal(&journal_path)? {
+            let record: TrialRecord = parse_csv_lines(&line.row, &TRIAL_HEADER)
+                .ok()
+                .and_then(|mut rows| rows.pop())
+                .with_context(|| format!("{} has a malformed row; start over with --force", journal_path.display()))?;
+            let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
+                .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
+            finished.push((line.key, TrialResult { record, path }));
+        }
+        let mut seen = HashSet::new();
+        finished.retain(|(k, _)| seen.insert(*k));
+    } else {
+        remove_if_present(&journal_path)?;
+    }
+    write_meta(dir, &meta)?;
+
+    let done: HashSet<Key> = finished.iter().map(|(k, _)| *k).collect();
+    let todo: Vec<Key> = keys.iter().copied().filter(|k| !done.contains(k)).collect();
+    let resumed = keys.len() - todo.len();
+
+    let planners: Vec<Box<dyn planner_core::Planner>> = experiment
+        .planners
+        .iter()
+        .map(|p| {
+            let spec = registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
+            spec.build(&p.params).map(|b| b.planner).map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
+        })
+        .collect::<anyhow::Result<_>>()?;
+
+    let bar = progress_bar(keys.len() as u64, resumed as u64, options.quiet);
+    let started = Instant::now();
+    let fresh = run_parallel(experiment, &planners, &todo, threads, options.paths, &journal_path, &bar)?;
+    let elapsed = started.elapsed();
+    bar.finish_and_clear();
+    let ran = fresh.len();
+    finished.extend(fresh);
+    finished.sort_by_key(|(k, _)| *k);
+    anyhow::ensure!(finished.len() == keys.len(), "internal error: {} of {} trials finished", finished.len(), keys.len());
+
+    let records: Vec<TrialRecord> = finished.iter().map(|(_, r)| r.record.clone()).collect();
+    write_atomically(dir, TRIALS_FILE, |out| Ok(write_csv(&records, &TRIAL_HEADER, out)?))?;
+    if options.paths {
+        let rows: Vec<PathRow> = finished.iter().flat_map(|(_, r)| r.path.iter().cloned()).collect();
+        write_atomically(dir, PATHS_FILE, |out| Ok(write_csv(&rows, &PATH_HEADER, out)?))?;
+    } else {
+        remove_if_present(&dir.join(PATHS_FILE))?;
+    }
+    for name in DERIVED_FILES {
+        remove_if_present(&dir.join(name))?;
+    }
+    meta.complete = true;
+    write_meta(dir, &meta)?;
+    remove_if_present(&journal_path)?;
+    Ok(RunReport {
+        total: keys.len(),
+        resumed,
+        ran,
+        elapsed,
+    })
+}
+
+fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} trials  {per_sec}  ETA {eta}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_position(done);
+    bar
+}
+
+/// Runs `todo` on a pool of `threads`, journaling each result as it arrives.
+fn run_parallel(
+    experiment: &Experiment,
+    planners: &[Box<dyn planner_core::Planner>],
+    todo: &[Key],
+    threads: usize,
+    keep_paths: bool,
+    journal_path: &Path,
+    bar: &ProgressBar,
+) -> anyhow::Result<Vec<(Key, TrialResult)>> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .context("cannot start the worker threads")?;
+    let journal_file = OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(journal_path)
+        .with_context(|| format!("cannot open {}", journal_path.display()))?;
+    let mut journal = BufWriter::with_capacity(1 << 16, journal_file);
+    let cancel = AtomicBool::new(false);
+    let (sender, receiver) = mpsc::sync_channel::<(Key, TrialResult)>(4096);
+    let time_limit = experiment.time_limit_ms.map(Duration::from_millis);
+
+    std::thread::scope(|scope| {
+        let cancel = &cancel;
+        scope.spawn(move || {
+            pool.install(|| {
+                todo.par_iter().for_each_with(sender, |sender, &key| {
+                    if cancel.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let scenario = &experiment.scenarios[key.scenario].scenario;
+                    let entry = &experiment.planners[key.planner];
+                    let input = TrialInput {
+                        scenario: &scenario.name,
+                        problem: &scenario.problem,
+                        planner_label: &entry.label,
+                        planner: planners[key.planner].as_ref(),
+                        trial: key.trial,
+                        seed: trial_seed(experiment.seed, key.trial),
+                        beta: experiment.beta,
+                        time_limit,
+                        keep_path: keep_paths,
+                    };
+                    if sender.send((key, run_trial(&input))).is_err() {
+                        cancel.store(true, Ordering::Relaxed);
+                    }
+                });
+            });
+        });
+
+        let mut results = Vec::with_capacity(todo.len());
+        let mut last_flush = Instant::now();
+        let outcome = (|| -> anyhow::Result<()> {
+            for (key, result) in receiver.iter() {
+                let line = JournalLine {
+                    key,
+                    row: csv_lines(std::slice::from_ref(&result.record)),
+                    path: csv_lines(&result.path),
+                };
+                serde_json::to_writer(&mut journal, &line)?;
+                journal.write_all(b"\n")?;
+                if last_flush.elapsed() > Duration::from_millis(50) {
+                    journal.flush()?;
+                    last_flush = Instant::now();
+                }
+                bar.inc(1);
+                results.push((key, result));
+            }
+            journal.flush()?;
+            Ok(())
+        })();
+        if outcome.is_err() {
+            cancel.store(true, Ordering::Relaxed);
+        }
+        outcome
+            .with_context(|| format!("writing {}", journal_path.display()))
+            .map(|()| results)
+    })
+}
+
+/// Loads the rows of a complete results directory.
+pub fn load_results(dir: &Path) -> anyhow::Result<(Meta, Vec<TrialRecord>, Option<Vec<PathRow>>)> {
+    let meta = load_meta(dir)?;
+    if !meta.complete {
+        bail!("{} holds an unfinished run; finish it with `harness run ... --resume`", dir.display());
+    }
+    let records = read_csv(&dir.join(TRIALS_FILE))?;
+    let paths = if meta.identity.paths {
+        Some(read_csv(&dir.join(PATHS_FILE))?)
+    } else {
+        None
+    };
+    Ok((meta, records, paths))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_parse_and_partition() {
+        let s: Shard = "2/3".parse().unwrap();
+        assert_eq!(s, Shard { index: 2, count: 3 });
+        assert!(s.holds(1) && s.holds(4) && !s.holds(0) && !s.holds(2));
+        for bad in ["0/3", "4/3", "3", "a/b", "1/0"] {
+            assert!(bad.parse::<Shard>().is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn torn_journal_lines_are_dropped_and_truncated() {
+        let dir = std::env::temp_dir().join(format!("journal-test-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(JOURNAL_FILE);
+        let good = serde_json::to_string(&JournalLine {
+            key: Key {
+                scenario: 0,
+                planner: 1,
+                trial: 2,
+            },
+            row: "a,b\n".into(),
+            path: String::new(),
+        })
+        .unwrap();
+        fs::write(&path, format!("{good}\n{}", &good[..good.len() / 2])).unwrap();
+        let lines = read_journal(&path).unwrap();
+        assert_eq!(lines.len(), 1);
+        assert_eq!(fs::read_to_string(&path).unwrap(), format!("{good}\n"));
+        fs::remove_dir_all(dir).unwrap();
+    }
+}

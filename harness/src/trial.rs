@@ -1,0 +1,194 @@
+//! One trial: seed the generator, plan, time it, validate and measure the path.
+//!
+//! Design choice: the generator is created inside the trial from the trial's seed
+//! (`trial_seed(master, trial)` in an experiment), so a trial's result depends on nothing but its
+//! inputs: not on the thread, the order, or what
+//! ran before. Timing wraps the `plan` call alone; validation and metrics come after, outside it.
+//! A panic in a planner is caught and becomes a failed row, so one bad trial cannot end a run.
+
+use std::cell::Cell;
+use std::panic::{self, AssertUnwindSafe};
+use std::sync::Once;
+use std::time::{Duration, Instant};
+
+use planner_core::seed::trial_rng;
+use planner_core::{Failure, Outcome, PathMetrics, PlanOptions, Planner, Problem, Status, validate_path};
+
+use crate::record::{PathRow, TrialRecord};
+
+/// Everything that identifies one trial and what it needs to run.
+pub struct TrialInput<'a> {
+    /// Scenario name (for the row).
+    pub scenario: &'a str,
+    /// The problem.
+    pub problem: &'a Problem,
+    /// Planner label (for the row).
+    pub planner_label: &'a str,
+    /// The planner.
+    pub planner: &'a dyn Planner,
+    /// Trial index.
+    pub trial: u64,
+    /// The trial's seed (`trial_seed(master, trial)` in an experiment).
+    pub seed: u64,
+    /// β of the objective J.
+    pub beta: f64,
+    /// Per-trial time limit.
+    pub time_limit: Option<Duration>,
+    /// Whether to keep the path rows.
+    pub keep_path: bool,
+}
+
+/// A finished trial: its row and, when asked for, its path rows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrialResult {
+    /// The `trials.csv` row.
+    pub record: TrialRecord,
+    /// The `paths.csv` rows (empty unless asked for).
+    pub path: Vec<PathRow>,
+}
+
+thread_local! {
+    static IN_TRIAL: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Installs (once) a panic hook that stays silent for panics inside trials, which become rows,
+/// and reports every other panic as before.
+fn quiet_trial_panics() {
+    static INSTALL: Once = Once::new();
+    INSTALL.call_once(|| {
+        let default = panic::take_hook();
+        panic::set_hook(Box::new(move |info| {
+            if !IN_TRIAL.with(Cell::get) {
+                default(info);
+            }
+        }));
+    });
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "non-string panic payload".to_string())
+}
+
+fn thread_cpu_now() -> Option<Duration> {
+    cpu_time::ThreadTime::try_now().ok().map(|t| t.as_duration())
+}
+
+/// Runs one trial.
+pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
+    quiet_trial_panics();
+    let seed = input.seed;
+    let mut rng = trial_rng(seed);
+    let options = PlanOptions {
+        deadline: input.time_limit.map(|limit| Instant::now() + limit),
+        record_graph: false,
+    };
+
+    IN_TRIAL.with(|f| f.set(true));
+    let cpu_start = thread_cpu_now();
+    let wall_start = Instant::now();
+    let planned = panic::catch_unwind(AssertUnwindSafe(|| input.planner.plan(input.problem, &mut rng, &options)));
+    let wall = wall_start.elapsed();
+    let cpu = cpu_start.zip(thread_cpu_now()).map(|(a, b)| b.saturating_sub(a));
+    IN_TRIAL.with(|f| f.set(false));
+
+    let outcome = planned.unwrap_or_else(|payload| {
+        Outcome::failed(Failure::Panic(panic_message(payload.as_ref())), Default::default())
+    });
+    let micros = |d: Duration| d.as_nanos() as f64 / 1000.0;
+    measure(input, seed, &outcome, cpu.map(micros), micros(wall))
+}
+
+fn measure(input: &TrialInput<'_>, seed: u64, outcome: &Outcome, cpu_us: Option<f64>, wall_us: f64) -> TrialResult {
+    let points: Vec<_> = outcome.path.iter().map(|p| p.position).collect();
+    let metrics = PathMetrics::compute(&points, &input.problem.world.obstacles, input.beta);
+    let (status, failure) = match &outcome.status {
+        Status::Solved => ("solved", None),
+        Status::Failed(reason) => ("failed", Some(reason.to_string())),
+    };
+    let c = &outcome.counters;
+    let record = TrialRecord {
+        scenario: input.scenario.to_string(),
+        planner: input.planner_label.to_string(),
+        trial: input.trial,
+        seed,
+        status: status.to_string(),
+        failure,
+        reported_nodes: outcome.reported_nodes,
+        path_nodes: outcome.path.len() as u64,
+        path_length: metrics.map(|m| m.length),
+        samples: c.samples,
+        vertices: c.vertices,
+        edges: c.edges,
+        collision_checks: c.collision_checks,
+        iterations: c.iterations,
+        valid: validate_path(input.problem, &outcome.path).is_ok(),
+        min_clearance: metrics.map(|m| m.min_clearance),
+        max_turn_deg: metrics.map(|m| m.max_turn_deg),
+        max_curvature: metrics.map(|m| m.max_curvature),
+        paper_kappa_max: metrics.map(|m| m.paper_kappa_max),
+        objective_j: metrics.map(|m| m.objective_j),
+        cpu_us,
+        wall_us,
+    };
+    let path = if input.keep_path {
+        outcome
+            .path
+            .iter()
+            .enumerate()
+            .map(|(i, pose)| PathRow {
+                scenario: input.scenario.to_string(),
+                planner: input.planner_label.to_string(),
+                trial: input.trial,
+                index: i as u64,
+                x: pose.position.x,
+                y: pose.position.y,
+                heading: pose.heading,
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    TrialResult { record, path }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use planner_core::ChaCha8Rng;
+
+    struct Panicky;
+    impl Planner for Panicky {
+        fn plan(&self, _: &Problem, _: &mut ChaCha8Rng, _: &PlanOptions) -> Outcome {
+            panic!("planner bug at step {}", 7)
+        }
+    }
+
+    #[test]
+    fn a_panicking_planner_becomes_a_failed_row() {
+        let scenario = planner_core::Scenario::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-code.toml"),
+        )
+        .unwrap();
+        let input = TrialInput {
+            scenario: "paper-code",
+            problem: &scenario.problem,
+            planner_label: "panicky",
+            planner: &Panicky,
+            trial: 0,
+            seed: 1,
+            beta: 1.0,
+            time_limit: None,
+            keep_path: true,
+        };
+        let r = run_trial(&input);
+        assert_eq!(r.record.status, "failed");
+        assert_eq!(r.record.failure.as_deref(), Some("panic: planner bug at step 7"));
+        assert!(!r.record.valid);
+        assert_eq!(r.record.path_length, None);
+        assert!(r.path.is_empty());
+    }
+}
