@@ -80,7 +80,11 @@ type RawPlanner = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 /// top-level `planners`, `scenarios` or `trials` key.
 pub fn is_experiment(text: &str) -> bool {
     toml::from_str::<toml::Table>(text)
-        .map(|t| ["planners", "scenarios", "trials"].iter().any(|k| t.contains_key(*k)))
+        .map(|t| {
+            ["planners", "scenarios", "trials"]
+                .iter()
+                .any(|k| t.contains_key(*k))
+        })
         .unwrap_or(false)
 }
 
@@ -148,7 +152,10 @@ impl Experiment {
                 diagnostics.push(source.diagnostic(
                     entry,
                     format!("scenarios[{i}]"),
-                    format!("no scenario file at {} (paths are relative to this file)", resolved.display()),
+                    format!(
+                        "no scenario file at {} (paths are relative to this file)",
+                        resolved.display()
+                    ),
                 ));
                 continue;
             }
@@ -157,7 +164,10 @@ impl Experiment {
                     diagnostics.push(source.diagnostic(
                         entry,
                         format!("scenarios[{i}]"),
-                        format!("a second scenario named {:?}; scenario names must be unique", s.scenario.name),
+                        format!(
+                            "a second scenario named {:?}; scenario names must be unique",
+                            s.scenario.name
+                        ),
                     ));
                 }
                 Ok(s) => scenarios.push(s),
@@ -207,19 +217,31 @@ impl Experiment {
 
     /// An experiment from command-line flags: scenario files, planner ids with default
     /// parameters, trials and seed.
-    pub fn from_flags(scenario_files: &[PathBuf], planner_ids: &[String], trials: u64, seed: u64) -> anyhow::Result<Self> {
+    pub fn from_flags(
+        scenario_files: &[PathBuf],
+        planner_ids: &[String],
+        trials: u64,
+        seed: u64,
+    ) -> anyhow::Result<Self> {
         let mut scenarios: Vec<ScenarioEntry> = Vec::new();
         for path in scenario_files {
             let entry = ScenarioEntry::load(path).map_err(|e| anyhow::anyhow!("{e}"))?;
             if scenarios.iter().any(|s| s.scenario.name == entry.scenario.name) {
-                anyhow::bail!("two scenarios are named {:?}; scenario names must be unique", entry.scenario.name);
+                anyhow::bail!(
+                    "two scenarios are named {:?}; scenario names must be unique",
+                    entry.scenario.name
+                );
             }
             scenarios.push(entry);
         }
         let mut planners: Vec<PlannerEntry> = Vec::new();
         for id in planner_ids {
-            let spec = registry::find(id)
-                .ok_or_else(|| anyhow::anyhow!("unknown planner {id:?}; known planners: {}", registry::known_ids()))?;
+            let spec = registry::find(id).ok_or_else(|| {
+                anyhow::anyhow!(
+                    "unknown planner {id:?}; known planners: {}",
+                    registry::known_ids()
+                )
+            })?;
             if planners.iter().any(|p| &p.id == id) {
                 anyhow::bail!("planner {id:?} is named twice");
             }

@@ -14,7 +14,11 @@ use harness::run::{RunOptions, Shard};
 use harness::trial::{TrialInput, run_trial};
 
 #[derive(Parser)]
-#[command(name = "harness", version, about = "Seeded, reproducible benchmarks of curvature-constrained path planners")]
+#[command(
+    name = "harness",
+    version,
+    about = "Seeded, reproducible benchmarks of curvature-constrained path planners"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -66,8 +70,8 @@ enum Command {
 
 #[derive(clap::Args)]
 struct RunArgs {
-    /// Experiment file.
-    #[arg(long, conflicts_with_all = ["scenario", "planner", "trials", "seed"])]
+    /// Experiment file (--trials and --seed, if given, override its values).
+    #[arg(long, conflicts_with_all = ["scenario", "planner"])]
     experiment: Option<PathBuf>,
     /// Scenario file (repeatable), when no experiment file is given.
     #[arg(long)]
@@ -112,7 +116,10 @@ fn main() -> ExitCode {
     match dispatch(cli) {
         Ok(code) => code,
         // A closed pipe (`harness planners | head`) is the reader's choice, not an error.
-        Err(e) if e.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) => {
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
             ExitCode::SUCCESS
         }
         Err(e) => {
@@ -123,7 +130,9 @@ fn main() -> ExitCode {
 }
 
 fn usage_error(message: &str) -> ! {
-    Cli::command().error(ErrorKind::MissingRequiredArgument, message).exit()
+    Cli::command()
+        .error(ErrorKind::MissingRequiredArgument, message)
+        .exit()
 }
 
 fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
@@ -139,8 +148,12 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             beta,
         } => {
             let entry = ScenarioEntry::load(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
-            let spec = registry::find(&planner)
-                .with_context(|| format!("unknown planner {planner:?}; known planners: {}", registry::known_ids()))?;
+            let spec = registry::find(&planner).with_context(|| {
+                format!(
+                    "unknown planner {planner:?}; known planners: {}",
+                    registry::known_ids()
+                )
+            })?;
             let mut table = toml::Table::new();
             for param in &params {
                 let (name, value) = param
@@ -152,7 +165,9 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                     .unwrap_or_else(|| toml::Value::String(value.to_string()));
                 table.insert(name.trim().to_string(), value);
             }
-            let built = spec.build(&table).map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
+            let built = spec
+                .build(&table)
+                .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
             let result = run_trial(&TrialInput {
                 scenario: &entry.scenario.name,
                 problem: &entry.scenario.problem,
@@ -181,7 +196,11 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Command::Validate { files } => {
             let valid = harness::validate::run(&files, &mut out, &mut std::io::stderr())?;
-            Ok(if valid { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+            Ok(if valid {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            })
         }
         Command::Planners => {
             for p in registry::PLANNERS {
@@ -225,6 +244,13 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     if args.time_limit_ms.is_some() {
         experiment.time_limit_ms = args.time_limit_ms;
+    }
+    if args.experiment.is_some() {
+        if args.trials == Some(0) {
+            usage_error("--trials must be at least 1");
+        }
+        experiment.trials = args.trials.unwrap_or(experiment.trials);
+        experiment.seed = args.seed.unwrap_or(experiment.seed);
     }
     let options = RunOptions {
         out: args.out.clone(),

@@ -12,7 +12,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 
 use crate::record::{PATH_HEADER, PathRow, TRIAL_HEADER, TrialRecord, write_csv};
-use crate::run::{Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_results, write_atomically, write_meta};
+use crate::run::{
+    Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_results, write_atomically, write_meta,
+};
 
 /// What a merge wrote.
 #[derive(Debug, PartialEq, Eq)]
@@ -25,7 +27,11 @@ pub struct MergeReport {
 
 fn list(items: &[u64]) -> String {
     let shown: Vec<String> = items.iter().take(10).map(u64::to_string).collect();
-    let more = if items.len() > 10 { format!(" and {} more", items.len() - 10) } else { String::new() };
+    let more = if items.len() > 10 {
+        format!(" and {} more", items.len() - 10)
+    } else {
+        String::new()
+    };
     format!("{}{more}", shown.join(", "))
 }
 
@@ -36,7 +42,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     }
     let mut loaded = Vec::new();
     for dir in inputs {
-        let (meta, records, paths) = load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
+        let (meta, records, paths) =
+            load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
         loaded.push((dir, meta, records, paths));
     }
     let whole = |m: &Meta| Identity {
@@ -58,13 +65,25 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     let count = loaded[0].1.identity.shard.map(|s| s.count);
     for (dir, meta, ..) in &loaded {
         let Some(shard) = meta.identity.shard else {
-            bail!("{} is a whole run, not a shard: there is nothing to merge it with", dir.display());
+            bail!(
+                "{} is a whole run, not a shard: there is nothing to merge it with",
+                dir.display()
+            );
         };
         if Some(shard.count) != count {
-            bail!("{} is shard {shard}, but {} splits the trials into {} shards", dir.display(), loaded[0].0.display(), count.unwrap_or(0));
+            bail!(
+                "{} is shard {shard}, but {} splits the trials into {} shards",
+                dir.display(),
+                loaded[0].0.display(),
+                count.unwrap_or(0)
+            );
         }
         if let Some(first) = by_shard.insert(shard.index, dir) {
-            bail!("shard {shard} is given twice: {} and {}", first.display(), dir.display());
+            bail!(
+                "shard {shard} is given twice: {} and {}",
+                first.display(),
+                dir.display()
+            );
         }
     }
     let count = count.unwrap_or(0);
@@ -81,14 +100,26 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     }
 
     // Check and order every row as a whole run orders it.
-    let scenario_index: BTreeMap<&str, usize> =
-        identity.scenarios.iter().enumerate().map(|(i, s)| (s.name.as_str(), i)).collect();
-    let planner_index: BTreeMap<&str, usize> =
-        identity.planners.iter().enumerate().map(|(i, p)| (p.label.as_str(), i)).collect();
+    let scenario_index: BTreeMap<&str, usize> = identity
+        .scenarios
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.name.as_str(), i))
+        .collect();
+    let planner_index: BTreeMap<&str, usize> = identity
+        .planners
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.label.as_str(), i))
+        .collect();
     let key_of = |scenario: &str, planner: &str, trial: u64| -> anyhow::Result<(usize, usize, u64)> {
         Ok((
-            *scenario_index.get(scenario).with_context(|| format!("unknown scenario {scenario:?} in a shard"))?,
-            *planner_index.get(planner).with_context(|| format!("unknown planner {planner:?} in a shard"))?,
+            *scenario_index
+                .get(scenario)
+                .with_context(|| format!("unknown scenario {scenario:?} in a shard"))?,
+            *planner_index
+                .get(planner)
+                .with_context(|| format!("unknown planner {planner:?} in a shard"))?,
             trial,
         ))
     };
@@ -116,14 +147,21 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     if rows.len() != expected {
         let present: std::collections::BTreeSet<u64> = rows.keys().map(|k| k.2).collect();
         let absent: Vec<u64> = (0..identity.trials).filter(|t| !present.contains(t)).collect();
-        bail!("the shards hold {} of {expected} trial rows; missing trials {}", rows.len(), list(&absent));
+        bail!(
+            "the shards hold {} of {expected} trial rows; missing trials {}",
+            rows.len(),
+            list(&absent)
+        );
     }
 
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     if let Ok(text) = std::fs::read_to_string(out.join(META_FILE)) {
         let existing: Option<Meta> = serde_json::from_str(&text).ok();
         if existing.is_none_or(|m| m.identity != identity) {
-            bail!("{} already holds other results; remove them or choose another --out", out.display());
+            bail!(
+                "{} already holds other results; remove them or choose another --out",
+                out.display()
+            );
         }
     }
     let records: Vec<TrialRecord> = rows.into_values().collect();

@@ -122,24 +122,30 @@ pub const PATH_HEADER: [&str; 7] = ["scenario", "planner", "trial", "index", "x"
 
 /// Rows as CSV text without a header, one line per row.
 pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
-    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
+    let mut writer = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::new());
     for row in rows {
         writer.serialize(row).expect("rows serialize to CSV");
     }
-    String::from_utf8(writer.into_inner().expect("writing to memory cannot fail")).expect("CSV of UTF-8 fields")
+    String::from_utf8(writer.into_inner().expect("writing to memory cannot fail"))
+        .expect("CSV of UTF-8 fields")
 }
 
 /// Parses header-less CSV text whose columns are `header`.
 pub fn parse_csv_lines<T: serde::de::DeserializeOwned>(text: &str, header: &[&str]) -> csv::Result<Vec<T>> {
     let header = csv::StringRecord::from(header.to_vec());
-    let mut reader = csv::ReaderBuilder::new().has_headers(false).from_reader(text.as_bytes());
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_reader(text.as_bytes());
     reader.records().map(|r| r?.deserialize(Some(&header))).collect()
 }
 
 /// Reads every row of a CSV file with a header.
 pub fn read_csv<T: serde::de::DeserializeOwned>(path: &std::path::Path) -> anyhow::Result<Vec<T>> {
     use anyhow::Context;
-    let mut reader = csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut reader =
+        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
     reader
         .deserialize()
         .enumerate()
@@ -199,7 +205,10 @@ mod tests {
         assert_eq!(first, second);
         // Header-less lines, as the resume journal stores them, round-trip too.
         let lines = csv_lines(&rows);
-        assert_eq!(parse_csv_lines::<TrialRecord>(&lines, &TRIAL_HEADER).unwrap(), rows);
+        assert_eq!(
+            parse_csv_lines::<TrialRecord>(&lines, &TRIAL_HEADER).unwrap(),
+            rows
+        );
         // serde's own header order is the declared one.
         let mut serde_header = csv::Writer::from_writer(Vec::new());
         serde_header.serialize(record()).unwrap();

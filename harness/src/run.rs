@@ -61,7 +61,10 @@ impl std::str::FromStr for Shard {
     fn from_str(text: &str) -> Result<Self, String> {
         let err = || format!("expected K/N with 1 ≤ K ≤ N, for example 2/8; got {text:?}");
         let (k, n) = text.split_once('/').ok_or_else(err)?;
-        let (index, count): (u64, u64) = (k.trim().parse().map_err(|_| err())?, n.trim().parse().map_err(|_| err())?);
+        let (index, count): (u64, u64) = (
+            k.trim().parse().map_err(|_| err())?,
+            n.trim().parse().map_err(|_| err())?,
+        );
         if index == 0 || index > count {
             return Err(err());
         }
@@ -213,11 +216,16 @@ struct JournalLine {
 }
 
 /// Writes `bytes` to `dir/name` through a temporary file and a rename.
-pub fn write_atomically(dir: &Path, name: &str, write: impl FnOnce(&mut BufWriter<File>) -> anyhow::Result<()>) -> anyhow::Result<()> {
+pub fn write_atomically(
+    dir: &Path,
+    name: &str,
+    write: impl FnOnce(&mut BufWriter<File>) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
     let tmp = dir.join(format!(".{name}.tmp"));
     let target = dir.join(name);
     let result = (|| {
-        let mut out = BufWriter::new(File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?);
+        let mut out =
+            BufWriter::new(File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?);
         write(&mut out)?;
         let file = out.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
@@ -242,7 +250,12 @@ fn read_meta(dir: &Path) -> anyhow::Result<Option<Meta>> {
 
 /// Reads `meta.json` of a results directory.
 pub fn load_meta(dir: &Path) -> anyhow::Result<Meta> {
-    read_meta(dir)?.with_context(|| format!("{} has no {META_FILE}: it is not a harness results directory", dir.display()))
+    read_meta(dir)?.with_context(|| {
+        format!(
+            "{} has no {META_FILE}: it is not a harness results directory",
+            dir.display()
+        )
+    })
 }
 
 /// Writes `meta.json` atomically.
@@ -313,7 +326,10 @@ fn remove_if_present(path: &Path) -> anyhow::Result<()> {
 
 /// Removes every file a run owns, leaving other files in the directory alone.
 fn clear_results(dir: &Path) -> anyhow::Result<()> {
-    for name in [TRIALS_FILE, PATHS_FILE, META_FILE, JOURNAL_FILE].into_iter().chain(DERIVED_FILES) {
+    for name in [TRIALS_FILE, PATHS_FILE, META_FILE, JOURNAL_FILE]
+        .into_iter()
+        .chain(DERIVED_FILES)
+    {
         remove_if_present(&dir.join(name))?;
     }
     Ok(())
@@ -323,7 +339,10 @@ fn clear_results(dir: &Path) -> anyhow::Result<()> {
 fn clear_temporaries(dir: &Path) -> anyhow::Result<()> {
     for entry in fs::read_dir(dir)? {
         let path = entry?.path();
-        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         if name.starts_with('.') && name.ends_with(".tmp") {
             remove_if_present(&path)?;
         }
@@ -376,12 +395,15 @@ fn prepare_directory(dir: &Path, identity: &Identity, options: &RunOptions) -> a
 /// Runs the experiment into `options.out`.
 pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunReport> {
     let dir = &options.out;
-    fs::create_dir_all(dir).with_context(|| format!("cannot create the results directory {}", dir.display()))?;
+    fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create the results directory {}", dir.display()))?;
     clear_temporaries(dir)?;
     let identity = Identity::of(experiment, options);
     let start = prepare_directory(dir, &identity, options)?;
 
-    let threads = options.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let threads = options
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let keys: Vec<Key> = (0..experiment.scenarios.len())
         .flat_map(|scenario| {
             (0..experiment.planners.len()).flat_map(move |planner| {
@@ -421,7 +443,12 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
             let record: TrialRecord = parse_csv_lines(&line.row, &TRIAL_HEADER)
                 .ok()
                 .and_then(|mut rows| rows.pop())
-                .with_context(|| format!("{} has a malformed row; start over with --force", journal_path.display()))?;
+                .with_context(|| {
+                    format!(
+                        "{} has a malformed row; start over with --force",
+                        journal_path.display()
+                    )
+                })?;
             let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
                 .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
             finished.push((line.key, TrialResult { record, path }));
@@ -442,24 +469,44 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         .iter()
         .map(|p| {
             let spec = registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
-            spec.build(&p.params).map(|b| b.planner).map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
+            spec.build(&p.params)
+                .map(|b| b.planner)
+                .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
         })
         .collect::<anyhow::Result<_>>()?;
 
     let bar = progress_bar(keys.len() as u64, resumed as u64, options.quiet);
     let started = Instant::now();
-    let fresh = run_parallel(experiment, &planners, &todo, threads, options.paths, &journal_path, &bar)?;
+    let fresh = run_parallel(
+        experiment,
+        &planners,
+        &todo,
+        threads,
+        options.paths,
+        &journal_path,
+        &bar,
+    )?;
     let elapsed = started.elapsed();
     bar.finish_and_clear();
     let ran = fresh.len();
     finished.extend(fresh);
     finished.sort_by_key(|(k, _)| *k);
-    anyhow::ensure!(finished.len() == keys.len(), "internal error: {} of {} trials finished", finished.len(), keys.len());
+    anyhow::ensure!(
+        finished.len() == keys.len(),
+        "internal error: {} of {} trials finished",
+        finished.len(),
+        keys.len()
+    );
 
     let records: Vec<TrialRecord> = finished.iter().map(|(_, r)| r.record.clone()).collect();
-    write_atomically(dir, TRIALS_FILE, |out| Ok(write_csv(&records, &TRIAL_HEADER, out)?))?;
+    write_atomically(dir, TRIALS_FILE, |out| {
+        Ok(write_csv(&records, &TRIAL_HEADER, out)?)
+    })?;
     if options.paths {
-        let rows: Vec<PathRow> = finished.iter().flat_map(|(_, r)| r.path.iter().cloned()).collect();
+        let rows: Vec<PathRow> = finished
+            .iter()
+            .flat_map(|(_, r)| r.path.iter().cloned())
+            .collect();
         write_atomically(dir, PATHS_FILE, |out| Ok(write_csv(&rows, &PATH_HEADER, out)?))?;
     } else {
         remove_if_present(&dir.join(PATHS_FILE))?;
@@ -578,7 +625,10 @@ fn run_parallel(
 pub fn load_results(dir: &Path) -> anyhow::Result<(Meta, Vec<TrialRecord>, Option<Vec<PathRow>>)> {
     let meta = load_meta(dir)?;
     if !meta.complete {
-        bail!("{} holds an unfinished run; finish it with `harness run ... --resume`", dir.display());
+        bail!(
+            "{} holds an unfinished run; finish it with `harness run ... --resume`",
+            dir.display()
+        );
     }
     let records = read_csv(&dir.join(TRIALS_FILE))?;
     let paths = if meta.identity.paths {

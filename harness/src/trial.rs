@@ -90,19 +90,30 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
     IN_TRIAL.with(|f| f.set(true));
     let cpu_start = thread_cpu_now();
     let wall_start = Instant::now();
-    let planned = panic::catch_unwind(AssertUnwindSafe(|| input.planner.plan(input.problem, &mut rng, &options)));
+    let planned = panic::catch_unwind(AssertUnwindSafe(|| {
+        input.planner.plan(input.problem, &mut rng, &options)
+    }));
     let wall = wall_start.elapsed();
     let cpu = cpu_start.zip(thread_cpu_now()).map(|(a, b)| b.saturating_sub(a));
     IN_TRIAL.with(|f| f.set(false));
 
     let outcome = planned.unwrap_or_else(|payload| {
-        Outcome::failed(Failure::Panic(panic_message(payload.as_ref())), Default::default())
+        Outcome::failed(
+            Failure::Panic(panic_message(payload.as_ref())),
+            Default::default(),
+        )
     });
     let micros = |d: Duration| d.as_nanos() as f64 / 1000.0;
     measure(input, seed, &outcome, cpu.map(micros), micros(wall))
 }
 
-fn measure(input: &TrialInput<'_>, seed: u64, outcome: &Outcome, cpu_us: Option<f64>, wall_us: f64) -> TrialResult {
+fn measure(
+    input: &TrialInput<'_>,
+    seed: u64,
+    outcome: &Outcome,
+    cpu_us: Option<f64>,
+    wall_us: f64,
+) -> TrialResult {
     let points: Vec<_> = outcome.path.iter().map(|p| p.position).collect();
     let metrics = PathMetrics::compute(&points, &input.problem.world.obstacles, input.beta);
     let (status, failure) = match &outcome.status {

@@ -1,7 +1,8 @@
 //! Project chores as a plain Rust binary (`cargo xtask <command>`), no shell scripts.
 //!
-//! The xtask drives the `harness` binary through `cargo run`, so it has no dependency on the
-//! workspace's libraries and stays quick to build.
+//! The xtask drives the `harness` binary through `cargo run --release`, so it has no dependency on
+//! the workspace's libraries and stays quick to build; everything it does, a user can do with the
+//! harness directly.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -9,26 +10,34 @@ use std::process::{Command, ExitCode};
 use anyhow::{Context, bail};
 
 const HELP: &str = "\
-cargo xtask <command>
+cargo xtask <command> [options]
 
 Commands:
-  bench-trials   Regenerate the paper's table and figures into results/.
-                 (For now: validates every scenario in scenarios/; running trials
-                 arrives with the harness.)
-  help           Print this help.
+  bench-trials [--trials N] [--out DIR]
+        Regenerate the paper's experiment (scenarios/paper.toml): its 10 trials, as in the
+        paper's Table III, into DIR/table3/ (with paths), and a statistical run of N trials
+        (default 1000) into DIR/. DIR defaults to results/paper.
+  help  Print this help.
 ";
 
-fn main() -> anyhow::Result<ExitCode> {
+fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        Some("bench-trials") => bench_trials(),
+    let result = match args.first().map(String::as_str) {
+        Some("bench-trials") => bench_trials(&args[1..]),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
-            Ok(ExitCode::SUCCESS)
+            return ExitCode::SUCCESS;
         }
         Some(other) => {
             eprint!("unknown command {other:?}\n\n{HELP}");
-            Ok(ExitCode::from(2))
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
         }
     }
 }
@@ -40,34 +49,92 @@ fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
-fn bench_trials() -> anyhow::Result<ExitCode> {
-    let root = workspace_root();
-    let mut scenarios: Vec<PathBuf> = std::fs::read_dir(root.join("scenarios"))
-        .context("reading scenarios/")?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    scenarios.sort();
-    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .current_dir(&root)
-        .args([
-            "run",
-            "--quiet",
-            "--release",
-            "--package",
-            "harness",
-            "--",
-            "validate",
-        ])
-        .args(scenarios.iter().map(|p| p.strip_prefix(&root).unwrap_or(p)))
-        .status()
-        .context("running the harness")?;
-    if !status.success() {
-        bail!("some scenario files are invalid (see above)");
+/// Parses `--name VALUE` pairs; anything else is an error.
+fn options<'a>(args: &'a [String], known: &[&str]) -> anyhow::Result<Vec<(&'a str, &'a str)>> {
+    let mut pairs = Vec::new();
+    let mut rest = args.iter();
+    while let Some(flag) = rest.next() {
+        let name = flag.strip_prefix("--").filter(|n| known.contains(n));
+        let Some(name) = name else {
+            bail!(
+                "unknown option {flag:?}; options: {}",
+                known
+                    .iter()
+                    .map(|k| format!("--{k}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+        };
+        let value = rest.next().with_context(|| format!("{flag} needs a value"))?;
+        pairs.push((name, value.as_str()));
     }
+    Ok(pairs)
+}
+
+/// Runs the harness (release build) with `args` in the workspace root.
+fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .current_dir(root)
+        .args(["run", "--quiet", "--release", "--package", "harness", "--"])
+        .args(args)
+        .status()
+        .context("cannot run the harness through cargo")?;
+    if !status.success() {
+        bail!("harness {} failed", args.join(" "));
+    }
+    Ok(())
+}
+
+fn bench_trials(args: &[String]) -> anyhow::Result<()> {
+    let mut trials = "1000".to_string();
+    let mut out = "results/paper".to_string();
+    for (name, value) in options(args, &["trials", "out"])? {
+        match name {
+            "trials" => {
+                value
+                    .parse::<u64>()
+                    .ok()
+                    .filter(|&n| n > 0)
+                    .with_context(|| format!("--trials {value}: expected a positive whole number"))?;
+                trials = value.to_string();
+            }
+            _ => out = value.to_string(),
+        }
+    }
+    let root = workspace_root();
+    let experiment = "scenarios/paper.toml";
+    let table3 = format!("{out}/table3");
+    println!("Paper's Table III: 10 trials -> {table3}/");
+    harness(
+        &root,
+        &[
+            "run",
+            "--experiment",
+            experiment,
+            "--out",
+            &table3,
+            "--paths",
+            "--force",
+        ],
+    )?;
+    println!("Statistical run: {trials} trials -> {out}/");
+    harness(
+        &root,
+        &[
+            "run",
+            "--experiment",
+            experiment,
+            "--trials",
+            &trials,
+            "--out",
+            &out,
+            "--force",
+        ],
+    )?;
     println!(
-        "\nRunning trials is not built yet: the harness's `run` command arrives with the harness issue.\n\
-         Until then `bench-trials` only validates the scenarios; results/ is not regenerated."
+        "\nResults:\n  {table3}/trials.csv, {table3}/paths.csv  (the paper's 10 trials)\n  {out}/trials.csv  ({trials} trials)"
     );
-    Ok(ExitCode::SUCCESS)
+    println!("Each directory's meta.json records the command, seed, parameters and commit.");
+    Ok(())
 }

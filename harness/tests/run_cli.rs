@@ -1,0 +1,327 @@
+//! `harness run`, `merge` and `replay` end to end, through the real binary: outputs independent
+//! of the thread count, of interruption and resumption, and of sharding; replay reproduces a row.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn harness() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_harness"))
+}
+
+fn scenarios() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios")
+}
+
+/// A fresh, empty directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("harness-test-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn check(out: Output) -> Output {
+    assert!(
+        out.status.success(),
+        "exit {:?}\nstdout: {}\nstderr: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// An experiment over two scenarios and four planners, written into `dir`.
+fn small_experiment(dir: &Path, trials: u64) -> PathBuf {
+    let s = scenarios();
+    let text = format!(
+        r#"name = "small"
+seed = 99
+trials = {trials}
+scenarios = ["{}", "{}"]
+
+[[planners]]
+id = "dccppa-code"
+
+[[planners]]
+id = "rrt"
+
+[[planners]]
+id = "prm-code"
+
+[[planners]]
+id = "rrt"
+label = "rrt-long-steps"
+step = 2.0
+"#,
+        s.join("paper-code.toml").display(),
+        s.join("paper-figure.toml").display()
+    );
+    let file = dir.join("small.toml");
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+/// A CSV file's text with the timing columns removed.
+fn without_timing(file: &Path) -> String {
+    let mut reader = csv::Reader::from_path(file).unwrap();
+    let headers = reader.headers().unwrap().clone();
+    let keep: Vec<usize> = (0..headers.len())
+        .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
+        .collect();
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(keep.iter().map(|&i| &headers[i])).unwrap();
+    for row in reader.records() {
+        let row = row.unwrap();
+        writer.write_record(keep.iter().map(|&i| &row[i])).unwrap();
+    }
+    String::from_utf8(writer.into_inner().unwrap()).unwrap()
+}
+
+fn run_into(experiment: &Path, out: &Path, extra: &[&str]) -> Output {
+    check(
+        harness()
+            .arg("run")
+            .arg("--experiment")
+            .arg(experiment)
+            .arg("--out")
+            .arg(out)
+            .args(["--paths", "--quiet"])
+            .args(extra)
+            .output()
+            .unwrap(),
+    )
+}
+
+fn assert_same_results(a: &Path, b: &Path) {
+    assert_eq!(
+        without_timing(&a.join("trials.csv")),
+        without_timing(&b.join("trials.csv"))
+    );
+    assert_eq!(
+        std::fs::read(a.join("paths.csv")).unwrap(),
+        std::fs::read(b.join("paths.csv")).unwrap(),
+        "paths.csv differs"
+    );
+}
+
+#[test]
+fn one_and_two_threads_write_identical_files() {
+    let dir = scratch("threads");
+    let experiment = small_experiment(&dir, 12);
+    run_into(&experiment, &dir.join("one"), &["--threads", "1"]);
+    run_into(&experiment, &dir.join("two"), &["--threads", "2"]);
+    assert_same_results(&dir.join("one"), &dir.join("two"));
+    let rows = without_timing(&dir.join("one/trials.csv"));
+    assert_eq!(rows.lines().count(), 1 + 2 * 4 * 12);
+    // Sorted by scenario, planner, trial in the experiment's order.
+    let second = rows.lines().nth(1).unwrap();
+    assert!(second.starts_with("paper-code,dccppa-code,0,"), "{second}");
+    let last = rows.lines().last().unwrap();
+    assert!(last.starts_with("paper-figure,rrt-long-steps,11,"), "{last}");
+    assert!(
+        !dir.join("one/journal.jsonl").exists(),
+        "the journal is removed once the run is complete"
+    );
+}
+
+#[test]
+fn a_killed_run_resumed_matches_an_uninterrupted_one() {
+    let dir = scratch("resume");
+    let s = scenarios().join("paper-code.toml");
+    let args = |out: &Path| {
+        let mut c = harness();
+        c.args([
+            "run",
+            "--planner",
+            "rrt-code,dccppa-code",
+            "--trials",
+            "1500",
+            "--seed",
+            "5",
+            "--paths",
+            "--quiet",
+        ])
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(out);
+        c
+    };
+    let whole = dir.join("whole");
+    check(args(&whole).output().unwrap());
+
+    let cut = dir.join("cut");
+    let mut child = args(&cut)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let journal = cut.join("journal.jsonl");
+    let started = Instant::now();
+    loop {
+        let lines = std::fs::read_to_string(&journal)
+            .map(|t| t.lines().count())
+            .unwrap_or(0);
+        if lines >= 100 {
+            break;
+        }
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run finished before it could be interrupted"
+        );
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the run made no progress"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap(); // SIGKILL: no chance to clean up
+    child.wait().unwrap();
+    assert!(
+        !cut.join("trials.csv").exists(),
+        "an interrupted run writes no table"
+    );
+
+    // Without --resume the interrupted directory is refused, not silently restarted.
+    let refused = args(&cut).output().unwrap();
+    assert_eq!(refused.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--resume"));
+
+    let resumed = check(args(&cut).arg("--resume").output().unwrap());
+    assert!(resumed.status.success());
+    assert_same_results(&whole, &cut);
+    assert!(!journal.exists());
+}
+
+#[test]
+fn merged_shards_match_the_whole_run_and_gaps_are_named() {
+    let dir = scratch("shards");
+    let experiment = small_experiment(&dir, 7);
+    run_into(&experiment, &dir.join("whole"), &[]);
+    for k in 1..=3 {
+        run_into(
+            &experiment,
+            &dir.join(format!("shard{k}")),
+            &["--shard", &format!("{k}/3")],
+        );
+    }
+    let merged = dir.join("merged");
+    check(
+        harness()
+            .arg("merge")
+            .args((1..=3).map(|k| dir.join(format!("shard{k}"))))
+            .arg("--out")
+            .arg(&merged)
+            .output()
+            .unwrap(),
+    );
+    assert_same_results(&dir.join("whole"), &merged);
+
+    let gap = harness()
+        .arg("merge")
+        .arg(dir.join("shard1"))
+        .arg(dir.join("shard3"))
+        .arg("--out")
+        .arg(dir.join("gap"))
+        .output()
+        .unwrap();
+    assert_eq!(gap.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&gap.stderr);
+    assert!(stderr.contains("missing shard 2/3 (trials 1, 4)"), "{stderr}");
+
+    let doubled = harness()
+        .arg("merge")
+        .arg(dir.join("shard1"))
+        .arg(dir.join("shard1"))
+        .arg(dir.join("shard2"))
+        .arg("--out")
+        .arg(dir.join("doubled"))
+        .output()
+        .unwrap();
+    assert_eq!(doubled.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&doubled.stderr).contains("shard 1/3 is given twice"));
+}
+
+#[test]
+fn replay_reproduces_a_row_and_its_path() {
+    let dir = scratch("replay");
+    let experiment = small_experiment(&dir, 4);
+    let out = dir.join("run");
+    run_into(&experiment, &out, &[]);
+    let mut reader = csv::Reader::from_path(out.join("trials.csv")).unwrap();
+    let headers = reader.headers().unwrap().clone();
+    let row = reader
+        .records()
+        .map(|r| r.unwrap())
+        .find(|r| &r[0] == "paper-figure" && &r[1] == "rrt-long-steps" && &r[2] == "3")
+        .unwrap();
+    let replay = check(
+        harness()
+            .arg("replay")
+            .arg("--scenario")
+            .arg(scenarios().join("paper-figure.toml"))
+            .args([
+                "--planner",
+                "rrt",
+                "--param",
+                "step=2.0",
+                "--trial",
+                "3",
+                "--seed",
+                &row[3],
+            ])
+            .output()
+            .unwrap(),
+    );
+    let text = String::from_utf8(replay.stdout).unwrap();
+    let (row_part, path_part) = text.split_once("\n\n").unwrap();
+    let mut replayed = csv::Reader::from_reader(row_part.as_bytes());
+    let again = replayed.records().next().unwrap().unwrap();
+    for (i, name) in headers.iter().enumerate() {
+        if !["planner", "cpu_us", "wall_us"].contains(&name) {
+            assert_eq!(&row[i], &again[i], "column {name}");
+        }
+    }
+    // The path equals this trial's rows of paths.csv (planner column aside).
+    let paths = std::fs::read_to_string(out.join("paths.csv")).unwrap();
+    let expected: Vec<String> = paths
+        .lines()
+        .filter(|l| l.starts_with("paper-figure,rrt-long-steps,3,"))
+        .map(|l| l.replacen("rrt-long-steps", "rrt", 1))
+        .collect();
+    let got: Vec<&str> = path_part.lines().skip(1).collect();
+    assert!(!expected.is_empty());
+    assert_eq!(got, expected);
+}
+
+#[test]
+fn a_different_experiment_is_refused_without_force() {
+    let dir = scratch("force");
+    let experiment = small_experiment(&dir, 2);
+    let out = dir.join("run");
+    run_into(&experiment, &out, &[]);
+    let other = small_experiment(&dir, 3);
+    let refused = harness()
+        .arg("run")
+        .arg("--experiment")
+        .arg(&other)
+        .arg("--out")
+        .arg(&out)
+        .arg("--quiet")
+        .output()
+        .unwrap();
+    assert_eq!(refused.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("different experiment"));
+    assert_eq!(
+        without_timing(&out.join("trials.csv")).lines().count(),
+        1 + 2 * 4 * 2,
+        "old results intact"
+    );
+    run_into(&other, &out, &["--force"]);
+    assert_eq!(
+        without_timing(&out.join("trials.csv")).lines().count(),
+        1 + 2 * 4 * 3
+    );
+}
