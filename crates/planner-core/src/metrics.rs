@@ -49,28 +49,73 @@ impl PathMetrics {
     /// Metrics of the path through `points` among `obstacles`, with weight `beta` in J.
     /// `None` for an empty path.
     pub fn compute(points: &[DVec2], obstacles: &[Obstacle], beta: f64) -> Option<Self> {
-        if points.is_empty() {
-            return None;
+        points.first()?;
+        let (mut kappa_sum, mut paper_kappa_max) = (0.0, 0.0f64);
+        for &p in points {
+            let k = paper_kappa(p, obstacles);
+            kappa_sum += k;
+            paper_kappa_max = paper_kappa_max.max(k);
         }
-        let distinct = without_repeats(points);
-        let kappas = points.iter().map(|&p| paper_kappa(p, obstacles));
-        let (kappa_sum, paper_kappa_max) = kappas.fold((0.0, 0.0f64), |(sum, max), k| (sum + k, max.max(k)));
-        let length = path_length(points);
+        let shape = Shape::of(points);
         Some(Self {
             nodes: points.len(),
-            length,
+            length: shape.length,
             min_clearance: min_clearance(points, obstacles),
-            max_turn_deg: distinct
-                .windows(3)
-                .map(|w| turn_angle_deg(w[0], w[1], w[2]))
-                .fold(0.0, f64::max),
-            max_curvature: distinct
-                .windows(3)
-                .filter_map(|w| menger_curvature(w[0], w[1], w[2]))
-                .fold(0.0, f64::max),
+            max_turn_deg: shape.max_turn_deg,
+            max_curvature: shape.max_curvature,
             paper_kappa_max,
-            objective_j: length + beta * kappa_sum,
+            objective_j: shape.length + beta * kappa_sum,
         })
+    }
+}
+
+/// Length, largest turn and largest Menger curvature, in one pass over the distinct points that
+/// computes each segment's length once.
+struct Shape {
+    length: f64,
+    max_turn_deg: f64,
+    max_curvature: f64,
+}
+
+impl Shape {
+    fn of(points: &[DVec2]) -> Self {
+        let mut shape = Self {
+            length: 0.0,
+            max_turn_deg: 0.0,
+            max_curvature: 0.0,
+        };
+        // The sharpest turn has the smallest cosine; its angle is taken with atan2 at the end,
+        // which is accurate near 0° and 180° where acos is not.
+        let mut sharpest: Option<(f64, DVec2, DVec2)> = None;
+        let mut last = points[0];
+        let mut incoming: Option<(DVec2, f64)> = None;
+        for &p in &points[1..] {
+            if p == last {
+                continue;
+            }
+            let v = p - last;
+            let lv = v.length();
+            shape.length += lv;
+            if let Some((u, lu)) = incoming {
+                let cos = u.dot(v) / (lu * lv);
+                if sharpest.is_none_or(|(c, ..)| cos < c) {
+                    sharpest = Some((cos, u, v));
+                }
+                // Menger curvature of (a, b, c) with b − a = u, c − b = v: 2|u × v| / (|u||v||u + v|).
+                let chord = (u + v).length();
+                if chord > 0.0 {
+                    shape.max_curvature = shape
+                        .max_curvature
+                        .max(2.0 * u.perp_dot(v).abs() / (lu * lv * chord));
+                }
+            }
+            incoming = Some((v, lv));
+            last = p;
+        }
+        if let Some((_, u, v)) = sharpest {
+            shape.max_turn_deg = u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees();
+        }
+        shape
     }
 }
 
@@ -86,18 +131,20 @@ pub fn paper_kappa(p: DVec2, obstacles: &[Obstacle]) -> f64 {
         .sum()
 }
 
-/// Total Euclidean length of the polyline.
+/// Total Euclidean length of the polyline (the definition [`PathMetrics::compute`] follows).
 pub fn path_length(points: &[DVec2]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).length()).sum()
 }
 
-/// Heading change at `b` between `a → b` and `b → c`, in degrees in `[0, 180]`.
+/// Heading change at `b` between `a → b` and `b → c`, in degrees in `[0, 180]` (the definition
+/// [`PathMetrics::compute`] follows).
 pub fn turn_angle_deg(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     let (u, v) = (b - a, c - b);
     u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees()
 }
 
-/// Menger curvature of three points, `None` when two of them coincide.
+/// Menger curvature of three points, `None` when two of them coincide (the definition
+/// [`PathMetrics::compute`] follows).
 pub fn menger_curvature(a: DVec2, b: DVec2, c: DVec2) -> Option<f64> {
     let product = (b - a).length() * (c - b).length() * (a - c).length();
     (product > 0.0).then(|| 2.0 * (b - a).perp_dot(c - a).abs() / product)
@@ -117,16 +164,6 @@ fn min_clearance(points: &[DVec2], obstacles: &[Obstacle]) -> f64 {
             .map(|w| nearest(w[0], w[1]))
             .fold(f64::INFINITY, f64::min),
     }
-}
-
-fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
-    let mut out: Vec<DVec2> = Vec::with_capacity(points.len());
-    for &p in points {
-        if out.last() != Some(&p) {
-            out.push(p);
-        }
-    }
-    out
 }
 
 #[cfg(test)]
@@ -197,6 +234,49 @@ mod tests {
         let obstacles = [Obstacle::rect(v(2.0, 0.0), v(3.0, 1.0))];
         let m = PathMetrics::compute(&[v(0.0, 0.0)], &obstacles, 1.0).unwrap();
         assert_eq!((m.nodes, m.length, m.min_clearance), (1, 0.0, 2.0));
+    }
+
+    /// The one-pass computation agrees with the definitions applied triple by triple.
+    #[test]
+    fn one_pass_shape_matches_the_definitions() {
+        use crate::sampling::uniform;
+        let mut rng = crate::seed::trial_rng(17);
+        for _ in 0..500 {
+            let n = 1 + uniform(&mut rng, 0.0, 12.0) as usize;
+            let mut points: Vec<DVec2> = (0..n)
+                .map(|_| {
+                    v(
+                        uniform(&mut rng, -5.0, 5.0).round(),
+                        uniform(&mut rng, -5.0, 5.0).round(),
+                    )
+                })
+                .collect();
+            if n > 2 {
+                points[1] = points[0]; // a repeat, and often collinear or reversing triples
+            }
+            let m = PathMetrics::compute(&points, &[], 1.0).unwrap();
+            let mut distinct = points.clone();
+            distinct.dedup();
+            let turn = distinct
+                .windows(3)
+                .map(|w| turn_angle_deg(w[0], w[1], w[2]))
+                .fold(0.0, f64::max);
+            let curvature = distinct
+                .windows(3)
+                .filter_map(|w| menger_curvature(w[0], w[1], w[2]))
+                .fold(0.0, f64::max);
+            assert!(close(m.length, path_length(&points)), "{points:?}");
+            assert!(
+                (m.max_turn_deg - turn).abs() < 1e-9,
+                "{points:?}: {} vs {turn}",
+                m.max_turn_deg
+            );
+            assert!(
+                close(m.max_curvature, curvature),
+                "{points:?}: {} vs {curvature}",
+                m.max_curvature
+            );
+        }
     }
 
     #[test]

@@ -9,8 +9,6 @@
 
 use std::fmt;
 
-use glam::DVec2;
-
 use crate::geometry::Pose;
 use crate::scenario::Problem;
 
@@ -72,34 +70,37 @@ impl fmt::Display for Violation {
 /// Checks that `path` starts at the start, ends within the goal tolerance, stays inside the
 /// bounds and that no segment touches an obstacle. Returns the first violation found.
 pub fn validate_path(problem: &Problem, path: &[Pose]) -> Result<(), Violation> {
-    let points: Vec<DVec2> = path.iter().map(|p| p.position).collect();
-    let (Some(&first), Some(&last)) = (points.first(), points.last()) else {
+    let (Some(first), Some(last)) = (path.first(), path.last()) else {
         return Err(Violation::Empty);
     };
-    if let Some(index) = points.iter().position(|p| !p.is_finite()) {
+    if let Some(index) = path.iter().position(|p| !p.position.is_finite()) {
         return Err(Violation::NotFinite { index });
     }
     let start = problem.start.position;
-    let start_distance = (first - start).length();
+    let start_distance = (first.position - start).length();
     if start_distance > START_SLACK * start.length().max(1.0) {
         return Err(Violation::WrongStart {
             distance: start_distance,
         });
     }
-    let goal_distance = (last - problem.goal.position).length();
+    let goal_distance = (last.position - problem.goal.position).length();
     if goal_distance > problem.goal_tolerance {
         return Err(Violation::GoalMissed {
             distance: goal_distance,
         });
     }
-    if let Some(index) = points.iter().position(|&p| !problem.world.bounds.contains(p)) {
+    if let Some(index) = path
+        .iter()
+        .position(|p| !problem.world.bounds.contains(p.position))
+    {
         return Err(Violation::OutOfBounds { index });
     }
-    let segments: Vec<(DVec2, DVec2)> = match points.as_slice() {
-        [p] => vec![(*p, *p)],
-        _ => points.windows(2).map(|w| (w[0], w[1])).collect(),
-    };
-    for (segment, &(a, b)) in segments.iter().enumerate() {
+    // A one-point path is the degenerate segment from the point to itself.
+    let segments = path
+        .windows(2)
+        .map(|w| (w[0].position, w[1].position))
+        .chain((path.len() == 1).then_some((first.position, first.position)));
+    for (segment, (a, b)) in segments.enumerate() {
         if let Some(obstacle) = problem
             .world
             .obstacles
@@ -118,6 +119,7 @@ mod tests {
     use crate::geometry::Aabb;
     use crate::obstacle::Obstacle;
     use crate::world::World;
+    use glam::DVec2;
 
     fn problem() -> Problem {
         Problem {
