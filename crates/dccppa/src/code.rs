@@ -17,12 +17,12 @@
 use planner_core::metrics::paper_kappa;
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
-    Problem, Status,
+    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{local_step, path_graph};
+use crate::{local_step, walk_outcome};
 
 /// Parameters of `dccppa-code`; the defaults are the original script's constants.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -97,15 +97,6 @@ impl Planner for DccppaCode {
             path.push(current);
         };
 
-        counters.vertices = path.len() as u64;
-        counters.edges = path.len() as u64 - 1;
-        let graph = options.record_graph.then(|| path_graph(&path, &jumps));
-        Outcome {
-            status: failure.map_or(Status::Solved, Status::Failed),
-            reported_nodes: path.len() as u64,
-            path: path.into_iter().map(Pose::point).collect(),
-            counters,
-            graph,
-        }
+        walk_outcome(path, &jumps, failure, counters, options)
     }
 }

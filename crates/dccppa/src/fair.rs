@@ -35,11 +35,11 @@ use planner_core::metrics::paper_kappa;
 use planner_core::sampling::uniform;
 use planner_core::{
     ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Pose, Problem, Status,
+    Problem,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{local_step, path_graph};
+use crate::{local_step, walk_outcome};
 
 /// Parameters of `dccppa`; threshold, step and attempts default to the original code's values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -166,16 +166,7 @@ impl Planner for Dccppa {
             }
         };
 
-        counters.vertices = path.len() as u64;
-        counters.edges = path.len() as u64 - 1;
-        let graph = options.record_graph.then(|| path_graph(&path, &jumps));
-        Outcome {
-            status: failure.map_or(Status::Solved, Status::Failed),
-            reported_nodes: path.len() as u64,
-            path: path.into_iter().map(Pose::point).collect(),
-            counters,
-            graph,
-        }
+        walk_outcome(path, &jumps, failure, counters, options)
     }
 }
 

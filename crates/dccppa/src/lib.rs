@@ -15,7 +15,7 @@ mod fair;
 pub use code::DccppaCode;
 pub use fair::Dccppa;
 
-use planner_core::{DVec2, Edge, EdgeKind, Graph};
+use planner_core::{Counters, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, PlanOptions, Pose, Status};
 
 /// One local step: from `p` toward `goal` by `min(step, |goal − p|)`, landing exactly on the goal
 /// when it is within one step. Returns `p` itself when `p == goal`.
@@ -25,8 +25,28 @@ pub fn local_step(p: DVec2, goal: DVec2, step: f64) -> DVec2 {
     if d <= step { goal } else { p + to_goal * (step / d) }
 }
 
-/// The path as a graph whose edges say whether each is a local step or a jump
-/// (`jumps[i]` describes the edge from point `i` to point `i + 1`).
+/// The outcome of a walk from the start: `path` with `jumps[i]` telling whether the move from
+/// point `i` to point `i + 1` was a jump; solved unless `failure` says otherwise. Both variants
+/// report the path's points, start included.
+fn walk_outcome(
+    path: Vec<DVec2>,
+    jumps: &[bool],
+    failure: Option<Failure>,
+    mut counters: Counters,
+    options: &PlanOptions,
+) -> Outcome {
+    counters.vertices = path.len() as u64;
+    counters.edges = path.len() as u64 - 1;
+    Outcome {
+        status: failure.map_or(Status::Solved, Status::Failed),
+        reported_nodes: path.len() as u64,
+        graph: options.record_graph.then(|| path_graph(&path, jumps)),
+        path: path.into_iter().map(Pose::point).collect(),
+        counters,
+    }
+}
+
+/// The path as a graph whose edges say whether each is a local step or a jump.
 fn path_graph(path: &[DVec2], jumps: &[bool]) -> Graph {
     Graph {
         vertices: path.to_vec(),
