@@ -14,5 +14,6 @@ pub mod merge;
 pub mod record;
 pub mod registry;
 pub mod run;
+pub mod stats;
 pub mod trial;
 pub mod validate;
