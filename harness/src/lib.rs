@@ -7,13 +7,18 @@
 //! - [`record`]: the `trials.csv` and `paths.csv` rows.
 //! - [`run`]: parallel, resumable, shardable experiment runs.
 //! - [`merge`]: shard directories into one result.
+//! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
+//!   Markdown report of a results directory.
 //! - [`validate`]: the `harness validate` command over scenario and experiment files.
 
+pub mod charts;
 pub mod experiment;
 pub mod merge;
 pub mod record;
 pub mod registry;
+pub mod report;
 pub mod run;
 pub mod stats;
+pub mod summary;
 pub mod trial;
 pub mod validate;

@@ -49,6 +49,11 @@ enum Command {
         #[arg(long, default_value_t = DEFAULT_BETA)]
         beta: f64,
     },
+    /// Statistics, charts and a Markdown report from DIR/trials.csv.
+    Report {
+        /// Results directory.
+        dir: PathBuf,
+    },
     /// Merge shard directories into one result, as if the experiment had run whole.
     Merge {
         /// Shard directories.
@@ -182,6 +187,18 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             write_csv(std::slice::from_ref(&result.record), &TRIAL_HEADER, &mut out)?;
             writeln!(out)?;
             write_csv(&result.path, &PATH_HEADER, &mut out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Report { dir } => {
+            let output = harness::report::report(&dir)?;
+            for warning in &output.warnings {
+                eprintln!("warning: {warning}");
+            }
+            eprintln!(
+                "report: {} files -> {}",
+                output.files.len(),
+                dir.join("README.md").display()
+            );
             Ok(ExitCode::SUCCESS)
         }
         Command::Merge { dirs, out: target } => {

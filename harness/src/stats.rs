@@ -114,7 +114,11 @@ pub struct MannWhitney {
 /// The two-sided Mann-Whitney U test and A12 of `a` against `b` (both non-empty).
 pub fn mann_whitney(a: &[f64], b: &[f64]) -> MannWhitney {
     let (n1, n2) = (a.len(), b.len());
-    let mut all: Vec<(f64, usize)> = a.iter().map(|&v| (v, 0)).chain(b.iter().map(|&v| (v, 1))).collect();
+    let mut all: Vec<(f64, usize)> = a
+        .iter()
+        .map(|&v| (v, 0))
+        .chain(b.iter().map(|&v| (v, 1)))
+        .collect();
     all.sort_by(|x, y| x.0.total_cmp(&y.0));
     // Mid-ranks, and the tie term Σ (t³ − t).
     let n = all.len();
@@ -149,7 +153,12 @@ pub fn mann_whitney(a: &[f64], b: &[f64]) -> MannWhitney {
         };
         (p, PMethod::Normal)
     };
-    MannWhitney { u, p_value, method, a12 }
+    MannWhitney {
+        u,
+        p_value,
+        method,
+        a12,
+    }
 }
 
 /// Two-sided exact p-value of U = `u` for samples of `n1` and `n2` without ties:
@@ -165,7 +174,11 @@ fn exact_p(u: usize, n1: usize, n2: usize) -> f64 {
         for j in 1..=n2 {
             let mut row = vec![0.0; i * j + 1];
             for (k, slot) in row.iter_mut().enumerate() {
-                let from_first = if k >= j { previous[j].get(k - j).copied().unwrap_or(0.0) } else { 0.0 };
+                let from_first = if k >= j {
+                    previous[j].get(k - j).copied().unwrap_or(0.0)
+                } else {
+                    0.0
+                };
                 let from_second = current[j - 1].get(k).copied().unwrap_or(0.0);
                 *slot = from_first + from_second;
             }
@@ -233,14 +246,19 @@ mod tests {
     /// The paper's Table III, DCCPPA and RRT columns.
     const DCCPPA: [f64; 10] = [47.0, 28.0, 23.0, 78.0, 50.0, 74.0, 33.0, 60.0, 44.0, 43.0];
     const RRT: [f64; 10] = [37.0, 53.0, 37.0, 44.0, 88.0, 40.0, 50.0, 55.0, 49.0, 78.0];
-    const PRM: [f64; 10] = [204.0, 321.0, 318.0, 184.0, 264.0, 261.0, 417.0, 287.0, 293.0, 294.0];
+    const PRM: [f64; 10] = [
+        204.0, 321.0, 318.0, 184.0, 264.0, 261.0, 417.0, 287.0, 293.0, 294.0,
+    ];
 
     #[test]
     fn quantiles_match_numpy() {
         // numpy.percentile(DCCPPA, [25, 50, 75]) = [35.5, 45.5, 57.5] (numpy 2, linear method).
         let mut v = DCCPPA.to_vec();
         v.sort_by(f64::total_cmp);
-        assert_eq!((quantile(&v, 0.25), quantile(&v, 0.5), quantile(&v, 0.75)), (35.5, 45.5, 57.5));
+        assert_eq!(
+            (quantile(&v, 0.25), quantile(&v, 0.5), quantile(&v, 0.75)),
+            (35.5, 45.5, 57.5)
+        );
         assert_eq!(quantile(&[3.0], 0.25), 3.0);
         assert!(quantile(&[], 0.5).is_nan());
         let (mean, sd) = mean_sd(&DCCPPA);
@@ -258,7 +276,9 @@ mod tests {
         assert!(close(m.a12, 0.1, 1e-15));
 
         let a = [0.5, 1.7, 2.3, 2.9, 3.3, 4.8, 5.2, 6.6, 7.1, 8.0, 9.4, 10.2];
-        let b = [1.2, 2.0, 3.9, 4.4, 5.9, 6.1, 7.7, 8.8, 9.9, 11.5, 12.3, 13.0, 13.6];
+        let b = [
+            1.2, 2.0, 3.9, 4.4, 5.9, 6.1, 7.7, 8.8, 9.9, 11.5, 12.3, 13.0, 13.6,
+        ];
         let m = mann_whitney(&a, &b);
         assert_eq!((m.u, m.method), (51.0, PMethod::Exact));
         assert!(close(m.p_value, 0.1518723919773859, 1e-12), "{}", m.p_value);
@@ -293,10 +313,10 @@ mod tests {
         // SciPy 1.17.1, scipy.special.erfc: 0.15729920705028516, 2.2090496998585445e-05,
         // 2.1519736712498913e-17, 1.8427007929497148.
         assert_eq!(erfc(0.0), 1.0);
-        assert!(close(erfc(1.0), 0.157_299_207_050_285_13, 1e-14));
+        assert!(close(erfc(1.0), 0.157_299_207_050_285_16, 1e-14));
         assert!(close(erfc(3.0), 2.209_049_699_858_544e-5, 1e-13));
         assert!(close(erfc(6.0), 2.151_973_671_249_891_3e-17, 1e-13));
-        assert!(close(erfc(-1.0), 1.842_700_792_949_714_9, 1e-15));
+        assert!(close(erfc(-1.0), 1.842_700_792_949_714_8, 1e-15));
         assert!(close(normal_sf(Z_95), 0.025, 1e-12));
     }
 
@@ -318,12 +338,22 @@ mod tests {
         // 2000 values with sd 1: the mean's 95 % interval is about ±1.96/√2000 = ±0.0438 around
         // the sample mean. The bootstrap's own error at 1000 resamples is a few per cent of that.
         let mut rng = trial_rng(1);
-        let values: Vec<f64> = (0..2000).map(|_| planner_core::sampling::uniform(&mut rng, -3f64.sqrt(), 3f64.sqrt())).collect();
+        let values: Vec<f64> = (0..2000)
+            .map(|_| planner_core::sampling::uniform(&mut rng, -3f64.sqrt(), 3f64.sqrt()))
+            .collect();
         let (mean, sd) = mean_sd(&values);
         let (lo, hi) = bootstrap_mean_ci(&values, BOOTSTRAP_RESAMPLES, &mut bootstrap_rng(5, 0, 1, 2));
         let half = Z_95 * sd / (values.len() as f64).sqrt();
-        assert!((lo - (mean - half)).abs() < 0.15 * half, "{lo} vs {}", mean - half);
-        assert!((hi - (mean + half)).abs() < 0.15 * half, "{hi} vs {}", mean + half);
+        assert!(
+            (lo - (mean - half)).abs() < 0.15 * half,
+            "{lo} vs {}",
+            mean - half
+        );
+        assert!(
+            (hi - (mean + half)).abs() < 0.15 * half,
+            "{hi} vs {}",
+            mean + half
+        );
         assert_eq!(
             bootstrap_mean_ci(&values, BOOTSTRAP_RESAMPLES, &mut bootstrap_rng(5, 0, 1, 2)),
             (lo, hi)

@@ -16,7 +16,8 @@ Commands:
   bench-trials [--trials N] [--out DIR]
         Regenerate the paper's experiment (scenarios/paper.toml): its 10 trials, as in the
         paper's Table III, into DIR/table3/ (with paths), and a statistical run of N trials
-        (default 1000) into DIR/. DIR defaults to results/paper.
+        (default 1000) into DIR/, each with its report (README.md, summary.csv,
+        comparisons.csv, SVG charts). DIR defaults to results/paper.
   help  Print this help.
 ";
 

@@ -1,0 +1,730 @@
+//! `harness report DIR`: statistics, charts and a Markdown report from a results directory.
+//!
+//! Design choices: everything is derived from `DIR/trials.csv` and `DIR/meta.json`; where a chart
+//! needs more than a row (a path, DCCPPA's jumps), trial 0 is replayed from its recorded seed and
+//! parameters, which reproduces it exactly. Every number in the report's prose and tables is
+//! computed here, never typed in; the only typed numbers are the paper's own Table III, quoted as
+//! data. Timing, which differs between machines and runs, is kept to its own section and charts,
+//! so the rest of the report is reproduced byte for byte.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use planner_core::seed::{trial_rng, trial_seed};
+use planner_core::{PlanOptions, Scenario};
+
+use crate::charts;
+use crate::experiment::{PlannerEntry, ScenarioEntry};
+use crate::record::{TrialRecord, write_csv};
+use crate::registry;
+use crate::run::{Meta, load_results, write_atomically};
+use crate::stats::{mann_whitney, quantile};
+use crate::summary::{
+    COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, metric, summarize, values,
+};
+
+/// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
+pub const PAPER_TABLE3: [[f64; 3]; 10] = [
+    [47.0, 204.0, 37.0],
+    [28.0, 321.0, 53.0],
+    [23.0, 318.0, 37.0],
+    [78.0, 184.0, 44.0],
+    [50.0, 264.0, 88.0],
+    [74.0, 261.0, 40.0],
+    [33.0, 417.0, 50.0],
+    [60.0, 287.0, 55.0],
+    [44.0, 293.0, 49.0],
+    [43.0, 294.0, 78.0],
+];
+
+/// Metrics that get a box plot, with their titles and axis descriptions.
+const BOXES: [(&str, &str, &str); 4] = [
+    (
+        "reported_nodes",
+        "Reported count",
+        "reported count (each planner's own definition)",
+    ),
+    (
+        "path_length",
+        "Path length (solved trials)",
+        "path length (world units)",
+    ),
+    ("path_nodes", "Path nodes (solved trials)", "path nodes (count)"),
+    ("cpu_us", "CPU time of plan", "CPU time (µs)"),
+];
+
+/// What a report wrote.
+#[derive(Debug)]
+pub struct ReportOutput {
+    /// Files written, relative to the results directory.
+    pub files: Vec<String>,
+    /// Things that could not be drawn, and why.
+    pub warnings: Vec<String>,
+}
+
+struct Inputs<'a> {
+    dir: &'a Path,
+    meta: &'a Meta,
+    records: &'a [TrialRecord],
+    scenarios: Vec<String>,
+    planners: Vec<String>,
+    summary: Vec<SummaryRow>,
+    comparisons: Vec<ComparisonRow>,
+}
+
+/// Builds `summary.csv`, `comparisons.csv`, the charts and `README.md` in `dir`.
+pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
+    let (meta, records, _) = load_results(dir)?;
+    let scenarios: Vec<String> = meta.identity.scenarios.iter().map(|s| s.name.clone()).collect();
+    let planners: Vec<String> = meta.identity.planners.iter().map(|p| p.label.clone()).collect();
+    let summary = summarize(&records, &scenarios, &planners, meta.identity.seed);
+    let comparisons = compare(&records, &scenarios, &planners);
+    let mut files = vec!["summary.csv".to_string(), "comparisons.csv".to_string()];
+    write_atomically(dir, "summary.csv", |w| {
+        Ok(write_csv(&summary, &SUMMARY_HEADER, w)?)
+    })?;
+    write_atomically(dir, "comparisons.csv", |w| {
+        Ok(write_csv(&comparisons, &COMPARISON_HEADER, w)?)
+    })?;
+
+    let cx = Inputs {
+        dir,
+        meta: &meta,
+        records: &records,
+        scenarios,
+        planners,
+        summary,
+        comparisons,
+    };
+    let mut warnings = Vec::new();
+    let mut charts_of: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
+    for (si, name) in cx.scenarios.iter().enumerate() {
+        let drawn = draw_scenario_charts(&cx, si, &mut warnings)
+            .with_context(|| format!("drawing the charts of scenario {name}"))?;
+        files.extend(drawn.iter().map(|(f, _)| f.clone()));
+        charts_of.insert(name.clone(), drawn);
+    }
+    let text = markdown(&cx, &charts_of, &warnings);
+    write_atomically(dir, "README.md", |w| {
+        use std::io::Write;
+        Ok(w.write_all(text.as_bytes())?)
+    })?;
+    files.push("README.md".to_string());
+    Ok(ReportOutput { files, warnings })
+}
+
+/// The scenario of the run, if its file is still where the run read it and unchanged.
+fn scenario_of(cx: &Inputs<'_>, si: usize) -> Result<Scenario, String> {
+    let path: &PathBuf = cx
+        .meta
+        .scenario_files
+        .get(si)
+        .ok_or("meta.json lists no file for it")?;
+    let entry = ScenarioEntry::load(path).map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+    if entry.digest != cx.meta.identity.scenarios[si].digest {
+        return Err(format!("{} has changed since the run", path.display()));
+    }
+    Ok(entry.scenario)
+}
+
+/// Replays trial 0 of a planner with its recorded parameters.
+fn replay_first(
+    cx: &Inputs<'_>,
+    entry: &PlannerEntry,
+    scenario: &Scenario,
+) -> anyhow::Result<planner_core::Outcome> {
+    let spec = registry::find(&entry.id).with_context(|| format!("unknown planner {:?}", entry.id))?;
+    let built = spec
+        .build(&entry.params)
+        .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", entry.label))?;
+    let mut rng = trial_rng(trial_seed(cx.meta.identity.seed, 0));
+    let options = PlanOptions {
+        record_graph: true,
+        ..PlanOptions::default()
+    };
+    Ok(built.planner.plan(&scenario.problem, &mut rng, &options))
+}
+
+/// Draws the charts of scenario `si`; returns (file, caption) pairs.
+fn draw_scenario_charts(
+    cx: &Inputs<'_>,
+    si: usize,
+    warnings: &mut Vec<String>,
+) -> anyhow::Result<Vec<(String, String)>> {
+    let name = &cx.scenarios[si];
+    let mut out = Vec::new();
+    let rows_of = |label: &str| -> Vec<&TrialRecord> {
+        cx.records
+            .iter()
+            .filter(|r| &r.scenario == name && r.planner == label)
+            .collect()
+    };
+
+    match scenario_of(cx, si) {
+        Ok(scenario) => {
+            let file = format!("scenario-{name}.svg");
+            charts::scenario_map(&cx.dir.join(&file), name, &scenario.problem)?;
+            out.push((file, format!("The map of {name}")));
+
+            let mut panels = Vec::new();
+            for entry in cx
+                .meta
+                .identity
+                .planners
+                .iter()
+                .filter(|p| p.id.starts_with("dccppa"))
+            {
+                let outcome = replay_first(cx, entry, &scenario)?;
+                if let Some(graph) = outcome.graph {
+                    panels.push((entry.label.clone(), graph));
+                }
+            }
+            if !panels.is_empty() {
+                let file = format!("dccppa-path-{name}.svg");
+                let refs: Vec<(&str, &planner_core::Graph)> =
+                    panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
+                charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
+                out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
+            }
+
+            let mut paths = Vec::new();
+            for (pi, entry) in cx.meta.identity.planners.iter().enumerate() {
+                let outcome = replay_first(cx, entry, &scenario)?;
+                if !outcome.path.is_empty() {
+                    let valid = planner_core::validate_path(&scenario.problem, &outcome.path).is_ok();
+                    paths.push((
+                        entry.label.clone(),
+                        pi,
+                        outcome.path.iter().map(|p| p.position).collect(),
+                        valid,
+                    ));
+                }
+            }
+            let file = format!("paths-{name}.svg");
+            charts::paths_overlay(&cx.dir.join(&file), name, &scenario.problem, &paths)?;
+            out.push((file, format!("Trial 0 of every planner on {name}")));
+        }
+        Err(why) => warnings.push(format!("no map charts for {name}: {why}")),
+    }
+
+    let shown = cx.meta.identity.trials.min(10) as usize;
+    let bars: Vec<(String, usize, Vec<f64>)> = cx
+        .planners
+        .iter()
+        .enumerate()
+        .map(|(pi, label)| {
+            let rows = rows_of(label);
+            let v = (0..shown as u64)
+                .map(|t| {
+                    rows.iter()
+                        .find(|r| r.trial == t)
+                        .map_or(0.0, |r| r.reported_nodes as f64)
+                })
+                .collect();
+            (label.clone(), pi, v)
+        })
+        .collect();
+    let file = format!("trials-{name}.svg");
+    charts::trial_bars(
+        &cx.dir.join(&file),
+        &format!(
+            "Reported count per trial on {name} (trials 0-{}, log scale)",
+            shown - 1
+        ),
+        "reported count (each planner's own definition)",
+        &bars,
+    )?;
+    out.push((
+        file,
+        format!(
+            "Table III as bars: each planner's reported count, trials 0-{} on {name}",
+            shown - 1
+        ),
+    ));
+
+    for (metric_name, title, axis) in BOXES {
+        let metric = metric(metric_name).expect("box metrics are summarized metrics");
+        let series: Vec<(String, usize, Vec<f64>)> = cx
+            .planners
+            .iter()
+            .enumerate()
+            .map(|(pi, label)| {
+                let mut v: Vec<f64> = values(metric, &rows_of(label))
+                    .into_iter()
+                    .filter(|x| x.is_finite())
+                    .collect();
+                v.sort_by(f64::total_cmp);
+                (label.clone(), pi, v)
+            })
+            .collect();
+        let file = format!("box-{metric_name}-{name}.svg");
+        charts::box_plot(&cx.dir.join(&file), &format!("{title} on {name}"), axis, &series)?;
+        out.push((file, format!("{title} per planner on {name}")));
+    }
+    Ok(out)
+}
+
+/// A number for prose: at most 4 significant digits, no exponent for ordinary magnitudes.
+fn num(x: f64) -> String {
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let a = x.abs();
+    if (x.fract() == 0.0 && a < 1e15) || a >= 1000.0 {
+        format!("{x:.0}")
+    } else if a >= 100.0 {
+        format!("{x:.1}")
+    } else if a >= 1.0 {
+        format!("{x:.2}")
+    } else if a >= 1e-3 {
+        format!("{x:.3}")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+fn p_text(p: f64) -> String {
+    // Below about 1e-16 the normal tail is not computed more precisely than "tiny".
+    if p < 1e-16 {
+        "< 1e-16".to_string()
+    } else if p < 1e-4 {
+        format!("{p:.1e}")
+    } else {
+        format!("{p:.4}")
+    }
+}
+
+fn summary_row<'a>(
+    cx: &'a Inputs<'_>,
+    scenario: &str,
+    planner: &str,
+    metric: &str,
+) -> Option<&'a SummaryRow> {
+    cx.summary
+        .iter()
+        .find(|r| r.scenario == scenario && r.planner == planner && r.metric == metric)
+}
+
+fn mean_ci(row: Option<&SummaryRow>) -> String {
+    match row {
+        Some(SummaryRow {
+            mean: Some(m),
+            ci_low: Some(lo),
+            ci_high: Some(hi),
+            ..
+        }) => format!("{} [{}, {}]", num(*m), num(*lo), num(*hi)),
+        _ => "–".to_string(),
+    }
+}
+
+fn rate(row: Option<&SummaryRow>) -> String {
+    match row {
+        Some(SummaryRow {
+            mean: Some(m),
+            ci_low: Some(lo),
+            ci_high: Some(hi),
+            ..
+        }) => format!("{:.1} % [{:.1}, {:.1}]", m * 100.0, lo * 100.0, hi * 100.0),
+        _ => "–".to_string(),
+    }
+}
+
+/// The verdict on "A needs fewer than B" from a two-sided test at 5 %.
+fn verdict(p: f64, a12: f64) -> &'static str {
+    match (p < 0.05, a12 < 0.5) {
+        (false, _) => "no significant difference",
+        (true, true) if a12 <= 0.29 => "fewer (large effect)",
+        (true, true) => "fewer",
+        (true, false) if a12 >= 0.71 => "more (large effect)",
+        (true, false) => "more",
+    }
+}
+
+fn id_of<'a>(cx: &'a Inputs<'_>, id: &str) -> Option<&'a str> {
+    cx.meta
+        .identity
+        .planners
+        .iter()
+        .find(|p| p.id == id)
+        .map(|p| p.label.as_str())
+}
+
+fn markdown(
+    cx: &Inputs<'_>,
+    charts_of: &BTreeMap<String, Vec<(String, String)>>,
+    warnings: &[String],
+) -> String {
+    let id = &cx.meta.identity;
+    let mut md = String::new();
+    let total = cx.records.len();
+    let _ = writeln!(md, "# Report: experiment `{}`\n", id.name);
+    let _ = writeln!(
+        md,
+        "Generated by `harness report` from `trials.csv`: {total} trials ({} scenarios × {} planners × {} trials), \
+         master seed {}, β = {} in J. Produced by harness {} at commit `{}`. Every number below is computed from \
+         `trials.csv`; the only numbers typed in are the paper's own Table III. Regenerate with `cargo xtask \
+         bench-trials` (for `results/paper/`) or `harness report DIR`; `meta.json` holds the exact command and every \
+         planner parameter.\n",
+        cx.scenarios.len(),
+        cx.planners.len(),
+        id.trials,
+        id.seed,
+        id.beta,
+        cx.meta.harness_version,
+        cx.meta.git_commit.as_deref().unwrap_or("unknown"),
+    );
+
+    let _ = writeln!(
+        md,
+        "Files: `trials.csv` (one row per trial), `summary.csv` (statistics per scenario, planner and metric), \
+         `comparisons.csv` (Mann-Whitney U and A12 for every pair of planners on every metric), `meta.json` (how the \
+         trials were run), and the SVG charts shown below.\n"
+    );
+    table3(cx, &mut md);
+    claim(cx, &mut md);
+    summary_tables(cx, &mut md);
+    definitions(&mut md);
+    differences(&mut md);
+
+    let _ = writeln!(md, "## Charts\n");
+    let _ = writeln!(
+        md,
+        "Each planner keeps its colour in every chart. Box plots: the box spans the quartiles, the bar is the median, \
+         whiskers reach the furthest values within 1.5 IQR of the box (Tukey), dots are values beyond them.\n"
+    );
+    for (scenario, list) in charts_of {
+        let _ = writeln!(md, "### {scenario}\n");
+        for (file, caption) in list.iter().filter(|(f, _)| !f.contains("cpu_us")) {
+            let _ = writeln!(md, "![{caption}]({file})\n");
+        }
+    }
+    if !warnings.is_empty() {
+        let _ = writeln!(md, "Not drawn:\n");
+        for w in warnings {
+            let _ = writeln!(md, "- {w}");
+        }
+        md.push('\n');
+    }
+    timing(cx, charts_of, &mut md);
+    md
+}
+
+fn table3(cx: &Inputs<'_>, md: &mut String) {
+    let code = [
+        id_of(cx, "dccppa-code"),
+        id_of(cx, "prm-code"),
+        id_of(cx, "rrt-code"),
+    ];
+    let shown = cx.meta.identity.trials.min(10);
+    let _ = writeln!(md, "## The paper's Table III and ours\n");
+    let _ = writeln!(
+        md,
+        "The paper counts \"nodes to reach the goal\", but its code prints three different things: DCCPPA the points of \
+         one path, PRM every directed edge of its roadmap (self-loops included), RRT every edge of its tree. The \
+         `-code` planners reproduce that code and report the same counts. Trials 0-{} of this run:\n",
+        shown.saturating_sub(1)
+    );
+    let paper_means: Vec<f64> = (0..3)
+        .map(|k| PAPER_TABLE3.iter().map(|r| r[k]).sum::<f64>() / 10.0)
+        .collect();
+    for scenario in &cx.scenarios {
+        let cols: Vec<(&str, Vec<f64>)> = code
+            .iter()
+            .flatten()
+            .map(|&label| {
+                let v = (0..shown)
+                    .map(|t| {
+                        cx.records
+                            .iter()
+                            .find(|r| &r.scenario == scenario && r.planner == label && r.trial == t)
+                            .map_or(f64::NAN, |r| r.reported_nodes as f64)
+                    })
+                    .collect();
+                (label, v)
+            })
+            .collect();
+        if cols.is_empty() {
+            continue;
+        }
+        let _ = writeln!(md, "**{scenario}**\n");
+        let mut header = "| trial | paper DCCPPA | paper PRM | paper RRT |".to_string();
+        let mut rule = "| ---: | ---: | ---: | ---: |".to_string();
+        for (label, _) in &cols {
+            let _ = write!(header, " {label} |");
+            rule.push_str(" ---: |");
+        }
+        let _ = writeln!(md, "{header}\n{rule}");
+        for t in 0..shown as usize {
+            let paper = PAPER_TABLE3
+                .get(t)
+                .map_or(["–".to_string(), "–".into(), "–".into()], |r| {
+                    r.map(|v| format!("{v}"))
+                });
+            let mut line = format!("| {t} | {} | {} | {} |", paper[0], paper[1], paper[2]);
+            for (_, v) in &cols {
+                let _ = write!(line, " {} |", num(v[t]));
+            }
+            let _ = writeln!(md, "{line}");
+        }
+        let mut line = format!(
+            "| **mean** | **{}** | **{}** | **{}** |",
+            num(paper_means[0]),
+            num(paper_means[1]),
+            num(paper_means[2])
+        );
+        for (_, v) in &cols {
+            let _ = write!(line, " **{}** |", num(v.iter().sum::<f64>() / v.len() as f64));
+        }
+        let _ = writeln!(md, "{line}\n");
+        let mut over_all = String::new();
+        for (label, _) in &cols {
+            let row = summary_row(cx, scenario, label, "reported_nodes");
+            let _ = write!(over_all, "{label} {}, ", mean_ci(row));
+        }
+        let _ = writeln!(
+            md,
+            "Over all {} trials the means [95 % bootstrap interval] are: {}.\n",
+            cx.meta.identity.trials,
+            over_all.trim_end_matches(", ")
+        );
+    }
+
+    let fair: Vec<&str> = cx.planners.iter().map(String::as_str).collect();
+    let _ = writeln!(
+        md,
+        "With one definition for every planner, the nodes of the returned path (`path_nodes`, solved trials), trials \
+         0-{}:\n",
+        shown.saturating_sub(1)
+    );
+    for scenario in &cx.scenarios {
+        let _ = writeln!(md, "**{scenario}**\n");
+        let mut header = "| trial |".to_string();
+        let mut rule = "| ---: |".to_string();
+        for label in &fair {
+            let _ = write!(header, " {label} |");
+            rule.push_str(" ---: |");
+        }
+        let _ = writeln!(md, "{header}\n{rule}");
+        for t in 0..shown {
+            let mut line = format!("| {t} |");
+            for label in &fair {
+                let cell = cx
+                    .records
+                    .iter()
+                    .find(|r| &r.scenario == scenario && r.planner == *label && r.trial == t)
+                    .map_or("–".to_string(), |r| {
+                        let mark = if r.valid { "" } else { "×" };
+                        if r.status == "solved" {
+                            format!("{}{mark}", r.path_nodes)
+                        } else {
+                            "failed".to_string()
+                        }
+                    });
+                let _ = write!(line, " {cell} |");
+            }
+            let _ = writeln!(md, "{line}");
+        }
+        md.push('\n');
+    }
+    let _ = writeln!(
+        md,
+        "× marks a path the independent validator rejects (it crosses an obstacle or misses the goal).\n"
+    );
+}
+
+fn claim(cx: &Inputs<'_>, md: &mut String) {
+    let _ = writeln!(md, "## Does the paper's claim hold?\n");
+    let _ = writeln!(
+        md,
+        "The paper claims DCCPPA needs fewer nodes than RRT and far fewer than PRM. Each line tests \"DCCPPA against \
+         the other\" with a two-sided Mann-Whitney U test; A12 is the probability that a DCCPPA trial needs more \
+         than the other planner's (0.5: no difference; ≤ 0.29 or ≥ 0.71: a large effect). The verdict reads \
+         \"DCCPPA needs ... than the other\" at the 5 % level.\n"
+    );
+    let paper_d: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[0]).collect();
+    let paper_p: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[1]).collect();
+    let paper_r: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[2]).collect();
+    let _ = writeln!(
+        md,
+        "| data | comparison | n | median DCCPPA | median other | A12 | p | verdict |"
+    );
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |");
+    for (other, values) in [("RRT", &paper_r), ("PRM", &paper_p)] {
+        let t = mann_whitney(&paper_d, values);
+        let mut s = values.to_vec();
+        s.sort_by(f64::total_cmp);
+        let mut d = paper_d.clone();
+        d.sort_by(f64::total_cmp);
+        let _ = writeln!(
+            md,
+            "| the paper's Table III | DCCPPA vs {other} | 10 | {} | {} | {:.3} | {} ({}) | {} |",
+            num(quantile(&d, 0.5)),
+            num(quantile(&s, 0.5)),
+            t.a12,
+            p_text(t.p_value),
+            t.method.name(),
+            verdict(t.p_value, t.a12)
+        );
+    }
+    let pairs = [
+        ("dccppa-code", "rrt-code", "reported_nodes", "their code's counts"),
+        ("dccppa-code", "prm-code", "reported_nodes", "their code's counts"),
+        ("dccppa", "rrt", "path_nodes", "fair planners, path nodes"),
+        ("dccppa", "prm", "path_nodes", "fair planners, path nodes"),
+    ];
+    for scenario in &cx.scenarios {
+        for (a, b, metric, what) in pairs {
+            let (Some(la), Some(lb)) = (id_of(cx, a), id_of(cx, b)) else {
+                continue;
+            };
+            if let Some(c) = cx.comparisons.iter().find(|c| {
+                &c.scenario == scenario && c.metric == metric && c.planner_a == la && c.planner_b == lb
+            }) {
+                let _ = writeln!(
+                    md,
+                    "| {scenario}, {what} | {la} vs {lb} | {} / {} | {} | {} | {:.3} | {} ({}) | {} |",
+                    c.n_a,
+                    c.n_b,
+                    num(c.median_a),
+                    num(c.median_b),
+                    c.a12,
+                    p_text(c.p_value),
+                    c.method,
+                    verdict(c.p_value, c.a12)
+                );
+            }
+        }
+    }
+    md.push('\n');
+    let _ = writeln!(
+        md,
+        "The `-code` comparisons set one path's points against a whole tree's or roadmap's edges, so they measure the \
+         definitions, not the planners; the fair lines compare like with like. Every pair of planners, on every \
+         metric, is in `comparisons.csv`.\n"
+    );
+}
+
+fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
+    let _ = writeln!(md, "## Summary\n");
+    let _ = writeln!(
+        md,
+        "Means with 95 % intervals (bootstrap for means, Wilson for rates). Path metrics are over solved trials; the \
+         rest over all trials. Every metric, with sd, median, quartiles and extremes, is in `summary.csv`.\n"
+    );
+    for scenario in &cx.scenarios {
+        let _ = writeln!(md, "**{scenario}**\n");
+        let _ = writeln!(
+            md,
+            "| planner | solved | valid | reported count | path nodes | path length | min clearance | max turn (°) |"
+        );
+        let _ = writeln!(md, "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+        for planner in &cx.planners {
+            let get = |m: &str| summary_row(cx, scenario, planner, m);
+            let _ = writeln!(
+                md,
+                "| {planner} | {} | {} | {} | {} | {} | {} | {} |",
+                rate(get("success_rate")),
+                rate(get("valid_rate")),
+                mean_ci(get("reported_nodes")),
+                mean_ci(get("path_nodes")),
+                mean_ci(get("path_length")),
+                mean_ci(get("min_clearance")),
+                mean_ci(get("max_turn_deg")),
+            );
+        }
+        md.push('\n');
+    }
+}
+
+fn definitions(md: &mut String) {
+    let _ = writeln!(md, "## Metric definitions\n");
+    for (name, text) in [
+        (
+            "reported_nodes",
+            "the count the planner's own publication or code reports: for `-code` planners what the original code printed (DCCPPA: the points of its path, start included; RRT: stored tree edges; PRM: stored directed roadmap edges, self-loops included), for fair planners the path's node count",
+        ),
+        ("path_nodes", "points in the returned path"),
+        ("path_length", "sum of the path's segment lengths"),
+        (
+            "valid",
+            "the independent validator's verdict: starts at the start, ends within the goal tolerance, stays in the bounds, no segment touches an obstacle (exact tests)",
+        ),
+        (
+            "min_clearance",
+            "smallest distance from a path segment to an obstacle (0 when the path touches or crosses one)",
+        ),
+        (
+            "max_turn_deg",
+            "largest heading change between consecutive segments, degrees (180: the path doubles back)",
+        ),
+        (
+            "max_curvature",
+            "largest discrete (Menger) curvature over consecutive point triples",
+        ),
+        (
+            "paper_kappa_max",
+            "largest value of the paper's proximity score κ(p) = Σ 1/(r_j + d_j) over the path's points; κ is not a curvature of the path",
+        ),
+        (
+            "objective_j",
+            "the paper's J(p) = length + β Σ κ(p_i), κ summed over the path's points",
+        ),
+        (
+            "cpu_us, wall_us",
+            "CPU time of the planning thread and wall time of the `plan` call, µs",
+        ),
+    ] {
+        let _ = writeln!(md, "- `{name}`: {text}.");
+    }
+    let count = METRICS.len();
+    let _ = writeln!(
+        md,
+        "\n`summary.csv` covers {count} metrics, including `success_rate` and `valid_rate`.\n"
+    );
+}
+
+fn differences(md: &mut String) {
+    let _ = writeln!(md, "## What differs from the paper\n");
+    for line in [
+        "The map: the original code's map (`paper-code`: three unit circles, the straight line from start to goal is free) is not the one the paper's figures show. `paper-figure` estimates the figure's map from the marker sizes; its true radii cannot be recovered.",
+        "The counts: the paper's table compares one path's points (DCCPPA) with a whole roadmap's directed edges (PRM) and a whole tree's edges (RRT). The `-code` planners reproduce those definitions; the fair planners all report path nodes.",
+        "Collision checks: the original code checks no DCCPPA edge, no PRM edge and only the new points of RRT; the fair planners check every edge exactly, and the validator judges every path the same way.",
+        "Trials: the paper ran 10; the statistical run uses the same master seed, so its first 10 trials are the 10-trial table's.",
+        "DCCPPA's fair version adds what the paper describes but does not define (a directional search cone that widens, backtracking at dead ends, budgets); see the `dccppa` crate's documentation.",
+    ] {
+        let _ = writeln!(md, "- {line}");
+    }
+    md.push('\n');
+}
+
+fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, md: &mut String) {
+    let _ = writeln!(md, "## Timing (machine-dependent)\n");
+    let _ = writeln!(
+        md,
+        "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({} threads); this section \
+         and the CPU-time charts change from run to run.\n",
+        cx.meta.threads
+    );
+    let _ = writeln!(md, "| scenario | {} |", cx.planners.join(" | "));
+    let _ = writeln!(md, "| --- |{}", " ---: |".repeat(cx.planners.len()));
+    for scenario in &cx.scenarios {
+        let cells: Vec<String> = cx
+            .planners
+            .iter()
+            .map(|p| {
+                summary_row(cx, scenario, p, "cpu_us")
+                    .and_then(|r| r.median)
+                    .map_or("–".into(), num)
+            })
+            .collect();
+        let _ = writeln!(md, "| {scenario} | {} |", cells.join(" | "));
+    }
+    md.push('\n');
+    for list in charts_of.values() {
+        for (file, caption) in list.iter().filter(|(f, _)| f.contains("cpu_us")) {
+            let _ = writeln!(md, "![{caption}]({file})\n");
+        }
+    }
+}

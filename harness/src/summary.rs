@@ -1,0 +1,293 @@
+//! `summary.csv` and `comparisons.csv`: per-(scenario, planner) statistics of every metric, and
+//! pairwise tests between planners.
+//!
+//! Design choice: which trials a metric is computed over is part of its definition and is the
+//! same everywhere: counters, the reported count and timing over every trial; path metrics
+//! (`path_nodes` to `objective_j`) over solved trials only, since a failed trial has no path (or a
+//! partial one) and a zero would drag the mean; the two rates over every trial, with Wilson
+//! intervals instead of bootstrap ones.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::record::TrialRecord;
+use crate::stats::{
+    BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd, quantile, wilson,
+};
+
+/// Which trials a metric is computed over.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Over {
+    /// Every trial.
+    All,
+    /// Solved trials only.
+    Solved,
+    /// A rate over every trial: the value is 0 or 1.
+    Rate,
+}
+
+/// A metric of `trials.csv` that the report summarizes.
+#[derive(Clone, Copy)]
+pub struct Metric {
+    /// Name in `summary.csv` (the column name, or `success_rate` / `valid_rate`).
+    pub name: &'static str,
+    /// Which trials count.
+    pub over: Over,
+    /// The value of one trial, if it has one.
+    pub value: fn(&TrialRecord) -> Option<f64>,
+}
+
+macro_rules! metric {
+    ($name:ident, $over:expr) => {
+        Metric {
+            name: stringify!($name),
+            over: $over,
+            value: |r| Some(r.$name as f64),
+        }
+    };
+    ($name:ident?, $over:expr) => {
+        Metric {
+            name: stringify!($name),
+            over: $over,
+            value: |r| r.$name,
+        }
+    };
+}
+
+/// Every summarized metric, in output order.
+pub const METRICS: [Metric; 17] = [
+    Metric {
+        name: "success_rate",
+        over: Over::Rate,
+        value: |r| Some(f64::from(u8::from(r.status == "solved"))),
+    },
+    Metric {
+        name: "valid_rate",
+        over: Over::Rate,
+        value: |r| Some(f64::from(u8::from(r.valid))),
+    },
+    metric!(reported_nodes, Over::All),
+    metric!(path_nodes, Over::Solved),
+    metric!(path_length?, Over::Solved),
+    metric!(samples, Over::All),
+    metric!(vertices, Over::All),
+    metric!(edges, Over::All),
+    metric!(collision_checks, Over::All),
+    metric!(iterations, Over::All),
+    metric!(min_clearance?, Over::Solved),
+    metric!(max_turn_deg?, Over::Solved),
+    metric!(max_curvature?, Over::Solved),
+    metric!(paper_kappa_max?, Over::Solved),
+    metric!(objective_j?, Over::Solved),
+    metric!(cpu_us?, Over::All),
+    metric!(wall_us, Over::All),
+];
+
+/// The metric named `name`.
+pub fn metric(name: &str) -> Option<&'static Metric> {
+    METRICS.iter().find(|m| m.name == name)
+}
+
+/// The values of `metric` over the trials it is defined on.
+pub fn values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
+    rows.iter()
+        .filter(|r| metric.over != Over::Solved || r.status == "solved")
+        .filter_map(|r| (metric.value)(r))
+        .collect()
+}
+
+/// One row of `summary.csv`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SummaryRow {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label.
+    pub planner: String,
+    /// Metric name.
+    pub metric: String,
+    /// Trials the metric is computed over.
+    pub n: u64,
+    /// Mean.
+    pub mean: Option<f64>,
+    /// Sample standard deviation.
+    pub sd: Option<f64>,
+    /// Median.
+    pub median: Option<f64>,
+    /// First quartile.
+    pub q1: Option<f64>,
+    /// Third quartile.
+    pub q3: Option<f64>,
+    /// Smallest value.
+    pub min: Option<f64>,
+    /// Largest value.
+    pub max: Option<f64>,
+    /// Lower end of the 95 % interval of the mean (bootstrap; Wilson for rates).
+    pub ci_low: Option<f64>,
+    /// Upper end.
+    pub ci_high: Option<f64>,
+}
+
+/// The header of `summary.csv`.
+pub const SUMMARY_HEADER: [&str; 13] = [
+    "scenario", "planner", "metric", "n", "mean", "sd", "median", "q1", "q3", "min", "max", "ci_low",
+    "ci_high",
+];
+
+/// Records grouped by (scenario, planner), in the given orders.
+pub fn groups<'a>(
+    records: &'a [TrialRecord],
+    scenarios: &[String],
+    planners: &[String],
+) -> Vec<(usize, usize, Vec<&'a TrialRecord>)> {
+    let mut out = Vec::new();
+    for (si, s) in scenarios.iter().enumerate() {
+        for (pi, p) in planners.iter().enumerate() {
+            let rows: Vec<&TrialRecord> = records
+                .iter()
+                .filter(|r| &r.scenario == s && &r.planner == p)
+                .collect();
+            out.push((si, pi, rows));
+        }
+    }
+    out
+}
+
+/// Summary statistics of every metric for every (scenario, planner); bootstrap generators are
+/// derived from `master_seed`.
+pub fn summarize(
+    records: &[TrialRecord],
+    scenarios: &[String],
+    planners: &[String],
+    master_seed: u64,
+) -> Vec<SummaryRow> {
+    let groups = groups(records, scenarios, planners);
+    let jobs: Vec<(usize, usize, &Vec<&TrialRecord>, usize)> = groups
+        .iter()
+        .flat_map(|(si, pi, rows)| (0..METRICS.len()).map(move |mi| (*si, *pi, rows, mi)))
+        .collect();
+    jobs.par_iter()
+        .map(|&(si, pi, rows, mi)| {
+            let metric = &METRICS[mi];
+            let mut v = values(metric, rows);
+            v.sort_by(f64::total_cmp);
+            let present = !v.is_empty();
+            let (mean, sd) = if present {
+                mean_sd(&v)
+            } else {
+                (f64::NAN, f64::NAN)
+            };
+            let (ci_low, ci_high) = match metric.over {
+                Over::Rate => wilson(v.iter().filter(|&&x| x == 1.0).count() as u64, v.len() as u64),
+                _ => bootstrap_mean_ci(
+                    &v,
+                    BOOTSTRAP_RESAMPLES,
+                    &mut bootstrap_rng(master_seed, si, pi, mi),
+                ),
+            };
+            let some = |x: f64| (present && !x.is_nan()).then_some(x);
+            SummaryRow {
+                scenario: scenarios[si].clone(),
+                planner: planners[pi].clone(),
+                metric: metric.name.to_string(),
+                n: v.len() as u64,
+                mean: some(mean),
+                sd: some(sd),
+                median: some(quantile(&v, 0.5)),
+                q1: some(quantile(&v, 0.25)),
+                q3: some(quantile(&v, 0.75)),
+                min: v.first().copied(),
+                max: v.last().copied(),
+                ci_low: some(ci_low),
+                ci_high: some(ci_high),
+            }
+        })
+        .collect()
+}
+
+/// One row of `comparisons.csv`: planner A against planner B on one metric of one scenario.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ComparisonRow {
+    /// Scenario name.
+    pub scenario: String,
+    /// Metric name.
+    pub metric: String,
+    /// First planner.
+    pub planner_a: String,
+    /// Second planner.
+    pub planner_b: String,
+    /// Values of A.
+    pub n_a: u64,
+    /// Values of B.
+    pub n_b: u64,
+    /// Median of A.
+    pub median_a: f64,
+    /// Median of B.
+    pub median_b: f64,
+    /// Mann-Whitney U of A.
+    pub u: f64,
+    /// Two-sided p-value.
+    pub p_value: f64,
+    /// `exact` or `normal`.
+    pub method: String,
+    /// Vargha-Delaney A12: P(A > B) + P(A = B)/2.
+    pub a12: f64,
+}
+
+/// The header of `comparisons.csv`.
+pub const COMPARISON_HEADER: [&str; 12] = [
+    "scenario",
+    "metric",
+    "planner_a",
+    "planner_b",
+    "n_a",
+    "n_b",
+    "median_a",
+    "median_b",
+    "u",
+    "p_value",
+    "method",
+    "a12",
+];
+
+/// Every pair of planners on every non-rate metric of every scenario (pairs with an empty side
+/// are left out).
+pub fn compare(records: &[TrialRecord], scenarios: &[String], planners: &[String]) -> Vec<ComparisonRow> {
+    let groups = groups(records, scenarios, planners);
+    let mut jobs = Vec::new();
+    for (si, scenario) in scenarios.iter().enumerate() {
+        for metric in METRICS.iter().filter(|m| m.over != Over::Rate) {
+            for a in 0..planners.len() {
+                for b in a + 1..planners.len() {
+                    jobs.push((si, scenario, metric, a, b));
+                }
+            }
+        }
+    }
+    let rows_of = |si: usize, pi: usize| &groups[si * planners.len() + pi].2;
+    jobs.par_iter()
+        .filter_map(|&(si, scenario, metric, a, b)| {
+            let mut va = values(metric, rows_of(si, a));
+            let mut vb = values(metric, rows_of(si, b));
+            if va.is_empty() || vb.is_empty() {
+                return None;
+            }
+            va.sort_by(f64::total_cmp);
+            vb.sort_by(f64::total_cmp);
+            let test = mann_whitney(&va, &vb);
+            Some(ComparisonRow {
+                scenario: scenario.clone(),
+                metric: metric.name.to_string(),
+                planner_a: planners[a].clone(),
+                planner_b: planners[b].clone(),
+                n_a: va.len() as u64,
+                n_b: vb.len() as u64,
+                median_a: quantile(&va, 0.5),
+                median_b: quantile(&vb, 0.5),
+                u: test.u,
+                p_value: test.p_value,
+                method: test.method.name().to_string(),
+                a12: test.a12,
+            })
+        })
+        .collect()
+}

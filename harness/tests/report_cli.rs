@@ -1,0 +1,185 @@
+//! `harness report` end to end: a small run, then its report. Every SVG must parse as XML and
+//! carry its title and one series per planner (the planner's legend entry and its colour);
+//! `summary.csv` and `comparisons.csv` must hold one row per (scenario, planner, metric) and
+//! per pair; a second report over the same results must be byte-identical outside timing.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use harness::charts::{hex, planner_colour};
+
+const PLANNERS: [&str; 4] = ["dccppa-code", "rrt-code", "dccppa", "prm"];
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("harness-report-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn harness(args: &[&str], dir: &Path) {
+    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+/// Runs a 12-trial experiment on the two paper maps and reports it.
+fn reported(name: &str) -> PathBuf {
+    let dir = scratch(name);
+    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    for file in ["paper-code.toml", "paper-figure.toml"] {
+        std::fs::copy(scenarios.join(file), dir.join(file)).unwrap();
+    }
+    let planners = PLANNERS.join(",");
+    harness(
+        &[
+            "run",
+            "--scenario",
+            "paper-code.toml",
+            "--scenario",
+            "paper-figure.toml",
+            "--planner",
+            &planners,
+            "--trials",
+            "12",
+            "--seed",
+            "3",
+            "--out",
+            "out",
+            "--quiet",
+        ],
+        &dir,
+    );
+    harness(&["report", "out"], &dir);
+    dir.join("out")
+}
+
+fn texts(doc: &roxmltree::Document<'_>) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| n.text().unwrap_or_default().trim().to_string())
+        .collect()
+}
+
+fn uses_colour(doc: &roxmltree::Document<'_>, colour: &str) -> bool {
+    doc.descendants()
+        .any(|n| n.attribute("fill") == Some(colour) || n.attribute("stroke") == Some(colour))
+}
+
+#[test]
+fn every_chart_parses_and_shows_each_planner() {
+    let out = reported("charts");
+    let mut expected: BTreeMap<String, (&str, bool)> = BTreeMap::new();
+    for s in ["paper-code", "paper-figure"] {
+        expected.insert(format!("scenario-{s}.svg"), ("Scenario", false));
+        expected.insert(
+            format!("dccppa-path-{s}.svg"),
+            ("DCCPPA paths as constructed", false),
+        );
+        expected.insert(format!("paths-{s}.svg"), ("One path of every planner", true));
+        expected.insert(format!("trials-{s}.svg"), ("Reported count per trial", true));
+        expected.insert(format!("box-reported_nodes-{s}.svg"), ("Reported count", true));
+        expected.insert(format!("box-path_length-{s}.svg"), ("Path length", true));
+        expected.insert(format!("box-path_nodes-{s}.svg"), ("Path nodes", true));
+        expected.insert(format!("box-cpu_us-{s}.svg"), ("CPU time of plan", true));
+    }
+    let found: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".svg"))
+        .collect();
+    assert_eq!(found.len(), expected.len(), "{found:?}");
+    for (file, (title, per_planner)) in &expected {
+        let text = std::fs::read_to_string(out.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{file} is not XML: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "svg");
+        let labels = texts(&doc);
+        assert!(
+            labels.iter().any(|t| t.starts_with(title)),
+            "{file}: no title {title:?} in {labels:?}"
+        );
+        if *per_planner {
+            for (i, planner) in PLANNERS.iter().enumerate() {
+                let entries = labels
+                    .iter()
+                    .filter(|t| t.split(' ').next() == Some(planner))
+                    .count();
+                assert!(entries >= 1, "{file}: no legend entry for {planner}");
+                assert!(
+                    uses_colour(&doc, &hex(planner_colour(i))),
+                    "{file}: nothing drawn in {planner}'s colour"
+                );
+            }
+        }
+    }
+    // DCCPPA's construction chart has one panel per DCCPPA variant.
+    let text = std::fs::read_to_string(out.join("dccppa-path-paper-code.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let panels: Vec<String> = texts(&doc)
+        .into_iter()
+        .filter(|t| t.contains(" points, "))
+        .collect();
+    assert_eq!(panels.len(), 2, "{panels:?}");
+    assert!(panels[0].starts_with("dccppa-code:") && panels[1].starts_with("dccppa:"));
+}
+
+#[test]
+fn tables_have_every_row_and_reports_are_reproducible() {
+    let out = reported("tables");
+    let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let metrics = harness::summary::METRICS.len();
+    assert_eq!(summary.lines().count(), 1 + 2 * PLANNERS.len() * metrics);
+    assert!(summary.starts_with("scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high\n"));
+    // Every planner solves the original code's map: its success rate row is 12 of 12.
+    assert!(
+        summary.contains("paper-code,prm,success_rate,12,1.0,0.0,1.0,1.0,1.0,1.0,1.0,"),
+        "{summary}"
+    );
+
+    let comparisons = std::fs::read_to_string(out.join("comparisons.csv")).unwrap();
+    let pairs = PLANNERS.len() * (PLANNERS.len() - 1) / 2;
+    let non_rate = harness::summary::METRICS
+        .iter()
+        .filter(|m| m.over != harness::summary::Over::Rate)
+        .count();
+    assert_eq!(comparisons.lines().count(), 1 + 2 * pairs * non_rate);
+
+    let report = std::fs::read_to_string(out.join("README.md")).unwrap();
+    for heading in [
+        "## The paper's Table III and ours",
+        "## Does the paper's claim hold?",
+        "## Summary",
+        "## Charts",
+    ] {
+        assert!(report.contains(heading), "missing {heading}");
+    }
+
+    // A second report over the same trials: identical, except the timing section and charts.
+    let first = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let readme = report.split("## Timing").next().unwrap().to_string();
+    let charts = [
+        "paths-paper-code.svg",
+        "box-path_length-paper-figure.svg",
+        "trials-paper-code.svg",
+    ];
+    let before: Vec<Vec<u8>> = charts
+        .iter()
+        .map(|c| std::fs::read(out.join(c)).unwrap())
+        .collect();
+    let status = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["report", "out"])
+        .current_dir(out.parent().unwrap())
+        .status()
+        .unwrap();
+    assert!(status.success());
+    assert_eq!(std::fs::read_to_string(out.join("summary.csv")).unwrap(), first);
+    let again = std::fs::read_to_string(out.join("README.md")).unwrap();
+    assert_eq!(again.split("## Timing").next().unwrap(), readme);
+    for (chart, bytes) in charts.iter().zip(before) {
+        assert_eq!(std::fs::read(out.join(chart)).unwrap(), bytes, "{chart} changed");
+    }
+}
