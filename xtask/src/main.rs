@@ -133,9 +133,12 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
             "--force",
         ],
     )?;
-    println!(
-        "\nResults:\n  {table3}/trials.csv, {table3}/paths.csv  (the paper's 10 trials)\n  {out}/trials.csv  ({trials} trials)"
-    );
+    for dir in [&table3, &out] {
+        harness(&root, &["report", dir])?;
+    }
+    println!("\nResults:\n  {out}/README.md  (the report: Table III, the claim, statistics, charts)");
+    println!("  {out}/trials.csv, summary.csv, comparisons.csv  ({trials} trials)");
+    println!("  {table3}/  (the paper's 10 trials, with paths.csv and its own report)");
     println!("Each directory's meta.json records the command, seed, parameters and commit.");
     Ok(())
 }
