@@ -150,7 +150,8 @@ pub struct Meta {
     pub threads: usize,
     /// `harness` version.
     pub harness_version: String,
-    /// The source tree's git commit, when it could be read (with `-dirty` for local changes).
+    /// The source tree's git commit, when it could be read (with `-dirty` for local changes
+    /// outside `results/`).
     pub git_commit: Option<String>,
     /// Scenario files as given.
     pub scenario_files: Vec<PathBuf>,
@@ -279,7 +280,16 @@ fn git_commit() -> Option<String> {
             .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
     let commit = git(&["rev-parse", "HEAD"])?;
-    let dirty = git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
+    // Regenerated results are tracked too; rewriting them does not make the code dirty.
+    let dirty = git(&[
+        "status",
+        "--porcelain",
+        "--untracked-files=no",
+        "--",
+        ":(top)",
+        ":(top,exclude)results",
+    ])
+    .is_some_and(|s| !s.is_empty());
     Some(if dirty { format!("{commit}-dirty") } else { commit })
 }
 
