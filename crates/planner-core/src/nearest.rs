@@ -3,36 +3,69 @@
 //! Design choice: planners insert points one at a time and query between insertions, so the index
 //! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion and
 //! queries that visit rings of cells outward from the query until no unvisited cell can hold a
-//! closer point. Every point inserted must lie inside the grid's bounds; queries may lie anywhere.
-//! With cells about as wide as the typical gap between neighbours, a query touches a handful of
-//! cells whatever the number of points. Results are deterministic: ties go to the smaller index.
+//! closer point. The grid refines itself as points arrive, keeping cells about as wide as the
+//! typical gap between points, so a query touches a handful of cells whatever their number.
+//! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
+//! deterministic: ties go to the smaller index.
 
 use glam::DVec2;
 
 use crate::geometry::Aabb;
 
-/// At most this many cells; a finer `cell_size` is widened to fit.
+/// At most this many cells.
 const MAX_CELLS: usize = 1 << 16;
+
+/// The grid is refined (cells halved in width) when it holds more than this many points per cell
+/// on average, so cells stay about as wide as the typical gap between points.
+const POINTS_PER_CELL: usize = 2;
+
+/// The end of a cell's list.
+const NONE: u32 = u32::MAX;
 
 /// An incremental 2D nearest-neighbour index.
 #[derive(Clone, Debug)]
 pub struct PointGrid {
+    bounds: Aabb,
     origin: DVec2,
     cell: f64,
     nx: usize,
     ny: usize,
-    cells: Vec<Vec<u32>>,
+    /// The most recent point filed in each cell, or [`NONE`]; each cell's points form a linked
+    /// list through `next`, so filing a point allocates nothing.
+    head: Vec<u32>,
+    /// The point filed before each point in the same cell, or [`NONE`].
+    next: Vec<u32>,
     points: Vec<DVec2>,
+    /// The smallest box of cells holding every point, `(x0, y0, x1, y1)`, inclusive.
+    occupied: Option<(isize, isize, isize, isize)>,
 }
 
 impl PointGrid {
-    /// An empty grid over `bounds` with cells of about `cell_size` (widened so the grid has at
-    /// most 65 536 cells).
-    pub fn new(bounds: &Aabb, cell_size: f64) -> Self {
-        let size = bounds.size();
-        let mut cell = cell_size
-            .max(size.max_element() / MAX_CELLS as f64)
-            .max(f64::MIN_POSITIVE);
+    /// An empty index over `bounds`. It starts as a single cell and refines itself as points
+    /// arrive (rebuilding with cells half as wide whenever it averages more than two points per
+    /// cell), so a sparse tree and a dense roadmap are both searched through few cells; the
+    /// rebuilds cost O(1) amortized per insertion.
+    pub fn new(bounds: &Aabb) -> Self {
+        let mut grid = Self {
+            bounds: *bounds,
+            origin: bounds.min,
+            cell: 1.0,
+            nx: 1,
+            ny: 1,
+            head: Vec::new(),
+            next: Vec::new(),
+            points: Vec::new(),
+            occupied: None,
+        };
+        grid.layout(1);
+        grid
+    }
+
+    /// Lays the grid out with about `target` square cells and files every point again.
+    fn layout(&mut self, target: usize) {
+        let size = self.bounds.size();
+        let area = (size.x * size.y).max(f64::MIN_POSITIVE);
+        let mut cell = (area / target as f64).sqrt().max(f64::MIN_POSITIVE);
         let dims = |cell: f64| {
             (
                 ((size.x / cell).ceil() as usize).max(1),
@@ -41,16 +74,20 @@ impl PointGrid {
         };
         let (mut nx, mut ny) = dims(cell);
         while nx * ny > MAX_CELLS {
-            cell *= ((nx * ny) as f64 / MAX_CELLS as f64).sqrt().max(1.01);
+            cell *= 1.05;
             (nx, ny) = dims(cell);
         }
-        Self {
-            origin: bounds.min,
-            cell,
-            nx,
-            ny,
-            cells: vec![Vec::new(); nx * ny],
-            points: Vec::new(),
+        self.cell = cell;
+        self.nx = nx;
+        self.ny = ny;
+        self.head.clear();
+        self.head.resize(nx * ny, NONE);
+        self.next.clear();
+        self.occupied = None;
+        let points = std::mem::take(&mut self.points);
+        self.points.reserve(points.len());
+        for p in points {
+            self.file(p);
         }
     }
 
@@ -69,64 +106,111 @@ impl PointGrid {
         self.points.is_empty()
     }
 
-    fn cell_of(&self, p: DVec2) -> (usize, usize) {
+    fn cell_of(&self, p: DVec2) -> (isize, isize) {
         let rel = (p - self.origin) / self.cell;
-        let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n - 1);
+        let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n - 1) as isize;
         (clamp(rel.x, self.nx), clamp(rel.y, self.ny))
     }
 
     /// Adds a point (inside the bounds) and returns its index.
     pub fn insert(&mut self, p: DVec2) -> u32 {
-        let index = self.points.len() as u32;
-        let (cx, cy) = self.cell_of(p);
-        self.cells[cy * self.nx + cx].push(index);
-        self.points.push(p);
+        let index = self.file(p);
+        let cells = self.head.len();
+        if self.points.len() > POINTS_PER_CELL * cells && cells < MAX_CELLS {
+            self.layout(cells * 4);
+        }
         index
     }
 
-    /// Visits the cells at Chebyshev distance `ring` from cell `(cx, cy)`.
-    fn ring(&self, (cx, cy): (usize, usize), ring: usize, mut visit: impl FnMut(&[u32])) {
-        let (cx, cy, r) = (cx as isize, cy as isize, ring as isize);
-        let (nx, ny) = (self.nx as isize, self.ny as isize);
-        let mut visit_cell = |x: isize, y: isize| {
-            if (0..nx).contains(&x) {
-                visit(&self.cells[(y * nx + x) as usize]);
-            }
-        };
-        for y in (cy - r).max(0)..=(cy + r).min(ny - 1) {
-            if y == cy - r || y == cy + r {
-                (cx - r..=cx + r).for_each(|x| visit_cell(x, y));
-            } else {
-                visit_cell(cx - r, y);
-                visit_cell(cx + r, y);
-            }
-        }
+    /// Puts `p` in its cell and in the point list.
+    fn file(&mut self, p: DVec2) -> u32 {
+        let index = self.points.len() as u32;
+        let (cx, cy) = self.cell_of(p);
+        let cell = cy as usize * self.nx + cx as usize;
+        self.next.push(self.head[cell]);
+        self.head[cell] = index;
+        self.points.push(p);
+        self.occupied = Some(match self.occupied {
+            None => (cx, cy, cx, cy),
+            Some((x0, y0, x1, y1)) => (x0.min(cx), y0.min(cy), x1.max(cx), y1.max(cy)),
+        });
+        index
     }
 
-    fn rings(&self) -> usize {
-        self.nx.max(self.ny)
+    /// Visits the points ring by ring outward from `q`'s cell, skipping rings and cells outside
+    /// the occupied box, until every point has been visited or `enough(reach)` says no unvisited
+    /// point can matter: every point beyond the visited rings is at least `reach` from `q`. (For
+    /// `q` outside the grid, its clamped cell works too: projecting `q` onto the grid only
+    /// shortens distances.)
+    fn scan(&self, q: DVec2, mut visit: impl FnMut(u32), mut enough: impl FnMut(f64) -> bool) {
+        let Some((x0, y0, x1, y1)) = self.occupied else {
+            return;
+        };
+        let (cx, cy) = self.cell_of(q);
+        // Where q sits in its cell, to bound the distance to cells beyond a ring tightly; a q
+        // outside the grid falls back to the looser bound of whole rings.
+        let local = (q - self.origin) / self.cell - DVec2::new(cx as f64, cy as f64);
+        let inside = local.x >= 0.0 && local.x < 1.0 && local.y >= 0.0 && local.y < 1.0;
+        let reach = |r: isize| {
+            let r = r as f64;
+            if inside {
+                (local.x + r)
+                    .min(r + 1.0 - local.x)
+                    .min(local.y + r)
+                    .min(r + 1.0 - local.y)
+                    * self.cell
+            } else {
+                r * self.cell
+            }
+        };
+        let first = (x0 - cx).max(cx - x1).max(y0 - cy).max(cy - y1).max(0);
+        let last = (cx - x0).max(x1 - cx).max(cy - y0).max(y1 - cy);
+        let nx = self.nx as isize;
+        let seen = std::cell::Cell::new(0);
+        let mut visit_cell = |x: isize, y: isize| {
+            let mut i = self.head[(y * nx + x) as usize];
+            while i != NONE {
+                visit(i);
+                seen.set(seen.get() + 1);
+                i = self.next[i as usize];
+            }
+        };
+        for r in first..=last {
+            for y in (cy - r).max(y0)..=(cy + r).min(y1) {
+                if y == cy - r || y == cy + r {
+                    for x in (cx - r).max(x0)..=(cx + r).min(x1) {
+                        visit_cell(x, y);
+                    }
+                } else {
+                    for x in [cx - r, cx + r] {
+                        if (x0..=x1).contains(&x) {
+                            visit_cell(x, y);
+                        }
+                    }
+                }
+            }
+            if seen.get() == self.points.len() || enough(reach(r)) {
+                break;
+            }
+        }
     }
 
     /// The index of the point nearest to `q` and its distance; `None` when empty.
     pub fn nearest(&self, q: DVec2) -> Option<(u32, f64)> {
-        let home = self.cell_of(q);
-        let mut best: Option<(f64, u32)> = None;
-        for ring in 0..self.rings() {
-            self.ring(home, ring, |bucket| {
-                for &i in bucket {
-                    let d2 = (self.points[i as usize] - q).length_squared();
-                    if best.is_none_or(|(b, bi)| d2 < b || (d2 == b && i < bi)) {
-                        best = Some((d2, i));
-                    }
+        let best = std::cell::Cell::new((f64::INFINITY, NONE));
+        self.scan(
+            q,
+            |i| {
+                let d2 = (self.points[i as usize] - q).length_squared();
+                let b = best.get();
+                if d2 < b.0 || (d2 == b.0 && i < b.1) {
+                    best.set((d2, i));
                 }
-            });
-            // Points in rings beyond `ring` are at least `ring · cell` away from `q`.
-            let reach = ring as f64 * self.cell;
-            if best.is_some_and(|(b, _)| b < reach * reach) {
-                break;
-            }
-        }
-        best.map(|(d2, i)| (i, d2.sqrt()))
+            },
+            |reach| best.get().0 < reach * reach,
+        );
+        let (d2, i) = best.get();
+        (i != NONE).then(|| (i, d2.sqrt()))
     }
 
     /// The `k` points nearest to `q`, nearest first, as `(distance, index)` in `out` (cleared
@@ -136,24 +220,24 @@ impl PointGrid {
         if k == 0 {
             return;
         }
-        let home = self.cell_of(q);
-        for ring in 0..self.rings() {
-            self.ring(home, ring, |bucket| {
-                for &i in bucket {
-                    let candidate = ((self.points[i as usize] - q).length_squared(), i);
-                    if out.len() == k && candidate >= out[k - 1] {
-                        continue;
-                    }
-                    let at = out.partition_point(|c| *c < candidate);
-                    out.insert(at, candidate);
-                    out.truncate(k);
+        let kth = std::cell::Cell::new(f64::INFINITY);
+        let points = &self.points;
+        self.scan(
+            q,
+            |i| {
+                let candidate = ((points[i as usize] - q).length_squared(), i);
+                if out.len() == k && candidate >= out[k - 1] {
+                    return;
                 }
-            });
-            let reach = ring as f64 * self.cell;
-            if out.len() == k && out[k - 1].0 < reach * reach {
-                break;
-            }
-        }
+                let at = out.partition_point(|c| *c < candidate);
+                out.insert(at, candidate);
+                out.truncate(k);
+                if out.len() == k {
+                    kth.set(out[k - 1].0);
+                }
+            },
+            |reach| kth.get() < reach * reach,
+        );
         for c in out.iter_mut() {
             c.0 = c.0.sqrt();
         }
@@ -179,30 +263,38 @@ mod tests {
 
     #[test]
     fn agrees_with_brute_force() {
-        let bounds = Aabb::new(DVec2::new(-5.0, 0.0), DVec2::new(15.0, 8.0));
         let mut rng = ChaCha8Rng::seed_from_u64(11);
-        for cell in [0.05, 0.5, 3.0, 100.0] {
-            let mut grid = PointGrid::new(&bounds, cell);
+        // A wide box, a thin strip, and points clustered in one corner of a big box.
+        for (min, max, spread) in [
+            ((-5.0, 0.0), (15.0, 8.0), 1.0),
+            ((0.0, 0.0), (100.0, 0.5), 1.0),
+            ((0.0, 0.0), (100.0, 100.0), 0.05),
+        ] {
+            let bounds = Aabb::new(DVec2::new(min.0, min.1), DVec2::new(max.0, max.1));
+            let mut grid = PointGrid::new(&bounds);
             let mut out = Vec::new();
-            for n in 0..400 {
-                let p = DVec2::new(rng.random_range(-5.0..15.0), rng.random_range(0.0..8.0));
+            for n in 0..1500 {
+                let p = bounds.min
+                    + bounds.size() * spread * DVec2::new(rng.random::<f64>(), rng.random::<f64>());
                 // Queries inside and outside the bounds.
-                let q = DVec2::new(rng.random_range(-10.0..20.0), rng.random_range(-3.0..11.0));
-                if n > 0 {
+                let q = bounds.min
+                    + bounds.size() * DVec2::new(rng.random_range(-0.5..1.5), rng.random_range(-0.5..1.5));
+                if n > 0 && (n < 100 || n % 37 == 0) {
                     let want = brute_k(grid.points(), q, 1)[0];
-                    assert_eq!(grid.nearest(q), Some((want.1, want.0)), "cell {cell}, n {n}");
+                    assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
                     grid.k_nearest(q, 7, &mut out);
-                    assert_eq!(out, brute_k(grid.points(), q, 7), "cell {cell}, n {n}");
+                    assert_eq!(out, brute_k(grid.points(), q, 7), "{bounds:?}, n {n}");
                 }
                 grid.insert(p);
             }
+            assert!(grid.head.len() > 64, "the grid refined itself");
         }
     }
 
     #[test]
     fn ties_go_to_the_earliest_point() {
         let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(10.0));
-        let mut grid = PointGrid::new(&bounds, 1.0);
+        let mut grid = PointGrid::new(&bounds);
         assert_eq!(grid.nearest(DVec2::ZERO), None);
         grid.insert(DVec2::new(6.0, 5.0));
         grid.insert(DVec2::new(4.0, 5.0));
@@ -213,8 +305,9 @@ mod tests {
 
     #[test]
     fn cell_count_is_capped() {
-        let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(1e9));
-        let grid = PointGrid::new(&bounds, 1e-3);
+        let bounds = Aabb::new(DVec2::ZERO, DVec2::new(1e9, 1.0));
+        let mut grid = PointGrid::new(&bounds);
+        grid.layout(10 * MAX_CELLS);
         assert!(grid.nx * grid.ny <= MAX_CELLS);
     }
 }

@@ -149,15 +149,12 @@ impl Obstacle {
     }
 
     /// Whether the closed segment `a b` shares at least one point with the obstacle.
+    #[inline]
     pub fn intersects_segment(&self, a: DVec2, b: DVec2) -> bool {
         match self {
-            Self::Circle(c) => point_segment_distance_squared(c.center, a, b) <= c.radius * c.radius,
+            Self::Circle(c) => circle_meets_segment(c, a, b),
             Self::Rect(r) => segment_intersects_aabb(a, b, r),
-            Self::Polygon(poly) => {
-                segment_intersects_aabb(a, b, &poly.bbox)
-                    && (polygon_contains(poly, a)
-                        || poly.edges().any(|(c, d)| segments_intersect(a, b, c, d)))
-            }
+            Self::Polygon(poly) => polygon_meets_segment(poly, a, b),
         }
     }
 
@@ -228,6 +225,26 @@ impl Obstacle {
     }
 }
 
+/// Whether the closed disk meets the closed segment `a b`, without division or square root:
+/// with `f = c − a`, `d = b − a` and `t = f · d`, the nearest point of the segment is `a` when
+/// `t ≤ 0`, `b` when `t ≥ |d|²`, and otherwise the foot of the perpendicular, whose squared
+/// distance times `|d|²` is `(f × d)²` (Lagrange's identity).
+#[inline]
+fn circle_meets_segment(c: &Circle, a: DVec2, b: DVec2) -> bool {
+    let r2 = c.radius * c.radius;
+    let (f, d) = (c.center - a, b - a);
+    let t = f.dot(d);
+    if t <= 0.0 {
+        return f.length_squared() <= r2;
+    }
+    let dd = d.length_squared();
+    if t >= dd {
+        return (c.center - b).length_squared() <= r2;
+    }
+    let cross = f.perp_dot(d);
+    cross * cross <= r2 * dd
+}
+
 fn closed_loop(points: &[DVec2]) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
     let n = points.len();
     (0..n).map(move |i| (points[i], points[(i + 1) % n]))
@@ -242,6 +259,12 @@ fn edges_distance(a: DVec2, b: DVec2, edges: impl Iterator<Item = (DVec2, DVec2)
 /// Distance from `p` to a closed box (zero inside or on it).
 fn rect_outside_distance(r: &Aabb, p: DVec2) -> f64 {
     (r.min - p).max(p - r.max).max(DVec2::ZERO).length()
+}
+
+#[inline(never)]
+fn polygon_meets_segment(poly: &Polygon, a: DVec2, b: DVec2) -> bool {
+    segment_intersects_aabb(a, b, &poly.bbox)
+        && (polygon_contains(poly, a) || poly.edges().any(|(c, d)| segments_intersect(a, b, c, d)))
 }
 
 /// Closed point-in-polygon: on an edge counts as inside; otherwise the even-odd crossing rule.

@@ -2,7 +2,7 @@
 //!
 //! The roadmap starts with the start and the goal and grows one collision-free sample at a time
 //! (samples inside an obstacle are drawn and discarded). Every new vertex is connected to its
-//! `neighbors` nearest vertices (from a uniform grid, [`planner_core::PointGrid`]) by each edge
+//! `neighbors` nearest vertices (from a self-refining uniform grid, [`planner_core::PointGrid`]) by each edge
 //! that passes the exact segment test. A union-find structure tracks components, so the A* query
 //! runs once, as soon as start and goal share one; growing by batches of one sample makes the
 //! first solution as early as possible at no extra cost. When `max_samples` draws pass without
@@ -117,7 +117,7 @@ impl Planner for Prm {
         let mut deadline = Deadline::new(options);
         let mut roadmap = Roadmap {
             world,
-            grid: PointGrid::new(&world.bounds, world.bounds.size().max_element() / 32.0),
+            grid: PointGrid::new(&world.bounds),
             adjacency: Vec::new(),
             components: Components(Vec::new()),
             neighbours: Vec::new(),

@@ -4,8 +4,8 @@
 //! bounds), extends the nearest vertex toward it by at most `step`, and adds the new vertex when
 //! the edge is collision-free by the exact segment test. It stops at the first solution: a new
 //! vertex within the goal tolerance, or one within `step` of the goal whose straight connection
-//! to the goal is free (the goal is then added). The nearest vertex comes from a uniform grid with
-//! cells of `step` ([`planner_core::PointGrid`]), not a linear scan.
+//! to the goal is free (the goal is then added). The nearest vertex comes from a self-refining
+//! uniform grid ([`planner_core::PointGrid`]), not a linear scan.
 //!
 //! Guarantee: every edge of a solved path is collision-free and inside the bounds.
 //! Probabilistically complete; not optimal. Cost per iteration: a grid query plus one segment
@@ -58,7 +58,7 @@ impl Planner for Rrt {
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut tree = Tree::new(start);
-        let mut grid = PointGrid::new(&world.bounds, self.step);
+        let mut grid = PointGrid::new(&world.bounds);
         grid.insert(start);
 
         let result = if (start - goal).length() <= problem.goal_tolerance {
