@@ -83,7 +83,7 @@ fn map_chart<'a, 'b>(
         Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
     >,
 > {
-    let b = problem.world.bounds;
+    let b = problem.world.bounds();
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (FONT, 18))
         .margin(12)
@@ -104,7 +104,7 @@ fn map_chart<'a, 'b>(
         .draw_series(
             problem
                 .world
-                .obstacles
+                .obstacles()
                 .iter()
                 .map(|o| Polygon::new(outline(o), OBSTACLE_FILL.mix(0.55).filled())),
         )
@@ -191,7 +191,7 @@ fn plural(n: usize, one: &str, many: &str) -> String {
 
 /// `scenario-<name>.svg`: the map (the paper's Fig. 2).
 pub fn scenario_map(file: &Path, name: &str, problem: &Problem) -> anyhow::Result<()> {
-    let (root, plot, side) = with_legend(file, map_size(&problem.world.bounds, 620))?;
+    let (root, plot, side) = with_legend(file, map_size(problem.world.bounds(), 620))?;
     map_chart(&plot, problem, &format!("Scenario {name}"))?;
     side_legend(&side, &map_legend())?;
     root.present().map_err(err)
@@ -205,7 +205,7 @@ pub fn dccppa_construction(
     problem: &Problem,
     panels: &[(&str, &Graph)],
 ) -> anyhow::Result<()> {
-    let (w, h) = map_size(&problem.world.bounds, 560);
+    let (w, h) = map_size(problem.world.bounds(), 560);
     let count = panels.len().max(1);
     let (root, plot, side) = with_legend(file, (w * count as u32, h + 30))?;
     let (title, body) = plot.split_vertically(30);
@@ -284,7 +284,7 @@ pub fn paths_overlay(
     problem: &Problem,
     paths: &[(String, usize, Vec<DVec2>, bool)],
 ) -> anyhow::Result<()> {
-    let (root, plot, side) = with_legend(file, map_size(&problem.world.bounds, 620))?;
+    let (root, plot, side) = with_legend(file, map_size(problem.world.bounds(), 620))?;
     let mut chart = map_chart(
         &plot,
         problem,

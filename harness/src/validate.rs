@@ -42,7 +42,7 @@ pub fn run(paths: &[PathBuf], out: &mut impl Write, err: &mut impl Write) -> std
                 "ok  {}: scenario {:?}, {} obstacles",
                 path.display(),
                 s.name,
-                s.problem.world.obstacles.len()
+                s.problem.world.obstacles().len()
             )?,
             Ok(Checked::Experiment(e)) => writeln!(
                 out,

@@ -60,7 +60,7 @@ impl PlannerConfig for DccppaCode {
 
 impl Planner for DccppaCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let obstacles = &problem.world.obstacles;
+        let obstacles = &problem.world.obstacles();
         let goal = problem.goal.position;
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
@@ -82,7 +82,7 @@ impl Planner for DccppaCode {
             if paper_kappa(current, obstacles) > self.threshold {
                 let found = (0..self.attempts).find_map(|_| {
                     counters.samples += 1;
-                    let p = uniform_point(rng, &problem.world.bounds);
+                    let p = uniform_point(rng, problem.world.bounds());
                     (paper_kappa(p, obstacles) <= self.threshold).then_some(p)
                 });
                 let Some(p) = found else {

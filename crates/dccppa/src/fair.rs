@@ -98,7 +98,7 @@ impl Planner for Dccppa {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let goal = problem.goal.position;
-        let acceptable = |p: DVec2| p == goal || paper_kappa(p, &world.obstacles) <= self.threshold;
+        let acceptable = |p: DVec2| p == goal || paper_kappa(p, world.obstacles()) <= self.threshold;
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut current = problem.start.position;
@@ -142,7 +142,7 @@ impl Planner for Dccppa {
                 let angle = heading + uniform(rng, -half, half);
                 let r = uniform(rng, shortest, d);
                 let candidate = current + r * DVec2::from_angle(angle);
-                if !world.bounds.contains(candidate) || !acceptable(candidate) {
+                if !world.bounds().contains(candidate) || !acceptable(candidate) {
                     continue;
                 }
                 counters.collision_checks += 1;

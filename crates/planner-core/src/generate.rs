@@ -73,10 +73,7 @@ pub fn random_problem(rng: &mut ChaCha8Rng, spec: &MapSpec) -> Problem {
     let goal = uniform_point(rng, &spec.bounds);
     obstacles.retain(|o| !o.contains(start) && !o.contains(goal));
     Problem {
-        world: World {
-            bounds: spec.bounds,
-            obstacles,
-        },
+        world: World::new(spec.bounds, obstacles),
         start: Pose::point(start),
         goal: Pose::point(goal),
         goal_tolerance: spec.goal_tolerance,

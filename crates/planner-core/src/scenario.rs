@@ -182,10 +182,7 @@ impl Checker<'_> {
             }
         }
         let complete = obstacles.iter().all(Option::is_some);
-        let world = World {
-            bounds: bounds?,
-            obstacles: obstacles.into_iter().flatten().collect(),
-        };
+        let world = World::new(bounds?, obstacles.into_iter().flatten().collect());
         if !complete {
             return None;
         }
@@ -402,8 +399,11 @@ goal_tolerance = 0.1
         assert_eq!(s.description, "");
         assert_eq!(s.problem.start, Pose::point(DVec2::new(1.0, 1.0)));
         assert_eq!(s.problem.goal, Pose::with_heading(DVec2::new(9.0, 9.0), 0.5));
-        assert_eq!(s.problem.world.bounds, Aabb::new(DVec2::ZERO, DVec2::splat(10.0)));
-        assert!(s.problem.world.obstacles.is_empty());
+        assert_eq!(
+            *s.problem.world.bounds(),
+            Aabb::new(DVec2::ZERO, DVec2::splat(10.0))
+        );
+        assert!(s.problem.world.obstacles().is_empty());
     }
 
     #[test]
@@ -424,9 +424,9 @@ points = [[1.0, 3.0], [2.0, 3.0], [1.5, 4.0]]
 "
         );
         let s = load(&text).unwrap();
-        assert_eq!(s.problem.world.obstacles.len(), 3);
+        assert_eq!(s.problem.world.obstacles().len(), 3);
         assert_eq!(
-            s.problem.world.obstacles[0],
+            s.problem.world.obstacles()[0],
             Obstacle::circle(DVec2::new(5.0, 2.0), 1.0)
         );
     }

@@ -91,7 +91,7 @@ pub fn validate_path(problem: &Problem, path: &[Pose]) -> Result<(), Violation> 
     }
     if let Some(index) = path
         .iter()
-        .position(|p| !problem.world.bounds.contains(p.position))
+        .position(|p| !problem.world.bounds().contains(p.position))
     {
         return Err(Violation::OutOfBounds { index });
     }
@@ -103,7 +103,7 @@ pub fn validate_path(problem: &Problem, path: &[Pose]) -> Result<(), Violation> 
     for (segment, (a, b)) in segments.enumerate() {
         if let Some(obstacle) = problem
             .world
-            .obstacles
+            .obstacles()
             .iter()
             .position(|o| o.intersects_segment(a, b))
         {
@@ -123,10 +123,10 @@ mod tests {
 
     fn problem() -> Problem {
         Problem {
-            world: World {
-                bounds: Aabb::new(DVec2::ZERO, DVec2::splat(10.0)),
-                obstacles: vec![Obstacle::circle(DVec2::new(5.0, 5.0), 1.0)],
-            },
+            world: World::new(
+                Aabb::new(DVec2::ZERO, DVec2::splat(10.0)),
+                vec![Obstacle::circle(DVec2::new(5.0, 5.0), 1.0)],
+            ),
             start: Pose::point(DVec2::new(1.0, 1.0)),
             goal: Pose::point(DVec2::new(9.0, 9.0)),
             goal_tolerance: 0.1,

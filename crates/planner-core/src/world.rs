@@ -4,32 +4,205 @@
 //! A point collides when it lies inside or on an obstacle, or outside the closed bounds; a segment
 //! collides when any of its points does. Because the bounds are convex, a segment lies inside them
 //! exactly when both its endpoints do, so the segment test is exact without sampling.
+//!
+//! Design choice: with many obstacles, a broad phase keeps queries cheap. A uniform grid (cells
+//! about as wide as a typical obstacle) lists, per cell, the obstacles whose bounding box meets it;
+//! a query tests exactly only the obstacles listed in the cells its segment passes through, so its
+//! cost follows the obstacles near the segment, not their total number. Small worlds skip the
+//! grid: testing a dozen circles directly is faster than any index. Either way the final verdict
+//! comes from the same exact predicates.
 
 use glam::DVec2;
 
-use crate::geometry::Aabb;
+use crate::geometry::{Aabb, segment_intersects_aabb};
 use crate::obstacle::Obstacle;
 
-/// Bounds and obstacles.
-#[derive(Clone, Debug, PartialEq)]
+/// From this many obstacles on, queries go through the broad-phase grid.
+pub const BROAD_PHASE_MIN: usize = 32;
+
+/// At most this many broad-phase cells.
+const MAX_CELLS: usize = 1 << 18;
+
+/// Bounds and obstacles, with a broad-phase index built once from them.
+#[derive(Clone, Debug)]
 pub struct World {
-    /// The closed region a path must stay in.
-    pub bounds: Aabb,
-    /// Obstacles, each a closed set.
-    pub obstacles: Vec<Obstacle>,
+    bounds: Aabb,
+    obstacles: Vec<Obstacle>,
+    index: Option<ObstacleGrid>,
+}
+
+impl PartialEq for World {
+    /// Worlds are equal when their bounds and obstacles are; the index follows from those.
+    fn eq(&self, other: &Self) -> bool {
+        self.bounds == other.bounds && self.obstacles == other.obstacles
+    }
+}
+
+/// Per cell, the obstacles whose bounding box meets the cell (compressed rows: the obstacles of
+/// cell `c` are `items[starts[c]..starts[c + 1]]`).
+#[derive(Clone, Debug)]
+struct ObstacleGrid {
+    origin: DVec2,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl ObstacleGrid {
+    fn new(bounds: &Aabb, obstacles: &[Obstacle]) -> Self {
+        let size = bounds.size();
+        let typical = obstacles
+            .iter()
+            .map(|o| o.bbox().size().max_element())
+            .sum::<f64>()
+            / obstacles.len() as f64;
+        let mut cell = typical.max(size.max_element() / 4096.0).max(f64::MIN_POSITIVE);
+        let dims = |cell: f64| {
+            (
+                ((size.x / cell).ceil() as usize).max(1),
+                ((size.y / cell).ceil() as usize).max(1),
+            )
+        };
+        let (mut nx, mut ny) = dims(cell);
+        while nx * ny > MAX_CELLS {
+            cell *= 1.25;
+            (nx, ny) = dims(cell);
+        }
+        let mut grid = Self {
+            origin: bounds.min,
+            cell,
+            nx,
+            ny,
+            starts: Vec::new(),
+            items: Vec::new(),
+        };
+        let mut counts = vec![0u32; nx * ny + 1];
+        for o in obstacles {
+            grid.for_cells(&o.bbox(), |c| counts[c] += 1);
+        }
+        let mut total = 0;
+        for c in counts.iter_mut() {
+            let n = *c;
+            *c = total;
+            total += n;
+        }
+        let mut fill = counts.clone();
+        let mut items = vec![0u32; total as usize];
+        for (i, o) in obstacles.iter().enumerate() {
+            grid.for_cells(&o.bbox(), |c| {
+                items[fill[c] as usize] = i as u32;
+                fill[c] += 1;
+            });
+        }
+        grid.starts = counts;
+        grid.items = items;
+        grid
+    }
+
+    /// The range of cell indices, clamped to the grid, that the box `b` spans.
+    fn span(&self, b: &Aabb) -> (usize, usize, usize, usize) {
+        let cell = |v: f64, o: f64, n: usize| (((v - o) / self.cell).max(0.0) as usize).min(n - 1);
+        (
+            cell(b.min.x, self.origin.x, self.nx),
+            cell(b.min.y, self.origin.y, self.ny),
+            cell(b.max.x, self.origin.x, self.nx),
+            cell(b.max.y, self.origin.y, self.ny),
+        )
+    }
+
+    fn for_cells(&self, b: &Aabb, mut f: impl FnMut(usize)) {
+        let (x0, y0, x1, y1) = self.span(b);
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                f(y * self.nx + x);
+            }
+        }
+    }
+
+    /// Cell `(x, y)` as a closed box, widened by a hair so that rounding in the cell arithmetic
+    /// can never leave a point of the segment outside every cell it is filed under.
+    fn cell_box(&self, x: usize, y: usize) -> Aabb {
+        let min = self.origin + DVec2::new(x as f64, y as f64) * self.cell;
+        let hair = DVec2::splat(self.cell * 1e-9);
+        Aabb::new(min - hair, min + DVec2::splat(self.cell) + hair)
+    }
+
+    fn in_cell(&self, c: usize) -> &[u32] {
+        &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
+    }
 }
 
 impl World {
+    /// A world of `bounds` and `obstacles`; builds the broad phase when there are many obstacles.
+    pub fn new(bounds: Aabb, obstacles: Vec<Obstacle>) -> Self {
+        let index = (obstacles.len() >= BROAD_PHASE_MIN).then(|| ObstacleGrid::new(&bounds, &obstacles));
+        Self {
+            bounds,
+            obstacles,
+            index,
+        }
+    }
+
+    /// The closed region a path must stay in.
+    pub fn bounds(&self) -> &Aabb {
+        &self.bounds
+    }
+
+    /// The obstacles, each a closed set, in scenario order.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
     /// Whether `p` is inside the bounds and touches no obstacle.
     pub fn point_free(&self, p: DVec2) -> bool {
-        self.bounds.contains(p) && !self.obstacles.iter().any(|o| o.contains(p))
+        if !self.bounds.contains(p) {
+            return false;
+        }
+        match &self.index {
+            None => !self.obstacles.iter().any(|o| o.contains(p)),
+            Some(grid) => {
+                let mut hit = false;
+                grid.for_cells(&Aabb::new(p, p), |c| {
+                    hit = hit
+                        || grid
+                            .in_cell(c)
+                            .iter()
+                            .any(|&i| self.obstacles[i as usize].contains(p));
+                });
+                !hit
+            }
+        }
     }
 
     /// Whether the closed segment `a b` stays inside the bounds and touches no obstacle.
     pub fn segment_free(&self, a: DVec2, b: DVec2) -> bool {
-        self.bounds.contains(a)
-            && self.bounds.contains(b)
-            && !self.obstacles.iter().any(|o| o.intersects_segment(a, b))
+        if !self.bounds.contains(a) || !self.bounds.contains(b) {
+            return false;
+        }
+        match &self.index {
+            None => !self.obstacles.iter().any(|o| o.intersects_segment(a, b)),
+            Some(grid) => {
+                let (x0, y0, x1, y1) = grid.span(&Aabb::around(&[a, b]));
+                for y in y0..=y1 {
+                    for x in x0..=x1 {
+                        let c = y * grid.nx + x;
+                        let candidates = grid.in_cell(c);
+                        if candidates.is_empty() || !segment_intersects_aabb(a, b, &grid.cell_box(x, y)) {
+                            continue;
+                        }
+                        if candidates
+                            .iter()
+                            .any(|&i| self.obstacles[i as usize].intersects_segment(a, b))
+                        {
+                            return false;
+                        }
+                    }
+                }
+                true
+            }
+        }
     }
 
     /// Distance from `p` to the nearest obstacle (infinite when there are none).
@@ -44,12 +217,15 @@ impl World {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::generate::random_obstacle;
+    use crate::sampling::uniform_point;
+    use crate::seed::trial_rng;
 
     fn world() -> World {
-        World {
-            bounds: Aabb::new(DVec2::ZERO, DVec2::splat(10.0)),
-            obstacles: vec![Obstacle::circle(DVec2::new(5.0, 5.0), 1.0)],
-        }
+        World::new(
+            Aabb::new(DVec2::ZERO, DVec2::splat(10.0)),
+            vec![Obstacle::circle(DVec2::new(5.0, 5.0), 1.0)],
+        )
     }
 
     #[test]
@@ -68,5 +244,32 @@ mod tests {
         assert!(!w.segment_free(DVec2::new(0.0, 6.0), DVec2::new(10.0, 6.0)));
         assert!(w.segment_free(DVec2::new(0.0, 6.5), DVec2::new(10.0, 6.5)));
         assert_eq!(w.clearance(DVec2::new(5.0, 8.0)), 2.0);
+    }
+
+    /// The broad phase changes the cost, never the answer: it agrees with testing every obstacle.
+    #[test]
+    fn broad_phase_agrees_with_brute_force() {
+        let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
+        let mut rng = trial_rng(9);
+        for count in [BROAD_PHASE_MIN, 200, 2000] {
+            let obstacles: Vec<Obstacle> = (0..count)
+                .map(|_| random_obstacle(&mut rng, &bounds, 3.0))
+                .collect();
+            let w = World::new(bounds, obstacles.clone());
+            assert!(w.index.is_some());
+            for _ in 0..3000 {
+                let a = uniform_point(&mut rng, &bounds);
+                // Short, long and degenerate segments.
+                let b = match uniform_point(&mut rng, &Aabb::new(DVec2::ZERO, DVec2::splat(3.0))).x as u32 {
+                    0 => a + (uniform_point(&mut rng, &bounds) - a) * 0.05,
+                    1 => uniform_point(&mut rng, &bounds),
+                    _ => a,
+                };
+                let brute = !obstacles.iter().any(|o| o.intersects_segment(a, b));
+                assert_eq!(w.segment_free(a, b), brute, "{count} obstacles, {a} -> {b}");
+                let brute_point = !obstacles.iter().any(|o| o.contains(a));
+                assert_eq!(w.point_free(a), brute_point);
+            }
+        }
     }
 }

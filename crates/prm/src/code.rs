@@ -60,8 +60,8 @@ impl Planner for PrmCode {
             counters.samples += 1;
             counters.iterations += 1;
             counters.collision_checks += 1;
-            let p = uniform_point(rng, &world.bounds);
-            if !world.obstacles.iter().any(|o| o.contains(p)) {
+            let p = uniform_point(rng, world.bounds());
+            if !world.obstacles().iter().any(|o| o.contains(p)) {
                 points.push(p);
             }
         }
@@ -120,10 +120,7 @@ mod tests {
         // No obstacles, one sample: vertices start (0,0), goal (1,0) and the sample. Every pair
         // is within radius 100, so 3 × 3 = 9 directed edges, self-loops included.
         let problem = Problem {
-            world: World {
-                bounds: Aabb::new(DVec2::ZERO, DVec2::splat(2.0)),
-                obstacles: Vec::new(),
-            },
+            world: World::new(Aabb::new(DVec2::ZERO, DVec2::splat(2.0)), Vec::new()),
             start: Pose::point(DVec2::ZERO),
             goal: Pose::point(DVec2::new(1.0, 0.0)),
             goal_tolerance: 0.1,

@@ -117,7 +117,7 @@ impl Planner for Prm {
         let mut deadline = Deadline::new(options);
         let mut roadmap = Roadmap {
             world,
-            grid: PointGrid::new(&world.bounds),
+            grid: PointGrid::new(world.bounds()),
             adjacency: Vec::new(),
             components: Components(Vec::new()),
             neighbours: Vec::new(),
@@ -138,7 +138,7 @@ impl Planner for Prm {
             }
             counters.iterations += 1;
             counters.samples += 1;
-            let p = uniform_point(rng, &world.bounds);
+            let p = uniform_point(rng, world.bounds());
             counters.collision_checks += 1;
             if world.point_free(p) {
                 roadmap.insert(p, &mut counters);

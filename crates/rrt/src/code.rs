@@ -82,12 +82,12 @@ impl Planner for RrtCode {
             let sample = if chance(rng, self.goal_bias) {
                 goal
             } else {
-                uniform_point(rng, &world.bounds)
+                uniform_point(rng, world.bounds())
             };
             let nearest = linear_nearest(&tree.points, sample);
             let new = steer(tree.points[nearest as usize], sample, self.step);
             counters.collision_checks += 1;
-            if world.obstacles.iter().any(|o| o.contains(new)) {
+            if world.obstacles().iter().any(|o| o.contains(new)) {
                 continue;
             }
             tree.add(new, nearest);

@@ -58,7 +58,7 @@ impl Planner for Rrt {
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut tree = Tree::new(start);
-        let mut grid = PointGrid::new(&world.bounds);
+        let mut grid = PointGrid::new(world.bounds());
         grid.insert(start);
 
         let result = if (start - goal).length() <= problem.goal_tolerance {
@@ -76,7 +76,7 @@ impl Planner for Rrt {
                 let sample = if chance(rng, self.goal_bias) {
                     goal
                 } else {
-                    uniform_point(rng, &world.bounds)
+                    uniform_point(rng, world.bounds())
                 };
                 let (nearest, _) = grid.nearest(sample).expect("the tree has its root");
                 let from = tree.points[nearest as usize];
