@@ -115,7 +115,7 @@ fn measure(
     wall_us: f64,
 ) -> TrialResult {
     let points: Vec<_> = outcome.path.iter().map(|p| p.position).collect();
-    let metrics = PathMetrics::compute(&points, &input.problem.world.obstacles(), input.beta);
+    let metrics = PathMetrics::compute(&points, input.problem.world.obstacles(), input.beta);
     let (status, failure) = match &outcome.status {
         Status::Solved => ("solved", None),
         Status::Failed(reason) => ("failed", Some(reason.to_string())),

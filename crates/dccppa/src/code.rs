@@ -60,7 +60,7 @@ impl PlannerConfig for DccppaCode {
 
 impl Planner for DccppaCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let obstacles = &problem.world.obstacles();
+        let obstacles = problem.world.obstacles();
         let goal = problem.goal.position;
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();

@@ -24,14 +24,14 @@ fn graph_options() -> PlanOptions {
 fn code_jumps_exactly_when_kappa_exceeds_the_threshold() {
     let s = scenario("paper-code");
     let p = &s.problem;
-    let kappa_start = paper_kappa(p.start.position, &p.world.obstacles());
+    let kappa_start = paper_kappa(p.start.position, p.world.obstacles());
     assert!((kappa_start - 0.5506).abs() < 5e-5);
 
     // Threshold 0.5 < κ(start): the first move is a jump to a point with κ ≤ 0.5.
     let out = DccppaCode::default().plan(p, &mut trial_rng(1), &graph_options());
     let graph = out.graph.unwrap();
     assert_eq!(graph.edges[0].kind, EdgeKind::Jump);
-    assert!(paper_kappa(out.path[1].position, &p.world.obstacles()) <= 0.5);
+    assert!(paper_kappa(out.path[1].position, p.world.obstacles()) <= 0.5);
 
     // Threshold 0.6 > κ(start): the first move is one local step of 0.1 toward the goal.
     let relaxed = DccppaCode {
@@ -95,7 +95,7 @@ fn fair_nodes_respect_the_threshold_and_paths_are_valid() {
             // Every node but the start and the goal itself (a jump may end within the tolerance).
             for pose in out.path[1..].iter().filter(|q| q.position != p.goal.position) {
                 assert!(
-                    paper_kappa(pose.position, &p.world.obstacles()) <= 0.5,
+                    paper_kappa(pose.position, p.world.obstacles()) <= 0.5,
                     "{name} seed {seed}"
                 );
             }

@@ -30,7 +30,7 @@ fn matches_the_original_scripts_distributions() {
         let outcome = planner.plan(&scenario.problem, &mut rng, &options);
         assert_eq!(outcome.status, Status::Solved, "trial {trial}");
         let points: Vec<_> = outcome.path.iter().map(|p| p.position).collect();
-        let metrics = PathMetrics::compute(&points, &scenario.problem.world.obstacles(), 1.0).unwrap();
+        let metrics = PathMetrics::compute(&points, scenario.problem.world.obstacles(), 1.0).unwrap();
         count.push(outcome.reported_nodes as f64);
         length.push(metrics.length);
         let crosses = matches!(
