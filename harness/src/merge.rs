@@ -181,6 +181,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         scenario_files: first.scenario_files.clone(),
         trials_total: records.len() as u64,
         complete: true,
+        trials_seconds: loaded.iter().map(|(_, m, ..)| m.trials_seconds).sum(),
+        peak_rss_kib: loaded.iter().filter_map(|(_, m, ..)| m.peak_rss_kib).max(),
     };
     write_meta(out, &meta)?;
     Ok(MergeReport {

@@ -159,6 +159,20 @@ pub struct Meta {
     pub trials_total: u64,
     /// Whether every trial is done and the tables are written.
     pub complete: bool,
+    /// Wall time of this invocation's trials, seconds (not of resumed ones).
+    #[serde(default)]
+    pub trials_seconds: f64,
+    /// The process's peak resident memory when the run finished, KiB (Linux only).
+    #[serde(default)]
+    pub peak_rss_kib: Option<u64>,
+}
+
+/// The process's peak resident set size (`VmHWM` in `/proc/self/status`), where the platform
+/// reports it.
+fn peak_rss_kib() -> Option<u64> {
+    let status = fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 /// What a run did.
@@ -435,6 +449,8 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         scenario_files: experiment.scenarios.iter().map(|s| s.path.clone()).collect(),
         trials_total: keys.len() as u64,
         complete: false,
+        trials_seconds: 0.0,
+        peak_rss_kib: None,
     };
 
     if start == Start::AlreadyComplete {
@@ -525,6 +541,8 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         remove_if_present(&dir.join(name))?;
     }
     meta.complete = true;
+    meta.trials_seconds = elapsed.as_secs_f64();
+    meta.peak_rss_kib = peak_rss_kib();
     write_meta(dir, &meta)?;
     remove_if_present(&journal_path)?;
     Ok(RunReport {

@@ -9,6 +9,8 @@ use std::process::{Command, ExitCode};
 
 use anyhow::{Context, bail};
 
+mod bench_report;
+
 const HELP: &str = "\
 cargo xtask <command> [options]
 
@@ -18,6 +20,10 @@ Commands:
         paper's Table III, into DIR/table3/ (with paths), and a statistical run of N trials
         (default 1000) into DIR/, each with its report (README.md, summary.csv,
         comparisons.csv, SVG charts). DIR defaults to results/paper.
+  bench-report [--skip-harness]
+        Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
+        first) and from harness runs it times itself (100 000 trials; the 1- and 2-thread
+        speed-up), each median beside its target and the peers' figure.
   help  Print this help.
 ";
 
@@ -25,6 +31,7 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("bench-trials") => bench_trials(&args[1..]),
+        Some("bench-report") => bench_report::run(&workspace_root(), &args[1..]),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;
@@ -73,7 +80,7 @@ fn options<'a>(args: &'a [String], known: &[&str]) -> anyhow::Result<Vec<(&'a st
 }
 
 /// Runs the harness (release build) with `args` in the workspace root.
-fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
+pub(crate) fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
         .current_dir(root)

@@ -80,10 +80,61 @@ pub fn random_problem(rng: &mut ChaCha8Rng, spec: &MapSpec) -> Problem {
     }
 }
 
+/// A forest of `count` equal circles, centres uniform in `bounds`, whose total area is `coverage`
+/// of the bounds' (overlaps make the covered fraction a little smaller), so forests of different
+/// counts have about the same free space. Circles that would cover `keep_free` points are left
+/// out.
+pub fn circle_forest(
+    rng: &mut ChaCha8Rng,
+    bounds: &Aabb,
+    count: usize,
+    coverage: f64,
+    keep_free: &[DVec2],
+) -> Vec<Obstacle> {
+    let size = bounds.size();
+    let radius = (coverage * size.x * size.y / (count.max(1) as f64 * std::f64::consts::PI)).sqrt();
+    (0..count)
+        .map(|_| Obstacle::circle(uniform_point(rng, bounds), radius))
+        .filter(|o| !keep_free.iter().any(|&p| o.contains(p)))
+        .collect()
+}
+
+/// The scaling benchmarks' problem: the square [0, 100]², start (5, 5), goal (95, 95) with
+/// tolerance 0.5, and a [`circle_forest`] of `count` circles covering 10 % of it.
+pub fn forest_problem(rng: &mut ChaCha8Rng, count: usize) -> Problem {
+    let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
+    let (start, goal) = (DVec2::splat(5.0), DVec2::splat(95.0));
+    Problem {
+        world: World::new(bounds, circle_forest(rng, &bounds, count, 0.1, &[start, goal])),
+        start: Pose::point(start),
+        goal: Pose::point(goal),
+        goal_tolerance: 0.5,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::seed::trial_rng;
+
+    #[test]
+    fn forests_cover_about_the_asked_fraction() {
+        for count in [10, 1000] {
+            let p = forest_problem(&mut trial_rng(count as u64), count);
+            let covered: f64 = p
+                .world
+                .obstacles()
+                .iter()
+                .map(|o| match o {
+                    Obstacle::Circle(c) => std::f64::consts::PI * c.radius * c.radius,
+                    _ => unreachable!("forests are circles"),
+                })
+                .sum();
+            // Nominal 10 % of 10 000, less the few circles dropped near start and goal.
+            assert!((800.0..=1000.0 + 1e-9).contains(&covered), "{count}: {covered}");
+            assert!(p.world.point_free(p.start.position) && p.world.point_free(p.goal.position));
+        }
+    }
 
     #[test]
     fn problems_are_valid_and_reproducible() {

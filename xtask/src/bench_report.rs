@@ -1,0 +1,357 @@
+//! `cargo xtask bench-report`: results/bench/README.md from criterion's own output files and
+//! from timed harness runs, every median next to its target and the peers' figure.
+//!
+//! Design choice: the report only reads what the tools wrote (criterion's
+//! `target/criterion/**/new/{benchmark,estimates}.json`, the harness's `meta.json`), so its
+//! numbers are exactly those measurements; the targets and peer figures are the issue's and
+//! REFERENCE.md's, quoted with their source.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, bail};
+
+/// A target and what the peers measured, for one criterion benchmark id.
+struct Goal {
+    id: &'static str,
+    what: &'static str,
+    /// Largest acceptable median, nanoseconds.
+    target_ns: Option<f64>,
+    peers: &'static str,
+}
+
+const GOALS: &[Goal] = &[
+    Goal {
+        id: "forest-12/rrt",
+        what: "RRT to the first solution (range 5, goal bias 0.05)",
+        target_ns: Some(40_000.0),
+        peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
+    },
+    Goal {
+        id: "forest-12/prm",
+        what: "PRM to the first solution",
+        target_ns: Some(100_000.0),
+        peers: "oxmpl 0.115 ms (tuned budget), OMPL 2.5 ms",
+    },
+    Goal {
+        id: "paper-code/dccppa-code",
+        what: "the original DCCPPA script, 100× faster than Python",
+        target_ns: Some(900.0),
+        peers: "Python original 0.09 ms",
+    },
+    Goal {
+        id: "paper-code/prm-code",
+        what: "the original PRM script, 100× faster than Python",
+        target_ns: Some(137_000.0),
+        peers: "Python original 13.7 ms",
+    },
+    Goal {
+        id: "paper-code/rrt-code",
+        what: "the original RRT script, 100× faster than Python",
+        target_ns: Some(910_000.0),
+        peers: "Python original 91 ms",
+    },
+];
+
+struct Measured {
+    id: String,
+    median_ns: f64,
+}
+
+fn read_criterion(root: &Path) -> anyhow::Result<Vec<Measured>> {
+    let base = root.join("target/criterion");
+    let mut found = Vec::new();
+    let mut stack = vec![base.clone()];
+    while let Some(dir) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                if path.file_name().is_some_and(|n| n == "new") {
+                    if let Some(m) = read_one(&path)? {
+                        found.push(m);
+                    }
+                } else if path
+                    .file_name()
+                    .is_none_or(|n| n != "base" && n != "change" && n != "report")
+                {
+                    stack.push(path);
+                }
+            }
+        }
+    }
+    if found.is_empty() {
+        bail!(
+            "no criterion results under {}: run `cargo bench --workspace` first",
+            base.display()
+        );
+    }
+    found.sort_by(|a, b| a.id.cmp(&b.id));
+    Ok(found)
+}
+
+fn read_one(dir: &Path) -> anyhow::Result<Option<Measured>> {
+    let (Ok(bench), Ok(estimates)) = (
+        std::fs::read_to_string(dir.join("benchmark.json")),
+        std::fs::read_to_string(dir.join("estimates.json")),
+    ) else {
+        return Ok(None);
+    };
+    let bench: serde_json::Value =
+        serde_json::from_str(&bench).with_context(|| format!("{}", dir.display()))?;
+    let estimates: serde_json::Value =
+        serde_json::from_str(&estimates).with_context(|| format!("{}", dir.display()))?;
+    let id = bench["full_id"]
+        .as_str()
+        .context("benchmark.json has no full_id")?
+        .to_string();
+    let median_ns = estimates["median"]["point_estimate"]
+        .as_f64()
+        .context("estimates.json has no median")?;
+    Ok(Some(Measured { id, median_ns }))
+}
+
+fn time_text(ns: f64) -> String {
+    if ns < 1_000.0 {
+        format!("{ns:.0} ns")
+    } else if ns < 1_000_000.0 {
+        format!("{:.1} µs", ns / 1e3)
+    } else {
+        format!("{:.2} ms", ns / 1e6)
+    }
+}
+
+fn command_output(program: &str, args: &[&str]) -> Option<String> {
+    let out = std::process::Command::new(program).args(args).output().ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+}
+
+fn cpu_model() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".to_string())
+}
+
+/// One timed harness run: (wall seconds end to end, trial-phase seconds, peak RSS KiB).
+fn timed_run(root: &Path, args: &[&str], out: &Path) -> anyhow::Result<(f64, f64, Option<u64>)> {
+    let started = Instant::now();
+    let mut all: Vec<&str> = args.to_vec();
+    let out_text = out.to_string_lossy().into_owned();
+    all.extend(["--out", &out_text, "--force", "--quiet"]);
+    let status = std::process::Command::new(root.join("target/release/harness"))
+        .current_dir(root)
+        .args(&all)
+        .status()
+        .context("cannot start target/release/harness")?;
+    let wall = started.elapsed().as_secs_f64();
+    if !status.success() {
+        bail!("harness {} failed", all.join(" "));
+    }
+    let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("meta.json"))?)?;
+    Ok((
+        wall,
+        meta["trials_seconds"].as_f64().unwrap_or(f64::NAN),
+        meta["peak_rss_kib"].as_u64(),
+    ))
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Harness measurements: 100 000 `dccppa-code` trials end to end on 2 threads, and `rrt` on
+/// forest-12 with 1 and 2 threads; each the median of three runs.
+fn harness_section(root: &Path, md: &mut String) -> anyhow::Result<()> {
+    super::harness(root, &["--version"])?; // builds target/release/harness
+    let scratch = std::env::temp_dir().join(format!("bench-report-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch)?;
+    let dccppa = [
+        "run",
+        "--scenario",
+        "scenarios/paper-code.toml",
+        "--planner",
+        "dccppa-code",
+        "--trials",
+        "100000",
+        "--seed",
+        "1",
+        "--threads",
+        "2",
+    ];
+    let mut walls = Vec::new();
+    let mut rss = Vec::new();
+    for _ in 0..3 {
+        let (wall, _, peak) = timed_run(root, &dccppa, &scratch.join("dccppa"))?;
+        walls.push(wall);
+        rss.extend(peak);
+    }
+    let experiment = scratch.join("rrt-forest.toml");
+    let forest = root.join("scenarios/forest-12.toml");
+    std::fs::write(
+        &experiment,
+        format!(
+            "name = \"rrt-forest\"\nseed = 1\ntrials = 20000\nscenarios = [{:?}]\n\n[[planners]]\nid = \"rrt\"\nstep = 5.0\ngoal_bias = 0.05\n",
+            forest.to_string_lossy()
+        ),
+    )?;
+    let exp = experiment.to_string_lossy().into_owned();
+    let mut per_threads = BTreeMap::new();
+    for threads in ["1", "2"] {
+        let mut t = Vec::new();
+        for _ in 0..3 {
+            t.push(
+                timed_run(
+                    root,
+                    &["run", "--experiment", &exp, "--threads", threads],
+                    &scratch.join("rrt"),
+                )?
+                .1,
+            );
+        }
+        per_threads.insert(threads, median(t));
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+    let wall = median(walls);
+    let peak_mb = rss.iter().copied().max().map(|k| k as f64 / 1024.0);
+    let speedup = per_threads["1"] / per_threads["2"];
+    let _ = writeln!(md, "## The harness\n");
+    let _ = writeln!(md, "Each the median of three runs of `target/release/harness`.\n");
+    let _ = writeln!(md, "| measurement | median | target | met |");
+    let _ = writeln!(md, "| --- | ---: | ---: | :---: |");
+    let _ = writeln!(
+        md,
+        "| 100 000 trials of `dccppa-code` on `paper-code`, 2 threads, end to end (process start to CSV written) | {wall:.2} s | < 2 s | {} |",
+        if wall < 2.0 { "yes" } else { "no" }
+    );
+    match peak_mb {
+        Some(mb) => {
+            let _ = writeln!(
+                md,
+                "| peak resident memory of that run (no `--paths`) | {mb:.0} MB | < 200 MB | {} |",
+                if mb < 200.0 { "yes" } else { "no" }
+            );
+        }
+        None => {
+            let _ = writeln!(
+                md,
+                "| peak resident memory of that run | not reported on this platform | < 200 MB | – |"
+            );
+        }
+    }
+    let _ = writeln!(
+        md,
+        "| `rrt` on `forest-12`, 20 000 trials: trial phase 1 thread / 2 threads | {:.2} s / {:.2} s = {speedup:.2}× | ≥ 1.8× | {} |\n",
+        per_threads["1"],
+        per_threads["2"],
+        if speedup >= 1.8 { "yes" } else { "no" }
+    );
+    Ok(())
+}
+
+/// Entry point.
+pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
+    let skip_harness = match args {
+        [] => false,
+        [flag] if flag == "--skip-harness" => true,
+        _ => bail!("usage: cargo xtask bench-report [--skip-harness]"),
+    };
+    let measured = read_criterion(root)?;
+    let by_id: BTreeMap<&str, f64> = measured.iter().map(|m| (m.id.as_str(), m.median_ns)).collect();
+    let commit = command_output("git", &["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut md = String::new();
+    let _ = writeln!(md, "# Benchmarks\n");
+    let _ = writeln!(
+        md,
+        "Generated by `cargo xtask bench-report` from criterion's output files and timed harness runs. Machine: {} \
+         ({cores} cores). Commit `{commit}`. Medians, single thread unless stated, release build. These machines are \
+         noisy: compare figures measured in one run.\n",
+        cpu_model()
+    );
+    let _ = writeln!(
+        md,
+        "Rerun: `cargo bench --workspace` (about two minutes; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
+    );
+    let _ = writeln!(md, "## Targets\n");
+    let _ = writeln!(
+        md,
+        "| benchmark | what | median | target | met | peers (REFERENCE.md, same kind of machine) |"
+    );
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | :---: | --- |");
+    for goal in GOALS {
+        let (median, met) = match by_id.get(goal.id) {
+            Some(&ns) => (
+                time_text(ns),
+                goal.target_ns.map_or("–", |t| if ns <= t { "yes" } else { "no" }),
+            ),
+            None => ("not run".to_string(), "–"),
+        };
+        let target = goal
+            .target_ns
+            .map_or("–".to_string(), |t| format!("≤ {}", time_text(t)));
+        let _ = writeln!(
+            md,
+            "| `{}` | {} | {median} | {target} | {met} | {} |",
+            goal.id, goal.what, goal.peers
+        );
+    }
+    md.push('\n');
+    if skip_harness {
+        let _ = writeln!(
+            md,
+            "## The harness\n\nNot measured in this run (`--skip-harness`).\n"
+        );
+    } else {
+        harness_section(root, &mut md)?;
+    }
+    let _ = writeln!(md, "## Every benchmark\n");
+    let _ = writeln!(md, "| benchmark | median |");
+    let _ = writeln!(md, "| --- | ---: |");
+    for m in &measured {
+        let _ = writeln!(md, "| `{}` | {} |", m.id, time_text(m.median_ns));
+    }
+    md.push('\n');
+    let scaling: Vec<&Measured> = measured.iter().filter(|m| m.id.starts_with("scaling/")).collect();
+    if !scaling.is_empty() {
+        let _ = writeln!(md, "## Scaling with the number of obstacles\n");
+        let _ = writeln!(
+            md,
+            "Forests of equal circles covering 10 % of [0, 100]² (`planner_core::generate::forest_problem`). From 32 \
+             obstacles on (`planner_core::world::BROAD_PHASE_MIN`), queries go through the broad-phase grid.\n"
+        );
+        let _ = writeln!(md, "| obstacles | segment_free | rrt | prm |");
+        let _ = writeln!(md, "| ---: | ---: | ---: | ---: |");
+        for n in ["10", "100", "1000", "10000"] {
+            let cell = |kind: &str| {
+                by_id
+                    .get(format!("scaling/{kind}/{n}").as_str())
+                    .map_or("–".to_string(), |&ns| time_text(ns))
+            };
+            let _ = writeln!(
+                md,
+                "| {n} | {} | {} | {} |",
+                cell("segment_free"),
+                cell("rrt"),
+                cell("prm")
+            );
+        }
+        md.push('\n');
+    }
+    let out: PathBuf = root.join("results/bench");
+    std::fs::create_dir_all(&out)?;
+    std::fs::write(out.join("README.md"), md)?;
+    println!("wrote {}", out.join("README.md").display());
+    Ok(())
+}
