@@ -14,10 +14,10 @@
 //!
 //! Cost: O(iterations · obstacles + draws · obstacles).
 
-use planner_core::metrics::paper_kappa;
+use planner_core::metrics::KappaField;
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
     Problem,
 };
 use serde::{Deserialize, Serialize};
@@ -60,13 +60,14 @@ impl PlannerConfig for DccppaCode {
 
 impl Planner for DccppaCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let obstacles = problem.world.obstacles();
+        let kappa = KappaField::new(problem.world.obstacles());
         let goal = problem.goal.position;
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut current = problem.start.position;
-        let mut path = vec![current];
-        let mut jumps = Vec::new();
+        let mut path = Vec::with_capacity(128);
+        path.push(Pose::point(current));
+        let mut jumps = Vec::with_capacity(128);
 
         let failure = loop {
             if (goal - current).length() <= problem.goal_tolerance {
@@ -79,11 +80,11 @@ impl Planner for DccppaCode {
                 break Some(Failure::Timeout);
             }
             counters.iterations += 1;
-            if paper_kappa(current, obstacles) > self.threshold {
+            if kappa.at(current) > self.threshold {
                 let found = (0..self.attempts).find_map(|_| {
                     counters.samples += 1;
                     let p = uniform_point(rng, problem.world.bounds());
-                    (paper_kappa(p, obstacles) <= self.threshold).then_some(p)
+                    (kappa.at(p) <= self.threshold).then_some(p)
                 });
                 let Some(p) = found else {
                     break Some(Failure::NoSample);
@@ -94,7 +95,7 @@ impl Planner for DccppaCode {
                 jumps.push(false);
                 current = local_step(current, goal, self.step);
             }
-            path.push(current);
+            path.push(Pose::point(current));
         };
 
         walk_outcome(path, &jumps, failure, counters, options)

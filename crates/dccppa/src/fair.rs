@@ -31,11 +31,11 @@
 
 use std::f64::consts::PI;
 
-use planner_core::metrics::paper_kappa;
+use planner_core::metrics::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
     ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem,
+    Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -98,12 +98,14 @@ impl Planner for Dccppa {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let goal = problem.goal.position;
-        let acceptable = |p: DVec2| p == goal || paper_kappa(p, world.obstacles()) <= self.threshold;
+        let kappa = KappaField::new(world.obstacles());
+        let acceptable = |p: DVec2| p == goal || kappa.at(p) <= self.threshold;
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut current = problem.start.position;
-        let mut path = vec![current];
-        let mut jumps = Vec::new();
+        let mut path = Vec::with_capacity(128);
+        path.push(Pose::point(current));
+        let mut jumps = Vec::with_capacity(128);
 
         let failure = 'search: loop {
             let to_goal = goal - current;
@@ -125,7 +127,7 @@ impl Planner for Dccppa {
                 if world.segment_free(current, step_end) {
                     jumps.push(false);
                     current = step_end;
-                    path.push(current);
+                    path.push(Pose::point(current));
                     continue;
                 }
             }
@@ -155,12 +157,12 @@ impl Planner for Dccppa {
                 Some(next) => {
                     jumps.push(true);
                     current = next;
-                    path.push(current);
+                    path.push(Pose::point(current));
                 }
                 None if path.len() > 1 => {
                     path.pop();
                     jumps.pop();
-                    current = *path.last().expect("the start stays");
+                    current = path.last().expect("the start stays").position;
                 }
                 None => {}
             }

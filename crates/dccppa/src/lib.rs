@@ -29,7 +29,7 @@ pub fn local_step(p: DVec2, goal: DVec2, step: f64) -> DVec2 {
 /// point `i` to point `i + 1` was a jump; solved unless `failure` says otherwise. Both variants
 /// report the path's points, start included.
 fn walk_outcome(
-    path: Vec<DVec2>,
+    path: Vec<Pose>,
     jumps: &[bool],
     failure: Option<Failure>,
     mut counters: Counters,
@@ -41,15 +41,15 @@ fn walk_outcome(
         status: failure.map_or(Status::Solved, Status::Failed),
         reported_nodes: path.len() as u64,
         graph: options.record_graph.then(|| path_graph(&path, jumps)),
-        path: path.into_iter().map(Pose::point).collect(),
+        path,
         counters,
     }
 }
 
 /// The path as a graph whose edges say whether each is a local step or a jump.
-fn path_graph(path: &[DVec2], jumps: &[bool]) -> Graph {
+fn path_graph(path: &[Pose], jumps: &[bool]) -> Graph {
     Graph {
-        vertices: path.to_vec(),
+        vertices: path.iter().map(|p| p.position).collect(),
         edges: jumps
             .iter()
             .enumerate()

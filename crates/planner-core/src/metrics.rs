@@ -131,6 +131,31 @@ pub fn paper_kappa(p: DVec2, obstacles: &[Obstacle]) -> f64 {
         .sum()
 }
 
+/// The paper's κ with each obstacle's centre and radius looked up once, for planners that
+/// evaluate it at every step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KappaField {
+    disks: Vec<(DVec2, f64)>,
+}
+
+impl KappaField {
+    /// The field of `obstacles`.
+    pub fn new(obstacles: &[Obstacle]) -> Self {
+        Self {
+            disks: obstacles.iter().map(Obstacle::kappa_disk).collect(),
+        }
+    }
+
+    /// κ at `p`, equal to [`paper_kappa`]`(p, obstacles)` (same terms, same order).
+    #[inline]
+    pub fn at(&self, p: DVec2) -> f64 {
+        self.disks
+            .iter()
+            .map(|&(c, r)| 1.0 / (r + (p - c).length()))
+            .sum()
+    }
+}
+
 /// Total Euclidean length of the polyline (the definition [`PathMetrics::compute`] follows).
 pub fn path_length(points: &[DVec2]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).length()).sum()
@@ -276,6 +301,21 @@ mod tests {
                 "{points:?}: {} vs {curvature}",
                 m.max_curvature
             );
+        }
+    }
+
+    #[test]
+    fn kappa_field_equals_the_definition() {
+        let obstacles = [
+            Obstacle::circle(v(2.0, 4.0), 1.0),
+            Obstacle::rect(v(4.0, 4.0), v(5.0, 7.0)),
+            Obstacle::Polygon(
+                crate::obstacle::Polygon::new(vec![v(1.0, 1.0), v(2.0, 1.0), v(1.5, 2.0)]).unwrap(),
+            ),
+        ];
+        let field = KappaField::new(&obstacles);
+        for p in [v(0.0, 0.0), v(3.3, 7.1), v(9.0, 9.0), v(2.0, 4.0)] {
+            assert_eq!(field.at(p), paper_kappa(p, &obstacles));
         }
     }
 

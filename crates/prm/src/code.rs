@@ -66,19 +66,27 @@ impl Planner for PrmCode {
             }
         }
 
+        // The roadmap in compressed rows: the neighbours of v are `targets[starts[v]..starts[v + 1]]`,
+        // in index order, as the script's double loop stores them.
         let radius2 = self.radius * self.radius;
-        let mut adjacency: Vec<Vec<u32>> = vec![Vec::new(); points.len()];
-        for (v, &p) in points.iter().enumerate() {
-            for (n, &q) in points.iter().enumerate() {
-                if (p - q).length_squared() <= radius2 {
-                    adjacency[v].push(n as u32);
-                }
-            }
+        let mut starts = Vec::with_capacity(points.len() + 1);
+        let mut targets: Vec<u32> = Vec::with_capacity(points.len() * 24);
+        for &p in &points {
+            starts.push(targets.len());
+            targets.extend(
+                points
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, q)| (p - **q).length_squared() <= radius2)
+                    .map(|(n, _)| n as u32),
+            );
         }
+        starts.push(targets.len());
         counters.vertices = points.len() as u64;
-        counters.edges = adjacency.iter().map(|a| a.len() as u64).sum();
+        counters.edges = targets.len() as u64;
+        let neighbours = |v: usize| &targets[starts[v]..starts[v + 1]];
 
-        let (status, path) = match shortest_path(&points, &adjacency, 0, 1) {
+        let (status, path) = match shortest_path(&points, neighbours, 0, 1) {
             Some(route) => (
                 Status::Solved,
                 route.iter().map(|&v| Pose::point(points[v as usize])).collect(),
@@ -86,11 +94,9 @@ impl Planner for PrmCode {
             None => (Status::Failed(Failure::Disconnected), Vec::new()),
         };
         let graph = options.record_graph.then(|| Graph {
-            edges: adjacency
-                .iter()
-                .enumerate()
-                .flat_map(|(v, ns)| {
-                    ns.iter().map(move |&n| Edge {
+            edges: (0..points.len())
+                .flat_map(|v| {
+                    neighbours(v).iter().map(move |&n| Edge {
                         from: v as u32,
                         to: n,
                         kind: EdgeKind::Connection,

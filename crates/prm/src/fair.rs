@@ -148,7 +148,7 @@ impl Planner for Prm {
         let points = roadmap.grid.points();
         counters.vertices = points.len() as u64;
         let path: Vec<Pose> = match result {
-            Ok(()) => shortest_path(points, &roadmap.adjacency, 0, 1)
+            Ok(()) => shortest_path(points, |v| &roadmap.adjacency[v], 0, 1)
                 .expect("start and goal share a component")
                 .iter()
                 .map(|&v| Pose::point(points[v as usize]))

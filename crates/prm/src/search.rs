@@ -31,13 +31,18 @@ impl PartialOrd for Entry {
 }
 
 /// The shortest path (by Euclidean edge length) from `start` to `goal` as vertex indices, or
-/// `None` when they are not connected. `adjacency[v]` lists `v`'s neighbours; self-loops and
+/// `None` when they are not connected. `neighbours(v)` lists `v`'s neighbours; self-loops and
 /// repeated edges are harmless.
 ///
 /// A* with the straight-line distance to the goal as heuristic, which is admissible and
 /// consistent for Euclidean edge costs, so the first time the goal is settled its cost is optimal.
 /// O((V + E) log V).
-pub fn shortest_path(points: &[DVec2], adjacency: &[Vec<u32>], start: u32, goal: u32) -> Option<Vec<u32>> {
+pub fn shortest_path<'a>(
+    points: &[DVec2],
+    neighbours: impl Fn(usize) -> &'a [u32],
+    start: u32,
+    goal: u32,
+) -> Option<Vec<u32>> {
     let n = points.len();
     let target = points[goal as usize];
     let mut cost = vec![f64::INFINITY; n];
@@ -63,7 +68,7 @@ pub fn shortest_path(points: &[DVec2], adjacency: &[Vec<u32>], start: u32, goal:
             path.reverse();
             return Some(path);
         }
-        for &u in &adjacency[v] {
+        for &u in neighbours(v) {
             let c = cost[v] + (points[u as usize] - points[v]).length();
             if c < cost[u as usize] {
                 cost[u as usize] = c;
@@ -92,14 +97,17 @@ mod tests {
             DVec2::new(2.0, 2.0),
         ];
         let adjacency = vec![vec![1, 2], vec![0, 3], vec![0, 3], vec![1, 2]];
-        assert_eq!(shortest_path(&points, &adjacency, 0, 3), Some(vec![0, 2, 3]));
+        assert_eq!(
+            shortest_path(&points, |v| &adjacency[v], 0, 3),
+            Some(vec![0, 2, 3])
+        );
     }
 
     #[test]
     fn disconnected_and_trivial_queries() {
         let points = [DVec2::ZERO, DVec2::ONE, DVec2::new(5.0, 5.0)];
         let adjacency = vec![vec![0, 1], vec![0], vec![2]];
-        assert_eq!(shortest_path(&points, &adjacency, 0, 2), None);
-        assert_eq!(shortest_path(&points, &adjacency, 0, 0), Some(vec![0]));
+        assert_eq!(shortest_path(&points, |v| &adjacency[v], 0, 2), None);
+        assert_eq!(shortest_path(&points, |v| &adjacency[v], 0, 0), Some(vec![0]));
     }
 }
