@@ -96,7 +96,7 @@ mod tests {
             DVec2::new(1.0, 1.0),
             DVec2::new(2.0, 2.0),
         ];
-        let adjacency = vec![vec![1, 2], vec![0, 3], vec![0, 3], vec![1, 2]];
+        let adjacency = [vec![1, 2], vec![0, 3], vec![0, 3], vec![1, 2]];
         assert_eq!(
             shortest_path(&points, |v| &adjacency[v], 0, 3),
             Some(vec![0, 2, 3])
@@ -106,7 +106,7 @@ mod tests {
     #[test]
     fn disconnected_and_trivial_queries() {
         let points = [DVec2::ZERO, DVec2::ONE, DVec2::new(5.0, 5.0)];
-        let adjacency = vec![vec![0, 1], vec![0], vec![2]];
+        let adjacency = [vec![0, 1], vec![0], vec![2]];
         assert_eq!(shortest_path(&points, |v| &adjacency[v], 0, 2), None);
         assert_eq!(shortest_path(&points, |v| &adjacency[v], 0, 0), Some(vec![0]));
     }
