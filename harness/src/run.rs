@@ -588,7 +588,9 @@ fn run_parallel(
         .with_context(|| format!("cannot open {}", journal_path.display()))?;
     let mut journal = BufWriter::with_capacity(1 << 16, journal_file);
     let cancel = AtomicBool::new(false);
-    let (sender, receiver) = mpsc::sync_channel::<(Key, TrialResult)>(4096);
+    // Workers encode their own journal lines, so the writing thread only copies bytes and the
+    // run scales with the worker count.
+    let (sender, receiver) = mpsc::sync_channel::<(Key, TrialResult, String)>(4096);
     let time_limit = experiment.time_limit_ms.map(Duration::from_millis);
 
     std::thread::scope(|scope| {
@@ -612,7 +614,14 @@ fn run_parallel(
                         time_limit,
                         keep_path: keep_paths,
                     };
-                    if sender.send((key, run_trial(&input))).is_err() {
+                    let result = run_trial(&input);
+                    let line = serde_json::to_string(&JournalLine {
+                        key,
+                        row: csv_lines(std::slice::from_ref(&result.record)),
+                        path: csv_lines(&result.path),
+                    })
+                    .expect("journal lines serialize");
+                    if sender.send((key, result, line)).is_err() {
                         cancel.store(true, Ordering::Relaxed);
                     }
                 });
@@ -622,13 +631,8 @@ fn run_parallel(
         let mut results = Vec::with_capacity(todo.len());
         let mut last_flush = Instant::now();
         let outcome = (|| -> anyhow::Result<()> {
-            for (key, result) in receiver.iter() {
-                let line = JournalLine {
-                    key,
-                    row: csv_lines(std::slice::from_ref(&result.record)),
-                    path: csv_lines(&result.path),
-                };
-                serde_json::to_writer(&mut journal, &line)?;
+            for (key, result, line) in receiver.iter() {
+                journal.write_all(line.as_bytes())?;
                 journal.write_all(b"\n")?;
                 if last_flush.elapsed() > Duration::from_millis(50) {
                     journal.flush()?;

@@ -282,7 +282,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     );
     let _ = writeln!(
         md,
-        "Rerun: `cargo bench --workspace` (about two minutes; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
+        "Rerun: `cargo bench --workspace` (about six minutes on 2 cores; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
     );
     let _ = writeln!(md, "## Targets\n");
     let _ = writeln!(
