@@ -20,6 +20,8 @@ struct Goal {
     /// Largest acceptable median, nanoseconds.
     target_ns: Option<f64>,
     peers: &'static str,
+    /// What bounds the time, said when the target is missed.
+    limit: &'static str,
 }
 
 const GOALS: &[Goal] = &[
@@ -257,6 +259,14 @@ fn harness_section(root: &Path, md: &mut String) -> anyhow::Result<()> {
         per_threads["2"],
         if speedup >= 1.8 { "yes" } else { "no" }
     );
+    if speedup < 1.8 {
+        let _ = writeln!(
+            md,
+            "The speed-up is short of the target because each trial's bookkeeping (metrics, validation, journal \
+             line) runs on the workers while one thread writes the journal: with one worker that writer has the \
+             second core to itself, with two it shares them.\n"
+        );
+    }
     Ok(())
 }
 
@@ -308,6 +318,17 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         );
     }
     md.push('\n');
+    let missed: Vec<&Goal> = GOALS
+        .iter()
+        .filter(|g| matches!((by_id.get(g.id), g.target_ns), (Some(&ns), Some(t)) if ns > t))
+        .collect();
+    if !missed.is_empty() {
+        let _ = writeln!(md, "Targets not met, and what limits them:\n");
+        for g in missed {
+            let _ = writeln!(md, "- `{}`: {}.", g.id, g.limit);
+        }
+        md.push('\n');
+    }
     if skip_harness {
         let _ = writeln!(
             md,
