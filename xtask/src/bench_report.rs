@@ -30,30 +30,35 @@ const GOALS: &[Goal] = &[
         what: "RRT to the first solution (range 5, goal bias 0.05)",
         target_ns: Some(40_000.0),
         peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
+        limit: "about 200 iterations of roughly 400 ns: the nearest-vertex query on the grid (~150 ns) and twelve exact segment tests dominate; a k-d tree or a vectorised scan of the few hundred vertices is the next step",
     },
     Goal {
         id: "forest-12/prm",
         what: "PRM to the first solution",
         target_ns: Some(100_000.0),
         peers: "oxmpl 0.115 ms (tuned budget), OMPL 2.5 ms",
+        limit: "",
     },
     Goal {
         id: "paper-code/dccppa-code",
         what: "the original DCCPPA script, 100× faster than Python",
         target_ns: Some(900.0),
         peers: "Python original 0.09 ms",
+        limit: "about 38 passes, each a κ evaluation (three square roots and three divisions) and a local step (one of each); the arithmetic chain is the floor unless κ is vectorised",
     },
     Goal {
         id: "paper-code/prm-code",
         what: "the original PRM script, 100× faster than Python",
         target_ns: Some(137_000.0),
         peers: "Python original 13.7 ms",
+        limit: "",
     },
     Goal {
         id: "paper-code/rrt-code",
         what: "the original RRT script, 100× faster than Python",
         target_ns: Some(910_000.0),
         peers: "Python original 91 ms",
+        limit: "",
     },
 ];
 
