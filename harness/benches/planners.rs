@@ -1,0 +1,53 @@
+//! Every registered planner on `paper-code` and `forest-12`, one `plan` call per iteration, seeds
+//! cycling over 256 trial seeds so the figure is a distribution over trials, not one lucky seed.
+//!
+//! Planners come from the registry with their default parameters, except on `forest-12` where
+//! `rrt` runs as the peers did (range 5, goal bias 0.05: OMPL's setup in REFERENCE.md) and the
+//! fair DCCPPA takes steps of 1 on the 100-unit map. A planner is benchmarked by being registered.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use harness::registry::PLANNERS;
+use planner_core::seed::{trial_rng, trial_seed};
+use planner_core::{PlanOptions, Problem, Scenario};
+
+fn scenario(name: &str) -> Problem {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml"));
+    Scenario::load(&file).expect("shipped scenarios load").problem
+}
+
+fn params(scenario: &str, id: &str) -> toml::Table {
+    let text = match (scenario, id) {
+        ("forest-12", "rrt") => "step = 5.0\ngoal_bias = 0.05",
+        ("forest-12", "dccppa") => "step = 1.0",
+        _ => "",
+    };
+    toml::from_str(text).expect("valid parameters")
+}
+
+fn planners(c: &mut Criterion) {
+    let seeds: Vec<u64> = (0..256).map(|i| trial_seed(0xBE7C, i)).collect();
+    for name in ["paper-code", "forest-12"] {
+        let problem = scenario(name);
+        let mut group = c.benchmark_group(name);
+        for spec in PLANNERS {
+            let planner = spec
+                .build(&params(name, spec.id))
+                .expect("registered defaults build")
+                .planner;
+            let mut i = 0;
+            group.bench_function(spec.id, |b| {
+                b.iter(|| {
+                    i = (i + 1) % seeds.len();
+                    black_box(planner.plan(&problem, &mut trial_rng(seeds[i]), &PlanOptions::default()))
+                })
+            });
+        }
+        group.finish();
+    }
+}
+
+criterion_group!(benches, planners);
+criterion_main!(benches);
