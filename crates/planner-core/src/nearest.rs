@@ -3,7 +3,7 @@
 //! Design choice: planners insert points one at a time and query between insertions, so the index
 //! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion and
 //! queries that visit rings of cells outward from the query until no unvisited cell can hold a
-//! closer point. The grid refines itself as points arrive, keeping cells about as wide as the
+//! closer point (while there are few points a plain scan of all of them is faster, and is used instead). The grid refines itself as points arrive, keeping cells about as wide as the
 //! typical gap between points, so a query touches a handful of cells whatever their number.
 //! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
 //! deterministic: ties go to the smaller index.
@@ -18,6 +18,13 @@ const MAX_CELLS: usize = 1 << 16;
 /// The grid is refined (cells halved in width) when it holds more than this many points per cell
 /// on average, so cells stay about as wide as the typical gap between points.
 const POINTS_PER_CELL: usize = 2;
+
+/// Up to this many points a nearest query scans them all: cheaper than walking rings of mostly
+/// empty cells while a tree is small (measured: 55 against 80 µs for RRT on forest-12).
+const LINEAR_LIMIT: usize = 256;
+
+/// The same for k-nearest queries, whose sorted insertions make a plain scan costlier sooner.
+const LINEAR_LIMIT_K: usize = 32;
 
 /// The end of a cell's list.
 const NONE: u32 = u32::MAX;
@@ -197,6 +204,17 @@ impl PointGrid {
 
     /// The index of the point nearest to `q` and its distance; `None` when empty.
     pub fn nearest(&self, q: DVec2) -> Option<(u32, f64)> {
+        if self.points.len() <= LINEAR_LIMIT {
+            // Strict `<` in index order keeps the earliest of equals, as the grid search does.
+            let mut best = (f64::INFINITY, NONE);
+            for (i, p) in self.points.iter().enumerate() {
+                let d2 = (*p - q).length_squared();
+                if d2 < best.0 {
+                    best = (d2, i as u32);
+                }
+            }
+            return (best.1 != NONE).then(|| (best.1, best.0.sqrt()));
+        }
         let best = std::cell::Cell::new((f64::INFINITY, NONE));
         self.scan(
             q,
@@ -220,28 +238,39 @@ impl PointGrid {
         if k == 0 {
             return;
         }
-        let kth = std::cell::Cell::new(f64::INFINITY);
-        let points = &self.points;
-        self.scan(
-            q,
-            |i| {
-                let candidate = ((points[i as usize] - q).length_squared(), i);
-                if out.len() == k && candidate >= out[k - 1] {
-                    return;
-                }
-                let at = out.partition_point(|c| *c < candidate);
-                out.insert(at, candidate);
-                out.truncate(k);
-                if out.len() == k {
-                    kth.set(out[k - 1].0);
-                }
-            },
-            |reach| kth.get() < reach * reach,
-        );
+        if self.points.len() <= LINEAR_LIMIT_K {
+            for (i, p) in self.points.iter().enumerate() {
+                offer(out, k, ((*p - q).length_squared(), i as u32));
+            }
+        } else {
+            let kth = std::cell::Cell::new(f64::INFINITY);
+            let points = &self.points;
+            self.scan(
+                q,
+                |i| {
+                    offer(out, k, ((points[i as usize] - q).length_squared(), i));
+                    if out.len() == k {
+                        kth.set(out[k - 1].0);
+                    }
+                },
+                |reach| kth.get() < reach * reach,
+            );
+        }
         for c in out.iter_mut() {
             c.0 = c.0.sqrt();
         }
     }
+}
+
+/// Keeps `out` the `k` smallest `(squared distance, index)` pairs offered so far, sorted.
+#[inline]
+fn offer(out: &mut Vec<(f64, u32)>, k: usize, candidate: (f64, u32)) {
+    if out.len() == k && candidate >= out[k - 1] {
+        return;
+    }
+    let at = out.partition_point(|c| *c < candidate);
+    out.insert(at, candidate);
+    out.truncate(k);
 }
 
 #[cfg(test)]

@@ -231,6 +231,15 @@ impl Obstacle {
 /// distance times `|d|²` is `(f × d)²` (Lagrange's identity).
 #[inline]
 fn circle_meets_segment(c: &Circle, a: DVec2, b: DVec2) -> bool {
+    // Cheap rejection: the disk's box misses the segment's box.
+    let (lo, hi) = (a.min(b), a.max(b));
+    if c.center.x + c.radius < lo.x
+        || c.center.x - c.radius > hi.x
+        || c.center.y + c.radius < lo.y
+        || c.center.y - c.radius > hi.y
+    {
+        return false;
+    }
     let r2 = c.radius * c.radius;
     let (f, d) = (c.center - a, b - a);
     let t = f.dot(d);
