@@ -30,7 +30,7 @@ const GOALS: &[Goal] = &[
         what: "RRT to the first solution (range 5, goal bias 0.05)",
         target_ns: Some(40_000.0),
         peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
-        limit: "about 200 iterations of roughly 400 ns: the nearest-vertex query on the grid (~150 ns) and twelve exact segment tests dominate; a k-d tree or a vectorised scan of the few hundred vertices is the next step",
+        limit: "about 200 iterations of roughly 260 ns each: scanning the ~150 vertices for the nearest (~100 ns) and twelve exact segment tests (~80 ns) dominate; a vectorised scan or a k-d tree is the next step",
     },
     Goal {
         id: "forest-12/prm",
