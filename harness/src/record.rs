@@ -122,6 +122,9 @@ pub const PATH_HEADER: [&str; 7] = ["scenario", "planner", "trial", "index", "x"
 
 /// Rows as CSV text without a header, one line per row.
 pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
+    if rows.is_empty() {
+        return String::new();
+    }
     // A small buffer: the default 8 KiB, zeroed for every call, cost more than the encoding.
     let mut writer = csv::WriterBuilder::new()
         .has_headers(false)

@@ -590,38 +590,48 @@ fn run_parallel(
     let cancel = AtomicBool::new(false);
     // Workers encode their own journal lines, so the writing thread only copies bytes and the
     // run scales with the worker count.
-    let (sender, receiver) = mpsc::sync_channel::<(Key, TrialResult, String)>(4096);
+    let (sender, receiver) = mpsc::sync_channel::<Vec<(Key, TrialResult, String)>>(256);
     let time_limit = experiment.time_limit_ms.map(Duration::from_millis);
 
     std::thread::scope(|scope| {
         let cancel = &cancel;
         scope.spawn(move || {
             pool.install(|| {
-                todo.par_iter().for_each_with(sender, |sender, &key| {
+                // Trials travel in small batches, so the channel and the writer wake up once per
+                // batch rather than once per trial; batches stay small enough to keep both cores
+                // busy on short experiments.
+                let batch = (todo.len() / (threads * 64)).clamp(1, 64);
+                todo.par_chunks(batch).for_each_with(sender, |sender, keys| {
                     if cancel.load(Ordering::Relaxed) {
                         return;
                     }
-                    let scenario = &experiment.scenarios[key.scenario].scenario;
-                    let entry = &experiment.planners[key.planner];
-                    let input = TrialInput {
-                        scenario: &scenario.name,
-                        problem: &scenario.problem,
-                        planner_label: &entry.label,
-                        planner: planners[key.planner].as_ref(),
-                        trial: key.trial,
-                        seed: trial_seed(experiment.seed, key.trial),
-                        beta: experiment.beta,
-                        time_limit,
-                        keep_path: keep_paths,
-                    };
-                    let result = run_trial(&input);
-                    let line = serde_json::to_string(&JournalLine {
-                        key,
-                        row: csv_lines(std::slice::from_ref(&result.record)),
-                        path: csv_lines(&result.path),
-                    })
-                    .expect("journal lines serialize");
-                    if sender.send((key, result, line)).is_err() {
+                    let done: Vec<(Key, TrialResult, String)> = keys
+                        .iter()
+                        .map(|&key| {
+                            let scenario = &experiment.scenarios[key.scenario].scenario;
+                            let entry = &experiment.planners[key.planner];
+                            let input = TrialInput {
+                                scenario: &scenario.name,
+                                problem: &scenario.problem,
+                                planner_label: &entry.label,
+                                planner: planners[key.planner].as_ref(),
+                                trial: key.trial,
+                                seed: trial_seed(experiment.seed, key.trial),
+                                beta: experiment.beta,
+                                time_limit,
+                                keep_path: keep_paths,
+                            };
+                            let result = run_trial(&input);
+                            let line = serde_json::to_string(&JournalLine {
+                                key,
+                                row: csv_lines(std::slice::from_ref(&result.record)),
+                                path: csv_lines(&result.path),
+                            })
+                            .expect("journal lines serialize");
+                            (key, result, line)
+                        })
+                        .collect();
+                    if sender.send(done).is_err() {
                         cancel.store(true, Ordering::Relaxed);
                     }
                 });
@@ -631,7 +641,7 @@ fn run_parallel(
         let mut results = Vec::with_capacity(todo.len());
         let mut last_flush = Instant::now();
         let outcome = (|| -> anyhow::Result<()> {
-            for (key, result, line) in receiver.iter() {
+            for (key, result, line) in receiver.iter().flatten() {
                 journal.write_all(line.as_bytes())?;
                 journal.write_all(b"\n")?;
                 if last_flush.elapsed() > Duration::from_millis(50) {
