@@ -44,7 +44,7 @@ const GOALS: &[Goal] = &[
         what: "the original DCCPPA script, 100× faster than Python",
         target_ns: Some(900.0),
         peers: "Python original 0.09 ms",
-        limit: "about 38 passes, each a κ evaluation (three square roots and three divisions) and a local step (one of each); the arithmetic chain is the floor unless κ is vectorised",
+        limit: "every pass depends on the point before: its κ (three square roots and divisions) and its step (one of each) form a chain of roughly 90 cycles, so the ~38 passes take about 1.3 µs; 0.9 µs needs the straight runs between jumps evaluated ahead, several points at once",
     },
     Goal {
         id: "paper-code/prm-code",

@@ -22,7 +22,7 @@ use planner_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{local_step, walk_outcome};
+use crate::{step_toward, walk_outcome};
 
 /// Parameters of `dccppa-code`; the defaults are the original script's constants.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -70,7 +70,9 @@ impl Planner for DccppaCode {
         let mut jumps = Vec::with_capacity(128);
 
         let failure = loop {
-            if (goal - current).length() <= problem.goal_tolerance {
+            let to_goal = goal - current;
+            let d = to_goal.length();
+            if d <= problem.goal_tolerance {
                 break None;
             }
             if counters.iterations >= self.max_iterations {
@@ -93,7 +95,7 @@ impl Planner for DccppaCode {
                 current = p;
             } else {
                 jumps.push(false);
-                current = local_step(current, goal, self.step);
+                current = step_toward(current, goal, to_goal, d, self.step);
             }
             path.push(Pose::point(current));
         };

@@ -39,7 +39,7 @@ use planner_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{local_step, walk_outcome};
+use crate::{step_toward, walk_outcome};
 
 /// Parameters of `dccppa`; threshold, step and attempts default to the original code's values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -121,7 +121,7 @@ impl Planner for Dccppa {
             }
             counters.iterations += 1;
 
-            let step_end = local_step(current, goal, self.step);
+            let step_end = step_toward(current, goal, to_goal, d, self.step);
             if acceptable(step_end) {
                 counters.collision_checks += 1;
                 if world.segment_free(current, step_end) {

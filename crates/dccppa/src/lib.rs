@@ -21,7 +21,12 @@ use planner_core::{Counters, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, Pla
 /// when it is within one step. Returns `p` itself when `p == goal`.
 pub fn local_step(p: DVec2, goal: DVec2, step: f64) -> DVec2 {
     let to_goal = goal - p;
-    let d = to_goal.length();
+    step_toward(p, goal, to_goal, to_goal.length(), step)
+}
+
+/// [`local_step`] with `to_goal = goal − p` and its length `d` already at hand.
+#[inline]
+fn step_toward(p: DVec2, goal: DVec2, to_goal: DVec2, d: f64, step: f64) -> DVec2 {
     if d <= step { goal } else { p + to_goal * (step / d) }
 }
 
