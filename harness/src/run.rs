@@ -151,7 +151,7 @@ pub struct Meta {
     /// `harness` version.
     pub harness_version: String,
     /// The source tree's git commit, when it could be read (with `-dirty` for local changes
-    /// outside `results/`).
+    /// outside `results/` and Markdown files).
     pub git_commit: Option<String>,
     /// Scenario files as given.
     pub scenario_files: Vec<PathBuf>,
