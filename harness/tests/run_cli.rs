@@ -325,3 +325,60 @@ fn a_different_experiment_is_refused_without_force() {
         1 + 2 * 4 * 3
     );
 }
+
+#[test]
+fn a_live_run_locks_its_directory_and_a_dead_ones_lock_is_taken_over() {
+    let dir = scratch("lock");
+    let s = scenarios().join("paper-code.toml");
+    let args = |out: &Path| {
+        let mut c = harness();
+        c.args([
+            "run",
+            "--planner",
+            "rrt-code",
+            "--trials",
+            "4000",
+            "--seed",
+            "2",
+            "--quiet",
+        ])
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(out);
+        c
+    };
+    let out = dir.join("run");
+    let mut first = args(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    while !out.join(".lock").exists() {
+        assert!(
+            first.try_wait().unwrap().is_none(),
+            "the run ended before it could be observed"
+        );
+        assert!(started.elapsed() < Duration::from_secs(60));
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let second = args(&out).output().unwrap();
+    let running = first.try_wait().unwrap().is_none();
+    first.kill().unwrap();
+    first.wait().unwrap();
+    assert!(
+        running,
+        "the first run finished before the second started; make it longer"
+    );
+    assert_eq!(second.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&second.stderr);
+    assert!(stderr.contains("in use by another harness run"), "{stderr}");
+
+    // The killed run's lock is stale: resuming takes it over with a warning, and finishes.
+    assert!(out.join(".lock").exists(), "SIGKILL leaves the lock behind");
+    let resumed = check(args(&out).arg("--resume").output().unwrap());
+    assert!(String::from_utf8_lossy(&resumed.stderr).contains("no longer running"));
+    assert!(!out.join(".lock").exists(), "a finished run removes its lock");
+    assert!(out.join("trials.csv").exists());
+}
