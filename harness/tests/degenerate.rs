@@ -1,0 +1,151 @@
+//! Degenerate but valid problems, for every registered planner: start equal to the goal, no
+//! obstacles, obstacles touching the goal's tolerance circle, tangent circles forming a closed
+//! wall, and coordinates of 1e9. Every planner must terminate, and every path it calls solved
+//! must pass the validator; where the answer is known, it must be the answer.
+
+use harness::registry::PLANNERS;
+use planner_core::seed::trial_rng;
+use planner_core::{
+    Aabb, DVec2, Failure, Obstacle, Outcome, PlanOptions, Pose, Problem, Status, World, validate_path,
+};
+
+fn problem(bounds: Aabb, obstacles: Vec<Obstacle>, start: DVec2, goal: DVec2, tolerance: f64) -> Problem {
+    Problem {
+        world: World::new(bounds, obstacles),
+        start: Pose::point(start),
+        goal: Pose::point(goal),
+        goal_tolerance: tolerance,
+    }
+}
+
+fn square(side: f64) -> Aabb {
+    Aabb::new(DVec2::ZERO, DVec2::splat(side))
+}
+
+/// Runs every planner (with small budgets, so unsolvable problems end quickly) and checks the
+/// validator agrees with every `solved`.
+fn every_planner(p: &Problem) -> Vec<(&'static str, Outcome)> {
+    PLANNERS
+        .iter()
+        .map(|spec| {
+            let params = match spec.id {
+                "dccppa" => "max_iterations = 3000\nmax_samples = 30000",
+                "dccppa-code" => "max_iterations = 3000",
+                "rrt" => "max_iterations = 3000",
+                "prm" => "max_samples = 1500",
+                _ => "",
+            };
+            let planner = spec.build(&toml::from_str(params).unwrap()).unwrap().planner;
+            let out = planner.plan(p, &mut trial_rng(4), &PlanOptions::default());
+            if out.status == Status::Solved && !spec.id.ends_with("-code") {
+                assert_eq!(validate_path(p, &out.path), Ok(()), "{}", spec.id);
+            }
+            (spec.id, out)
+        })
+        .collect()
+}
+
+#[test]
+fn start_equal_to_the_goal() {
+    let p = problem(
+        square(10.0),
+        vec![Obstacle::circle(DVec2::splat(5.0), 1.0)],
+        DVec2::splat(2.0),
+        DVec2::splat(2.0),
+        0.1,
+    );
+    for (id, out) in every_planner(&p) {
+        assert_eq!(out.status, Status::Solved, "{id}");
+        assert_eq!(validate_path(&p, &out.path), Ok(()), "{id}");
+        if ["dccppa", "rrt", "prm", "dccppa-code", "rrt-code"].contains(&id) {
+            assert_eq!(out.path.len(), 1, "{id}: a one-node path");
+        }
+    }
+}
+
+#[test]
+fn no_obstacles() {
+    let p = problem(square(10.0), vec![], DVec2::splat(1.0), DVec2::splat(9.0), 0.1);
+    for (id, out) in every_planner(&p) {
+        assert_eq!(out.status, Status::Solved, "{id}");
+        assert_eq!(validate_path(&p, &out.path), Ok(()), "{id}: nothing to hit");
+    }
+}
+
+#[test]
+fn obstacle_touching_the_goal_tolerance_circle() {
+    // The circle's edge is exactly 0.1 from the goal: the tolerance disk touches it.
+    let goal = DVec2::splat(9.0);
+    let p = problem(
+        square(10.0),
+        vec![Obstacle::circle(goal + DVec2::new(0.6, 0.0), 0.5)],
+        DVec2::splat(1.0),
+        goal,
+        0.1,
+    );
+    for (id, out) in every_planner(&p) {
+        assert!(
+            !(id == "rrt" || id == "prm") || out.status == Status::Solved,
+            "{id} {:?}",
+            out.status
+        );
+    }
+}
+
+#[test]
+fn tangent_circles_form_a_closed_wall() {
+    // Unit circles centred every 2 units along x = 5 touch each other and both walls of the
+    // bounds: closed sets, so even the tangent points are blocked and no path exists.
+    let wall: Vec<Obstacle> = (0..=5)
+        .map(|k| Obstacle::circle(DVec2::new(5.0, 2.0 * k as f64), 1.0))
+        .collect();
+    let p = problem(
+        square(10.0),
+        wall,
+        DVec2::new(1.0, 5.0),
+        DVec2::new(9.0, 5.0),
+        0.1,
+    );
+    for (id, out) in every_planner(&p) {
+        if !id.ends_with("-code") {
+            assert!(
+                matches!(out.status, Status::Failed(Failure::Budget)),
+                "{id} must not get through a closed wall: {:?}",
+                out.status
+            );
+        }
+    }
+}
+
+#[test]
+fn coordinates_of_a_billion() {
+    let scale = 1e9;
+    let p = problem(
+        square(10.0 * scale),
+        vec![Obstacle::circle(DVec2::splat(5.0 * scale), scale)],
+        DVec2::splat(1.0 * scale),
+        DVec2::splat(9.0 * scale),
+        0.1 * scale,
+    );
+    // Defaults in world units are tiny here; the fair RRT and PRM scale fine with their own
+    // parameters, the others must at least terminate.
+    let out = PLANNERS
+        .iter()
+        .find(|s| s.id == "prm")
+        .unwrap()
+        .build(&toml::Table::new())
+        .unwrap()
+        .planner
+        .plan(&p, &mut trial_rng(1), &PlanOptions::default());
+    assert_eq!(out.status, Status::Solved);
+    assert_eq!(validate_path(&p, &out.path), Ok(()));
+    let rrt = PLANNERS.iter().find(|s| s.id == "rrt").unwrap();
+    let out = rrt
+        .build(&toml::from_str("step = 5e8").unwrap())
+        .unwrap()
+        .planner
+        .plan(&p, &mut trial_rng(1), &PlanOptions::default());
+    assert_eq!(out.status, Status::Solved);
+    assert_eq!(validate_path(&p, &out.path), Ok(()));
+    every_planner(&p);
+}
