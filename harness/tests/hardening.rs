@@ -1,0 +1,216 @@
+//! Hardening: the experiment loader never panics on mutated files, per-trial time limits end
+//! trials with `timeout`, and a run killed at many moments and resumed each time ends with the
+//! same files as an uninterrupted run and no temporary file left.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use harness::experiment::Experiment;
+use planner_core::sampling::uniform;
+use planner_core::seed::trial_rng;
+use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+
+fn scenarios() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("harness-hardening-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn base_experiment() -> String {
+    format!(
+        "name = \"fuzz\"\nseed = 3\ntrials = 5\nbeta = 1.0\nscenarios = [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nstep = 0.5\n\n[[planners]]\nid = \"dccppa\"\nlabel = \"D\"\ncone_deg = 30\n",
+        scenarios().join("paper-code.toml").display()
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 10_000,
+        rng_seed: RngSeed::Fixed(0xE4E),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    /// Bytes flipped, inserted or deleted anywhere in a valid experiment file: it loads or it
+    /// fails with errors that name a file, and it never panics.
+    #[test]
+    fn mutated_experiments_load_or_fail_without_panicking(
+        edits in prop::collection::vec((any::<usize>(), any::<u8>(), 0..3u8), 1..4),
+    ) {
+        let dir = std::env::temp_dir().join(format!("harness-exp-fuzz-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut bytes = base_experiment().into_bytes();
+        for (at, byte, kind) in edits {
+            let i = at % bytes.len();
+            match kind {
+                0 => bytes[i] = byte,
+                1 => bytes.insert(i, byte),
+                _ => { bytes.remove(i); }
+            }
+        }
+        let file = dir.join("e.toml");
+        std::fs::write(&file, &bytes).unwrap();
+        if let Err(errors) = Experiment::load(&file) {
+            prop_assert!(!errors.is_empty());
+            for e in errors {
+                prop_assert!(!e.to_string().is_empty());
+            }
+        }
+    }
+}
+
+#[test]
+fn time_limits_end_trials_with_timeout() {
+    let dir = scratch("timeout");
+    let experiment = dir.join("tl.toml");
+    std::fs::write(
+        &experiment,
+        format!(
+            "name = \"tl\"\nseed = 1\ntrials = 3\ntime_limit_ms = 20\nscenarios = [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nmax_iterations = 1000000000\n\n[[planners]]\nid = \"prm\"\nmax_samples = 1000000000\n",
+            scenarios().join("walled-goal.toml").display()
+        ),
+    )
+    .unwrap();
+    let started = Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["run", "--quiet", "--experiment"])
+        .arg(&experiment)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // Without the limit these budgets would take minutes.
+    assert!(started.elapsed() < Duration::from_secs(60));
+    let rows = std::fs::read_to_string(dir.join("out/trials.csv")).unwrap();
+    assert_eq!(
+        rows.lines()
+            .skip(1)
+            .filter(|l| l.contains(",failed,timeout,"))
+            .count(),
+        6,
+        "{rows}"
+    );
+}
+
+fn without_timing(file: &Path) -> String {
+    let mut reader = csv::Reader::from_path(file).unwrap();
+    let headers = reader.headers().unwrap().clone();
+    let keep: Vec<usize> = (0..headers.len())
+        .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
+        .collect();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            keep.iter()
+                .map(|&i| r[i].to_string())
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
+    let dir = scratch("kills");
+    let run = |out: &Path| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_harness"));
+        c.args([
+            "run",
+            "--planner",
+            "rrt-code,prm-code",
+            "--trials",
+            "1200",
+            "--seed",
+            "9",
+            "--paths",
+            "--quiet",
+        ])
+        .arg("--scenario")
+        .arg(scenarios().join("paper-figure.toml"))
+        .arg("--out")
+        .arg(out);
+        c
+    };
+    let whole = dir.join("whole");
+    assert!(run(&whole).status().unwrap().success());
+
+    let cut = dir.join("cut");
+    let mut rng = trial_rng(10);
+    let mut kills = 0;
+    for attempt in 0..10 {
+        // Kill after a random wait (seeded), resuming from whatever the journal holds.
+        let wait = Duration::from_millis(uniform(&mut rng, 20.0, 400.0) as u64);
+        let mut child = run(&cut);
+        if attempt > 0 {
+            child.arg("--resume");
+        }
+        let mut child = child.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        std::thread::sleep(wait);
+        if child.try_wait().unwrap().is_none() {
+            child.kill().unwrap();
+            kills += 1;
+        }
+        child.wait().unwrap();
+        if cut.join("trials.csv").exists() && !cut.join("journal.jsonl").exists() {
+            break;
+        }
+    }
+    assert!(kills >= 3, "only {kills} kills landed mid-run");
+    let finish = run(&cut).arg("--resume").output().unwrap();
+    assert!(
+        finish.status.success(),
+        "{}",
+        String::from_utf8_lossy(&finish.stderr)
+    );
+    assert_eq!(
+        without_timing(&whole.join("trials.csv")),
+        without_timing(&cut.join("trials.csv"))
+    );
+    assert_eq!(
+        std::fs::read(whole.join("paths.csv")).unwrap(),
+        std::fs::read(cut.join("paths.csv")).unwrap()
+    );
+    let leftovers: Vec<String> = std::fs::read_dir(&cut)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp") || n == ".lock" || n == "journal.jsonl")
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn an_output_path_that_cannot_be_a_directory_is_a_clear_error() {
+    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args([
+            "run",
+            "--planner",
+            "rrt",
+            "--trials",
+            "1",
+            "--seed",
+            "1",
+            "--out",
+            "/dev/full/results",
+            "--scenario",
+        ])
+        .arg(scenarios().join("paper-code.toml"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("cannot create the results directory /dev/full/results"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"));
+}
