@@ -101,7 +101,11 @@ fn time_limits_end_trials_with_timeout() {
 }
 
 fn without_timing(file: &Path) -> String {
-    let mut reader = csv::Reader::from_path(file).unwrap();
+    without_timing_of(&std::fs::read(file).unwrap())
+}
+
+fn without_timing_of(csv_text: &[u8]) -> String {
+    let mut reader = csv::Reader::from_reader(csv_text);
     let headers = reader.headers().unwrap().clone();
     let keep: Vec<usize> = (0..headers.len())
         .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
@@ -165,6 +169,7 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
             break;
         }
     }
+    eprintln!("kills: {kills}");
     assert!(kills >= 3, "only {kills} kills landed mid-run");
     let finish = run(&cut).arg("--resume").output().unwrap();
     assert!(
@@ -213,4 +218,74 @@ fn an_output_path_that_cannot_be_a_directory_is_a_clear_error() {
         "{stderr}"
     );
     assert!(!stderr.contains("panicked"));
+}
+
+/// A full disk while the final table is written: the run fails with a clear error, the previous
+/// table of the same experiment is left as it was, no temporary file remains, and `--resume`
+/// finishes the run from its journal once there is room again. The full disk is `/dev/full`,
+/// put where the table's temporary file will be created once the run is under way.
+#[test]
+fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
+    let dir = scratch("full");
+    let run = |out: &Path| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_harness"));
+        c.args([
+            "run",
+            "--planner",
+            "rrt-code",
+            "--trials",
+            "1500",
+            "--seed",
+            "4",
+            "--quiet",
+        ])
+        .arg("--scenario")
+        .arg(scenarios().join("paper-code.toml"))
+        .arg("--out")
+        .arg(out);
+        c
+    };
+    let out = dir.join("out");
+    assert!(run(&out).status().unwrap().success());
+    let before = std::fs::read(out.join("trials.csv")).unwrap();
+
+    let mut child = run(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    while std::fs::read_to_string(out.join("journal.jsonl"))
+        .map(|t| t.lines().count())
+        .unwrap_or(0)
+        < 50
+    {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the rerun ended before the disk could fill"
+        );
+        assert!(started.elapsed() < Duration::from_secs(60));
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    std::os::unix::fs::symlink("/dev/full", out.join(".trials.csv.tmp")).unwrap();
+    let failed = child.wait_with_output().unwrap();
+    assert_eq!(failed.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert!(
+        stderr.contains("trials.csv") && stderr.contains("No space left"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"));
+    assert_eq!(
+        std::fs::read(out.join("trials.csv")).unwrap(),
+        before,
+        "the previous table is intact"
+    );
+    assert!(!out.join(".trials.csv.tmp").exists(), "no temporary file is left");
+
+    assert!(run(&out).arg("--resume").status().unwrap().success());
+    assert_eq!(
+        without_timing(&out.join("trials.csv")),
+        without_timing_of(&before)
+    );
 }
