@@ -85,7 +85,7 @@ fn every_broken_file_fails_with_its_message() {
         assert!(stderr.starts_with(&path.display().to_string()), "{stderr}");
         checked += 1;
     }
-    assert!(checked >= 27, "only {checked} fixtures");
+    assert!(checked >= 28, "only {checked} fixtures");
 }
 
 #[test]
