@@ -4,8 +4,9 @@
 //! bounds), extends the nearest vertex toward it by at most `step`, and adds the new vertex when
 //! the edge is collision-free by the exact segment test. It stops at the first solution: a new
 //! vertex within the goal tolerance, or one within `step` of the goal whose straight connection
-//! to the goal is free (the goal is then added). The nearest vertex comes from a self-refining
-//! uniform grid ([`planner_core::PointGrid`]), not a linear scan.
+//! to the goal is free (the goal is then added). The nearest vertex comes from
+//! [`planner_core::PointGrid`]: a plain scan while the tree has at most 256 vertices (faster at that
+//! size), a self-refining uniform grid beyond.
 //!
 //! Guarantee: every edge of a solved path is collision-free and inside the bounds.
 //! Probabilistically complete; not optimal. Cost per iteration: a grid query plus one segment
