@@ -3,8 +3,7 @@
 //! The roadmap starts with the start and the goal and grows one collision-free sample at a time
 //! (samples inside an obstacle are drawn and discarded). Every new vertex is connected to its
 //! `neighbors` nearest vertices ([`planner_core::PointGrid`]: a plain scan up to 32 vertices, a
-//! self-refining uniform grid beyond) by each edge
-//! that passes the exact segment test. A union-find structure tracks components, so the A* query
+//! self-refining uniform grid beyond) by each edge that passes the exact segment test. A union-find structure tracks components, so the A* query
 //! runs once, as soon as start and goal share one; growing by batches of one sample makes the
 //! first solution as early as possible at no extra cost. When `max_samples` draws pass without
 //! that, it fails with [`Failure::Budget`].
