@@ -2,9 +2,16 @@
 //! trials with `timeout`, and a run killed at many moments and resumed each time ends with the
 //! same files as an uninterrupted run and no temporary file left.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+mod common;
+
+use std::path::Path;
+use std::process::Stdio;
 use std::time::{Duration, Instant};
+
+use common::{
+    check, flag_run, harness, journal_lines, scenario, scratch, wait_while_running, without_timing,
+    without_timing_of,
+};
 
 use harness::experiment::Experiment;
 use planner_core::sampling::uniform;
@@ -12,21 +19,10 @@ use planner_core::seed::trial_rng;
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
-fn scenarios() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("harness-hardening-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 fn base_experiment() -> String {
     format!(
         "name = \"fuzz\"\nseed = 3\ntrials = 5\nbeta = 1.0\nscenarios = [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nstep = 0.5\n\n[[planners]]\nid = \"dccppa\"\nlabel = \"D\"\ncone_deg = 30\n",
-        scenarios().join("paper-code.toml").display()
+        scenario("paper-code").display()
     )
 }
 
@@ -74,12 +70,12 @@ fn time_limits_end_trials_with_timeout() {
         &experiment,
         format!(
             "name = \"tl\"\nseed = 1\ntrials = 3\ntime_limit_ms = 20\nscenarios = [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nmax_iterations = 1000000000\n\n[[planners]]\nid = \"prm\"\nmax_samples = 1000000000\n",
-            scenarios().join("walled-goal.toml").display()
+            scenario("walled-goal").display()
         ),
     )
     .unwrap();
     let started = Instant::now();
-    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+    let out = harness()
         .args(["run", "--quiet", "--experiment"])
         .arg(&experiment)
         .arg("--out")
@@ -100,49 +96,12 @@ fn time_limits_end_trials_with_timeout() {
     );
 }
 
-fn without_timing(file: &Path) -> String {
-    without_timing_of(&std::fs::read(file).unwrap())
-}
-
-fn without_timing_of(csv_text: &[u8]) -> String {
-    let mut reader = csv::Reader::from_reader(csv_text);
-    let headers = reader.headers().unwrap().clone();
-    let keep: Vec<usize> = (0..headers.len())
-        .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
-        .collect();
-    reader
-        .records()
-        .map(|r| {
-            let r = r.unwrap();
-            keep.iter()
-                .map(|&i| r[i].to_string())
-                .collect::<Vec<_>>()
-                .join(",")
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
 #[test]
 fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
     let dir = scratch("kills");
     let run = |out: &Path| {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_harness"));
-        c.args([
-            "run",
-            "--planner",
-            "rrt-code,prm-code",
-            "--trials",
-            "1200",
-            "--seed",
-            "9",
-            "--paths",
-            "--quiet",
-        ])
-        .arg("--scenario")
-        .arg(scenarios().join("paper-figure.toml"))
-        .arg("--out")
-        .arg(out);
+        let mut c = flag_run("paper-figure", "rrt-code,prm-code", 1200, 9, out);
+        c.arg("--paths");
         c
     };
     let whole = dir.join("whole");
@@ -171,12 +130,7 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
     }
     eprintln!("kills: {kills}");
     assert!(kills >= 3, "only {kills} kills landed mid-run");
-    let finish = run(&cut).arg("--resume").output().unwrap();
-    assert!(
-        finish.status.success(),
-        "{}",
-        String::from_utf8_lossy(&finish.stderr)
-    );
+    check(run(&cut).arg("--resume").output().unwrap());
     assert_eq!(
         without_timing(&whole.join("trials.csv")),
         without_timing(&cut.join("trials.csv"))
@@ -195,20 +149,7 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
 
 #[test]
 fn an_output_path_that_cannot_be_a_directory_is_a_clear_error() {
-    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args([
-            "run",
-            "--planner",
-            "rrt",
-            "--trials",
-            "1",
-            "--seed",
-            "1",
-            "--out",
-            "/dev/full/results",
-            "--scenario",
-        ])
-        .arg(scenarios().join("paper-code.toml"))
+    let out = flag_run("paper-code", "rrt", 1, 1, Path::new("/dev/full/results"))
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
@@ -227,24 +168,7 @@ fn an_output_path_that_cannot_be_a_directory_is_a_clear_error() {
 #[test]
 fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
     let dir = scratch("full");
-    let run = |out: &Path| {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_harness"));
-        c.args([
-            "run",
-            "--planner",
-            "rrt-code",
-            "--trials",
-            "1500",
-            "--seed",
-            "4",
-            "--quiet",
-        ])
-        .arg("--scenario")
-        .arg(scenarios().join("paper-code.toml"))
-        .arg("--out")
-        .arg(out);
-        c
-    };
+    let run = |out: &Path| flag_run("paper-code", "rrt-code", 1500, 4, out);
     let out = dir.join("out");
     assert!(run(&out).status().unwrap().success());
     let before = std::fs::read(out.join("trials.csv")).unwrap();
@@ -254,19 +178,7 @@ fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let started = Instant::now();
-    while std::fs::read_to_string(out.join("journal.jsonl"))
-        .map(|t| t.lines().count())
-        .unwrap_or(0)
-        < 50
-    {
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the rerun ended before the disk could fill"
-        );
-        assert!(started.elapsed() < Duration::from_secs(60));
-        std::thread::sleep(Duration::from_millis(2));
-    }
+    wait_while_running(&mut child, "the disk could fill", || journal_lines(&out) >= 50);
     std::os::unix::fs::symlink("/dev/full", out.join(".trials.csv.tmp")).unwrap();
     let failed = child.wait_with_output().unwrap();
     assert_eq!(failed.status.code(), Some(1));

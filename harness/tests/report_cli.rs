@@ -3,39 +3,29 @@
 //! `summary.csv` and `comparisons.csv` must hold one row per (scenario, planner, metric) and
 //! per pair; a second report over the same results must be byte-identical outside timing.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
+use common::{check, harness, scenario, scratch};
 use harness::charts::{hex, planner_colour};
 
 const PLANNERS: [&str; 4] = ["dccppa-code", "rrt-code", "dccppa", "prm"];
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("harness-report-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn harness(args: &[&str], dir: &Path) {
-    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+/// Runs the binary in `dir` and asserts it succeeded.
+fn harness_in(args: &[&str], dir: &Path) {
+    check(harness().args(args).current_dir(dir).output().unwrap());
 }
 
 /// Runs a 12-trial experiment on the two paper maps and reports it.
 fn reported(name: &str) -> PathBuf {
     let dir = scratch(name);
-    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
-    for file in ["paper-code.toml", "paper-figure.toml"] {
-        std::fs::copy(scenarios.join(file), dir.join(file)).unwrap();
+    for name in ["paper-code", "paper-figure"] {
+        std::fs::copy(scenario(name), dir.join(format!("{name}.toml"))).unwrap();
     }
     let planners = PLANNERS.join(",");
-    harness(
+    harness_in(
         &[
             "run",
             "--scenario",
@@ -54,7 +44,7 @@ fn reported(name: &str) -> PathBuf {
         ],
         &dir,
     );
-    harness(&["report", "out"], &dir);
+    harness_in(&["report", "out"], &dir);
     dir.join("out")
 }
 
@@ -170,12 +160,7 @@ fn tables_have_every_row_and_reports_are_reproducible() {
         .iter()
         .map(|c| std::fs::read(out.join(c)).unwrap())
         .collect();
-    let status = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(["report", "out"])
-        .current_dir(out.parent().unwrap())
-        .status()
-        .unwrap();
-    assert!(status.success());
+    harness_in(&["report", "out"], out.parent().unwrap());
     assert_eq!(std::fs::read_to_string(out.join("summary.csv")).unwrap(), first);
     let again = std::fs::read_to_string(out.join("README.md")).unwrap();
     assert_eq!(again.split("## Timing").next().unwrap(), readme);

@@ -2,39 +2,16 @@
 //! of the thread count, of interruption and resumption, and of sharding; replay reproduces a row.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::process::{Output, Stdio};
 
-fn harness() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_harness"))
-}
+mod common;
 
-fn scenarios() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios")
-}
-
-/// A fresh, empty directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("harness-test-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn check(out: Output) -> Output {
-    assert!(
-        out.status.success(),
-        "exit {:?}\nstdout: {}\nstderr: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
+use common::{
+    check, flag_run, harness, journal_lines, scenario, scratch, wait_while_running, without_timing,
+};
 
 /// An experiment over two scenarios and four planners, written into `dir`.
 fn small_experiment(dir: &Path, trials: u64) -> PathBuf {
-    let s = scenarios();
     let text = format!(
         r#"name = "small"
 seed = 99
@@ -55,28 +32,12 @@ id = "rrt"
 label = "rrt-long-steps"
 step = 2.0
 "#,
-        s.join("paper-code.toml").display(),
-        s.join("paper-figure.toml").display()
+        scenario("paper-code").display(),
+        scenario("paper-figure").display()
     );
     let file = dir.join("small.toml");
     std::fs::write(&file, text).unwrap();
     file
-}
-
-/// A CSV file's text with the timing columns removed.
-fn without_timing(file: &Path) -> String {
-    let mut reader = csv::Reader::from_path(file).unwrap();
-    let headers = reader.headers().unwrap().clone();
-    let keep: Vec<usize> = (0..headers.len())
-        .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
-        .collect();
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(keep.iter().map(|&i| &headers[i])).unwrap();
-    for row in reader.records() {
-        let row = row.unwrap();
-        writer.write_record(keep.iter().map(|&i| &row[i])).unwrap();
-    }
-    String::from_utf8(writer.into_inner().unwrap()).unwrap()
 }
 
 fn run_into(experiment: &Path, out: &Path, extra: &[&str]) -> Output {
@@ -129,24 +90,9 @@ fn one_and_two_threads_write_identical_files() {
 #[test]
 fn a_killed_run_resumed_matches_an_uninterrupted_one() {
     let dir = scratch("resume");
-    let s = scenarios().join("paper-code.toml");
     let args = |out: &Path| {
-        let mut c = harness();
-        c.args([
-            "run",
-            "--planner",
-            "rrt-code,dccppa-code",
-            "--trials",
-            "1500",
-            "--seed",
-            "5",
-            "--paths",
-            "--quiet",
-        ])
-        .arg("--scenario")
-        .arg(&s)
-        .arg("--out")
-        .arg(out);
+        let mut c = flag_run("paper-code", "rrt-code,dccppa-code", 1500, 5, out);
+        c.arg("--paths");
         c
     };
     let whole = dir.join("whole");
@@ -158,25 +104,9 @@ fn a_killed_run_resumed_matches_an_uninterrupted_one() {
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    let journal = cut.join("journal.jsonl");
-    let started = Instant::now();
-    loop {
-        let lines = std::fs::read_to_string(&journal)
-            .map(|t| t.lines().count())
-            .unwrap_or(0);
-        if lines >= 100 {
-            break;
-        }
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the run finished before it could be interrupted"
-        );
-        assert!(
-            started.elapsed() < Duration::from_secs(60),
-            "the run made no progress"
-        );
-        std::thread::sleep(Duration::from_millis(2));
-    }
+    wait_while_running(&mut child, "it could be interrupted", || {
+        journal_lines(&cut) >= 100
+    });
     child.kill().unwrap(); // SIGKILL: no chance to clean up
     child.wait().unwrap();
     assert!(
@@ -192,7 +122,7 @@ fn a_killed_run_resumed_matches_an_uninterrupted_one() {
     let resumed = check(args(&cut).arg("--resume").output().unwrap());
     assert!(resumed.status.success());
     assert_same_results(&whole, &cut);
-    assert!(!journal.exists());
+    assert!(!cut.join("journal.jsonl").exists());
 }
 
 #[test]
@@ -261,7 +191,7 @@ fn replay_reproduces_a_row_and_its_path() {
         harness()
             .arg("replay")
             .arg("--scenario")
-            .arg(scenarios().join("paper-figure.toml"))
+            .arg(scenario("paper-figure"))
             .args([
                 "--planner",
                 "rrt",
@@ -329,40 +259,16 @@ fn a_different_experiment_is_refused_without_force() {
 #[test]
 fn a_live_run_locks_its_directory_and_a_dead_ones_lock_is_taken_over() {
     let dir = scratch("lock");
-    let s = scenarios().join("paper-code.toml");
-    let args = |out: &Path| {
-        let mut c = harness();
-        c.args([
-            "run",
-            "--planner",
-            "rrt-code",
-            "--trials",
-            "4000",
-            "--seed",
-            "2",
-            "--quiet",
-        ])
-        .arg("--scenario")
-        .arg(&s)
-        .arg("--out")
-        .arg(out);
-        c
-    };
+    let args = |out: &Path| flag_run("paper-code", "rrt-code", 4000, 2, out);
     let out = dir.join("run");
     let mut first = args(&out)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    let started = Instant::now();
-    while !out.join(".lock").exists() {
-        assert!(
-            first.try_wait().unwrap().is_none(),
-            "the run ended before it could be observed"
-        );
-        assert!(started.elapsed() < Duration::from_secs(60));
-        std::thread::sleep(Duration::from_millis(2));
-    }
+    wait_while_running(&mut first, "its lock could be seen", || {
+        out.join(".lock").exists()
+    });
     let second = args(&out).output().unwrap();
     let running = first.try_wait().unwrap().is_none();
     first.kill().unwrap();
