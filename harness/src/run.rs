@@ -2,8 +2,9 @@
 //! directory that survives interruption.
 //!
 //! Design choices:
-//! - Trials run on a rayon pool in any order; each result goes through a channel to this thread,
-//!   which appends it to `journal.jsonl` and keeps it. At the end the rows are sorted by
+//! - Trials run on a rayon pool in any order; workers send finished trials, with their journal
+//!   lines already encoded, in small batches through a channel to this thread, which appends them
+//!   to `journal.jsonl` and keeps them. At the end the rows are sorted by
 //!   (scenario, planner, trial) in the experiment's order and written, so the files do not depend
 //!   on the thread count or the schedule.
 //! - Every final file is written to a temporary name and renamed into place: a crash never
@@ -632,7 +633,7 @@ fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {
     bar
 }
 
-/// Runs `todo` on a pool of `threads`, journaling each result as it arrives.
+/// Runs `todo` on a pool of `threads`, journaling each batch of results as it arrives.
 fn run_parallel(
     experiment: &Experiment,
     planners: &[Box<dyn planner_core::Planner>],
