@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{PlanOptions, Scenario};
+use planner_core::{EdgeKind, PlanOptions, Scenario};
 
 use crate::charts;
 use crate::experiment::{PlannerEntry, ScenarioEntry};
@@ -168,27 +168,9 @@ fn draw_scenario_charts(
             charts::scenario_map(&cx.dir.join(&file), name, &scenario.problem)?;
             out.push((file, format!("The map of {name}")));
 
+            // Trial 0 of every planner, replayed once: its path for the overlay and, for planners
+            // whose graph records local steps and jumps (DCCPPA's walk), the construction chart.
             let mut panels = Vec::new();
-            for entry in cx
-                .meta
-                .identity
-                .planners
-                .iter()
-                .filter(|p| p.id.starts_with("dccppa"))
-            {
-                let outcome = replay_first(cx, entry, &scenario)?;
-                if let Some(graph) = outcome.graph {
-                    panels.push((entry.label.clone(), graph));
-                }
-            }
-            if !panels.is_empty() {
-                let file = format!("dccppa-path-{name}.svg");
-                let refs: Vec<(&str, &planner_core::Graph)> =
-                    panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
-                charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
-                out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
-            }
-
             let mut paths = Vec::new();
             for (pi, entry) in cx.meta.identity.planners.iter().enumerate() {
                 let outcome = replay_first(cx, entry, &scenario)?;
@@ -201,6 +183,20 @@ fn draw_scenario_charts(
                         valid,
                     ));
                 }
+                if let Some(graph) = outcome.graph.filter(|g| {
+                    g.edges
+                        .iter()
+                        .any(|e| matches!(e.kind, EdgeKind::LocalStep | EdgeKind::Jump))
+                }) {
+                    panels.push((entry.label.clone(), graph));
+                }
+            }
+            if !panels.is_empty() {
+                let file = format!("dccppa-path-{name}.svg");
+                let refs: Vec<(&str, &planner_core::Graph)> =
+                    panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
+                charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
+                out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
             }
             let file = format!("paths-{name}.svg");
             charts::paths_overlay(&cx.dir.join(&file), name, &scenario.problem, &paths)?;
