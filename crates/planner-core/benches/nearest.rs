@@ -19,14 +19,14 @@ fn nearest(c: &mut Criterion) {
             grid.insert(uniform_point(&mut rng, &bounds));
         }
         let mut i = 0;
-        group.bench_with_input(BenchmarkId::new("nearest", n), &grid, |b, grid| {
+        group.bench_function(BenchmarkId::new("nearest", n), |b| {
             b.iter(|| {
                 i = (i + 1) & 1023;
                 black_box(grid.nearest(black_box(queries[i])))
             })
         });
         let mut out = Vec::with_capacity(10);
-        group.bench_with_input(BenchmarkId::new("k10", n), &grid, |b, grid| {
+        group.bench_function(BenchmarkId::new("k10", n), |b| {
             b.iter(|| {
                 i = (i + 1) & 1023;
                 grid.k_nearest(black_box(queries[i]), 10, &mut out);

@@ -43,6 +43,10 @@ pub struct PointGrid {
     /// The point filed before each point in the same cell, or [`NONE`].
     next: Vec<u32>,
     points: Vec<DVec2>,
+    /// How many of `points` (the first ones) are filed in cells.
+    filed: usize,
+    /// The cell count last asked of [`Self::layout`]; the grid refines when the points outgrow it.
+    target: usize,
     /// The smallest box of cells holding every point, `(x0, y0, x1, y1)`, inclusive.
     occupied: Option<(isize, isize, isize, isize)>,
 }
@@ -51,7 +55,8 @@ impl PointGrid {
     /// An empty index over `bounds`. It starts as a single cell and refines itself as points
     /// arrive (rebuilding with cells half as wide whenever it averages more than two points per
     /// cell), so a sparse tree and a dense roadmap are both searched through few cells; the
-    /// rebuilds cost O(1) amortized per insertion.
+    /// rebuilds cost O(1) amortized per insertion. Points are filed in cells only when a query
+    /// first needs the cells, so an index small enough for plain scans never builds them.
     pub fn new(bounds: &Aabb) -> Self {
         let mut grid = Self {
             bounds: *bounds,
@@ -62,13 +67,16 @@ impl PointGrid {
             head: Vec::new(),
             next: Vec::new(),
             points: Vec::new(),
+            filed: 0,
+            target: 1,
             occupied: None,
         };
         grid.layout(1);
         grid
     }
 
-    /// Lays the grid out with about `target` square cells and files every point again.
+    /// Lays the grid out, empty, with about `target` square cells (fewer when that would exceed
+    /// [`MAX_CELLS`]).
     fn layout(&mut self, target: usize) {
         let size = self.bounds.size();
         let area = (size.x * size.y).max(f64::MIN_POSITIVE);
@@ -91,10 +99,23 @@ impl PointGrid {
         self.head.resize(nx * ny, NONE);
         self.next.clear();
         self.occupied = None;
-        let points = std::mem::take(&mut self.points);
-        self.points.reserve(points.len());
-        for p in points {
-            self.file(p);
+        self.filed = 0;
+        self.target = target;
+    }
+
+    /// Files the points inserted since the last filing, refining the grid first when they would
+    /// crowd it.
+    fn file_pending(&mut self) {
+        if self.points.len() > POINTS_PER_CELL * self.target && self.target < MAX_CELLS {
+            let mut target = self.target;
+            while self.points.len() > POINTS_PER_CELL * target && target < MAX_CELLS {
+                target *= 4;
+            }
+            self.layout(target);
+        }
+        while self.filed < self.points.len() {
+            self.file(self.filed as u32);
+            self.filed += 1;
         }
     }
 
@@ -121,27 +142,20 @@ impl PointGrid {
 
     /// Adds a point (inside the bounds) and returns its index.
     pub fn insert(&mut self, p: DVec2) -> u32 {
-        let index = self.file(p);
-        let cells = self.head.len();
-        if self.points.len() > POINTS_PER_CELL * cells && cells < MAX_CELLS {
-            self.layout(cells * 4);
-        }
-        index
+        self.points.push(p);
+        self.points.len() as u32 - 1
     }
 
-    /// Puts `p` in its cell and in the point list.
-    fn file(&mut self, p: DVec2) -> u32 {
-        let index = self.points.len() as u32;
-        let (cx, cy) = self.cell_of(p);
+    /// Puts point `index`, the next unfiled one, in its cell.
+    fn file(&mut self, index: u32) {
+        let (cx, cy) = self.cell_of(self.points[index as usize]);
         let cell = cy as usize * self.nx + cx as usize;
         self.next.push(self.head[cell]);
         self.head[cell] = index;
-        self.points.push(p);
         self.occupied = Some(match self.occupied {
             None => (cx, cy, cx, cy),
             Some((x0, y0, x1, y1)) => (x0.min(cx), y0.min(cy), x1.max(cx), y1.max(cy)),
         });
-        index
     }
 
     /// Visits the points ring by ring outward from `q`'s cell, skipping rings and cells outside
@@ -202,8 +216,9 @@ impl PointGrid {
         }
     }
 
-    /// The index of the point nearest to `q` and its distance; `None` when empty.
-    pub fn nearest(&self, q: DVec2) -> Option<(u32, f64)> {
+    /// The index of the point nearest to `q` and its distance; `None` when empty. (Mutable
+    /// because it files the points inserted since the last query, when it needs the cells.)
+    pub fn nearest(&mut self, q: DVec2) -> Option<(u32, f64)> {
         if self.points.len() <= LINEAR_LIMIT {
             // Strict `<` in index order keeps the earliest of equals, as the grid search does.
             let mut best = (f64::INFINITY, NONE);
@@ -215,6 +230,7 @@ impl PointGrid {
             }
             return (best.1 != NONE).then(|| (best.1, best.0.sqrt()));
         }
+        self.file_pending();
         let best = std::cell::Cell::new((f64::INFINITY, NONE));
         self.scan(
             q,
@@ -232,8 +248,8 @@ impl PointGrid {
     }
 
     /// The `k` points nearest to `q`, nearest first, as `(distance, index)` in `out` (cleared
-    /// first). Fewer when the grid holds fewer.
-    pub fn k_nearest(&self, q: DVec2, k: usize, out: &mut Vec<(f64, u32)>) {
+    /// first). Fewer when the grid holds fewer. (Mutable for the reason [`Self::nearest`] is.)
+    pub fn k_nearest(&mut self, q: DVec2, k: usize, out: &mut Vec<(f64, u32)>) {
         out.clear();
         if k == 0 {
             return;
@@ -243,6 +259,7 @@ impl PointGrid {
                 offer(out, k, ((*p - q).length_squared(), i as u32));
             }
         } else {
+            self.file_pending();
             let kth = std::cell::Cell::new(f64::INFINITY);
             let points = &self.points;
             self.scan(
@@ -330,6 +347,12 @@ mod tests {
         grid.insert(DVec2::new(6.0, 5.0));
         assert_eq!(grid.nearest(DVec2::new(5.0, 5.0)), Some((0, 1.0)));
         assert_eq!(grid.nearest(DVec2::new(6.0, 5.0)), Some((0, 0.0)));
+        // Several equal distances further on: 3, 6 and 9 tie.
+        for x in [9.0, 9.0, 9.0, 3.0, 1.0, 9.0, 3.0, 9.0, 9.0, 3.0] {
+            grid.insert(DVec2::new(x, 0.0));
+        }
+        assert_eq!(grid.nearest(DVec2::new(3.0, 0.0)), Some((6, 0.0)));
+        assert_eq!(grid.nearest(DVec2::new(2.0, 0.0)), Some((6, 1.0)));
     }
 
     #[test]

@@ -9,13 +9,14 @@
 //! about as wide as a typical obstacle) lists, per cell, the obstacles whose bounding box meets it;
 //! a query tests exactly only the obstacles listed in the cells its segment passes through, so its
 //! cost follows the obstacles near the segment, not their total number. Small worlds skip the
-//! grid: testing a dozen circles directly is faster than any index. Either way the final verdict
-//! comes from the same exact predicates.
+//! grid: testing a dozen circles directly is faster than any index, and faster still when the
+//! disks are tested four at a time without branching (`CircleBatch`). Either way the final
+//! verdict comes from the same exact predicates.
 
 use glam::DVec2;
 
 use crate::geometry::{Aabb, segment_intersects_aabb};
-use crate::obstacle::Obstacle;
+use crate::obstacle::{CircleBatch, Obstacle};
 
 /// From this many obstacles on, queries go through the broad-phase grid.
 pub const BROAD_PHASE_MIN: usize = 32;
@@ -29,6 +30,9 @@ pub struct World {
     bounds: Aabb,
     obstacles: Vec<Obstacle>,
     index: Option<ObstacleGrid>,
+    /// Without the broad phase: the disks, batched for the segment test, and every other obstacle.
+    circles: CircleBatch,
+    others: Vec<Obstacle>,
 }
 
 impl PartialEq for World {
@@ -138,10 +142,26 @@ impl World {
     /// A world of `bounds` and `obstacles`; builds the broad phase when there are many obstacles.
     pub fn new(bounds: Aabb, obstacles: Vec<Obstacle>) -> Self {
         let index = (obstacles.len() >= BROAD_PHASE_MIN).then(|| ObstacleGrid::new(&bounds, &obstacles));
+        let (circles, others) = if index.is_some() {
+            (CircleBatch::default(), Vec::new())
+        } else {
+            let circles = CircleBatch::new(obstacles.iter().filter_map(|o| match o {
+                Obstacle::Circle(c) => Some(c),
+                _ => None,
+            }));
+            let others = obstacles
+                .iter()
+                .filter(|o| !matches!(o, Obstacle::Circle(_)))
+                .cloned()
+                .collect();
+            (circles, others)
+        };
         Self {
             bounds,
             obstacles,
             index,
+            circles,
+            others,
         }
     }
 
@@ -182,7 +202,9 @@ impl World {
             return false;
         }
         match &self.index {
-            None => !self.obstacles.iter().any(|o| o.intersects_segment(a, b)),
+            None => {
+                !self.circles.meets_segment(a, b) && !self.others.iter().any(|o| o.intersects_segment(a, b))
+            }
             Some(grid) => {
                 let (x0, y0, x1, y1) = grid.span(&Aabb::around(&[a, b]));
                 for y in y0..=y1 {
