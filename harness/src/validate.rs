@@ -14,7 +14,7 @@ use crate::experiment::{Experiment, is_experiment};
 #[derive(Debug)]
 pub enum Checked {
     /// A valid scenario.
-    Scenario(Scenario),
+    Scenario(Box<Scenario>),
     /// A valid experiment.
     Experiment(Experiment),
 }
@@ -26,7 +26,7 @@ pub fn check_file(path: &Path) -> Result<Checked, Vec<LoadError>> {
         Experiment::load(path).map(Checked::Experiment)
     } else {
         Scenario::from_source(&source)
-            .map(Checked::Scenario)
+            .map(|s| Checked::Scenario(Box::new(s)))
             .map_err(|e| vec![e])
     }
 }
