@@ -15,6 +15,7 @@ fn problem(bounds: Aabb, obstacles: Vec<Obstacle>, start: DVec2, goal: DVec2, to
         start: Pose::point(start),
         goal: Pose::point(goal),
         goal_tolerance: tolerance,
+        turning_radius: None,
     }
 }
 

@@ -30,7 +30,7 @@ const GOALS: &[Goal] = &[
         what: "RRT to the first solution (range 5, goal bias 0.05)",
         target_ns: Some(40_000.0),
         peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
-        limit: "about 200 iterations of roughly 260 ns each: scanning the ~150 vertices for the nearest (~100 ns) and twelve exact segment tests (~80 ns) dominate; a vectorised scan or a k-d tree is the next step",
+        limit: "about 205 iterations (median) of roughly 215 ns each; the plain scan of the ~150 vertices for the nearest takes ~95 ns of that (about 45 % of the run) and the twelve disk tests, batched four at a time, ~35 ns. Scans with four running minima compiled to scalar selects here (baseline x86-64, SSE2) and ran slower, not faster; an explicitly vectorised scan (or a k-d tree) is the next step",
     },
     Goal {
         id: "forest-12/prm",

@@ -77,6 +77,7 @@ pub fn random_problem(rng: &mut ChaCha8Rng, spec: &MapSpec) -> Problem {
         start: Pose::point(start),
         goal: Pose::point(goal),
         goal_tolerance: spec.goal_tolerance,
+        turning_radius: None,
     }
 }
 
@@ -109,6 +110,7 @@ pub fn forest_problem(rng: &mut ChaCha8Rng, count: usize) -> Problem {
         start: Pose::point(start),
         goal: Pose::point(goal),
         goal_tolerance: 0.5,
+        turning_radius: None,
     }
 }
 

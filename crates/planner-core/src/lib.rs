@@ -3,6 +3,10 @@
 //!
 //! - [`generate`]: random maps and problems from a seed.
 //! - [`geometry`]: poses, boxes and segment primitives on `glam::DVec2`.
+//! - [`arc`]: circular arcs and their exact predicates.
+//! - [`curve`]: curves of straight runs and arcs, the edges every planner draws.
+//! - [`dubins`]: shortest paths of bounded curvature (all six Dubins words).
+//! - [`steer`]: how planners connect poses: straight or Dubins.
 //! - [`obstacle`]: circles, rectangles and simple polygons with exact predicates.
 //! - [`world`]: bounds plus obstacles, the collision queries planners call.
 //! - [`scenario`]: scenario files, their validation, and the [`Problem`] a planner solves.
@@ -38,6 +42,9 @@
 //! assert_ne!(seed::trial_seed(7, 0), seed::trial_seed(7, 1));
 //! ```
 
+pub mod arc;
+pub mod curve;
+pub mod dubins;
 pub mod generate;
 pub mod geometry;
 pub mod metrics;
@@ -49,9 +56,11 @@ pub mod scenario;
 pub mod seed;
 pub mod source;
 pub mod stats;
+pub mod steer;
 pub mod validate;
 pub mod world;
 
+pub use curve::{Curve, State};
 pub use geometry::{Aabb, Pose};
 pub use metrics::PathMetrics;
 pub use obstacle::{Circle, Obstacle, Polygon};
@@ -61,6 +70,7 @@ pub use planner::{
 };
 pub use scenario::{Problem, Scenario};
 pub use source::{Diagnostic, LoadError, LoadErrorKind, Location, SourceFile};
+pub use steer::{Dubins, Steering, Straight};
 pub use validate::{Violation, validate_path};
 pub use world::World;
 

@@ -10,6 +10,7 @@
 
 use glam::DVec2;
 
+use crate::arc::Arc;
 use crate::geometry::{
     Aabb, orient, point_on_segment, point_segment_distance, point_segment_distance_squared,
     segment_intersects_aabb, segment_segment_distance, segments_intersect,
@@ -155,6 +156,30 @@ impl Obstacle {
             Self::Circle(c) => circle_meets_segment(c, a, b),
             Self::Rect(r) => segment_intersects_aabb(a, b, r),
             Self::Polygon(poly) => polygon_meets_segment(poly, a, b),
+        }
+    }
+
+    /// Whether the arc shares at least one point with the obstacle: for a disk, whether the
+    /// arc comes within its radius of the centre; for a box or polygon, whether an end of the arc
+    /// lies inside it or the arc meets one of its edges.
+    pub fn intersects_arc(&self, arc: &Arc) -> bool {
+        match self {
+            Self::Circle(c) => arc.distance_to_point(c.center) <= c.radius,
+            Self::Rect(r) => {
+                let [a, b, c, d] = r.corners();
+                arc.bbox().overlaps(r)
+                    && (r.contains(arc.start())
+                        || r.contains(arc.end())
+                        || [(a, b), (b, c), (c, d), (d, a)]
+                            .into_iter()
+                            .any(|(p, q)| arc.meets_segment(p, q)))
+            }
+            Self::Polygon(poly) => {
+                arc.bbox().overlaps(poly.bbox())
+                    && (self.contains(arc.start())
+                        || self.contains(arc.end())
+                        || poly.edges().any(|(p, q)| arc.meets_segment(p, q)))
+            }
         }
     }
 

@@ -17,7 +17,8 @@ use crate::obstacle::{Obstacle, Polygon};
 use crate::source::{Diagnostic, LoadError, Real, SourceFile};
 use crate::world::World;
 
-/// What a planner is asked to solve: the world, the start and goal poses and the goal tolerance.
+/// What a planner is asked to solve: the world, the start and goal poses, the goal tolerance and,
+/// for a car-like vehicle, its turning radius.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Problem {
     /// Bounds and obstacles.
@@ -28,6 +29,9 @@ pub struct Problem {
     pub goal: Pose,
     /// A path ends well when its last point is within this distance of the goal (positive).
     pub goal_tolerance: f64,
+    /// The vehicle's minimum turning radius (positive), for curvature-constrained planners; they
+    /// also need the start and goal headings. Point-robot planners ignore both.
+    pub turning_radius: Option<f64>,
 }
 
 /// A named, described problem, as read from a scenario file.
@@ -51,6 +55,7 @@ struct RawScenario {
     start: Spanned<Vec<Spanned<Real>>>,
     goal: Spanned<Vec<Spanned<Real>>>,
     goal_tolerance: Spanned<Real>,
+    turning_radius: Option<Spanned<Real>>,
     #[serde(default)]
     obstacles: Vec<Spanned<RawObstacle>>,
 }
@@ -157,6 +162,10 @@ impl Checker<'_> {
         let start = self.pose(&raw.start, "start");
         let goal = self.pose(&raw.goal, "goal");
         let goal_tolerance = self.positive(&raw.goal_tolerance, "goal_tolerance");
+        let turning_radius = raw
+            .turning_radius
+            .as_ref()
+            .map(|r| self.positive(r, "turning_radius"));
 
         // Start and goal are checked against every obstacle that did parse, so their problems
         // are reported even when another field is broken.
@@ -194,6 +203,10 @@ impl Checker<'_> {
                 start: start?,
                 goal: goal?,
                 goal_tolerance: goal_tolerance?,
+                turning_radius: match turning_radius {
+                    Some(checked) => Some(checked?),
+                    None => None,
+                },
             },
         })
     }

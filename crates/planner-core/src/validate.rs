@@ -130,6 +130,7 @@ mod tests {
             start: Pose::point(DVec2::new(1.0, 1.0)),
             goal: Pose::point(DVec2::new(9.0, 9.0)),
             goal_tolerance: 0.1,
+            turning_radius: None,
         }
     }
 

@@ -15,6 +15,8 @@
 
 use glam::DVec2;
 
+use crate::arc::Arc;
+use crate::curve::{Curve, Placed};
 use crate::geometry::{Aabb, segment_intersects_aabb};
 use crate::obstacle::{CircleBatch, Obstacle};
 
@@ -224,6 +226,46 @@ impl World {
                 }
                 true
             }
+        }
+    }
+
+    /// Whether the closed arc stays inside the bounds and touches no obstacle.
+    pub fn arc_free(&self, arc: &Arc) -> bool {
+        let bbox = arc.bbox();
+        if !self.bounds.contains(bbox.min) || !self.bounds.contains(bbox.max) {
+            return false;
+        }
+        match &self.index {
+            None => !self.obstacles.iter().any(|o| o.intersects_arc(arc)),
+            Some(grid) => {
+                let mut hit = false;
+                grid.for_cells(&bbox, |c| {
+                    hit = hit
+                        || grid
+                            .in_cell(c)
+                            .iter()
+                            .any(|&i| self.obstacles[i as usize].intersects_arc(arc));
+                });
+                !hit
+            }
+        }
+    }
+
+    /// Whether every piece of the curve is free: its segments by [`Self::segment_free`], its
+    /// arcs by [`Self::arc_free`]; an empty curve by its start point.
+    pub fn curve_free(&self, curve: &Curve) -> bool {
+        let mut pieces = 0;
+        let free = curve.placed().all(|piece| {
+            pieces += 1;
+            match piece {
+                Placed::Segment(a, b) => self.segment_free(a, b),
+                Placed::Arc(arc) => self.arc_free(&arc),
+            }
+        });
+        if pieces == 0 {
+            self.point_free(curve.start().position)
+        } else {
+            free
         }
     }
 

@@ -130,6 +130,7 @@ mod tests {
             start: Pose::point(DVec2::ZERO),
             goal: Pose::point(DVec2::new(1.0, 0.0)),
             goal_tolerance: 0.1,
+            turning_radius: None,
         };
         let planner = PrmCode {
             samples: 1,

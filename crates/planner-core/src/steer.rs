@@ -1,0 +1,81 @@
+//! Steering: how a planner connects two poses, and how far apart it considers them.
+//!
+//! Every planner that joins poses does it through [`Steering`], so one planner type serves both a
+//! point robot ([`Straight`]: segments, Euclidean distance) and a car-like vehicle ([`Dubins`]:
+//! the shortest forward curve of bounded curvature, its length as the distance). A planner is
+//! generic over its steering; the harness registers, for example, `rrt-connect` as the straight
+//! instance and `rrt-connect-dubins` as the Dubins one.
+//!
+//! Design choice: a distance need not be symmetric (the Dubins distance is not: turning round
+//! costs), so [`Steering::distance`] is always from the first pose to the second, the direction a
+//! vehicle drives. Both distances are at least the Euclidean distance between the positions,
+//! which is what lets a Euclidean index find the exact nearest pose under either
+//! ([`crate::nearest`]'s users prune by it).
+
+use crate::curve::{Curve, State};
+use crate::dubins;
+use crate::scenario::Problem;
+
+/// How to connect poses.
+pub trait Steering: Clone + Send + Sync + 'static {
+    /// Whether the steering needs headings (and a turning radius) from the scenario.
+    const NEEDS_HEADINGS: bool;
+
+    /// The steering for `problem`, or what the problem lacks for it.
+    fn for_problem(problem: &Problem) -> Result<Self, &'static str>;
+
+    /// The curve from `from` to `to`.
+    fn connect(&self, from: State, to: State) -> Curve;
+
+    /// The length of [`Self::connect`]'s curve, at least the Euclidean distance.
+    fn distance(&self, from: State, to: State) -> f64;
+}
+
+/// Straight segments; the heading of a pose is the direction it was reached from.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Straight;
+
+impl Steering for Straight {
+    const NEEDS_HEADINGS: bool = false;
+
+    fn for_problem(_: &Problem) -> Result<Self, &'static str> {
+        Ok(Self)
+    }
+
+    fn connect(&self, from: State, to: State) -> Curve {
+        Curve::segment(from.position, to.position, from.heading)
+    }
+
+    fn distance(&self, from: State, to: State) -> f64 {
+        (to.position - from.position).length()
+    }
+}
+
+/// Dubins curves of a minimum turning radius.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dubins {
+    /// Minimum turning radius, positive.
+    pub radius: f64,
+}
+
+impl Steering for Dubins {
+    const NEEDS_HEADINGS: bool = true;
+
+    fn for_problem(problem: &Problem) -> Result<Self, &'static str> {
+        let radius = problem
+            .turning_radius
+            .ok_or("the scenario has no `turning_radius`")?;
+        if problem.start.heading.is_none() || problem.goal.heading.is_none() {
+            return Err("the scenario's start and goal need headings ([x, y, heading])");
+        }
+        Ok(Self { radius })
+    }
+
+    fn connect(&self, from: State, to: State) -> Curve {
+        dubins::shortest(from, to, self.radius)
+    }
+
+    fn distance(&self, from: State, to: State) -> f64 {
+        dubins::distance(from, to, self.radius)
+    }
+}
