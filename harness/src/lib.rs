@@ -10,8 +10,10 @@
 //! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
 //!   Markdown report of a results directory.
 //! - [`validate`]: the `harness validate` command over scenario and experiment files.
+//! - [`dubins_cli`]: the `harness dubins` command.
 
 pub mod charts;
+pub mod dubins_cli;
 pub mod experiment;
 pub mod merge;
 pub mod record;

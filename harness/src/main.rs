@@ -71,6 +71,28 @@ enum Command {
     },
     /// List the planner ids this harness can run, with every parameter's default.
     Planners,
+    /// The shortest Dubins path from pose (X0, Y0, TH0) to (X1, Y1, TH1), headings in radians:
+    /// its word and length, and each piece's length in world units.
+    Dubins {
+        #[arg(allow_negative_numbers = true)]
+        x0: f64,
+        #[arg(allow_negative_numbers = true)]
+        y0: f64,
+        #[arg(allow_negative_numbers = true)]
+        th0: f64,
+        #[arg(allow_negative_numbers = true)]
+        x1: f64,
+        #[arg(allow_negative_numbers = true)]
+        y1: f64,
+        #[arg(allow_negative_numbers = true)]
+        th1: f64,
+        /// Minimum turning radius (positive).
+        #[arg(long, allow_negative_numbers = true)]
+        radius: f64,
+        /// Print `word,length,seg1,seg2,seg3` (a header line, then the row).
+        #[arg(long)]
+        csv: bool,
+    },
 }
 
 #[derive(clap::Args)]
@@ -187,6 +209,20 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             write_csv(std::slice::from_ref(&result.record), &TRIAL_HEADER, &mut out)?;
             writeln!(out)?;
             write_csv(&result.path, &PATH_HEADER, &mut out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Dubins {
+            x0,
+            y0,
+            th0,
+            x1,
+            y1,
+            th1,
+            radius,
+            csv,
+        } => {
+            let curve = harness::dubins_cli::shortest([x0, y0, th0], [x1, y1, th1], radius)?;
+            write!(out, "{}", harness::dubins_cli::render(&curve, csv))?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Report { dir } => {
