@@ -48,6 +48,7 @@ fn walk_outcome(
         graph: options.record_graph.then(|| path_graph(&path, jumps)),
         path,
         counters,
+        curves: Vec::new(),
     }
 }
 

@@ -183,6 +183,25 @@ impl Obstacle {
         }
     }
 
+    /// Distance from the arc to the obstacle's region (zero when they meet).
+    pub fn arc_distance(&self, arc: &Arc) -> f64 {
+        match self {
+            Self::Circle(c) => (arc.distance_to_point(c.center) - c.radius).max(0.0),
+            _ if self.intersects_arc(arc) => 0.0,
+            Self::Rect(r) => {
+                let [a, b, c, d] = r.corners();
+                [(a, b), (b, c), (c, d), (d, a)]
+                    .into_iter()
+                    .map(|(p, q)| arc.segment_distance(p, q))
+                    .fold(f64::INFINITY, f64::min)
+            }
+            Self::Polygon(poly) => poly
+                .edges()
+                .map(|(p, q)| arc.segment_distance(p, q))
+                .fold(f64::INFINITY, f64::min),
+        }
+    }
+
     /// Distance from `p` to the obstacle's boundary (positive inside and outside, zero on it).
     pub fn boundary_distance(&self, p: DVec2) -> f64 {
         match self {

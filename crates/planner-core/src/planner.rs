@@ -15,6 +15,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use crate::curve::Curve;
 use crate::geometry::Pose;
 use crate::scenario::Problem;
 
@@ -145,11 +146,13 @@ pub enum Failure {
     Timeout,
     /// The planner panicked; the harness records the message.
     Panic(String),
+    /// The problem lacks what the planner needs (a Dubins planner without a turning radius).
+    Unsupported(String),
 }
 
 impl fmt::Display for Failure {
-    /// The `failure` column of `trials.csv`: `budget`, `no_sample`, `disconnected`, `timeout` or
-    /// `panic: <message>`.
+    /// The `failure` column of `trials.csv`: `budget`, `no_sample`, `disconnected`, `timeout`,
+    /// `panic: <message>` or `unsupported: <message>`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Budget => f.write_str("budget"),
@@ -157,6 +160,7 @@ impl fmt::Display for Failure {
             Self::Disconnected => f.write_str("disconnected"),
             Self::Timeout => f.write_str("timeout"),
             Self::Panic(message) => write!(f, "panic: {message}"),
+            Self::Unsupported(message) => write!(f, "unsupported: {message}"),
         }
     }
 }
@@ -221,6 +225,9 @@ pub struct Outcome {
     pub reported_nodes: u64,
     /// The explored graph, only when [`PlanOptions::record_graph`] asked for it.
     pub graph: Option<Graph>,
+    /// How consecutive path poses are joined: `curves[i]` drives from `path[i]` to `path[i + 1]`.
+    /// Empty for straight segments (a polyline), which is what planners without steering return.
+    pub curves: Vec<Curve>,
 }
 
 impl Outcome {
@@ -232,6 +239,7 @@ impl Outcome {
             counters,
             reported_nodes: 0,
             graph: None,
+            curves: Vec::new(),
         }
     }
 }
@@ -263,6 +271,7 @@ mod tests {
                     counters: Counters::default(),
                     reported_nodes: 2,
                     graph: None,
+                    curves: Vec::new(),
                 }
             }
         }

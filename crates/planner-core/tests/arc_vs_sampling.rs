@@ -1,5 +1,5 @@
-//! Property test: the exact arc-obstacle test agrees with dense sampling along the arc, and the
-//! world's curve test with its pieces.
+//! Property test: the exact arc-obstacle test and distance agree with dense sampling along the
+//! arc, and the arc's box holds it tightly.
 //!
 //! Sampling can only miss a hit (a sample inside proves the arc meets the obstacle), and the exact
 //! test must never invent one (when it reports a hit, some sample lies within one sample spacing
@@ -57,9 +57,15 @@ proptest! {
         if samples.iter().any(|&p| obstacle.contains(p)) {
             prop_assert!(hit, "a sample lies inside but the exact test says no hit");
         }
+        let nearest = samples.iter().map(|&p| obstacle.distance(p)).fold(f64::INFINITY, f64::min);
+        let d = obstacle.arc_distance(&arc);
         if hit {
-            let nearest = samples.iter().map(|&p| obstacle.distance(p)).fold(f64::INFINITY, f64::min);
             prop_assert!(nearest <= spacing + 1e-9, "exact hit, but the nearest sample is {nearest} away");
+            prop_assert_eq!(d, 0.0);
+        } else {
+            // The exact distance is a lower bound of every sample's and close to the nearest.
+            prop_assert!(d > 0.0, "no hit but distance {d}");
+            prop_assert!(nearest >= d - 1e-9 && nearest <= d + spacing + 1e-9, "distance {d}, nearest sample {nearest}");
         }
         // The box holds every sample, and touches the arc on each side.
         let b = arc.bbox();

@@ -111,6 +111,7 @@ impl Planner for PrmCode {
             reported_nodes: counters.edges,
             counters,
             graph,
+            curves: Vec::new(),
         }
     }
 }

@@ -112,6 +112,7 @@ impl Planner for Prm {
                 counters,
                 reported_nodes: 1,
                 graph: None,
+                curves: Vec::new(),
             };
         }
         let mut deadline = Deadline::new(options);
@@ -176,6 +177,7 @@ impl Planner for Prm {
             path,
             counters,
             graph,
+            curves: Vec::new(),
         }
     }
 }

@@ -110,6 +110,7 @@ impl Planner for RrtCode {
             reported_nodes: counters.edges,
             counters,
             graph: options.record_graph.then(|| tree.graph()),
+            curves: Vec::new(),
         }
     }
 }

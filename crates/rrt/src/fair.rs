@@ -114,6 +114,7 @@ impl Planner for Rrt {
             path,
             counters,
             graph,
+            curves: Vec::new(),
         }
     }
 }
