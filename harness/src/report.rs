@@ -175,11 +175,19 @@ fn draw_scenario_charts(
             for (pi, entry) in cx.meta.identity.planners.iter().enumerate() {
                 let outcome = replay_first(cx, entry, &scenario)?;
                 if !outcome.path.is_empty() {
-                    let valid = planner_core::validate_path(&scenario.problem, &outcome.path).is_ok();
+                    let valid = planner_core::validate::validate_route(
+                        &scenario.problem,
+                        &outcome.path,
+                        &outcome.curves,
+                    )
+                    .is_ok();
                     paths.push((
                         entry.label.clone(),
                         pi,
-                        outcome.path.iter().map(|p| p.position).collect(),
+                        crate::trial::drawn_poses(&outcome)
+                            .iter()
+                            .map(|p| p.position)
+                            .collect(),
                         valid,
                     ));
                 }

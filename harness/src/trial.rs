@@ -12,7 +12,8 @@ use std::sync::Once;
 use std::time::{Duration, Instant};
 
 use planner_core::seed::trial_rng;
-use planner_core::{Failure, Outcome, PathMetrics, PlanOptions, Planner, Problem, Status, validate_path};
+use planner_core::validate::validate_route;
+use planner_core::{Failure, Outcome, PathMetrics, PlanOptions, Planner, Pose, Problem, Status};
 
 use crate::record::{PathRow, TrialRecord};
 
@@ -114,8 +115,12 @@ fn measure(
     cpu_us: Option<f64>,
     wall_us: f64,
 ) -> TrialResult {
-    let points: Vec<_> = outcome.path.iter().map(|p| p.position).collect();
-    let metrics = PathMetrics::compute(&points, input.problem.world.obstacles(), input.beta);
+    let metrics = PathMetrics::of_route(
+        &outcome.path,
+        &outcome.curves,
+        input.problem.world.obstacles(),
+        input.beta,
+    );
     let (status, failure) = match &outcome.status {
         Status::Solved => ("solved", None),
         Status::Failed(reason) => ("failed", Some(reason.to_string())),
@@ -136,7 +141,7 @@ fn measure(
         edges: c.edges,
         collision_checks: c.collision_checks,
         iterations: c.iterations,
-        valid: validate_path(input.problem, &outcome.path).is_ok(),
+        valid: validate_route(input.problem, &outcome.path, &outcome.curves).is_ok(),
         min_clearance: metrics.map(|m| m.min_clearance),
         max_turn_deg: metrics.map(|m| m.max_turn_deg),
         max_curvature: metrics.map(|m| m.max_curvature),
@@ -146,8 +151,7 @@ fn measure(
         wall_us,
     };
     let path = if input.keep_path {
-        outcome
-            .path
+        drawn_poses(outcome)
             .iter()
             .enumerate()
             .map(|(i, pose)| PathRow {
@@ -202,4 +206,25 @@ mod tests {
         assert_eq!(r.record.path_length, None);
         assert!(r.path.is_empty());
     }
+}
+
+/// Path points per turning radius along a curved path in `paths.csv`.
+pub const DRAWN_POINTS_PER_RADIUS: f64 = 8.0;
+
+/// The poses `paths.csv` lists: the path's own for a polyline; for a curved path, points along
+/// its curves no further apart than the turning radius over [`DRAWN_POINTS_PER_RADIUS`] (every
+/// piece's ends among them), with their headings, so a drawing through them is smooth.
+pub fn drawn_poses(outcome: &Outcome) -> Vec<Pose> {
+    if outcome.curves.is_empty() {
+        return outcome.path.clone();
+    }
+    let mut poses = Vec::new();
+    let mut along = Vec::new();
+    for (i, curve) in outcome.curves.iter().enumerate() {
+        along.clear();
+        curve.sample(curve.radius() / DRAWN_POINTS_PER_RADIUS, &mut along);
+        // Each curve starts where the previous one ended.
+        poses.extend(along.iter().skip(usize::from(i > 0)));
+    }
+    poses
 }

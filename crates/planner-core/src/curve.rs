@@ -99,7 +99,7 @@ impl State {
     }
 
     /// Where `length` along `motion` from here leads, at turning radius `radius`.
-    fn advance(self, motion: Motion, length: f64, radius: f64) -> Self {
+    pub(crate) fn advance(self, motion: Motion, length: f64, radius: f64) -> Self {
         let (sin0, cos0) = self.heading.sin_cos();
         match motion {
             Motion::Straight => Self {

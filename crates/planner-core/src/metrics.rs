@@ -18,9 +18,18 @@
 //! - **objective J**: the paper's `J(p) = length + β · Σ_i κ(p_i)`, summing κ over every point
 //!   of the path (our reading of the paper's CurvatureDeviation, which gives neither β nor a
 //!   consistent index).
+//!
+//! A curved path (poses joined by [`Curve`]s, [`PathMetrics::of_route`]) is measured as driven:
+//! its length is the curves' length, its clearance the exact distance from every segment and arc,
+//! its max curvature the curves' own (1/ρ on any arc, 0 if it only drives straight), and its max
+//! turn the largest heading jump where one piece meets the next (0 for a Dubins path, whose
+//! heading is continuous). Nodes, κ and J use the path's poses, as for a polyline.
 
 use glam::DVec2;
 
+use crate::arc::signed_angle;
+use crate::curve::{Curve, Placed};
+use crate::geometry::Pose;
 use crate::obstacle::Obstacle;
 
 /// The paper's default weight β of the curvature term in J (the paper gives none).
@@ -66,6 +75,49 @@ impl PathMetrics {
             paper_kappa_max,
             objective_j: shape.length + beta * kappa_sum,
         })
+    }
+}
+
+impl PathMetrics {
+    /// Metrics of the path through `path` joined by `curves` (`curves[i]` from pose `i` to pose
+    /// `i + 1`; with no curves, straight segments: [`Self::compute`]). `None` for an empty path.
+    pub fn of_route(path: &[Pose], curves: &[Curve], obstacles: &[Obstacle], beta: f64) -> Option<Self> {
+        let points: Vec<DVec2> = path.iter().map(|p| p.position).collect();
+        let mut metrics = Self::compute(&points, obstacles, beta)?;
+        if curves.is_empty() {
+            return Some(metrics);
+        }
+        let length: f64 = curves.iter().map(Curve::length).sum();
+        metrics.objective_j += length - metrics.length;
+        metrics.length = length;
+        metrics.max_curvature = curves.iter().map(Curve::max_curvature).fold(0.0, f64::max);
+        let (mut clearance, mut max_jump) = (f64::INFINITY, 0.0f64);
+        let mut heading: Option<f64> = None;
+        for curve in curves {
+            let mut state = curve.start();
+            for (piece, placed) in curve
+                .pieces()
+                .iter()
+                .filter(|p| p.length > 0.0)
+                .zip(curve.placed())
+            {
+                if let Some(h) = heading {
+                    max_jump = max_jump.max(signed_angle(state.heading - h).abs());
+                }
+                state = state.advance(piece.motion, piece.length, curve.radius());
+                heading = Some(state.heading);
+                let distance = |o: &Obstacle| match placed {
+                    Placed::Segment(a, b) => o.segment_distance(a, b),
+                    Placed::Arc(arc) => o.arc_distance(&arc),
+                };
+                clearance = obstacles.iter().map(distance).fold(clearance, f64::min);
+            }
+        }
+        if clearance.is_finite() || obstacles.is_empty() {
+            metrics.min_clearance = clearance;
+        }
+        metrics.max_turn_deg = max_jump.to_degrees();
+        Some(metrics)
     }
 }
 
@@ -219,6 +271,37 @@ mod tests {
         let kappas = [1.0 / 7.0, 1.0 / 4.0, 1.0 / 6.0];
         assert!(close(m.paper_kappa_max, 0.25));
         assert!(close(m.objective_j, 7.0 + 2.0 * kappas.iter().sum::<f64>()));
+    }
+
+    #[test]
+    fn curved_route_by_hand() {
+        use crate::curve::{Motion, Piece, State};
+        use std::f64::consts::PI;
+        // 3 along +x, a left quarter of radius 2 round (3, 2), 1 up: length 4 + π, curvature 1/2,
+        // no heading jump. A disk of radius 1 at (3, 2) is 1 from the arc; the segments pass it
+        // no closer (the first ends 2 below its centre, the last starts 2 to its right).
+        let start = Pose::with_heading(v(0.0, 0.0), 0.0);
+        let pieces = [
+            (Motion::Straight, 3.0),
+            (Motion::Left, PI),
+            (Motion::Straight, 1.0),
+        ]
+        .map(|(motion, length)| Piece { motion, length });
+        let curve = Curve::new(State::of(start), 2.0, &pieces);
+        let end = curve.end().pose();
+        let obstacles = [Obstacle::circle(v(3.0, 2.0), 1.0)];
+        let m = PathMetrics::of_route(&[start, end], &[curve], &obstacles, 1.0).unwrap();
+        assert_eq!(m.nodes, 2);
+        assert!(close(m.length, 4.0 + PI));
+        assert_eq!(m.max_curvature, 0.5);
+        assert!(m.max_turn_deg < 1e-9);
+        assert!(close(m.min_clearance, 1.0));
+        // Two straight curves meeting at a right angle: a 90° jump, as the polyline metric says.
+        let a = Curve::segment(v(0.0, 0.0), v(3.0, 0.0), 0.0);
+        let b = Curve::segment(v(3.0, 0.0), v(3.0, 4.0), 0.0);
+        let poses = [v(0.0, 0.0), v(3.0, 0.0), v(3.0, 4.0)].map(Pose::point);
+        let m = PathMetrics::of_route(&poses, &[a, b], &[], 1.0).unwrap();
+        assert!(close(m.max_turn_deg, 90.0) && m.length == 7.0 && m.max_curvature == 0.0);
     }
 
     #[test]

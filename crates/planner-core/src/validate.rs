@@ -112,7 +112,10 @@ impl fmt::Display for Violation {
                 write!(f, "curve {curve} misses its end poses by {miss}")
             }
             Self::TooSharp { curve, curvature } => {
-                write!(f, "curve {curve} has curvature {curvature}, above 1/turning_radius")
+                write!(
+                    f,
+                    "curve {curve} has curvature {curvature}, above 1/turning_radius"
+                )
             }
             Self::CurveOutOfBounds { curve } => write!(f, "curve {curve} leaves the bounds"),
             Self::GoalHeadingMissed { angle } => {
@@ -159,7 +162,9 @@ pub fn validate_route(problem: &Problem, path: &[Pose], curves: &[Curve]) -> Res
         }
         for piece in curve.placed() {
             let inside = match piece {
-                Placed::Segment(a, b) => problem.world.bounds().contains(a) && problem.world.bounds().contains(b),
+                Placed::Segment(a, b) => {
+                    problem.world.bounds().contains(a) && problem.world.bounds().contains(b)
+                }
                 Placed::Arc(arc) => arc.inside(problem.world.bounds()),
             };
             if !inside {
@@ -309,8 +314,12 @@ mod tests {
         p.start = Pose::with_heading(DVec2::new(1.0, 1.0), 0.0);
         p.goal = Pose::with_heading(DVec2::new(9.0, 9.0), goal_heading);
         p.turning_radius = Some(radius);
-        let pieces = [(Motion::Straight, 7.0), (Motion::Left, FRAC_PI_2), (Motion::Straight, 7.0)]
-            .map(|(motion, length)| Piece { motion, length });
+        let pieces = [
+            (Motion::Straight, 7.0),
+            (Motion::Left, FRAC_PI_2),
+            (Motion::Straight, 7.0),
+        ]
+        .map(|(motion, length)| Piece { motion, length });
         let curve = Curve::new(State::of(p.start), 1.0, &pieces);
         let path = vec![p.start, curve.end().pose()];
         (p, path, vec![curve])
@@ -364,7 +373,10 @@ mod tests {
         let (p, path, curves) = arc(4.5, 4.0, 0.0, Motion::Left, FRAC_PI_2);
         assert_eq!(
             validate_route(&p, &path, &curves),
-            Err(Violation::Collision { segment: 0, obstacle: 0 })
+            Err(Violation::Collision {
+                segment: 0,
+                obstacle: 0
+            })
         );
         // From (1, 0.5) facing down, a left half turn round (2, 0.5) to (3, 0.5): both ends are
         // inside the bounds, its lowest point (2, -0.5) is not. The same turn higher up is fine.
