@@ -191,7 +191,12 @@ impl Experiment {
                         ),
                     ));
                 }
-                Ok(p) => planners.push(p),
+                Ok(p) => {
+                    if let Some(problem) = unsupported(&p, &scenarios) {
+                        diagnostics.push(source.diagnostic(table, format!("planners[{i}].id"), problem));
+                    }
+                    planners.push(p);
+                }
                 Err(d) => diagnostics.push(d),
             }
         }
@@ -251,6 +256,11 @@ impl Experiment {
                 params: spec.defaults(),
             });
         }
+        for planner in &planners {
+            if let Some(problem) = unsupported(planner, &scenarios) {
+                anyhow::bail!("--planner {}", problem);
+            }
+        }
         anyhow::ensure!(trials >= 1, "--trials must be at least 1");
         Ok(Self {
             name: "cli".to_string(),
@@ -262,6 +272,21 @@ impl Experiment {
             planners,
         })
     }
+}
+
+/// The first scenario `planner` cannot run on, as a message naming both and what is missing.
+fn unsupported(planner: &PlannerEntry, scenarios: &[ScenarioEntry]) -> Option<String> {
+    let spec = registry::find(&planner.id)?;
+    scenarios.iter().find_map(|s| {
+        spec.supports(&s.scenario.problem).err().map(|why| {
+            format!(
+                "{:?} cannot run on scenario {:?} ({}): {why}",
+                planner.id,
+                s.scenario.name,
+                s.path.display()
+            )
+        })
+    })
 }
 
 fn whole_number(

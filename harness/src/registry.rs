@@ -6,9 +6,9 @@
 //! all come from serde and the type's `Default`, never from a second hand-written list.
 
 use dccppa::{Dccppa, DccppaCode};
-use planner_core::{Planner, PlannerConfig};
+use planner_core::{Dubins, Planner, PlannerConfig, Problem, Straight};
 use prm::{Prm, PrmCode};
-use rrt::{Rrt, RrtCode};
+use rrt::{Rrt, RrtCode, RrtConnect, SteeredRrt};
 
 /// One runnable planner.
 #[derive(Clone, Copy)]
@@ -19,6 +19,7 @@ pub struct PlannerSpec {
     pub summary: &'static str,
     defaults: fn() -> toml::Table,
     build: fn(&toml::Table) -> Result<Built, ParamProblem>,
+    supports: fn(&Problem) -> Result<(), &'static str>,
 }
 
 /// A planner ready to run, with the full parameter set it runs with.
@@ -84,6 +85,7 @@ const fn spec<P: PlannerConfig>(id: &'static str, summary: &'static str) -> Plan
         summary,
         defaults: defaults_of::<P>,
         build: build_as::<P>,
+        supports: P::supports,
     }
 }
 
@@ -113,6 +115,18 @@ pub const PLANNERS: &[PlannerSpec] = &[
         "prm",
         "standard PRM: k nearest neighbours, exact edge checks, A* query",
     ),
+    spec::<RrtConnect<Straight>>(
+        "rrt-connect",
+        "RRT-Connect: trees from start and goal grown toward each other, exact edge checks",
+    ),
+    spec::<SteeredRrt<Dubins>>(
+        "rrt-dubins",
+        "RRT for a car that turns no tighter than the scenario's turning_radius (Dubins curves)",
+    ),
+    spec::<RrtConnect<Dubins>>(
+        "rrt-connect-dubins",
+        "RRT-Connect with Dubins curves of the scenario's turning_radius",
+    ),
 ];
 
 /// The planner with this id.
@@ -129,6 +143,11 @@ impl PlannerSpec {
     /// Every parameter with its default value.
     pub fn defaults(&self) -> toml::Table {
         (self.defaults)()
+    }
+
+    /// Whether the planner can run on `problem`, or what the problem lacks.
+    pub fn supports(&self, problem: &Problem) -> Result<(), &'static str> {
+        (self.supports)(problem)
     }
 
     /// The planner with `params` (a subset of its parameters) over its defaults.

@@ -170,6 +170,27 @@ fn measure(
     TrialResult { record, path }
 }
 
+/// Path points per turning radius along a curved path in `paths.csv`.
+pub const DRAWN_POINTS_PER_RADIUS: f64 = 8.0;
+
+/// The poses `paths.csv` lists: the path's own for a polyline; for a curved path, points along
+/// its curves no further apart than the turning radius over [`DRAWN_POINTS_PER_RADIUS`] (every
+/// piece's ends among them), with their headings, so a drawing through them is smooth.
+pub fn drawn_poses(outcome: &Outcome) -> Vec<Pose> {
+    if outcome.curves.is_empty() {
+        return outcome.path.clone();
+    }
+    let mut poses = Vec::new();
+    let mut along = Vec::new();
+    for (i, curve) in outcome.curves.iter().enumerate() {
+        along.clear();
+        curve.sample(curve.radius() / DRAWN_POINTS_PER_RADIUS, &mut along);
+        // Each curve starts where the previous one ended.
+        poses.extend(along.iter().skip(usize::from(i > 0)));
+    }
+    poses
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -206,25 +227,4 @@ mod tests {
         assert_eq!(r.record.path_length, None);
         assert!(r.path.is_empty());
     }
-}
-
-/// Path points per turning radius along a curved path in `paths.csv`.
-pub const DRAWN_POINTS_PER_RADIUS: f64 = 8.0;
-
-/// The poses `paths.csv` lists: the path's own for a polyline; for a curved path, points along
-/// its curves no further apart than the turning radius over [`DRAWN_POINTS_PER_RADIUS`] (every
-/// piece's ends among them), with their headings, so a drawing through them is smooth.
-pub fn drawn_poses(outcome: &Outcome) -> Vec<Pose> {
-    if outcome.curves.is_empty() {
-        return outcome.path.clone();
-    }
-    let mut poses = Vec::new();
-    let mut along = Vec::new();
-    for (i, curve) in outcome.curves.iter().enumerate() {
-        along.clear();
-        curve.sample(curve.radius() / DRAWN_POINTS_PER_RADIUS, &mut along);
-        // Each curve starts where the previous one ended.
-        poses.extend(along.iter().skip(usize::from(i > 0)));
-    }
-    poses
 }

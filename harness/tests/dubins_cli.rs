@@ -22,10 +22,10 @@ fn negative_positionals_and_csv() {
     let row: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(row[0], "LSR");
     let want = [
-        6.3307518610146563,
+        6.330751861014656,
         1.7862687292595476,
         4.3182144024955615,
-        0.22626872925954711,
+        0.2262687292595471,
     ];
     for (got, want) in row[1..].iter().zip(want) {
         assert!((got.parse::<f64>().unwrap() - want).abs() < 1e-12, "{text}");

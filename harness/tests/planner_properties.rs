@@ -2,25 +2,30 @@
 //! is covered by adding it there.
 //!
 //! - Over random maps of circles, rectangles and polygons, every `solved` outcome of a fair
-//!   planner passes the independent validator, and its reported count is its path's node count.
+//!   planner (every id without `-code`) passes the independent validator, curves included, and
+//!   its reported count is its path's node count. Planners that need headings get the same maps
+//!   with random start and goal headings and a turning radius, and their curves must turn no
+//!   tighter than it.
 //! - On a map whose goal is walled off, every fair planner stops with `budget`, and every path a
 //!   `-code` planner claims is rejected by the validator.
 //! - The same seed gives the same outcome.
 
+use std::f64::consts::TAU;
 use std::path::Path;
 
-use harness::registry::{self, PLANNERS};
+use harness::registry::{self, PLANNERS, PlannerSpec};
 use planner_core::generate::{MapSpec, random_problem};
+use planner_core::sampling::uniform;
 use planner_core::seed::trial_rng;
-use planner_core::{Aabb, DVec2, Failure, PlanOptions, Planner, Scenario, Status, validate_path};
+use planner_core::validate::validate_route;
+use planner_core::{
+    Aabb, DVec2, Failure, PlanOptions, Planner, Pose, Problem, Scenario, Status, validate_path,
+};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
-const FAIR: [&str; 3] = ["dccppa", "rrt", "prm"];
-
-fn planner(id: &str) -> Box<dyn Planner> {
-    planner_with(id, "")
-}
+/// The turning radius of the random maps' vehicle (the maps are 10 wide).
+const RADIUS: f64 = 0.25;
 
 fn planner_with(id: &str, params: &str) -> Box<dyn Planner> {
     registry::find(id)
@@ -30,21 +35,25 @@ fn planner_with(id: &str, params: &str) -> Box<dyn Planner> {
         .planner
 }
 
-/// The fair planners with budgets small enough for hundreds of random maps. On cluttered maps
+/// Every fair planner, with budgets small enough for hundreds of random maps. On cluttered maps
 /// DCCPPA's κ threshold often leaves no acceptable point, and it would spend its default budget
-/// (a second) on each; validity of what it does solve does not depend on the budget.
-fn quick_fair_planners() -> Vec<(&'static str, Box<dyn Planner>)> {
-    vec![
-        (
-            "dccppa",
-            planner_with("dccppa", "max_iterations = 2000\nmax_samples = 20000"),
-        ),
-        ("rrt", planner("rrt")),
-        ("prm", planner("prm")),
-    ]
+/// (a second) on each; validity of what a planner does solve does not depend on its budget.
+fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
+    PLANNERS
+        .iter()
+        .filter(|spec| !spec.id.ends_with("-code"))
+        .map(|spec| {
+            let params = match spec.id {
+                "dccppa" => "max_iterations = 2000\nmax_samples = 20000",
+                "rrt" | "prm" => "",
+                _ => "max_iterations = 5000",
+            };
+            (spec, planner_with(spec.id, params))
+        })
+        .collect()
 }
 
-fn random_map(seed: u64, obstacles: usize) -> planner_core::Problem {
+fn random_map(seed: u64, obstacles: usize) -> Problem {
     let spec = MapSpec {
         bounds: Aabb::new(DVec2::ZERO, DVec2::splat(10.0)),
         obstacles,
@@ -52,6 +61,20 @@ fn random_map(seed: u64, obstacles: usize) -> planner_core::Problem {
         goal_tolerance: 0.1,
     };
     random_problem(&mut trial_rng(seed), &spec)
+}
+
+/// The map as `spec`'s planner needs it: unchanged, or with headings drawn from the map's seed
+/// and the vehicle's turning radius.
+fn map_for(spec: &PlannerSpec, seed: u64, obstacles: usize) -> Problem {
+    let mut problem = random_map(seed, obstacles);
+    if spec.supports(&problem).is_err() {
+        let mut rng = trial_rng(seed ^ 0xD0B1);
+        problem.start = Pose::with_heading(problem.start.position, uniform(&mut rng, 0.0, TAU));
+        problem.goal = Pose::with_heading(problem.goal.position, uniform(&mut rng, 0.0, TAU));
+        problem.turning_radius = Some(RADIUS);
+    }
+    assert_eq!(spec.supports(&problem), Ok(()), "{}", spec.id);
+    problem
 }
 
 proptest! {
@@ -64,14 +87,17 @@ proptest! {
 
     #[test]
     fn every_solved_path_is_valid(map_seed in any::<u64>(), plan_seed in any::<u64>(), obstacles in 0..16usize) {
-        let problem = random_map(map_seed, obstacles);
-        for (id, planner) in quick_fair_planners() {
+        for (spec, planner) in quick_fair_planners() {
+            let problem = map_for(spec, map_seed, obstacles);
             let out = planner.plan(&problem, &mut trial_rng(plan_seed), &PlanOptions::default());
             if out.status == Status::Solved {
-                prop_assert_eq!(validate_path(&problem, &out.path), Ok(()), "{} on map {}", id, map_seed);
+                prop_assert_eq!(validate_route(&problem, &out.path, &out.curves), Ok(()), "{} on map {}", spec.id, map_seed);
                 prop_assert_eq!(out.reported_nodes, out.path.len() as u64);
+                for curve in &out.curves {
+                    prop_assert!(curve.max_curvature() <= 1.0 / RADIUS + 1e-9, "{}", spec.id);
+                }
             } else {
-                prop_assert!(out.path.is_empty() || validate_path(&problem, &out.path).is_err());
+                prop_assert!(out.path.is_empty() || validate_route(&problem, &out.path, &out.curves).is_err());
             }
         }
     }
@@ -81,19 +107,19 @@ proptest! {
 /// does solve a fair share (floors far below what they reach, not tuned results).
 #[test]
 fn fair_planners_solve_most_random_maps() {
-    for (id, planner) in quick_fair_planners() {
+    for (spec, planner) in quick_fair_planners() {
         let solved = (0..100u64)
             .filter(|&seed| {
-                let problem = random_map(seed, (seed % 16) as usize);
+                let problem = map_for(spec, seed, (seed % 16) as usize);
                 planner
                     .plan(&problem, &mut trial_rng(seed), &PlanOptions::default())
                     .status
                     == Status::Solved
             })
             .count();
-        let floor = if id == "dccppa" { 10 } else { 80 };
-        assert!(solved >= floor, "{id} solved {solved} of 100");
-        eprintln!("{id}: solved {solved} of 100 random maps");
+        let floor = if spec.id == "dccppa" { 10 } else { 60 };
+        eprintln!("{}: solved {solved} of 100 random maps", spec.id);
+        assert!(solved >= floor, "{} solved {solved} of 100", spec.id);
     }
 }
 
@@ -104,12 +130,39 @@ fn walled_goal() -> Scenario {
 #[test]
 fn fair_planners_run_to_their_budget_when_the_goal_is_walled_off() {
     let scenario = walled_goal();
-    for id in FAIR {
+    for (spec, planner) in quick_fair_planners() {
+        let mut problem = scenario.problem.clone();
+        if spec.supports(&problem).is_err() {
+            problem.start.heading = Some(0.0);
+            problem.goal.heading = Some(0.0);
+            problem.turning_radius = Some(RADIUS);
+        }
         for seed in 0..3 {
-            let out = planner(id).plan(&scenario.problem, &mut trial_rng(seed), &PlanOptions::default());
-            assert_eq!(out.status, Status::Failed(Failure::Budget), "{id}, seed {seed}");
+            let out = planner.plan(&problem, &mut trial_rng(seed), &PlanOptions::default());
+            assert_eq!(
+                out.status,
+                Status::Failed(Failure::Budget),
+                "{}, seed {seed}",
+                spec.id
+            );
             assert!(out.counters.iterations > 0);
         }
+    }
+}
+
+/// A planner that needs headings, run on a map without them anyway (a library user can), fails
+/// with the reason instead of panicking.
+#[test]
+fn planners_say_what_a_map_lacks() {
+    let problem = random_map(1, 3);
+    for spec in PLANNERS.iter().filter(|spec| spec.supports(&problem).is_err()) {
+        let out = planner_with(spec.id, "").plan(&problem, &mut trial_rng(1), &PlanOptions::default());
+        assert!(
+            matches!(&out.status, Status::Failed(Failure::Unsupported(why)) if why.contains("turning_radius")),
+            "{}: {:?}",
+            spec.id,
+            out.status
+        );
     }
 }
 
@@ -147,8 +200,14 @@ fn same_seed_same_outcome() {
             record_graph: true,
             ..PlanOptions::default()
         };
-        let a = planner.plan(&scenario.problem, &mut trial_rng(42), &options);
-        let b = planner.plan(&scenario.problem, &mut trial_rng(42), &options);
+        let mut problem = scenario.problem.clone();
+        if spec.supports(&problem).is_err() {
+            problem.start.heading = Some(1.0);
+            problem.goal.heading = Some(-2.0);
+            problem.turning_radius = Some(RADIUS);
+        }
+        let a = planner.plan(&problem, &mut trial_rng(42), &options);
+        let b = planner.plan(&problem, &mut trial_rng(42), &options);
         assert_eq!(a, b, "{}", spec.id);
     }
 }

@@ -247,6 +247,33 @@ impl PointGrid {
         (i != NONE).then(|| (i, d2.sqrt()))
     }
 
+    /// Visits, in no particular order, every point within distance `r` of `q` (closed), with
+    /// its index and squared distance. (Mutable for the reason [`Self::nearest`] is.)
+    pub fn within(&mut self, q: DVec2, r: f64, mut visit: impl FnMut(u32, f64)) {
+        let r2 = r * r;
+        if self.points.len() <= LINEAR_LIMIT {
+            for (i, p) in self.points.iter().enumerate() {
+                let d2 = (*p - q).length_squared();
+                if d2 <= r2 {
+                    visit(i as u32, d2);
+                }
+            }
+            return;
+        }
+        self.file_pending();
+        let points = &self.points;
+        self.scan(
+            q,
+            |i| {
+                let d2 = (points[i as usize] - q).length_squared();
+                if d2 <= r2 {
+                    visit(i, d2);
+                }
+            },
+            |reach| reach > r,
+        );
+    }
+
     /// The `k` points nearest to `q`, nearest first, as `(distance, index)` in `out` (cleared
     /// first). Fewer when the grid holds fewer. (Mutable for the reason [`Self::nearest`] is.)
     pub fn k_nearest(&mut self, q: DVec2, k: usize, out: &mut Vec<(f64, u32)>) {
@@ -326,6 +353,14 @@ mod tests {
                 let q = bounds.min
                     + bounds.size() * DVec2::new(rng.random_range(-0.5..1.5), rng.random_range(-0.5..1.5));
                 if n > 0 && (n < 100 || n % 37 == 0) {
+                    let r = bounds.size().max_element() * 0.1;
+                    let mut found = Vec::new();
+                    grid.within(q, r, |i, _| found.push(i));
+                    found.sort_unstable();
+                    let want: Vec<u32> = (0..grid.len() as u32)
+                        .filter(|&i| (grid.points()[i as usize] - q).length() <= r)
+                        .collect();
+                    assert_eq!(found, want, "{bounds:?}, n {n}");
                     let want = brute_k(grid.points(), q, 1)[0];
                     assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
                     grid.k_nearest(q, 7, &mut out);

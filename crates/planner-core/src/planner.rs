@@ -37,6 +37,13 @@ pub trait Planner: Send + Sync {
 pub trait PlannerConfig: Planner + Default + Serialize + DeserializeOwned + 'static {
     /// Checks the parameter values (types are checked by serde already).
     fn check(&self) -> Result<(), ParamError>;
+
+    /// Whether the planner can run on `problem` at all, or what the problem lacks (a Dubins
+    /// planner needs a turning radius and headings). Planners without needs accept every problem.
+    fn supports(problem: &Problem) -> Result<(), &'static str> {
+        let _ = problem;
+        Ok(())
+    }
 }
 
 /// A parameter value a planner cannot run with.

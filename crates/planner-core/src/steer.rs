@@ -12,14 +12,35 @@
 //! which is what lets a Euclidean index find the exact nearest pose under either
 //! ([`crate::nearest`]'s users prune by it).
 
+use std::f64::consts::TAU;
+
+use rand_chacha::ChaCha8Rng;
+
 use crate::curve::{Curve, State};
 use crate::dubins;
+use crate::sampling::{uniform, uniform_point};
 use crate::scenario::Problem;
+
+/// A uniform random state in the problem's bounds: position (x, then y), then, for a steering
+/// that needs headings, a heading uniform in [0, 2π) (a third draw; none otherwise).
+pub fn random_state<S: Steering>(rng: &mut ChaCha8Rng, problem: &Problem) -> State {
+    let position = uniform_point(rng, problem.world.bounds());
+    let heading = if S::NEEDS_HEADINGS {
+        uniform(rng, 0.0, TAU)
+    } else {
+        0.0
+    };
+    State { position, heading }
+}
 
 /// How to connect poses.
 pub trait Steering: Clone + Send + Sync + 'static {
     /// Whether the steering needs headings (and a turning radius) from the scenario.
     const NEEDS_HEADINGS: bool;
+
+    /// Whether [`Self::distance`] is exactly the Euclidean distance between the positions, so a
+    /// Euclidean nearest-neighbour query answers it directly.
+    const EUCLIDEAN: bool;
 
     /// The steering for `problem`, or what the problem lacks for it.
     fn for_problem(problem: &Problem) -> Result<Self, &'static str>;
@@ -37,6 +58,7 @@ pub struct Straight;
 
 impl Steering for Straight {
     const NEEDS_HEADINGS: bool = false;
+    const EUCLIDEAN: bool = true;
 
     fn for_problem(_: &Problem) -> Result<Self, &'static str> {
         Ok(Self)
@@ -60,6 +82,7 @@ pub struct Dubins {
 
 impl Steering for Dubins {
     const NEEDS_HEADINGS: bool = true;
+    const EUCLIDEAN: bool = false;
 
     fn for_problem(problem: &Problem) -> Result<Self, &'static str> {
         let radius = problem

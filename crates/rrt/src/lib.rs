@@ -2,17 +2,25 @@
 //!
 //! - [`RrtCode`] (`rrt-code`): exactly what the paper's original RRT script does, defects included.
 //! - [`Rrt`] (`rrt`): standard RRT with exact edge checks, a goal test and a budget.
+//! - [`SteeredRrt`] (`rrt-dubins`): the same for a car-like vehicle, through a
+//!   [`planner_core::Steering`].
+//! - [`RrtConnect`] (`rrt-connect`, `rrt-connect-dubins`): two trees that grow toward each other.
 //!
 //! Both grow a tree from the start: draw a sample (the goal itself with probability `goal_bias`,
 //! else uniform over the bounds, x then y), find the nearest vertex, [`steer`] from it toward the
 //! sample by at most `step`, and add the new point if it passes the collision test.
 
 mod code;
+mod connect;
 mod fair;
+mod steered;
+mod steered_rrt;
 mod tree;
 
 pub use code::RrtCode;
+pub use connect::RrtConnect;
 pub use fair::Rrt;
+pub use steered_rrt::SteeredRrt;
 
 use planner_core::DVec2;
 

@@ -1,0 +1,185 @@
+//! `rrt-connect` and `rrt-connect-dubins`: RRT-Connect (Kuffner and LaValle 2000), generic over
+//! the steering.
+//!
+//! Two trees grow, one from the start and one from the goal (in the goal's mirror frame, see
+//! [`crate::steered`]). Each iteration draws a uniform random state, extends one tree toward it
+//! by at most `step` along the steering curve from its nearest vertex, and, when that succeeds,
+//! drives the other tree toward the new vertex step after step until it reaches it (solved) or is
+//! blocked; then the trees swap roles. Every piece is checked exactly (segments and arcs), so the
+//! first connection is a path. Cost per iteration: one nearest query and one curve check per
+//! step. Probabilistically complete; not optimal (the raw path is long; `simplify` shortens it).
+//!
+//! The step-by-step connection ends: each step leaves a remaining curve `step` shorter (a piece of
+//! a shortest path is a shortest path). Rounding can break that where a remainder a hair long
+//! becomes a full loop, so the connection also stops when a step gains less than half a step,
+//! and after [`CONNECT_STEPS`] steps whatever happens.
+
+use std::marker::PhantomData;
+
+use planner_core::steer::random_state;
+use planner_core::{
+    ChaCha8Rng, Counters, Curve, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, Pose, Problem, State, Status, Steering,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::steered::{SteeredTree, forward_path, pose_of};
+
+/// Steps one connection attempt may take at most.
+pub const CONNECT_STEPS: usize = 1 << 20;
+
+/// Parameters of `rrt-connect` (straight steering) and `rrt-connect-dubins`.
+#[derive(Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields, bound = "")]
+pub struct RrtConnect<S> {
+    /// Largest extension, along the steering curve (0.5, as `rrt`).
+    pub step: f64,
+    /// Iterations (random draws) before giving up (100 000).
+    pub max_iterations: u64,
+    #[serde(skip)]
+    steering: PhantomData<fn() -> S>,
+}
+
+impl<S> Default for RrtConnect<S> {
+    fn default() -> Self {
+        Self {
+            step: 0.5,
+            max_iterations: 100_000,
+            steering: PhantomData,
+        }
+    }
+}
+
+impl<S: Steering> PlannerConfig for RrtConnect<S> {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::positive("step", self.step)?;
+        ParamError::at_least_one("max_iterations", self.max_iterations)
+    }
+
+    fn supports(problem: &Problem) -> Result<(), &'static str> {
+        S::for_problem(problem).map(|_| ())
+    }
+}
+
+impl<S: Steering> Planner for RrtConnect<S> {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let steering = match S::for_problem(problem) {
+            Ok(s) => s,
+            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+        };
+        let world = &problem.world;
+        let (start, goal) = (State::of(problem.start), State::of(problem.goal));
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut trees = [
+            SteeredTree::new(start, steering.clone(), world.bounds()),
+            SteeredTree::new(goal.flipped(), steering.clone(), world.bounds()),
+        ];
+        let at_goal = if S::NEEDS_HEADINGS {
+            steering.distance(start, goal) == 0.0
+        } else {
+            (start.position - goal.position).length() <= problem.goal_tolerance
+        };
+        let mut grow = 0;
+        let result = if at_goal {
+            Ok(None)
+        } else {
+            'search: loop {
+                if counters.iterations >= self.max_iterations {
+                    break Err(Failure::Budget);
+                }
+                if deadline.passed() {
+                    break Err(Failure::Timeout);
+                }
+                counters.iterations += 1;
+                counters.samples += 1;
+                let sample = random_state::<S>(rng, problem);
+                counters.collision_checks += 1;
+                if let Some((new, _)) = trees[grow].extend(world, sample, self.step) {
+                    // The same place facing the other way is the other tree's frame.
+                    let target = trees[grow].states[new as usize].flipped();
+                    let other = 1 - grow;
+                    let mut remaining = f64::INFINITY;
+                    for _ in 0..CONNECT_STEPS {
+                        if deadline.passed() {
+                            break 'search Err(Failure::Timeout);
+                        }
+                        counters.collision_checks += 1;
+                        match trees[other].extend(world, target, self.step) {
+                            Some((reached, true)) => {
+                                let (v_start, v_goal) =
+                                    if grow == 0 { (new, reached) } else { (reached, new) };
+                                break 'search Ok(Some((v_start, v_goal)));
+                            }
+                            Some((v, false)) => {
+                                // Each step must bring the target a good part of a step closer;
+                                // rounding can turn a hair-thin remainder into a full loop.
+                                let left = steering.distance(trees[other].states[v as usize], target);
+                                if left > remaining - self.step / 2.0 {
+                                    break;
+                                }
+                                remaining = left;
+                            }
+                            None => break,
+                        }
+                    }
+                }
+                grow = 1 - grow;
+            }
+        };
+
+        counters.vertices = (trees[0].len() + trees[1].len()) as u64;
+        counters.edges = counters.vertices - 2;
+        let graph = options.record_graph.then(|| graph_of(&trees));
+        let (status, path, curves) = match result {
+            Ok(None) => (Status::Solved, vec![pose_of::<S>(start)], Vec::new()),
+            Ok(Some((v_start, v_goal))) => {
+                let (path, curves) = joined(&trees, v_start, v_goal);
+                (Status::Solved, path, curves)
+            }
+            Err(reason) => (Status::Failed(reason), Vec::new(), Vec::new()),
+        };
+        Outcome {
+            status,
+            reported_nodes: path.len() as u64,
+            path,
+            counters,
+            graph,
+            curves,
+        }
+    }
+}
+
+/// The path from the start tree's root to `v_start`, then from the goal tree's `v_goal` (the same
+/// place, facing the other way) back to its root, driven forward.
+fn joined<S: Steering>(trees: &[SteeredTree<S>; 2], v_start: u32, v_goal: u32) -> (Vec<Pose>, Vec<Curve>) {
+    let (mut path, mut curves) = forward_path(&trees[0], v_start);
+    let chain = trees[1].chain(v_goal);
+    for pair in chain.windows(2).rev() {
+        let (parent, child) = (pair[0], pair[1]);
+        path.push(pose_of::<S>(trees[1].states[parent as usize].flipped()));
+        if S::NEEDS_HEADINGS {
+            curves.push(trees[1].curve_into(child).reversed());
+        }
+    }
+    (path, curves)
+}
+
+/// Both trees as one graph for figures (positions joined straight, parent to child).
+pub(crate) fn graph_of<S: Steering>(trees: &[SteeredTree<S>]) -> Graph {
+    let mut graph = Graph::default();
+    for tree in trees {
+        let offset = graph.vertices.len() as u32;
+        for (v, state) in tree.states.iter().enumerate() {
+            graph.vertices.push(state.position);
+            if v > 0 {
+                graph.edges.push(Edge {
+                    from: offset + tree.parent(v as u32),
+                    to: offset + v as u32,
+                    kind: EdgeKind::Connection,
+                });
+            }
+        }
+    }
+    graph
+}

@@ -1,0 +1,169 @@
+//! The tree the steered planners grow: states joined to their parents by steering curves, with an
+//! exact nearest-vertex query under the steering's distance.
+//!
+//! Design choice: the Dubins distance is not symmetric, so "nearest" always means the vertex
+//! from which the vehicle drives the shortest way *to* the query, D(v → q), the direction a tree
+//! rooted at the start grows. A tree rooted at the goal grows in the goal's mirror frame (every
+//! state faces the other way), where driving forward is driving the real vehicle backward; its
+//! curves are reversed when the path is assembled ([`Curve::reversed`]). Both frames use the same
+//! query.
+//!
+//! The nearest vertex is exact, not a Euclidean approximation: D(v → q) is never less than the
+//! straight distance |v − q|, so after one Euclidean-nearest candidate sets a bound, only the
+//! vertices within that bound's Euclidean disk can beat it, and they are all checked (ties to the
+//! earlier vertex). With straight steering the Euclidean nearest is the answer.
+
+use planner_core::{Aabb, Curve, PointGrid, Pose, State, Steering, World};
+
+/// A tree of states; vertex 0 is the root.
+pub(crate) struct SteeredTree<S> {
+    steering: S,
+    pub(crate) states: Vec<State>,
+    parents: Vec<u32>,
+    /// The curve from each vertex's parent to it (the root's is empty).
+    curves: Vec<Curve>,
+    grid: PointGrid,
+}
+
+impl<S: Steering> SteeredTree<S> {
+    pub(crate) fn new(root: State, steering: S, bounds: &Aabb) -> Self {
+        let mut grid = PointGrid::new(bounds);
+        grid.insert(root.position);
+        Self {
+            steering,
+            states: vec![root],
+            parents: vec![0],
+            curves: vec![Curve::segment(root.position, root.position, root.heading)],
+            grid,
+        }
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.states.len()
+    }
+
+    /// Adds the end of `curve`, driven from vertex `parent`.
+    pub(crate) fn add(&mut self, curve: Curve, parent: u32) -> u32 {
+        let state = curve.end();
+        self.grid.insert(state.position);
+        self.states.push(state);
+        self.parents.push(parent);
+        self.curves.push(curve);
+        self.states.len() as u32 - 1
+    }
+
+    /// The vertex the steering reaches `to` from soonest.
+    pub(crate) fn nearest(&mut self, to: State) -> u32 {
+        let (first, _) = self.grid.nearest(to.position).expect("the tree has its root");
+        if S::EUCLIDEAN {
+            return first;
+        }
+        let Self {
+            steering,
+            states,
+            grid,
+            ..
+        } = self;
+        let mut best = (steering.distance(states[first as usize], to), first);
+        grid.within(to.position, best.0, |i, _| {
+            let d = steering.distance(states[i as usize], to);
+            if d < best.0 || (d == best.0 && i < best.1) {
+                best = (d, i);
+            }
+        });
+        best.1
+    }
+
+    /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
+    /// if that piece is free: `Some((vertex, reached))`, where `reached` says the new vertex is
+    /// `target` itself (to rounding). One collision check.
+    pub(crate) fn extend(&mut self, world: &World, target: State, step: f64) -> Option<(u32, bool)> {
+        let near = self.nearest(target);
+        let curve = self.steering.connect(self.states[near as usize], target);
+        let reached = curve.length() <= step;
+        let piece = if reached { curve } else { curve.truncated(step) };
+        world.curve_free(&piece).then(|| (self.add(piece, near), reached))
+    }
+
+    /// The vertices from the root to `v`.
+    pub(crate) fn chain(&self, v: u32) -> Vec<u32> {
+        let mut chain = vec![v];
+        let mut at = v;
+        while at != 0 {
+            at = self.parents[at as usize];
+            chain.push(at);
+        }
+        chain.reverse();
+        chain
+    }
+
+    /// The parent of vertex `v` (the root is its own).
+    pub(crate) fn parent(&self, v: u32) -> u32 {
+        self.parents[v as usize]
+    }
+
+    /// The curve into vertex `v` from its parent.
+    pub(crate) fn curve_into(&self, v: u32) -> &Curve {
+        &self.curves[v as usize]
+    }
+}
+
+/// The path through the states of the start tree's chain to `v` as poses (with headings only when
+/// the steering uses them) and the curves joining them (none for straight steering, whose path is
+/// the polyline through its poses).
+pub(crate) fn forward_path<S: Steering>(tree: &SteeredTree<S>, v: u32) -> (Vec<Pose>, Vec<Curve>) {
+    let chain = tree.chain(v);
+    let poses = chain
+        .iter()
+        .map(|&i| pose_of::<S>(tree.states[i as usize]))
+        .collect();
+    let curves = if S::NEEDS_HEADINGS {
+        chain[1..].iter().map(|&i| *tree.curve_into(i)).collect()
+    } else {
+        Vec::new()
+    };
+    (poses, curves)
+}
+
+/// A state as the pose a path reports: with its heading only when the steering uses headings.
+pub(crate) fn pose_of<S: Steering>(state: State) -> Pose {
+    if S::NEEDS_HEADINGS {
+        state.pose()
+    } else {
+        Pose::point(state.position)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use planner_core::seed::trial_rng;
+    use planner_core::steer::random_state;
+    use planner_core::{Dubins, Scenario};
+
+    /// The pruned search returns exactly the brute-force nearest under the Dubins distance
+    /// (ties to the earlier vertex), on trees small (plain scans) and large (the grid).
+    #[test]
+    fn nearest_is_exact_under_the_dubins_distance() {
+        let file =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/forest-12-dubins.toml");
+        let problem = Scenario::load(&file).unwrap().problem;
+        let steering = Dubins { radius: 1.0 };
+        let mut rng = trial_rng(3);
+        let root = random_state::<Dubins>(&mut rng, &problem);
+        let mut tree = SteeredTree::new(root, steering, problem.world.bounds());
+        for n in 1..700u32 {
+            let q = random_state::<Dubins>(&mut rng, &problem);
+            if n % 7 == 0 {
+                let brute = (0..tree.len() as u32)
+                    .map(|i| (steering.distance(tree.states[i as usize], q), i))
+                    .fold((f64::INFINITY, u32::MAX), |b, c| if c.0 < b.0 { c } else { b });
+                assert_eq!(tree.nearest(q), brute.1, "n {n}");
+            }
+            let parent = n / 2;
+            let curve = Curve::segment(tree.states[parent as usize].position, q.position, q.heading);
+            tree.add(curve, parent);
+            assert!(tree.states.last().unwrap().position.distance(q.position) < 1e-9);
+        }
+    }
+}

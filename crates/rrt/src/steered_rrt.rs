@@ -1,0 +1,136 @@
+//! `rrt-dubins`: RRT (LaValle 1998) for a car-like vehicle, generic over the steering.
+//!
+//! Each iteration draws a state (the goal with probability `goal_bias`, else a uniform position
+//! and heading), extends the vertex nearest under the steering's distance (exact, see
+//! [`crate::steered`]) by at most `step` along the steering curve, and keeps the piece when its
+//! exact check passes. It stops at the first vertex whose own curve to the goal, at most `step`
+//! long, is free: the goal pose, heading included, is then the path's end. Probabilistically
+//! complete; not optimal.
+
+use std::marker::PhantomData;
+
+use planner_core::sampling::chance;
+use planner_core::steer::random_state;
+use planner_core::{
+    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem, State, Status, Steering,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::connect::graph_of;
+use crate::steered::{SteeredTree, forward_path, pose_of};
+
+/// Parameters of `rrt-dubins`; step and goal bias as `rrt`.
+#[derive(Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields, bound = "")]
+pub struct SteeredRrt<S> {
+    /// Largest extension along the steering curve (0.5).
+    pub step: f64,
+    /// Probability of drawing the goal as the sample (0.1).
+    pub goal_bias: f64,
+    /// Iterations before giving up (100 000).
+    pub max_iterations: u64,
+    #[serde(skip)]
+    steering: PhantomData<fn() -> S>,
+}
+
+impl<S> Default for SteeredRrt<S> {
+    fn default() -> Self {
+        Self {
+            step: 0.5,
+            goal_bias: 0.1,
+            max_iterations: 100_000,
+            steering: PhantomData,
+        }
+    }
+}
+
+impl<S: Steering> PlannerConfig for SteeredRrt<S> {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::positive("step", self.step)?;
+        ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
+        ParamError::at_least_one("max_iterations", self.max_iterations)
+    }
+
+    fn supports(problem: &Problem) -> Result<(), &'static str> {
+        S::for_problem(problem).map(|_| ())
+    }
+}
+
+impl<S: Steering> Planner for SteeredRrt<S> {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let steering = match S::for_problem(problem) {
+            Ok(s) => s,
+            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+        };
+        let world = &problem.world;
+        let (start, goal) = (State::of(problem.start), State::of(problem.goal));
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
+        let reaches_goal = |s: State| {
+            if S::NEEDS_HEADINGS {
+                steering.distance(s, goal) == 0.0
+            } else {
+                (s.position - goal.position).length() <= problem.goal_tolerance
+            }
+        };
+
+        let result = if reaches_goal(start) {
+            Ok(0)
+        } else {
+            loop {
+                if counters.iterations >= self.max_iterations {
+                    break Err(Failure::Budget);
+                }
+                if deadline.passed() {
+                    break Err(Failure::Timeout);
+                }
+                counters.iterations += 1;
+                counters.samples += 1;
+                let sample = if chance(rng, self.goal_bias) {
+                    goal
+                } else {
+                    random_state::<S>(rng, problem)
+                };
+                counters.collision_checks += 1;
+                let Some((v, _)) = tree.extend(world, sample, self.step) else {
+                    continue;
+                };
+                let new = tree.states[v as usize];
+                if reaches_goal(new) {
+                    break Ok(v);
+                }
+                let to_goal = steering.connect(new, goal);
+                if to_goal.length() <= self.step {
+                    counters.collision_checks += 1;
+                    if world.curve_free(&to_goal) {
+                        break Ok(tree.add(to_goal, v));
+                    }
+                }
+            }
+        };
+
+        counters.vertices = tree.len() as u64;
+        counters.edges = tree.len() as u64 - 1;
+        let graph = options
+            .record_graph
+            .then(|| graph_of(std::slice::from_ref(&tree)));
+        let (status, path, curves) = match result {
+            Ok(0) => (Status::Solved, vec![pose_of::<S>(start)], Vec::new()),
+            Ok(end) => {
+                let (path, curves) = forward_path(&tree, end);
+                (Status::Solved, path, curves)
+            }
+            Err(reason) => (Status::Failed(reason), Vec::new(), Vec::new()),
+        };
+        Outcome {
+            status,
+            reported_nodes: path.len() as u64,
+            path,
+            counters,
+            graph,
+            curves,
+        }
+    }
+}

@@ -1,0 +1,88 @@
+//! The steered planners on forest-12-dubins: every solved path ends exactly at the goal pose,
+//! passes the validator as driven and turns no tighter than the vehicle can; and the straight
+//! RRT-Connect on forest-12.
+
+use std::path::Path;
+
+use planner_core::arc::signed_angle;
+use planner_core::seed::trial_rng;
+use planner_core::validate::validate_route;
+use planner_core::{Dubins, PlanOptions, Planner, Scenario, Status, Straight, validate_path};
+use rrt::{RrtConnect, SteeredRrt};
+
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
+        .unwrap()
+}
+
+fn planners() -> Vec<(&'static str, Box<dyn Planner>)> {
+    let mut connect = RrtConnect::<Dubins>::default();
+    connect.step = 5.0;
+    let mut rrt = SteeredRrt::<Dubins>::default();
+    rrt.step = 5.0;
+    rrt.goal_bias = 0.05;
+    vec![
+        ("rrt-connect-dubins", Box::new(connect)),
+        ("rrt-dubins", Box::new(rrt)),
+    ]
+}
+
+#[test]
+fn dubins_paths_end_at_the_goal_pose_and_respect_the_radius() {
+    let s = scenario("forest-12-dubins");
+    let problem = &s.problem;
+    let radius = problem.turning_radius.unwrap();
+    let goal = problem.goal;
+    for (id, planner) in planners() {
+        let mut solved = 0;
+        for seed in 0..40 {
+            let out = planner.plan(problem, &mut trial_rng(seed), &PlanOptions::default());
+            assert!(out.status == Status::Solved, "{id} seed {seed}: {:?}", out.status);
+            solved += 1;
+            assert_eq!(
+                validate_route(problem, &out.path, &out.curves),
+                Ok(()),
+                "{id} seed {seed}"
+            );
+            assert_eq!(out.curves.len() + 1, out.path.len());
+            let end = out.curves.last().unwrap().end();
+            assert!(
+                (end.position - goal.position).length() < 1e-9,
+                "{id} seed {seed}: {end:?}"
+            );
+            assert!(signed_angle(end.heading - goal.heading.unwrap()).abs() < 1e-9);
+            for curve in &out.curves {
+                assert!(curve.max_curvature() <= 1.0 / radius + 1e-9);
+                assert!(problem.world.curve_free(curve));
+            }
+            // The curves join up: each starts where the previous one ends, facing the same way.
+            for pair in out.curves.windows(2) {
+                let (a, b) = (pair[0].end(), pair[1].start());
+                assert!(
+                    (a.position - b.position).length() < 1e-9
+                        && signed_angle(a.heading - b.heading).abs() < 1e-9
+                );
+            }
+        }
+        assert_eq!(solved, 40);
+    }
+}
+
+#[test]
+fn straight_rrt_connect_solves_forest_12() {
+    let s = scenario("forest-12");
+    let mut planner = RrtConnect::<Straight>::default();
+    planner.step = 5.0;
+    for seed in 0..40 {
+        let out = planner.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+        assert_eq!(out.status, Status::Solved, "seed {seed}");
+        assert!(out.curves.is_empty(), "a polyline");
+        assert_eq!(validate_path(&s.problem, &out.path), Ok(()), "seed {seed}");
+        assert_eq!(out.path.first().unwrap().position, s.problem.start.position);
+        assert_eq!(out.path.last().unwrap().position, s.problem.goal.position);
+        // Every edge at most one step long.
+        for w in out.path.windows(2) {
+            assert!((w[1].position - w[0].position).length() <= 5.0 + 1e-9);
+        }
+    }
+}
