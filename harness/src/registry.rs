@@ -8,7 +8,7 @@
 use dccppa::{Dccppa, DccppaCode};
 use planner_core::{Dubins, Planner, PlannerConfig, Problem, Straight};
 use prm::{Prm, PrmCode};
-use rrt::{Rrt, RrtCode, RrtConnect, SteeredRrt};
+use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
 
 /// One runnable planner.
 #[derive(Clone, Copy)]
@@ -119,6 +119,10 @@ pub const PLANNERS: &[PlannerSpec] = &[
         "rrt-connect",
         "RRT-Connect: trees from start and goal grown toward each other, exact edge checks",
     ),
+    spec::<RrtStar<Straight>>(
+        "rrt-star",
+        "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget ends",
+    ),
     spec::<SteeredRrt<Dubins>>(
         "rrt-dubins",
         "RRT for a car that turns no tighter than the scenario's turning_radius (Dubins curves)",
@@ -126,6 +130,10 @@ pub const PLANNERS: &[PlannerSpec] = &[
     spec::<RrtConnect<Dubins>>(
         "rrt-connect-dubins",
         "RRT-Connect with Dubins curves of the scenario's turning_radius",
+    ),
+    spec::<RrtStar<Dubins>>(
+        "rrt-star-dubins",
+        "RRT* with Dubins curves of the scenario's turning_radius",
     ),
 ];
 

@@ -5,6 +5,7 @@
 
 use harness::registry::PLANNERS;
 use planner_core::seed::trial_rng;
+use planner_core::validate::validate_route;
 use planner_core::{
     Aabb, DVec2, Failure, Obstacle, Outcome, PlanOptions, Pose, Problem, Status, World, validate_path,
 };
@@ -24,22 +25,30 @@ fn square(side: f64) -> Aabb {
 }
 
 /// Runs every planner (with small budgets, so unsolvable problems end quickly) and checks the
-/// validator agrees with every `solved`.
+/// validator agrees with every `solved`. A planner that needs headings gets the problem with
+/// both facing +x and a turning radius of a fortieth of the map.
 fn every_planner(p: &Problem) -> Vec<(&'static str, Outcome)> {
     PLANNERS
         .iter()
         .map(|spec| {
             let params = match spec.id {
                 "dccppa" => "max_iterations = 3000\nmax_samples = 30000",
-                "dccppa-code" => "max_iterations = 3000",
-                "rrt" => "max_iterations = 3000",
                 "prm" => "max_samples = 1500",
-                _ => "",
+                "prm-code" => "",
+                "rrt-code" => "iterations = 3000",
+                id if id.starts_with("rrt-star") => "max_iterations = 600",
+                _ => "max_iterations = 3000",
             };
             let planner = spec.build(&toml::from_str(params).unwrap()).unwrap().planner;
-            let out = planner.plan(p, &mut trial_rng(4), &PlanOptions::default());
+            let mut p = p.clone();
+            if spec.supports(&p).is_err() {
+                p.start.heading = Some(0.0);
+                p.goal.heading = Some(0.0);
+                p.turning_radius = Some(p.world.bounds().size().max_element() / 40.0);
+            }
+            let out = planner.plan(&p, &mut trial_rng(4), &PlanOptions::default());
             if out.status == Status::Solved && !spec.id.ends_with("-code") {
-                assert_eq!(validate_path(p, &out.path), Ok(()), "{}", spec.id);
+                assert_eq!(validate_route(&p, &out.path, &out.curves), Ok(()), "{}", spec.id);
             }
             (spec.id, out)
         })
@@ -57,8 +66,7 @@ fn start_equal_to_the_goal() {
     );
     for (id, out) in every_planner(&p) {
         assert_eq!(out.status, Status::Solved, "{id}");
-        assert_eq!(validate_path(&p, &out.path), Ok(()), "{id}");
-        if ["dccppa", "rrt", "prm", "dccppa-code", "rrt-code"].contains(&id) {
+        if id != "prm-code" {
             assert_eq!(out.path.len(), 1, "{id}: a one-node path");
         }
     }
@@ -68,8 +76,7 @@ fn start_equal_to_the_goal() {
 fn no_obstacles() {
     let p = problem(square(10.0), vec![], DVec2::splat(1.0), DVec2::splat(9.0), 0.1);
     for (id, out) in every_planner(&p) {
-        assert_eq!(out.status, Status::Solved, "{id}");
-        assert_eq!(validate_path(&p, &out.path), Ok(()), "{id}: nothing to hit");
+        assert_eq!(out.status, Status::Solved, "{id}: nothing to hit");
     }
 }
 

@@ -46,6 +46,8 @@ fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
             let params = match spec.id {
                 "dccppa" => "max_iterations = 2000\nmax_samples = 20000",
                 "rrt" | "prm" => "",
+                // RRT* spends its whole budget improving; a small one keeps the suite quick.
+                id if id.starts_with("rrt-star") => "max_iterations = 600",
                 _ => "max_iterations = 5000",
             };
             (spec, planner_with(spec.id, params))

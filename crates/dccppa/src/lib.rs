@@ -49,6 +49,7 @@ fn walk_outcome(
         path,
         counters,
         curves: Vec::new(),
+        cost_trace: Vec::new(),
     }
 }
 

@@ -235,6 +235,9 @@ pub struct Outcome {
     /// How consecutive path poses are joined: `curves[i]` drives from `path[i]` to `path[i + 1]`.
     /// Empty for straight segments (a polyline), which is what planners without steering return.
     pub curves: Vec<Curve>,
+    /// For planners that improve a solution: `(iteration, cost)` at every improvement of the best
+    /// solution's cost (its length). Empty for planners that stop at their first solution.
+    pub cost_trace: Vec<(u64, f64)>,
 }
 
 impl Outcome {
@@ -247,6 +250,7 @@ impl Outcome {
             reported_nodes: 0,
             graph: None,
             curves: Vec::new(),
+            cost_trace: Vec::new(),
         }
     }
 }
@@ -279,6 +283,7 @@ mod tests {
                     reported_nodes: 2,
                     graph: None,
                     curves: Vec::new(),
+                    cost_trace: Vec::new(),
                 }
             }
         }

@@ -112,6 +112,7 @@ impl Planner for PrmCode {
             counters,
             graph,
             curves: Vec::new(),
+            cost_trace: Vec::new(),
         }
     }
 }

@@ -113,6 +113,7 @@ impl Planner for Prm {
                 reported_nodes: 1,
                 graph: None,
                 curves: Vec::new(),
+                cost_trace: Vec::new(),
             };
         }
         let mut deadline = Deadline::new(options);
@@ -178,6 +179,7 @@ impl Planner for Prm {
             counters,
             graph,
             curves: Vec::new(),
+            cost_trace: Vec::new(),
         }
     }
 }

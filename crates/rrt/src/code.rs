@@ -111,6 +111,7 @@ impl Planner for RrtCode {
             counters,
             graph: options.record_graph.then(|| tree.graph()),
             curves: Vec::new(),
+            cost_trace: Vec::new(),
         }
     }
 }

@@ -11,8 +11,9 @@
 //!
 //! The step-by-step connection ends: each step leaves a remaining curve `step` shorter (a piece of
 //! a shortest path is a shortest path). Rounding can break that where a remainder a hair long
-//! becomes a full loop, so the connection also stops when a step gains less than half a step,
-//! and after [`CONNECT_STEPS`] steps whatever happens.
+//! becomes a full loop, so the connection also stops when a step gains less than half a step.
+//! Every extension, a draw's or a connection step's, counts against `max_iterations`, so the
+//! budget bounds the work however far apart the trees are.
 
 use std::marker::PhantomData;
 
@@ -25,16 +26,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::steered::{SteeredTree, forward_path, pose_of};
 
-/// Steps one connection attempt may take at most.
-pub const CONNECT_STEPS: usize = 1 << 20;
-
 /// Parameters of `rrt-connect` (straight steering) and `rrt-connect-dubins`.
 #[derive(Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields, bound = "")]
 pub struct RrtConnect<S> {
     /// Largest extension, along the steering curve (0.5, as `rrt`).
     pub step: f64,
-    /// Iterations (random draws) before giving up (100 000).
+    /// Extensions (a draw's, and each step of a connection) before giving up (100 000).
     pub max_iterations: u64,
     #[serde(skip)]
     steering: PhantomData<fn() -> S>,
@@ -100,10 +98,14 @@ impl<S: Steering> Planner for RrtConnect<S> {
                     let target = trees[grow].states[new as usize].flipped();
                     let other = 1 - grow;
                     let mut remaining = f64::INFINITY;
-                    for _ in 0..CONNECT_STEPS {
+                    loop {
+                        if counters.iterations >= self.max_iterations {
+                            break 'search Err(Failure::Budget);
+                        }
                         if deadline.passed() {
                             break 'search Err(Failure::Timeout);
                         }
+                        counters.iterations += 1;
                         counters.collision_checks += 1;
                         match trees[other].extend(world, target, self.step) {
                             Some((reached, true)) => {
@@ -146,6 +148,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
             counters,
             graph,
             curves,
+            cost_trace: Vec::new(),
         }
     }
 }

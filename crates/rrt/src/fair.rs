@@ -115,6 +115,7 @@ impl Planner for Rrt {
             counters,
             graph,
             curves: Vec::new(),
+            cost_trace: Vec::new(),
         }
     }
 }

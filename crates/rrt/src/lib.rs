@@ -5,6 +5,8 @@
 //! - [`SteeredRrt`] (`rrt-dubins`): the same for a car-like vehicle, through a
 //!   [`planner_core::Steering`].
 //! - [`RrtConnect`] (`rrt-connect`, `rrt-connect-dubins`): two trees that grow toward each other.
+//! - [`RrtStar`] (`rrt-star`, `rrt-star-dubins`): RRT* with rewiring, improving its solution
+//!   until its budget ends.
 //!
 //! Both grow a tree from the start: draw a sample (the goal itself with probability `goal_bias`,
 //! else uniform over the bounds, x then y), find the nearest vertex, [`steer`] from it toward the
@@ -13,6 +15,7 @@
 mod code;
 mod connect;
 mod fair;
+mod star;
 mod steered;
 mod steered_rrt;
 mod tree;
@@ -20,6 +23,7 @@ mod tree;
 pub use code::RrtCode;
 pub use connect::RrtConnect;
 pub use fair::Rrt;
+pub use star::RrtStar;
 pub use steered_rrt::SteeredRrt;
 
 use planner_core::DVec2;

@@ -97,6 +97,19 @@ impl<S: Steering> SteeredTree<S> {
         chain
     }
 
+    /// The vertices within Euclidean distance `r` of `p`, in `out` (cleared first), by index.
+    pub(crate) fn within(&mut self, p: planner_core::DVec2, r: f64, out: &mut Vec<u32>) {
+        out.clear();
+        self.grid.within(p, r, |i, _| out.push(i));
+        out.sort_unstable();
+    }
+
+    /// Makes `parent` the parent of `v`, reached by `curve` (which must end at `v`'s state).
+    pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: Curve) {
+        self.parents[v as usize] = parent;
+        self.curves[v as usize] = curve;
+    }
+
     /// The parent of vertex `v` (the root is its own).
     pub(crate) fn parent(&self, v: u32) -> u32 {
         self.parents[v as usize]

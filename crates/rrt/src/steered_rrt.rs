@@ -131,6 +131,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
             counters,
             graph,
             curves,
+            cost_trace: Vec::new(),
         }
     }
 }

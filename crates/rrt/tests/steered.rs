@@ -86,3 +86,63 @@ fn straight_rrt_connect_solves_forest_12() {
         }
     }
 }
+
+/// RRT* improves its solution: the recorded costs fall strictly, the last is the returned path's
+/// length, and with `stop_at_first` it returns the first of them.
+#[test]
+fn rrt_star_improves_and_records_it() {
+    use rrt::RrtStar;
+    for (name, dubins) in [("forest-12", false), ("forest-12-dubins", true)] {
+        let s = scenario(name);
+        for seed in 0..4 {
+            let (out, first) = if dubins {
+                let mut p = RrtStar::<Dubins>::default();
+                p.step = 5.0;
+                p.max_iterations = 1500;
+                let out = p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+                p.stop_at_first = true;
+                (
+                    out,
+                    p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default()),
+                )
+            } else {
+                let mut p = RrtStar::<Straight>::default();
+                p.step = 5.0;
+                p.max_iterations = 1500;
+                let out = p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+                p.stop_at_first = true;
+                (
+                    out,
+                    p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default()),
+                )
+            };
+            assert_eq!(out.status, Status::Solved, "{name} seed {seed}");
+            assert_eq!(
+                validate_route(&s.problem, &out.path, &out.curves),
+                Ok(()),
+                "{name} seed {seed}"
+            );
+            let trace = &out.cost_trace;
+            assert!(
+                trace.len() >= 2,
+                "{name} seed {seed}: it improved at least once: {trace:?}"
+            );
+            assert!(trace.windows(2).all(|w| w[1].1 < w[0].1 && w[1].0 > w[0].0));
+            let length = if dubins {
+                out.curves.iter().map(|c| c.length()).sum::<f64>()
+            } else {
+                out.path
+                    .windows(2)
+                    .map(|w| (w[1].position - w[0].position).length())
+                    .sum()
+            };
+            assert!(
+                (length - trace.last().unwrap().1).abs() < 1e-9 * length,
+                "{name} seed {seed}"
+            );
+            // The first solution is where the full run's trace starts.
+            assert_eq!(first.cost_trace, trace[..1]);
+            assert_eq!(first.counters.iterations, trace[0].0);
+        }
+    }
+}

@@ -1,0 +1,282 @@
+//! `rrt-star` and `rrt-star-dubins`: RRT* (Karaman and Frazzoli 2011), generic over the steering.
+//!
+//! Each iteration grows the tree as RRT does (a draw, the goal with probability `goal_bias`; the
+//! nearest vertex; at most `step` along the steering curve; an exact check), then:
+//! - **chooses the parent**: among the vertices whose steering distance to the new state is
+//!   within the radius r, the one giving the cheapest cost-to-come through a free curve;
+//! - **rewires**: every such vertex that the new one reaches more cheaply (by a free curve of
+//!   length at most r, driving *from* the new vertex, since the Dubins distance is not symmetric)
+//!   takes the new vertex as its parent, and its subtree's costs drop with it.
+//!
+//! r = min(`step`, γ √(ln n / n)) with γ = `rewire_factor` · 2 √(1.5 · area / π), the bound of the
+//! paper for the plane (`rewire_factor` 1.1 as in OMPL), the area being the bounds'. Candidate
+//! vertices come from a Euclidean query of radius r (the steering distance is never shorter).
+//!
+//! A vertex joins the goal when its free curve to the goal is at most `step` long (or, for a
+//! point robot, when it lies within the goal tolerance). The best solution is tracked as costs
+//! fall, and every improvement is recorded in [`Outcome::cost_trace`] with its iteration. The run
+//! ends at the first solution when `stop_at_first` is set, else when `max_iterations` pass or the
+//! trial's time limit does: with a solution that is `solved` (RRT* is an anytime planner), without
+//! one a failure. Asymptotically optimal; every piece is checked exactly.
+
+use std::f64::consts::PI;
+use std::marker::PhantomData;
+
+use planner_core::sampling::chance;
+use planner_core::steer::random_state;
+use planner_core::{
+    ChaCha8Rng, Counters, Curve, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem, State, Status, Steering,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::connect::graph_of;
+use crate::steered::{SteeredTree, forward_path, pose_of};
+
+/// Parameters of `rrt-star` and `rrt-star-dubins`.
+#[derive(Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields, bound = "")]
+pub struct RrtStar<S> {
+    /// Largest extension along the steering curve, and the largest rewiring radius (0.5).
+    pub step: f64,
+    /// Probability of drawing the goal (0.05, as OMPL).
+    pub goal_bias: f64,
+    /// Iterations before the run ends (5000).
+    pub max_iterations: u64,
+    /// Multiplier of the theoretical radius constant γ (1.1, as OMPL).
+    pub rewire_factor: f64,
+    /// End at the first solution instead of improving it (false).
+    pub stop_at_first: bool,
+    #[serde(skip)]
+    steering: PhantomData<fn() -> S>,
+}
+
+impl<S> Default for RrtStar<S> {
+    fn default() -> Self {
+        Self {
+            step: 0.5,
+            goal_bias: 0.05,
+            max_iterations: 5000,
+            rewire_factor: 1.1,
+            stop_at_first: false,
+            steering: PhantomData,
+        }
+    }
+}
+
+impl<S: Steering> PlannerConfig for RrtStar<S> {
+    fn check(&self) -> Result<(), ParamError> {
+        ParamError::positive("step", self.step)?;
+        ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
+        ParamError::at_least_one("max_iterations", self.max_iterations)?;
+        ParamError::positive("rewire_factor", self.rewire_factor)
+    }
+
+    fn supports(problem: &Problem) -> Result<(), &'static str> {
+        S::for_problem(problem).map(|_| ())
+    }
+}
+
+/// Costs and children beside the tree, so a rewired vertex's subtree can be updated.
+struct Costs {
+    cost: Vec<f64>,
+    children: Vec<Vec<u32>>,
+}
+
+impl Costs {
+    fn push(&mut self, parent: u32, cost: f64) -> u32 {
+        let v = self.cost.len() as u32;
+        self.cost.push(cost);
+        self.children.push(Vec::new());
+        if v > 0 {
+            self.children[parent as usize].push(v);
+        }
+        v
+    }
+
+    /// Moves `v` under `new_parent` at cost `cost`, lowering its subtree's costs by as much.
+    fn reparent(&mut self, v: u32, old_parent: u32, new_parent: u32, cost: f64) {
+        self.children[old_parent as usize].retain(|&c| c != v);
+        self.children[new_parent as usize].push(v);
+        let drop = self.cost[v as usize] - cost;
+        let mut stack = vec![v];
+        while let Some(u) = stack.pop() {
+            self.cost[u as usize] -= drop;
+            stack.extend_from_slice(&self.children[u as usize]);
+        }
+    }
+}
+
+impl<S: Steering> Planner for RrtStar<S> {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let steering = match S::for_problem(problem) {
+            Ok(s) => s,
+            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+        };
+        let world = &problem.world;
+        let (start, goal) = (State::of(problem.start), State::of(problem.goal));
+        let mut deadline = Deadline::new(options);
+        let mut counters = Counters::default();
+        let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
+        let mut costs = Costs {
+            cost: Vec::new(),
+            children: Vec::new(),
+        };
+        costs.push(0, 0.0);
+        let size = world.bounds().size();
+        let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
+        // Vertices that reach the goal, with the curve that does it (none: within tolerance).
+        let mut at_goal: Vec<(u32, Option<Curve>)> = Vec::new();
+        let reaches = |s: State| {
+            if S::NEEDS_HEADINGS {
+                steering.distance(s, goal) == 0.0
+            } else {
+                (s.position - goal.position).length() <= problem.goal_tolerance
+            }
+        };
+        if reaches(start) {
+            at_goal.push((0, None));
+        }
+        let mut trace: Vec<(u64, f64)> = Vec::new();
+        let mut best_cost = f64::INFINITY;
+        let mut near: Vec<u32> = Vec::new();
+        let mut candidates: Vec<(f64, u32, Curve)> = Vec::new();
+
+        let ended = loop {
+            let best = at_goal
+                .iter()
+                .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v))
+                .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            if let Some((cost, _)) = best
+                && cost < best_cost
+            {
+                best_cost = cost;
+                trace.push((counters.iterations, cost));
+            }
+            if best.is_some() && (self.stop_at_first || at_goal.iter().any(|(v, _)| *v == 0)) {
+                break None;
+            }
+            if counters.iterations >= self.max_iterations {
+                break Some(Failure::Budget);
+            }
+            if deadline.passed() {
+                break Some(Failure::Timeout);
+            }
+            counters.iterations += 1;
+            counters.samples += 1;
+            let sample = if chance(rng, self.goal_bias) {
+                goal
+            } else {
+                random_state::<S>(rng, problem)
+            };
+            let nearest = tree.nearest(sample);
+            let curve = steering.connect(tree.states[nearest as usize], sample);
+            let piece = if curve.length() <= self.step {
+                curve
+            } else {
+                curve.truncated(self.step)
+            };
+            counters.collision_checks += 1;
+            if !world.curve_free(&piece) {
+                continue;
+            }
+            let new = piece.end();
+            let n = tree.len() as f64 + 1.0;
+            let radius = self.step.min(gamma * (n.ln() / n).sqrt());
+
+            // Choose the parent: cheapest cost-to-come first, the first free one wins.
+            near.clear();
+            tree.within(new.position, radius, &mut near);
+            candidates.clear();
+            candidates.push((costs.cost[nearest as usize] + piece.length(), nearest, piece));
+            for &u in &near {
+                if u == nearest {
+                    continue;
+                }
+                let c = steering.connect(tree.states[u as usize], new);
+                if c.length() <= radius {
+                    candidates.push((costs.cost[u as usize] + c.length(), u, c));
+                }
+            }
+            candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            let mut chosen = None;
+            for (cost, u, c) in &candidates {
+                if *u != nearest {
+                    counters.collision_checks += 1;
+                }
+                if *u == nearest || world.curve_free(c) {
+                    chosen = Some((*cost, *u, *c));
+                    break;
+                }
+            }
+            let (cost, parent, into) = chosen.expect("the nearest vertex's piece is free");
+            let v = tree.add(into, parent);
+            costs.push(parent, cost);
+
+            // Rewire the neighbours the new vertex reaches more cheaply.
+            for &u in &near {
+                if u == parent {
+                    continue;
+                }
+                let c = steering.connect(new, tree.states[u as usize]);
+                let through = cost + c.length();
+                if c.length() <= radius && through < costs.cost[u as usize] {
+                    counters.collision_checks += 1;
+                    if world.curve_free(&c) {
+                        let old = tree.parent(u);
+                        tree.reparent(u, v, c);
+                        costs.reparent(u, old, v, through);
+                    }
+                }
+            }
+
+            if reaches(new) {
+                at_goal.push((v, None));
+            } else {
+                let to_goal = steering.connect(new, goal);
+                if to_goal.length() <= self.step {
+                    counters.collision_checks += 1;
+                    if world.curve_free(&to_goal) {
+                        at_goal.push((v, Some(to_goal)));
+                    }
+                }
+            }
+        };
+
+        counters.vertices = tree.len() as u64;
+        counters.edges = tree.len() as u64 - 1;
+        let graph = options
+            .record_graph
+            .then(|| graph_of(std::slice::from_ref(&tree)));
+        let best = at_goal
+            .iter()
+            .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v, *c))
+            .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let (status, path, curves) = match best {
+            Some((_, v, last)) => {
+                let (mut path, mut curves) = forward_path(&tree, v);
+                if let Some(last) = last {
+                    path.push(pose_of::<S>(goal));
+                    if S::NEEDS_HEADINGS {
+                        curves.push(last);
+                    }
+                }
+                (Status::Solved, path, curves)
+            }
+            None => (
+                Status::Failed(ended.unwrap_or(Failure::Budget)),
+                Vec::new(),
+                Vec::new(),
+            ),
+        };
+        Outcome {
+            status,
+            reported_nodes: path.len() as u64,
+            path,
+            counters,
+            graph,
+            curves,
+            cost_trace: trace,
+        }
+    }
+}
