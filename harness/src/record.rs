@@ -56,6 +56,8 @@ pub struct TrialRecord {
     pub cpu_us: Option<f64>,
     /// Wall time of `plan`, microseconds (nanosecond resolution).
     pub wall_us: f64,
+    /// Length of the path after shortcutting, when the planner's `simplify` is on and it solved.
+    pub path_length_simplified: Option<f64>,
 }
 
 /// One row of `paths.csv`: one point of one trial's path.
@@ -92,7 +94,7 @@ pub fn write_csv<T: Serialize>(rows: &[T], header: &[&str], out: impl std::io::W
 }
 
 /// The `trials.csv` header.
-pub const TRIAL_HEADER: [&str; 22] = [
+pub const TRIAL_HEADER: [&str; 23] = [
     "scenario",
     "planner",
     "trial",
@@ -115,6 +117,7 @@ pub const TRIAL_HEADER: [&str; 22] = [
     "objective_j",
     "cpu_us",
     "wall_us",
+    "path_length_simplified",
 ];
 
 /// The `paths.csv` header.
@@ -186,6 +189,7 @@ mod tests {
             objective_j: Some(11.313708498984761),
             cpu_us: Some(12.5),
             wall_us: 13.0,
+            path_length_simplified: None,
         }
     }
 
@@ -197,7 +201,7 @@ mod tests {
         let text = String::from_utf8(first.clone()).unwrap();
         assert_eq!(
             text.lines().nth(1).unwrap(),
-            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0"
+            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,"
         );
         let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

@@ -6,7 +6,10 @@
 //! all come from serde and the type's `Default`, never from a second hand-written list.
 
 use dccppa::{Dccppa, DccppaCode};
-use planner_core::{Dubins, Planner, PlannerConfig, Problem, Straight};
+use planner_core::shortcut::shortcut;
+use planner_core::{
+    ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status, Straight,
+};
 use prm::{Prm, PrmCode};
 use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
 
@@ -164,13 +167,95 @@ impl PlannerSpec {
     }
 }
 
+/// The parameters every planner has, handled here rather than by each planner: shortcutting the
+/// found path ([`planner_core::shortcut`]) with `simplify_attempts` random attempts.
+const SIMPLIFY: &str = "simplify";
+const SIMPLIFY_ATTEMPTS: &str = "simplify_attempts";
+const DEFAULT_SIMPLIFY_ATTEMPTS: i64 = 200;
+
 fn defaults_of<P: PlannerConfig>() -> toml::Table {
+    let mut table = own_defaults::<P>();
+    table.insert(SIMPLIFY.into(), toml::Value::Boolean(false));
+    table.insert(
+        SIMPLIFY_ATTEMPTS.into(),
+        toml::Value::Integer(DEFAULT_SIMPLIFY_ATTEMPTS),
+    );
+    table
+}
+
+fn own_defaults<P: PlannerConfig>() -> toml::Table {
     toml::Table::try_from(P::default()).expect("planner parameters serialize to a TOML table")
 }
 
+/// Runs a planner, then shortcuts what it solved with the same generator.
+struct Simplified {
+    planner: Box<dyn Planner>,
+    attempts: u64,
+}
+
+impl Planner for Simplified {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let mut outcome = self.planner.plan(problem, rng, options);
+        if outcome.status == Status::Solved {
+            let route = Route {
+                path: outcome.path.clone(),
+                curves: outcome.curves.clone(),
+            };
+            outcome.simplified = Some(shortcut(&problem.world, &route, rng, self.attempts));
+        }
+        outcome
+    }
+}
+
+/// The `simplify` parameters from `params`, checked: `Some(attempts)` when asked for.
+fn simplify_of(params: &toml::Table) -> Result<Option<u64>, ParamProblem> {
+    let invalid = |param: &str, message: &str| ParamProblem::Invalid {
+        param: param.to_string(),
+        message: message.to_string(),
+    };
+    let on = match params.get(SIMPLIFY) {
+        None => false,
+        Some(toml::Value::Boolean(b)) => *b,
+        Some(_) => return Err(invalid(SIMPLIFY, "must be true or false")),
+    };
+    let attempts = match params.get(SIMPLIFY_ATTEMPTS) {
+        None => DEFAULT_SIMPLIFY_ATTEMPTS as u64,
+        Some(toml::Value::Integer(n)) if *n >= 1 => *n as u64,
+        Some(_) => return Err(invalid(SIMPLIFY_ATTEMPTS, "must be a whole number of at least 1")),
+    };
+    Ok(on.then_some(attempts))
+}
+
 fn build_as<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProblem> {
-    let defaults = defaults_of::<P>();
-    let known: Vec<String> = defaults.keys().cloned().collect();
+    let simplify = simplify_of(params)?;
+    let mut shared = toml::Table::new();
+    for key in [SIMPLIFY, SIMPLIFY_ATTEMPTS] {
+        shared.insert(key.into(), defaults_of::<P>()[key].clone());
+        if let Some(value) = params.get(key) {
+            shared.insert(key.into(), value.clone());
+        }
+    }
+    let params: toml::Table = params
+        .iter()
+        .filter(|(k, _)| *k != SIMPLIFY && *k != SIMPLIFY_ATTEMPTS)
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
+    let mut built = build_own::<P>(&params)?;
+    built.params.extend(shared);
+    if let Some(attempts) = simplify {
+        built.planner = Box::new(Simplified {
+            planner: built.planner,
+            attempts,
+        });
+    }
+    Ok(built)
+}
+
+fn build_own<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProblem> {
+    let defaults = own_defaults::<P>();
+    let mut known: Vec<String> = defaults.keys().cloned().collect();
+    known.extend([SIMPLIFY.to_string(), SIMPLIFY_ATTEMPTS.to_string()]);
+    known.sort();
     for key in params.keys() {
         if !defaults.contains_key(key) {
             return Err(ParamProblem::Unknown {
@@ -269,7 +354,7 @@ mod tests {
         let e = find("rrt").unwrap().build(&table("stpe = 1.0")).err().unwrap();
         assert_eq!(
             e.to_string(),
-            "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, max_iterations, step)"
+            "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, max_iterations, simplify, simplify_attempts, step)"
         );
         let e = find("rrt").unwrap().build(&table("colour = 1")).err().unwrap();
         assert!(matches!(e, ParamProblem::Unknown { suggestion: None, .. }), "{e}");

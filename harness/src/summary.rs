@@ -55,7 +55,7 @@ macro_rules! metric {
 }
 
 /// Every summarized metric, in output order.
-pub const METRICS: [Metric; 17] = [
+pub const METRICS: [Metric; 18] = [
     Metric {
         name: "success_rate",
         over: Over::Rate,
@@ -81,6 +81,7 @@ pub const METRICS: [Metric; 17] = [
     metric!(objective_j?, Over::Solved),
     metric!(cpu_us?, Over::All),
     metric!(wall_us, Over::All),
+    metric!(path_length_simplified?, Over::Solved),
 ];
 
 /// The metric named `name`.

@@ -149,6 +149,7 @@ fn measure(
         objective_j: metrics.map(|m| m.objective_j),
         cpu_us,
         wall_us,
+        path_length_simplified: outcome.simplified.as_ref().map(|r| r.length()),
     };
     let path = if input.keep_path {
         drawn_poses(outcome)

@@ -213,3 +213,66 @@ fn same_seed_same_outcome() {
         assert_eq!(a, b, "{}", spec.id);
     }
 }
+
+/// `simplify = true` works for every fair planner: the shortcut path is valid, never longer than
+/// the raw one, and for tree planners usually shorter; the raw path is left as found.
+#[test]
+fn shortcutting_keeps_paths_valid_and_shortens_them() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    let plain = Scenario::load(&dir.join("forest-12.toml")).unwrap().problem;
+    let dubins = Scenario::load(&dir.join("forest-12-dubins.toml"))
+        .unwrap()
+        .problem;
+    for spec in PLANNERS.iter().filter(|s| !s.id.ends_with("-code")) {
+        let problem = if spec.supports(&plain).is_ok() {
+            &plain
+        } else {
+            &dubins
+        };
+        let step = match spec.id {
+            "prm" => "",
+            "dccppa" => "step = 1.0\n",
+            id if id.starts_with("rrt-star") => "step = 5.0\nmax_iterations = 300\n",
+            _ => "step = 5.0\n",
+        };
+        let raw = planner_with(spec.id, step);
+        let simplified = planner_with(spec.id, &format!("{step}simplify = true"));
+        let (mut shorter, mut solved) = (0, 0);
+        for seed in 0..10 {
+            let a = raw.plan(problem, &mut trial_rng(seed), &PlanOptions::default());
+            let b = simplified.plan(problem, &mut trial_rng(seed), &PlanOptions::default());
+            assert_eq!(
+                (&a.path, &a.curves),
+                (&b.path, &b.curves),
+                "{}: the raw path is kept",
+                spec.id
+            );
+            let Some(route) = b.simplified else {
+                assert_ne!(b.status, Status::Solved, "{}", spec.id);
+                continue;
+            };
+            solved += 1;
+            assert_eq!(
+                validate_route(problem, &route.path, &route.curves),
+                Ok(()),
+                "{} seed {seed}",
+                spec.id
+            );
+            let before = planner_core::Route {
+                path: a.path.clone(),
+                curves: a.curves.clone(),
+            }
+            .length();
+            assert!(route.length() <= before + 1e-9, "{} seed {seed}", spec.id);
+            shorter += usize::from(route.length() < before - 1e-9);
+        }
+        // Tree paths zigzag, so most shorten; a roadmap's shortest path may have nothing to cut.
+        if !spec.id.starts_with("prm") {
+            assert!(
+                solved == 0 || shorter * 2 >= solved,
+                "{}: {shorter} of {solved} shortened",
+                spec.id
+            );
+        }
+    }
+}

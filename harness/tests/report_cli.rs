@@ -132,9 +132,10 @@ fn tables_have_every_row_and_reports_are_reproducible() {
 
     let comparisons = std::fs::read_to_string(out.join("comparisons.csv")).unwrap();
     let pairs = PLANNERS.len() * (PLANNERS.len() - 1) / 2;
+    // Without `simplify` no trial has a simplified length, and empty groups are not compared.
     let non_rate = harness::summary::METRICS
         .iter()
-        .filter(|m| m.over != harness::summary::Over::Rate)
+        .filter(|m| m.over != harness::summary::Over::Rate && m.name != "path_length_simplified")
         .count();
     assert_eq!(comparisons.lines().count(), 1 + 2 * pairs * non_rate);
 

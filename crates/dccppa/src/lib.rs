@@ -50,6 +50,7 @@ fn walk_outcome(
         counters,
         curves: Vec::new(),
         cost_trace: Vec::new(),
+        simplified: None,
     }
 }
 

@@ -17,6 +17,7 @@
 //! - [`nearest`]: an incremental nearest-neighbour grid for tree and roadmap planners.
 //! - [`validate`]: the independent path validator.
 //! - [`seed`]: per-trial seeds and generators.
+//! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
 //! - [`stats`]: running moments and agreement with a published mean.
 //!
 //! ```
@@ -54,6 +55,7 @@ pub mod planner;
 pub mod sampling;
 pub mod scenario;
 pub mod seed;
+pub mod shortcut;
 pub mod source;
 pub mod stats;
 pub mod steer;
@@ -66,7 +68,7 @@ pub use metrics::PathMetrics;
 pub use obstacle::{Circle, Obstacle, Polygon};
 pub use planner::{
     Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Status,
+    PlannerConfig, Route, Status,
 };
 pub use scenario::{Problem, Scenario};
 pub use source::{Diagnostic, LoadError, LoadErrorKind, Location, SourceFile};

@@ -238,6 +238,32 @@ pub struct Outcome {
     /// For planners that improve a solution: `(iteration, cost)` at every improvement of the best
     /// solution's cost (its length). Empty for planners that stop at their first solution.
     pub cost_trace: Vec<(u64, f64)>,
+    /// The path after shortcutting, when the planner was asked to simplify it
+    /// ([`crate::shortcut`]); `path` and `curves` stay as the planner found them.
+    pub simplified: Option<Route>,
+}
+
+/// A path as poses and the curves joining them (none: straight segments), as in [`Outcome`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Route {
+    /// The poses, from the start.
+    pub path: Vec<Pose>,
+    /// `curves[i]` drives from `path[i]` to `path[i + 1]`; empty for a polyline.
+    pub curves: Vec<Curve>,
+}
+
+impl Route {
+    /// Total length: the curves', or the polyline's.
+    pub fn length(&self) -> f64 {
+        if self.curves.is_empty() {
+            self.path
+                .windows(2)
+                .map(|w| (w[1].position - w[0].position).length())
+                .sum()
+        } else {
+            self.curves.iter().map(Curve::length).sum()
+        }
+    }
 }
 
 impl Outcome {
@@ -251,6 +277,7 @@ impl Outcome {
             graph: None,
             curves: Vec::new(),
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }
@@ -284,6 +311,7 @@ mod tests {
                     graph: None,
                     curves: Vec::new(),
                     cost_trace: Vec::new(),
+                    simplified: None,
                 }
             }
         }

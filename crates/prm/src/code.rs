@@ -113,6 +113,7 @@ impl Planner for PrmCode {
             graph,
             curves: Vec::new(),
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }

@@ -114,6 +114,7 @@ impl Planner for Prm {
                 graph: None,
                 curves: Vec::new(),
                 cost_trace: Vec::new(),
+                simplified: None,
             };
         }
         let mut deadline = Deadline::new(options);
@@ -180,6 +181,7 @@ impl Planner for Prm {
             graph,
             curves: Vec::new(),
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }

@@ -112,6 +112,7 @@ impl Planner for RrtCode {
             graph: options.record_graph.then(|| tree.graph()),
             curves: Vec::new(),
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }

@@ -149,6 +149,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
             graph,
             curves,
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }

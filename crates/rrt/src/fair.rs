@@ -116,6 +116,7 @@ impl Planner for Rrt {
             graph,
             curves: Vec::new(),
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }

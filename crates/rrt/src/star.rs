@@ -277,6 +277,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             graph,
             curves,
             cost_trace: trace,
+            simplified: None,
         }
     }
 }

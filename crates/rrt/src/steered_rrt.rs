@@ -132,6 +132,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
             graph,
             curves,
             cost_trace: Vec::new(),
+            simplified: None,
         }
     }
 }
