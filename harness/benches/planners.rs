@@ -1,9 +1,11 @@
 //! Every registered planner on `paper-code` and `forest-12`, one `plan` call per iteration, seeds
 //! cycling over 256 trial seeds so the figure is a distribution over trials, not one lucky seed.
 //!
-//! Planners come from the registry with their default parameters, except on `forest-12` where
-//! `rrt` runs as the peers did (range 5, goal bias 0.05: OMPL's setup in REFERENCE.md) and the
-//! fair DCCPPA takes steps of 1 on the 100-unit map. A planner is benchmarked by being registered.
+//! Planners come from the registry with their default parameters, except on `forest-12` and
+//! `forest-12-dubins` where the RRT family runs as the peers did (range 5, goal bias 0.05:
+//! OMPL's setup in REFERENCE.md; RRT* to its first solution) and the fair DCCPPA takes steps of 1
+//! on the 100-unit map. Planners that steer a car run on `forest-12-dubins` only. A planner is
+//! benchmarked by being registered.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -20,7 +22,11 @@ fn scenario(name: &str) -> Problem {
 
 fn params(scenario: &str, id: &str) -> toml::Table {
     let text = match (scenario, id) {
-        ("forest-12", "rrt") => "step = 5.0\ngoal_bias = 0.05",
+        ("forest-12" | "forest-12-dubins", "rrt" | "rrt-dubins") => "step = 5.0\ngoal_bias = 0.05",
+        ("forest-12" | "forest-12-dubins", "rrt-star" | "rrt-star-dubins") => {
+            "step = 5.0\ngoal_bias = 0.05\nstop_at_first = true"
+        }
+        ("forest-12" | "forest-12-dubins", id) if id.starts_with("rrt-connect") => "step = 5.0",
         ("forest-12", "dccppa") => "step = 1.0",
         _ => "",
     };
@@ -29,10 +35,14 @@ fn params(scenario: &str, id: &str) -> toml::Table {
 
 fn planners(c: &mut Criterion) {
     let seeds: Vec<u64> = (0..256).map(|i| trial_seed(0xBE7C, i)).collect();
-    for name in ["paper-code", "forest-12"] {
+    for name in ["paper-code", "forest-12", "forest-12-dubins"] {
         let problem = scenario(name);
         let mut group = c.benchmark_group(name);
-        for spec in PLANNERS {
+        // Each planner on the maps it applies to; on forest-12-dubins only those that steer.
+        for spec in PLANNERS.iter().filter(|spec| {
+            spec.supports(&problem).is_ok()
+                && (name != "forest-12-dubins" || spec.supports(&scenario("forest-12")).is_err())
+        }) {
             let planner = spec
                 .build(&params(name, spec.id))
                 .expect("registered defaults build")

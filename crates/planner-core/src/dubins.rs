@@ -32,8 +32,11 @@ pub const WORDS: [[Motion; 3]; 6] = {
 const DOMAIN_SLACK: f64 = 1e-10;
 
 /// The three normalised lengths of every word that connects the poses (arcs in radians, the
-/// straight run in units of ρ), in the order of [`WORDS`]; `None` for a word that cannot.
-fn normalised(alpha: f64, beta: f64, d: f64) -> [Option<[f64; 3]>; 6] {
+/// straight run in units of ρ), in the order of [`WORDS`]; `None` for a word that cannot. With
+/// `prune`, a word is also `None` when a cheap lower bound of its length (its middle piece)
+/// already exceeds the shortest word found so far: it cannot be the shortest, and its
+/// arctangents are not computed. LSL and RSR, which always exist, come first for that reason.
+fn normalised(alpha: f64, beta: f64, d: f64, prune: bool) -> [Option<[f64; 3]>; 6] {
     let (sa, ca) = alpha.sin_cos();
     let (sb, cb) = beta.sin_cos();
     let c_ab = ca * cb + sa * sb;
@@ -44,36 +47,71 @@ fn normalised(alpha: f64, beta: f64, d: f64) -> [Option<[f64; 3]>; 6] {
     let lsl = {
         let (x, y) = (d + sa - sb, cb - ca);
         let turn = y.atan2(x);
-        Some([wrap_angle(turn - alpha), x.hypot(y), wrap_angle(beta - turn)])
+        [
+            wrap_angle(turn - alpha),
+            (x * x + y * y).sqrt(),
+            wrap_angle(beta - turn),
+        ]
     };
     let rsr = {
         let (x, y) = (d - sa + sb, ca - cb);
         let turn = y.atan2(x);
-        Some([wrap_angle(alpha - turn), x.hypot(y), wrap_angle(turn - beta)])
+        [
+            wrap_angle(alpha - turn),
+            (x * x + y * y).sqrt(),
+            wrap_angle(turn - beta),
+        ]
     };
-    let lsr = root(-2.0 + d2 + 2.0 * c_ab + 2.0 * d * (sa + sb)).map(|p| {
-        let turn = (-ca - cb).atan2(d + sa + sb) - (-2.0f64).atan2(p);
-        [wrap_angle(turn - alpha), p, wrap_angle(turn - beta)]
-    });
-    let rsl = root(-2.0 + d2 + 2.0 * c_ab - 2.0 * d * (sa + sb)).map(|p| {
-        let turn = (ca + cb).atan2(d - sa - sb) - 2.0f64.atan2(p);
-        [wrap_angle(alpha - turn), p, wrap_angle(beta - turn)]
-    });
+    let total = |l: &[f64; 3]| l[0] + l[1] + l[2];
+    let mut best = if prune {
+        total(&lsl).min(total(&rsr))
+    } else {
+        f64::INFINITY
+    };
+    let note = |best: &mut f64, l: &Option<[f64; 3]>| {
+        if let Some(l) = l {
+            *best = best.min(total(l));
+        }
+    };
+    // For LSR and RSL, the difference of the two arctangents is taken as one: the angle of one
+    // vector less that of another is the angle of the first turned back by the second.
+    let lsr = root(-2.0 + d2 + 2.0 * c_ab + 2.0 * d * (sa + sb))
+        .filter(|&p| p <= best)
+        .map(|p| {
+            let (y, x) = (-ca - cb, d + sa + sb);
+            let turn = (y * p + 2.0 * x).atan2(x * p - 2.0 * y);
+            [wrap_angle(turn - alpha), p, wrap_angle(turn - beta)]
+        });
+    note(&mut best, &lsr);
+    let rsl = root(-2.0 + d2 + 2.0 * c_ab - 2.0 * d * (sa + sb))
+        .filter(|&p| p <= best)
+        .map(|p| {
+            let (y, x) = (ca + cb, d - sa - sb);
+            let turn = (y * p - 2.0 * x).atan2(x * p + 2.0 * y);
+            [wrap_angle(alpha - turn), p, wrap_angle(beta - turn)]
+        });
+    note(&mut best, &rsl);
     // The middle arc of a three-arc word turns between π and 2π; it is not wrapped, since a
     // full middle turn (when the poses nearly coincide) is what that word really is.
     let middle =
         |cosine: f64| (cosine.abs() <= 1.0 + DOMAIN_SLACK).then(|| TAU - cosine.clamp(-1.0, 1.0).acos());
-    let rlr = middle((6.0 - d2 + 2.0 * c_ab + 2.0 * d * (sa - sb)) / 8.0).map(|p| {
-        let phi = (ca - cb).atan2(d - sa + sb);
-        let t = wrap_angle(alpha - phi + p / 2.0);
-        [t, p, wrap_angle(alpha - beta - t + p)]
-    });
-    let lrl = middle((6.0 - d2 + 2.0 * c_ab + 2.0 * d * (sb - sa)) / 8.0).map(|p| {
-        let phi = (ca - cb).atan2(d + sa - sb);
-        let t = wrap_angle(-alpha - phi + p / 2.0);
-        [t, p, wrap_angle(beta - alpha - t + p)]
-    });
-    [lsl, lsr, rsl, rsr, rlr, lrl]
+    let rlr = middle((6.0 - d2 + 2.0 * c_ab + 2.0 * d * (sa - sb)) / 8.0)
+        .filter(|&p| p <= best)
+        .map(|p| {
+            let phi = (ca - cb).atan2(d - sa + sb);
+            let t = wrap_angle(alpha - phi + p / 2.0);
+            [t, p, wrap_angle(alpha - beta - t + p)]
+        });
+    note(&mut best, &rlr);
+    let lrl = middle((6.0 - d2 + 2.0 * c_ab + 2.0 * d * (sb - sa)) / 8.0)
+        .filter(|&p| p <= best)
+        .map(|p| {
+            let phi = (ca - cb).atan2(d + sa - sb);
+            let t = wrap_angle(-alpha - phi + p / 2.0);
+            [t, p, wrap_angle(beta - alpha - t + p)]
+        });
+    note(&mut best, &lrl);
+    [Some(lsl), lsr, rsl, Some(rsr), rlr, lrl]
 }
 
 /// The normalised problem of driving from `from` to `to` at radius `radius`: (α, β, d).
@@ -99,45 +137,55 @@ fn coincide(from: State, to: State) -> bool {
 /// Every word's path from `from` to `to` at turning radius `radius` (positive), in the order of
 /// [`WORDS`]; `None` for the words that cannot connect these poses.
 pub fn candidates(from: State, to: State, radius: f64) -> [Option<Curve>; 6] {
-    let lengths = if coincide(from, to) {
-        [Some([0.0; 3]); 6]
-    } else {
-        let (alpha, beta, d) = normalise(from, to, radius);
-        normalised(alpha, beta, d)
-    };
+    let lengths = lengths(from, to, radius, false);
     let mut out = [None; 6];
     for ((slot, word), lengths) in out.iter_mut().zip(WORDS).zip(lengths) {
-        *slot = lengths.map(|l| {
-            let pieces = [0, 1, 2].map(|k| Piece {
-                motion: word[k],
-                length: l[k] * radius,
-            });
-            Curve::new(from, radius, &pieces)
-        });
+        *slot = lengths.map(|l| curve(from, radius, word, l));
     }
     out
 }
 
-/// The shortest path from `from` to `to` at turning radius `radius` (positive).
+/// The normalised lengths of the words from `from` to `to` ([`normalised`]), all zero for
+/// coincident poses.
+fn lengths(from: State, to: State, radius: f64, prune: bool) -> [Option<[f64; 3]>; 6] {
+    if coincide(from, to) {
+        [Some([0.0; 3]); 6]
+    } else {
+        let (alpha, beta, d) = normalise(from, to, radius);
+        normalised(alpha, beta, d, prune)
+    }
+}
+
+/// The curve of `word` with normalised lengths `l`.
+fn curve(from: State, radius: f64, word: [Motion; 3], l: [f64; 3]) -> Curve {
+    let pieces = [0, 1, 2].map(|k| Piece {
+        motion: word[k],
+        length: l[k] * radius,
+    });
+    Curve::new(from, radius, &pieces)
+}
+
+/// The shortest path from `from` to `to` at turning radius `radius` (positive): the shortest of
+/// [`candidates`], the earlier word on a tie, found without computing the words that cannot win.
 pub fn shortest(from: State, to: State, radius: f64) -> Curve {
-    let mut best: Option<Curve> = None;
-    for curve in candidates(from, to, radius).into_iter().flatten() {
-        if best.is_none_or(|b| curve.length() < b.length()) {
-            best = Some(curve);
+    let mut best: Option<(f64, usize, [f64; 3])> = None;
+    for (k, l) in lengths(from, to, radius, true).into_iter().enumerate() {
+        if let Some(l) = l {
+            let total = l[0] + l[1] + l[2];
+            if best.is_none_or(|(b, ..)| total < b) {
+                best = Some((total, k, l));
+            }
         }
     }
     // LSL and RSR exist for every pair of poses, so there is always a best.
-    best.expect("LSL and RSR always connect")
+    let (_, k, l) = best.expect("LSL and RSR always connect");
+    curve(from, radius, WORDS[k], l)
 }
 
 /// The length of the shortest path from `from` to `to`: the Dubins distance. Not symmetric:
 /// driving back from `to` to `from` may be longer or shorter.
 pub fn distance(from: State, to: State, radius: f64) -> f64 {
-    if coincide(from, to) {
-        return 0.0;
-    }
-    let (alpha, beta, d) = normalise(from, to, radius);
-    normalised(alpha, beta, d)
+    lengths(from, to, radius, true)
         .into_iter()
         .flatten()
         .map(|[t, p, q]| t + p + q)

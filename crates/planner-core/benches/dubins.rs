@@ -1,0 +1,41 @@
+//! A Dubins shortest-path query (all six words computed and compared), over 1024 fixed random
+//! pairs of poses in [0, 100]² with radius 1, cycled through: the distance alone (what nearest-
+//! neighbour search calls) and the full curve (what extension and collision checking use).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use planner_core::dubins;
+use planner_core::sampling::{uniform, uniform_point};
+use planner_core::seed::trial_rng;
+use planner_core::{Aabb, DVec2, State};
+
+fn queries(c: &mut Criterion) {
+    let area = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
+    let mut rng = trial_rng(8);
+    let mut state = || State {
+        position: uniform_point(&mut rng, &area),
+        heading: uniform(&mut rng, 0.0, std::f64::consts::TAU),
+    };
+    let pairs: Vec<(State, State)> = (0..1024).map(|_| (state(), state())).collect();
+    let mut group = c.benchmark_group("dubins");
+    let mut i = 0;
+    group.bench_function("distance", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            let (from, to) = pairs[i];
+            black_box(dubins::distance(black_box(from), black_box(to), 1.0))
+        })
+    });
+    group.bench_function("shortest", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            let (from, to) = pairs[i];
+            black_box(dubins::shortest(black_box(from), black_box(to), 1.0))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, queries);
+criterion_main!(benches);
