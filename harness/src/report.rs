@@ -679,6 +679,10 @@ fn definitions(md: &mut String) {
             "cpu_us, wall_us",
             "CPU time of the planning thread and wall time of the `plan` call, µs",
         ),
+        (
+            "path_length_simplified",
+            "length after random shortcutting with the planner's own steering (`simplify = true`); empty otherwise",
+        ),
     ] {
         let _ = writeln!(md, "- `{name}`: {text}.");
     }
