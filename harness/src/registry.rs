@@ -10,7 +10,7 @@ use planner_core::shortcut::shortcut;
 use planner_core::{
     ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status, Straight,
 };
-use prm::{Prm, PrmCode};
+use prm::{Prm, PrmCode, PrmStar};
 use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
 
 /// One runnable planner.
@@ -125,6 +125,10 @@ pub const PLANNERS: &[PlannerSpec] = &[
     spec::<RrtStar<Straight>>(
         "rrt-star",
         "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget ends",
+    ),
+    spec::<PrmStar>(
+        "prm-star",
+        "PRM*: neighbours growing as log n, the whole sample budget drawn, then the shortest roadmap path",
     ),
     spec::<SteeredRrt<Dubins>>(
         "rrt-dubins",

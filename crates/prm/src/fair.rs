@@ -48,14 +48,14 @@ impl PlannerConfig for Prm {
 }
 
 /// Union-find with path halving.
-struct Components(Vec<u32>);
+pub(crate) struct Components(pub(crate) Vec<u32>);
 
 impl Components {
-    fn add(&mut self) {
+    pub(crate) fn add(&mut self) {
         let n = self.0.len() as u32;
         self.0.push(n);
     }
-    fn find(&mut self, mut v: u32) -> u32 {
+    pub(crate) fn find(&mut self, mut v: u32) -> u32 {
         while self.0[v as usize] != v {
             let grand = self.0[self.0[v as usize] as usize];
             self.0[v as usize] = grand;
@@ -63,25 +63,25 @@ impl Components {
         }
         v
     }
-    fn union(&mut self, a: u32, b: u32) {
+    pub(crate) fn union(&mut self, a: u32, b: u32) {
         let (ra, rb) = (self.find(a), self.find(b));
         self.0[ra.max(rb) as usize] = ra.min(rb);
     }
 }
 
 /// The roadmap under construction.
-struct Roadmap<'a> {
-    world: &'a World,
-    grid: PointGrid,
-    adjacency: Vec<Vec<u32>>,
-    components: Components,
-    neighbours: Vec<(f64, u32)>,
-    k: usize,
+pub(crate) struct Roadmap<'a> {
+    pub(crate) world: &'a World,
+    pub(crate) grid: PointGrid,
+    pub(crate) adjacency: Vec<Vec<u32>>,
+    pub(crate) components: Components,
+    pub(crate) neighbours: Vec<(f64, u32)>,
+    pub(crate) k: usize,
 }
 
 impl Roadmap<'_> {
     /// Adds `p` and its collision-free edges to its nearest vertices.
-    fn insert(&mut self, p: DVec2, counters: &mut Counters) -> u32 {
+    pub(crate) fn insert(&mut self, p: DVec2, counters: &mut Counters) -> u32 {
         self.grid.k_nearest(p, self.k, &mut self.neighbours);
         let v = self.grid.insert(p);
         self.adjacency.push(Vec::new());
@@ -158,21 +158,9 @@ impl Planner for Prm {
                 .collect(),
             Err(_) => Vec::new(),
         };
-        let graph = options.record_graph.then(|| Graph {
-            vertices: points.to_vec(),
-            edges: roadmap
-                .adjacency
-                .iter()
-                .enumerate()
-                .flat_map(|(v, ns)| {
-                    ns.iter().filter(move |&&u| u > v as u32).map(move |&u| Edge {
-                        from: v as u32,
-                        to: u,
-                        kind: EdgeKind::Connection,
-                    })
-                })
-                .collect(),
-        });
+        let graph = options
+            .record_graph
+            .then(|| roadmap_graph(points, &roadmap.adjacency));
         Outcome {
             status: result.map_or_else(Status::Failed, |()| Status::Solved),
             reported_nodes: path.len() as u64,
@@ -183,6 +171,24 @@ impl Planner for Prm {
             cost_trace: Vec::new(),
             simplified: None,
         }
+    }
+}
+
+/// The roadmap as a graph for figures, each undirected edge once.
+pub(crate) fn roadmap_graph(points: &[DVec2], adjacency: &[Vec<u32>]) -> Graph {
+    Graph {
+        vertices: points.to_vec(),
+        edges: adjacency
+            .iter()
+            .enumerate()
+            .flat_map(|(v, ns)| {
+                ns.iter().filter(move |&&u| u > v as u32).map(move |&u| Edge {
+                    from: v as u32,
+                    to: u,
+                    kind: EdgeKind::Connection,
+                })
+            })
+            .collect(),
     }
 }
 
