@@ -24,7 +24,7 @@ use planner_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::steered::{SteeredTree, forward_path, pose_of};
+use crate::steered::{SteeredTree, at_goal, forward_path, pose_of, steering_for};
 
 /// Parameters of `rrt-connect` (straight steering) and `rrt-connect-dubins`.
 #[derive(Serialize, Deserialize)]
@@ -61,9 +61,9 @@ impl<S: Steering> PlannerConfig for RrtConnect<S> {
 
 impl<S: Steering> Planner for RrtConnect<S> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let steering = match S::for_problem(problem) {
+        let steering: S = match steering_for(problem) {
             Ok(s) => s,
-            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+            Err(failed) => return *failed,
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
@@ -73,13 +73,8 @@ impl<S: Steering> Planner for RrtConnect<S> {
             SteeredTree::new(start, steering.clone(), world.bounds()),
             SteeredTree::new(goal.flipped(), steering.clone(), world.bounds()),
         ];
-        let at_goal = if S::NEEDS_HEADINGS {
-            steering.distance(start, goal) == 0.0
-        } else {
-            (start.position - goal.position).length() <= problem.goal_tolerance
-        };
         let mut grow = 0;
-        let result = if at_goal {
+        let result = if at_goal(&steering, problem, start) {
             Ok(None)
         } else {
             'search: loop {

@@ -31,7 +31,7 @@ use planner_core::{
 use serde::{Deserialize, Serialize};
 
 use crate::connect::graph_of;
-use crate::steered::{SteeredTree, forward_path, pose_of};
+use crate::steered::{self, SteeredTree, forward_path, pose_of, steering_for};
 
 /// Parameters of `rrt-star` and `rrt-star-dubins`.
 #[derive(Serialize, Deserialize)]
@@ -109,9 +109,9 @@ impl Costs {
 
 impl<S: Steering> Planner for RrtStar<S> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let steering = match S::for_problem(problem) {
+        let steering: S = match steering_for(problem) {
             Ok(s) => s,
-            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+            Err(failed) => return *failed,
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
@@ -127,13 +127,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         // Vertices that reach the goal, with the curve that does it (none: within tolerance).
         let mut at_goal: Vec<(u32, Option<Curve>)> = Vec::new();
-        let reaches = |s: State| {
-            if S::NEEDS_HEADINGS {
-                steering.distance(s, goal) == 0.0
-            } else {
-                (s.position - goal.position).length() <= problem.goal_tolerance
-            }
-        };
+        let reaches = |s: State| steered::at_goal(&steering, problem, s);
         if reaches(start) {
             at_goal.push((0, None));
         }

@@ -13,7 +13,30 @@
 //! vertices within that bound's Euclidean disk can beat it, and they are all checked (ties to the
 //! earlier vertex). With straight steering the Euclidean nearest is the answer.
 
-use planner_core::{Aabb, Curve, PointGrid, Pose, State, Steering, World};
+use planner_core::{
+    Aabb, Counters, Curve, Failure, Outcome, PointGrid, Pose, Problem, State, Steering, World,
+};
+
+/// The steering `problem` gives `S`, or the failed outcome saying what the problem lacks.
+pub(crate) fn steering_for<S: Steering>(problem: &Problem) -> Result<S, Box<Outcome>> {
+    S::for_problem(problem).map_err(|why| {
+        Box::new(Outcome::failed(
+            Failure::Unsupported(why.to_string()),
+            Counters::default(),
+        ))
+    })
+}
+
+/// Whether `s` counts as at the goal: the goal pose itself (steering distance zero) when the
+/// steering uses headings, within the goal tolerance when it does not.
+pub(crate) fn at_goal<S: Steering>(steering: &S, problem: &Problem, s: State) -> bool {
+    let goal = State::of(problem.goal);
+    if S::NEEDS_HEADINGS {
+        steering.distance(s, goal) == 0.0
+    } else {
+        (s.position - goal.position).length() <= problem.goal_tolerance
+    }
+}
 
 /// A tree of states; vertex 0 is the root.
 pub(crate) struct SteeredTree<S> {

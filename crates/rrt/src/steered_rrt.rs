@@ -18,7 +18,7 @@ use planner_core::{
 use serde::{Deserialize, Serialize};
 
 use crate::connect::graph_of;
-use crate::steered::{SteeredTree, forward_path, pose_of};
+use crate::steered::{SteeredTree, at_goal, forward_path, pose_of, steering_for};
 
 /// Parameters of `rrt-dubins`; step and goal bias as `rrt`.
 #[derive(Serialize, Deserialize)]
@@ -59,22 +59,16 @@ impl<S: Steering> PlannerConfig for SteeredRrt<S> {
 
 impl<S: Steering> Planner for SteeredRrt<S> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let steering = match S::for_problem(problem) {
+        let steering: S = match steering_for(problem) {
             Ok(s) => s,
-            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+            Err(failed) => return *failed,
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
-        let reaches_goal = |s: State| {
-            if S::NEEDS_HEADINGS {
-                steering.distance(s, goal) == 0.0
-            } else {
-                (s.position - goal.position).length() <= problem.goal_tolerance
-            }
-        };
+        let reaches_goal = |s: State| at_goal(&steering, problem, s);
 
         let result = if reaches_goal(start) {
             Ok(0)

@@ -87,34 +87,33 @@ fn straight_rrt_connect_solves_forest_12() {
     }
 }
 
+/// RRT* with range 5 run for 1500 iterations, and again to its first solution only.
+fn full_and_first<S: planner_core::Steering>(
+    s: &Scenario,
+    seed: u64,
+) -> (planner_core::Outcome, planner_core::Outcome) {
+    let mut p = rrt::RrtStar::<S>::default();
+    p.step = 5.0;
+    p.max_iterations = 1500;
+    let full = p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+    p.stop_at_first = true;
+    (
+        full,
+        p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default()),
+    )
+}
+
 /// RRT* improves its solution: the recorded costs fall strictly, the last is the returned path's
 /// length, and with `stop_at_first` it returns the first of them.
 #[test]
 fn rrt_star_improves_and_records_it() {
-    use rrt::RrtStar;
     for (name, dubins) in [("forest-12", false), ("forest-12-dubins", true)] {
         let s = scenario(name);
         for seed in 0..4 {
             let (out, first) = if dubins {
-                let mut p = RrtStar::<Dubins>::default();
-                p.step = 5.0;
-                p.max_iterations = 1500;
-                let out = p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
-                p.stop_at_first = true;
-                (
-                    out,
-                    p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default()),
-                )
+                full_and_first::<Dubins>(&s, seed)
             } else {
-                let mut p = RrtStar::<Straight>::default();
-                p.step = 5.0;
-                p.max_iterations = 1500;
-                let out = p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
-                p.stop_at_first = true;
-                (
-                    out,
-                    p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default()),
-                )
+                full_and_first::<Straight>(&s, seed)
             };
             assert_eq!(out.status, Status::Solved, "{name} seed {seed}");
             assert_eq!(
