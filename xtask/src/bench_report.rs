@@ -51,14 +51,14 @@ const GOALS: &[Goal] = &[
         what: "RRT-Connect to the first solution (range 5)",
         target_ns: Some(10_000.0),
         peers: "oxmpl 0.021 ms, OMPL 0.043 ms",
-        limit: "every extension builds a one-piece steering curve (an arctangent for its heading, a sine and cosine for its end) that `rrt` avoids with a plain interpolation; a straight-line fast path in the steering is the next step",
+        limit: "every extension builds a one-piece steering curve (an arctangent for its heading, a sine and cosine for its end) that `rrt` avoids with a plain interpolation; a straight-line fast path in the steering is the next step (not yet measured)",
     },
     Goal {
         id: "forest-12/rrt-star",
         what: "RRT* to its first solution (range 5, goal bias 0.05)",
         target_ns: Some(50_000.0),
         peers: "cu-rrt-star 0.08 ms, OMPL about 1.9 ms",
-        limit: "each iteration also gathers the vertices within the rewiring radius and builds a steering curve to and from each (choose-parent and rewiring), about 0.35 µs per iteration against RRT's 0.2 µs; the same straight-line fast path would cut most of it",
+        limit: "each iteration also gathers the vertices within the rewiring radius and builds a steering curve to and from each (choose-parent and rewiring), about 0.35 µs per iteration on the one seed profiled (381 iterations, 135 µs) against RRT's 0.21 µs; the same straight-line fast path is the next step, not yet measured",
     },
     Goal {
         id: "forest-12-dubins/rrt-connect-dubins",
