@@ -1,4 +1,4 @@
-//! RRT, the rapidly-exploring random tree, twice:
+//! RRT, the rapidly-exploring random tree, and its family:
 //!
 //! - [`RrtCode`] (`rrt-code`): exactly what the paper's original RRT script does, defects included.
 //! - [`Rrt`] (`rrt`): standard RRT with exact edge checks, a goal test and a budget.
@@ -8,9 +8,13 @@
 //! - [`RrtStar`] (`rrt-star`, `rrt-star-dubins`): RRT* with rewiring, improving its solution
 //!   until its budget ends.
 //!
-//! Both grow a tree from the start: draw a sample (the goal itself with probability `goal_bias`,
-//! else uniform over the bounds, x then y), find the nearest vertex, [`steer`] from it toward the
-//! sample by at most `step`, and add the new point if it passes the collision test.
+//! `rrt-code` and `rrt` grow a tree from the start: draw a sample (the goal itself with
+//! probability `goal_bias`, else uniform over the bounds, x then y), find the nearest vertex,
+//! [`steer`] from it toward the sample by at most `step`, and add the new point if it passes the
+//! collision test. They keep their own straight-line arithmetic (interpolation), which the
+//! paper's committed results were produced with. The others do the same through a
+//! [`planner_core::Steering`] (a point robot's segments or a car's Dubins curves) on the tree of
+//! the `steered` module, whose nearest vertex is exact under the steering's distance.
 
 mod code;
 mod connect;
