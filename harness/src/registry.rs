@@ -10,7 +10,7 @@ use planner_core::shortcut::shortcut;
 use planner_core::{
     ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status, Straight,
 };
-use prm::{Prm, PrmCode, PrmStar};
+use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
 use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
 
 /// One runnable planner.
@@ -141,6 +141,10 @@ pub const PLANNERS: &[PlannerSpec] = &[
     spec::<RrtStar<Dubins>>(
         "rrt-star-dubins",
         "RRT* with Dubins curves of the scenario's turning_radius",
+    ),
+    spec::<SteeredPrm<Dubins>>(
+        "prm-dubins",
+        "PRM with Dubins curves of the scenario's turning_radius, each edge checked in both directions",
     ),
 ];
 

@@ -34,7 +34,7 @@ fn every_planner(p: &Problem) -> Vec<(&'static str, Outcome)> {
             let params = match spec.id {
                 "dccppa" => "max_iterations = 3000\nmax_samples = 30000",
                 "prm" => "max_samples = 1500",
-                "prm-star" => "max_samples = 500",
+                "prm-star" | "prm-dubins" => "max_samples = 500",
                 "prm-code" => "",
                 "rrt-code" => "iterations = 3000",
                 id if id.starts_with("rrt-star") => "max_iterations = 600",

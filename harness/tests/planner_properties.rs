@@ -46,6 +46,7 @@ fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
             let params = match spec.id {
                 "dccppa" => "max_iterations = 2000\nmax_samples = 20000",
                 "rrt" | "prm" | "prm-star" => "",
+                "prm-dubins" => "max_samples = 1500",
                 // RRT* spends its whole budget improving; a small one keeps the suite quick.
                 id if id.starts_with("rrt-star") => "max_iterations = 600",
                 _ => "max_iterations = 5000",
@@ -230,7 +231,7 @@ fn shortcutting_keeps_paths_valid_and_shortens_them() {
             &dubins
         };
         let step = match spec.id {
-            "prm" | "prm-star" => "",
+            "prm" | "prm-star" | "prm-dubins" => "",
             "dccppa" => "step = 1.0\n",
             id if id.starts_with("rrt-star") => "step = 5.0\nmax_iterations = 300\n",
             _ => "step = 5.0\n",

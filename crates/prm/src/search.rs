@@ -43,15 +43,38 @@ pub fn shortest_path<'a>(
     start: u32,
     goal: u32,
 ) -> Option<Vec<u32>> {
-    let n = points.len();
     let target = points[goal as usize];
+    shortest_path_by(
+        points.len(),
+        |v, edge| {
+            for &u in neighbours(v) {
+                edge(u, (points[u as usize] - points[v]).length());
+            }
+        },
+        |u| (points[u as usize] - target).length(),
+        start,
+        goal,
+    )
+}
+
+/// The cheapest path from `start` to `goal` over `n` vertices whose directed edges out of `v`
+/// `edges(v, visit)` reports as `visit(to, cost)` (non-negative costs), with `estimate(u)` a lower
+/// bound of the cost from `u` to the goal (A*; zero everywhere is Dijkstra). Ties go to the
+/// smaller vertex index, so the search is deterministic.
+pub fn shortest_path_by(
+    n: usize,
+    edges: impl Fn(usize, &mut dyn FnMut(u32, f64)),
+    estimate: impl Fn(u32) -> f64,
+    start: u32,
+    goal: u32,
+) -> Option<Vec<u32>> {
     let mut cost = vec![f64::INFINITY; n];
     let mut parent = vec![u32::MAX; n];
     let mut settled = vec![false; n];
     let mut heap = BinaryHeap::new();
     cost[start as usize] = 0.0;
     heap.push(Entry {
-        estimate: (points[start as usize] - target).length(),
+        estimate: estimate(start),
         vertex: start,
     });
     while let Some(Entry { vertex, .. }) = heap.pop() {
@@ -68,17 +91,17 @@ pub fn shortest_path<'a>(
             path.reverse();
             return Some(path);
         }
-        for &u in neighbours(v) {
-            let c = cost[v] + (points[u as usize] - points[v]).length();
+        edges(v, &mut |u, length| {
+            let c = cost[v] + length;
             if c < cost[u as usize] {
                 cost[u as usize] = c;
                 parent[u as usize] = vertex;
                 heap.push(Entry {
-                    estimate: c + (points[u as usize] - target).length(),
+                    estimate: c + estimate(u),
                     vertex: u,
                 });
             }
-        }
+        });
     }
     None
 }
