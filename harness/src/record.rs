@@ -20,8 +20,8 @@ pub struct TrialRecord {
     pub seed: u64,
     /// `solved` or `failed`.
     pub status: String,
-    /// Why it failed (`budget`, `no_sample`, `disconnected`, `timeout`, `panic: ...`); empty when
-    /// solved.
+    /// Why it failed (`budget`, `no_sample`, `disconnected`, `timeout`, `panic: ...`,
+    /// `unsupported: ...`); empty when solved.
     pub failure: Option<String>,
     /// The count the planner's own publication reports.
     pub reported_nodes: u64,

@@ -3,7 +3,9 @@
 //! Design choice: the registry is the only place that names concrete planner types, and a new
 //! planner is one line in [`PLANNERS`]. Each planner type is its own parameter set
 //! ([`PlannerConfig`]), so defaults, checking, merging a file's values and recording the full set
-//! all come from serde and the type's `Default`, never from a second hand-written list.
+//! all come from serde and the type's `Default`, never from a second hand-written list. The
+//! parameters every planner shares (`simplify`, `simplify_attempts`) are handled here, by
+//! wrapping the built planner, so no planner carries them.
 
 use dccppa::{Dccppa, DccppaCode};
 use planner_core::shortcut::shortcut;

@@ -62,10 +62,15 @@ impl Arc {
     /// [`ANGLE_SLACK`]); `p` need not lie on the circle. The centre itself is in every direction.
     pub fn spans(&self, p: DVec2) -> bool {
         let v = p - self.center;
-        if v == DVec2::ZERO || self.sweep.abs() >= TAU - ANGLE_SLACK {
+        v == DVec2::ZERO || self.spans_angle(v.y.atan2(v.x))
+    }
+
+    /// Whether the direction at `angle` (radians, any value) from the centre falls within the
+    /// sweep, to within [`ANGLE_SLACK`].
+    fn spans_angle(&self, angle: f64) -> bool {
+        if self.sweep.abs() >= TAU - ANGLE_SLACK {
             return true;
         }
-        let angle = v.y.atan2(v.x);
         let from_start = if self.sweep >= 0.0 {
             angle - self.start_angle
         } else {
@@ -142,15 +147,12 @@ impl Arc {
 
     /// The smallest box holding the arc: its end points and every axis extreme it sweeps over.
     pub fn bbox(&self) -> Aabb {
-        let mut points = vec![self.start(), self.end()];
-        for k in 0..4 {
-            let axis_angle = k as f64 * FRAC_PI_2;
-            let extreme = self.point_at_angle(axis_angle);
-            if self.spans(extreme) {
-                points.push(extreme);
-            }
-        }
-        Aabb::around(&points)
+        let ends = Aabb::around(&[self.start(), self.end()]);
+        (0..4)
+            .map(|k| k as f64 * FRAC_PI_2)
+            .filter(|&axis_angle| self.spans_angle(axis_angle))
+            .map(|axis_angle| self.point_at_angle(axis_angle))
+            .fold(ends, |b, p| Aabb::new(b.min.min(p), b.max.max(p)))
     }
 
     /// Whether the arc lies in the closed box `b`.

@@ -3,8 +3,10 @@
 //! Design choice: planners insert points one at a time and query between insertions, so the index
 //! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion and
 //! queries that visit rings of cells outward from the query until no unvisited cell can hold a
-//! closer point (while there are few points a plain scan of all of them is faster, and is used instead). The grid refines itself as points arrive, keeping cells about as wide as the
-//! typical gap between points, so a query touches a handful of cells whatever their number.
+//! closer point (while there are few points a plain scan of all of them is faster, and is used
+//! instead). Points are filed in cells only when a query first needs the cells, and the grid
+//! refines itself as they are filed, keeping cells about as wide as the typical gap between
+//! points, so a query touches a handful of cells whatever their number.
 //! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
 //! deterministic: ties go to the smaller index.
 

@@ -18,8 +18,31 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::curve::{Curve, State};
 use crate::dubins;
+use crate::planner::{Counters, Failure, Outcome};
 use crate::sampling::{uniform, uniform_point};
 use crate::scenario::Problem;
+
+/// The steering `problem` gives `S`, or the failed outcome saying what the problem lacks
+/// ([`Failure::Unsupported`]), for a planner to return as it is.
+pub fn steering_for<S: Steering>(problem: &Problem) -> Result<S, Box<Outcome>> {
+    S::for_problem(problem).map_err(|why| {
+        Box::new(Outcome::failed(
+            Failure::Unsupported(why.to_string()),
+            Counters::default(),
+        ))
+    })
+}
+
+/// Whether `s` counts as at the goal: the goal pose itself (steering distance zero) when the
+/// steering uses headings, within the goal tolerance when it does not.
+pub fn at_goal<S: Steering>(steering: &S, problem: &Problem, s: State) -> bool {
+    let goal = State::of(problem.goal);
+    if S::NEEDS_HEADINGS {
+        steering.distance(s, goal) == 0.0
+    } else {
+        (s.position - goal.position).length() <= problem.goal_tolerance
+    }
+}
 
 /// A uniform random state in the problem's bounds: position (x, then y), then, for a steering
 /// that needs headings, a heading uniform in [0, 2π) (a third draw; none otherwise).

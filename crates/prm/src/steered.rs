@@ -11,7 +11,7 @@
 
 use std::marker::PhantomData;
 
-use planner_core::steer::random_state;
+use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
     ChaCha8Rng, Counters, Curve, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
     Planner, PlannerConfig, PointGrid, Pose, Problem, State, Status, Steering,
@@ -104,9 +104,9 @@ impl<S: Steering> Roadmap<S> {
 
 impl<S: Steering> Planner for SteeredPrm<S> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let steering = match S::for_problem(problem) {
+        let steering: S = match steering_for(problem) {
             Ok(s) => s,
-            Err(why) => return Outcome::failed(Failure::Unsupported(why.to_string()), Counters::default()),
+            Err(failed) => return *failed,
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
@@ -124,7 +124,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
         roadmap.insert(problem, start, k, &mut counters);
         roadmap.insert(problem, goal, k, &mut counters);
 
-        let result = if steering.distance(start, goal) == 0.0 {
+        let result = if at_goal(&steering, problem, start) {
             Ok(vec![0])
         } else {
             loop {

@@ -17,14 +17,14 @@
 
 use std::marker::PhantomData;
 
-use planner_core::steer::random_state;
+use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Pose, Problem, State, Status, Steering,
+    ChaCha8Rng, Counters, Curve, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Pose, Problem, State, Status, Steering,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::steered::{SteeredTree, at_goal, forward_path, pose_of, steering_for};
+use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 
 /// Parameters of `rrt-connect` (straight steering) and `rrt-connect-dubins`.
 #[derive(Serialize, Deserialize)]
@@ -162,23 +162,4 @@ fn joined<S: Steering>(trees: &[SteeredTree<S>; 2], v_start: u32, v_goal: u32) -
         }
     }
     (path, curves)
-}
-
-/// Both trees as one graph for figures (positions joined straight, parent to child).
-pub(crate) fn graph_of<S: Steering>(trees: &[SteeredTree<S>]) -> Graph {
-    let mut graph = Graph::default();
-    for tree in trees {
-        let offset = graph.vertices.len() as u32;
-        for (v, state) in tree.states.iter().enumerate() {
-            graph.vertices.push(state.position);
-            if v > 0 {
-                graph.edges.push(Edge {
-                    from: offset + tree.parent(v as u32),
-                    to: offset + v as u32,
-                    kind: EdgeKind::Connection,
-                });
-            }
-        }
-    }
-    graph
 }

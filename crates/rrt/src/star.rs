@@ -23,15 +23,14 @@ use std::f64::consts::PI;
 use std::marker::PhantomData;
 
 use planner_core::sampling::chance;
-use planner_core::steer::random_state;
+use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
     ChaCha8Rng, Counters, Curve, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
     Problem, State, Status, Steering,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::connect::graph_of;
-use crate::steered::{self, SteeredTree, forward_path, pose_of, steering_for};
+use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 
 /// Parameters of `rrt-star` and `rrt-star-dubins`.
 #[derive(Serialize, Deserialize)]
@@ -107,6 +106,15 @@ impl Costs {
     }
 }
 
+/// The cheapest way to the goal among the vertices that reach it, as (cost, vertex, the curve
+/// on from it); ties to the earlier vertex.
+fn best_solution(at_goal: &[(u32, Option<Curve>)], costs: &Costs) -> Option<(f64, u32, Option<Curve>)> {
+    at_goal
+        .iter()
+        .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v, *c))
+        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+}
+
 impl<S: Steering> Planner for RrtStar<S> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let steering: S = match steering_for(problem) {
@@ -127,7 +135,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         // Vertices that reach the goal, with the curve that does it (none: within tolerance).
         let mut at_goal: Vec<(u32, Option<Curve>)> = Vec::new();
-        let reaches = |s: State| steered::at_goal(&steering, problem, s);
+        let reaches = |s: State| steer::at_goal(&steering, problem, s);
         if reaches(start) {
             at_goal.push((0, None));
         }
@@ -137,11 +145,8 @@ impl<S: Steering> Planner for RrtStar<S> {
         let mut candidates: Vec<(f64, u32, Curve)> = Vec::new();
 
         let ended = loop {
-            let best = at_goal
-                .iter()
-                .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v))
-                .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            if let Some((cost, _)) = best
+            let best = best_solution(&at_goal, &costs);
+            if let Some((cost, ..)) = best
                 && cost < best_cost
             {
                 best_cost = cost;
@@ -242,11 +247,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let graph = options
             .record_graph
             .then(|| graph_of(std::slice::from_ref(&tree)));
-        let best = at_goal
-            .iter()
-            .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v, *c))
-            .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let (status, path, curves) = match best {
+        let (status, path, curves) = match best_solution(&at_goal, &costs) {
             Some((_, v, last)) => {
                 let (mut path, mut curves) = forward_path(&tree, v);
                 if let Some(last) = last {

@@ -13,30 +13,7 @@
 //! vertices within that bound's Euclidean disk can beat it, and they are all checked (ties to the
 //! earlier vertex). With straight steering the Euclidean nearest is the answer.
 
-use planner_core::{
-    Aabb, Counters, Curve, Failure, Outcome, PointGrid, Pose, Problem, State, Steering, World,
-};
-
-/// The steering `problem` gives `S`, or the failed outcome saying what the problem lacks.
-pub(crate) fn steering_for<S: Steering>(problem: &Problem) -> Result<S, Box<Outcome>> {
-    S::for_problem(problem).map_err(|why| {
-        Box::new(Outcome::failed(
-            Failure::Unsupported(why.to_string()),
-            Counters::default(),
-        ))
-    })
-}
-
-/// Whether `s` counts as at the goal: the goal pose itself (steering distance zero) when the
-/// steering uses headings, within the goal tolerance when it does not.
-pub(crate) fn at_goal<S: Steering>(steering: &S, problem: &Problem, s: State) -> bool {
-    let goal = State::of(problem.goal);
-    if S::NEEDS_HEADINGS {
-        steering.distance(s, goal) == 0.0
-    } else {
-        (s.position - goal.position).length() <= problem.goal_tolerance
-    }
-}
+use planner_core::{Aabb, Curve, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, World};
 
 /// A tree of states; vertex 0 is the root.
 pub(crate) struct SteeredTree<S> {
@@ -159,6 +136,25 @@ pub(crate) fn forward_path<S: Steering>(tree: &SteeredTree<S>, v: u32) -> (Vec<P
         Vec::new()
     };
     (poses, curves)
+}
+
+/// Trees as one graph for figures (positions joined straight, parent to child).
+pub(crate) fn graph_of<S: Steering>(trees: &[SteeredTree<S>]) -> Graph {
+    let mut graph = Graph::default();
+    for tree in trees {
+        let offset = graph.vertices.len() as u32;
+        for (v, state) in tree.states.iter().enumerate() {
+            graph.vertices.push(state.position);
+            if v > 0 {
+                graph.edges.push(Edge {
+                    from: offset + tree.parent(v as u32),
+                    to: offset + v as u32,
+                    kind: EdgeKind::Connection,
+                });
+            }
+        }
+    }
+    graph
 }
 
 /// A state as the pose a path reports: with its heading only when the steering uses headings.

@@ -10,15 +10,14 @@
 use std::marker::PhantomData;
 
 use planner_core::sampling::chance;
-use planner_core::steer::random_state;
+use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
     ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
     Problem, State, Status, Steering,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::connect::graph_of;
-use crate::steered::{SteeredTree, at_goal, forward_path, pose_of, steering_for};
+use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 
 /// Parameters of `rrt-dubins`; step and goal bias as `rrt`.
 #[derive(Serialize, Deserialize)]
