@@ -7,7 +7,7 @@
 //! parameters every planner shares (`simplify`, `simplify_attempts`) are handled here, by
 //! wrapping the built planner, so no planner carries them.
 
-use dccppa::{Dccppa, DccppaCode};
+use dccppa::{Dccppa, DccppaCode, DccppaDubins};
 use planner_core::shortcut::shortcut;
 use planner_core::{
     ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status, Straight,
@@ -147,6 +147,10 @@ pub const PLANNERS: &[PlannerSpec] = &[
     spec::<SteeredPrm<Dubins>>(
         "prm-dubins",
         "PRM with Dubins curves of the scenario's turning_radius, each edge checked in both directions",
+    ),
+    spec::<DccppaDubins>(
+        "dccppa-dubins",
+        "DCCPPA whose local steps and jumps are Dubins curves of the scenario's turning_radius",
     ),
 ];
 

@@ -32,7 +32,7 @@ fn every_planner(p: &Problem) -> Vec<(&'static str, Outcome)> {
         .iter()
         .map(|spec| {
             let params = match spec.id {
-                "dccppa" => "max_iterations = 3000\nmax_samples = 30000",
+                "dccppa" | "dccppa-dubins" => "max_iterations = 3000\nmax_samples = 30000",
                 "prm" => "max_samples = 1500",
                 "prm-star" | "prm-dubins" => "max_samples = 500",
                 "prm-code" => "",

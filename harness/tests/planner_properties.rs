@@ -44,7 +44,7 @@ fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
         .filter(|spec| !spec.id.ends_with("-code"))
         .map(|spec| {
             let params = match spec.id {
-                "dccppa" => "max_iterations = 2000\nmax_samples = 20000",
+                "dccppa" | "dccppa-dubins" => "max_iterations = 2000\nmax_samples = 20000",
                 "rrt" | "prm" | "prm-star" => "",
                 "prm-dubins" => "max_samples = 1500",
                 // RRT* spends its whole budget improving; a small one keeps the suite quick.
@@ -120,7 +120,7 @@ fn fair_planners_solve_most_random_maps() {
                     == Status::Solved
             })
             .count();
-        let floor = if spec.id == "dccppa" { 10 } else { 60 };
+        let floor = if spec.id.starts_with("dccppa") { 10 } else { 60 };
         eprintln!("{}: solved {solved} of 100 random maps", spec.id);
         assert!(solved >= floor, "{} solved {solved} of 100", spec.id);
     }
@@ -232,7 +232,7 @@ fn shortcutting_keeps_paths_valid_and_shortens_them() {
         };
         let step = match spec.id {
             "prm" | "prm-star" | "prm-dubins" => "",
-            "dccppa" => "step = 1.0\n",
+            "dccppa" | "dccppa-dubins" => "step = 1.0\n",
             id if id.starts_with("rrt-star") => "step = 5.0\nmax_iterations = 300\n",
             _ => "step = 5.0\n",
         };

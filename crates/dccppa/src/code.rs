@@ -100,6 +100,6 @@ impl Planner for DccppaCode {
             path.push(Pose::point(current));
         };
 
-        walk_outcome(path, &jumps, failure, counters, options)
+        walk_outcome(path, Vec::new(), &jumps, failure, counters, options)
     }
 }

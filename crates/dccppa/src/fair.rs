@@ -85,7 +85,7 @@ impl PlannerConfig for Dccppa {
 
 impl Dccppa {
     /// The half-angle (radians) of the cone for the `attempt`-th candidate of a search.
-    fn cone_half_angle(&self, attempt: u64) -> f64 {
+    pub(crate) fn cone_half_angle(&self, attempt: u64) -> f64 {
         let start = self.cone_deg.to_radians();
         if self.attempts <= 1 {
             return start;
@@ -168,7 +168,7 @@ impl Planner for Dccppa {
             }
         };
 
-        walk_outcome(path, &jumps, failure, counters, options)
+        walk_outcome(path, Vec::new(), &jumps, failure, counters, options)
     }
 }
 

@@ -5,17 +5,24 @@
 //! - [`Dccppa`] (`dccppa`): the algorithm as the paper describes it, with those defects fixed, so
 //!   it can be compared fairly.
 //!
-//! Both walk from the start toward the goal in short local steps and, when the paper's proximity
+//! - [`DccppaDubins`] (`dccppa-dubins`): `dccppa` for a car with a minimum turning radius, its
+//!   local steps and jumps Dubins curves.
+//!
+//! All three walk from the start toward the goal in short local steps and, when the paper's proximity
 //! score κ (see [`planner_core::metrics::paper_kappa`]) says a point is too close to obstacles,
 //! make a "global search" jump. They share [`local_step`].
 
 mod code;
+mod dubins;
 mod fair;
 
 pub use code::DccppaCode;
+pub use dubins::DccppaDubins;
 pub use fair::Dccppa;
 
-use planner_core::{Counters, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, PlanOptions, Pose, Status};
+use planner_core::{
+    Counters, Curve, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, PlanOptions, Pose, Status,
+};
 
 /// One local step: from `p` toward `goal` by `min(step, |goal − p|)`, landing exactly on the goal
 /// when it is within one step. Returns `p` itself when `p == goal`.
@@ -31,10 +38,12 @@ fn step_toward(p: DVec2, goal: DVec2, to_goal: DVec2, d: f64, step: f64) -> DVec
 }
 
 /// The outcome of a walk from the start: `path` with `jumps[i]` telling whether the move from
-/// point `i` to point `i + 1` was a jump; solved unless `failure` says otherwise. Both variants
-/// report the path's points, start included.
+/// point `i` to point `i + 1` was a jump (along `curves[i]`, or straight when `curves` is empty);
+/// solved unless `failure` says otherwise. Every variant reports the path's points, start
+/// included.
 fn walk_outcome(
     path: Vec<Pose>,
+    curves: Vec<Curve>,
     jumps: &[bool],
     failure: Option<Failure>,
     mut counters: Counters,
@@ -48,7 +57,7 @@ fn walk_outcome(
         graph: options.record_graph.then(|| path_graph(&path, jumps)),
         path,
         counters,
-        curves: Vec::new(),
+        curves,
         cost_trace: Vec::new(),
         simplified: None,
     }

@@ -1,11 +1,13 @@
-//! Hand-checkable behaviour of both DCCPPA variants on the original code's map, whose start has
-//! κ = 0.5506 (REFERENCE.md).
+//! Hand-checkable behaviour of the DCCPPA variants: `dccppa-code` and `dccppa` on the original
+//! code's map, whose start has κ = 0.5506 (REFERENCE.md), and `dccppa-dubins` on forest-12 for a
+//! car, whose straight line from start to goal runs into the first circle head-on.
 
 use std::path::Path;
 
-use dccppa::{Dccppa, DccppaCode, local_step};
+use dccppa::{Dccppa, DccppaCode, DccppaDubins, local_step};
 use planner_core::metrics::paper_kappa;
 use planner_core::seed::trial_rng;
+use planner_core::validate::validate_route;
 use planner_core::{EdgeKind, PlanOptions, Planner, Scenario, Status, validate_path};
 
 fn scenario(name: &str) -> Scenario {
@@ -124,4 +126,44 @@ fn fair_steps_locally_when_the_step_is_acceptable() {
     // 113 steps of 0.1 leave 8√2 − 11.3 = 0.0137 to go, within the tolerance: 114 points.
     assert_eq!(out.path.len(), 114);
     assert_eq!(out.counters.samples, 0);
+}
+
+/// The local steps follow the Dubins curve to the goal straight into the circle at (20, 20), and
+/// stop with the car facing it closer than its turning radius: no forward curve escapes, so the
+/// walk must back up and jump. Every solved path is a valid drive that ends at the goal pose, and
+/// every node but the start and the goal respects the threshold.
+#[test]
+fn dubins_backs_out_of_dead_ends_and_drives_valid_paths_to_the_goal_pose() {
+    let s = scenario("forest-12-dubins");
+    let p = &s.problem;
+    let radius = p.turning_radius.unwrap();
+    let mut solved = 0;
+    for seed in 0..30 {
+        let out = DccppaDubins::default().plan(p, &mut trial_rng(seed), &graph_options());
+        if out.status != Status::Solved {
+            continue;
+        }
+        solved += 1;
+        assert_eq!(validate_route(p, &out.path, &out.curves), Ok(()), "seed {seed}");
+        assert_eq!(*out.path.last().unwrap(), p.goal, "seed {seed}");
+        assert!(
+            out.curves
+                .iter()
+                .all(|c| c.max_curvature() <= 1.0 / radius + 1e-9)
+        );
+        let last = out.path.len() - 1;
+        for pose in &out.path[1..last] {
+            assert!(
+                paper_kappa(pose.position, p.world.obstacles()) <= 0.5,
+                "seed {seed}"
+            );
+        }
+        let graph = out.graph.unwrap();
+        assert!(
+            graph.edges.iter().any(|e| e.kind == EdgeKind::Jump),
+            "seed {seed}"
+        );
+    }
+    // 50 of 50 solved in a measured run; the floor only keeps the checks above from being vacuous.
+    assert!(solved >= 20, "solved {solved} of 30");
 }
