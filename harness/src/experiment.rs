@@ -5,7 +5,9 @@
 //! mirror and then validated as a whole; the scenarios it names are loaded (paths relative to the
 //! experiment file) and their own problems reported under their own file names. Each scenario
 //! keeps a digest of its file's text, so a results directory can tell whether it was made by the
-//! same experiment.
+//! same experiment. A planner runs on every scenario unless its own `scenarios` names some of the
+//! experiment's (a car's planners on the car's maps, say); a planner that cannot run on one of
+//! its scenarios is an error, never silently skipped.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -59,6 +61,16 @@ pub struct PlannerEntry {
     pub label: String,
     /// Every parameter the planner runs with: the file's values over the defaults.
     pub params: toml::Table,
+    /// The names of the scenarios it runs on; empty means every scenario of the experiment.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<String>,
+}
+
+impl PlannerEntry {
+    /// Whether the planner runs on the scenario named `scenario`.
+    pub fn runs_on(&self, scenario: &str) -> bool {
+        self.scenarios.is_empty() || self.scenarios.iter().any(|s| s == scenario)
+    }
 }
 
 #[derive(Deserialize)]
@@ -146,7 +158,10 @@ impl Experiment {
         }
         let base = path.parent().unwrap_or(Path::new(""));
         let mut scenarios: Vec<ScenarioEntry> = Vec::new();
+        // Each entry as written, with the name of its scenario once loaded.
+        let mut listed: Vec<(&str, Option<String>)> = Vec::new();
         for (i, entry) in raw.scenarios.get_ref().iter().enumerate() {
+            listed.push((entry.get_ref().as_str(), None));
             let resolved = base.join(entry.get_ref());
             if !resolved.is_file() {
                 diagnostics.push(source.diagnostic(
@@ -170,7 +185,10 @@ impl Experiment {
                         ),
                     ));
                 }
-                Ok(s) => scenarios.push(s),
+                Ok(s) => {
+                    listed[i].1 = Some(s.scenario.name.clone());
+                    scenarios.push(s);
+                }
                 Err(e) => scenario_errors.push(e),
             }
         }
@@ -180,7 +198,7 @@ impl Experiment {
         }
         let mut planners: Vec<PlannerEntry> = Vec::new();
         for (i, table) in raw.planners.get_ref().iter().enumerate() {
-            match planner_entry(&source, table, i) {
+            match planner_entry(&source, table, i, &listed) {
                 Ok(p) if planners.iter().any(|q| q.label == p.label) => {
                     diagnostics.push(source.diagnostic(
                         table,
@@ -220,6 +238,19 @@ impl Experiment {
         }
     }
 
+    /// How many (scenario, planner) pairs run.
+    pub fn pairs(&self) -> usize {
+        self.scenarios
+            .iter()
+            .map(|s| {
+                self.planners
+                    .iter()
+                    .filter(|p| p.runs_on(&s.scenario.name))
+                    .count()
+            })
+            .sum()
+    }
+
     /// An experiment from command-line flags: scenario files, planner ids with default
     /// parameters, trials and seed.
     pub fn from_flags(
@@ -254,6 +285,7 @@ impl Experiment {
                 id: id.clone(),
                 label: id.clone(),
                 params: spec.defaults(),
+                scenarios: Vec::new(),
             });
         }
         for planner in &planners {
@@ -274,10 +306,12 @@ impl Experiment {
     }
 }
 
-/// The first scenario `planner` cannot run on, as a message naming both and what is missing.
+/// The first scenario `planner` is to run on but cannot, as a message naming both and what is
+/// missing.
 fn unsupported(planner: &PlannerEntry, scenarios: &[ScenarioEntry]) -> Option<String> {
     let spec = registry::find(&planner.id)?;
-    scenarios.iter().find_map(|s| {
+    let assigned = scenarios.iter().filter(|s| planner.runs_on(&s.scenario.name));
+    assigned.into_iter().find_map(|s| {
         spec.supports(&s.scenario.problem).err().map(|why| {
             format!(
                 "{:?} cannot run on scenario {:?} ({}): {why}",
@@ -306,14 +340,18 @@ fn whole_number(
     }
 }
 
+/// A `[[planners]]` table as an entry. `listed` is the experiment's `scenarios` as written, each
+/// with its scenario's name once loaded: a planner's own `scenarios` names some of those entries.
 fn planner_entry(
     source: &SourceFile,
     table: &Spanned<RawPlanner>,
     index: usize,
+    listed: &[(&str, Option<String>)],
 ) -> Result<PlannerEntry, Diagnostic> {
     let field = format!("planners[{index}]");
     let mut id = None;
     let mut label = None;
+    let mut scenarios = Vec::new();
     let mut params = toml::Table::new();
     let mut spans = BTreeMap::new();
     for (key, value) in table.get_ref() {
@@ -329,6 +367,7 @@ fn planner_entry(
         match name {
             "id" => id = Some((as_string()?, value.span())),
             "label" => label = Some(as_string()?),
+            "scenarios" => scenarios = assigned_scenarios(source, value, &field, listed)?,
             _ => {
                 params.insert(name.to_string(), value.get_ref().clone());
                 spans.insert(name.to_string(), key.span());
@@ -359,5 +398,50 @@ fn planner_entry(
         label: label.unwrap_or_else(|| id.clone()),
         id,
         params: built.params,
+        scenarios,
     })
+}
+
+/// A planner's `scenarios`: a non-empty list of entries of the experiment's own `scenarios`, as
+/// their scenario names (entries whose file did not load, already reported, are left out).
+fn assigned_scenarios(
+    source: &SourceFile,
+    value: &Spanned<toml::Value>,
+    field: &str,
+    listed: &[(&str, Option<String>)],
+) -> Result<Vec<String>, Diagnostic> {
+    let field = format!("{field}.scenarios");
+    let written: Vec<String> = listed.iter().map(|(w, _)| format!("{w:?}")).collect();
+    let problem = |message: String| source.diagnostic(value, field.clone(), message);
+    let toml::Value::Array(items) = value.get_ref() else {
+        return Err(problem(format!(
+            "must be a list of this experiment's scenarios, some of {}",
+            written.join(", ")
+        )));
+    };
+    if items.is_empty() {
+        return Err(problem(
+            "names no scenario (leave it out to run on every scenario)".to_string(),
+        ));
+    }
+    let mut names = Vec::new();
+    for (k, item) in items.iter().enumerate() {
+        let found = item
+            .as_str()
+            .and_then(|text| listed.iter().find(|(w, _)| *w == text));
+        let Some((_, name)) = found else {
+            return Err(source.diagnostic(
+                value,
+                format!("{field}[{k}]"),
+                format!(
+                    "{item} is not one of this experiment's scenarios: {}",
+                    written.join(", ")
+                ),
+            ));
+        };
+        if let Some(name) = name.clone().filter(|n| !names.contains(n)) {
+            names.push(name);
+        }
+    }
+    Ok(names)
 }

@@ -8,7 +8,7 @@
 //! - [`run`]: parallel, resumable, shardable experiment runs.
 //! - [`merge`]: shard directories into one result.
 //! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
-//!   Markdown report of a results directory.
+//!   Markdown report of a results directory; [`peers`]: the peers' figures it quotes.
 //! - [`validate`]: the `harness validate` command over scenario and experiment files.
 //! - [`dubins_cli`]: the `harness dubins` command.
 
@@ -16,6 +16,7 @@ pub mod charts;
 pub mod dubins_cli;
 pub mod experiment;
 pub mod merge;
+pub mod peers;
 pub mod record;
 pub mod registry;
 pub mod report;

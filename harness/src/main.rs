@@ -200,6 +200,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                 problem: &entry.scenario.problem,
                 planner_label: &planner,
                 planner: built.planner.as_ref(),
+                simplify_attempts: built.simplify_attempts,
                 trial,
                 seed,
                 beta,

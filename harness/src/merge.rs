@@ -143,7 +143,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         doubled.dedup();
         bail!("trials {} appear in more than one shard", list(&doubled));
     }
-    let expected = identity.scenarios.len() * identity.planners.len() * identity.trials as usize;
+    let expected = identity.pairs() * identity.trials as usize;
     if rows.len() != expected {
         let present: std::collections::BTreeSet<u64> = rows.keys().map(|k| k.2).collect();
         let absent: Vec<u64> = (0..identity.trials).filter(|t| !present.contains(t)).collect();

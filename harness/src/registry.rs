@@ -4,8 +4,9 @@
 //! planner is one line in [`PLANNERS`]. Each planner type is its own parameter set
 //! ([`PlannerConfig`]), so defaults, checking, merging a file's values and recording the full set
 //! all come from serde and the type's `Default`, never from a second hand-written list. The
-//! parameters every planner shares (`simplify`, `simplify_attempts`) are handled here, by
-//! wrapping the built planner, so no planner carries them.
+//! parameters every planner shares (`simplify`, `simplify_attempts`) are handled here, so no
+//! planner carries them: [`Built`] keeps the shortcutting apart from the planner, so the harness
+//! times planning alone and a caller of [`Built`]'s own `plan` gets both.
 
 use dccppa::{Dccppa, DccppaCode, DccppaDubins};
 use planner_core::shortcut::shortcut;
@@ -27,12 +28,35 @@ pub struct PlannerSpec {
     supports: fn(&Problem) -> Result<(), &'static str>,
 }
 
-/// A planner ready to run, with the full parameter set it runs with.
+/// A planner ready to run, with the full parameter set it runs with. As a [`Planner`] it plans
+/// and then, when asked to, shortcuts the solved path ([`simplify`]).
 pub struct Built {
-    /// The planner.
+    /// The planner itself, without shortcutting.
     pub planner: Box<dyn Planner>,
     /// Every parameter, defaults included.
     pub params: toml::Table,
+    /// Shortcut attempts after a solve (`simplify = true`), or `None`.
+    pub simplify_attempts: Option<u64>,
+}
+
+impl Planner for Built {
+    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
+        let mut outcome = self.planner.plan(problem, rng, options);
+        simplify(problem, &mut outcome, rng, self.simplify_attempts);
+        outcome
+    }
+}
+
+/// With `attempts`, shortcuts a solved outcome's path into [`Outcome::simplified`], continuing
+/// the planner's generator so the result is reproduced from the trial's seed.
+pub fn simplify(problem: &Problem, outcome: &mut Outcome, rng: &mut ChaCha8Rng, attempts: Option<u64>) {
+    if let Some(attempts) = attempts.filter(|_| outcome.status == Status::Solved) {
+        let route = Route {
+            path: outcome.path.clone(),
+            curves: outcome.curves.clone(),
+        };
+        outcome.simplified = Some(shortcut(&problem.world, &route, rng, attempts));
+    }
 }
 
 /// Why a planner's parameters were refused.
@@ -201,26 +225,6 @@ fn own_defaults<P: PlannerConfig>() -> toml::Table {
     toml::Table::try_from(P::default()).expect("planner parameters serialize to a TOML table")
 }
 
-/// Runs a planner, then shortcuts what it solved with the same generator.
-struct Simplified {
-    planner: Box<dyn Planner>,
-    attempts: u64,
-}
-
-impl Planner for Simplified {
-    fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let mut outcome = self.planner.plan(problem, rng, options);
-        if outcome.status == Status::Solved {
-            let route = Route {
-                path: outcome.path.clone(),
-                curves: outcome.curves.clone(),
-            };
-            outcome.simplified = Some(shortcut(&problem.world, &route, rng, self.attempts));
-        }
-        outcome
-    }
-}
-
 /// The `simplify` parameters from `params`, checked: `Some(attempts)` when asked for.
 fn simplify_of(params: &toml::Table) -> Result<Option<u64>, ParamProblem> {
     let invalid = |param: &str, message: &str| ParamProblem::Invalid {
@@ -256,12 +260,7 @@ fn build_as<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProble
         .collect();
     let mut built = build_own::<P>(&params)?;
     built.params.extend(shared);
-    if let Some(attempts) = simplify {
-        built.planner = Box::new(Simplified {
-            planner: built.planner,
-            attempts,
-        });
-    }
+    built.simplify_attempts = simplify;
     Ok(built)
 }
 
@@ -306,6 +305,7 @@ fn build_own<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProbl
     Ok(Built {
         planner: Box::new(planner),
         params,
+        simplify_attempts: None,
     })
 }
 

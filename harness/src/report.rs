@@ -3,8 +3,9 @@
 //! Design choices: everything is derived from `DIR/trials.csv` and `DIR/meta.json`; where a chart
 //! needs more than a row (a path, DCCPPA's jumps), trial 0 is replayed from its recorded seed and
 //! parameters, which reproduces it exactly. Every number in the report's prose and tables is
-//! computed here, never typed in; the only typed numbers are the paper's own Table III, quoted as
-//! data. Timing, which differs between machines and runs, is kept to its own section and charts,
+//! computed here, never typed in; the only typed numbers are the paper's own Table III and the
+//! peers' figures ([`crate::peers`]), quoted as data. The paper's sections appear when the
+//! experiment runs a `-code` planner, the peers' where it runs a planner they measured. Timing, which differs between machines and runs, is kept to its own section and charts,
 //! so the rest of the report is reproduced byte for byte.
 
 use std::collections::BTreeMap;
@@ -17,6 +18,7 @@ use planner_core::{EdgeKind, PlanOptions, Scenario};
 
 use crate::charts;
 use crate::experiment::{PlannerEntry, ScenarioEntry};
+use crate::peers::{OMPL_CONDITIONS, PeerFigure, figures_for};
 use crate::record::{TrialRecord, write_csv};
 use crate::registry;
 use crate::run::{Meta, load_results, write_atomically};
@@ -72,6 +74,27 @@ struct Inputs<'a> {
     planners: Vec<String>,
     summary: Vec<SummaryRow>,
     comparisons: Vec<ComparisonRow>,
+}
+
+impl Inputs<'_> {
+    /// The planners that run on scenario `si`, as (index, label).
+    fn planners_on(&self, si: usize) -> Vec<(usize, &str)> {
+        self.planners
+            .iter()
+            .enumerate()
+            .filter(|&(pi, _)| self.meta.identity.runs(si, pi))
+            .map(|(pi, label)| (pi, label.as_str()))
+            .collect()
+    }
+
+    /// Whether the experiment reproduces the paper: it runs a `-code` planner.
+    fn reproduces_paper(&self) -> bool {
+        self.meta
+            .identity
+            .planners
+            .iter()
+            .any(|p| p.id.ends_with("-code"))
+    }
 }
 
 /// Builds `summary.csv`, `comparisons.csv`, the charts and `README.md` in `dir`.
@@ -155,12 +178,6 @@ fn draw_scenario_charts(
 ) -> anyhow::Result<Vec<(String, String)>> {
     let name = &cx.scenarios[si];
     let mut out = Vec::new();
-    let rows_of = |label: &str| -> Vec<&TrialRecord> {
-        cx.records
-            .iter()
-            .filter(|r| &r.scenario == name && r.planner == label)
-            .collect()
-    };
 
     match scenario_of(cx, si) {
         Ok(scenario) => {
@@ -172,7 +189,8 @@ fn draw_scenario_charts(
             // whose graph records local steps and jumps (DCCPPA's walk), the construction chart.
             let mut panels = Vec::new();
             let mut paths = Vec::new();
-            for (pi, entry) in cx.meta.identity.planners.iter().enumerate() {
+            for (pi, _) in cx.planners_on(si) {
+                let entry = &cx.meta.identity.planners[pi];
                 let outcome = replay_first(cx, entry, &scenario)?;
                 if !outcome.path.is_empty() {
                     let valid = planner_core::validate::validate_route(
@@ -213,13 +231,30 @@ fn draw_scenario_charts(
         Err(why) => warnings.push(format!("no map charts for {name}: {why}")),
     }
 
+    if cx.reproduces_paper() {
+        trial_bars(cx, si, &mut out)?;
+    }
+    box_plots(cx, si, &mut out)?;
+    Ok(out)
+}
+
+/// The rows of `planner` on `scenario`.
+fn rows_of<'a>(cx: &Inputs<'a>, scenario: &str, planner: &str) -> Vec<&'a TrialRecord> {
+    cx.records
+        .iter()
+        .filter(|r| r.scenario == scenario && r.planner == planner)
+        .collect()
+}
+
+/// Table III as bars: each planner's reported count in trials 0-9.
+fn trial_bars(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
     let shown = cx.meta.identity.trials.min(10) as usize;
     let bars: Vec<(String, usize, Vec<f64>)> = cx
-        .planners
-        .iter()
-        .enumerate()
+        .planners_on(si)
+        .into_iter()
         .map(|(pi, label)| {
-            let rows = rows_of(label);
+            let rows = rows_of(cx, name, label);
             let v = (0..shown as u64)
                 .map(|t| {
                     rows.iter()
@@ -227,7 +262,7 @@ fn draw_scenario_charts(
                         .map_or(0.0, |r| r.reported_nodes as f64)
                 })
                 .collect();
-            (label.clone(), pi, v)
+            (label.to_string(), pi, v)
         })
         .collect();
     let file = format!("trials-{name}.svg");
@@ -247,27 +282,31 @@ fn draw_scenario_charts(
             shown - 1
         ),
     ));
+    Ok(())
+}
 
+/// A box plot per metric of [`BOXES`] over the planners that ran on scenario `si`.
+fn box_plots(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
     for (metric_name, title, axis) in BOXES {
         let metric = metric(metric_name).expect("box metrics are summarized metrics");
         let series: Vec<(String, usize, Vec<f64>)> = cx
-            .planners
-            .iter()
-            .enumerate()
+            .planners_on(si)
+            .into_iter()
             .map(|(pi, label)| {
-                let mut v: Vec<f64> = values(metric, &rows_of(label))
+                let mut v: Vec<f64> = values(metric, &rows_of(cx, name, label))
                     .into_iter()
                     .filter(|x| x.is_finite())
                     .collect();
                 v.sort_by(f64::total_cmp);
-                (label.clone(), pi, v)
+                (label.to_string(), pi, v)
             })
             .collect();
         let file = format!("box-{metric_name}-{name}.svg");
         charts::box_plot(&cx.dir.join(&file), &format!("{title} on {name}"), axis, &series)?;
         out.push((file, format!("{title} per planner on {name}")));
     }
-    Ok(out)
+    Ok(())
 }
 
 /// A number for prose: at most 4 significant digits, no exponent for ordinary magnitudes.
@@ -364,15 +403,30 @@ fn markdown(
     let mut md = String::new();
     let total = cx.records.len();
     let _ = writeln!(md, "# Report: experiment `{}`\n", id.name);
+    let pairs = id.pairs();
+    let shape = if pairs == cx.scenarios.len() * cx.planners.len() {
+        format!(
+            "{} scenarios × {} planners",
+            cx.scenarios.len(),
+            cx.planners.len()
+        )
+    } else {
+        format!("{pairs} (scenario, planner) pairs")
+    };
+    let peers = has_peer_figures(cx);
+    let typed = match (cx.reproduces_paper(), peers) {
+        (true, true) => "the paper's own Table III and the peers' figures (from REFERENCE.md)",
+        (true, false) => "the paper's own Table III",
+        (false, true) => "the peers' figures (from REFERENCE.md)",
+        (false, false) => "none",
+    };
     let _ = writeln!(
         md,
-        "Generated by `harness report` from `trials.csv`: {total} trials ({} scenarios × {} planners × {} trials), \
+        "Generated by `harness report` from `trials.csv`: {total} trials ({shape} × {} trials), \
          master seed {}, β = {} in J. Produced by harness {} at commit `{}`. Every number below is computed from \
-         `trials.csv`; the only numbers typed in are the paper's own Table III. Regenerate with `cargo xtask \
+         `trials.csv`; the only numbers typed in are {typed}. Regenerate with `cargo xtask \
          bench-trials` (for `results/paper/`) or `harness report DIR`; `meta.json` holds the exact command and every \
          planner parameter.\n",
-        cx.scenarios.len(),
-        cx.planners.len(),
         id.trials,
         id.seed,
         id.beta,
@@ -386,11 +440,18 @@ fn markdown(
          `comparisons.csv` (Mann-Whitney U and A12 for every pair of planners on every metric), `meta.json` (how the \
          trials were run), and the SVG charts shown below.\n"
     );
-    table3(cx, &mut md);
-    claim(cx, &mut md);
+    if cx.reproduces_paper() {
+        table3(cx, &mut md);
+        claim(cx, &mut md);
+    }
+    if peers {
+        beside_peers(cx, &mut md);
+    }
     summary_tables(cx, &mut md);
     definitions(&mut md);
-    differences(&mut md);
+    if cx.reproduces_paper() {
+        differences(&mut md);
+    }
 
     let _ = writeln!(md, "## Charts\n");
     let _ = writeln!(
@@ -610,6 +671,87 @@ fn claim(cx: &Inputs<'_>, md: &mut String) {
     );
 }
 
+/// Our planners that peers measured, per scenario: (scenario index, planner index, figures).
+fn peer_pairs(cx: &Inputs<'_>) -> Vec<(usize, usize, Vec<&'static PeerFigure>)> {
+    let mut out = Vec::new();
+    for (si, scenario) in cx.scenarios.iter().enumerate() {
+        for (pi, _) in cx.planners_on(si) {
+            let entry = &cx.meta.identity.planners[pi];
+            let figures: Vec<_> = figures_for(scenario, &entry.id, &entry.params).collect();
+            if !figures.is_empty() {
+                out.push((si, pi, figures));
+            }
+        }
+    }
+    out
+}
+
+fn has_peer_figures(cx: &Inputs<'_>) -> bool {
+    !peer_pairs(cx).is_empty()
+}
+
+fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> String {
+    summary_row(cx, scenario, planner, metric)
+        .and_then(|r| r.median)
+        .map_or("–".into(), num)
+}
+
+fn given(x: Option<f64>) -> String {
+    x.map_or("–".into(), num)
+}
+
+fn beside_peers(cx: &Inputs<'_>, md: &mut String) {
+    let _ = writeln!(
+        md,
+        "## Beside the planners people use
+"
+    );
+    let _ = writeln!(
+        md,
+        "Each of our planners that a peer measured on the same map, its medians (vertices over all trials, path \
+         metrics over solved trials) and, under it, the peers' figures as REFERENCE.md gives them: {OMPL_CONDITIONS}. \
+         A peer's simplified length is after its own simplifier, ours after `simplify = true` (random shortcuts with \
+         the planner's steering). Times are in the timing section.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| scenario | planner | solved | vertices | path length | simplified | max curvature | note |"
+    );
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |");
+    for (si, pi, figures) in peer_pairs(cx) {
+        let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
+        let get = |m: &str| median_of(cx, scenario, label, m);
+        let _ = writeln!(
+            md,
+            "| {scenario} | **{label}** (ours) | {} | {} | {} | {} | {} | |",
+            rate(summary_row(cx, scenario, label, "success_rate")),
+            get("vertices"),
+            get("path_length"),
+            get("path_length_simplified"),
+            get("max_curvature"),
+        );
+        let about_paths = |f: &&&PeerFigure| {
+            f.vertices
+                .or(f.path_length)
+                .or(f.path_length_simplified)
+                .is_some()
+                || !f.note.is_empty()
+        };
+        for f in figures.iter().filter(about_paths) {
+            let _ = writeln!(
+                md,
+                "| | {} | | {} | {} | {} | | {} |",
+                f.peer,
+                given(f.vertices),
+                given(f.path_length),
+                given(f.path_length_simplified),
+                f.note
+            );
+        }
+    }
+    md.push('\n');
+}
+
 fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(md, "## Summary\n");
     let _ = writeln!(
@@ -617,14 +759,14 @@ fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
         "Means with 95 % intervals (bootstrap for means, Wilson for rates). Path metrics are over solved trials; the \
          rest over all trials. Every metric, with sd, median, quartiles and extremes, is in `summary.csv`.\n"
     );
-    for scenario in &cx.scenarios {
+    for (si, scenario) in cx.scenarios.iter().enumerate() {
         let _ = writeln!(md, "**{scenario}**\n");
         let _ = writeln!(
             md,
             "| planner | solved | valid | reported count | path nodes | path length | min clearance | max turn (°) |"
         );
         let _ = writeln!(md, "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
-        for planner in &cx.planners {
+        for (_, planner) in cx.planners_on(si) {
             let get = |m: &str| summary_row(cx, scenario, planner, m);
             let _ = writeln!(
                 md,
@@ -650,22 +792,25 @@ fn definitions(md: &mut String) {
             "the count the planner's own publication or code reports: for `-code` planners what the original code printed (DCCPPA: the points of its path, start included; RRT: stored tree edges; PRM: stored directed roadmap edges, self-loops included), for fair planners the path's node count",
         ),
         ("path_nodes", "points in the returned path"),
-        ("path_length", "sum of the path's segment lengths"),
+        (
+            "path_length",
+            "length of the path as driven: its segments, or for a curved path its segments and arcs",
+        ),
         (
             "valid",
-            "the independent validator's verdict: starts at the start, ends within the goal tolerance, stays in the bounds, no segment touches an obstacle (exact tests)",
+            "the independent validator's verdict: starts at the start, ends within the goal tolerance (a curved path: at the goal pose, heading included), stays in the bounds, no segment or arc touches an obstacle, and a curved path's pieces join and turn no tighter than the turning radius (exact tests)",
         ),
         (
             "min_clearance",
-            "smallest distance from a path segment to an obstacle (0 when the path touches or crosses one)",
+            "smallest distance from the path's segments and arcs to an obstacle (0 when the path touches or crosses one)",
         ),
         (
             "max_turn_deg",
-            "largest heading change between consecutive segments, degrees (180: the path doubles back)",
+            "largest heading change between consecutive segments or pieces, degrees (180: the path doubles back; about 0 for a curved path, whose pieces join smoothly)",
         ),
         (
             "max_curvature",
-            "largest discrete (Menger) curvature over consecutive point triples",
+            "for a polyline, the largest discrete (Menger) curvature over consecutive point triples; for a curved path, the largest curvature of its arcs (1/ρ when it turns at all)",
         ),
         (
             "paper_kappa_max",
@@ -715,21 +860,60 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
          and the CPU-time charts change from run to run.\n",
         cx.meta.threads
     );
-    let _ = writeln!(md, "| scenario | {} |", cx.planners.join(" | "));
-    let _ = writeln!(md, "| --- |{}", " ---: |".repeat(cx.planners.len()));
-    for scenario in &cx.scenarios {
-        let cells: Vec<String> = cx
-            .planners
-            .iter()
-            .map(|p| {
-                summary_row(cx, scenario, p, "cpu_us")
-                    .and_then(|r| r.median)
-                    .map_or("–".into(), num)
-            })
-            .collect();
-        let _ = writeln!(md, "| {scenario} | {} |", cells.join(" | "));
+    let median_cpu = |scenario: &str, planner: &str| median_of(cx, scenario, planner, "cpu_us");
+    if cx.meta.identity.pairs() == cx.scenarios.len() * cx.planners.len() {
+        let _ = writeln!(md, "| scenario | {} |", cx.planners.join(" | "));
+        let _ = writeln!(md, "| --- |{}", " ---: |".repeat(cx.planners.len()));
+        for scenario in &cx.scenarios {
+            let cells: Vec<String> = cx.planners.iter().map(|p| median_cpu(scenario, p)).collect();
+            let _ = writeln!(md, "| {scenario} | {} |", cells.join(" | "));
+        }
+    } else {
+        let _ = writeln!(md, "| scenario | planner | median CPU (µs) |");
+        let _ = writeln!(md, "| --- | --- | ---: |");
+        for (si, scenario) in cx.scenarios.iter().enumerate() {
+            for (_, planner) in cx.planners_on(si) {
+                let _ = writeln!(
+                    md,
+                    "| {scenario} | {planner} | {} |",
+                    median_cpu(scenario, planner)
+                );
+            }
+        }
     }
     md.push('\n');
+    let pairs = peer_pairs(cx);
+    if !pairs.is_empty() {
+        let _ = writeln!(
+            md,
+            "Beside the peers (their medians as REFERENCE.md gives them, measured on another run of a machine of the \
+             same kind; ratio = peer's time / ours, above 1 when ours is faster):\n"
+        );
+        let _ = writeln!(
+            md,
+            "| scenario | planner | ours (ms) | peer | peer (ms) | ratio | note |"
+        );
+        let _ = writeln!(md, "| --- | --- | ---: | --- | ---: | ---: | --- |");
+        for (si, pi, figures) in pairs {
+            let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
+            let ours = summary_row(cx, scenario, label, "cpu_us")
+                .and_then(|r| r.median)
+                .map(|us| us / 1000.0);
+            for f in figures.iter().filter(|f| f.time_ms.is_some()) {
+                let ratio = ours.zip(f.time_ms).map(|(o, p)| p / o);
+                let _ = writeln!(
+                    md,
+                    "| {scenario} | {label} | {} | {} | {} | {} | {} |",
+                    given(ours),
+                    f.peer,
+                    given(f.time_ms),
+                    ratio.map_or("–".into(), |r| format!("{r:.2}")),
+                    f.time_note
+                );
+            }
+        }
+        md.push('\n');
+    }
     for list in charts_of.values() {
         for (file, caption) in list.iter().filter(|(f, _)| f.contains("cpu_us")) {
             let _ = writeln!(md, "![{caption}]({file})\n");

@@ -211,6 +211,18 @@ impl Identity {
             planners: experiment.planners.clone(),
         }
     }
+
+    /// Whether planner `planner` runs on scenario `scenario` (indices).
+    pub fn runs(&self, scenario: usize, planner: usize) -> bool {
+        self.planners[planner].runs_on(&self.scenarios[scenario].name)
+    }
+
+    /// How many (scenario, planner) pairs run.
+    pub fn pairs(&self) -> usize {
+        (0..self.scenarios.len())
+            .map(|s| (0..self.planners.len()).filter(|&p| self.runs(s, p)).count())
+            .sum()
+    }
 }
 
 /// The (scenario, planner, trial) coordinates of a trial, as indices into the experiment.
@@ -504,6 +516,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
                 })
             })
         })
+        .filter(|k| experiment.planners[k.planner].runs_on(&experiment.scenarios[k.scenario].scenario.name))
         .filter(|k| options.shard.is_none_or(|s| s.holds(k.trial)))
         .collect();
     let mut meta = Meta {
@@ -556,13 +569,12 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let todo: Vec<Key> = keys.iter().copied().filter(|k| !done.contains(k)).collect();
     let resumed = keys.len() - todo.len();
 
-    let planners: Vec<Box<dyn planner_core::Planner>> = experiment
+    let planners: Vec<registry::Built> = experiment
         .planners
         .iter()
         .map(|p| {
             let spec = registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
             spec.build(&p.params)
-                .map(|b| b.planner)
                 .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
         })
         .collect::<anyhow::Result<_>>()?;
@@ -636,7 +648,7 @@ fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {
 /// Runs `todo` on a pool of `threads`, journaling each batch of results as it arrives.
 fn run_parallel(
     experiment: &Experiment,
-    planners: &[Box<dyn planner_core::Planner>],
+    planners: &[registry::Built],
     todo: &[Key],
     threads: usize,
     keep_paths: bool,
@@ -680,7 +692,8 @@ fn run_parallel(
                                 scenario: &scenario.name,
                                 problem: &scenario.problem,
                                 planner_label: &entry.label,
-                                planner: planners[key.planner].as_ref(),
+                                planner: planners[key.planner].planner.as_ref(),
+                                simplify_attempts: planners[key.planner].simplify_attempts,
                                 trial: key.trial,
                                 seed: trial_seed(experiment.seed, key.trial),
                                 beta: experiment.beta,

@@ -153,8 +153,9 @@ pub fn groups<'a>(
     out
 }
 
-/// Summary statistics of every metric for every (scenario, planner); bootstrap generators are
-/// derived from `master_seed`.
+/// Summary statistics of every metric for every (scenario, planner) with trials (a planner that
+/// does not run on a scenario gets no rows there); bootstrap generators are derived from
+/// `master_seed`.
 pub fn summarize(
     records: &[TrialRecord],
     scenarios: &[String],
@@ -164,6 +165,7 @@ pub fn summarize(
     let groups = groups(records, scenarios, planners);
     let jobs: Vec<(usize, usize, &Vec<&TrialRecord>, usize)> = groups
         .iter()
+        .filter(|(_, _, rows)| !rows.is_empty())
         .flat_map(|(si, pi, rows)| (0..METRICS.len()).map(move |mi| (*si, *pi, rows, mi)))
         .collect();
     jobs.par_iter()

@@ -3,8 +3,9 @@
 //! Design choice: the generator is created inside the trial from the trial's seed
 //! (`trial_seed(master, trial)` in an experiment), so a trial's result depends on nothing but its
 //! inputs: not on the thread, the order, or what
-//! ran before. Timing wraps the `plan` call alone; validation and metrics come after, outside it.
-//! A panic in a planner is caught and becomes a failed row, so one bad trial cannot end a run.
+//! ran before. Timing wraps the `plan` call alone; shortcutting (`simplify = true`, continuing
+//! the planner's generator), validation and metrics come after, outside it. A panic in a planner
+//! or in shortcutting is caught and becomes a failed row, so one bad trial cannot end a run.
 
 use std::cell::Cell;
 use std::panic::{self, AssertUnwindSafe};
@@ -16,6 +17,7 @@ use planner_core::validate::validate_route;
 use planner_core::{Failure, Outcome, PathMetrics, PlanOptions, Planner, Pose, Problem, Status};
 
 use crate::record::{PathRow, TrialRecord};
+use crate::registry::simplify;
 
 /// Everything that identifies one trial and what it needs to run.
 pub struct TrialInput<'a> {
@@ -27,6 +29,8 @@ pub struct TrialInput<'a> {
     pub planner_label: &'a str,
     /// The planner.
     pub planner: &'a dyn Planner,
+    /// Shortcut attempts after a solve, outside the timed planning (`simplify = true`).
+    pub simplify_attempts: Option<u64>,
     /// Trial index.
     pub trial: u64,
     /// The trial's seed (`trial_seed(master, trial)` in an experiment).
@@ -98,12 +102,23 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
     let cpu = cpu_start.zip(thread_cpu_now()).map(|(a, b)| b.saturating_sub(a));
     IN_TRIAL.with(|f| f.set(false));
 
-    let outcome = planned.unwrap_or_else(|payload| {
+    let mut outcome = planned.unwrap_or_else(|payload| {
         Outcome::failed(
             Failure::Panic(panic_message(payload.as_ref())),
             Default::default(),
         )
     });
+    if input.simplify_attempts.is_some() {
+        IN_TRIAL.with(|f| f.set(true));
+        let shortcut = panic::catch_unwind(AssertUnwindSafe(|| {
+            simplify(input.problem, &mut outcome, &mut rng, input.simplify_attempts);
+        }));
+        IN_TRIAL.with(|f| f.set(false));
+        if let Err(payload) = shortcut {
+            let reason = format!("in shortcutting: {}", panic_message(payload.as_ref()));
+            outcome = Outcome::failed(Failure::Panic(reason), outcome.counters);
+        }
+    }
     let micros = |d: Duration| d.as_nanos() as f64 / 1000.0;
     measure(input, seed, &outcome, cpu.map(micros), micros(wall))
 }
@@ -215,6 +230,7 @@ mod tests {
             problem: &scenario.problem,
             planner_label: "panicky",
             planner: &Panicky,
+            simplify_attempts: Some(10),
             trial: 0,
             seed: 1,
             beta: 1.0,

@@ -44,15 +44,22 @@ pub fn run(paths: &[PathBuf], out: &mut impl Write, err: &mut impl Write) -> std
                 s.name,
                 s.problem.world.obstacles().len()
             )?,
-            Ok(Checked::Experiment(e)) => writeln!(
-                out,
-                "ok  {}: experiment {:?}, {} scenarios x {} planners x {} trials",
-                path.display(),
-                e.name,
-                e.scenarios.len(),
-                e.planners.len(),
-                e.trials
-            )?,
+            Ok(Checked::Experiment(e)) => {
+                let restricted = if e.pairs() < e.scenarios.len() * e.planners.len() {
+                    format!(" ({} pairs)", e.pairs())
+                } else {
+                    String::new()
+                };
+                writeln!(
+                    out,
+                    "ok  {}: experiment {:?}, {} scenarios x {} planners{restricted} x {} trials",
+                    path.display(),
+                    e.name,
+                    e.scenarios.len(),
+                    e.planners.len(),
+                    e.trials
+                )?
+            }
             Err(errors) => {
                 all_valid = false;
                 for e in errors {

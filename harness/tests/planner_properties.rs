@@ -27,12 +27,14 @@ use proptest::test_runner::RngSeed;
 /// The turning radius of the random maps' vehicle (the maps are 10 wide).
 const RADIUS: f64 = 0.25;
 
+/// The planner as built from `params`, shortcutting included when they ask for it.
 fn planner_with(id: &str, params: &str) -> Box<dyn Planner> {
-    registry::find(id)
-        .unwrap()
-        .build(&toml::from_str(params).unwrap())
-        .unwrap()
-        .planner
+    Box::new(
+        registry::find(id)
+            .unwrap()
+            .build(&toml::from_str(params).unwrap())
+            .unwrap(),
+    )
 }
 
 /// Every fair planner, with budgets small enough for hundreds of random maps. On cluttered maps

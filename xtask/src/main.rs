@@ -15,11 +15,14 @@ const HELP: &str = "\
 cargo xtask <command> [options]
 
 Commands:
-  bench-trials [--trials N] [--out DIR]
-        Regenerate the paper's experiment (scenarios/paper.toml): its 10 trials, as in the
-        paper's Table III, into DIR/table3/ (with paths), and a statistical run of N trials
-        (default 1000) into DIR/, each with its report (README.md, summary.csv,
-        comparisons.csv, SVG charts). DIR defaults to results/paper.
+  bench-trials [--suite paper|curvature] [--trials N] [--out DIR]
+        paper (the default): regenerate the paper's experiment (scenarios/paper.toml): its
+        10 trials, as in the paper's Table III, into DIR/table3/ (with paths), and a
+        statistical run of N trials (default 1000) into DIR/ (default results/paper).
+        curvature: run scenarios/curvature.toml (forest-12 and forest-12-dubins, every fair
+        planner that applies, N trials, default the file's 200) into DIR/ (default
+        results/curvature), beside the peers' figures.
+        Each directory gets its report (README.md, summary.csv, comparisons.csv, SVG charts).
   bench-report [--skip-harness]
         Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
         first) and from harness runs it times itself (100 000 trials; the 1- and 2-thread
@@ -95,21 +98,33 @@ pub(crate) fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
 }
 
 fn bench_trials(args: &[String]) -> anyhow::Result<()> {
-    let mut trials = "1000".to_string();
-    let mut out = "results/paper".to_string();
-    for (name, value) in options(args, &["trials", "out"])? {
+    let mut suite = "paper";
+    let mut trials = None;
+    let mut out = None;
+    for (name, value) in options(args, &["suite", "trials", "out"])? {
         match name {
+            "suite" => {
+                if !["paper", "curvature"].contains(&value) {
+                    bail!("--suite {value}: expected paper or curvature");
+                }
+                suite = value;
+            }
             "trials" => {
                 value
                     .parse::<u64>()
                     .ok()
                     .filter(|&n| n > 0)
                     .with_context(|| format!("--trials {value}: expected a positive whole number"))?;
-                trials = value.to_string();
+                trials = Some(value);
             }
-            _ => out = value.to_string(),
+            _ => out = Some(value),
         }
     }
+    if suite == "curvature" {
+        return curvature_suite(trials, out.unwrap_or("results/curvature"));
+    }
+    let trials = trials.unwrap_or("1000");
+    let out = out.unwrap_or("results/paper");
     let root = workspace_root();
     let experiment = "scenarios/paper.toml";
     let table3 = format!("{out}/table3");
@@ -134,18 +149,44 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
             "--experiment",
             experiment,
             "--trials",
-            &trials,
+            trials,
             "--out",
-            &out,
+            out,
             "--force",
         ],
     )?;
-    for dir in [&table3, &out] {
+    for dir in [table3.as_str(), out] {
         harness(&root, &["report", dir])?;
     }
     println!("\nResults:\n  {out}/README.md  (the report: Table III, the claim, statistics, charts)");
     println!("  {out}/trials.csv, summary.csv, comparisons.csv  ({trials} trials)");
     println!("  {table3}/  (the paper's 10 trials, with paths.csv and its own report)");
     println!("Each directory's meta.json records the command, seed, parameters and commit.");
+    Ok(())
+}
+
+/// The curvature experiment: one run of `scenarios/curvature.toml` and its report.
+fn curvature_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let mut args = vec![
+        "run",
+        "--experiment",
+        "scenarios/curvature.toml",
+        "--out",
+        out,
+        "--force",
+    ];
+    if let Some(n) = trials {
+        args.extend(["--trials", n]);
+    }
+    println!(
+        "Curvature experiment: {} trials -> {out}/",
+        trials.unwrap_or("the file's 200")
+    );
+    harness(&root, &args)?;
+    harness(&root, &["report", out])?;
+    println!("\nResults:\n  {out}/README.md  (the report: beside the peers, statistics, charts)");
+    println!("  {out}/trials.csv, summary.csv, comparisons.csv");
+    println!("Its meta.json records the command, seed, parameters and commit.");
     Ok(())
 }
