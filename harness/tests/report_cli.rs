@@ -169,3 +169,98 @@ fn tables_have_every_row_and_reports_are_reproducible() {
         assert_eq!(std::fs::read(out.join(chart)).unwrap(), bytes, "{chart} changed");
     }
 }
+
+/// The median of `column` over the solved rows of `planner` in `dir/trials.csv`, computed here
+/// independently of the harness's statistics.
+fn solved_median(dir: &Path, planner: &str, column: &str) -> f64 {
+    let mut reader = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
+    let headers = reader.headers().unwrap().clone();
+    let at = |name: &str| headers.iter().position(|h| h == name).unwrap();
+    let (p, s, c) = (at("planner"), at("status"), at(column));
+    let mut v: Vec<f64> = reader
+        .records()
+        .map(Result::unwrap)
+        .filter(|r| &r[p] == planner && &r[s] == "solved")
+        .map(|r| r[c].parse().unwrap())
+        .collect();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    }
+}
+
+/// An experiment without `-code` planners on the peers' maps gets no paper sections, and its
+/// planners that peers measured are set beside their figures, ours computed from its rows.
+#[test]
+fn a_report_beside_the_peers_without_the_papers_sections() {
+    let dir = scratch("report-peers");
+    let (plain, car) = (scenario("forest-12"), scenario("forest-12-dubins"));
+    let text = format!(
+        r#"name = "peers"
+seed = 8
+trials = 9
+scenarios = ["{plain}", "{car}"]
+
+[[planners]]
+id = "rrt-connect"
+scenarios = ["{plain}"]
+step = 5.0
+simplify = true
+
+[[planners]]
+id = "rrt-connect-dubins"
+scenarios = ["{car}"]
+step = 5.0
+"#,
+        plain = plain.display(),
+        car = car.display()
+    );
+    std::fs::write(dir.join("peers.toml"), text).unwrap();
+    harness_in(
+        &["run", "--experiment", "peers.toml", "--out", "out", "--quiet"],
+        &dir,
+    );
+    harness_in(&["report", "out"], &dir);
+    let out = dir.join("out");
+    let md = std::fs::read_to_string(out.join("README.md")).unwrap();
+    assert!(!md.contains("Table III"), "{md}");
+    assert!(!md.contains("Does the paper's claim hold"));
+    assert!(md.contains("18 trials (2 (scenario, planner) pairs × 9 trials)"));
+    assert!(md.contains("## Beside the planners people use"));
+    assert!(
+        md.contains("| | OMPL RRTConnect | | 46 | 157.4 | 132.7 | |  |"),
+        "{md}"
+    );
+    assert!(
+        md.contains("| | OMPL RRTConnect, Dubins | | 120 | – | – | |  |"),
+        "{md}"
+    );
+
+    // Our row: the medians of its own trials.
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| forest-12 | **rrt-connect** (ours)"))
+        .unwrap_or_else(|| panic!("no row for rrt-connect in\n{md}"));
+    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    let as_shown = |x: f64| {
+        if x.fract() == 0.0 {
+            format!("{x:.0}")
+        } else if x >= 100.0 {
+            format!("{x:.1}")
+        } else {
+            format!("{x:.2}")
+        }
+    };
+    assert_eq!(
+        cells[5],
+        as_shown(solved_median(&out, "rrt-connect", "path_length"))
+    );
+    assert_eq!(
+        cells[6],
+        as_shown(solved_median(&out, "rrt-connect", "path_length_simplified"))
+    );
+    assert!(!md.contains("| forest-12-dubins | **rrt-connect** (ours)"));
+}

@@ -288,3 +288,91 @@ fn a_live_run_locks_its_directory_and_a_dead_ones_lock_is_taken_over() {
     assert!(!out.join(".lock").exists(), "a finished run removes its lock");
     assert!(out.join("trials.csv").exists());
 }
+
+/// An experiment whose planners name their own scenarios: a point planner on the paper's map
+/// only, a car's planner on the car's map only, and one on both.
+fn assigned_experiment(dir: &Path, trials: u64) -> PathBuf {
+    let (paper, car) = (scenario("paper-code"), scenario("forest-12-dubins"));
+    let text = format!(
+        r#"name = "assigned"
+seed = 5
+trials = {trials}
+scenarios = ["{paper}", "{car}"]
+
+[[planners]]
+id = "rrt"
+scenarios = ["{paper}"]
+
+[[planners]]
+id = "rrt-connect-dubins"
+scenarios = ["{car}"]
+step = 5.0
+
+[[planners]]
+id = "prm"
+"#,
+        paper = paper.display(),
+        car = car.display()
+    );
+    let file = dir.join("assigned.toml");
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+#[test]
+fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
+    let dir = scratch("assigned");
+    let experiment = assigned_experiment(&dir, 5);
+    let validated = check(harness().arg("validate").arg(&experiment).output().unwrap());
+    assert!(
+        String::from_utf8_lossy(&validated.stdout).contains("2 scenarios x 3 planners (4 pairs) x 5 trials"),
+        "{}",
+        String::from_utf8_lossy(&validated.stdout)
+    );
+    let whole = dir.join("whole");
+    run_into(&experiment, &whole, &[]);
+    let mut reader = csv::Reader::from_path(whole.join("trials.csv")).unwrap();
+    let mut pairs = std::collections::BTreeMap::new();
+    for row in reader.records() {
+        let row = row.unwrap();
+        *pairs.entry((row[0].to_string(), row[1].to_string())).or_insert(0) += 1;
+    }
+    let expected: std::collections::BTreeMap<(String, String), i32> = [
+        ("forest-12-dubins", "prm"),
+        ("forest-12-dubins", "rrt-connect-dubins"),
+        ("paper-code", "prm"),
+        ("paper-code", "rrt"),
+    ]
+    .into_iter()
+    .map(|(s, p)| ((s.to_string(), p.to_string()), 5))
+    .collect();
+    assert_eq!(pairs, expected);
+
+    for k in 1..=2 {
+        run_into(
+            &experiment,
+            &dir.join(format!("shard{k}")),
+            &["--shard", &format!("{k}/2")],
+        );
+    }
+    let merged = dir.join("merged");
+    check(
+        harness()
+            .arg("merge")
+            .args((1..=2).map(|k| dir.join(format!("shard{k}"))))
+            .arg("--out")
+            .arg(&merged)
+            .output()
+            .unwrap(),
+    );
+    assert_same_results(&whole, &merged);
+
+    check(harness().arg("report").arg(&whole).output().unwrap());
+    let summary = std::fs::read_to_string(whole.join("summary.csv")).unwrap();
+    assert!(summary.contains("paper-code,rrt,"));
+    assert!(
+        !summary.contains("forest-12-dubins,rrt,"),
+        "a pair that never ran is summarized"
+    );
+    assert!(!summary.contains("paper-code,rrt-connect-dubins,"));
+}
