@@ -1,5 +1,5 @@
 //! SVG charts of a report, drawn with plotters: maps, DCCPPA's construction, Table III as bars,
-//! box plots and overlaid paths.
+//! box plots, overlaid paths and anytime planners' convergence.
 //!
 //! Design choices: every chart has a caption, axis descriptions with units and a legend, and a
 //! planner keeps its colour across all charts ([`planner_colour`], by its position in the
@@ -393,6 +393,73 @@ pub fn trial_bars(
             )
             .map_err(err)?;
         entries.push((label.clone(), Mark::Fill(colour.to_rgba())));
+    }
+    side_legend(&side, &entries)?;
+    root.present().map_err(err)
+}
+
+/// One anytime planner's best cost over its iterations: at each iteration of a grid, the
+/// quartiles of the best cost over its trials (infinite while fewer than that share of trials
+/// has a solution).
+pub struct Convergence {
+    /// Planner label.
+    pub label: String,
+    /// Planner index in the experiment (its colour).
+    pub index: usize,
+    /// The grid's iterations.
+    pub iterations: Vec<f64>,
+    /// The first quartile, the median and the third quartile at each grid iteration.
+    pub quartiles: [Vec<f64>; 3],
+}
+
+/// `convergence-<name>.svg`: each anytime planner's median best cost (solid) and quartiles
+/// (dashed) against its iterations, each line drawn where it is finite.
+pub fn convergence(file: &Path, caption: &str, series: &[Convergence]) -> anyhow::Result<()> {
+    let (root, plot, side) = with_legend(file, (860, 480))?;
+    let values = || series.iter().flat_map(|s| s.quartiles.iter().flatten().copied());
+    let (lo, hi) = value_range(values(), false);
+    let last = series
+        .iter()
+        .flat_map(|s| s.iterations.iter().copied())
+        .fold(1.0, f64::max);
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(caption, (FONT, 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..last, lo..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 15))
+        .x_desc("iteration")
+        .y_desc("best path length so far (world units)")
+        .draw()
+        .map_err(err)?;
+    let mut entries = Vec::new();
+    for s in series {
+        let colour = planner_colour(s.index);
+        for (k, line) in s.quartiles.iter().enumerate() {
+            let median = k == 1;
+            // Runs of finite values: a line starts where its quantile first has a solution.
+            let points: Vec<(f64, f64)> = s.iterations.iter().copied().zip(line.iter().copied()).collect();
+            for run in points.split(|p| !p.1.is_finite()).filter(|r| !r.is_empty()) {
+                let run = run.iter().copied();
+                if median {
+                    chart
+                        .draw_series(LineSeries::new(run, colour.stroke_width(2)))
+                        .map_err(err)?;
+                } else {
+                    let style = colour.mix(0.7).stroke_width(1);
+                    chart
+                        .draw_series(DashedLineSeries::new(run, 6, 4, style))
+                        .map_err(err)?;
+                }
+            }
+        }
+        entries.push((format!("{} median", s.label), Mark::Line(colour, 2)));
+        entries.push((format!("{} quartiles", s.label), Mark::Dashed(colour, 1)));
     }
     side_legend(&side, &entries)?;
     root.present().map_err(err)

@@ -11,9 +11,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use crate::record::{PATH_HEADER, PathRow, TRIAL_HEADER, TrialRecord, write_csv};
+use crate::record::{PATH_HEADER, PathRow, TRIAL_HEADER, TraceRow, TrialRecord, write_csv};
 use crate::run::{
     Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_results, write_atomically, write_meta,
+    write_traces,
 };
 
 /// What a merge wrote.
@@ -42,9 +43,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     }
     let mut loaded = Vec::new();
     for dir in inputs {
-        let (meta, records, paths) =
-            load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
-        loaded.push((dir, meta, records, paths));
+        let results = load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
+        loaded.push((dir, results.meta, results.records, results.paths, results.traces));
     }
     let whole = |m: &Meta| Identity {
         shard: None,
@@ -126,7 +126,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     let mut rows: BTreeMap<(usize, usize, u64), TrialRecord> = BTreeMap::new();
     let mut doubled = Vec::new();
     let mut paths: Vec<((usize, usize, u64, u64), PathRow)> = Vec::new();
-    for (_, _, records, shard_paths) in loaded.iter() {
+    let mut traces: Vec<((usize, usize, u64), TraceRow)> = Vec::new();
+    for (_, _, records, shard_paths, shard_traces) in loaded.iter() {
         for r in records {
             let key = key_of(&r.scenario, &r.planner, r.trial)?;
             if rows.insert(key, r.clone()).is_some() {
@@ -136,6 +137,9 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         for p in shard_paths.iter().flatten() {
             let (s, pl, t) = key_of(&p.scenario, &p.planner, p.trial)?;
             paths.push(((s, pl, t, p.index), p.clone()));
+        }
+        for r in shard_traces {
+            traces.push((key_of(&r.scenario, &r.planner, r.trial)?, r.clone()));
         }
     }
     if !doubled.is_empty() {
@@ -171,6 +175,10 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         let rows: Vec<PathRow> = paths.into_iter().map(|(_, r)| r).collect();
         write_atomically(out, PATHS_FILE, |w| Ok(write_csv(&rows, &PATH_HEADER, w)?))?;
     }
+    // A stable sort keeps each trial's improvements in the order the planner recorded them.
+    traces.sort_by_key(|(k, _)| *k);
+    let traces: Vec<TraceRow> = traces.into_iter().map(|(_, r)| r).collect();
+    write_traces(out, &traces)?;
     let first = &loaded[0].1;
     let meta = Meta {
         identity,

@@ -79,6 +79,21 @@ pub struct PathRow {
     pub heading: Option<f64>,
 }
 
+/// One row of `convergence.csv`: an anytime planner's best path cost improving during one trial.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TraceRow {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label.
+    pub planner: String,
+    /// Trial index.
+    pub trial: u64,
+    /// The planner's iteration at which its best cost fell.
+    pub iteration: u64,
+    /// The best cost (path length) from then on.
+    pub cost: f64,
+}
+
 /// The columns that depend on the machine, not on the experiment.
 pub const TIMING_COLUMNS: [&str; 2] = ["cpu_us", "wall_us"];
 
@@ -119,6 +134,9 @@ pub const TRIAL_HEADER: [&str; 23] = [
     "wall_us",
     "path_length_simplified",
 ];
+
+/// The `convergence.csv` header.
+pub const TRACE_HEADER: [&str; 5] = ["scenario", "planner", "trial", "iteration", "cost"];
 
 /// The `paths.csv` header.
 pub const PATH_HEADER: [&str; 7] = ["scenario", "planner", "trial", "index", "x", "y", "heading"];

@@ -19,9 +19,9 @@ use planner_core::{EdgeKind, PlanOptions, Scenario};
 use crate::charts;
 use crate::experiment::{PlannerEntry, ScenarioEntry};
 use crate::peers::{OMPL_CONDITIONS, PeerFigure, figures_for};
-use crate::record::{TrialRecord, write_csv};
+use crate::record::{TraceRow, TrialRecord, write_csv};
 use crate::registry;
-use crate::run::{Meta, load_results, write_atomically};
+use crate::run::{Meta, Results, load_results, write_atomically};
 use crate::stats::{mann_whitney, quantile};
 use crate::summary::{
     COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, metric, summarize, values,
@@ -70,6 +70,7 @@ struct Inputs<'a> {
     dir: &'a Path,
     meta: &'a Meta,
     records: &'a [TrialRecord],
+    traces: &'a [TraceRow],
     scenarios: Vec<String>,
     planners: Vec<String>,
     summary: Vec<SummaryRow>,
@@ -99,7 +100,12 @@ impl Inputs<'_> {
 
 /// Builds `summary.csv`, `comparisons.csv`, the charts and `README.md` in `dir`.
 pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
-    let (meta, records, _) = load_results(dir)?;
+    let Results {
+        meta,
+        records,
+        traces,
+        ..
+    } = load_results(dir)?;
     let scenarios: Vec<String> = meta.identity.scenarios.iter().map(|s| s.name.clone()).collect();
     let planners: Vec<String> = meta.identity.planners.iter().map(|p| p.label.clone()).collect();
     let summary = summarize(&records, &scenarios, &planners, meta.identity.seed);
@@ -116,6 +122,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         dir,
         meta: &meta,
         records: &records,
+        traces: &traces,
         scenarios,
         planners,
         summary,
@@ -235,7 +242,77 @@ fn draw_scenario_charts(
         trial_bars(cx, si, &mut out)?;
     }
     box_plots(cx, si, &mut out)?;
+    let curves: Vec<charts::Convergence> = cx
+        .planners_on(si)
+        .into_iter()
+        .filter_map(|(pi, _)| convergence_of(cx, si, pi))
+        .collect();
+    if !curves.is_empty() {
+        let file = format!("convergence-{name}.svg");
+        let caption = format!("Best path length over the iterations on {name}");
+        charts::convergence(&cx.dir.join(&file), &caption, &curves)?;
+        out.push((
+            file,
+            format!(
+                "How the anytime planners' best path shortens on {name}: median and quartiles over trials"
+            ),
+        ));
+    }
     Ok(out)
+}
+
+/// Points on the iteration axis of a convergence chart.
+const CONVERGENCE_GRID: u64 = 200;
+
+/// The value at quantile `q` of sorted `values` by nearest rank, so infinite values (trials not
+/// yet solved) count as values, not as arithmetic.
+fn nearest_rank(sorted: &[f64], q: f64) -> f64 {
+    let rank = (q * sorted.len() as f64).ceil() as usize;
+    sorted[rank.clamp(1, sorted.len()) - 1]
+}
+
+/// The best cost of planner `pi` on scenario `si` over its iterations, from `convergence.csv`:
+/// at each grid iteration the quartiles over all its trials of the best cost reached by then
+/// (infinite for a trial not yet solved). `None` unless it improves a path after its first
+/// solution in some trial (a planner stopping at its first solution has nothing to show).
+fn convergence_of(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<charts::Convergence> {
+    let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
+    let mut per_trial: BTreeMap<u64, Vec<(u64, f64)>> = BTreeMap::new();
+    for r in cx
+        .traces
+        .iter()
+        .filter(|r| &r.scenario == scenario && &r.planner == label)
+    {
+        per_trial.entry(r.trial).or_default().push((r.iteration, r.cost));
+    }
+    if !per_trial.values().any(|t| t.len() > 1) {
+        return None;
+    }
+    let trials = rows_of(cx, scenario, label);
+    let last = trials.iter().map(|r| r.iterations).max()?;
+    let best_by = |trial: u64, iteration: u64| {
+        per_trial
+            .get(&trial)
+            .and_then(|t| t.iter().take_while(|(i, _)| *i <= iteration).last())
+            .map_or(f64::INFINITY, |&(_, cost)| cost)
+    };
+    let mut iterations = Vec::new();
+    let mut quartiles: [Vec<f64>; 3] = Default::default();
+    for g in 0..=CONVERGENCE_GRID {
+        let iteration = last * g / CONVERGENCE_GRID;
+        let mut costs: Vec<f64> = trials.iter().map(|r| best_by(r.trial, iteration)).collect();
+        costs.sort_by(f64::total_cmp);
+        iterations.push(iteration as f64);
+        for (line, q) in quartiles.iter_mut().zip([0.25, 0.5, 0.75]) {
+            line.push(nearest_rank(&costs, q));
+        }
+    }
+    Some(charts::Convergence {
+        label: label.clone(),
+        index: pi,
+        iterations,
+        quartiles,
+    })
 }
 
 /// The rows of `planner` on `scenario`.
@@ -438,7 +515,12 @@ fn markdown(
         md,
         "Files: `trials.csv` (one row per trial), `summary.csv` (statistics per scenario, planner and metric), \
          `comparisons.csv` (Mann-Whitney U and A12 for every pair of planners on every metric), `meta.json` (how the \
-         trials were run), and the SVG charts shown below.\n"
+         trials were run), {}and the SVG charts shown below.\n",
+        if cx.traces.is_empty() {
+            ""
+        } else {
+            "`convergence.csv` (every improvement of an anytime planner's best path: trial, iteration, length), "
+        }
     );
     if cx.reproduces_paper() {
         table3(cx, &mut md);

@@ -8,7 +8,8 @@
 //!   (scenario, planner, trial) in the experiment's order and written, so the files do not depend
 //!   on the thread count or the schedule.
 //! - Every final file is written to a temporary name and renamed into place: a crash never
-//!   leaves a truncated `trials.csv`.
+//!   leaves a truncated `trials.csv`. Beside it go `paths.csv` (with `--paths`) and
+//!   `convergence.csv` (when an anytime planner recorded its best cost), ordered the same way.
 //! - The journal holds one JSON line per finished trial, whose payload is the trial's CSV text.
 //!   JSON makes a line torn by a kill unparseable (so it is dropped, and that trial rerun), and
 //!   CSV keeps every number exactly as `trials.csv` writes it (JSON has no infinity).
@@ -32,7 +33,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::experiment::{Experiment, PlannerEntry};
 use crate::record::{
-    PATH_HEADER, PathRow, TRIAL_HEADER, TrialRecord, csv_lines, parse_csv_lines, read_csv, write_csv,
+    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, csv_lines, parse_csv_lines,
+    read_csv, write_csv,
 };
 use crate::registry;
 use crate::trial::{TrialInput, TrialResult, run_trial};
@@ -41,6 +43,8 @@ use crate::trial::{TrialInput, TrialResult, run_trial};
 pub const TRIALS_FILE: &str = "trials.csv";
 /// Path points, with `--paths`.
 pub const PATHS_FILE: &str = "paths.csv";
+/// Best-cost improvements of anytime planners, written when any planner records them.
+pub const CONVERGENCE_FILE: &str = "convergence.csv";
 /// Run description and experiment identity.
 pub const META_FILE: &str = "meta.json";
 /// Finished trials of a run in progress.
@@ -241,6 +245,9 @@ struct JournalLine {
     row: String,
     /// Its `paths.csv` rows, as CSV text.
     path: String,
+    /// Its `convergence.csv` rows, as CSV text.
+    #[serde(default)]
+    trace: String,
 }
 
 /// Writes `bytes` to `dir/name` through a temporary file and a rename.
@@ -363,7 +370,7 @@ fn remove_if_present(path: &Path) -> anyhow::Result<()> {
 
 /// Removes every file a run owns, leaving other files in the directory alone.
 fn clear_results(dir: &Path) -> anyhow::Result<()> {
-    for name in [TRIALS_FILE, PATHS_FILE, META_FILE, JOURNAL_FILE]
+    for name in [TRIALS_FILE, PATHS_FILE, CONVERGENCE_FILE, META_FILE, JOURNAL_FILE]
         .into_iter()
         .chain(DERIVED_FILES)
     {
@@ -556,7 +563,9 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
                 })?;
             let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
                 .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
-            finished.push((line.key, TrialResult { record, path }));
+            let trace: Vec<TraceRow> = parse_csv_lines(&line.trace, &TRACE_HEADER)
+                .with_context(|| format!("{} has malformed convergence rows", journal_path.display()))?;
+            finished.push((line.key, TrialResult { record, path, trace }));
         }
         let mut seen = HashSet::new();
         finished.retain(|(k, _)| seen.insert(*k));
@@ -615,6 +624,11 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     } else {
         remove_if_present(&dir.join(PATHS_FILE))?;
     }
+    let traces: Vec<TraceRow> = finished
+        .iter()
+        .flat_map(|(_, r)| r.trace.iter().cloned())
+        .collect();
+    write_traces(dir, &traces)?;
     for name in DERIVED_FILES {
         remove_if_present(&dir.join(name))?;
     }
@@ -705,6 +719,7 @@ fn run_parallel(
                                 key,
                                 row: csv_lines(std::slice::from_ref(&result.record)),
                                 path: csv_lines(&result.path),
+                                trace: csv_lines(&result.trace),
                             })
                             .expect("journal lines serialize");
                             (key, result, line)
@@ -742,8 +757,31 @@ fn run_parallel(
     })
 }
 
+/// Writes `convergence.csv` when there are rows, and removes a stale one when there are none.
+pub fn write_traces(dir: &Path, traces: &[TraceRow]) -> anyhow::Result<()> {
+    if traces.is_empty() {
+        remove_if_present(&dir.join(CONVERGENCE_FILE))
+    } else {
+        write_atomically(dir, CONVERGENCE_FILE, |out| {
+            Ok(write_csv(traces, &TRACE_HEADER, out)?)
+        })
+    }
+}
+
+/// The rows of a complete results directory.
+pub struct Results {
+    /// `meta.json`.
+    pub meta: Meta,
+    /// `trials.csv`.
+    pub records: Vec<TrialRecord>,
+    /// `paths.csv`, when the run wrote paths.
+    pub paths: Option<Vec<PathRow>>,
+    /// `convergence.csv`, empty when no planner recorded its best cost.
+    pub traces: Vec<TraceRow>,
+}
+
 /// Loads the rows of a complete results directory.
-pub fn load_results(dir: &Path) -> anyhow::Result<(Meta, Vec<TrialRecord>, Option<Vec<PathRow>>)> {
+pub fn load_results(dir: &Path) -> anyhow::Result<Results> {
     let meta = load_meta(dir)?;
     if !meta.complete {
         bail!(
@@ -757,7 +795,18 @@ pub fn load_results(dir: &Path) -> anyhow::Result<(Meta, Vec<TrialRecord>, Optio
     } else {
         None
     };
-    Ok((meta, records, paths))
+    let traces_file = dir.join(CONVERGENCE_FILE);
+    let traces = if traces_file.is_file() {
+        read_csv(&traces_file)?
+    } else {
+        Vec::new()
+    };
+    Ok(Results {
+        meta,
+        records,
+        paths,
+        traces,
+    })
 }
 
 #[cfg(test)]
@@ -787,6 +836,7 @@ mod tests {
             },
             row: "a,b\n".into(),
             path: String::new(),
+            trace: String::new(),
         })
         .unwrap();
         fs::write(&path, format!("{good}\n{}", &good[..good.len() / 2])).unwrap();

@@ -16,7 +16,7 @@ use planner_core::seed::trial_rng;
 use planner_core::validate::validate_route;
 use planner_core::{Failure, Outcome, PathMetrics, PlanOptions, Planner, Pose, Problem, Status};
 
-use crate::record::{PathRow, TrialRecord};
+use crate::record::{PathRow, TraceRow, TrialRecord};
 use crate::registry::simplify;
 
 /// Everything that identifies one trial and what it needs to run.
@@ -50,6 +50,8 @@ pub struct TrialResult {
     pub record: TrialRecord,
     /// The `paths.csv` rows (empty unless asked for).
     pub path: Vec<PathRow>,
+    /// The `convergence.csv` rows: every improvement of an anytime planner's best cost.
+    pub trace: Vec<TraceRow>,
 }
 
 thread_local! {
@@ -183,7 +185,18 @@ fn measure(
     } else {
         Vec::new()
     };
-    TrialResult { record, path }
+    let trace = outcome
+        .cost_trace
+        .iter()
+        .map(|&(iteration, cost)| TraceRow {
+            scenario: input.scenario.to_string(),
+            planner: input.planner_label.to_string(),
+            trial: input.trial,
+            iteration,
+            cost,
+        })
+        .collect();
+    TrialResult { record, path, trace }
 }
 
 /// Path points per turning radius along a curved path in `paths.csv`.

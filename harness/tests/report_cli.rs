@@ -214,6 +214,12 @@ simplify = true
 id = "rrt-connect-dubins"
 scenarios = ["{car}"]
 step = 5.0
+
+[[planners]]
+id = "rrt-star"
+scenarios = ["{plain}"]
+step = 5.0
+max_iterations = 400
 "#,
         plain = plain.display(),
         car = car.display()
@@ -228,7 +234,7 @@ step = 5.0
     let md = std::fs::read_to_string(out.join("README.md")).unwrap();
     assert!(!md.contains("Table III"), "{md}");
     assert!(!md.contains("Does the paper's claim hold"));
-    assert!(md.contains("18 trials (2 (scenario, planner) pairs × 9 trials)"));
+    assert!(md.contains("27 trials (3 (scenario, planner) pairs × 9 trials)"));
     assert!(md.contains("## Beside the planners people use"));
     assert!(
         md.contains("| | OMPL RRTConnect | | 46 | 157.4 | 132.7 | |  |"),
@@ -263,4 +269,15 @@ step = 5.0
         as_shown(solved_median(&out, "rrt-connect", "path_length_simplified"))
     );
     assert!(!md.contains("| forest-12-dubins | **rrt-connect** (ours)"));
+    assert!(md.contains("| | OMPL RRT* (1 s) | | – | 130.9 | – | | after a 1 s budget |"));
+
+    // The anytime planner's convergence: its file is named and its chart drawn, only where it ran.
+    assert!(md.contains("`convergence.csv` (every improvement"));
+    assert!(md.contains("![How the anytime planners' best path shortens on forest-12"));
+    let svg = std::fs::read_to_string(out.join("convergence-forest-12.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let shown = texts(&doc);
+    assert!(shown.iter().any(|t| t == "rrt-star median"), "{shown:?}");
+    assert!(!shown.iter().any(|t| t.starts_with("rrt-connect")));
+    assert!(!out.join("convergence-forest-12-dubins.svg").exists());
 }

@@ -310,6 +310,11 @@ step = 5.0
 
 [[planners]]
 id = "prm"
+
+[[planners]]
+id = "rrt-star"
+scenarios = ["{paper}"]
+max_iterations = 300
 "#,
         paper = paper.display(),
         car = car.display()
@@ -325,7 +330,7 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
     let experiment = assigned_experiment(&dir, 5);
     let validated = check(harness().arg("validate").arg(&experiment).output().unwrap());
     assert!(
-        String::from_utf8_lossy(&validated.stdout).contains("2 scenarios x 3 planners (4 pairs) x 5 trials"),
+        String::from_utf8_lossy(&validated.stdout).contains("2 scenarios x 4 planners (5 pairs) x 5 trials"),
         "{}",
         String::from_utf8_lossy(&validated.stdout)
     );
@@ -342,6 +347,7 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
         ("forest-12-dubins", "rrt-connect-dubins"),
         ("paper-code", "prm"),
         ("paper-code", "rrt"),
+        ("paper-code", "rrt-star"),
     ]
     .into_iter()
     .map(|(s, p)| ((s.to_string(), p.to_string()), 5))
@@ -366,6 +372,12 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
             .unwrap(),
     );
     assert_same_results(&whole, &merged);
+    assert_eq!(
+        std::fs::read(whole.join("convergence.csv")).unwrap(),
+        std::fs::read(merged.join("convergence.csv")).unwrap(),
+        "convergence.csv differs"
+    );
+    assert_traces_end_at_the_paths(&whole);
 
     check(harness().arg("report").arg(&whole).output().unwrap());
     let summary = std::fs::read_to_string(whole.join("summary.csv")).unwrap();
@@ -375,4 +387,40 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
         "a pair that never ran is summarized"
     );
     assert!(!summary.contains("paper-code,rrt-connect-dubins,"));
+}
+
+/// Every trial of an anytime planner in `dir/convergence.csv` falls strictly and ends at the
+/// length of the path its `trials.csv` row reports; no other planner has rows.
+fn assert_traces_end_at_the_paths(dir: &Path) {
+    let mut lengths = std::collections::BTreeMap::new();
+    let mut trials = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
+    for row in trials.records().map(Result::unwrap) {
+        if &row[4] == "solved" {
+            lengths.insert(
+                (row[0].to_string(), row[1].to_string(), row[2].to_string()),
+                row[8].to_string(),
+            );
+        }
+    }
+    let mut traces: std::collections::BTreeMap<_, Vec<(u64, f64, String)>> = Default::default();
+    let mut reader = csv::Reader::from_path(dir.join("convergence.csv")).unwrap();
+    for row in reader.records().map(Result::unwrap) {
+        assert_eq!(&row[1], "rrt-star", "only the anytime planner records its cost");
+        traces
+            .entry((row[0].to_string(), row[1].to_string(), row[2].to_string()))
+            .or_default()
+            .push((
+                row[3].parse().unwrap(),
+                row[4].parse().unwrap(),
+                row[4].to_string(),
+            ));
+    }
+    assert!(!traces.is_empty());
+    for (key, trace) in &traces {
+        assert!(
+            trace.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 > w[1].1),
+            "{key:?}: {trace:?}"
+        );
+        assert_eq!(Some(&trace.last().unwrap().2), lengths.get(key), "{key:?}");
+    }
 }
