@@ -390,7 +390,7 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
 }
 
 /// Every trial of an anytime planner in `dir/convergence.csv` falls strictly and ends at the
-/// length of the path its `trials.csv` row reports; no other planner has rows.
+/// length of the path its `trials.csv` row reports (to rounding); no other planner has rows.
 fn assert_traces_end_at_the_paths(dir: &Path) {
     let mut lengths = std::collections::BTreeMap::new();
     let mut trials = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
@@ -402,18 +402,14 @@ fn assert_traces_end_at_the_paths(dir: &Path) {
             );
         }
     }
-    let mut traces: std::collections::BTreeMap<_, Vec<(u64, f64, String)>> = Default::default();
+    let mut traces: std::collections::BTreeMap<_, Vec<(u64, f64)>> = Default::default();
     let mut reader = csv::Reader::from_path(dir.join("convergence.csv")).unwrap();
     for row in reader.records().map(Result::unwrap) {
         assert_eq!(&row[1], "rrt-star", "only the anytime planner records its cost");
         traces
             .entry((row[0].to_string(), row[1].to_string(), row[2].to_string()))
             .or_default()
-            .push((
-                row[3].parse().unwrap(),
-                row[4].parse().unwrap(),
-                row[4].to_string(),
-            ));
+            .push((row[3].parse().unwrap(), row[4].parse().unwrap()));
     }
     assert!(!traces.is_empty());
     for (key, trace) in &traces {
@@ -421,6 +417,11 @@ fn assert_traces_end_at_the_paths(dir: &Path) {
             trace.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 > w[1].1),
             "{key:?}: {trace:?}"
         );
-        assert_eq!(Some(&trace.last().unwrap().2), lengths.get(key), "{key:?}");
+        // The planner sums its edges' lengths, the row its path's segments: equal to rounding.
+        let length: f64 = lengths[key].parse().unwrap();
+        assert!(
+            (trace.last().unwrap().1 - length).abs() <= 1e-9 * length,
+            "{key:?}"
+        );
     }
 }

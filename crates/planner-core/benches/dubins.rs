@@ -1,6 +1,8 @@
-//! A Dubins shortest-path query (all six words computed and compared), over 1024 fixed random
-//! pairs of poses in [0, 100]² with radius 1, cycled through: the distance alone (what nearest-
-//! neighbour search calls) and the full curve (what extension and collision checking use).
+//! A Dubins shortest-path query over 1024 fixed random pairs of poses in [0, 100]² with radius
+//! 1, cycled through: the distance from two states (sines and cosines of both headings taken
+//! per query), the distance between prepared states (headings' sines and cosines at hand, what a
+//! tree's nearest-vertex search uses), and the full curve (what extension and collision checking
+//! use).
 
 use std::hint::black_box;
 
@@ -8,7 +10,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use planner_core::dubins;
 use planner_core::sampling::{uniform, uniform_point};
 use planner_core::seed::trial_rng;
-use planner_core::{Aabb, DVec2, State};
+use planner_core::{Aabb, DVec2, Oriented, State};
 
 fn queries(c: &mut Criterion) {
     let area = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
@@ -25,6 +27,17 @@ fn queries(c: &mut Criterion) {
             i = (i + 1) & 1023;
             let (from, to) = pairs[i];
             black_box(dubins::distance(black_box(from), black_box(to), 1.0))
+        })
+    });
+    let prepared: Vec<(Oriented, Oriented)> = pairs
+        .iter()
+        .map(|&(from, to)| (Oriented::of(from), Oriented::of(to)))
+        .collect();
+    group.bench_function("distance-prepared", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            let (from, to) = &prepared[i];
+            black_box(dubins::distance_oriented(black_box(from), black_box(to), 1.0))
         })
     });
     group.bench_function("shortest", |b| {

@@ -165,7 +165,20 @@ impl Arc {
 /// `angle` in `[0, 2π)`, with values within [`ANGLE_SLACK`] below 2π taken as 0: the rounding of
 /// an exact full turn must not turn into a spurious loop.
 pub fn wrap_angle(angle: f64) -> f64 {
-    let wrapped = angle.rem_euclid(TAU);
+    // Within two turns below or one above [0, 2π) the remainder is one or two steps, each what
+    // `rem_euclid` does, bit for bit (its `fmod` step is exact there by Sterbenz's lemma); the
+    // general `fmod` is kept for the rest.
+    let wrapped = if (0.0..TAU).contains(&angle) {
+        angle
+    } else if angle > -TAU && angle < 0.0 {
+        angle + TAU
+    } else if (TAU..2.0 * TAU).contains(&angle) {
+        angle - TAU
+    } else if angle > -2.0 * TAU && angle < -TAU {
+        (angle + TAU) + TAU
+    } else {
+        angle.rem_euclid(TAU)
+    };
     if wrapped >= TAU - ANGLE_SLACK {
         0.0
     } else {
@@ -185,6 +198,36 @@ mod tests {
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)
+    }
+
+    /// The fast paths of `wrap_angle` return exactly what the `rem_euclid` definition does, bit
+    /// for bit, on the edges of each range and on a dense sweep across them.
+    #[test]
+    fn wrap_angle_fast_paths_equal_the_remainder() {
+        let reference = |a: f64| {
+            let w = a.rem_euclid(TAU);
+            if w >= TAU - ANGLE_SLACK { 0.0 } else { w }
+        };
+        let ulp_below = |x: f64| f64::from_bits(x.to_bits() - 1);
+        let mut angles = vec![
+            0.0,
+            -0.0,
+            TAU,
+            -TAU,
+            2.0 * TAU,
+            ulp_below(TAU),
+            -ulp_below(TAU),
+            ulp_below(2.0 * TAU),
+            1e-300,
+            -1e-300,
+            PI,
+            -PI,
+            3.0 * PI,
+        ];
+        angles.extend((0..=60_000).map(|i| -3.0 * TAU + i as f64 * (6.0 * TAU / 60_000.0)));
+        for a in angles {
+            assert_eq!(wrap_angle(a).to_bits(), reference(a).to_bits(), "{a:e}");
+        }
     }
 
     /// The upper half of the unit circle, counter-clockwise from (1, 0) to (-1, 0).

@@ -90,6 +90,14 @@ impl State {
         Pose::with_heading(self.position, self.heading)
     }
 
+    /// The same state, its heading in [0, 2π).
+    pub fn wrapped(self) -> Self {
+        Self {
+            position: self.position,
+            heading: wrap_angle(self.heading),
+        }
+    }
+
     /// The same place facing the other way.
     pub fn flipped(self) -> Self {
         Self {
@@ -100,28 +108,74 @@ impl State {
 
     /// Where `length` along `motion` from here leads, at turning radius `radius`.
     pub(crate) fn advance(self, motion: Motion, length: f64, radius: f64) -> Self {
-        let (sin0, cos0) = self.heading.sin_cos();
+        Moving::of(self).advance(motion, length, radius).state
+    }
+}
+
+/// A state with its heading's direction (cos, sin), so driving a run of pieces takes each sine
+/// and cosine once (a straight piece none, an arc those of its end heading), and a state
+/// measured against many others ([`crate::Steering::prepare`]) takes them once. The direction
+/// is the sine and cosine of the heading bit for bit, except along [`Curve::segment`], whose
+/// direction is the segment's own.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Oriented {
+    state: State,
+    direction: DVec2,
+}
+
+/// The walk along a curve's pieces is an oriented state moving.
+type Moving = Oriented;
+
+impl Oriented {
+    /// `state` with the sine and cosine of its heading.
+    pub fn of(state: State) -> Self {
+        let (sin, cos) = state.heading.sin_cos();
+        Self {
+            state,
+            direction: DVec2::new(cos, sin),
+        }
+    }
+
+    /// The state.
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    /// The heading's direction, (cos, sin).
+    pub fn direction(&self) -> DVec2 {
+        self.direction
+    }
+
+    fn advance(self, motion: Motion, length: f64, radius: f64) -> Self {
+        let State { position, heading } = self.state;
+        let (cos0, sin0) = (self.direction.x, self.direction.y);
+        // The end heading is wrapped before its sine and cosine are taken, so the direction is
+        // bit for bit what `Oriented::of` gives the end state.
+        let turned = |heading: f64, offset: fn(f64, f64, f64, f64) -> DVec2| {
+            let heading = wrap_angle(heading);
+            let (sin1, cos1) = heading.sin_cos();
+            Self {
+                state: State {
+                    position: position + radius * offset(sin0, cos0, sin1, cos1),
+                    heading,
+                },
+                direction: DVec2::new(cos1, sin1),
+            }
+        };
         match motion {
             Motion::Straight => Self {
-                position: self.position + length * DVec2::new(cos0, sin0),
-                heading: self.heading,
+                state: State {
+                    position: position + length * self.direction,
+                    heading,
+                },
+                direction: self.direction,
             },
-            Motion::Left => {
-                let heading = self.heading + length / radius;
-                let (sin1, cos1) = heading.sin_cos();
-                Self {
-                    position: self.position + radius * DVec2::new(sin1 - sin0, cos0 - cos1),
-                    heading: wrap_angle(heading),
-                }
-            }
-            Motion::Right => {
-                let heading = self.heading - length / radius;
-                let (sin1, cos1) = heading.sin_cos();
-                Self {
-                    position: self.position + radius * DVec2::new(sin0 - sin1, cos1 - cos0),
-                    heading: wrap_angle(heading),
-                }
-            }
+            Motion::Left => turned(heading + length / radius, |s0, c0, s1, c1| {
+                DVec2::new(s1 - s0, c0 - c1)
+            }),
+            Motion::Right => turned(heading - length / radius, |s0, c0, s1, c1| {
+                DVec2::new(s0 - s1, c1 - c0)
+            }),
         }
     }
 }
@@ -130,6 +184,8 @@ impl State {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Curve {
     start: State,
+    /// The start heading's direction (cos, sin), computed once.
+    direction: DVec2,
     radius: f64,
     pieces: [Piece; 3],
     count: usize,
@@ -139,32 +195,50 @@ impl Curve {
     /// A curve from `start` through `pieces` (at most three) turning at `radius` (unused when
     /// every piece is straight).
     pub fn new(start: State, radius: f64, pieces: &[Piece]) -> Self {
+        Self::from_oriented(Oriented::of(start.wrapped()), radius, pieces)
+    }
+
+    /// [`Self::new`] from a start whose heading is in [0, 2π) and whose direction is at hand.
+    pub(crate) fn from_oriented(start: Oriented, radius: f64, pieces: &[Piece]) -> Self {
         assert!(pieces.len() <= 3, "a curve has at most three pieces");
         let mut stored = [NO_PIECE; 3];
         stored[..pieces.len()].copy_from_slice(pieces);
         Self {
-            start: State {
-                position: start.position,
-                heading: wrap_angle(start.heading),
-            },
+            start: start.state,
+            direction: start.direction,
             radius,
             pieces: stored,
             count: pieces.len(),
         }
     }
 
-    /// The straight segment from `a` to `b`, heading along it (or `heading` when `a == b`).
+    /// The straight segment from `a` to `b`, heading along it (or `heading` when `a == b`). Its
+    /// direction is the segment's own, so driving it takes no sine or cosine.
     pub fn segment(a: DVec2, b: DVec2, heading: f64) -> Self {
         let d = b - a;
-        let heading = if d == DVec2::ZERO { heading } else { d.y.atan2(d.x) };
-        Self::new(
-            State { position: a, heading },
-            f64::INFINITY,
-            &[Piece {
-                motion: Motion::Straight,
-                length: d.length(),
-            }],
-        )
+        let length = d.length();
+        let piece = [Piece {
+            motion: Motion::Straight,
+            length,
+        }];
+        if d == DVec2::ZERO {
+            return Self::new(State { position: a, heading }, f64::INFINITY, &piece);
+        }
+        let start = Moving {
+            state: State {
+                position: a,
+                heading: wrap_angle(d.y.atan2(d.x)),
+            },
+            direction: d / length,
+        };
+        Self::from_oriented(start, f64::INFINITY, &piece)
+    }
+
+    fn start_moving(&self) -> Moving {
+        Moving {
+            state: self.start,
+            direction: self.direction,
+        }
     }
 
     /// The start state.
@@ -189,26 +263,29 @@ impl Curve {
 
     /// The state at arc length `s` from the start, clamped to the curve.
     pub fn state_at(&self, s: f64) -> State {
-        let mut state = self.start;
+        let mut at = self.start_moving();
         let mut left = s.max(0.0);
         for piece in self.pieces() {
             let run = left.min(piece.length);
-            state = state.advance(piece.motion, run, self.radius);
+            at = at.advance(piece.motion, run, self.radius);
             left -= run;
             if left <= 0.0 {
                 break;
             }
         }
-        state
+        at.state
     }
 
     /// The end state.
     pub fn end(&self) -> State {
-        let mut state = self.start;
-        for piece in self.pieces() {
-            state = state.advance(piece.motion, piece.length, self.radius);
-        }
-        state
+        self.end_oriented().state
+    }
+
+    /// The end state with its heading's direction.
+    pub fn end_oriented(&self) -> Oriented {
+        self.pieces().iter().fold(self.start_moving(), |at, piece| {
+            at.advance(piece.motion, piece.length, self.radius)
+        })
     }
 
     /// The first `s` of the curve (all of it when `s` is at least its length).
@@ -232,11 +309,46 @@ impl Curve {
         cut
     }
 
+    /// The curve cut at arc length `s` (clamped to it): the first `s`, exactly
+    /// [`Self::truncated`], and the rest, which starts where the first ends (heading and
+    /// direction included) and is empty when `s` reaches the end.
+    pub fn split(&self, s: f64) -> (Self, Self) {
+        let mut at = self.start_moving();
+        let mut left = s.max(0.0);
+        let mut rest = [NO_PIECE; 3];
+        let mut count = 0;
+        let mut cut = None;
+        for piece in self.pieces() {
+            if cut.is_some() {
+                rest[count] = *piece;
+                count += 1;
+                continue;
+            }
+            let run = left.min(piece.length);
+            at = at.advance(piece.motion, run, self.radius);
+            left -= run;
+            if left <= 0.0 {
+                cut = Some(at);
+                if piece.length > run {
+                    rest[count] = Piece {
+                        motion: piece.motion,
+                        length: piece.length - run,
+                    };
+                    count += 1;
+                }
+            }
+        }
+        let tail = Self::from_oriented(cut.unwrap_or(at), self.radius, &rest[..count]);
+        (self.truncated(s), tail)
+    }
+
     /// The same points driven the other way: from the end, facing backwards, pieces in reverse
     /// order with left and right swapped.
     pub fn reversed(&self) -> Self {
         let mut back = *self;
-        back.start = self.end().flipped();
+        let start = Oriented::of(self.end().flipped());
+        back.start = start.state;
+        back.direction = start.direction;
         for (to, from) in back.pieces[..self.count]
             .iter_mut()
             .zip(self.pieces().iter().rev())
@@ -264,13 +376,13 @@ impl Curve {
 
     /// Each non-empty piece placed in the plane, in driving order.
     pub fn placed(&self) -> impl Iterator<Item = Placed> + '_ {
-        let mut state = self.start;
+        let mut at = self.start_moving();
         self.pieces().iter().filter(|p| p.length > 0.0).map(move |piece| {
-            let from = state;
-            state = from.advance(piece.motion, piece.length, self.radius);
-            let (sin, cos) = from.heading.sin_cos();
+            let from = at;
+            at = from.advance(piece.motion, piece.length, self.radius);
+            let (from, (cos, sin)) = (from.state, (from.direction.x, from.direction.y));
             match piece.motion {
-                Motion::Straight => Placed::Segment(from.position, state.position),
+                Motion::Straight => Placed::Segment(from.position, at.state.position),
                 Motion::Left => Placed::Arc(Arc {
                     center: from.position + self.radius * DVec2::new(-sin, cos),
                     radius: self.radius,
@@ -291,14 +403,14 @@ impl Curve {
     /// `spacing`: every piece is cut into equal steps, so piece ends are always among them.
     pub fn sample(&self, spacing: f64, out: &mut Vec<Pose>) {
         out.push(self.start.pose());
-        let mut state = self.start;
+        let mut at = self.start_moving();
         for piece in self.pieces().iter().filter(|p| p.length > 0.0) {
             let steps = (piece.length / spacing).ceil().max(1.0) as usize;
             for k in 1..=steps {
                 let run = piece.length * k as f64 / steps as f64;
-                out.push(state.advance(piece.motion, run, self.radius).pose());
+                out.push(at.advance(piece.motion, run, self.radius).state.pose());
             }
-            state = state.advance(piece.motion, piece.length, self.radius);
+            at = at.advance(piece.motion, piece.length, self.radius);
         }
     }
 
@@ -353,6 +465,46 @@ mod tests {
         assert_eq!(lsr.length(), 2.0 * PI + 3.0);
         assert_eq!(lsr.word(), "LSR");
         assert_eq!(lsr.max_curvature(), 0.5);
+    }
+
+    /// A split gives the truncation and a rest that starts exactly at its end and drives on along
+    /// the same curve, at every cut: inside a piece, on a piece boundary, at and past the end.
+    #[test]
+    fn a_split_is_the_truncation_and_the_rest() {
+        let lsr = Curve::new(
+            state(1.0, -1.0, 0.3),
+            2.0,
+            &[
+                piece(Motion::Left, PI),
+                piece(Motion::Straight, 3.0),
+                piece(Motion::Right, PI),
+            ],
+        );
+        for cut in [
+            0.0,
+            1.0,
+            PI,
+            PI + 2.0,
+            PI + 3.0,
+            2.0 * PI + 2.9,
+            lsr.length(),
+            99.0,
+        ] {
+            let (head, rest) = lsr.split(cut);
+            assert_eq!(head, lsr.truncated(cut), "cut {cut}");
+            assert_eq!(head.end(), rest.start(), "cut {cut}");
+            let done = cut.min(lsr.length());
+            assert!((rest.length() - (lsr.length() - done)).abs() < 1e-12, "cut {cut}");
+            for u in [0.0, 0.5, 2.0, 5.0] {
+                assert!(
+                    close(rest.state_at(u), lsr.state_at(done + u)),
+                    "cut {cut}, u {u}"
+                );
+            }
+            assert!(close(rest.end(), lsr.end()));
+        }
+        let (_, empty) = lsr.split(lsr.length());
+        assert!(empty.pieces().is_empty());
     }
 
     #[test]

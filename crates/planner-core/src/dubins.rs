@@ -6,8 +6,8 @@
 //! (the normalised formulas of Shkel and Lumelsky 2001, as in Walker's `dubins.c`): the poses are
 //! moved so the start sits at the origin and the goal on the +x axis at distance d/ρ, and each
 //! word's three lengths follow from the headings α and β relative to that axis. [`shortest`]
-//! keeps the shortest; ties go to the earlier word in that order. Cost: a handful of sines,
-//! arctangents and square roots, no iteration, no allocation.
+//! keeps the shortest; ties go to the earlier word in that order. Cost: two sines and cosines, a
+//! few square roots and, typically, one or two arctangents; no iteration, no allocation.
 //!
 //! Robustness where rounding bites, each case tested:
 //! - headings anywhere (negative, beyond 2π) are reduced first;
@@ -15,12 +15,21 @@
 //!   ([`crate::arc::wrap_angle`]), so exact quarter and half circles never become loops;
 //! - a squared straight length or an arc cosine rounded a hair past its domain is clamped onto it
 //!   (the tangent cases where two words meet);
+//! - there, the square root magnifies rounding to about 1e-8 in the arcs: an outer arc within a
+//!   millionth of a radian of a full turn is taken as none, and circles that coincide (a straight
+//!   run below 1e-9 ρ) are left at once, so a pose on a shortest path, which is where words meet,
+//!   never gets a spurious loop (a test steps along shortest paths);
 //! - coincident poses give the empty path, not a full circle.
+//!
+//! Speed: α and β are used only through their sines and cosines (see `Setup`), the headings'
+//! own sines and cosines can come prepared ([`distance_oriented`], [`shortest_oriented`]), and
+//! the shortest word is found by branch and bound over cheap lower bounds, so the words that
+//! cannot win cost no arctangent.
 
 use std::f64::consts::TAU;
 
 use crate::arc::wrap_angle;
-use crate::curve::{Curve, Motion, Piece, State};
+use crate::curve::{Curve, Motion, Oriented, Piece, State};
 
 /// The six Dubins words, in the order ties are broken.
 pub const WORDS: [[Motion; 3]; 6] = {
@@ -31,102 +40,201 @@ pub const WORDS: [[Motion; 3]; 6] = {
 /// How far past its domain a rounded quantity may be and still be taken as on its edge.
 const DOMAIN_SLACK: f64 = 1e-10;
 
-/// The three normalised lengths of every word that connects the poses (arcs in radians, the
-/// straight run in units of ρ), in the order of [`WORDS`]; `None` for a word that cannot. With
-/// `prune`, a word is also `None` when a cheap lower bound of its length (its middle piece)
-/// already exceeds the shortest word found so far: it cannot be the shortest, and its
-/// arctangents are not computed. LSL and RSR, which always exist, come first for that reason.
-fn normalised(alpha: f64, beta: f64, d: f64, prune: bool) -> [Option<[f64; 3]>; 6] {
-    let (sa, ca) = alpha.sin_cos();
-    let (sb, cb) = beta.sin_cos();
-    let c_ab = ca * cb + sa * sb;
-    let d2 = d * d;
-    let root = |square: f64| (square > -DOMAIN_SLACK).then(|| square.max(0.0).sqrt());
-    // LSL and RSR always exist: their squared straight length is a sum of squares, so it is
-    // computed as one (no rounding below zero).
-    let lsl = {
-        let (x, y) = (d + sa - sb, cb - ca);
-        let turn = y.atan2(x);
-        [
-            wrap_angle(turn - alpha),
-            (x * x + y * y).sqrt(),
-            wrap_angle(beta - turn),
-        ]
-    };
-    let rsr = {
-        let (x, y) = (d - sa + sb, ca - cb);
-        let turn = y.atan2(x);
-        [
-            wrap_angle(alpha - turn),
-            (x * x + y * y).sqrt(),
-            wrap_angle(turn - beta),
-        ]
-    };
-    let total = |l: &[f64; 3]| l[0] + l[1] + l[2];
-    let mut best = if prune {
-        total(&lsl).min(total(&rsr))
-    } else {
-        f64::INFINITY
-    };
-    let note = |best: &mut f64, l: &Option<[f64; 3]>| {
-        if let Some(l) = l {
-            *best = best.min(total(l));
-        }
-    };
-    // For LSR and RSL, the difference of the two arctangents is taken as one: the angle of one
-    // vector less that of another is the angle of the first turned back by the second.
-    let lsr = root(-2.0 + d2 + 2.0 * c_ab + 2.0 * d * (sa + sb))
-        .filter(|&p| p <= best)
-        .map(|p| {
-            let (y, x) = (-ca - cb, d + sa + sb);
-            let turn = (y * p + 2.0 * x).atan2(x * p - 2.0 * y);
-            [wrap_angle(turn - alpha), p, wrap_angle(turn - beta)]
-        });
-    note(&mut best, &lsr);
-    let rsl = root(-2.0 + d2 + 2.0 * c_ab - 2.0 * d * (sa + sb))
-        .filter(|&p| p <= best)
-        .map(|p| {
-            let (y, x) = (ca + cb, d - sa - sb);
-            let turn = (y * p - 2.0 * x).atan2(x * p + 2.0 * y);
-            [wrap_angle(alpha - turn), p, wrap_angle(beta - turn)]
-        });
-    note(&mut best, &rsl);
-    // The middle arc of a three-arc word turns between π and 2π; it is not wrapped, since a
-    // full middle turn (when the poses nearly coincide) is what that word really is.
-    let middle =
-        |cosine: f64| (cosine.abs() <= 1.0 + DOMAIN_SLACK).then(|| TAU - cosine.clamp(-1.0, 1.0).acos());
-    let rlr = middle((6.0 - d2 + 2.0 * c_ab + 2.0 * d * (sa - sb)) / 8.0)
-        .filter(|&p| p <= best)
-        .map(|p| {
-            let phi = (ca - cb).atan2(d - sa + sb);
-            let t = wrap_angle(alpha - phi + p / 2.0);
-            [t, p, wrap_angle(alpha - beta - t + p)]
-        });
-    note(&mut best, &rlr);
-    let lrl = middle((6.0 - d2 + 2.0 * c_ab + 2.0 * d * (sb - sa)) / 8.0)
-        .filter(|&p| p <= best)
-        .map(|p| {
-            let phi = (ca - cb).atan2(d + sa - sb);
-            let t = wrap_angle(-alpha - phi + p / 2.0);
-            [t, p, wrap_angle(beta - alpha - t + p)]
-        });
-    note(&mut best, &lrl);
-    [Some(lsl), lsr, rsl, Some(rsr), rlr, lrl]
+/// How close to a full turn an outer arc may come and still be taken as no turn at all. Where
+/// two words meet (a straight run of nearly zero length) the square root magnifies rounding in
+/// the run to about 1e-8 in the arcs, enough to turn an arc of zero into a spurious full loop;
+/// no shortest path turns a full loop less a millionth of a radian.
+const LOOP_SLACK: f64 = 1e-6;
+
+/// A straight run below this (in units of ρ) joins circles that coincide: their tangent's
+/// direction is rounding alone, so the run is taken to leave at once.
+const COINCIDENT_RUN: f64 = 1e-9;
+
+/// An outer arc in [0, 2π), a spurious near-full loop taken as none ([`LOOP_SLACK`]).
+fn outer(angle: f64) -> f64 {
+    let arc = wrap_angle(angle);
+    if arc > TAU - LOOP_SLACK { 0.0 } else { arc }
 }
 
-/// The normalised problem of driving from `from` to `to` at radius `radius`: (α, β, d).
-fn normalise(from: State, to: State, radius: f64) -> (f64, f64, f64) {
-    let delta = to.position - from.position;
-    let axis = if delta == glam::DVec2::ZERO {
-        0.0
-    } else {
-        delta.y.atan2(delta.x)
-    };
-    (
-        wrap_angle(from.heading - axis),
-        wrap_angle(to.heading - axis),
-        delta.length() / radius,
-    )
+/// How much a word's lower bound is lowered before it is compared with the best length found, so
+/// rounding in the exact lengths can never make a pruned word the true shortest.
+const BOUND_SLACK: f64 = 1e-9;
+
+/// The normalised problem of driving from `from` to `to` at radius `radius`: the goal on the +x
+/// axis at distance `d` (in units of ρ), the headings α and β relative to that axis by their
+/// sines and cosines, and `delta` = β − α in [0, 2π). α and β are never needed as angles: every
+/// arc is found as the angle of a vector turned by one of them, one arctangent each, and the
+/// other arc of an outer word follows from `delta`.
+struct Setup {
+    d: f64,
+    sa: f64,
+    ca: f64,
+    sb: f64,
+    cb: f64,
+    delta: f64,
+}
+
+impl Setup {
+    fn new(from: &Oriented, to: &Oriented, radius: f64) -> Self {
+        let (s0, c0) = (from.direction().y, from.direction().x);
+        let (s1, c1) = (to.direction().y, to.direction().x);
+        let (from, to) = (from.state(), to.state());
+        let delta_p = to.position - from.position;
+        let length = delta_p.length();
+        // The axis's direction; any will do for coincident positions.
+        let (ux, uy) = if length == 0.0 {
+            (1.0, 0.0)
+        } else {
+            (delta_p.x / length, delta_p.y / length)
+        };
+        Self {
+            d: length / radius,
+            sa: s0 * ux - c0 * uy,
+            ca: c0 * ux + s0 * uy,
+            sb: s1 * ux - c1 * uy,
+            cb: c1 * ux + s1 * uy,
+            delta: wrap_angle(to.heading - from.heading),
+        }
+    }
+
+    /// The angle of (x, y) less α, in (−π, π].
+    fn less_alpha(&self, x: f64, y: f64) -> f64 {
+        (y * self.ca - x * self.sa).atan2(x * self.ca + y * self.sa)
+    }
+
+    /// The angle of (x, y) plus α, in (−π, π].
+    fn plus_alpha(&self, x: f64, y: f64) -> f64 {
+        (y * self.ca + x * self.sa).atan2(x * self.ca - y * self.sa)
+    }
+
+    fn c_ab(&self) -> f64 {
+        self.ca * self.cb + self.sa * self.sb
+    }
+
+    /// The straight run of word `k` (0-3, in units of ρ), or the middle arc of a three-arc word
+    /// (4, 5), if the word connects the poses. Every word's length is at least this.
+    fn middle(&self, k: usize) -> Option<f64> {
+        let (d, sa, ca, sb, cb) = (self.d, self.sa, self.ca, self.sb, self.cb);
+        let d2 = d * d;
+        let root = |square: f64| (square > -DOMAIN_SLACK).then(|| square.max(0.0).sqrt());
+        // The middle arc of a three-arc word turns between π and 2π; it is not wrapped, since a
+        // full middle turn (when the poses nearly coincide) is what that word really is.
+        let arc =
+            |cosine: f64| (cosine.abs() <= 1.0 + DOMAIN_SLACK).then(|| TAU - cosine.clamp(-1.0, 1.0).acos());
+        match k {
+            // LSL and RSR always exist: their squared straight length is a sum of squares.
+            0 => Some((d + sa - sb).hypot_fast(cb - ca)),
+            1 => root(-2.0 + d2 + 2.0 * self.c_ab() + 2.0 * d * (sa + sb)),
+            2 => root(-2.0 + d2 + 2.0 * self.c_ab() - 2.0 * d * (sa + sb)),
+            3 => Some((d - sa + sb).hypot_fast(ca - cb)),
+            4 => arc((6.0 - d2 + 2.0 * self.c_ab() + 2.0 * d * (sa - sb)) / 8.0),
+            _ => arc((6.0 - d2 + 2.0 * self.c_ab() + 2.0 * d * (sb - sa)) / 8.0),
+        }
+    }
+
+    /// The three normalised lengths of word `k` (arcs in radians, the straight run in units of
+    /// ρ), `None` if it cannot connect the poses.
+    fn word(&self, k: usize) -> Option<[f64; 3]> {
+        self.middle(k).map(|p| self.word_with(k, p))
+    }
+
+    /// Word `k`'s lengths given its middle piece `p` ([`Self::middle`]).
+    fn word_with(&self, k: usize, p: f64) -> [f64; 3] {
+        let (d, sa, ca, sb, cb, delta) = (self.d, self.sa, self.ca, self.sb, self.cb, self.delta);
+        match k {
+            0 => {
+                let t = if p < COINCIDENT_RUN {
+                    0.0
+                } else {
+                    outer(self.less_alpha(d + sa - sb, cb - ca))
+                };
+                [t, p, outer(delta - t)]
+            }
+            1 => {
+                let (y, x) = (-ca - cb, d + sa + sb);
+                let t = outer(self.less_alpha(x * p - 2.0 * y, y * p + 2.0 * x));
+                [t, p, outer(t - delta)]
+            }
+            2 => {
+                let (y, x) = (ca + cb, d - sa - sb);
+                let t = outer(-self.less_alpha(x * p + 2.0 * y, y * p - 2.0 * x));
+                [t, p, outer(delta + t)]
+            }
+            3 => {
+                let t = if p < COINCIDENT_RUN {
+                    0.0
+                } else {
+                    outer(-self.less_alpha(d - sa + sb, ca - cb))
+                };
+                [t, p, outer(-delta - t)]
+            }
+            4 => {
+                let t = outer(p / 2.0 - self.less_alpha(d - sa + sb, ca - cb));
+                [t, p, outer(p - delta - t)]
+            }
+            _ => {
+                let t = outer(p / 2.0 - self.plus_alpha(d + sa - sb, ca - cb));
+                [t, p, outer(p + delta - t)]
+            }
+        }
+    }
+
+    /// The shortest word: its index and lengths, the earlier word on a tie.
+    ///
+    /// Branch and bound: each word's length is at least its middle piece plus what its outer
+    /// arcs must turn. LSL's outer arcs turn β − α in all (or a full turn more), RSR's α − β;
+    /// those of LSR and RSL differ by β − α, so they add up to at least the smaller way round; a
+    /// three-arc word's middle arc alone turns at least π. The two-arc-and-straight word with
+    /// the least bound is computed first, and a word whose bound exceeds the best length found
+    /// costs no arctangent (nor, for a three-arc word, its arc cosine).
+    fn shortest(&self) -> (usize, [f64; 3]) {
+        // The bounds allow for the outer arcs' snapping of near-full loops (`outer`).
+        let (one_way, other_way) = (outer(self.delta), outer(-self.delta));
+        let least_way = (self.delta.min(wrap_angle(-self.delta)) - LOOP_SLACK).max(0.0);
+        let straight = [0, 1, 2, 3].map(|k| self.middle(k));
+        let turns = [one_way, least_way, least_way, other_way];
+        let bounds: [f64; 4] = std::array::from_fn(|k| straight[k].map_or(f64::INFINITY, |p| p + turns[k]));
+        let first = (1..4).fold(0, |m, k| if bounds[k] < bounds[m] { k } else { m });
+        let mut best = (f64::INFINITY, usize::MAX, [0.0; 3]);
+        let consider = |k: usize, p: f64, best: &mut (f64, usize, [f64; 3])| {
+            let l = self.word_with(k, p);
+            let total = l[0] + l[1] + l[2];
+            if total < best.0 || (total == best.0 && k < best.1) {
+                *best = (total, k, l);
+            }
+        };
+        // LSL and RSR exist for every pair of poses, so the first word always does.
+        consider(
+            first,
+            straight[first].expect("the least bound is finite"),
+            &mut best,
+        );
+        for k in (0..4).filter(|&k| k != first) {
+            if let Some(p) = straight[k].filter(|_| bounds[k] - BOUND_SLACK <= best.0) {
+                consider(k, p, &mut best);
+            }
+        }
+        if std::f64::consts::PI - BOUND_SLACK <= best.0 {
+            for k in [4, 5] {
+                if let Some(p) = self.middle(k).filter(|&p| p - BOUND_SLACK <= best.0) {
+                    consider(k, p, &mut best);
+                }
+            }
+        }
+        (best.1, best.2)
+    }
+}
+
+/// `hypot` by its definition: the arguments here are small, so neither overflow nor underflow
+/// needs the library's scaling.
+trait HypotFast {
+    fn hypot_fast(self, y: f64) -> f64;
+}
+
+impl HypotFast for f64 {
+    fn hypot_fast(self, y: f64) -> f64 {
+        (self * self + y * y).sqrt()
+    }
 }
 
 /// Whether the poses coincide (same position, headings equal up to a full turn).
@@ -137,58 +245,62 @@ fn coincide(from: State, to: State) -> bool {
 /// Every word's path from `from` to `to` at turning radius `radius` (positive), in the order of
 /// [`WORDS`]; `None` for the words that cannot connect these poses.
 pub fn candidates(from: State, to: State, radius: f64) -> [Option<Curve>; 6] {
-    let lengths = lengths(from, to, radius, false);
+    if coincide(from, to) {
+        return WORDS.map(|word| Some(curve(from, radius, word, [0.0; 3])));
+    }
+    let from = Oriented::of(from.wrapped());
+    let setup = Setup::new(&from, &Oriented::of(to), radius);
     let mut out = [None; 6];
-    for ((slot, word), lengths) in out.iter_mut().zip(WORDS).zip(lengths) {
-        *slot = lengths.map(|l| curve(from, radius, word, l));
+    for (k, (slot, word)) in out.iter_mut().zip(WORDS).enumerate() {
+        *slot = setup
+            .word(k)
+            .map(|l| Curve::from_oriented(from, radius, &pieces(radius, word, l)));
     }
     out
 }
 
-/// The normalised lengths of the words from `from` to `to` ([`normalised`]), all zero for
-/// coincident poses.
-fn lengths(from: State, to: State, radius: f64, prune: bool) -> [Option<[f64; 3]>; 6] {
-    if coincide(from, to) {
-        [Some([0.0; 3]); 6]
+/// The index and normalised lengths of the shortest word, all zero for coincident poses.
+fn shortest_word(from: &Oriented, to: &Oriented, radius: f64) -> (usize, [f64; 3]) {
+    if coincide(from.state(), to.state()) {
+        (0, [0.0; 3])
     } else {
-        let (alpha, beta, d) = normalise(from, to, radius);
-        normalised(alpha, beta, d, prune)
+        Setup::new(from, to, radius).shortest()
     }
 }
 
 /// The curve of `word` with normalised lengths `l`.
 fn curve(from: State, radius: f64, word: [Motion; 3], l: [f64; 3]) -> Curve {
-    let pieces = [0, 1, 2].map(|k| Piece {
+    Curve::new(from, radius, &pieces(radius, word, l))
+}
+
+fn pieces(radius: f64, word: [Motion; 3], l: [f64; 3]) -> [Piece; 3] {
+    [0, 1, 2].map(|k| Piece {
         motion: word[k],
         length: l[k] * radius,
-    });
-    Curve::new(from, radius, &pieces)
+    })
 }
 
 /// The shortest path from `from` to `to` at turning radius `radius` (positive): the shortest of
 /// [`candidates`], the earlier word on a tie, found without computing the words that cannot win.
 pub fn shortest(from: State, to: State, radius: f64) -> Curve {
-    let mut best: Option<(f64, usize, [f64; 3])> = None;
-    for (k, l) in lengths(from, to, radius, true).into_iter().enumerate() {
-        if let Some(l) = l {
-            let total = l[0] + l[1] + l[2];
-            if best.is_none_or(|(b, ..)| total < b) {
-                best = Some((total, k, l));
-            }
-        }
-    }
-    // LSL and RSR exist for every pair of poses, so there is always a best.
-    let (_, k, l) = best.expect("LSL and RSR always connect");
-    curve(from, radius, WORDS[k], l)
+    shortest_oriented(&Oriented::of(from.wrapped()), &Oriented::of(to), radius)
+}
+
+/// [`shortest`] from states whose headings' sines and cosines are at hand; `from`'s heading in
+/// [0, 2π).
+pub fn shortest_oriented(from: &Oriented, to: &Oriented, radius: f64) -> Curve {
+    let (k, l) = shortest_word(from, to, radius);
+    Curve::from_oriented(*from, radius, &pieces(radius, WORDS[k], l))
 }
 
 /// The length of the shortest path from `from` to `to`: the Dubins distance. Not symmetric:
 /// driving back from `to` to `from` may be longer or shorter.
 pub fn distance(from: State, to: State, radius: f64) -> f64 {
-    lengths(from, to, radius, true)
-        .into_iter()
-        .flatten()
-        .map(|[t, p, q]| t + p + q)
-        .fold(f64::INFINITY, f64::min)
-        * radius
+    distance_oriented(&Oriented::of(from), &Oriented::of(to), radius)
+}
+
+/// [`distance`] of states whose headings' sines and cosines are at hand, bit for bit.
+pub fn distance_oriented(from: &Oriented, to: &Oriented, radius: f64) -> f64 {
+    let (_, [t, p, q]) = shortest_word(from, to, radius);
+    (t + p + q) * radius
 }

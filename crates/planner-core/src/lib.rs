@@ -62,7 +62,7 @@ pub mod steer;
 pub mod validate;
 pub mod world;
 
-pub use curve::{Curve, State};
+pub use curve::{Curve, Oriented, State};
 pub use geometry::{Aabb, Pose};
 pub use metrics::PathMetrics;
 pub use obstacle::{Circle, Obstacle, Polygon};

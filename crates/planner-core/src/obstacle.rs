@@ -164,7 +164,14 @@ impl Obstacle {
     /// lies inside it or the arc meets one of its edges.
     pub fn intersects_arc(&self, arc: &Arc) -> bool {
         match self {
-            Self::Circle(c) => arc.distance_to_point(c.center) <= c.radius,
+            Self::Circle(c) => {
+                // A disk farther from the arc's whole circle than its radius (by more than
+                // rounding) is clear of the arc too; the early answer skips the angles.
+                let apart = (c.center - arc.center).length();
+                let ring = (apart - arc.radius).abs();
+                ring - c.radius <= 1e-9 * (c.radius + arc.radius + apart)
+                    && arc.distance_to_point(c.center) <= c.radius
+            }
             Self::Rect(r) => {
                 let [a, b, c, d] = r.corners();
                 arc.bbox().overlaps(r)

@@ -16,7 +16,7 @@ use std::f64::consts::TAU;
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::curve::{Curve, State};
+use crate::curve::{Curve, Oriented, State};
 use crate::dubins;
 use crate::planner::{Counters, Failure, Outcome};
 use crate::sampling::{uniform, uniform_point};
@@ -73,6 +73,24 @@ pub trait Steering: Clone + Send + Sync + 'static {
 
     /// The length of [`Self::connect`]'s curve, at least the Euclidean distance.
     fn distance(&self, from: State, to: State) -> f64;
+
+    /// A state with what the steering computes from it for every distance and curve (for
+    /// Dubins, its heading's sine and cosine), computed once: a planner that measures one state
+    /// against many (a nearest-neighbour query) keeps its vertices this way.
+    type Prepared: Copy + Send + Sync;
+
+    /// `state`, prepared.
+    fn prepare(&self, state: State) -> Self::Prepared;
+
+    /// The state `oriented` holds, prepared, reusing its direction (a curve's end has it).
+    fn prepare_oriented(&self, oriented: Oriented) -> Self::Prepared;
+
+    /// [`Self::distance`] between prepared states, bit for bit.
+    fn prepared_distance(&self, from: &Self::Prepared, to: &Self::Prepared) -> f64;
+
+    /// [`Self::connect`] between prepared states; `from`'s heading must lie in [0, 2π), as
+    /// every curve's end does.
+    fn prepared_connect(&self, from: &Self::Prepared, to: &Self::Prepared) -> Curve;
 }
 
 /// Straight segments; the heading of a pose is the direction it was reached from.
@@ -93,6 +111,24 @@ impl Steering for Straight {
 
     fn distance(&self, from: State, to: State) -> f64 {
         (to.position - from.position).length()
+    }
+
+    type Prepared = State;
+
+    fn prepare(&self, state: State) -> State {
+        state
+    }
+
+    fn prepare_oriented(&self, oriented: Oriented) -> State {
+        oriented.state()
+    }
+
+    fn prepared_distance(&self, from: &State, to: &State) -> f64 {
+        self.distance(*from, *to)
+    }
+
+    fn prepared_connect(&self, from: &State, to: &State) -> Curve {
+        self.connect(*from, *to)
     }
 }
 
@@ -123,5 +159,24 @@ impl Steering for Dubins {
 
     fn distance(&self, from: State, to: State) -> f64 {
         dubins::distance(from, to, self.radius)
+    }
+
+    /// A state with its heading's sine and cosine: most of what a distance costs besides.
+    type Prepared = Oriented;
+
+    fn prepare(&self, state: State) -> Oriented {
+        Oriented::of(state)
+    }
+
+    fn prepare_oriented(&self, oriented: Oriented) -> Oriented {
+        oriented
+    }
+
+    fn prepared_distance(&self, from: &Oriented, to: &Oriented) -> f64 {
+        dubins::distance_oriented(from, to, self.radius)
+    }
+
+    fn prepared_connect(&self, from: &Oriented, to: &Oriented) -> Curve {
+        dubins::shortest_oriented(from, to, self.radius)
     }
 }

@@ -237,4 +237,22 @@ proptest! {
         let back = best.reversed();
         prop_assert!(ends_at(&back, from.flipped(), tol));
     }
+
+    /// A piece of a shortest path is a shortest path: driving `step` along it leaves exactly the
+    /// rest, so the distance falls by `step` each time, never by a spurious loop. Poses on a
+    /// shortest path are where two words meet (a straight run of zero), the rounding bites.
+    #[test]
+    fn stepping_along_a_shortest_path_leaves_the_rest(from in any_state(10.0), to in any_state(10.0),
+                                                      radius in 0.2..3.0f64, steps in 2..40usize) {
+        let total = dubins::distance(from, to, radius);
+        prop_assume!(total > 1e-6);
+        let step = total / steps as f64;
+        let mut at = from;
+        for k in 1..steps {
+            at = dubins::shortest(at, to, radius).truncated(step).end();
+            let left = dubins::distance(at, to, radius);
+            let want = total - k as f64 * step;
+            prop_assert!((left - want).abs() <= 1e-6 * (1.0 + total), "after {k} steps {left}, not {want}");
+        }
+    }
 }

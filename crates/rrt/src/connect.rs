@@ -6,14 +6,16 @@
 //! by at most `step` along the steering curve from its nearest vertex, and, when that succeeds,
 //! drives the other tree toward the new vertex step after step until it reaches it (solved) or is
 //! blocked; then the trees swap roles. Every piece is checked exactly (segments and arcs), so the
-//! first connection is a path. Cost per iteration: one nearest query and one curve check per
-//! step. Probabilistically complete; not optimal (the raw path is long; `simplify` shortens it).
+//! first connection is a path. Cost per iteration: two nearest queries and two steering curves,
+//! and one curve check per step. Probabilistically complete; not optimal (the raw path is long; `simplify` shortens it).
 //!
-//! The step-by-step connection ends: each step leaves a remaining curve `step` shorter (a piece of
-//! a shortest path is a shortest path). Rounding can break that where a remainder a hair long
-//! becomes a full loop, so the connection also stops when a step gains less than half a step.
-//! Every extension, a draw's or a connection step's, counts against `max_iterations`, so the
-//! budget bounds the work however far apart the trees are.
+//! The connection drives along one curve: the steering's curve from the other tree's nearest
+//! vertex to the new one, cut into pieces of `step`, each checked and added in turn until one is
+//! blocked or the last reaches the new vertex. This is what extending step after step toward
+//! the same target does (a piece of a shortest path is a shortest path), without a nearest query
+//! and a new curve per step, and it always ends: the curve is finite, and recomputing it from
+//! each new vertex cannot, by rounding, turn a hair-long remainder into a full loop. Every
+//! extension, a draw's or a connection step's, counts against `max_iterations`.
 
 use std::marker::PhantomData;
 
@@ -92,7 +94,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
                     // The same place facing the other way is the other tree's frame.
                     let target = trees[grow].states[new as usize].flipped();
                     let other = 1 - grow;
-                    let mut remaining = f64::INFINITY;
+                    let (mut from, mut rest) = trees[other].curve_from_nearest(target);
                     loop {
                         if counters.iterations >= self.max_iterations {
                             break 'search Err(Failure::Budget);
@@ -102,23 +104,21 @@ impl<S: Steering> Planner for RrtConnect<S> {
                         }
                         counters.iterations += 1;
                         counters.collision_checks += 1;
-                        match trees[other].extend(world, target, self.step) {
-                            Some((reached, true)) => {
-                                let (v_start, v_goal) =
-                                    if grow == 0 { (new, reached) } else { (reached, new) };
-                                break 'search Ok(Some((v_start, v_goal)));
-                            }
-                            Some((v, false)) => {
-                                // Each step must bring the target a good part of a step closer;
-                                // rounding can turn a hair-thin remainder into a full loop.
-                                let left = steering.distance(trees[other].states[v as usize], target);
-                                if left > remaining - self.step / 2.0 {
-                                    break;
-                                }
-                                remaining = left;
-                            }
-                            None => break,
+                        let (piece, tail) = if rest.length() <= self.step {
+                            (rest, None)
+                        } else {
+                            let (piece, tail) = rest.split(self.step);
+                            (piece, Some(tail))
+                        };
+                        if !world.curve_free(&piece) {
+                            break;
                         }
+                        let v = trees[other].add(piece, from);
+                        let Some(tail) = tail else {
+                            let (v_start, v_goal) = if grow == 0 { (new, v) } else { (v, new) };
+                            break 'search Ok(Some((v_start, v_goal)));
+                        };
+                        (from, rest) = (v, tail);
                     }
                 }
                 grow = 1 - grow;

@@ -13,12 +13,14 @@
 //! vertices within that bound's Euclidean disk can beat it, and they are all checked (ties to the
 //! earlier vertex). With straight steering the Euclidean nearest is the answer.
 
-use planner_core::{Aabb, Curve, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, World};
+use planner_core::{Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, World};
 
 /// A tree of states; vertex 0 is the root.
-pub(crate) struct SteeredTree<S> {
+pub(crate) struct SteeredTree<S: Steering> {
     steering: S,
     pub(crate) states: Vec<State>,
+    /// Each state prepared for distance queries.
+    prepared: Vec<S::Prepared>,
     parents: Vec<u32>,
     /// The curve from each vertex's parent to it (the root's is empty).
     curves: Vec<Curve>,
@@ -26,10 +28,13 @@ pub(crate) struct SteeredTree<S> {
 }
 
 impl<S: Steering> SteeredTree<S> {
+    /// A tree of `root` alone; its heading is taken in [0, 2π), as every curve's end is.
     pub(crate) fn new(root: State, steering: S, bounds: &Aabb) -> Self {
+        let root = root.wrapped();
         let mut grid = PointGrid::new(bounds);
         grid.insert(root.position);
         Self {
+            prepared: vec![steering.prepare(root)],
             steering,
             states: vec![root],
             parents: vec![0],
@@ -44,8 +49,10 @@ impl<S: Steering> SteeredTree<S> {
 
     /// Adds the end of `curve`, driven from vertex `parent`.
     pub(crate) fn add(&mut self, curve: Curve, parent: u32) -> u32 {
-        let state = curve.end();
+        let end = curve.end_oriented();
+        let state = end.state();
         self.grid.insert(state.position);
+        self.prepared.push(self.steering.prepare_oriented(end));
         self.states.push(state);
         self.parents.push(parent);
         self.curves.push(curve);
@@ -54,19 +61,26 @@ impl<S: Steering> SteeredTree<S> {
 
     /// The vertex the steering reaches `to` from soonest.
     pub(crate) fn nearest(&mut self, to: State) -> u32 {
-        let (first, _) = self.grid.nearest(to.position).expect("the tree has its root");
+        let to_prepared = self.steering.prepare(to);
+        self.nearest_prepared(to.position, &to_prepared)
+    }
+
+    /// [`Self::nearest`] of a prepared state at `position`.
+    fn nearest_prepared(&mut self, position: DVec2, to: &S::Prepared) -> u32 {
+        let (first, _) = self.grid.nearest(position).expect("the tree has its root");
         if S::EUCLIDEAN {
             return first;
         }
         let Self {
             steering,
-            states,
+            prepared,
             grid,
             ..
         } = self;
-        let mut best = (steering.distance(states[first as usize], to), first);
-        grid.within(to.position, best.0, |i, _| {
-            let d = steering.distance(states[i as usize], to);
+        let distance = |i: u32| steering.prepared_distance(&prepared[i as usize], to);
+        let mut best = (distance(first), first);
+        grid.within(position, best.0, |i, _| {
+            let d = distance(i);
             if d < best.0 || (d == best.0 && i < best.1) {
                 best = (d, i);
             }
@@ -74,12 +88,21 @@ impl<S: Steering> SteeredTree<S> {
         best.1
     }
 
+    /// The nearest vertex to `to` and the steering's curve from it to `to`.
+    pub(crate) fn curve_from_nearest(&mut self, to: State) -> (u32, Curve) {
+        let to_prepared = self.steering.prepare(to);
+        let near = self.nearest_prepared(to.position, &to_prepared);
+        let curve = self
+            .steering
+            .prepared_connect(&self.prepared[near as usize], &to_prepared);
+        (near, curve)
+    }
+
     /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
     /// if that piece is free: `Some((vertex, reached))`, where `reached` says the new vertex is
     /// `target` itself (to rounding). One collision check.
     pub(crate) fn extend(&mut self, world: &World, target: State, step: f64) -> Option<(u32, bool)> {
-        let near = self.nearest(target);
-        let curve = self.steering.connect(self.states[near as usize], target);
+        let (near, curve) = self.curve_from_nearest(target);
         let reached = curve.length() <= step;
         let piece = if reached { curve } else { curve.truncated(step) };
         world.curve_free(&piece).then(|| (self.add(piece, near), reached))
