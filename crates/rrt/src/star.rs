@@ -136,13 +136,14 @@ impl<S: Steering> Planner for RrtStar<S> {
         // Vertices that reach the goal, with the curve that does it (none: within tolerance).
         let mut at_goal: Vec<(u32, Option<Curve>)> = Vec::new();
         let reaches = |s: State| steer::at_goal(&steering, problem, s);
+        let goal_prepared = steering.prepare(goal);
         if reaches(start) {
             at_goal.push((0, None));
         }
         let mut trace: Vec<(u64, f64)> = Vec::new();
         let mut best_cost = f64::INFINITY;
         let mut near: Vec<u32> = Vec::new();
-        let mut candidates: Vec<(f64, u32, Curve)> = Vec::new();
+        let mut candidates: Vec<(f64, u32)> = Vec::new();
 
         let ended = loop {
             let best = best_solution(&at_goal, &costs);
@@ -168,8 +169,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             } else {
                 random_state::<S>(rng, problem)
             };
-            let nearest = tree.nearest(sample);
-            let curve = steering.connect(tree.states[nearest as usize], sample);
+            let (nearest, curve) = tree.curve_from_nearest(sample);
             let piece = if curve.length() <= self.step {
                 curve
             } else {
@@ -179,32 +179,37 @@ impl<S: Steering> Planner for RrtStar<S> {
             if !world.curve_free(&piece) {
                 continue;
             }
-            let new = piece.end();
+            let end = piece.end_oriented();
+            let (new, new_prepared) = (end.state(), steering.prepare_oriented(end));
             let n = tree.len() as f64 + 1.0;
             let radius = self.step.min(gamma * (n.ln() / n).sqrt());
 
-            // Choose the parent: cheapest cost-to-come first, the first free one wins.
+            // Choose the parent: cheapest cost-to-come first, the first free one wins. Lengths
+            // come from distances; a curve is built only for a candidate that is checked.
             near.clear();
             tree.within(new.position, radius, &mut near);
             candidates.clear();
-            candidates.push((costs.cost[nearest as usize] + piece.length(), nearest, piece));
+            candidates.push((costs.cost[nearest as usize] + piece.length(), nearest));
             for &u in &near {
                 if u == nearest {
                     continue;
                 }
-                let c = steering.connect(tree.states[u as usize], new);
-                if c.length() <= radius {
-                    candidates.push((costs.cost[u as usize] + c.length(), u, c));
+                let length = steering.prepared_distance(tree.prepared(u), &new_prepared);
+                if length <= radius {
+                    candidates.push((costs.cost[u as usize] + length, u));
                 }
             }
             candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let mut chosen = None;
-            for (cost, u, c) in &candidates {
-                if *u != nearest {
-                    counters.collision_checks += 1;
+            for &(cost, u) in &candidates {
+                if u == nearest {
+                    chosen = Some((cost, u, piece));
+                    break;
                 }
-                if *u == nearest || world.curve_free(c) {
-                    chosen = Some((*cost, *u, *c));
+                counters.collision_checks += 1;
+                let c = steering.prepared_connect(tree.prepared(u), &new_prepared);
+                if world.curve_free(&c) {
+                    chosen = Some((cost, u, c));
                     break;
                 }
             }
@@ -217,10 +222,11 @@ impl<S: Steering> Planner for RrtStar<S> {
                 if u == parent {
                     continue;
                 }
-                let c = steering.connect(new, tree.states[u as usize]);
-                let through = cost + c.length();
-                if c.length() <= radius && through < costs.cost[u as usize] {
+                let length = steering.prepared_distance(&new_prepared, tree.prepared(u));
+                let through = cost + length;
+                if length <= radius && through < costs.cost[u as usize] {
                     counters.collision_checks += 1;
+                    let c = steering.prepared_connect(&new_prepared, tree.prepared(u));
                     if world.curve_free(&c) {
                         let old = tree.parent(u);
                         tree.reparent(u, v, c);
@@ -231,13 +237,11 @@ impl<S: Steering> Planner for RrtStar<S> {
 
             if reaches(new) {
                 at_goal.push((v, None));
-            } else {
-                let to_goal = steering.connect(new, goal);
-                if to_goal.length() <= self.step {
-                    counters.collision_checks += 1;
-                    if world.curve_free(&to_goal) {
-                        at_goal.push((v, Some(to_goal)));
-                    }
+            } else if steering.prepared_distance(&new_prepared, &goal_prepared) <= self.step {
+                let to_goal = steering.prepared_connect(&new_prepared, &goal_prepared);
+                counters.collision_checks += 1;
+                if world.curve_free(&to_goal) {
+                    at_goal.push((v, Some(to_goal)));
                 }
             }
         };

@@ -60,6 +60,7 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// The vertex the steering reaches `to` from soonest.
+    #[cfg(test)]
     pub(crate) fn nearest(&mut self, to: State) -> u32 {
         let to_prepared = self.steering.prepare(to);
         self.nearest_prepared(to.position, &to_prepared)
@@ -131,6 +132,11 @@ impl<S: Steering> SteeredTree<S> {
     pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: Curve) {
         self.parents[v as usize] = parent;
         self.curves[v as usize] = curve;
+    }
+
+    /// Vertex `v`'s state, prepared for the steering.
+    pub(crate) fn prepared(&self, v: u32) -> &S::Prepared {
+        &self.prepared[v as usize]
     }
 
     /// The parent of vertex `v` (the root is its own).
