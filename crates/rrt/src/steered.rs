@@ -15,6 +15,9 @@
 
 use planner_core::{Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, World};
 
+/// Vertices a tree has room for before it first grows its storage.
+const INITIAL_CAPACITY: usize = 128;
+
 /// A tree of states; vertex 0 is the root.
 pub(crate) struct SteeredTree<S: Steering> {
     steering: S,
@@ -33,12 +36,18 @@ impl<S: Steering> SteeredTree<S> {
         let root = root.wrapped();
         let mut grid = PointGrid::new(bounds);
         grid.insert(root.position);
+        // Room for a typical first solution's tree, so growing it rarely reallocates.
+        fn with_root<T>(first: T) -> Vec<T> {
+            let mut v = Vec::with_capacity(INITIAL_CAPACITY);
+            v.push(first);
+            v
+        }
         Self {
-            prepared: vec![steering.prepare(root)],
+            prepared: with_root(steering.prepare(root)),
             steering,
-            states: vec![root],
-            parents: vec![0],
-            curves: vec![Curve::segment(root.position, root.position, root.heading)],
+            states: with_root(root),
+            parents: with_root(0),
+            curves: with_root(Curve::segment(root.position, root.position, root.heading)),
             grid,
         }
     }
