@@ -27,7 +27,6 @@
 //! the goal pose. Not complete, like `dccppa`.
 
 use planner_core::metrics::KappaField;
-use planner_core::sampling::uniform;
 use planner_core::steer::steering_for;
 use planner_core::{
     ChaCha8Rng, Counters, Curve, DVec2, Deadline, Dubins, Failure, Outcome, ParamError, PlanOptions, Planner,
@@ -105,17 +104,13 @@ impl Planner for DccppaDubins {
             let toward_goal = goal.position - current.position;
             let d = toward_goal.length();
             let direction = toward_goal.y.atan2(toward_goal.x);
-            let shortest = params.step.min(d);
             let mut found = None;
             for attempt in 0..params.attempts {
                 if counters.samples >= params.max_samples {
                     break 'search Some(Failure::Budget);
                 }
                 counters.samples += 1;
-                let half = params.cone_half_angle(attempt);
-                let angle = direction + uniform(rng, -half, half);
-                let r = uniform(rng, shortest, d);
-                let position = current.position + r * DVec2::from_angle(angle);
+                let position = params.jump_candidate(rng, current.position, direction, d, attempt);
                 if !world.bounds().contains(position) || !acceptable(position) {
                     continue;
                 }

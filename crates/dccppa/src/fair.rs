@@ -84,8 +84,25 @@ impl PlannerConfig for Dccppa {
 }
 
 impl Dccppa {
+    /// The `attempt`-th candidate of a global search from `from`, whose goal lies `d` away in
+    /// direction `toward` (radians): a direction within the cone around it, then a distance
+    /// uniform in `[min(step, d), d]`.
+    pub(crate) fn jump_candidate(
+        &self,
+        rng: &mut ChaCha8Rng,
+        from: DVec2,
+        toward: f64,
+        d: f64,
+        attempt: u64,
+    ) -> DVec2 {
+        let half = self.cone_half_angle(attempt);
+        let angle = toward + uniform(rng, -half, half);
+        let r = uniform(rng, self.step.min(d), d);
+        from + r * DVec2::from_angle(angle)
+    }
+
     /// The half-angle (radians) of the cone for the `attempt`-th candidate of a search.
-    pub(crate) fn cone_half_angle(&self, attempt: u64) -> f64 {
+    fn cone_half_angle(&self, attempt: u64) -> f64 {
         let start = self.cone_deg.to_radians();
         if self.attempts <= 1 {
             return start;
@@ -133,17 +150,13 @@ impl Planner for Dccppa {
             }
 
             let heading = to_goal.y.atan2(to_goal.x);
-            let shortest = self.step.min(d);
             let mut found = None;
             for attempt in 0..self.attempts {
                 if counters.samples >= self.max_samples {
                     break 'search Some(Failure::Budget);
                 }
                 counters.samples += 1;
-                let half = self.cone_half_angle(attempt);
-                let angle = heading + uniform(rng, -half, half);
-                let r = uniform(rng, shortest, d);
-                let candidate = current + r * DVec2::from_angle(angle);
+                let candidate = self.jump_candidate(rng, current, heading, d, attempt);
                 if !world.bounds().contains(candidate) || !acceptable(candidate) {
                     continue;
                 }

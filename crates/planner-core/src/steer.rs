@@ -10,7 +10,9 @@
 //! costs), so [`Steering::distance`] is always from the first pose to the second, the direction a
 //! vehicle drives. Both distances are at least the Euclidean distance between the positions,
 //! which is what lets a Euclidean index find the exact nearest pose under either
-//! ([`crate::nearest`]'s users prune by it).
+//! ([`crate::nearest`]'s users prune by it). A state measured against many others is prepared
+//! once ([`Steering::prepare`]): for Dubins, its heading's sine and cosine, which are most of a
+//! distance's cost besides its arctangents.
 
 use std::f64::consts::TAU;
 
