@@ -261,6 +261,57 @@ fn draw_scenario_charts(
     Ok(out)
 }
 
+/// The anytime planners' median best length at a tenth, a quarter, half and all of their
+/// iterations, the numbers behind the convergence charts.
+fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
+    let rows: Vec<(usize, charts::Convergence)> = (0..cx.scenarios.len())
+        .flat_map(|si| {
+            cx.planners_on(si)
+                .into_iter()
+                .filter_map(move |(pi, _)| convergence_of(cx, si, pi).map(|c| (si, c)))
+        })
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "## How the anytime planners converge
+"
+    );
+    let _ = writeln!(
+        md,
+        "The median over trials of the best path length found by each iteration (from `convergence.csv`; a trial \
+         not yet solved counts as infinitely long), at a tenth, a quarter, half and all of the planner's iterations. \
+         The charts below draw the whole curve with its quartiles.\n"
+    );
+    let _ = writeln!(md, "| scenario | planner | 10 % | 25 % | 50 % | 100 % |");
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: |");
+    let at = |c: &charts::Convergence, share: u64| {
+        let g = (CONVERGENCE_GRID * share / 100) as usize;
+        let median = c.quartiles[1][g];
+        let length = if median.is_finite() {
+            num(median)
+        } else {
+            "unsolved".to_string()
+        };
+        format!("{length} (iteration {})", c.iterations[g])
+    };
+    for (si, c) in &rows {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} |",
+            cx.scenarios[*si],
+            c.label,
+            at(c, 10),
+            at(c, 25),
+            at(c, 50),
+            at(c, 100)
+        );
+    }
+    md.push('\n');
+}
+
 /// Points on the iteration axis of a convergence chart.
 const CONVERGENCE_GRID: u64 = 200;
 
@@ -529,6 +580,7 @@ fn markdown(
     if peers {
         beside_peers(cx, &mut md);
     }
+    convergence_table(cx, &mut md);
     summary_tables(cx, &mut md);
     definitions(&mut md);
     if cx.reproduces_paper() {

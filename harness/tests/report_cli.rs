@@ -280,4 +280,21 @@ max_iterations = 400
     assert!(shown.iter().any(|t| t == "rrt-star median"), "{shown:?}");
     assert!(!shown.iter().any(|t| t.starts_with("rrt-connect")));
     assert!(!out.join("convergence-forest-12-dubins.svg").exists());
+
+    // Its table's last column: the median (nearest rank) of each trial's final best length, a
+    // trial without a solution counting as infinite, computed here from convergence.csv.
+    let mut last: BTreeMap<u64, f64> = (0..9).map(|t| (t, f64::INFINITY)).collect();
+    let mut reader = csv::Reader::from_path(out.join("convergence.csv")).unwrap();
+    for row in reader.records().map(Result::unwrap) {
+        last.insert(row[2].parse().unwrap(), row[4].parse().unwrap());
+    }
+    let mut finals: Vec<f64> = last.into_values().collect();
+    finals.sort_by(f64::total_cmp);
+    let median = finals[(finals.len() + 1) / 2 - 1];
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| forest-12 | rrt-star |"))
+        .unwrap_or_else(|| panic!("no convergence row in\n{md}"));
+    let full = row.split('|').map(str::trim).nth(6).unwrap();
+    assert_eq!(full, format!("{} (iteration 400)", as_shown(median)), "{row}");
 }
