@@ -290,7 +290,7 @@ max_iterations = 400
     }
     let mut finals: Vec<f64> = last.into_values().collect();
     finals.sort_by(f64::total_cmp);
-    let median = finals[(finals.len() + 1) / 2 - 1];
+    let median = finals[finals.len().div_ceil(2) - 1];
     let row = md
         .lines()
         .find(|l| l.starts_with("| forest-12 | rrt-star |"))
