@@ -310,22 +310,30 @@ fn circle_meets_segment(c: &Circle, a: DVec2, b: DVec2) -> bool {
 /// Design choice: [`CircleBatch::meets_segment`] evaluates every case of the exact disk-segment
 /// predicate for four disks together and selects the answer without branching, so the compiler
 /// can vectorise it; it returns exactly what [`Obstacle::intersects_segment`] returns for each
-/// disk, the box rejection included, and is about twice as fast on a dozen disks.
+/// disk, the box rejection included, and is about twice as fast on a dozen disks. The groups are
+/// formed by place, and a group whose box the segment's box misses is skipped whole.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct CircleBatch {
     x: Vec<f64>,
     y: Vec<f64>,
     r: Vec<f64>,
+    /// Per group of [`BATCH`] disks, the box around all their boxes: `[min x, max x, min y, max
+    /// y]`, made of the very bounds each disk's own box test compares.
+    boxes: Vec<[f64; 4]>,
 }
 
 /// Disks per group in [`CircleBatch::meets_segment`].
 const BATCH: usize = 4;
 
 impl CircleBatch {
-    /// The disks among `obstacles`, in order.
+    /// The disks among `obstacles`, grouped by place: split at the median x, each half at its
+    /// median y, and so on down to groups of [`BATCH`], so that a group's box is small and a
+    /// short segment's box misses most of them.
     pub(crate) fn new<'a>(obstacles: impl IntoIterator<Item = &'a Circle>) -> Self {
+        let mut disks: Vec<Circle> = obstacles.into_iter().copied().collect();
+        by_place(&mut disks, true);
         let mut batch = Self::default();
-        for c in obstacles {
+        for c in &disks {
             batch.x.push(c.center.x);
             batch.y.push(c.center.y);
             batch.r.push(c.radius);
@@ -335,6 +343,16 @@ impl CircleBatch {
             batch.x.push(f64::INFINITY);
             batch.y.push(f64::INFINITY);
             batch.r.push(0.0);
+        }
+        for k in (0..batch.x.len()).step_by(BATCH) {
+            let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+            for i in k..k + BATCH {
+                let (x, y, r) = (batch.x[i], batch.y[i], batch.r[i]);
+                if x.is_finite() {
+                    b = [b[0].min(x - r), b[1].max(x + r), b[2].min(y - r), b[3].max(y + r)];
+                }
+            }
+            batch.boxes.push(b);
         }
         batch
     }
@@ -348,8 +366,13 @@ impl CircleBatch {
             .x
             .chunks_exact(BATCH)
             .zip(self.y.chunks_exact(BATCH))
-            .zip(self.r.chunks_exact(BATCH));
-        for ((x, y), r) in groups {
+            .zip(self.r.chunks_exact(BATCH))
+            .zip(&self.boxes);
+        for (((x, y), r), group) in groups {
+            // Outside the group's box is outside every disk's box: the same comparisons, once.
+            if (group[1] < lo.x) | (group[0] > hi.x) | (group[3] < lo.y) | (group[2] > hi.y) {
+                continue;
+            }
             let mut hit = [false; BATCH];
             for k in 0..BATCH {
                 // The same arithmetic, in the same order, as `circle_meets_segment`.
@@ -374,6 +397,21 @@ impl CircleBatch {
         }
         false
     }
+}
+
+/// Orders `disks` so that each run of [`BATCH`] lies close together: the median split of a k-d
+/// tree, alternating x and y.
+fn by_place(disks: &mut [Circle], along_x: bool) {
+    if disks.len() <= BATCH {
+        return;
+    }
+    let key = |c: &Circle| if along_x { c.center.x } else { c.center.y };
+    disks.sort_by(|a, b| key(a).total_cmp(&key(b)));
+    // Split at a whole number of groups, so no group straddles the halves.
+    let half = disks.len().div_ceil(2 * BATCH) * BATCH;
+    let (low, high) = disks.split_at_mut(half);
+    by_place(low, !along_x);
+    by_place(high, !along_x);
 }
 
 fn closed_loop(points: &[DVec2]) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
@@ -445,7 +483,7 @@ mod tests {
             assert_eq!(circle_meets_segment(&unit, a, b), want, "{a} {b}");
             assert_eq!(CircleBatch::new([&unit]).meets_segment(a, b), want, "{a} {b}");
         }
-        for count in 0..10 {
+        for count in 0..20 {
             let circles: Vec<Circle> = (0..count)
                 .map(|_| Circle {
                     center: uniform_point(&mut rng, &area),
