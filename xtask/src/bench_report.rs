@@ -30,7 +30,7 @@ const GOALS: &[Goal] = &[
         what: "RRT to the first solution (range 5, goal bias 0.05)",
         target_ns: Some(40_000.0),
         peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
-        limit: "about 205 iterations (median) of roughly 215 ns each; the plain scan of the ~150 vertices for the nearest takes ~95 ns of that (about 45 % of the run) and the twelve disk tests, batched four at a time, ~35 ns. Scans with four running minima compiled to scalar selects here (baseline x86-64, SSE2) and ran slower, not faster; an explicitly vectorised scan (or a k-d tree) is the next step",
+        limit: "about 205 iterations (median) of roughly 205 ns each; the plain scan of the ~150 vertices for the nearest takes ~100 ns of that (about half the run: one minimum after another, each waiting on the last) and the twelve disk tests, grouped by place four at a time, ~35 ns. Scans with four running minima (SoA) and with two (even and odd points) both ran slower here, not faster (two: 41.8 → 44.0 µs); an explicitly vectorised scan (or a k-d tree) is the next step",
     },
     Goal {
         id: "forest-12/prm",
@@ -58,14 +58,14 @@ const GOALS: &[Goal] = &[
         what: "RRT-Connect to the first solution (range 5)",
         target_ns: Some(10_000.0),
         peers: "oxmpl 0.021 ms, OMPL 0.043 ms",
-        limit: "about 86 extensions (median) of roughly 260 ns each: the twelve disk tests of a piece (~75 ns with the check's overhead), the nearest-vertex scan (~25 ns), the segment's heading (one arctangent, ~30 ns), and sampling, tree and curve bookkeeping. Curves now carry their direction, so a straight piece takes no sine or cosine, and a connection drives along one curve cut into steps instead of a nearest query and a new curve per step (26.6 → 22 µs). Under 10 µs needs fewer collision checks per extension or cheaper ones, for example an explicitly vectorised disk test",
+        limit: "about 86 extensions (median) of roughly 245 ns each: the twelve disk tests of a piece (~75 ns with the check's overhead), the nearest-vertex scan (~25 ns), the segment's heading (one arctangent, ~30 ns), and sampling, tree and curve bookkeeping. Curves now carry their direction, so a straight piece takes no sine or cosine, and a connection drives along one curve cut into steps instead of a nearest query and a new curve per step (26.6 → 21 µs; grouping the disks by place, 22.2 → 21.4). Under 10 µs needs fewer collision checks per extension or cheaper ones, for example an explicitly vectorised disk test",
     },
     Goal {
         id: "forest-12/rrt-star",
         what: "RRT* to its first solution (range 5, goal bias 0.05)",
         target_ns: Some(50_000.0),
         peers: "cu-rrt-star 0.08 ms, OMPL about 1.9 ms",
-        limit: "each iteration also gathers the vertices within the rewiring radius (a second scan) and checks the chosen parent and every improving rewire; about 0.55 µs per iteration (~200 iterations). Lengths now come from distances and a curve is built only for what is checked (135 → 109 µs); the nearest and radius scans over the ~140 vertices are about a third of it, and a grid did worse at this size (measured with the scan limit at 64: 135 µs)",
+        limit: "each iteration also gathers the vertices within the rewiring radius (a second scan) and checks the chosen parent and every improving rewire; about 0.55 µs per iteration (~200 iterations). Lengths now come from distances and a curve is built only for what is checked (135 → 107 µs); the nearest and radius scans over the ~140 vertices are about a third of it, and a grid did worse at this size (measured with the scan limit at 64: 135 µs)",
     },
     Goal {
         id: "forest-12-dubins/rrt-connect-dubins",
