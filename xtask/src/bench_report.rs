@@ -30,7 +30,7 @@ const GOALS: &[Goal] = &[
         what: "RRT to the first solution (range 5, goal bias 0.05)",
         target_ns: Some(40_000.0),
         peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
-        limit: "about 205 iterations (median) of roughly 205 ns each; the plain scan of the ~150 vertices for the nearest takes ~100 ns of that (about half the run: one minimum after another, each waiting on the last) and the twelve disk tests, grouped by place four at a time, ~35 ns. Scans with four running minima (SoA) and with two (even and odd points) both ran slower here, not faster (two: 41.8 → 44.0 µs); an explicitly vectorised scan (or a k-d tree) is the next step",
+        limit: "about 205 iterations (median) of roughly 205 ns each; the plain scan of the ~150 vertices for the nearest takes ~100 ns of that (about half the run: one minimum after another, each waiting on the last) and the twelve disk tests, grouped by place four at a time, ~35 ns. Scans with four running minima (SoA) and with two (even and odd points) both ran slower here, not faster (two: 41.8 → 44.0 µs; two passes, least distance then its first point: 52 µs, `f64::min` being NaN-aware selects); an explicitly vectorised scan (or a k-d tree) is the next step",
     },
     Goal {
         id: "forest-12/prm",
