@@ -44,7 +44,7 @@ const GOALS: &[Goal] = &[
         what: "one Dubins shortest-path length (all six words), radius 1, random poses in [0, 100]²",
         target_ns: Some(150.0),
         peers: "a well-known Rust crate about 283 ns",
-        limit: "from two states, the sines and cosines of both headings (glibc's `sincos`, about 30 ns each) come first; then, by branch and bound over cheap lower bounds, typically one or two arctangents (about 25 ns each) and four square roots. The arcs come from the headings' sines and cosines alone (no arctangent for the axis), and a planner's tree keeps its vertices' sines and cosines (`dubins/distance-prepared`, the query nearest-vertex search makes); what remains is the arctangents and the branches between the words. Fewer needs the outer arcs' sums decided by orientation tests instead of angles, which must agree with the curve's own arcs exactly where rounding bites; not attempted",
+        limit: "from two states, the sines and cosines of both headings (glibc's `sincos`, about 30 ns each) come first; then, by branch and bound over cheap lower bounds, two or three arctangents (about 25 ns each: 39 % of the prepared query in a profile) and four square roots. The arcs come from the headings' sines and cosines alone (no arctangent for the axis), and a planner's tree keeps its vertices' sines and cosines (`dubins/distance-prepared`, the query nearest-vertex search makes); what remains is the arctangents and the branches between the words. Fewer needs the outer arcs' sums decided by orientation tests instead of angles, which must agree with the curve's own arcs exactly where rounding bites; not attempted",
     },
     Goal {
         id: "dubins/distance-prepared",

@@ -7,7 +7,7 @@
 //! moved so the start sits at the origin and the goal on the +x axis at distance d/ρ, and each
 //! word's three lengths follow from the headings α and β relative to that axis. [`shortest`]
 //! keeps the shortest; ties go to the earlier word in that order. Cost: two sines and cosines, a
-//! few square roots and, typically, one or two arctangents; no iteration, no allocation.
+//! few square roots and, on random poses, two or three arctangents; no iteration, no allocation.
 //!
 //! Robustness where rounding bites, each case tested:
 //! - headings anywhere (negative, beyond 2π) are reduced first;
