@@ -310,8 +310,8 @@ impl Experiment {
 /// missing.
 fn unsupported(planner: &PlannerEntry, scenarios: &[ScenarioEntry]) -> Option<String> {
     let spec = registry::find(&planner.id)?;
-    let assigned = scenarios.iter().filter(|s| planner.runs_on(&s.scenario.name));
-    assigned.into_iter().find_map(|s| {
+    let mut assigned = scenarios.iter().filter(|s| planner.runs_on(&s.scenario.name));
+    assigned.find_map(|s| {
         spec.supports(&s.scenario.problem).err().map(|why| {
             format!(
                 "{:?} cannot run on scenario {:?} ({}): {why}",
