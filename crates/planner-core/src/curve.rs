@@ -136,6 +136,11 @@ impl Oriented {
         }
     }
 
+    /// `state` with `direction` as its heading's (cos, sin), taken as given.
+    pub(crate) fn with_direction(state: State, direction: DVec2) -> Self {
+        Self { state, direction }
+    }
+
     /// The state.
     pub fn state(&self) -> State {
         self.state

@@ -72,7 +72,7 @@ pub use planner::{
 };
 pub use scenario::{Problem, Scenario};
 pub use source::{Diagnostic, LoadError, LoadErrorKind, Location, SourceFile};
-pub use steer::{Dubins, Steering, Straight};
+pub use steer::{Dubins, Segment, Steering, SteeringCurve, Straight};
 pub use validate::{Violation, validate_path};
 pub use world::World;
 

@@ -10,46 +10,48 @@
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::curve::{Curve, State};
+use crate::curve::State;
+use crate::geometry::Pose;
 use crate::planner::Route;
 use crate::sampling::uniform;
-use crate::steer::{Dubins, Steering, Straight};
+use crate::steer::{Dubins, Steering, SteeringCurve, Straight};
 use crate::world::World;
 
 /// `route` shortened by up to `attempts` random shortcuts.
 pub fn shortcut(world: &World, route: &Route, rng: &mut ChaCha8Rng, attempts: u64) -> Route {
+    let path = route.path.clone();
     match route.curves.first() {
-        None => shortcut_with(&Straight, world, route, rng, attempts),
-        Some(curve) => shortcut_with(
-            &Dubins {
+        None => {
+            let segments = path
+                .windows(2)
+                .map(|w| Straight.connect(State::of(w[0]), State::of(w[1])))
+                .collect();
+            let (path, _) = shortcut_with(&Straight, world, path, segments, rng, attempts);
+            Route {
+                path,
+                curves: Vec::new(),
+            }
+        }
+        Some(curve) => {
+            let dubins = Dubins {
                 radius: curve.radius(),
-            },
-            world,
-            route,
-            rng,
-            attempts,
-        ),
+            };
+            let (path, curves) = shortcut_with(&dubins, world, path, route.curves.clone(), rng, attempts);
+            Route { path, curves }
+        }
     }
 }
 
+/// The poses and curves (curve `i` joins pose `i` to pose `i + 1`) after the shortcuts.
 fn shortcut_with<S: Steering>(
     steering: &S,
     world: &World,
-    route: &Route,
+    mut poses: Vec<Pose>,
+    mut curves: Vec<S::Curve>,
     rng: &mut ChaCha8Rng,
     attempts: u64,
-) -> Route {
-    let mut states: Vec<State> = route.path.iter().map(|p| State::of(*p)).collect();
-    let mut poses = route.path.clone();
-    // The length of each stretch between consecutive poses.
-    let mut curves: Vec<Curve> = if route.curves.is_empty() {
-        states
-            .windows(2)
-            .map(|w| Curve::segment(w[0].position, w[1].position, w[0].heading))
-            .collect()
-    } else {
-        route.curves.clone()
-    };
+) -> (Vec<Pose>, Vec<S::Curve>) {
+    let mut states: Vec<State> = poses.iter().map(|p| State::of(*p)).collect();
     for _ in 0..attempts {
         let n = states.len();
         if n < 3 {
@@ -58,21 +60,14 @@ fn shortcut_with<S: Steering>(
         let i = index(rng, n - 2);
         let j = i + 2 + index(rng, n - i - 2);
         let shortcut = steering.connect(states[i], states[j]);
-        let replaced: f64 = curves[i..j].iter().map(Curve::length).sum();
-        if shortcut.length() < replaced && world.curve_free(&shortcut) {
+        let replaced: f64 = curves[i..j].iter().map(S::Curve::length).sum();
+        if shortcut.length() < replaced && shortcut.is_free(world) {
             states.drain(i + 1..j);
             poses.drain(i + 1..j);
             curves.splice(i..j, [shortcut]);
         }
     }
-    Route {
-        path: poses,
-        curves: if route.curves.is_empty() {
-            Vec::new()
-        } else {
-            curves
-        },
-    }
+    (poses, curves)
 }
 
 /// A uniform index in `0..n` (`n` ≥ 1): one draw.
@@ -83,7 +78,7 @@ fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{Aabb, Pose};
+    use crate::geometry::Aabb;
     use crate::obstacle::Obstacle;
     use crate::seed::trial_rng;
     use glam::DVec2;

@@ -13,16 +13,24 @@
 //! ([`crate::nearest`]'s users prune by it). A state measured against many others is prepared
 //! once ([`Steering::prepare`]): for Dubins, its heading's sine and cosine, which are most of a
 //! distance's cost besides its arctangents.
+//!
+//! Each steering has its own curve type ([`Steering::Curve`], behind [`SteeringCurve`]): a
+//! [`Segment`] for straight steering, which is two points and a length (no heading, no
+//! arctangent, nothing to walk), and the general [`Curve`] for Dubins. Planners cut, check and
+//! join them the same way; outputs take the general form ([`SteeringCurve::to_curve`]).
 
 use std::f64::consts::TAU;
 
+use glam::DVec2;
 use rand_chacha::ChaCha8Rng;
 
-use crate::curve::{Curve, Oriented, State};
+use crate::arc::wrap_angle;
+use crate::curve::{Curve, Motion, Oriented, Piece, State};
 use crate::dubins;
 use crate::planner::{Counters, Failure, Outcome};
 use crate::sampling::{uniform, uniform_point};
 use crate::scenario::Problem;
+use crate::world::World;
 
 /// The steering `problem` gives `S`, or the failed outcome saying what the problem lacks
 /// ([`Failure::Unsupported`]), for a planner to return as it is.
@@ -70,8 +78,11 @@ pub trait Steering: Clone + Send + Sync + 'static {
     /// The steering for `problem`, or what the problem lacks for it.
     fn for_problem(problem: &Problem) -> Result<Self, &'static str>;
 
+    /// The steering's curves.
+    type Curve: SteeringCurve;
+
     /// The curve from `from` to `to`.
-    fn connect(&self, from: State, to: State) -> Curve;
+    fn connect(&self, from: State, to: State) -> Self::Curve;
 
     /// The length of [`Self::connect`]'s curve, at least the Euclidean distance.
     fn distance(&self, from: State, to: State) -> f64;
@@ -84,18 +95,156 @@ pub trait Steering: Clone + Send + Sync + 'static {
     /// `state`, prepared.
     fn prepare(&self, state: State) -> Self::Prepared;
 
-    /// The state `oriented` holds, prepared, reusing its direction (a curve's end has it).
-    fn prepare_oriented(&self, oriented: Oriented) -> Self::Prepared;
+    /// Where `curve` ends, as a state and prepared (reusing what the curve computed on the way).
+    fn end(&self, curve: &Self::Curve) -> (State, Self::Prepared);
 
     /// [`Self::distance`] between prepared states, bit for bit.
     fn prepared_distance(&self, from: &Self::Prepared, to: &Self::Prepared) -> f64;
 
     /// [`Self::connect`] between prepared states; `from`'s heading must lie in [0, 2π), as
     /// every curve's end does.
-    fn prepared_connect(&self, from: &Self::Prepared, to: &Self::Prepared) -> Curve;
+    fn prepared_connect(&self, from: &Self::Prepared, to: &Self::Prepared) -> Self::Curve;
 }
 
-/// Straight segments; the heading of a pose is the direction it was reached from.
+/// What planners do with a steering's curves.
+pub trait SteeringCurve: Copy + Send + Sync + 'static {
+    /// Total length.
+    fn length(&self) -> f64;
+
+    /// The first `s` of the curve (all of it when `s` is at least its length).
+    fn truncated(&self, s: f64) -> Self;
+
+    /// The curve cut at arc length `s` (clamped to it): exactly [`Self::truncated`], and the
+    /// rest, which starts where the first part ends.
+    fn split(&self, s: f64) -> (Self, Self);
+
+    /// The same points driven the other way.
+    fn reversed(&self) -> Self;
+
+    /// Whether the curve stays clear of every obstacle and inside the bounds, tested exactly.
+    fn is_free(&self, world: &World) -> bool;
+
+    /// The curve as the general [`Curve`] outputs carry.
+    fn to_curve(&self) -> Curve;
+}
+
+impl SteeringCurve for Curve {
+    fn length(&self) -> f64 {
+        Curve::length(self)
+    }
+
+    fn truncated(&self, s: f64) -> Self {
+        Curve::truncated(self, s)
+    }
+
+    fn split(&self, s: f64) -> (Self, Self) {
+        Curve::split(self, s)
+    }
+
+    fn reversed(&self) -> Self {
+        Curve::reversed(self)
+    }
+
+    fn is_free(&self, world: &World) -> bool {
+        world.curve_free(self)
+    }
+
+    fn to_curve(&self) -> Curve {
+        *self
+    }
+}
+
+/// A straight steering's curve: a start, a unit direction and a length, so its points are
+/// `start + s · direction`, bit for bit the arithmetic of a straight [`Curve`] piece.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    start: DVec2,
+    direction: DVec2,
+    length: f64,
+}
+
+impl Segment {
+    /// The segment from `a` to `b` (of length zero, pointing along +x, when they coincide).
+    pub fn new(a: DVec2, b: DVec2) -> Self {
+        let d = b - a;
+        let length = d.length();
+        let direction = if length == 0.0 { DVec2::X } else { d / length };
+        Self {
+            start: a,
+            direction,
+            length,
+        }
+    }
+
+    /// The start point.
+    pub fn start(&self) -> DVec2 {
+        self.start
+    }
+
+    /// The end point, `start + length · direction` (within rounding of the `b` it was made to).
+    pub fn end(&self) -> DVec2 {
+        self.start + self.length * self.direction
+    }
+}
+
+impl SteeringCurve for Segment {
+    fn length(&self) -> f64 {
+        self.length
+    }
+
+    fn truncated(&self, s: f64) -> Self {
+        Self {
+            length: s.max(0.0).min(self.length),
+            ..*self
+        }
+    }
+
+    fn split(&self, s: f64) -> (Self, Self) {
+        let first = self.truncated(s);
+        let rest = Self {
+            start: first.end(),
+            direction: self.direction,
+            length: self.length - first.length,
+        };
+        (first, rest)
+    }
+
+    fn reversed(&self) -> Self {
+        Self {
+            start: self.end(),
+            direction: -self.direction,
+            length: self.length,
+        }
+    }
+
+    fn is_free(&self, world: &World) -> bool {
+        if self.length > 0.0 {
+            world.segment_free(self.start, self.end())
+        } else {
+            world.point_free(self.start)
+        }
+    }
+
+    fn to_curve(&self) -> Curve {
+        let heading = wrap_angle(self.direction.y.atan2(self.direction.x));
+        Curve::from_oriented(
+            Oriented::with_direction(
+                State {
+                    position: self.start,
+                    heading,
+                },
+                self.direction,
+            ),
+            f64::INFINITY,
+            &[Piece {
+                motion: Motion::Straight,
+                length: self.length,
+            }],
+        )
+    }
+}
+
+/// Straight segments. A point robot has no heading: the states it reaches have heading 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Straight;
 
@@ -107,8 +256,10 @@ impl Steering for Straight {
         Ok(Self)
     }
 
-    fn connect(&self, from: State, to: State) -> Curve {
-        Curve::segment(from.position, to.position, from.heading)
+    type Curve = Segment;
+
+    fn connect(&self, from: State, to: State) -> Segment {
+        Segment::new(from.position, to.position)
     }
 
     fn distance(&self, from: State, to: State) -> f64 {
@@ -121,15 +272,19 @@ impl Steering for Straight {
         state
     }
 
-    fn prepare_oriented(&self, oriented: Oriented) -> State {
-        oriented.state()
+    fn end(&self, curve: &Segment) -> (State, State) {
+        let end = State {
+            position: curve.end(),
+            heading: 0.0,
+        };
+        (end, end)
     }
 
     fn prepared_distance(&self, from: &State, to: &State) -> f64 {
         self.distance(*from, *to)
     }
 
-    fn prepared_connect(&self, from: &State, to: &State) -> Curve {
+    fn prepared_connect(&self, from: &State, to: &State) -> Segment {
         self.connect(*from, *to)
     }
 }
@@ -155,6 +310,8 @@ impl Steering for Dubins {
         Ok(Self { radius })
     }
 
+    type Curve = Curve;
+
     fn connect(&self, from: State, to: State) -> Curve {
         dubins::shortest(from, to, self.radius)
     }
@@ -170,8 +327,9 @@ impl Steering for Dubins {
         Oriented::of(state)
     }
 
-    fn prepare_oriented(&self, oriented: Oriented) -> Oriented {
-        oriented
+    fn end(&self, curve: &Curve) -> (State, Oriented) {
+        let end = curve.end_oriented();
+        (end.state(), end)
     }
 
     fn prepared_distance(&self, from: &Oriented, to: &Oriented) -> f64 {

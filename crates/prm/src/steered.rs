@@ -13,8 +13,8 @@ use std::marker::PhantomData;
 
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, PointGrid, Pose, Problem, State, Status, Steering,
+    ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, PointGrid, Pose, Problem, State, Status, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -54,11 +54,11 @@ impl<S: Steering> PlannerConfig for SteeredPrm<S> {
 }
 
 /// States, a grid over their positions, and directed edges with their curves.
-struct Roadmap<S> {
+struct Roadmap<S: Steering> {
     steering: S,
     states: Vec<State>,
     grid: PointGrid,
-    out: Vec<Vec<(u32, Curve)>>,
+    out: Vec<Vec<(u32, S::Curve)>>,
     edges_into: Vec<usize>,
     neighbours: Vec<(f64, u32)>,
 }
@@ -75,7 +75,7 @@ impl<S: Steering> Roadmap<S> {
             let to_u = self.steering.connect(s, self.states[u as usize]);
             for (a, b, curve) in [(u, v, from_u), (v, u, to_u)] {
                 counters.collision_checks += 1;
-                if problem.world.curve_free(&curve) {
+                if curve.is_free(&problem.world) {
                     self.out[a as usize].push((b, curve));
                     self.edges_into[b as usize] += 1;
                     counters.edges += 1;
@@ -163,7 +163,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                         roadmap.out[w[0] as usize]
                             .iter()
                             .find(|(to, _)| *to == w[1])
-                            .map(|(_, c)| *c)
+                            .map(|(_, c)| c.to_curve())
                             .expect("the path follows stored edges")
                     })
                     .collect();

@@ -22,7 +22,7 @@ use std::marker::PhantomData;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
     ChaCha8Rng, Counters, Curve, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Pose, Problem, State, Status, Steering,
+    Pose, Problem, State, Status, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -110,7 +110,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
                             let (piece, tail) = rest.split(self.step);
                             (piece, Some(tail))
                         };
-                        if !world.curve_free(&piece) {
+                        if !piece.is_free(world) {
                             break;
                         }
                         let v = trees[other].add(piece, from);
@@ -158,7 +158,7 @@ fn joined<S: Steering>(trees: &[SteeredTree<S>; 2], v_start: u32, v_goal: u32) -
         let (parent, child) = (pair[0], pair[1]);
         path.push(pose_of::<S>(trees[1].states[parent as usize].flipped()));
         if S::NEEDS_HEADINGS {
-            curves.push(trees[1].curve_into(child).reversed());
+            curves.push(trees[1].curve_into(child).reversed().to_curve());
         }
     }
     (path, curves)

@@ -25,8 +25,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, State, Status, Steering,
+    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem, State, Status, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -108,7 +108,10 @@ impl Costs {
 
 /// The cheapest way to the goal among the vertices that reach it, as (cost, vertex, the curve
 /// on from it); ties to the earlier vertex.
-fn best_solution(at_goal: &[(u32, Option<Curve>)], costs: &Costs) -> Option<(f64, u32, Option<Curve>)> {
+fn best_solution<C: SteeringCurve>(
+    at_goal: &[(u32, Option<C>)],
+    costs: &Costs,
+) -> Option<(f64, u32, Option<C>)> {
     at_goal
         .iter()
         .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v, *c))
@@ -134,7 +137,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let size = world.bounds().size();
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         // Vertices that reach the goal, with the curve that does it (none: within tolerance).
-        let mut at_goal: Vec<(u32, Option<Curve>)> = Vec::new();
+        let mut at_goal: Vec<(u32, Option<S::Curve>)> = Vec::new();
         let reaches = |s: State| steer::at_goal(&steering, problem, s);
         let goal_prepared = steering.prepare(goal);
         if reaches(start) {
@@ -176,11 +179,10 @@ impl<S: Steering> Planner for RrtStar<S> {
                 curve.truncated(self.step)
             };
             counters.collision_checks += 1;
-            if !world.curve_free(&piece) {
+            if !piece.is_free(world) {
                 continue;
             }
-            let end = piece.end_oriented();
-            let (new, new_prepared) = (end.state(), steering.prepare_oriented(end));
+            let (new, new_prepared) = steering.end(&piece);
             let n = tree.len() as f64 + 1.0;
             let radius = self.step.min(gamma * (n.ln() / n).sqrt());
 
@@ -208,7 +210,7 @@ impl<S: Steering> Planner for RrtStar<S> {
                 }
                 counters.collision_checks += 1;
                 let c = steering.prepared_connect(tree.prepared(u), &new_prepared);
-                if world.curve_free(&c) {
+                if c.is_free(world) {
                     chosen = Some((cost, u, c));
                     break;
                 }
@@ -227,7 +229,7 @@ impl<S: Steering> Planner for RrtStar<S> {
                 if length <= radius && through < costs.cost[u as usize] {
                     counters.collision_checks += 1;
                     let c = steering.prepared_connect(&new_prepared, tree.prepared(u));
-                    if world.curve_free(&c) {
+                    if c.is_free(world) {
                         let old = tree.parent(u);
                         tree.reparent(u, v, c);
                         costs.reparent(u, old, v, through);
@@ -240,7 +242,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             } else if steering.prepared_distance(&new_prepared, &goal_prepared) <= self.step {
                 let to_goal = steering.prepared_connect(&new_prepared, &goal_prepared);
                 counters.collision_checks += 1;
-                if world.curve_free(&to_goal) {
+                if to_goal.is_free(world) {
                     at_goal.push((v, Some(to_goal)));
                 }
             }
@@ -257,7 +259,7 @@ impl<S: Steering> Planner for RrtStar<S> {
                 if let Some(last) = last {
                     path.push(pose_of::<S>(goal));
                     if S::NEEDS_HEADINGS {
-                        curves.push(last);
+                        curves.push(last.to_curve());
                     }
                 }
                 (Status::Solved, path, curves)

@@ -13,7 +13,9 @@
 //! vertices within that bound's Euclidean disk can beat it, and they are all checked (ties to the
 //! earlier vertex). With straight steering the Euclidean nearest is the answer.
 
-use planner_core::{Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, World};
+use planner_core::{
+    Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, SteeringCurve, World,
+};
 
 /// Vertices a tree has room for before it first grows its storage.
 const INITIAL_CAPACITY: usize = 128;
@@ -26,7 +28,7 @@ pub(crate) struct SteeredTree<S: Steering> {
     prepared: Vec<S::Prepared>,
     parents: Vec<u32>,
     /// The curve from each vertex's parent to it (the root's is empty).
-    curves: Vec<Curve>,
+    curves: Vec<S::Curve>,
     grid: PointGrid,
 }
 
@@ -44,10 +46,10 @@ impl<S: Steering> SteeredTree<S> {
         }
         Self {
             prepared: with_root(steering.prepare(root)),
+            curves: with_root(steering.connect(root, root)),
             steering,
             states: with_root(root),
             parents: with_root(0),
-            curves: with_root(Curve::segment(root.position, root.position, root.heading)),
             grid,
         }
     }
@@ -57,11 +59,10 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// Adds the end of `curve`, driven from vertex `parent`.
-    pub(crate) fn add(&mut self, curve: Curve, parent: u32) -> u32 {
-        let end = curve.end_oriented();
-        let state = end.state();
+    pub(crate) fn add(&mut self, curve: S::Curve, parent: u32) -> u32 {
+        let (state, prepared) = self.steering.end(&curve);
         self.grid.insert(state.position);
-        self.prepared.push(self.steering.prepare_oriented(end));
+        self.prepared.push(prepared);
         self.states.push(state);
         self.parents.push(parent);
         self.curves.push(curve);
@@ -99,7 +100,7 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// The nearest vertex to `to` and the steering's curve from it to `to`.
-    pub(crate) fn curve_from_nearest(&mut self, to: State) -> (u32, Curve) {
+    pub(crate) fn curve_from_nearest(&mut self, to: State) -> (u32, S::Curve) {
         let to_prepared = self.steering.prepare(to);
         let near = self.nearest_prepared(to.position, &to_prepared);
         let curve = self
@@ -115,7 +116,7 @@ impl<S: Steering> SteeredTree<S> {
         let (near, curve) = self.curve_from_nearest(target);
         let reached = curve.length() <= step;
         let piece = if reached { curve } else { curve.truncated(step) };
-        world.curve_free(&piece).then(|| (self.add(piece, near), reached))
+        piece.is_free(world).then(|| (self.add(piece, near), reached))
     }
 
     /// The vertices from the root to `v`.
@@ -138,7 +139,7 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// Makes `parent` the parent of `v`, reached by `curve` (which must end at `v`'s state).
-    pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: Curve) {
+    pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: S::Curve) {
         self.parents[v as usize] = parent;
         self.curves[v as usize] = curve;
     }
@@ -154,7 +155,7 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// The curve into vertex `v` from its parent.
-    pub(crate) fn curve_into(&self, v: u32) -> &Curve {
+    pub(crate) fn curve_into(&self, v: u32) -> &S::Curve {
         &self.curves[v as usize]
     }
 }
@@ -169,7 +170,10 @@ pub(crate) fn forward_path<S: Steering>(tree: &SteeredTree<S>, v: u32) -> (Vec<P
         .map(|&i| pose_of::<S>(tree.states[i as usize]))
         .collect();
     let curves = if S::NEEDS_HEADINGS {
-        chain[1..].iter().map(|&i| *tree.curve_into(i)).collect()
+        chain[1..]
+            .iter()
+            .map(|&i| tree.curve_into(i).to_curve())
+            .collect()
     } else {
         Vec::new()
     };

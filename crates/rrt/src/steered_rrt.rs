@@ -13,7 +13,7 @@ use planner_core::sampling::chance;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
     ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, State, Status, Steering,
+    Problem, State, Status, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -97,7 +97,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
                 let to_goal = steering.connect(new, goal);
                 if to_goal.length() <= self.step {
                     counters.collision_checks += 1;
-                    if world.curve_free(&to_goal) {
+                    if to_goal.is_free(world) {
                         break Ok(tree.add(to_goal, v));
                     }
                 }
