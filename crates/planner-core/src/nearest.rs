@@ -60,6 +60,11 @@ impl PointGrid {
     /// rebuilds cost O(1) amortized per insertion. Points are filed in cells only when a query
     /// first needs the cells, so an index small enough for plain scans never builds them.
     pub fn new(bounds: &Aabb) -> Self {
+        Self::with_capacity(bounds, 0)
+    }
+
+    /// [`Self::new`] with room for `capacity` points before its storage first grows.
+    pub fn with_capacity(bounds: &Aabb, capacity: usize) -> Self {
         let mut grid = Self {
             bounds: *bounds,
             origin: bounds.min,
@@ -68,7 +73,7 @@ impl PointGrid {
             ny: 1,
             head: Vec::new(),
             next: Vec::new(),
-            points: Vec::new(),
+            points: Vec::with_capacity(capacity),
             filed: 0,
             target: 1,
             occupied: None,

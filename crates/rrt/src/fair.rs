@@ -59,7 +59,7 @@ impl Planner for Rrt {
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut tree = Tree::new(start);
-        let mut grid = PointGrid::new(world.bounds());
+        let mut grid = PointGrid::with_capacity(world.bounds(), crate::tree::INITIAL_CAPACITY);
         grid.insert(start);
 
         let result = if (start - goal).length() <= problem.goal_tolerance {

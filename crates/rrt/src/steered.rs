@@ -36,7 +36,7 @@ impl<S: Steering> SteeredTree<S> {
     /// A tree of `root` alone; its heading is taken in [0, 2π), as every curve's end is.
     pub(crate) fn new(root: State, steering: S, bounds: &Aabb) -> Self {
         let root = root.wrapped();
-        let mut grid = PointGrid::new(bounds);
+        let mut grid = PointGrid::with_capacity(bounds, INITIAL_CAPACITY);
         grid.insert(root.position);
         // Room for a typical first solution's tree, so growing it rarely reallocates.
         fn with_root<T>(first: T) -> Vec<T> {

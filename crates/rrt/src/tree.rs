@@ -10,12 +10,18 @@ pub(crate) struct Tree {
     parents: Vec<u32>,
 }
 
+/// Vertices a tree has room for before it first grows its storage: a typical first solution's.
+pub(crate) const INITIAL_CAPACITY: usize = 256;
+
 impl Tree {
     pub(crate) fn new(root: DVec2) -> Self {
-        Self {
-            points: vec![root],
-            parents: vec![0],
-        }
+        let mut tree = Self {
+            points: Vec::with_capacity(INITIAL_CAPACITY),
+            parents: Vec::with_capacity(INITIAL_CAPACITY),
+        };
+        tree.points.push(root);
+        tree.parents.push(0);
+        tree
     }
 
     pub(crate) fn len(&self) -> usize {
