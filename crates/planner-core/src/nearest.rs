@@ -25,6 +25,10 @@ const POINTS_PER_CELL: usize = 2;
 /// empty cells while a tree is small (measured: 55 against 80 µs for RRT on forest-12).
 const LINEAR_LIMIT: usize = 256;
 
+/// The same for radius queries, which look up the few cells the disk spans instead of walking
+/// rings of them.
+const LINEAR_LIMIT_WITHIN: usize = 32;
+
 /// The same for k-nearest queries, whose sorted insertions make a plain scan costlier sooner.
 const LINEAR_LIMIT_K: usize = 32;
 
@@ -256,29 +260,39 @@ impl PointGrid {
 
     /// Visits, in no particular order, every point within distance `r` of `q` (closed), with
     /// its index and squared distance. (Mutable for the reason [`Self::nearest`] is.)
+    ///
+    /// Past [`LINEAR_LIMIT_WITHIN`] points it visits the cells the box around the disk spans:
+    /// a point's cell comes from the same never-decreasing function of its coordinates, so a
+    /// point inside the box is filed in one of them, whatever the rounding.
     pub fn within(&mut self, q: DVec2, r: f64, mut visit: impl FnMut(u32, f64)) {
         let r2 = r * r;
-        if self.points.len() <= LINEAR_LIMIT {
+        let mut offer = |i: u32, p: DVec2| {
+            let d2 = (p - q).length_squared();
+            if d2 <= r2 {
+                visit(i, d2);
+            }
+        };
+        if self.points.len() <= LINEAR_LIMIT_WITHIN {
             for (i, p) in self.points.iter().enumerate() {
-                let d2 = (*p - q).length_squared();
-                if d2 <= r2 {
-                    visit(i as u32, d2);
-                }
+                offer(i as u32, *p);
             }
             return;
         }
         self.file_pending();
-        let points = &self.points;
-        self.scan(
-            q,
-            |i| {
-                let d2 = (points[i as usize] - q).length_squared();
-                if d2 <= r2 {
-                    visit(i, d2);
+        let Some((ox0, oy0, ox1, oy1)) = self.occupied else {
+            return;
+        };
+        let (x0, y0) = self.cell_of(q - DVec2::splat(r));
+        let (x1, y1) = self.cell_of(q + DVec2::splat(r));
+        for y in y0.max(oy0)..=y1.min(oy1) {
+            for x in x0.max(ox0)..=x1.min(ox1) {
+                let mut i = self.head[y as usize * self.nx + x as usize];
+                while i != NONE {
+                    offer(i, self.points[i as usize]);
+                    i = self.next[i as usize];
                 }
-            },
-            |reach| reach > r,
-        );
+            }
+        }
     }
 
     /// The `k` points nearest to `q`, nearest first, as `(distance, index)` in `out` (cleared

@@ -95,6 +95,9 @@ pub trait Steering: Clone + Send + Sync + 'static {
     /// `state`, prepared.
     fn prepare(&self, state: State) -> Self::Prepared;
 
+    /// The state a prepared state holds.
+    fn state_of(prepared: &Self::Prepared) -> State;
+
     /// Where `curve` ends, as a state and prepared (reusing what the curve computed on the way).
     fn end(&self, curve: &Self::Curve) -> (State, Self::Prepared);
 
@@ -272,6 +275,10 @@ impl Steering for Straight {
         state
     }
 
+    fn state_of(prepared: &State) -> State {
+        *prepared
+    }
+
     fn end(&self, curve: &Segment) -> (State, State) {
         let end = State {
             position: curve.end(),
@@ -325,6 +332,10 @@ impl Steering for Dubins {
 
     fn prepare(&self, state: State) -> Oriented {
         Oriented::of(state)
+    }
+
+    fn state_of(prepared: &Oriented) -> State {
+        prepared.state()
     }
 
     fn end(&self, curve: &Curve) -> (State, Oriented) {

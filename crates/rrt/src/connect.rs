@@ -92,7 +92,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
                 counters.collision_checks += 1;
                 if let Some((new, _)) = trees[grow].extend(world, sample, self.step) {
                     // The same place facing the other way is the other tree's frame.
-                    let target = trees[grow].states[new as usize].flipped();
+                    let target = trees[grow].state(new).flipped();
                     let other = 1 - grow;
                     let (mut from, mut rest) = trees[other].curve_from_nearest(target);
                     loop {
@@ -156,7 +156,7 @@ fn joined<S: Steering>(trees: &[SteeredTree<S>; 2], v_start: u32, v_goal: u32) -
     let chain = trees[1].chain(v_goal);
     for pair in chain.windows(2).rev() {
         let (parent, child) = (pair[0], pair[1]);
-        path.push(pose_of::<S>(trees[1].states[parent as usize].flipped()));
+        path.push(pose_of::<S>(trees[1].state(parent).flipped()));
         if S::NEEDS_HEADINGS {
             curves.push(trees[1].curve_into(child).reversed().to_curve());
         }

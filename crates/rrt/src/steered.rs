@@ -23,8 +23,7 @@ const INITIAL_CAPACITY: usize = 128;
 /// A tree of states; vertex 0 is the root.
 pub(crate) struct SteeredTree<S: Steering> {
     steering: S,
-    pub(crate) states: Vec<State>,
-    /// Each state prepared for distance queries.
+    /// Each vertex's state, prepared for distance queries.
     prepared: Vec<S::Prepared>,
     parents: Vec<u32>,
     /// The curve from each vertex's parent to it (the root's is empty).
@@ -48,14 +47,18 @@ impl<S: Steering> SteeredTree<S> {
             prepared: with_root(steering.prepare(root)),
             curves: with_root(steering.connect(root, root)),
             steering,
-            states: with_root(root),
             parents: with_root(0),
             grid,
         }
     }
 
     pub(crate) fn len(&self) -> usize {
-        self.states.len()
+        self.prepared.len()
+    }
+
+    /// Vertex `v`'s state.
+    pub(crate) fn state(&self, v: u32) -> State {
+        S::state_of(&self.prepared[v as usize])
     }
 
     /// Adds the end of `curve`, driven from vertex `parent`.
@@ -63,10 +66,9 @@ impl<S: Steering> SteeredTree<S> {
         let (state, prepared) = self.steering.end(&curve);
         self.grid.insert(state.position);
         self.prepared.push(prepared);
-        self.states.push(state);
         self.parents.push(parent);
         self.curves.push(curve);
-        self.states.len() as u32 - 1
+        self.prepared.len() as u32 - 1
     }
 
     /// The vertex the steering reaches `to` from soonest.
@@ -165,10 +167,7 @@ impl<S: Steering> SteeredTree<S> {
 /// the polyline through its poses).
 pub(crate) fn forward_path<S: Steering>(tree: &SteeredTree<S>, v: u32) -> (Vec<Pose>, Vec<Curve>) {
     let chain = tree.chain(v);
-    let poses = chain
-        .iter()
-        .map(|&i| pose_of::<S>(tree.states[i as usize]))
-        .collect();
+    let poses = chain.iter().map(|&i| pose_of::<S>(tree.state(i))).collect();
     let curves = if S::NEEDS_HEADINGS {
         chain[1..]
             .iter()
@@ -185,8 +184,8 @@ pub(crate) fn graph_of<S: Steering>(trees: &[SteeredTree<S>]) -> Graph {
     let mut graph = Graph::default();
     for tree in trees {
         let offset = graph.vertices.len() as u32;
-        for (v, state) in tree.states.iter().enumerate() {
-            graph.vertices.push(state.position);
+        for v in 0..tree.len() {
+            graph.vertices.push(tree.state(v as u32).position);
             if v > 0 {
                 graph.edges.push(Edge {
                     from: offset + tree.parent(v as u32),
@@ -230,14 +229,14 @@ mod tests {
             let q = random_state::<Dubins>(&mut rng, &problem);
             if n % 7 == 0 {
                 let brute = (0..tree.len() as u32)
-                    .map(|i| (steering.distance(tree.states[i as usize], q), i))
+                    .map(|i| (steering.distance(tree.state(i), q), i))
                     .fold((f64::INFINITY, u32::MAX), |b, c| if c.0 < b.0 { c } else { b });
                 assert_eq!(tree.nearest(q), brute.1, "n {n}");
             }
             let parent = n / 2;
-            let curve = Curve::segment(tree.states[parent as usize].position, q.position, q.heading);
+            let curve = Curve::segment(tree.state(parent).position, q.position, q.heading);
             tree.add(curve, parent);
-            assert!(tree.states.last().unwrap().position.distance(q.position) < 1e-9);
+            assert!(tree.state(n).position.distance(q.position) < 1e-9);
         }
     }
 }

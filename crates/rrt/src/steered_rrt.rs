@@ -90,7 +90,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
                 let Some((v, _)) = tree.extend(world, sample, self.step) else {
                     continue;
                 };
-                let new = tree.states[v as usize];
+                let new = tree.state(v);
                 if reaches_goal(new) {
                     break Ok(v);
                 }
