@@ -76,32 +76,72 @@ impl<S: Steering> PlannerConfig for RrtStar<S> {
     }
 }
 
-/// Costs and children beside the tree, so a rewired vertex's subtree can be updated.
+/// Costs and children beside the tree, so a rewired vertex's subtree can be updated. Children
+/// form linked lists through the vertices (first child, next sibling), so growing the tree
+/// allocates nothing per vertex.
 struct Costs {
     cost: Vec<f64>,
-    children: Vec<Vec<u32>>,
+    first_child: Vec<u32>,
+    next_sibling: Vec<u32>,
+    /// The subtree walk's pending vertices, kept between walks.
+    stack: Vec<u32>,
 }
 
+/// The end of a child list.
+const NONE: u32 = u32::MAX;
+
 impl Costs {
-    fn push(&mut self, parent: u32, cost: f64) -> u32 {
+    /// The root alone, at cost 0.
+    fn new() -> Self {
+        Self {
+            cost: vec![0.0],
+            first_child: vec![NONE],
+            next_sibling: vec![NONE],
+            stack: Vec::new(),
+        }
+    }
+
+    /// Adds the next vertex, a child of `parent` at cost `cost`.
+    fn push(&mut self, parent: u32, cost: f64) {
         let v = self.cost.len() as u32;
         self.cost.push(cost);
-        self.children.push(Vec::new());
-        if v > 0 {
-            self.children[parent as usize].push(v);
+        self.first_child.push(NONE);
+        self.next_sibling.push(NONE);
+        self.link(v, parent);
+    }
+
+    fn link(&mut self, v: u32, parent: u32) {
+        self.next_sibling[v as usize] = self.first_child[parent as usize];
+        self.first_child[parent as usize] = v;
+    }
+
+    fn unlink(&mut self, v: u32, parent: u32) {
+        let after = self.next_sibling[v as usize];
+        if self.first_child[parent as usize] == v {
+            self.first_child[parent as usize] = after;
+            return;
         }
-        v
+        let mut at = self.first_child[parent as usize];
+        while self.next_sibling[at as usize] != v {
+            at = self.next_sibling[at as usize];
+        }
+        self.next_sibling[at as usize] = after;
     }
 
     /// Moves `v` under `new_parent` at cost `cost`, lowering its subtree's costs by as much.
     fn reparent(&mut self, v: u32, old_parent: u32, new_parent: u32, cost: f64) {
-        self.children[old_parent as usize].retain(|&c| c != v);
-        self.children[new_parent as usize].push(v);
+        self.unlink(v, old_parent);
+        self.link(v, new_parent);
         let drop = self.cost[v as usize] - cost;
-        let mut stack = vec![v];
-        while let Some(u) = stack.pop() {
+        self.stack.clear();
+        self.stack.push(v);
+        while let Some(u) = self.stack.pop() {
             self.cost[u as usize] -= drop;
-            stack.extend_from_slice(&self.children[u as usize]);
+            let mut child = self.first_child[u as usize];
+            while child != NONE {
+                self.stack.push(child);
+                child = self.next_sibling[child as usize];
+            }
         }
     }
 }
@@ -129,11 +169,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
-        let mut costs = Costs {
-            cost: Vec::new(),
-            children: Vec::new(),
-        };
-        costs.push(0, 0.0);
+        let mut costs = Costs::new();
         let size = world.bounds().size();
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         // Vertices that reach the goal, with the curve that does it (none: within tolerance).
