@@ -4,8 +4,10 @@
 //! A [`Curve`] is stored as its start pose and its pieces' kinds and lengths (in world units);
 //! positions along it are computed in closed form from the start of each piece, so the end pose
 //! of a long path carries only the rounding of a few sines and cosines, never an integration's
-//! drift. Straight-line planners use one-piece curves, so every planner's edges share this type,
-//! the exact collision test of [`crate::World::curve_free`] and the validator's checks.
+//! drift. Every curved path a planner reports is made of these, checked by the exact collision
+//! test of [`crate::World::curve_free`] and by the validator; a straight segment is a one-piece
+//! curve (while planning, straight steering drives the leaner [`crate::Segment`], which turns into
+//! one exactly).
 
 use glam::DVec2;
 

@@ -351,3 +351,81 @@ impl Steering for Dubins {
         dubins::shortest_oriented(from, to, self.radius)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Aabb;
+    use crate::obstacle::Obstacle;
+    use crate::sampling::uniform_point;
+    use crate::seed::trial_rng;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    /// The 3-4-5 segment, by hand: cut at 2 it ends at 2/5 of the way, (1.2, 1.6); the rest runs
+    /// the remaining 3 to (3, 4); reversed, it runs from (3, 4) back along (−0.6, −0.8).
+    #[test]
+    fn a_segment_cut_and_reversed_by_hand() {
+        let s = Segment::new(v(0.0, 0.0), v(3.0, 4.0));
+        assert_eq!(s.length(), 5.0);
+        let (first, rest) = s.split(2.0);
+        assert_eq!((first.length(), rest.length()), (2.0, 3.0));
+        assert!(first.end().distance(v(1.2, 1.6)) < 1e-15);
+        assert_eq!(rest.start(), first.end());
+        assert!(rest.end().distance(v(3.0, 4.0)) < 1e-15);
+        assert_eq!(s.truncated(7.0), s);
+        assert_eq!(s.truncated(-1.0).length(), 0.0);
+        let back = s.reversed();
+        assert!(back.start().distance(v(3.0, 4.0)) < 1e-15);
+        assert!(back.end().distance(v(0.0, 0.0)) < 1e-15);
+        // Coincident points: an empty segment, checked as its point.
+        let world = World::new(
+            Aabb::new(v(0.0, 0.0), v(10.0, 10.0)),
+            vec![Obstacle::circle(v(5.0, 5.0), 1.0)],
+        );
+        assert_eq!(Segment::new(v(5.0, 5.5), v(5.0, 5.5)).length(), 0.0);
+        assert!(!Segment::new(v(5.0, 5.5), v(5.0, 5.5)).is_free(&world));
+        assert!(Segment::new(v(1.0, 1.0), v(1.0, 1.0)).is_free(&world));
+        assert!(!Segment::new(v(0.0, 5.0), v(10.0, 5.0)).is_free(&world));
+        assert!(Segment::new(v(0.0, 3.9), v(10.0, 3.9)).is_free(&world));
+    }
+
+    /// A segment is a straight one-piece curve in leaner form: its cuts end where the curve's do,
+    /// bit for bit, its collision verdict is the curve's, and it turns into that curve.
+    #[test]
+    fn a_segment_drives_as_a_straight_curve() {
+        let bounds = Aabb::new(v(0.0, 0.0), v(20.0, 20.0));
+        let world = World::new(
+            bounds,
+            vec![
+                Obstacle::circle(v(6.0, 7.0), 2.5),
+                Obstacle::circle(v(14.0, 12.0), 3.0),
+                Obstacle::rect(v(3.0, 14.0), v(8.0, 16.0)),
+            ],
+        );
+        let mut rng = trial_rng(5);
+        let (mut free, mut blocked) = (0, 0);
+        for _ in 0..2000 {
+            let (a, b) = (uniform_point(&mut rng, &bounds), uniform_point(&mut rng, &bounds));
+            let s = uniform_point(&mut rng, &bounds).x;
+            let (segment, curve) = (Segment::new(a, b), Curve::segment(a, b, 0.0));
+            assert_eq!(segment.length(), curve.length());
+            let ((sf, sr), (cf, cr)) = (segment.split(s), curve.split(s));
+            assert_eq!(sf.end(), cf.end().position);
+            assert_eq!(sr.end(), cr.end().position);
+            assert_eq!(segment.is_free(&world), world.curve_free(&curve));
+            assert_eq!(sf.is_free(&world), world.curve_free(&cf));
+            let back = segment.to_curve();
+            assert_eq!((back.start().position, back.end().position), (a, segment.end()));
+            assert_eq!(back.length(), segment.length());
+            if segment.is_free(&world) {
+                free += 1;
+            } else {
+                blocked += 1;
+            }
+        }
+        assert!(free > 100 && blocked > 100, "{free} free, {blocked} blocked");
+    }
+}
