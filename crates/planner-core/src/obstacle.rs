@@ -323,7 +323,7 @@ pub(crate) struct CircleBatch {
 }
 
 /// Disks per group in [`CircleBatch::meets_segment`].
-const BATCH: usize = 2;
+const BATCH: usize = 4;
 
 impl CircleBatch {
     /// The disks among `obstacles`, grouped by place: split at the median x, each half at its
