@@ -30,7 +30,7 @@ const GOALS: &[Goal] = &[
         what: "RRT to the first solution (range 5, goal bias 0.05)",
         target_ns: Some(40_000.0),
         peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
-        limit: "about 205 iterations (median) of roughly 205 ns each; the plain scan of the ~150 vertices for the nearest takes ~100 ns of that (about half the run: one minimum after another, each waiting on the last) and the twelve disk tests, grouped by place four at a time, ~35 ns. Scans with four running minima (SoA) and with two (even and odd points) both ran slower here, not faster (two: 41.8 → 44.0 µs; two passes, least distance then its first point: 52 µs, `f64::min` being NaN-aware selects); an explicitly vectorised scan (or a k-d tree) is the next step",
+        limit: "about 205 iterations (median) of roughly 200 ns each (the machine runs at 2.0 GHz); the plain scan of the ~150 vertices for the nearest takes about 1 ns a vertex (a minimum and a select each, about half the run) and the twelve disk tests, grouped by place four at a time, ~35 ns. Starting the tree and its grid with room for 256 vertices took off the reallocations (42.4 → 40.3 µs in one run; 40.4 to 41.5 in others). Scans keeping several running minima ran slower in place, not faster (eight lanes and two passes: 42.3 → 52.2 µs; two lanes, earlier: 44.0), though alone the eight-lane scan beats the plain one from about 150 points (164 against 202 ns at 200): baseline x86-64 holds two distances per vector, and dispatching to AVX at run time needs `unsafe`, which the workspace forbids",
     },
     Goal {
         id: "forest-12/prm",
@@ -44,28 +44,28 @@ const GOALS: &[Goal] = &[
         what: "one Dubins shortest-path length (all six words), radius 1, random poses in [0, 100]²",
         target_ns: Some(150.0),
         peers: "a well-known Rust crate about 283 ns",
-        limit: "from two states, the sines and cosines of both headings (glibc's `sincos`, about 30 ns each) come first; then, by branch and bound over cheap lower bounds, two or three arctangents (about 25 ns each: 39 % of the prepared query in a profile) and four square roots. The arcs come from the headings' sines and cosines alone (no arctangent for the axis), and a planner's tree keeps its vertices' sines and cosines (`dubins/distance-prepared`, the query nearest-vertex search makes); what remains is the arctangents and the branches between the words. Fewer needs the outer arcs' sums decided by orientation tests instead of angles, which must agree with the curve's own arcs exactly where rounding bites; not attempted",
+        limit: "from two states, the sines and cosines of both headings come first (glibc's `sincos`: 25 ns each, measured alone); then, by branch and bound over cheap lower bounds, two or three arctangents (glibc's `atan2`: 29 ns a call at full throughput, 39 ns when each waits on the last; 39 % of the prepared query in a profile) and four square roots, leaving about 75 ns for everything else at the target. An arctangent of our own (a table of atan(k/8), one division, seven terms of the series; within 2 ulp of the library on a million pairs) measured 21.6 ns at full throughput and 41.5 ns chained, and its first version made the prepared query slower (195 → 209 ns), so it was dropped. Deeper cuts need fewer arctangents: LSL's and RSR's outer arcs sum to β − α or a full turn more, which an orientation test decides, but the distance and the curve's own arcs must then agree on that turn exactly where rounding bites; not attempted",
     },
     Goal {
         id: "dubins/distance-prepared",
         what: "the same between prepared states (headings' sines and cosines at hand, as a tree keeps its vertices)",
         target_ns: Some(150.0),
         peers: "–",
-        limit: "as `dubins/distance`, without its two sine-cosine pairs",
+        limit: "as `dubins/distance`, without its two sine-cosine pairs: the arctangents are about 75 ns of it",
     },
     Goal {
         id: "forest-12/rrt-connect",
         what: "RRT-Connect to the first solution (range 5)",
         target_ns: Some(10_000.0),
         peers: "oxmpl 0.021 ms, OMPL 0.043 ms",
-        limit: "about 86 extensions (median) of roughly 245 ns each: the twelve disk tests of a piece (~75 ns with the check's overhead), the nearest-vertex scan (~25 ns), the segment's heading (one arctangent, ~30 ns), and sampling, tree and curve bookkeeping. Curves now carry their direction, so a straight piece takes no sine or cosine, and a connection drives along one curve cut into steps instead of a nearest query and a new curve per step (26.6 → 21 µs; grouping the disks by place, 22.2 → 21.4). Under 10 µs needs fewer collision checks per extension or cheaper ones, for example an explicitly vectorised disk test",
+        limit: "about 86 extensions (median) of roughly 140 ns each: the twelve disk tests of a piece (about 35 % of the run), the nearest-vertex scan (18 %), the segment's square root and division (12 %) and sampling (8 %). Straight steering now drives a `Segment` (start, direction, length) instead of the general three-piece curve, so an extension takes no arctangent and no walk over pieces (21.4 → 12.2 µs), and trees start with room for 128 vertices (12.2 → 11.8). Tried and dropped: per-cell bit masks of the disks, testing only a segment's candidates (12.2 → 13.3 µs: their loops branch where the batch does not), and disks in groups of two instead of four (3 % faster here, but rrt-star 5 % and prm 13 % slower). Under 10 µs needs the disk tests and the scan in wider vectors than baseline x86-64's two lanes",
     },
     Goal {
         id: "forest-12/rrt-star",
         what: "RRT* to its first solution (range 5, goal bias 0.05)",
         target_ns: Some(50_000.0),
         peers: "cu-rrt-star 0.08 ms, OMPL about 1.9 ms",
-        limit: "each iteration also gathers the vertices within the rewiring radius (a second scan) and checks the chosen parent and every improving rewire; about 0.55 µs per iteration (~200 iterations). Lengths now come from distances and a curve is built only for what is checked (135 → 107 µs); the nearest and radius scans over the ~140 vertices are about a third of it, and a grid did worse at this size (measured with the scan limit at 64: 135 µs)",
+        limit: "about 200 iterations (median) of roughly 0.4 µs: the nearest scan (25 % of the run) and the radius query (21 %) over a tree growing to ~200 vertices, about 40 000 vertex distances in all at ~1 ns each, then the disk tests (16 %) and the radius's logarithm and square root (5 %). Straight steering's `Segment` (108 → 87 µs), child lists linked through the vertices instead of a vector each, so nothing is allocated per vertex or rewire (87.9 → 79.1 µs), and radius queries past 32 vertices reading the cells the disk's box spans instead of walking rings (even here; the anytime run of 5000 iterations, 25.1 → 21.0 ms with the segment). A grid for the nearest did worse at this size (scan limit 64: 96 µs, 128: 85 µs, against 81). Under 50 µs needs both scans in wider vectors, or far fewer vertices visited",
     },
     Goal {
         id: "forest-12-dubins/rrt-connect-dubins",
@@ -332,7 +332,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     );
     let _ = writeln!(
         md,
-        "Rerun: `cargo bench --workspace` (about six minutes on 2 cores; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
+        "Rerun: `cargo bench --workspace` (about ten minutes on 2 cores; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
     );
     let _ = writeln!(md, "## Targets\n");
     let _ = writeln!(
