@@ -1,10 +1,10 @@
 //! Nearest-neighbour search over a growing set of points: a uniform grid of buckets.
 //!
 //! Design choice: planners insert points one at a time and query between insertions, so the index
-//! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion and
-//! queries that visit rings of cells outward from the query until no unvisited cell can hold a
-//! closer point (while there are few points a plain scan of all of them is faster, and is used
-//! instead). Points are filed in cells only when a query first needs the cells, and the grid
+//! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion,
+//! nearest queries that visit rings of cells outward from the query until no unvisited cell can
+//! hold a closer point, and radius queries that read the cells the disk's box spans (while there
+//! are few points a plain scan of all of them is faster, and is used instead). Points are filed in cells only when a query first needs the cells, and the grid
 //! refines itself as they are filed, keeping cells about as wide as the typical gap between
 //! points, so a query touches a handful of cells whatever their number.
 //! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
