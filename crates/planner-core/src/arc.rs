@@ -164,6 +164,7 @@ impl Arc {
 
 /// `angle` in `[0, 2π)`, with values within [`ANGLE_SLACK`] below 2π taken as 0: the rounding of
 /// an exact full turn must not turn into a spurious loop.
+#[inline]
 pub fn wrap_angle(angle: f64) -> f64 {
     // Within two turns below or one above [0, 2π) the remainder is one or two steps, each what
     // `rem_euclid` does, bit for bit (its `fmod` step is exact there by Sterbenz's lemma); the

@@ -101,6 +101,7 @@ impl State {
     }
 
     /// The same place facing the other way.
+    #[inline]
     pub fn flipped(self) -> Self {
         Self {
             position: self.position,

@@ -152,6 +152,7 @@ impl PointGrid {
     }
 
     /// Adds a point (inside the bounds) and returns its index.
+    #[inline]
     pub fn insert(&mut self, p: DVec2) -> u32 {
         self.points.push(p);
         self.points.len() as u32 - 1
@@ -229,18 +230,24 @@ impl PointGrid {
 
     /// The index of the point nearest to `q` and its distance; `None` when empty. (Mutable
     /// because it files the points inserted since the last query, when it needs the cells.)
+    #[inline]
     pub fn nearest(&mut self, q: DVec2) -> Option<(u32, f64)> {
-        if self.points.len() <= LINEAR_LIMIT {
-            // Strict `<` in index order keeps the earliest of equals, as the grid search does.
-            let mut best = (f64::INFINITY, NONE);
-            for (i, p) in self.points.iter().enumerate() {
-                let d2 = (*p - q).length_squared();
-                if d2 < best.0 {
-                    best = (d2, i as u32);
-                }
-            }
-            return (best.1 != NONE).then(|| (best.1, best.0.sqrt()));
+        if self.points.len() > LINEAR_LIMIT {
+            return self.nearest_in_cells(q);
         }
+        // Strict `<` in index order keeps the earliest of equals, as the grid search does.
+        let mut best = (f64::INFINITY, NONE);
+        for (i, p) in self.points.iter().enumerate() {
+            let d2 = (*p - q).length_squared();
+            if d2 < best.0 {
+                best = (d2, i as u32);
+            }
+        }
+        (best.1 != NONE).then(|| (best.1, best.0.sqrt()))
+    }
+
+    /// [`Self::nearest`] through the cells.
+    fn nearest_in_cells(&mut self, q: DVec2) -> Option<(u32, f64)> {
         self.file_pending();
         let best = std::cell::Cell::new((f64::INFINITY, NONE));
         self.scan(

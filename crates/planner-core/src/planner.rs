@@ -112,6 +112,7 @@ impl Deadline {
     }
 
     /// Whether the deadline has passed (checked on every 64th call).
+    #[inline]
     pub fn passed(&mut self) -> bool {
         let Some(at) = self.at else {
             return false;

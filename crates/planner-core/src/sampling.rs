@@ -12,11 +12,13 @@ use rand_chacha::ChaCha8Rng;
 use crate::geometry::Aabb;
 
 /// A uniform real in `[lo, hi)`: one draw.
+#[inline]
 pub fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * rng.random::<f64>()
 }
 
 /// A uniform point in the box: two draws, x first, then y.
+#[inline]
 pub fn uniform_point(rng: &mut ChaCha8Rng, bounds: &Aabb) -> DVec2 {
     let x = uniform(rng, bounds.min.x, bounds.max.x);
     let y = uniform(rng, bounds.min.y, bounds.max.y);
@@ -24,6 +26,7 @@ pub fn uniform_point(rng: &mut ChaCha8Rng, bounds: &Aabb) -> DVec2 {
 }
 
 /// `true` with probability `p`: one draw, `u < p`.
+#[inline]
 pub fn chance(rng: &mut ChaCha8Rng, p: f64) -> bool {
     rng.random::<f64>() < p
 }

@@ -168,6 +168,7 @@ pub struct Segment {
 
 impl Segment {
     /// The segment from `a` to `b` (of length zero, pointing along +x, when they coincide).
+    #[inline]
     pub fn new(a: DVec2, b: DVec2) -> Self {
         let d = b - a;
         let length = d.length();
@@ -180,21 +181,25 @@ impl Segment {
     }
 
     /// The start point.
+    #[inline]
     pub fn start(&self) -> DVec2 {
         self.start
     }
 
     /// The end point, `start + length · direction` (within rounding of the `b` it was made to).
+    #[inline]
     pub fn end(&self) -> DVec2 {
         self.start + self.length * self.direction
     }
 }
 
 impl SteeringCurve for Segment {
+    #[inline]
     fn length(&self) -> f64 {
         self.length
     }
 
+    #[inline]
     fn truncated(&self, s: f64) -> Self {
         Self {
             length: s.max(0.0).min(self.length),
@@ -202,6 +207,7 @@ impl SteeringCurve for Segment {
         }
     }
 
+    #[inline]
     fn split(&self, s: f64) -> (Self, Self) {
         let first = self.truncated(s);
         let rest = Self {
@@ -212,6 +218,7 @@ impl SteeringCurve for Segment {
         (first, rest)
     }
 
+    #[inline]
     fn reversed(&self) -> Self {
         Self {
             start: self.end(),
@@ -220,6 +227,7 @@ impl SteeringCurve for Segment {
         }
     }
 
+    #[inline]
     fn is_free(&self, world: &World) -> bool {
         if self.length > 0.0 {
             world.segment_free(self.start, self.end())
@@ -228,6 +236,7 @@ impl SteeringCurve for Segment {
         }
     }
 
+    #[inline]
     fn to_curve(&self) -> Curve {
         let heading = wrap_angle(self.direction.y.atan2(self.direction.x));
         Curve::from_oriented(
@@ -255,30 +264,36 @@ impl Steering for Straight {
     const NEEDS_HEADINGS: bool = false;
     const EUCLIDEAN: bool = true;
 
+    #[inline]
     fn for_problem(_: &Problem) -> Result<Self, &'static str> {
         Ok(Self)
     }
 
     type Curve = Segment;
 
+    #[inline]
     fn connect(&self, from: State, to: State) -> Segment {
         Segment::new(from.position, to.position)
     }
 
+    #[inline]
     fn distance(&self, from: State, to: State) -> f64 {
         (to.position - from.position).length()
     }
 
     type Prepared = State;
 
+    #[inline]
     fn prepare(&self, state: State) -> State {
         state
     }
 
+    #[inline]
     fn state_of(prepared: &State) -> State {
         *prepared
     }
 
+    #[inline]
     fn end(&self, curve: &Segment) -> (State, State) {
         let end = State {
             position: curve.end(),
@@ -287,10 +302,12 @@ impl Steering for Straight {
         (end, end)
     }
 
+    #[inline]
     fn prepared_distance(&self, from: &State, to: &State) -> f64 {
         self.distance(*from, *to)
     }
 
+    #[inline]
     fn prepared_connect(&self, from: &State, to: &State) -> Segment {
         self.connect(*from, *to)
     }

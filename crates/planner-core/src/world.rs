@@ -199,6 +199,7 @@ impl World {
     }
 
     /// Whether the closed segment `a b` stays inside the bounds and touches no obstacle.
+    #[inline]
     pub fn segment_free(&self, a: DVec2, b: DVec2) -> bool {
         if !self.bounds.contains(a) || !self.bounds.contains(b) {
             return false;

@@ -154,6 +154,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
 fn joined<S: Steering>(trees: &[SteeredTree<S>; 2], v_start: u32, v_goal: u32) -> (Vec<Pose>, Vec<Curve>) {
     let (mut path, mut curves) = forward_path(&trees[0], v_start);
     let chain = trees[1].chain(v_goal);
+    path.reserve(chain.len());
     for pair in chain.windows(2).rev() {
         let (parent, child) = (pair[0], pair[1]);
         path.push(pose_of::<S>(trees[1].state(parent).flipped()));

@@ -26,7 +26,8 @@ pub(crate) struct SteeredTree<S: Steering> {
     /// Each vertex's state, prepared for distance queries.
     prepared: Vec<S::Prepared>,
     parents: Vec<u32>,
-    /// The curve from each vertex's parent to it (the root's is empty).
+    /// The curve from each vertex's parent to it (the root's is empty), kept only when paths
+    /// carry curves ([`Steering::NEEDS_HEADINGS`]): a polyline needs none.
     curves: Vec<S::Curve>,
     grid: PointGrid,
 }
@@ -45,7 +46,11 @@ impl<S: Steering> SteeredTree<S> {
         }
         Self {
             prepared: with_root(steering.prepare(root)),
-            curves: with_root(steering.connect(root, root)),
+            curves: if S::NEEDS_HEADINGS {
+                with_root(steering.connect(root, root))
+            } else {
+                Vec::new()
+            },
             steering,
             parents: with_root(0),
             grid,
@@ -67,7 +72,9 @@ impl<S: Steering> SteeredTree<S> {
         self.grid.insert(state.position);
         self.prepared.push(prepared);
         self.parents.push(parent);
-        self.curves.push(curve);
+        if S::NEEDS_HEADINGS {
+            self.curves.push(curve);
+        }
         self.prepared.len() as u32 - 1
     }
 
@@ -123,7 +130,9 @@ impl<S: Steering> SteeredTree<S> {
 
     /// The vertices from the root to `v`.
     pub(crate) fn chain(&self, v: u32) -> Vec<u32> {
-        let mut chain = vec![v];
+        // Room for the longest chain the tree can hold, so it is allocated once, in one pass.
+        let mut chain = Vec::with_capacity(self.len());
+        chain.push(v);
         let mut at = v;
         while at != 0 {
             at = self.parents[at as usize];
@@ -143,7 +152,9 @@ impl<S: Steering> SteeredTree<S> {
     /// Makes `parent` the parent of `v`, reached by `curve` (which must end at `v`'s state).
     pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: S::Curve) {
         self.parents[v as usize] = parent;
-        self.curves[v as usize] = curve;
+        if S::NEEDS_HEADINGS {
+            self.curves[v as usize] = curve;
+        }
     }
 
     /// Vertex `v`'s state, prepared for the steering.
@@ -156,8 +167,9 @@ impl<S: Steering> SteeredTree<S> {
         self.parents[v as usize]
     }
 
-    /// The curve into vertex `v` from its parent.
+    /// The curve into vertex `v` from its parent (kept only when paths carry curves).
     pub(crate) fn curve_into(&self, v: u32) -> &S::Curve {
+        debug_assert!(S::NEEDS_HEADINGS, "a polyline tree keeps no curves");
         &self.curves[v as usize]
     }
 }
