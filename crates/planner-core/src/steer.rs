@@ -15,8 +15,8 @@
 //! distance's cost besides its arctangents.
 //!
 //! Each steering has its own curve type ([`Steering::Curve`], behind [`SteeringCurve`]): a
-//! [`Segment`] for straight steering, which is two points and a length (no heading, no
-//! arctangent, nothing to walk), and the general [`Curve`] for Dubins. Planners cut, check and
+//! [`Segment`] for straight steering, which is a start, a direction and a length (no heading,
+//! no arctangent, no pieces to walk), and the general [`Curve`] for Dubins. Planners cut, check and
 //! join them the same way; outputs take the general form ([`SteeringCurve::to_curve`]).
 
 use std::f64::consts::TAU;
