@@ -111,23 +111,20 @@ impl State {
 
     /// Where `length` along `motion` from here leads, at turning radius `radius`.
     pub(crate) fn advance(self, motion: Motion, length: f64, radius: f64) -> Self {
-        Moving::of(self).advance(motion, length, radius).state
+        Oriented::of(self).advance(motion, length, radius).state
     }
 }
 
 /// A state with its heading's direction (cos, sin), so driving a run of pieces takes each sine
 /// and cosine once (a straight piece none, an arc those of its end heading), and a state
 /// measured against many others ([`crate::Steering::prepare`]) takes them once. The direction
-/// is the sine and cosine of the heading bit for bit, except along [`Curve::segment`], whose
-/// direction is the segment's own.
+/// is the sine and cosine of the heading bit for bit, except along a straight segment
+/// ([`crate::Segment`]), whose direction is the segment's own.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Oriented {
     state: State,
     direction: DVec2,
 }
-
-/// The walk along a curve's pieces is an oriented state moving.
-type Moving = Oriented;
 
 impl Oriented {
     /// `state` with the sine and cosine of its heading.
@@ -220,30 +217,15 @@ impl Curve {
         }
     }
 
-    /// The straight segment from `a` to `b`, heading along it (or `heading` when `a == b`). Its
-    /// direction is the segment's own, so driving it takes no sine or cosine.
-    pub fn segment(a: DVec2, b: DVec2, heading: f64) -> Self {
-        let d = b - a;
-        let length = d.length();
-        let piece = [Piece {
-            motion: Motion::Straight,
-            length,
-        }];
-        if d == DVec2::ZERO {
-            return Self::new(State { position: a, heading }, f64::INFINITY, &piece);
-        }
-        let start = Moving {
-            state: State {
-                position: a,
-                heading: wrap_angle(d.y.atan2(d.x)),
-            },
-            direction: d / length,
-        };
-        Self::from_oriented(start, f64::INFINITY, &piece)
+    /// The straight segment from `a` to `b`, heading along it (along +x when `a == b`): the
+    /// one-piece curve of [`crate::Segment`]. Its direction is the segment's own, so driving it
+    /// takes no sine or cosine.
+    pub fn segment(a: DVec2, b: DVec2) -> Self {
+        crate::SteeringCurve::to_curve(&crate::Segment::new(a, b))
     }
 
-    fn start_moving(&self) -> Moving {
-        Moving {
+    fn start_moving(&self) -> Oriented {
+        Oriented {
             state: self.start,
             direction: self.direction,
         }
@@ -569,11 +551,11 @@ mod tests {
 
     #[test]
     fn a_segment_is_a_straight_curve() {
-        let s = Curve::segment(DVec2::new(1.0, 1.0), DVec2::new(4.0, 5.0), 0.0);
+        let s = Curve::segment(DVec2::new(1.0, 1.0), DVec2::new(4.0, 5.0));
         assert_eq!(s.length(), 5.0);
         assert_eq!(s.max_curvature(), 0.0);
         assert!((s.end().position - DVec2::new(4.0, 5.0)).length() < 1e-14);
-        let still = Curve::segment(DVec2::ONE, DVec2::ONE, 1.0);
-        assert_eq!((still.length(), still.start().heading), (0.0, 1.0));
+        let still = Curve::segment(DVec2::ONE, DVec2::ONE);
+        assert_eq!((still.length(), still.start().heading), (0.0, 0.0));
     }
 }

@@ -297,8 +297,8 @@ mod tests {
         assert!(m.max_turn_deg < 1e-9);
         assert!(close(m.min_clearance, 1.0));
         // Two straight curves meeting at a right angle: a 90° jump, as the polyline metric says.
-        let a = Curve::segment(v(0.0, 0.0), v(3.0, 0.0), 0.0);
-        let b = Curve::segment(v(3.0, 0.0), v(3.0, 4.0), 0.0);
+        let a = Curve::segment(v(0.0, 0.0), v(3.0, 0.0));
+        let b = Curve::segment(v(3.0, 0.0), v(3.0, 4.0));
         let poses = [v(0.0, 0.0), v(3.0, 0.0), v(3.0, 4.0)].map(Pose::point);
         let m = PathMetrics::of_route(&poses, &[a, b], &[], 1.0).unwrap();
         assert!(close(m.max_turn_deg, 90.0) && m.length == 7.0 && m.max_curvature == 0.0);

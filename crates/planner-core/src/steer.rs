@@ -98,8 +98,8 @@ pub trait Steering: Clone + Send + Sync + 'static {
     /// The state a prepared state holds.
     fn state_of(prepared: &Self::Prepared) -> State;
 
-    /// Where `curve` ends, as a state and prepared (reusing what the curve computed on the way).
-    fn end(&self, curve: &Self::Curve) -> (State, Self::Prepared);
+    /// Where `curve` ends, prepared (reusing what the curve computed on the way).
+    fn end(&self, curve: &Self::Curve) -> Self::Prepared;
 
     /// [`Self::distance`] between prepared states, bit for bit.
     fn prepared_distance(&self, from: &Self::Prepared, to: &Self::Prepared) -> f64;
@@ -294,12 +294,11 @@ impl Steering for Straight {
     }
 
     #[inline]
-    fn end(&self, curve: &Segment) -> (State, State) {
-        let end = State {
+    fn end(&self, curve: &Segment) -> State {
+        State {
             position: curve.end(),
             heading: 0.0,
-        };
-        (end, end)
+        }
     }
 
     #[inline]
@@ -355,9 +354,8 @@ impl Steering for Dubins {
         prepared.state()
     }
 
-    fn end(&self, curve: &Curve) -> (State, Oriented) {
-        let end = curve.end_oriented();
-        (end.state(), end)
+    fn end(&self, curve: &Curve) -> Oriented {
+        curve.end_oriented()
     }
 
     fn prepared_distance(&self, from: &Oriented, to: &Oriented) -> f64 {
@@ -409,8 +407,9 @@ mod tests {
         assert!(Segment::new(v(0.0, 3.9), v(10.0, 3.9)).is_free(&world));
     }
 
-    /// A segment is a straight one-piece curve in leaner form: its cuts end where the curve's do,
-    /// bit for bit, its collision verdict is the curve's, and it turns into that curve.
+    /// A segment is a straight one-piece curve in leaner form: the general curve it turns into
+    /// starts and ends where it does, and the curve's own cuts and collision test give what the
+    /// segment's give, bit for bit.
     #[test]
     fn a_segment_drives_as_a_straight_curve() {
         let bounds = Aabb::new(v(0.0, 0.0), v(20.0, 20.0));
@@ -427,16 +426,15 @@ mod tests {
         for _ in 0..2000 {
             let (a, b) = (uniform_point(&mut rng, &bounds), uniform_point(&mut rng, &bounds));
             let s = uniform_point(&mut rng, &bounds).x;
-            let (segment, curve) = (Segment::new(a, b), Curve::segment(a, b, 0.0));
+            let segment = Segment::new(a, b);
+            let curve = segment.to_curve();
             assert_eq!(segment.length(), curve.length());
+            assert_eq!((curve.start().position, curve.end().position), (a, segment.end()));
             let ((sf, sr), (cf, cr)) = (segment.split(s), curve.split(s));
             assert_eq!(sf.end(), cf.end().position);
             assert_eq!(sr.end(), cr.end().position);
             assert_eq!(segment.is_free(&world), world.curve_free(&curve));
             assert_eq!(sf.is_free(&world), world.curve_free(&cf));
-            let back = segment.to_curve();
-            assert_eq!((back.start().position, back.end().position), (a, segment.end()));
-            assert_eq!(back.length(), segment.length());
             if segment.is_free(&world) {
                 free += 1;
             } else {

@@ -218,7 +218,8 @@ impl<S: Steering> Planner for RrtStar<S> {
             if !piece.is_free(world) {
                 continue;
             }
-            let (new, new_prepared) = steering.end(&piece);
+            let new_prepared = steering.end(&piece);
+            let new = S::state_of(&new_prepared);
             let n = tree.len() as f64 + 1.0;
             let radius = self.step.min(gamma * (n.ln() / n).sqrt());
 

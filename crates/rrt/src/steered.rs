@@ -68,8 +68,8 @@ impl<S: Steering> SteeredTree<S> {
 
     /// Adds the end of `curve`, driven from vertex `parent`.
     pub(crate) fn add(&mut self, curve: S::Curve, parent: u32) -> u32 {
-        let (state, prepared) = self.steering.end(&curve);
-        self.grid.insert(state.position);
+        let prepared = self.steering.end(&curve);
+        self.grid.insert(S::state_of(&prepared).position);
         self.prepared.push(prepared);
         self.parents.push(parent);
         if S::NEEDS_HEADINGS {
@@ -85,7 +85,7 @@ impl<S: Steering> SteeredTree<S> {
         self.nearest_prepared(to.position, &to_prepared)
     }
 
-    /// [`Self::nearest`] of a prepared state at `position`.
+    /// The vertex the steering reaches the prepared state `to`, at `position`, from soonest.
     fn nearest_prepared(&mut self, position: DVec2, to: &S::Prepared) -> u32 {
         let (first, _) = self.grid.nearest(position).expect("the tree has its root");
         if S::EUCLIDEAN {
@@ -246,7 +246,7 @@ mod tests {
                 assert_eq!(tree.nearest(q), brute.1, "n {n}");
             }
             let parent = n / 2;
-            let curve = Curve::segment(tree.state(parent).position, q.position, q.heading);
+            let curve = Curve::segment(tree.state(parent).position, q.position);
             tree.add(curve, parent);
             assert!(tree.state(n).position.distance(q.position) < 1e-9);
         }
