@@ -36,16 +36,10 @@ impl Tree {
 
     /// The path from the root to vertex `end`.
     pub(crate) fn path_to(&self, end: u32) -> Vec<Pose> {
-        let mut depth = 0;
-        let mut v = end;
-        while v != 0 {
-            v = self.parents[v as usize];
-            depth += 1;
-        }
-        // Sized once: the path has a pose per vertex from `end` up to the root.
-        let mut path = Vec::with_capacity(depth + 1);
+        // Room for the longest path the tree can hold, so it is allocated once, in one pass.
+        let mut path = Vec::with_capacity(self.points.len());
         path.push(Pose::point(self.points[end as usize]));
-        v = end;
+        let mut v = end;
         while v != 0 {
             v = self.parents[v as usize];
             path.push(Pose::point(self.points[v as usize]));
