@@ -1,5 +1,6 @@
-//! Nearest-neighbour queries on the self-refining grid holding 10², 10³ and 10⁴ uniform points
-//! in [0, 100]², over 1024 fixed random queries cycled through.
+//! Nearest-neighbour queries (the nearest, the nearest with its runner-up, the ten nearest) on the
+//! self-refining grid holding 10², 10³ and 10⁴ uniform points in [0, 100]², over 1024 fixed
+//! random queries cycled through.
 
 use std::hint::black_box;
 
@@ -23,6 +24,12 @@ fn nearest(c: &mut Criterion) {
             b.iter(|| {
                 i = (i + 1) & 1023;
                 black_box(grid.nearest(black_box(queries[i])))
+            })
+        });
+        group.bench_function(BenchmarkId::new("runner-up", n), |b| {
+            b.iter(|| {
+                i = (i + 1) & 1023;
+                black_box(grid.nearest_and_runner_up(black_box(queries[i])))
             })
         });
         let mut out = Vec::with_capacity(10);

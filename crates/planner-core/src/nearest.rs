@@ -4,9 +4,12 @@
 //! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion,
 //! nearest queries that visit rings of cells outward from the query until no unvisited cell can
 //! hold a closer point, and radius queries that read the cells the disk's box spans (while there
-//! are few points a plain scan of all of them is faster, and is used instead). Points are filed in cells only when a query first needs the cells, and the grid
-//! refines itself as they are filed, keeping cells about as wide as the typical gap between
-//! points, so a query touches a handful of cells whatever their number.
+//! are few points a plain scan of all of them is faster, and is used instead). Points are filed
+//! in cells only when a query first needs the cells, and the grid refines itself as they are
+//! filed, keeping cells about as wide as the typical gap between points, so a query touches a
+//! handful of cells whatever their number. A nearest query can also report its runner-up's
+//! distance, which bounds every other point's: a caller can then often answer a radius query
+//! near the nearest point without one.
 //! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
 //! deterministic: ties go to the smaller index.
 
@@ -248,21 +251,45 @@ impl PointGrid {
 
     /// [`Self::nearest`] through the cells.
     fn nearest_in_cells(&mut self, q: DVec2) -> Option<(u32, f64)> {
+        let (d2, i, _) = self.nearest_two_in_cells::<false>(q);
+        (i != NONE).then(|| (i, d2.sqrt()))
+    }
+
+    /// [`Self::nearest`], with the distance from `q` to the next nearest point, the runner-up
+    /// (infinite when there is none): every other point is at least that far from `q`. The
+    /// nearest is the one [`Self::nearest`] returns.
+    pub fn nearest_and_runner_up(&mut self, q: DVec2) -> Option<(u32, f64, f64)> {
+        let (d2, i, second) = if self.points.len() > LINEAR_LIMIT {
+            self.nearest_two_in_cells::<true>(q)
+        } else {
+            runner_up_scan(&self.points, q)
+        };
+        (i != NONE).then(|| (i, d2.sqrt(), second.sqrt()))
+    }
+
+    /// The nearest point through the cells as (squared distance, index), and when `SECOND`,
+    /// the runner-up's squared distance (else infinity); the rings are walked until the last
+    /// one kept is exact.
+    fn nearest_two_in_cells<const SECOND: bool>(&mut self, q: DVec2) -> (f64, u32, f64) {
         self.file_pending();
-        let best = std::cell::Cell::new((f64::INFINITY, NONE));
+        let best = std::cell::Cell::new((f64::INFINITY, NONE, f64::INFINITY));
         self.scan(
             q,
             |i| {
                 let d2 = (self.points[i as usize] - q).length_squared();
-                let b = best.get();
-                if d2 < b.0 || (d2 == b.0 && i < b.1) {
-                    best.set((d2, i));
+                let (b2, b, second) = best.get();
+                if d2 < b2 || (d2 == b2 && i < b) {
+                    best.set((d2, i, if SECOND { b2 } else { second }));
+                } else if SECOND && d2 < second {
+                    best.set((b2, b, d2));
                 }
             },
-            |reach| best.get().0 < reach * reach,
+            |reach| {
+                let (b2, _, second) = best.get();
+                (if SECOND { second } else { b2 }) < reach * reach
+            },
         );
-        let (d2, i) = best.get();
-        (i != NONE).then(|| (i, d2.sqrt()))
+        best.get()
     }
 
     /// Visits, in no particular order, every point within distance `r` of `q` (closed), with
@@ -334,6 +361,64 @@ impl PointGrid {
     }
 }
 
+/// The nearest of `points` to `q` as (squared distance, index), ties to the earliest, and the
+/// runner-up's squared distance; `NONE` and infinities when there are none.
+///
+/// Branch-free, and in two interleaved halves (even and odd indices) so that no point waits on
+/// the comparisons of the one before it. Each half keeps its best, the earliest of equals (strict
+/// `<` in index order), and its runner-up, bounded by the larger of each point and the best
+/// before it; the halves merge as the winner's best and the smaller of the winner's runner-up
+/// and the loser's best.
+#[inline]
+fn runner_up_scan(points: &[DVec2], q: DVec2) -> (f64, u32, f64) {
+    #[derive(Clone, Copy)]
+    struct Half {
+        best: f64,
+        at: u32,
+        second: f64,
+    }
+    impl Half {
+        #[inline]
+        fn offer(&mut self, d2: f64, i: u32) {
+            // Selects, not `f64::min`, whose NaN rules cost instructions on the chain.
+            let larger = if d2 > self.best { d2 } else { self.best };
+            self.second = if larger < self.second { larger } else { self.second };
+            (self.best, self.at) = if d2 < self.best {
+                (d2, i)
+            } else {
+                (self.best, self.at)
+            };
+        }
+    }
+    let none = Half {
+        best: f64::INFINITY,
+        at: NONE,
+        second: f64::INFINITY,
+    };
+    let (mut even, mut odd) = (none, none);
+    let pairs = points.chunks_exact(2);
+    let last = pairs.remainder();
+    for (k, pair) in pairs.enumerate() {
+        even.offer((pair[0] - q).length_squared(), 2 * k as u32);
+        odd.offer((pair[1] - q).length_squared(), 2 * k as u32 + 1);
+    }
+    // An odd count leaves the last point, at an even index, offered after every other one.
+    if let [last] = last {
+        even.offer((*last - q).length_squared(), points.len() as u32 - 1);
+    }
+    let (winner, loser) = if odd.best < even.best || (odd.best == even.best && odd.at < even.at) {
+        (odd, even)
+    } else {
+        (even, odd)
+    };
+    let second = if loser.best < winner.second {
+        loser.best
+    } else {
+        winner.second
+    };
+    (winner.best, winner.at, second)
+}
+
 /// Keeps `out` the `k` smallest `(squared distance, index)` pairs offered so far, sorted.
 #[inline]
 fn offer(out: &mut Vec<(f64, u32)>, k: usize, candidate: (f64, u32)) {
@@ -391,6 +476,12 @@ mod tests {
                     assert_eq!(found, want, "{bounds:?}, n {n}");
                     let want = brute_k(grid.points(), q, 1)[0];
                     assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
+                    let runner_up = brute_k(grid.points(), q, 2).get(1).map_or(f64::INFINITY, |c| c.0);
+                    assert_eq!(
+                        grid.nearest_and_runner_up(q),
+                        Some((want.1, want.0, runner_up)),
+                        "{bounds:?}, n {n}"
+                    );
                     grid.k_nearest(q, 7, &mut out);
                     assert_eq!(out, brute_k(grid.points(), q, 7), "{bounds:?}, n {n}");
                 }
@@ -416,6 +507,19 @@ mod tests {
         }
         assert_eq!(grid.nearest(DVec2::new(3.0, 0.0)), Some((6, 0.0)));
         assert_eq!(grid.nearest(DVec2::new(2.0, 0.0)), Some((6, 1.0)));
+        // The runner-up of a tie is the tie's other point, at the same distance.
+        assert_eq!(
+            grid.nearest_and_runner_up(DVec2::new(3.0, 0.0)),
+            Some((6, 0.0, 0.0))
+        );
+        assert_eq!(
+            grid.nearest_and_runner_up(DVec2::new(5.0, 5.0)),
+            Some((0, 1.0, 1.0))
+        );
+        assert_eq!(
+            grid.nearest_and_runner_up(DVec2::new(1.0, 0.0)),
+            Some((7, 0.0, 2.0))
+        );
     }
 
     #[test]

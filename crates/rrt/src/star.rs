@@ -11,6 +11,10 @@
 //! r = min(`step`, γ √(ln n / n)) with γ = `rewire_factor` · 2 √(1.5 · area / π), the bound of the
 //! paper for the plane (`rewire_factor` 1.1 as in OMPL), the area being the bounds'. Candidate
 //! vertices come from a Euclidean query of radius r (the steering distance is never shorter).
+//! With straight steering the nearest query also bounds every other vertex's distance from the
+//! sample (its runner-up's), and when the disk around the new vertex lies inside that bound, the
+//! nearest vertex is the only candidate and the radius query is skipped: most iterations, since
+//! a new vertex cut short at `step` lies on the way from the nearest vertex to the sample.
 //!
 //! A vertex joins the goal when its free curve to the goal is at most `step` long (or, for a
 //! point robot, when it lies within the goal tolerance). The best solution is tracked as costs
@@ -146,6 +150,42 @@ impl Costs {
     }
 }
 
+/// The rewiring radius r = min(`step`, γ √(ln n / n)) of a tree of n vertices, without the
+/// logarithm while r is surely `step`.
+///
+/// For n ≥ 3, ln n ≥ 1, so γ √(ln n / n) ≥ γ √(1 / n); rounding is monotone, so the computed
+/// values keep that order. The bound falls as n grows, so up to the last n where it is still at
+/// least `step`, found once, r is `step`, bit for bit what the formula gives.
+struct RewireRadius {
+    step: f64,
+    gamma: f64,
+    /// r is `step` for every n in 3..=this (none when below 3).
+    step_up_to: f64,
+}
+
+impl RewireRadius {
+    fn new(step: f64, gamma: f64) -> Self {
+        let bound = |n: f64| gamma * (1.0 / n).sqrt();
+        // The bound reaches `step` near n = (γ / step)²; rounding moves that by a few at most.
+        let mut step_up_to = ((gamma / step) * (gamma / step)).floor().min(1e15);
+        while step_up_to >= 3.0 && bound(step_up_to) < step {
+            step_up_to -= 1.0;
+        }
+        Self {
+            step,
+            gamma,
+            step_up_to,
+        }
+    }
+
+    fn at(&self, n: f64) -> f64 {
+        if (3.0..=self.step_up_to).contains(&n) {
+            return self.step;
+        }
+        self.step.min(self.gamma * (n.ln() / n).sqrt())
+    }
+}
+
 /// The cheapest way to the goal among the vertices that reach it, as (cost, vertex, the curve
 /// on from it); ties to the earlier vertex.
 fn best_solution<C: SteeringCurve>(
@@ -172,6 +212,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let mut costs = Costs::new();
         let size = world.bounds().size();
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
+        let rewire_radius = RewireRadius::new(self.step, gamma);
         // Vertices that reach the goal, with the curve that does it (none: within tolerance).
         let mut at_goal: Vec<(u32, Option<S::Curve>)> = Vec::new();
         let reaches = |s: State| steer::at_goal(&steering, problem, s);
@@ -208,7 +249,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             } else {
                 random_state::<S>(rng, problem)
             };
-            let (nearest, curve) = tree.curve_from_nearest(sample);
+            let (nearest, curve, clearance) = tree.curve_from_nearest_with_clearance(sample);
             let piece = if curve.length() <= self.step {
                 curve
             } else {
@@ -220,13 +261,17 @@ impl<S: Steering> Planner for RrtStar<S> {
             }
             let new_prepared = steering.end(&piece);
             let new = S::state_of(&new_prepared);
-            let n = tree.len() as f64 + 1.0;
-            let radius = self.step.min(gamma * (n.ln() / n).sqrt());
+            let radius = rewire_radius.at(tree.len() as f64 + 1.0);
 
             // Choose the parent: cheapest cost-to-come first, the first free one wins. Lengths
             // come from distances; a curve is built only for a candidate that is checked.
             near.clear();
-            tree.within(new.position, radius, &mut near);
+            tree.within_beside_nearest(
+                new.position,
+                radius,
+                (sample.position, nearest, clearance),
+                &mut near,
+            );
             candidates.clear();
             candidates.push((costs.cost[nearest as usize] + piece.length(), nearest));
             for &u in &near {
@@ -317,5 +362,32 @@ impl<S: Steering> Planner for RrtStar<S> {
             cost_trace: trace,
             simplified: None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shortcut gives the formula's radius bit for bit, for every tree size up to 20 000,
+    /// with radii clamped at first and later not (forest-12's γ with steps 0.5 and 5), clamped
+    /// throughout, and never clamped.
+    #[test]
+    fn rewire_radius_is_the_formula() {
+        let forest_gamma = 1.1 * 2.0 * (1.5 * 100.0 * 100.0 / PI).sqrt();
+        for (step, gamma) in [(0.5, forest_gamma), (5.0, forest_gamma), (1e9, 1.0), (1e-9, 1e3)] {
+            let radius = RewireRadius::new(step, gamma);
+            for n in 1..20_000u32 {
+                let n = f64::from(n);
+                let want = step.min(gamma * (n.ln() / n).sqrt());
+                assert_eq!(
+                    radius.at(n).to_bits(),
+                    want.to_bits(),
+                    "step {step}, γ {gamma}, n {n}"
+                );
+            }
+        }
+        // The shortcut is taken: forest-12 at step 5 stays clamped for thousands of vertices.
+        assert!(RewireRadius::new(5.0, forest_gamma).step_up_to > 900.0);
     }
 }

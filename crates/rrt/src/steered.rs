@@ -118,6 +118,25 @@ impl<S: Steering> SteeredTree<S> {
         (near, curve)
     }
 
+    /// [`Self::curve_from_nearest`], with a clearance: every other vertex is at least that far
+    /// (Euclidean) from `to`. For straight steering it is the runner-up's distance; for others
+    /// it is 0, a bound that says nothing (their nearest is not the Euclidean one).
+    pub(crate) fn curve_from_nearest_with_clearance(&mut self, to: State) -> (u32, S::Curve, f64) {
+        if !S::EUCLIDEAN {
+            let (near, curve) = self.curve_from_nearest(to);
+            return (near, curve, 0.0);
+        }
+        let (near, _, runner_up) = self
+            .grid
+            .nearest_and_runner_up(to.position)
+            .expect("the tree has its root");
+        let to_prepared = self.steering.prepare(to);
+        let curve = self
+            .steering
+            .prepared_connect(&self.prepared[near as usize], &to_prepared);
+        (near, curve, runner_up)
+    }
+
     /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
     /// if that piece is free: `Some((vertex, reached))`, where `reached` says the new vertex is
     /// `target` itself (to rounding). One collision check.
@@ -149,6 +168,26 @@ impl<S: Steering> SteeredTree<S> {
         out.sort_unstable();
     }
 
+    /// [`Self::within`], knowing from a nearest query at `q` that every vertex but `nearest` lies
+    /// at least `clearance` from `q`: when the disk lies inside that clearance, only `nearest`
+    /// can be in it, and the grid is not searched.
+    pub(crate) fn within_beside_nearest(
+        &mut self,
+        p: DVec2,
+        r: f64,
+        (q, nearest, clearance): (DVec2, u32, f64),
+        out: &mut Vec<u32>,
+    ) {
+        if !only_nearest_can_be_within(p, r, q, clearance) {
+            return self.within(p, r, out);
+        }
+        out.clear();
+        // The grid's own test, so the answer is the one `within` gives.
+        if (self.grid.points()[nearest as usize] - p).length_squared() <= r * r {
+            out.push(nearest);
+        }
+    }
+
     /// Makes `parent` the parent of `v`, reached by `curve` (which must end at `v`'s state).
     pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: S::Curve) {
         self.parents[v as usize] = parent;
@@ -172,6 +211,15 @@ impl<S: Steering> SteeredTree<S> {
         debug_assert!(S::NEEDS_HEADINGS, "a polyline tree keeps no curves");
         &self.curves[v as usize]
     }
+}
+
+/// Whether the disk of radius `r` around `p` lies inside the clearance around `q` (a vertex at
+/// least `clearance` from `q` is at least `clearance − |q − p|` from `p`, by the triangle
+/// inequality), with a relative margin of 10⁻¹²: the computed distances err by a few ulps
+/// (about 10⁻¹⁶ relatively), so a vertex this excludes is one the grid's own test of
+/// `|v − p|² ≤ r²` excludes too.
+fn only_nearest_can_be_within(p: DVec2, r: f64, q: DVec2, clearance: f64) -> bool {
+    (q - p).length() + r < clearance * (1.0 - 1e-12)
 }
 
 /// The path through the states of the start tree's chain to `v` as poses (with headings only when
@@ -222,9 +270,10 @@ pub(crate) fn pose_of<S: Steering>(state: State) -> Pose {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use planner_core::sampling::{uniform, uniform_point};
     use planner_core::seed::trial_rng;
     use planner_core::steer::random_state;
-    use planner_core::{Dubins, Scenario};
+    use planner_core::{Dubins, Scenario, Straight};
 
     /// The pruned search returns exactly the brute-force nearest under the Dubins distance
     /// (ties to the earlier vertex), on trees small (plain scans) and large (the grid).
@@ -250,5 +299,36 @@ mod tests {
             tree.add(curve, parent);
             assert!(tree.state(n).position.distance(q.position) < 1e-9);
         }
+    }
+
+    /// Knowing the nearest vertex and the runner-up's distance, the radius query gives what the
+    /// grid gives, on RRT*'s queries (a disk at most `r` beyond the nearest vertex, toward the
+    /// query point) and on disks anywhere near the query; and it skips the grid for most of the
+    /// former.
+    #[test]
+    fn radius_query_beside_the_nearest_is_the_grids() {
+        let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
+        let mut rng = trial_rng(5);
+        let root = State::of(Pose::point(uniform_point(&mut rng, &bounds)));
+        let mut tree = SteeredTree::new(root, Straight, &bounds);
+        let (mut fast, mut grid) = (Vec::new(), Vec::new());
+        let (mut queries, mut skipped) = (0, 0);
+        for _ in 0..600 {
+            let q = uniform_point(&mut rng, &bounds);
+            let (nearest, curve, clearance) =
+                tree.curve_from_nearest_with_clearance(State::of(Pose::point(q)));
+            let r = uniform(&mut rng, 0.5, 8.0);
+            let toward = tree.state(nearest).position.move_towards(q, r);
+            let anywhere = q + DVec2::new(uniform(&mut rng, -1.0, 1.0), uniform(&mut rng, -1.0, 1.0)) * r;
+            for p in [toward, anywhere] {
+                queries += 1;
+                skipped += usize::from(only_nearest_can_be_within(p, r, q, clearance));
+                tree.within_beside_nearest(p, r, (q, nearest, clearance), &mut fast);
+                tree.within(p, r, &mut grid);
+                assert_eq!(fast, grid, "query {queries}");
+            }
+            tree.add(curve, nearest);
+        }
+        assert!(skipped * 3 > queries, "skipped {skipped} of {queries}");
     }
 }
