@@ -1,4 +1,4 @@
-//! Nearest-neighbour queries (the nearest, the nearest with its runner-up, the ten nearest) on the
+//! Nearest-neighbour queries (the nearest, the nearest with its clearance, the ten nearest) on the
 //! self-refining grid holding 10², 10³ and 10⁴ uniform points in [0, 100]², over 1024 fixed
 //! random queries cycled through.
 
@@ -26,10 +26,10 @@ fn nearest(c: &mut Criterion) {
                 black_box(grid.nearest(black_box(queries[i])))
             })
         });
-        group.bench_function(BenchmarkId::new("runner-up", n), |b| {
+        group.bench_function(BenchmarkId::new("clearance", n), |b| {
             b.iter(|| {
                 i = (i + 1) & 1023;
-                black_box(grid.nearest_and_runner_up(black_box(queries[i])))
+                black_box(grid.nearest_with_clearance(black_box(queries[i])))
             })
         });
         let mut out = Vec::with_capacity(10);

@@ -24,13 +24,11 @@ const MAX_CELLS: usize = 1 << 16;
 /// on average, so cells stay about as wide as the typical gap between points.
 const POINTS_PER_CELL: usize = 2;
 
-/// Up to this many points a nearest query scans them all: cheaper than walking rings of mostly
-/// empty cells while a tree is small (measured: 55 against 80 µs for RRT on forest-12).
+/// Up to this many points nearest and radius queries scan them all: cheaper than walking rings
+/// of mostly empty cells while a tree is small (measured: 55 against 80 µs for RRT on
+/// forest-12), and than filing the points in cells at all (for radius queries, which read only
+/// the cells the disk spans: 66.6 against 71.5 µs for RRT* to its first solution there).
 const LINEAR_LIMIT: usize = 256;
-
-/// The same for radius queries, which look up the few cells the disk spans instead of walking
-/// rings of them.
-const LINEAR_LIMIT_WITHIN: usize = 32;
 
 /// The same for k-nearest queries, whose sorted insertions make a plain scan costlier sooner.
 const LINEAR_LIMIT_K: usize = 32;
@@ -251,51 +249,59 @@ impl PointGrid {
 
     /// [`Self::nearest`] through the cells.
     fn nearest_in_cells(&mut self, q: DVec2) -> Option<(u32, f64)> {
-        let (d2, i, _) = self.nearest_two_in_cells::<false>(q);
+        let (d2, i, _) = self.nearest_through_cells(q);
         (i != NONE).then(|| (i, d2.sqrt()))
     }
 
-    /// [`Self::nearest`], with the distance from `q` to the next nearest point, the runner-up
-    /// (infinite when there is none): every other point is at least that far from `q`. The
-    /// nearest is the one [`Self::nearest`] returns.
-    pub fn nearest_and_runner_up(&mut self, q: DVec2) -> Option<(u32, f64, f64)> {
-        let (d2, i, second) = if self.points.len() > LINEAR_LIMIT {
-            self.nearest_two_in_cells::<true>(q)
+    /// [`Self::nearest`], with a clearance: no other point is nearer to `q` than that (infinite
+    /// when there is no other). While the points are few enough to scan, it is the runner-up's
+    /// distance; past that, what the ring search has established when it stops, the nearer of
+    /// the runner-up among the points it visited and the edge of the rings it searched.
+    #[inline]
+    pub fn nearest_with_clearance(&mut self, q: DVec2) -> Option<(u32, f64, f64)> {
+        let (d2, i, clearance2) = if self.points.len() > LINEAR_LIMIT {
+            self.nearest_through_cells(q)
         } else {
             runner_up_scan(&self.points, q)
         };
-        (i != NONE).then(|| (i, d2.sqrt(), second.sqrt()))
+        (i != NONE).then(|| (i, d2.sqrt(), clearance2.sqrt()))
     }
 
-    /// The nearest point through the cells as (squared distance, index), and when `SECOND`,
-    /// the runner-up's squared distance (else infinity); the rings are walked until the last
-    /// one kept is exact.
-    fn nearest_two_in_cells<const SECOND: bool>(&mut self, q: DVec2) -> (f64, u32, f64) {
+    /// The nearest point through the cells as (squared distance, index), with the squared
+    /// clearance of [`Self::nearest_with_clearance`]. Keeping the runner-up seen costs a
+    /// comparison per point and no extra ring.
+    fn nearest_through_cells(&mut self, q: DVec2) -> (f64, u32, f64) {
         self.file_pending();
         let best = std::cell::Cell::new((f64::INFINITY, NONE, f64::INFINITY));
+        // Every point not visited lies at least this far out (squared).
+        let unvisited = std::cell::Cell::new(f64::INFINITY);
         self.scan(
             q,
             |i| {
                 let d2 = (self.points[i as usize] - q).length_squared();
                 let (b2, b, second) = best.get();
                 if d2 < b2 || (d2 == b2 && i < b) {
-                    best.set((d2, i, if SECOND { b2 } else { second }));
-                } else if SECOND && d2 < second {
+                    best.set((d2, i, b2));
+                } else if d2 < second {
                     best.set((b2, b, d2));
                 }
             },
             |reach| {
-                let (b2, _, second) = best.get();
-                (if SECOND { second } else { b2 }) < reach * reach
+                let stop = best.get().0 < reach * reach;
+                if stop {
+                    unvisited.set(reach * reach);
+                }
+                stop
             },
         );
-        best.get()
+        let (d2, i, second) = best.get();
+        (d2, i, second.min(unvisited.get()))
     }
 
     /// Visits, in no particular order, every point within distance `r` of `q` (closed), with
     /// its index and squared distance. (Mutable for the reason [`Self::nearest`] is.)
     ///
-    /// Past [`LINEAR_LIMIT_WITHIN`] points it visits the cells the box around the disk spans:
+    /// Past [`LINEAR_LIMIT`] points it visits the cells the box around the disk spans:
     /// a point's cell comes from the same never-decreasing function of its coordinates, so a
     /// point inside the box is filed in one of them, whatever the rounding.
     pub fn within(&mut self, q: DVec2, r: f64, mut visit: impl FnMut(u32, f64)) {
@@ -306,7 +312,7 @@ impl PointGrid {
                 visit(i, d2);
             }
         };
-        if self.points.len() <= LINEAR_LIMIT_WITHIN {
+        if self.points.len() <= LINEAR_LIMIT {
             for (i, p) in self.points.iter().enumerate() {
                 offer(i as u32, *p);
             }
@@ -476,12 +482,16 @@ mod tests {
                     assert_eq!(found, want, "{bounds:?}, n {n}");
                     let want = brute_k(grid.points(), q, 1)[0];
                     assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
+                    // The clearance is the runner-up's distance while the points are scanned,
+                    // and never beyond it (nor short of the nearest) past that.
                     let runner_up = brute_k(grid.points(), q, 2).get(1).map_or(f64::INFINITY, |c| c.0);
-                    assert_eq!(
-                        grid.nearest_and_runner_up(q),
-                        Some((want.1, want.0, runner_up)),
-                        "{bounds:?}, n {n}"
-                    );
+                    let (i, d, clearance) = grid.nearest_with_clearance(q).unwrap();
+                    assert_eq!((i, d), (want.1, want.0), "{bounds:?}, n {n}");
+                    if grid.len() <= LINEAR_LIMIT {
+                        assert_eq!(clearance, runner_up, "{bounds:?}, n {n}");
+                    } else {
+                        assert!(d <= clearance && clearance <= runner_up, "{bounds:?}, n {n}");
+                    }
                     grid.k_nearest(q, 7, &mut out);
                     assert_eq!(out, brute_k(grid.points(), q, 7), "{bounds:?}, n {n}");
                 }
@@ -509,15 +519,15 @@ mod tests {
         assert_eq!(grid.nearest(DVec2::new(2.0, 0.0)), Some((6, 1.0)));
         // The runner-up of a tie is the tie's other point, at the same distance.
         assert_eq!(
-            grid.nearest_and_runner_up(DVec2::new(3.0, 0.0)),
+            grid.nearest_with_clearance(DVec2::new(3.0, 0.0)),
             Some((6, 0.0, 0.0))
         );
         assert_eq!(
-            grid.nearest_and_runner_up(DVec2::new(5.0, 5.0)),
+            grid.nearest_with_clearance(DVec2::new(5.0, 5.0)),
             Some((0, 1.0, 1.0))
         );
         assert_eq!(
-            grid.nearest_and_runner_up(DVec2::new(1.0, 0.0)),
+            grid.nearest_with_clearance(DVec2::new(1.0, 0.0)),
             Some((7, 0.0, 2.0))
         );
     }

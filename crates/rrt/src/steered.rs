@@ -119,22 +119,23 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// [`Self::curve_from_nearest`], with a clearance: every other vertex is at least that far
-    /// (Euclidean) from `to`. For straight steering it is the runner-up's distance; for others
-    /// it is 0, a bound that says nothing (their nearest is not the Euclidean one).
+    /// (Euclidean) from `to`. For straight steering it is the grid's
+    /// ([`PointGrid::nearest_with_clearance`]: the runner-up's distance in a small tree); for
+    /// others it is 0, a bound that says nothing (their nearest is not the Euclidean one).
     pub(crate) fn curve_from_nearest_with_clearance(&mut self, to: State) -> (u32, S::Curve, f64) {
         if !S::EUCLIDEAN {
             let (near, curve) = self.curve_from_nearest(to);
             return (near, curve, 0.0);
         }
-        let (near, _, runner_up) = self
+        let (near, _, clearance) = self
             .grid
-            .nearest_and_runner_up(to.position)
+            .nearest_with_clearance(to.position)
             .expect("the tree has its root");
         let to_prepared = self.steering.prepare(to);
         let curve = self
             .steering
             .prepared_connect(&self.prepared[near as usize], &to_prepared);
-        (near, curve, runner_up)
+        (near, curve, clearance)
     }
 
     /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
@@ -301,7 +302,7 @@ mod tests {
         }
     }
 
-    /// Knowing the nearest vertex and the runner-up's distance, the radius query gives what the
+    /// Knowing the nearest vertex and its clearance, the radius query gives what the
     /// grid gives, on RRT*'s queries (a disk at most `r` beyond the nearest vertex, toward the
     /// query point) and on disks anywhere near the query; and it skips the grid for most of the
     /// former.
