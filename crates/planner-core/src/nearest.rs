@@ -7,9 +7,9 @@
 //! are few points a plain scan of all of them is faster, and is used instead). Points are filed
 //! in cells only when a query first needs the cells, and the grid refines itself as they are
 //! filed, keeping cells about as wide as the typical gap between points, so a query touches a
-//! handful of cells whatever their number. A nearest query can also report its runner-up's
-//! distance, which bounds every other point's: a caller can then often answer a radius query
-//! near the nearest point without one.
+//! handful of cells whatever their number. A nearest query can also report a clearance, a
+//! distance no other point is nearer than (the runner-up's, while the points are scanned): a
+//! caller can then often answer a radius query near the nearest point without one.
 //! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
 //! deterministic: ties go to the smaller index.
 

@@ -12,9 +12,10 @@
 //! paper for the plane (`rewire_factor` 1.1 as in OMPL), the area being the bounds'. Candidate
 //! vertices come from a Euclidean query of radius r (the steering distance is never shorter).
 //! With straight steering the nearest query also bounds every other vertex's distance from the
-//! sample (by its runner-up's), and when the disk around the new vertex lies inside that bound, the
-//! nearest vertex is the only candidate and the radius query is skipped: most iterations, since
-//! a new vertex cut short at `step` lies on the way from the nearest vertex to the sample.
+//! sample (in a small tree, by the runner-up's), and when the disk around the new vertex lies
+//! inside that bound, the nearest vertex is the only candidate and the radius query is skipped:
+//! most iterations, since a new vertex cut short at `step` lies on the way from the nearest
+//! vertex to the sample.
 //!
 //! A vertex joins the goal when its free curve to the goal is at most `step` long (or, for a
 //! point robot, when it lies within the goal tolerance). The best solution is tracked as costs
