@@ -249,53 +249,35 @@ impl PointGrid {
 
     /// [`Self::nearest`] through the cells.
     fn nearest_in_cells(&mut self, q: DVec2) -> Option<(u32, f64)> {
-        let (d2, i, _) = self.nearest_through_cells(q);
-        (i != NONE).then(|| (i, d2.sqrt()))
-    }
-
-    /// [`Self::nearest`], with a clearance: no other point is nearer to `q` than that (infinite
-    /// when there is no other). While the points are few enough to scan, it is the runner-up's
-    /// distance; past that, what the ring search has established when it stops, the nearer of
-    /// the runner-up among the points it visited and the edge of the rings it searched.
-    #[inline]
-    pub fn nearest_with_clearance(&mut self, q: DVec2) -> Option<(u32, f64, f64)> {
-        let (d2, i, clearance2) = if self.points.len() > LINEAR_LIMIT {
-            self.nearest_through_cells(q)
-        } else {
-            runner_up_scan(&self.points, q)
-        };
-        (i != NONE).then(|| (i, d2.sqrt(), clearance2.sqrt()))
-    }
-
-    /// The nearest point through the cells as (squared distance, index), with the squared
-    /// clearance of [`Self::nearest_with_clearance`]. Keeping the runner-up seen costs a
-    /// comparison per point and no extra ring.
-    fn nearest_through_cells(&mut self, q: DVec2) -> (f64, u32, f64) {
         self.file_pending();
-        let best = std::cell::Cell::new((f64::INFINITY, NONE, f64::INFINITY));
-        // Every point not visited lies at least this far out (squared).
-        let unvisited = std::cell::Cell::new(f64::INFINITY);
+        let best = std::cell::Cell::new((f64::INFINITY, NONE));
         self.scan(
             q,
             |i| {
                 let d2 = (self.points[i as usize] - q).length_squared();
-                let (b2, b, second) = best.get();
-                if d2 < b2 || (d2 == b2 && i < b) {
-                    best.set((d2, i, b2));
-                } else if d2 < second {
-                    best.set((b2, b, d2));
+                let b = best.get();
+                if d2 < b.0 || (d2 == b.0 && i < b.1) {
+                    best.set((d2, i));
                 }
             },
-            |reach| {
-                let stop = best.get().0 < reach * reach;
-                if stop {
-                    unvisited.set(reach * reach);
-                }
-                stop
-            },
+            |reach| best.get().0 < reach * reach,
         );
-        let (d2, i, second) = best.get();
-        (d2, i, second.min(unvisited.get()))
+        let (d2, i) = best.get();
+        (i != NONE).then(|| (i, d2.sqrt()))
+    }
+
+    /// [`Self::nearest`], with a clearance: no other point is nearer to `q` than that. While the
+    /// points are few enough to scan, it is the runner-up's distance (infinite when there is no
+    /// other point); past that, it is the nearest's own distance, a bound that says little,
+    /// since widening the ring search to find the runner-up cost more than it saved (the
+    /// anytime RRT* on forest-12: about 5 %).
+    #[inline]
+    pub fn nearest_with_clearance(&mut self, q: DVec2) -> Option<(u32, f64, f64)> {
+        if self.points.len() > LINEAR_LIMIT {
+            return self.nearest_in_cells(q).map(|(i, d)| (i, d, d));
+        }
+        let (d2, i, second) = runner_up_scan(&self.points, q);
+        (i != NONE).then(|| (i, d2.sqrt(), second.sqrt()))
     }
 
     /// Visits, in no particular order, every point within distance `r` of `q` (closed), with
@@ -483,14 +465,14 @@ mod tests {
                     let want = brute_k(grid.points(), q, 1)[0];
                     assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
                     // The clearance is the runner-up's distance while the points are scanned,
-                    // and never beyond it (nor short of the nearest) past that.
+                    // the nearest's past that.
                     let runner_up = brute_k(grid.points(), q, 2).get(1).map_or(f64::INFINITY, |c| c.0);
                     let (i, d, clearance) = grid.nearest_with_clearance(q).unwrap();
                     assert_eq!((i, d), (want.1, want.0), "{bounds:?}, n {n}");
                     if grid.len() <= LINEAR_LIMIT {
                         assert_eq!(clearance, runner_up, "{bounds:?}, n {n}");
                     } else {
-                        assert!(d <= clearance && clearance <= runner_up, "{bounds:?}, n {n}");
+                        assert_eq!(clearance, d, "{bounds:?}, n {n}");
                     }
                     grid.k_nearest(q, 7, &mut out);
                     assert_eq!(out, brute_k(grid.points(), q, 7), "{bounds:?}, n {n}");

@@ -179,6 +179,7 @@ impl RewireRadius {
         }
     }
 
+    #[inline]
     fn at(&self, n: f64) -> f64 {
         if (3.0..=self.step_up_to).contains(&n) {
             return self.step;

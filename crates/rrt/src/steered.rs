@@ -172,6 +172,7 @@ impl<S: Steering> SteeredTree<S> {
     /// [`Self::within`], knowing from a nearest query at `q` that every vertex but `nearest` lies
     /// at least `clearance` from `q`: when the disk lies inside that clearance, only `nearest`
     /// can be in it, and the grid is not searched.
+    #[inline]
     pub(crate) fn within_beside_nearest(
         &mut self,
         p: DVec2,
@@ -304,8 +305,9 @@ mod tests {
 
     /// Knowing the nearest vertex and its clearance, the radius query gives what the
     /// grid gives, on RRT*'s queries (a disk at most `r` beyond the nearest vertex, toward the
-    /// query point) and on disks anywhere near the query; and it skips the grid for most of the
-    /// former.
+    /// query point) and on disks anywhere near the query, in trees small (the runner-up's
+    /// clearance) and large (the nearest's); and in a small tree it skips the grid for most of
+    /// the former.
     #[test]
     fn radius_query_beside_the_nearest_is_the_grids() {
         let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
@@ -313,23 +315,27 @@ mod tests {
         let root = State::of(Pose::point(uniform_point(&mut rng, &bounds)));
         let mut tree = SteeredTree::new(root, Straight, &bounds);
         let (mut fast, mut grid) = (Vec::new(), Vec::new());
-        let (mut queries, mut skipped) = (0, 0);
+        let (mut queries, mut small_toward, mut skipped) = (0, 0, 0);
         for _ in 0..600 {
+            let small = tree.len() <= 256;
             let q = uniform_point(&mut rng, &bounds);
             let (nearest, curve, clearance) =
                 tree.curve_from_nearest_with_clearance(State::of(Pose::point(q)));
             let r = uniform(&mut rng, 0.5, 8.0);
             let toward = tree.state(nearest).position.move_towards(q, r);
             let anywhere = q + DVec2::new(uniform(&mut rng, -1.0, 1.0), uniform(&mut rng, -1.0, 1.0)) * r;
+            if small {
+                small_toward += 1;
+                skipped += usize::from(only_nearest_can_be_within(toward, r, q, clearance));
+            }
             for p in [toward, anywhere] {
                 queries += 1;
-                skipped += usize::from(only_nearest_can_be_within(p, r, q, clearance));
                 tree.within_beside_nearest(p, r, (q, nearest, clearance), &mut fast);
                 tree.within(p, r, &mut grid);
                 assert_eq!(fast, grid, "query {queries}");
             }
             tree.add(curve, nearest);
         }
-        assert!(skipped * 3 > queries, "skipped {skipped} of {queries}");
+        assert!(skipped * 2 > small_toward, "skipped {skipped} of {small_toward}");
     }
 }
