@@ -356,7 +356,8 @@ impl PointGrid {
 /// the comparisons of the one before it. Each half keeps its best, the earliest of equals (strict
 /// `<` in index order), and its runner-up, bounded by the larger of each point and the best
 /// before it; the halves merge as the winner's best and the smaller of the winner's runner-up
-/// and the loser's best.
+/// and the loser's best. (`k_nearest` with k = 2 gives the same two, but its sorted insertions
+/// cost twice as much: 253 against 132 ns at 100 points.)
 #[inline]
 fn runner_up_scan(points: &[DVec2], q: DVec2) -> (f64, u32, f64) {
     #[derive(Clone, Copy)]

@@ -112,10 +112,12 @@ impl<S: Steering> SteeredTree<S> {
     pub(crate) fn curve_from_nearest(&mut self, to: State) -> (u32, S::Curve) {
         let to_prepared = self.steering.prepare(to);
         let near = self.nearest_prepared(to.position, &to_prepared);
-        let curve = self
-            .steering
-            .prepared_connect(&self.prepared[near as usize], &to_prepared);
-        (near, curve)
+        (near, self.curve_to(near, &to_prepared))
+    }
+
+    /// The steering's curve from vertex `v` to the prepared state `to`.
+    fn curve_to(&self, v: u32, to: &S::Prepared) -> S::Curve {
+        self.steering.prepared_connect(&self.prepared[v as usize], to)
     }
 
     /// [`Self::curve_from_nearest`], with a clearance: every other vertex is at least that far
@@ -131,11 +133,7 @@ impl<S: Steering> SteeredTree<S> {
             .grid
             .nearest_with_clearance(to.position)
             .expect("the tree has its root");
-        let to_prepared = self.steering.prepare(to);
-        let curve = self
-            .steering
-            .prepared_connect(&self.prepared[near as usize], &to_prepared);
-        (near, curve, clearance)
+        (near, self.curve_to(near, &self.steering.prepare(to)), clearance)
     }
 
     /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
@@ -317,6 +315,7 @@ mod tests {
         let (mut fast, mut grid) = (Vec::new(), Vec::new());
         let (mut queries, mut small_toward, mut skipped) = (0, 0, 0);
         for _ in 0..600 {
+            // Within the grid's scan limit, where the clearance is the runner-up's.
             let small = tree.len() <= 256;
             let q = uniform_point(&mut rng, &bounds);
             let (nearest, curve, clearance) =
