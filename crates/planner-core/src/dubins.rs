@@ -56,6 +56,17 @@ fn outer(angle: f64) -> f64 {
     if arc > TAU - LOOP_SLACK { 0.0 } else { arc }
 }
 
+/// How far from its heading a tangent must point, and a heading change from no turn, for
+/// [`Setup::outer_arcs_in_all`] to tell the arcs apart by signs alone: far above the rounding
+/// in those directions (about 1e-8 rad where it is worst) and above [`LOOP_SLACK`], so no arc
+/// it adds up could have been snapped; rare enough on random poses (about 1e-4 of them) that
+/// the arc-by-arc way costs nothing on average.
+const CLEAR_ANGLE: f64 = 1e-4;
+
+/// How long a straight run must be, relative to 1 + d, for its direction to be known well
+/// enough for [`Setup::outer_arcs_in_all`].
+const CLEAR_RUN: f64 = 1e-6;
+
 /// How much a word's lower bound is lowered before it is compared with the best length found, so
 /// rounding in the exact lengths can never make a pruned word the true shortest.
 const BOUND_SLACK: f64 = 1e-9;
@@ -177,6 +188,75 @@ impl Setup {
                 [t, p, outer(p + delta - t)]
             }
         }
+    }
+
+    /// LSL's (`turn` = 1, `v` its tangent, `p` its straight run) or RSR's (`turn` = −1) two
+    /// outer arcs in all, without an arctangent: they turn the heading change `way` (LSL's
+    /// `delta`, RSR's the other way round) or, when the first arc t alone turns past it, a full
+    /// turn more. Whether t > `way` follows from which half-turn from α each lies in, and within
+    /// one half-turn from the sign of a cross product. `None` where rounding could decide it
+    /// (the tangent within [`CLEAR_ANGLE`] of either heading, `way` within it of no turn, or the
+    /// run too short for its direction to be known); the arcs are then computed one by one.
+    fn outer_arcs_in_all(&self, turn: f64, (vx, vy): (f64, f64), p: f64, way: f64) -> Option<f64> {
+        let (sa, ca, sb, cb) = (self.sa, self.ca, self.sb, self.cb);
+        // Within CLEAR_ANGLE of a heading, the tangent's cosine with it exceeds this.
+        let near = p * (1.0 - CLEAR_ANGLE * CLEAR_ANGLE / 2.0);
+        let clear = p > CLEAR_RUN * (1.0 + self.d)
+            && ca * vx + sa * vy < near
+            && cb * vx + sb * vy < near
+            && way > CLEAR_ANGLE
+            && way < TAU - CLEAR_ANGLE;
+        if !clear {
+            return None;
+        }
+        // p·sin t and p·sin(way − t), t the first arc.
+        let sin_t = turn * (ca * vy - sa * vx);
+        let sin_rest = turn * (vx * sb - vy * cb);
+        let (t_past_half, way_past_half) = (sin_t < 0.0, way >= std::f64::consts::PI);
+        let t_past_way = if t_past_half == way_past_half {
+            sin_rest < 0.0
+        } else {
+            t_past_half
+        };
+        Some(if t_past_way { way + TAU } else { way })
+    }
+
+    /// The length of the shortest word (in units of ρ): [`Self::shortest`]'s, with LSL's and
+    /// RSR's outer arcs found in all ([`Self::outer_arcs_in_all`]) rather than one by one, so
+    /// that only LSR, RSL and the three-arc words cost an arctangent, and only those whose
+    /// bound does not rule them out. Equal to the sum of [`Self::shortest`]'s lengths but for
+    /// rounding.
+    fn shortest_length(&self) -> f64 {
+        let (sa, ca, sb, cb, d) = (self.sa, self.ca, self.sb, self.cb, self.d);
+        let outer_total = |k: usize, p: f64| {
+            let l = self.word_with(k, p);
+            l[0] + l[1] + l[2]
+        };
+        let (lsl, rsr) = (
+            self.middle(0).expect("LSL always exists"),
+            self.middle(3).expect("RSR always exists"),
+        );
+        let lsl_total = self
+            .outer_arcs_in_all(1.0, (d + sa - sb, cb - ca), lsl, self.delta)
+            .map_or_else(|| outer_total(0, lsl), |arcs| lsl + arcs);
+        let rsr_total = self
+            .outer_arcs_in_all(-1.0, (d - sa + sb, ca - cb), rsr, wrap_angle(-self.delta))
+            .map_or_else(|| outer_total(3, rsr), |arcs| rsr + arcs);
+        let mut best = lsl_total.min(rsr_total);
+        let least_way = (self.delta.min(wrap_angle(-self.delta)) - LOOP_SLACK).max(0.0);
+        for k in [1, 2] {
+            if let Some(p) = self.middle(k).filter(|&p| p + least_way - BOUND_SLACK <= best) {
+                best = best.min(outer_total(k, p));
+            }
+        }
+        if std::f64::consts::PI - BOUND_SLACK <= best {
+            for k in [4, 5] {
+                if let Some(p) = self.middle(k).filter(|&p| p - BOUND_SLACK <= best) {
+                    best = best.min(outer_total(k, p));
+                }
+            }
+        }
+        best
     }
 
     /// The shortest word: its index and lengths, the earlier word on a tie.
@@ -301,6 +381,9 @@ pub fn distance(from: State, to: State, radius: f64) -> f64 {
 
 /// [`distance`] of states whose headings' sines and cosines are at hand, bit for bit.
 pub fn distance_oriented(from: &Oriented, to: &Oriented, radius: f64) -> f64 {
-    let (_, [t, p, q]) = shortest_word(from, to, radius);
-    (t + p + q) * radius
+    if coincide(from.state(), to.state()) {
+        0.0
+    } else {
+        Setup::new(from, to, radius).shortest_length() * radius
+    }
 }

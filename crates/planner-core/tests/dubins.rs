@@ -256,3 +256,69 @@ proptest! {
         }
     }
 }
+
+/// `distance` adds LSL's and RSR's outer arcs up without their arctangents; it must equal the
+/// length of the curve `shortest` builds arc by arc, to rounding, above all where the two ways
+/// part: a tangent along a heading (a first or last arc of zero or of nearly a full turn), no
+/// heading change, a straight run of nearly zero. Goals are reached by known curves built from
+/// such pieces, so the shortest is also no longer than the curve that reached the goal.
+#[test]
+fn distance_is_the_shortest_length_where_words_meet() {
+    use planner_core::curve::{Motion, Piece};
+    use planner_core::seed::trial_rng;
+    use rand::Rng;
+    let mut rng = trial_rng(31);
+    let radius = 1.7;
+    let edge_arcs = [
+        0.0,
+        1e-13,
+        1e-9,
+        5e-7,
+        1e-6,
+        3e-6,
+        1e-4,
+        1.0001e-4,
+        0.5,
+        PI,
+        TAU - 1e-4,
+        TAU - 5e-7,
+        TAU - 1e-9,
+    ];
+    let edge_runs = [0.0, 1e-12, 1e-9, 1e-6, 2.0, 30.0];
+    let motions = [Motion::Left, Motion::Straight, Motion::Right];
+    for _ in 0..40_000 {
+        // `from`'s heading in [0, 2π), as `shortest` reduces it: both then see the same
+        // problem to the last bit, and differ by how they add the arcs alone.
+        let from = state(
+            rng.random_range(-50.0..50.0),
+            rng.random_range(-50.0..50.0),
+            rng.random_range(0.0..TAU),
+        );
+        let pieces: Vec<Piece> = (0..3)
+            .map(|_| {
+                let motion = motions[rng.random_range(0..3)];
+                let length = if rng.random_bool(0.2) {
+                    rng.random_range(0.0..8.0)
+                } else if motion == Motion::Straight {
+                    edge_runs[rng.random_range(0..edge_runs.len())]
+                } else {
+                    edge_arcs[rng.random_range(0..edge_arcs.len())] * radius
+                };
+                Piece { motion, length }
+            })
+            .collect();
+        let reached = Curve::new(from, radius, &pieces);
+        let to = reached.end();
+        let best = dubins::shortest(from, to, radius);
+        let distance = dubins::distance(from, to, radius);
+        let scale = 1.0 + best.length();
+        assert!(
+            (distance - best.length()).abs() <= 1e-12 * scale,
+            "{from:?} -> {to:?}: distance {distance}, shortest {} ({})",
+            best.length(),
+            best.word()
+        );
+        // The arcs may be snapped (loops below a millionth of a radian taken as none).
+        assert!(distance <= reached.length() + 1e-5 * radius, "{from:?} -> {to:?}");
+    }
+}
