@@ -266,7 +266,6 @@ proptest! {
 fn distance_is_the_shortest_length_where_words_meet() {
     use planner_core::curve::{Motion, Piece};
     use planner_core::seed::trial_rng;
-    use rand::Rng;
     let mut rng = trial_rng(31);
     let radius = 1.7;
     let edge_arcs = [
