@@ -39,7 +39,7 @@ pub struct Arc {
 impl Arc {
     /// The point at `angle` (radians) on the arc's circle.
     pub fn point_at_angle(&self, angle: f64) -> DVec2 {
-        let (sin, cos) = angle.sin_cos();
+        let (sin, cos) = crate::trig::sin_cos(angle);
         self.center + self.radius * DVec2::new(cos, sin)
     }
 

@@ -13,6 +13,7 @@ use glam::DVec2;
 
 use crate::arc::{Arc, wrap_angle};
 use crate::geometry::Pose;
+use crate::trig;
 
 /// How the vehicle moves along a piece.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -129,7 +130,7 @@ pub struct Oriented {
 impl Oriented {
     /// `state` with the sine and cosine of its heading.
     pub fn of(state: State) -> Self {
-        let (sin, cos) = state.heading.sin_cos();
+        let (sin, cos) = trig::sin_cos(state.heading);
         Self {
             state,
             direction: DVec2::new(cos, sin),
@@ -158,7 +159,7 @@ impl Oriented {
         // bit for bit what `Oriented::of` gives the end state.
         let turned = |heading: f64, offset: fn(f64, f64, f64, f64) -> DVec2| {
             let heading = wrap_angle(heading);
-            let (sin1, cos1) = heading.sin_cos();
+            let (sin1, cos1) = trig::sin_cos(heading);
             Self {
                 state: State {
                     position: position + radius * offset(sin0, cos0, sin1, cos1),

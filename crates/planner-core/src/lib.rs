@@ -19,6 +19,7 @@
 //! - [`seed`]: per-trial seeds and generators.
 //! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
 //! - [`stats`]: running moments and agreement with a published mean.
+//! - [`trig`]: the sine and cosine of a heading, fast and the same bits on every platform.
 //!
 //! ```
 //! use planner_core::{seed, Scenario, SourceFile, validate_path, Pose};
@@ -59,6 +60,7 @@ pub mod shortcut;
 pub mod source;
 pub mod stats;
 pub mod steer;
+pub mod trig;
 pub mod validate;
 pub mod world;
 
