@@ -108,6 +108,39 @@ impl Setup {
         }
     }
 
+    /// LSR's (`k` = 1) or RSL's (2) first arc as a direction, given the word's straight run `p`:
+    /// (sin, cos) times a positive factor of an angle θ, the arc LSR turns left being θ and the
+    /// arc RSL turns right −θ, each wrapped into [0, 2π).
+    fn first_arc_direction(&self, k: usize, p: f64) -> (f64, f64) {
+        let (d, sa, ca, sb, cb) = (self.d, self.sa, self.ca, self.sb, self.cb);
+        let (x, y) = if k == 1 {
+            let (y, x) = (-ca - cb, d + sa + sb);
+            (x * p - 2.0 * y, y * p + 2.0 * x)
+        } else {
+            let (y, x) = (ca + cb, d - sa - sb);
+            (x * p + 2.0 * y, y * p - 2.0 * x)
+        };
+        (y * ca - x * sa, x * ca + y * sa)
+    }
+
+    /// A lower bound on LSR's (`k` = 1) or RSL's (2) length from its first arc found roughly,
+    /// without an arctangent ([`rough_atan2`], within [`ROUGH_ATAN2_ERROR`]): its outer arcs
+    /// differ by `delta`, so the first arc t fixes both, and the word's length 2t − `way` + p
+    /// (a full turn more if t falls short of `way`) is least at the least t can be. Where that
+    /// cannot be told (t near no turn, where a near-full loop is snapped to none, or near
+    /// `way`), the bound is only the straight run.
+    fn first_arc_bound(&self, k: usize, p: f64, way: f64) -> f64 {
+        let (sin, cos) = self.first_arc_direction(k, p);
+        let sign = if k == 1 { 1.0 } else { -1.0 };
+        let rough = rough_atan2(sign * sin, cos);
+        let t = rough + TAU * f64::from(u8::from(rough < 0.0));
+        let (least, most) = (t - ROUGH_ATAN2_ERROR, t + ROUGH_ATAN2_ERROR);
+        let short_of_way = most < way - LOOP_SLACK;
+        let known = rough.abs() >= ROUGH_ATAN2_ERROR + LOOP_SLACK && (least >= way || short_of_way);
+        let bound = p + 2.0 * least - way + TAU * f64::from(u8::from(short_of_way));
+        if known { bound } else { p }
+    }
+
     /// The angle of (x, y) less α, in (−π, π].
     fn less_alpha(&self, x: f64, y: f64) -> f64 {
         (y * self.ca - x * self.sa).atan2(x * self.ca + y * self.sa)
@@ -162,13 +195,13 @@ impl Setup {
                 [t, p, outer(delta - t)]
             }
             1 => {
-                let (y, x) = (-ca - cb, d + sa + sb);
-                let t = outer(self.less_alpha(x * p - 2.0 * y, y * p + 2.0 * x));
+                let (sin, cos) = self.first_arc_direction(1, p);
+                let t = outer(sin.atan2(cos));
                 [t, p, outer(t - delta)]
             }
             2 => {
-                let (y, x) = (ca + cb, d - sa - sb);
-                let t = outer(-self.less_alpha(x * p + 2.0 * y, y * p - 2.0 * x));
+                let (sin, cos) = self.first_arc_direction(2, p);
+                let t = outer(-sin.atan2(cos));
                 [t, p, outer(delta + t)]
             }
             3 => {
@@ -239,13 +272,21 @@ impl Setup {
         let lsl_total = self
             .outer_arcs_in_all(1.0, (d + sa - sb, cb - ca), lsl, self.delta)
             .map_or_else(|| outer_total(0, lsl), |arcs| lsl + arcs);
+        let other_way = wrap_angle(-self.delta);
         let rsr_total = self
-            .outer_arcs_in_all(-1.0, (d - sa + sb, ca - cb), rsr, wrap_angle(-self.delta))
+            .outer_arcs_in_all(-1.0, (d - sa + sb, ca - cb), rsr, other_way)
             .map_or_else(|| outer_total(3, rsr), |arcs| rsr + arcs);
         let mut best = lsl_total.min(rsr_total);
-        let least_way = (self.delta.min(wrap_angle(-self.delta)) - LOOP_SLACK).max(0.0);
+        let least_way = (self.delta.min(other_way) - LOOP_SLACK).max(0.0);
         for k in [1, 2] {
-            if let Some(p) = self.middle(k).filter(|&p| p + least_way - BOUND_SLACK <= best) {
+            if let Some(p) = self
+                .middle(k)
+                .filter(|&p| p + least_way - BOUND_SLACK <= best)
+                .filter(|&p| {
+                    let way = if k == 1 { self.delta } else { other_way };
+                    self.first_arc_bound(k, p, way) - BOUND_SLACK <= best
+                })
+            {
                 best = best.min(outer_total(k, p));
             }
         }
@@ -303,6 +344,29 @@ impl Setup {
         }
         (best.1, best.2)
     }
+}
+
+/// The most [`rough_atan2`] can be off, radians: ten times the polynomial's own error (at most
+/// 1e-5 on [0, 1]; a test checks it densely) and far above the rounding in its argument.
+const ROUGH_ATAN2_ERROR: f64 = 1e-4;
+
+/// `y.atan2(x)` to within [`ROUGH_ATAN2_ERROR`], by a polynomial (Abramowitz and Stegun 4.4.49)
+/// on the smaller over the larger of |x| and |y|, and the octant's symmetries: a few
+/// multiplications and one division, against the library's 30 ns or so. Zero for (0, 0).
+fn rough_atan2(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    let (small, large) = (ax.min(ay), ax.max(ay));
+    let r = if large > 0.0 { small / large } else { 0.0 };
+    let r2 = r * r;
+    let octant =
+        r * (0.999_866 + r2 * (-0.330_299_5 + r2 * (0.180_141 + r2 * (-0.085_133 + r2 * 0.020_835_1))));
+    // The symmetries as arithmetic on 0-or-1 factors, not branches: a random direction's
+    // octant defeats a branch predictor, and the rounding this adds is far below the error.
+    let steep = f64::from(u8::from(ay > ax));
+    let quadrant = steep * FRAC_PI_2 + (1.0 - 2.0 * steep) * octant;
+    let back = f64::from(u8::from(x < 0.0));
+    (back * PI + (1.0 - 2.0 * back) * quadrant).copysign(y)
 }
 
 /// `hypot` by its definition: the arguments here are small, so neither overflow nor underflow
@@ -385,5 +449,40 @@ pub fn distance_oriented(from: &Oriented, to: &Oriented, radius: f64) -> f64 {
         0.0
     } else {
         Setup::new(from, to, radius).shortest_length() * radius
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seed::trial_rng;
+    use rand::RngExt;
+
+    /// The polynomial within a fifth of [`ROUGH_ATAN2_ERROR`] of the arctangent at a million
+    /// points of [0, 1]; between them its error moves at most 2·1e-6 (both slopes are at most
+    /// 1), so it is within the bound everywhere.
+    #[test]
+    fn rough_atan2_is_within_its_error_on_the_octant() {
+        let worst = (0..=1_000_000)
+            .map(|i| i as f64 / 1e6)
+            .map(|r| (rough_atan2(r, 1.0) - r.atan()).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < ROUGH_ATAN2_ERROR / 5.0, "{worst:e}");
+    }
+
+    /// In every octant and on the axes, up to the wrap at ±π.
+    #[test]
+    fn rough_atan2_is_within_its_error_everywhere() {
+        let mut rng = trial_rng(12);
+        let mut points: Vec<(f64, f64)> = (0..200_000)
+            .map(|_| (rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0)))
+            .collect();
+        points.extend([(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (1.0, 1.0), (-1.0, -1.0), (1e-300, -1.0)]);
+        for (y, x) in points {
+            let off = wrap_angle(rough_atan2(y, x) - y.atan2(x) + std::f64::consts::PI)
+                - std::f64::consts::PI;
+            assert!(off.abs() <= ROUGH_ATAN2_ERROR, "({y}, {x}): {off:e}");
+        }
+        assert_eq!(rough_atan2(0.0, 0.0), 0.0);
     }
 }
