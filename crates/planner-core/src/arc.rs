@@ -169,10 +169,9 @@ pub fn wrap_angle(angle: f64) -> f64 {
     // Within two turns below or one above [0, 2π) the remainder is one or two steps, each what
     // `rem_euclid` does, bit for bit (its `fmod` step is exact there by Sterbenz's lemma); the
     // general `fmod` is kept for the rest.
-    let wrapped = if (0.0..TAU).contains(&angle) {
-        angle
-    } else if angle > -TAU && angle < 0.0 {
-        angle + TAU
+    let wrapped = if angle.abs() < TAU {
+        // A select, not a branch: an angle's sign is a coin toss no predictor wins.
+        if angle < 0.0 { angle + TAU } else { angle }
     } else if (TAU..2.0 * TAU).contains(&angle) {
         angle - TAU
     } else if angle > -2.0 * TAU && angle < -TAU {

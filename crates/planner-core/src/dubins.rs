@@ -30,6 +30,7 @@ use std::f64::consts::TAU;
 
 use crate::arc::wrap_angle;
 use crate::curve::{Curve, Motion, Oriented, Piece, State};
+use crate::trig;
 
 /// The six Dubins words, in the order ties are broken.
 pub const WORDS: [[Motion; 3]; 6] = {
@@ -143,12 +144,12 @@ impl Setup {
 
     /// The angle of (x, y) less α, in (−π, π].
     fn less_alpha(&self, x: f64, y: f64) -> f64 {
-        (y * self.ca - x * self.sa).atan2(x * self.ca + y * self.sa)
+        trig::atan2(y * self.ca - x * self.sa, x * self.ca + y * self.sa)
     }
 
     /// The angle of (x, y) plus α, in (−π, π].
     fn plus_alpha(&self, x: f64, y: f64) -> f64 {
-        (y * self.ca + x * self.sa).atan2(x * self.ca - y * self.sa)
+        trig::atan2(y * self.ca + x * self.sa, x * self.ca - y * self.sa)
     }
 
     fn c_ab(&self) -> f64 {
@@ -196,12 +197,12 @@ impl Setup {
             }
             1 => {
                 let (sin, cos) = self.first_arc_direction(1, p);
-                let t = outer(sin.atan2(cos));
+                let t = outer(trig::atan2(sin, cos));
                 [t, p, outer(t - delta)]
             }
             2 => {
                 let (sin, cos) = self.first_arc_direction(2, p);
-                let t = outer(-sin.atan2(cos));
+                let t = outer(-trig::atan2(sin, cos));
                 [t, p, outer(delta + t)]
             }
             3 => {
@@ -350,9 +351,9 @@ impl Setup {
 /// 1e-5 on [0, 1]; a test checks it densely) and far above the rounding in its argument.
 const ROUGH_ATAN2_ERROR: f64 = 1e-4;
 
-/// `y.atan2(x)` to within [`ROUGH_ATAN2_ERROR`], by a polynomial (Abramowitz and Stegun 4.4.49)
+/// The angle of (x, y) to within [`ROUGH_ATAN2_ERROR`], by a polynomial (Abramowitz and Stegun 4.4.49)
 /// on the smaller over the larger of |x| and |y|, and the octant's symmetries: a few
-/// multiplications and one division, against the library's 30 ns or so. Zero for (0, 0).
+/// multiplications and one division, against [`trig::atan2`]'s 20 ns or so. Zero for (0, 0).
 fn rough_atan2(y: f64, x: f64) -> f64 {
     use std::f64::consts::{FRAC_PI_2, PI};
     let (ax, ay) = (x.abs(), y.abs());
@@ -477,10 +478,18 @@ mod tests {
         let mut points: Vec<(f64, f64)> = (0..200_000)
             .map(|_| (rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0)))
             .collect();
-        points.extend([(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (1.0, 1.0), (-1.0, -1.0), (1e-300, -1.0)]);
+        points.extend([
+            (0.0, 1.0),
+            (1.0, 0.0),
+            (0.0, -1.0),
+            (-1.0, 0.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+            (1e-300, -1.0),
+        ]);
         for (y, x) in points {
-            let off = wrap_angle(rough_atan2(y, x) - y.atan2(x) + std::f64::consts::PI)
-                - std::f64::consts::PI;
+            let off =
+                wrap_angle(rough_atan2(y, x) - y.atan2(x) + std::f64::consts::PI) - std::f64::consts::PI;
             assert!(off.abs() <= ROUGH_ATAN2_ERROR, "({y}, {x}): {off:e}");
         }
         assert_eq!(rough_atan2(0.0, 0.0), 0.0);

@@ -1,27 +1,34 @@
-//! The sine and cosine of a heading, computed here rather than by the platform's C library:
-//! every pose a Dubins planner touches takes one, and the library's (glibc's about 25 ns) was
-//! a quarter of a Dubins distance query. This one takes about 18 ns, and for every argument
-//! below 2^20·π/2 in magnitude its bits are the same on every platform, where the C library's
-//! differ between libraries and their versions.
+//! The sine and cosine of a heading and the arctangent of a direction, computed here rather
+//! than by the platform's C library: every pose a Dubins planner touches takes a sine and
+//! cosine, every Dubins word an arctangent, and the library's (glibc's about 25 and 29 ns) were
+//! half of a Dubins distance query. These take about 18 and 21 ns, and their bits are the same
+//! on every platform (below 2^20·π/2 for the sine and cosine), where the C library's differ
+//! between libraries and their versions.
 //!
-//! The algorithm and constants are fdlibm's, as musl carries them: the argument less its
-//! nearest multiple n of π/2, taken in up to three steps of π/2 split into parts of 33 bits so
-//! each product is exact (Cody and Waite), kept as a head and a tail; then odd and even
-//! minimax polynomials on [−π/4, π/4], each within one unit in the last place. The quarter
-//! turn n picks which is the sine and their signs, by bit masks rather than branches, since a
-//! random heading's quarter is a coin toss a branch predictor always loses. Beyond 2^20·π/2,
-//! and for infinities and NaN, the standard library's `sin_cos` answers.
+//! Both are fdlibm's algorithms, with the constants musl carries. [`sin_cos`]: the argument
+//! less its nearest multiple n of π/2, taken in up to three steps of π/2 split into parts of
+//! 33 bits so each product is exact (Cody and Waite), kept as a head and a tail; then odd and
+//! even minimax polynomials on [−π/4, π/4], each within one unit in the last place; the
+//! quarter turn n picks which is the sine and their signs. [`atan2`]: see its doc. Both avoid
+//! branches on the data (bit masks, selects, factors of 0 or 1), since a random heading's
+//! quarter and a random direction's octant are coin tosses a branch predictor always loses.
+//! Arguments out of range (huge, infinite, NaN, a zero vector) go to the standard library.
 //!
-//! Measured against the standard library's on twenty million arguments up to 10⁶: at most one
-//! unit in the last place apart (both are within one of the true value), the same bits in 94 %.
+//! Measured against the standard library's: on twenty million arguments up to 10⁶ the sine
+//! and cosine are at most one unit in the last place apart (both are within one of the true
+//! value), the same bits in 94 %; on ten million random directions the arctangent is at most
+//! one unit apart, the same bits in 79 %. The tests allow one and two units.
 //!
 //! fdlibm's notice, for the constants and the polynomials:
 //! Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunSoft, a
 //! Sun Microsystems, Inc. business. Permission to use, copy, modify, and distribute this
 //! software is freely granted, provided that this notice is preserved.
 
-/// 2/π.
-const INV_FRAC_PI_2: f64 = 6.366_197_723_675_813_824_33e-1;
+// The constants are written as fdlibm writes them, to be checked against it digit for digit.
+#![allow(clippy::excessive_precision)]
+
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, PI};
+
 /// Adding and subtracting this rounds to the nearest integer (for magnitudes below 2^51).
 const TO_INTEGER: f64 = 1.5 / f64::EPSILON;
 /// π/2 in three parts of 33 bits, each with its own tail.
@@ -36,7 +43,7 @@ const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
 /// argument and the cosine 1; up to about π/4 no reduction is needed; from 2^20·π/2 the three
 /// steps no longer suffice.
 const TINY_HIGH: u32 = 0x3e46_a09e;
-const QUARTER_PI_HIGH: u32 = 0x3fe9_21fb;
+const QUARTER_PIGH: u32 = 0x3fe9_21fb;
 const LARGE_HIGH: u32 = 0x4139_21fb;
 
 /// The sine and cosine of `x` (radians), as [`f64::sin_cos`] gives them to one unit in the last
@@ -50,12 +57,8 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if high < TINY_HIGH {
         return (x, 1.0);
     }
-    let unreduced = high <= QUARTER_PI_HIGH;
-    let n = if unreduced {
-        0.0
-    } else {
-        x * INV_FRAC_PI_2 + TO_INTEGER - TO_INTEGER
-    };
+    let unreduced = high <= QUARTER_PIGH;
+    let n = select(unreduced, 0.0, x * FRAC_2_PI + TO_INTEGER - TO_INTEGER);
     let (head, tail) = reduce(x, n);
     let sin = kernel_sin(head, tail, unreduced);
     let cos = kernel_cos(head, tail);
@@ -63,12 +66,21 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let quarter = n as i64 as u64;
     let swap = (quarter & 1).wrapping_neg();
     let (sin_bits, cos_bits) = (sin.to_bits(), cos.to_bits());
-    let sin_bits = (sin_bits & !swap) | (cos_bits & swap);
-    let cos_bits = (cos_bits & !swap) | (sin.to_bits() & swap);
+    let (sin_bits, cos_bits) = (
+        (sin_bits & !swap) | (cos_bits & swap),
+        (cos_bits & !swap) | (sin_bits & swap),
+    );
     (
         f64::from_bits(sin_bits ^ ((quarter & 2) << 62)),
         f64::from_bits(cos_bits ^ ((quarter.wrapping_add(1) & 2) << 62)),
     )
+}
+
+/// `if condition { a } else { b }`, hinted to compile to no branch: the conditions here (a
+/// direction's octant, a heading's quarter) are coin tosses a branch predictor always loses.
+#[inline]
+fn select(condition: bool, a: f64, b: f64) -> f64 {
+    std::hint::select_unpredictable(condition, a, b)
 }
 
 /// `x` − `n`·π/2 as a head and a tail: one step, or two or three where the first cancels most
@@ -111,11 +123,11 @@ fn kernel_sin(x: f64, y: f64, unreduced: bool) -> f64 {
     let w = z * z;
     let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
     let v = z * x;
-    if unreduced {
-        x + v * (S1 + z * r)
-    } else {
-        x - ((z * (0.5 * y - v * r) - y) - v * S1)
-    }
+    select(
+        unreduced,
+        x + v * (S1 + z * r),
+        x - ((z * (0.5 * y - v * r) - y) - v * S1),
+    )
 }
 
 /// cos(x + y) for |x| ≤ π/4, `y` a tail below x's last place.
@@ -133,6 +145,60 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     w + (((1.0 - w) - hz) + (z * r - x * y))
+}
+
+/// The angle of (`x`, `y`), radians in [−π, π], as [`f64::atan2`] gives it to two units in the
+/// last place.
+///
+/// fdlibm's arctangent, rearranged to run without branches on the direction: the smaller of
+/// |x| and |y| over the larger gives an angle in [0, π/4]; from 7/16 on, the angle less π/4
+/// comes from (small − large)/(small + large) instead; then fdlibm's
+/// polynomial, evaluated by Estrin's scheme (the same terms, a shorter chain of dependent
+/// steps); then the octant's symmetries as selects, with π/2 and π each in a head and a tail.
+/// A zero vector and non-finite arguments go to the standard library.
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    // fdlibm's atan: the polynomial's coefficients, and π/4, π/2 and π in a head and a tail.
+    const AT: [f64; 11] = [
+        3.333_333_333_333_293_180_27e-1,
+        -1.999_999_999_987_648_324_76e-1,
+        1.428_571_427_250_346_637_11e-1,
+        -1.111_111_040_546_235_578_80e-1,
+        9.090_887_133_436_506_561_96e-2,
+        -7.691_876_205_044_829_994_95e-2,
+        6.661_073_137_387_531_206_69e-2,
+        -5.833_570_133_790_573_486_45e-2,
+        4.976_877_994_615_932_360_17e-2,
+        -3.653_157_274_421_691_552_70e-2,
+        1.628_582_011_536_578_236_23e-2,
+    ];
+    const FRAC_PI_4_LO: f64 = 3.061_616_997_868_383_017_93e-17;
+    const FRAC_PI_2_LO: f64 = 6.123_233_995_736_766_035_87e-17;
+    const PI_LO: f64 = 1.224_646_799_147_353_207_2e-16;
+    let (ax, ay) = (x.abs(), y.abs());
+    let (small, large) = (ax.min(ay), ax.max(ay));
+    if !(large > 0.0 && ax + ay < f64::INFINITY) {
+        return y.atan2(x);
+    }
+    let past = small >= 0.4375 * large;
+    // One quotient of selected terms, not a select of two quotients (which the compiler turns
+    // back into a branch, to spare a division).
+    let u = select(past, small - large, small) / select(past, small + large, large);
+    let z = u * u;
+    let w = z * z;
+    // Estrin: odd terms s1 = z·(AT0 + w·AT2 + … + w⁵·AT10), even s2 = w·(AT1 + … + w⁴·AT9).
+    let w2 = w * w;
+    let w4 = w2 * w2;
+    let odd = (AT[0] + w * AT[2]) + w2 * (AT[4] + w * AT[6]) + w4 * (AT[8] + w * AT[10]);
+    let even = (AT[1] + w * AT[3]) + w2 * (AT[5] + w * AT[7]) + w4 * AT[9];
+    let series = z * odd + w * even;
+    // Scaled by 0 or 1 (exactly), since a select between constants compiles to a branch.
+    let past_one = f64::from(u8::from(past));
+    let (head, tail) = (FRAC_PI_4 * past_one, FRAC_PI_4_LO * past_one);
+    let octant = head - ((u * series - tail) - u);
+    let quadrant = select(ay > ax, FRAC_PI_2 - (octant - FRAC_PI_2_LO), octant);
+    let half = select(x < 0.0, PI - (quadrant - PI_LO), quadrant);
+    half.copysign(y)
 }
 
 #[cfg(test)]
@@ -185,8 +251,8 @@ mod tests {
             f64::MIN_POSITIVE / 3.0,
             1e-9,
             high(TINY_HIGH),
-            high(QUARTER_PI_HIGH),
-            high(QUARTER_PI_HIGH + 1),
+            high(QUARTER_PIGH),
+            high(QUARTER_PIGH + 1),
             FRAC_PI_4,
             high(LARGE_HIGH) * 0.999_999,
             high(LARGE_HIGH),
@@ -205,11 +271,61 @@ mod tests {
     fn hand_values_and_quadrant_signs() {
         let (sin, cos) = sin_cos(FRAC_PI_6);
         assert!((sin - 0.5).abs() < 1e-16 && (cos - 0.75f64.sqrt()).abs() < 1e-16);
-        for (x, sin_sign, cos_sign) in [(1.0, 1.0, 1.0), (2.0, 1.0, -1.0), (4.0, -1.0, -1.0), (5.0, -1.0, 1.0)] {
+        for (x, sin_sign, cos_sign) in [
+            (1.0, 1.0, 1.0),
+            (2.0, 1.0, -1.0),
+            (4.0, -1.0, -1.0),
+            (5.0, -1.0, 1.0),
+        ] {
             let (sin, cos) = sin_cos(x);
             assert_eq!((sin.signum(), cos.signum()), (sin_sign, cos_sign), "{x}");
             let (sin, cos) = sin_cos(x + 2.0 * PI * 3.0);
-            assert_eq!((sin.signum(), cos.signum()), (sin_sign, cos_sign), "{x} + 3 turns");
+            assert_eq!(
+                (sin.signum(), cos.signum()),
+                (sin_sign, cos_sign),
+                "{x} + 3 turns"
+            );
         }
+    }
+
+    /// Within two units in the last place of the standard library's over every octant, on a
+    /// million seeded directions at scales from 1e-300 to 1e300, and on the axes and diagonals.
+    #[test]
+    fn atan2_within_two_units_of_the_standard_library() {
+        let check = |y: f64, x: f64| {
+            let (got, want) = (atan2(y, x), y.atan2(x));
+            assert!(
+                ulps_apart(got, want) <= 2,
+                "atan2({y:e}, {x:e}) = {got:e}, the standard library's {want:e}"
+            );
+        };
+        let mut rng = trial_rng(6);
+        for k in 0..1_000_000 {
+            let scale = [1.0, 1e-300, 1e300, 1e-3][k % 4];
+            check(
+                rng.random_range(-1.0..1.0) * scale,
+                rng.random_range(-1.0..1.0) * scale,
+            );
+        }
+        for (y, x) in [
+            (0.0, 1.0),
+            (0.0, -1.0),
+            (1.0, 0.0),
+            (-1.0, 0.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+            (0.4375, 1.0),
+            (1.0, 0.4375),
+            (1e-320, 1.0),
+            (1.0, 1e-320),
+            (0.0, 0.0),
+            (-0.0, -0.0),
+        ] {
+            check(y, x);
+            check(-y, x);
+            check(y, -x);
+        }
+        assert_eq!(atan2(-0.0, 2.0).to_bits(), (-0.0f64).to_bits());
+        assert!(atan2(f64::NAN, 1.0).is_nan());
     }
 }
