@@ -347,21 +347,20 @@ impl Setup {
     }
 }
 
-/// The most [`rough_atan2`] can be off, radians: ten times the polynomial's own error (at most
-/// 1e-5 on [0, 1]; a test checks it densely) and far above the rounding in its argument.
-const ROUGH_ATAN2_ERROR: f64 = 1e-4;
+/// The most [`rough_atan2`] can be off, radians: its formula's own error is at most 0.0015 on
+/// the octant (a test checks it densely), the rounding in its argument far less.
+const ROUGH_ATAN2_ERROR: f64 = 0.002;
 
-/// The angle of (x, y) to within [`ROUGH_ATAN2_ERROR`], by a polynomial (Abramowitz and Stegun 4.4.49)
-/// on the smaller over the larger of |x| and |y|, and the octant's symmetries: a few
-/// multiplications and one division, against [`trig::atan2`]'s 20 ns or so. Zero for (0, 0).
+/// The angle of (x, y) to within [`ROUGH_ATAN2_ERROR`]: on the smaller over the larger of |x|
+/// and |y|, r, the angle is about r·(π/4 + (1 − r)(0.2447 + 0.0663r)) (Rajan, Wang, Inkol and
+/// Joyal 2006), then the octant's symmetries. One division and four dependent operations,
+/// a short chain beside [`trig::atan2`]'s, since what waits on it is a branch. Zero for (0, 0).
 fn rough_atan2(y: f64, x: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, PI};
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
     let (ax, ay) = (x.abs(), y.abs());
     let (small, large) = (ax.min(ay), ax.max(ay));
     let r = if large > 0.0 { small / large } else { 0.0 };
-    let r2 = r * r;
-    let octant =
-        r * (0.999_866 + r2 * (-0.330_299_5 + r2 * (0.180_141 + r2 * (-0.085_133 + r2 * 0.020_835_1))));
+    let octant = r * (FRAC_PI_4 + (1.0 - r) * (0.2447 + 0.0663 * r));
     // The symmetries as arithmetic on 0-or-1 factors, not branches: a random direction's
     // octant defeats a branch predictor, and the rounding this adds is far below the error.
     let steep = f64::from(u8::from(ay > ax));
@@ -459,16 +458,16 @@ mod tests {
     use crate::seed::trial_rng;
     use rand::RngExt;
 
-    /// The polynomial within a fifth of [`ROUGH_ATAN2_ERROR`] of the arctangent at a million
-    /// points of [0, 1]; between them its error moves at most 2·1e-6 (both slopes are at most
-    /// 1), so it is within the bound everywhere.
+    /// The formula within 0.0016 of the arctangent at a million points of [0, 1]; between them
+    /// its error moves at most 3·1e-6 (the slopes are at most 1 and 2), so it is within
+    /// [`ROUGH_ATAN2_ERROR`] everywhere.
     #[test]
     fn rough_atan2_is_within_its_error_on_the_octant() {
         let worst = (0..=1_000_000)
             .map(|i| i as f64 / 1e6)
             .map(|r| (rough_atan2(r, 1.0) - r.atan()).abs())
             .fold(0.0, f64::max);
-        assert!(worst < ROUGH_ATAN2_ERROR / 5.0, "{worst:e}");
+        assert!(worst < 0.0016, "{worst:e}");
     }
 
     /// In every octant and on the axes, up to the wrap at ±π.
