@@ -43,7 +43,7 @@ const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
 /// argument and the cosine 1; up to about π/4 no reduction is needed; from 2^20·π/2 the three
 /// steps no longer suffice.
 const TINY_HIGH: u32 = 0x3e46_a09e;
-const QUARTER_PIGH: u32 = 0x3fe9_21fb;
+const QUARTER_PI_HIGH: u32 = 0x3fe9_21fb;
 const LARGE_HIGH: u32 = 0x4139_21fb;
 
 /// The sine and cosine of `x` (radians), as [`f64::sin_cos`] gives them to one unit in the last
@@ -57,7 +57,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if high < TINY_HIGH {
         return (x, 1.0);
     }
-    let unreduced = high <= QUARTER_PIGH;
+    let unreduced = high <= QUARTER_PI_HIGH;
     let n = select(unreduced, 0.0, x * FRAC_2_PI + TO_INTEGER - TO_INTEGER);
     let (head, tail) = reduce(x, n);
     let sin = kernel_sin(head, tail, unreduced);
@@ -251,8 +251,8 @@ mod tests {
             f64::MIN_POSITIVE / 3.0,
             1e-9,
             high(TINY_HIGH),
-            high(QUARTER_PIGH),
-            high(QUARTER_PIGH + 1),
+            high(QUARTER_PI_HIGH),
+            high(QUARTER_PI_HIGH + 1),
             FRAC_PI_4,
             high(LARGE_HIGH) * 0.999_999,
             high(LARGE_HIGH),
