@@ -68,6 +68,11 @@ const CLEAR_ANGLE: f64 = 1e-4;
 /// enough for [`Setup::outer_arcs_in_all`].
 const CLEAR_RUN: f64 = 1e-6;
 
+/// Beyond this distance (in units of ρ) neither three-arc word exists: the arc cosine of their
+/// middle arc, (6 − d² + 2cos(α − β) ± 2d(sin α − sin β))/8, is at most (8 + 4d − d²)/8, below
+/// −1 by far more than [`DOMAIN_SLACK`] once d passes 2 + √20 ≈ 6.47.
+const CCC_REACH: f64 = 6.5;
+
 /// How much a word's lower bound is lowered before it is compared with the best length found, so
 /// rounding in the exact lengths can never make a pruned word the true shortest.
 const BOUND_SLACK: f64 = 1e-9;
@@ -291,7 +296,7 @@ impl Setup {
                 best = best.min(outer_total(k, p));
             }
         }
-        if std::f64::consts::PI - BOUND_SLACK <= best {
+        if self.d < CCC_REACH && std::f64::consts::PI - BOUND_SLACK <= best {
             for k in [4, 5] {
                 if let Some(p) = self.middle(k).filter(|&p| p - BOUND_SLACK <= best) {
                     best = best.min(outer_total(k, p));
@@ -336,7 +341,7 @@ impl Setup {
                 consider(k, p, &mut best);
             }
         }
-        if std::f64::consts::PI - BOUND_SLACK <= best.0 {
+        if self.d < CCC_REACH && std::f64::consts::PI - BOUND_SLACK <= best.0 {
             for k in [4, 5] {
                 if let Some(p) = self.middle(k).filter(|&p| p - BOUND_SLACK <= best.0) {
                     consider(k, p, &mut best);

@@ -39,11 +39,9 @@ const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21;
 const PIO2_3: f64 = 2.022_266_248_711_166_455_80e-21;
 const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
 
-/// High words (sign cleared) that bound the three ranges: below 2^-27·√2 the sine is the
-/// argument and the cosine 1; up to about π/4 no reduction is needed; from 2^20·π/2 the three
-/// steps no longer suffice.
+/// High words (sign cleared) that bound the ranges: below 2^-27·√2 the sine is the argument
+/// and the cosine 1; from 2^20·π/2 the three reduction steps no longer suffice.
 const TINY_HIGH: u32 = 0x3e46_a09e;
-const QUARTER_PI_HIGH: u32 = 0x3fe9_21fb;
 const LARGE_HIGH: u32 = 0x4139_21fb;
 
 /// The sine and cosine of `x` (radians), as [`f64::sin_cos`] gives them to one unit in the last
@@ -57,10 +55,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if high < TINY_HIGH {
         return (x, 1.0);
     }
-    let unreduced = high <= QUARTER_PI_HIGH;
-    let n = select(unreduced, 0.0, x * FRAC_2_PI + TO_INTEGER - TO_INTEGER);
+    let n = x * FRAC_2_PI + TO_INTEGER - TO_INTEGER;
     let (head, tail) = reduce(x, n);
-    let sin = kernel_sin(head, tail, unreduced);
+    let sin = kernel_sin(head, tail);
     let cos = kernel_cos(head, tail);
     // Quarter turns: 1 swaps the two and negates the new cosine, 2 negates both.
     let quarter = n as i64 as u64;
@@ -109,10 +106,10 @@ fn reduce(x: f64, n: f64) -> (f64, f64) {
     (head, (r - head) - w)
 }
 
-/// sin(x + y) for |x| ≤ π/4, `y` a tail below x's last place; `unreduced` when `y` is zero
-/// because `x` is the argument itself (fdlibm's shorter form then).
+/// sin(x + y) for |x| ≤ π/4, `y` a tail below x's last place (fdlibm's longer form, used
+/// also when the tail is zero: one form, no select).
 #[inline]
-fn kernel_sin(x: f64, y: f64, unreduced: bool) -> f64 {
+fn kernel_sin(x: f64, y: f64) -> f64 {
     const S1: f64 = -1.666_666_666_666_663_243_48e-1;
     const S2: f64 = 8.333_333_333_322_489_461_24e-3;
     const S3: f64 = -1.984_126_982_985_794_931_34e-4;
@@ -123,11 +120,7 @@ fn kernel_sin(x: f64, y: f64, unreduced: bool) -> f64 {
     let w = z * z;
     let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
     let v = z * x;
-    select(
-        unreduced,
-        x + v * (S1 + z * r),
-        x - ((z * (0.5 * y - v * r) - y) - v * S1),
-    )
+    x - ((z * (0.5 * y - v * r) - y) - v * S1)
 }
 
 /// cos(x + y) for |x| ≤ π/4, `y` a tail below x's last place.
@@ -235,7 +228,7 @@ mod tests {
 
     /// Near multiples of π/2, where the first reduction step cancels and the later ones must
     /// keep the sine (or cosine) right to its last place although it is tiny; and the range
-    /// edges: zeros, tiny and subnormal arguments, the ends of the unreduced and reduced ranges.
+    /// edges: zeros, tiny and subnormal arguments, either side of π/4 and the end of the reduced range.
     #[test]
     fn where_the_reduction_cancels_and_at_the_range_edges() {
         for k in -4000..=4000 {
@@ -251,8 +244,8 @@ mod tests {
             f64::MIN_POSITIVE / 3.0,
             1e-9,
             high(TINY_HIGH),
-            high(QUARTER_PI_HIGH),
-            high(QUARTER_PI_HIGH + 1),
+            0.785_398_1,
+            0.785_398_2,
             FRAC_PI_4,
             high(LARGE_HIGH) * 0.999_999,
             high(LARGE_HIGH),
