@@ -7,7 +7,8 @@
 //! moved so the start sits at the origin and the goal on the +x axis at distance d/ρ, and each
 //! word's three lengths follow from the headings α and β relative to that axis. [`shortest`]
 //! keeps the shortest; ties go to the earlier word in that order. Cost: two sines and cosines, a
-//! few square roots and, on random poses, two or three arctangents; no iteration, no allocation.
+//! few square roots and, on random poses, two or three arctangents for the curve, half of one
+//! for the distance alone; no iteration, no allocation.
 //!
 //! Robustness where rounding bites, each case tested:
 //! - headings anywhere (negative, beyond 2π) are reduced first;
@@ -24,7 +25,12 @@
 //! Speed: α and β are used only through their sines and cosines (see `Setup`), the headings'
 //! own sines and cosines can come prepared ([`distance_oriented`], [`shortest_oriented`]), and
 //! the shortest word is found by branch and bound over cheap lower bounds, so the words that
-//! cannot win cost no arctangent.
+//! cannot win cost no arctangent. The distance, which a nearest-vertex search asks for far
+//! more often than a curve, goes further: LSL's and RSR's outer arcs add up to the heading
+//! change or a full turn more, which signs of cross products decide (arc by arc where rounding
+//! could), LSR and RSL are pruned by a rough first arc before their exact one, and no
+//! three-arc word is tried beyond 6.5 radii; on random poses that leaves half an arctangent a
+//! query. The sines, cosines and arctangents are [`crate::trig`]'s.
 
 use std::f64::consts::TAU;
 
