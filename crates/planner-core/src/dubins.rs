@@ -235,28 +235,31 @@ impl Setup {
         }
     }
 
-    /// LSL's (`turn` = 1, `v` its tangent, `p` its straight run) or RSR's (`turn` = −1) two
+    /// LSL's (`turn` = 1, `p` its straight run) or RSR's (`turn` = −1) two
     /// outer arcs in all, without an arctangent: they turn the heading change `way` (LSL's
     /// `delta`, RSR's the other way round) or, when the first arc t alone turns past it, a full
     /// turn more. Whether t > `way` follows from which half-turn from α each lies in, and within
     /// one half-turn from the sign of a cross product. `None` where rounding could decide it
     /// (the tangent within [`CLEAR_ANGLE`] of either heading, `way` within it of no turn, or the
     /// run too short for its direction to be known); the arcs are then computed one by one.
-    fn outer_arcs_in_all(&self, turn: f64, (vx, vy): (f64, f64), p: f64, way: f64) -> Option<f64> {
-        let (sa, ca, sb, cb) = (self.sa, self.ca, self.sb, self.cb);
+    fn outer_arcs_in_all(&self, turn: f64, p: f64, way: f64) -> Option<f64> {
+        let (d, sa, ca, sb, cb) = (self.d, self.sa, self.ca, self.sb, self.cb);
+        // The tangent v = (d ± (sin α − sin β), ±(cos β − cos α)) against the headings, its
+        // products expanded: cos(α − β) − 1 and sin(α − β) are shared by both words.
+        let (cos_less_one, sin_ab) = (self.c_ab() - 1.0, sa * cb - ca * sb);
         // Within CLEAR_ANGLE of a heading, the tangent's cosine with it exceeds this.
         let near = p * (1.0 - CLEAR_ANGLE * CLEAR_ANGLE / 2.0);
-        let clear = p > CLEAR_RUN * (1.0 + self.d)
-            && ca * vx + sa * vy < near
-            && cb * vx + sb * vy < near
+        let clear = p > CLEAR_RUN * (1.0 + d)
+            && d * ca + turn * sin_ab < near
+            && d * cb + turn * sin_ab < near
             && way > CLEAR_ANGLE
             && way < TAU - CLEAR_ANGLE;
         if !clear {
             return None;
         }
         // p·sin t and p·sin(way − t), t the first arc.
-        let sin_t = turn * (ca * vy - sa * vx);
-        let sin_rest = turn * (vx * sb - vy * cb);
+        let sin_t = cos_less_one - turn * d * sa;
+        let sin_rest = cos_less_one + turn * d * sb;
         let (t_past_half, way_past_half) = (sin_t < 0.0, way >= std::f64::consts::PI);
         let t_past_way = if t_past_half == way_past_half {
             sin_rest < 0.0
@@ -272,7 +275,6 @@ impl Setup {
     /// bound does not rule them out. Equal to the sum of [`Self::shortest`]'s lengths but for
     /// rounding.
     fn shortest_length(&self) -> f64 {
-        let (sa, ca, sb, cb, d) = (self.sa, self.ca, self.sb, self.cb, self.d);
         let outer_total = |k: usize, p: f64| {
             let l = self.word_with(k, p);
             l[0] + l[1] + l[2]
@@ -282,11 +284,11 @@ impl Setup {
             self.middle(3).expect("RSR always exists"),
         );
         let lsl_total = self
-            .outer_arcs_in_all(1.0, (d + sa - sb, cb - ca), lsl, self.delta)
+            .outer_arcs_in_all(1.0, lsl, self.delta)
             .map_or_else(|| outer_total(0, lsl), |arcs| lsl + arcs);
         let other_way = wrap_angle(-self.delta);
         let rsr_total = self
-            .outer_arcs_in_all(-1.0, (d - sa + sb, ca - cb), rsr, other_way)
+            .outer_arcs_in_all(-1.0, rsr, other_way)
             .map_or_else(|| outer_total(3, rsr), |arcs| rsr + arcs);
         let mut best = lsl_total.min(rsr_total);
         let least_way = (self.delta.min(other_way) - LOOP_SLACK).max(0.0);
