@@ -29,7 +29,8 @@
 
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, PI};
 
-/// Adding and subtracting this rounds to the nearest integer (for magnitudes below 2^51).
+/// Adding this rounds to the nearest integer n (for magnitudes below 2^51), held in the sum's
+/// last bits as 2^51 + n; subtracting it again leaves n.
 const TO_INTEGER: f64 = 1.5 / f64::EPSILON;
 /// π/2 in three parts of 33 bits, each with its own tail.
 const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
@@ -55,12 +56,14 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if high < TINY_HIGH {
         return (x, 1.0);
     }
-    let n = x * FRAC_2_PI + TO_INTEGER - TO_INTEGER;
+    // The shifted value's last bits are n's, so the quarter needs no conversion.
+    let shifted = x * FRAC_2_PI + TO_INTEGER;
+    let n = shifted - TO_INTEGER;
     let (head, tail) = reduce(x, n);
     let sin = kernel_sin(head, tail);
     let cos = kernel_cos(head, tail);
     // Quarter turns: 1 swaps the two and negates the new cosine, 2 negates both.
-    let quarter = n as i64 as u64;
+    let quarter = shifted.to_bits();
     let swap = (quarter & 1).wrapping_neg();
     let (sin_bits, cos_bits) = (sin.to_bits(), cos.to_bits());
     let (sin_bits, cos_bits) = (
