@@ -135,22 +135,45 @@ impl Setup {
         (y * ca - x * sa, x * ca + y * sa)
     }
 
-    /// A lower bound on LSR's (`k` = 1) or RSL's (2) length from its first arc found roughly,
-    /// without an arctangent ([`rough_atan2`], within [`ROUGH_ATAN2_ERROR`]): its outer arcs
-    /// differ by `delta`, so the first arc t fixes both, and the word's length 2t − `way` + p
-    /// (a full turn more if t falls short of `way`) is least at the least t can be. Where that
-    /// cannot be told (t near no turn, where a near-full loop is snapped to none, or near
-    /// `way`), the bound is only the straight run.
-    fn first_arc_bound(&self, k: usize, p: f64, way: f64) -> f64 {
+    /// A lower bound on LSR's (`k` = 1) or RSL's (2) length from where its first arc t can lie,
+    /// without an arctangent: its outer arcs differ by `delta`, so t fixes both, and the word's
+    /// length 2t − `way` + p (a full turn more if t falls short of `way`) is least at the least
+    /// t can be. First t's quarter turn, from signs alone; if that bound already exceeds `best`
+    /// it is returned, else t found roughly ([`rough_atan2`], within [`ROUGH_ATAN2_ERROR`]).
+    /// Where neither can tell (t near no turn, where a near-full loop is snapped to none, or
+    /// near `way`), the bound is only the straight run.
+    fn first_arc_bound(&self, k: usize, p: f64, way: f64, best: f64) -> f64 {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        // For t in [least, most]; `least` taken for t.
+        let bound = |least: f64, most: f64| {
+            if least >= way {
+                p + 2.0 * least - way
+            } else if most < way - LOOP_SLACK {
+                p + 2.0 * least - way + TAU
+            } else {
+                p
+            }
+        };
         let (sin, cos) = self.first_arc_direction(k, p);
-        let sign = if k == 1 { 1.0 } else { -1.0 };
-        let rough = rough_atan2(sign * sin, cos);
-        let t = rough + TAU * f64::from(u8::from(rough < 0.0));
-        let (least, most) = (t - ROUGH_ATAN2_ERROR, t + ROUGH_ATAN2_ERROR);
-        let short_of_way = most < way - LOOP_SLACK;
-        let known = rough.abs() >= ROUGH_ATAN2_ERROR + LOOP_SLACK && (least >= way || short_of_way);
-        let bound = p + 2.0 * least - way + TAU * f64::from(u8::from(short_of_way));
-        if known { bound } else { p }
+        let (y, x) = (if k == 1 { sin } else { -sin }, cos);
+        // The fourth quarter only when clear of a full turn (there t is snapped to none).
+        let quarter = match (y >= 0.0, x >= 0.0) {
+            (true, true) => 0.0,
+            (true, false) => FRAC_PI_2,
+            (false, false) => PI,
+            (false, true) if -y > 1e-5 * (x - y) => 3.0 * FRAC_PI_2,
+            (false, true) => 0.0,
+        };
+        let by_quarter = bound(quarter, quarter + FRAC_PI_2);
+        if by_quarter - BOUND_SLACK > best {
+            return by_quarter;
+        }
+        let rough = rough_atan2(y, x);
+        if rough.abs() < ROUGH_ATAN2_ERROR + LOOP_SLACK {
+            return p;
+        }
+        let t = if rough < 0.0 { rough + TAU } else { rough };
+        bound(t - ROUGH_ATAN2_ERROR, t + ROUGH_ATAN2_ERROR)
     }
 
     /// The angle of (x, y) less α, in (−π, π].
@@ -298,7 +321,7 @@ impl Setup {
                 .filter(|&p| p + least_way - BOUND_SLACK <= best)
                 .filter(|&p| {
                     let way = if k == 1 { self.delta } else { other_way };
-                    self.first_arc_bound(k, p, way) - BOUND_SLACK <= best
+                    self.first_arc_bound(k, p, way, best) - BOUND_SLACK <= best
                 })
             {
                 best = best.min(outer_total(k, p));
