@@ -50,11 +50,9 @@ const LARGE_HIGH: u32 = 0x4139_21fb;
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let high = (x.to_bits() >> 32) as u32 & 0x7fff_ffff;
-    if high >= LARGE_HIGH {
-        return x.sin_cos();
-    }
-    if high < TINY_HIGH {
-        return (x, 1.0);
+    // Both range ends in one comparison (below TINY_HIGH the difference wraps around).
+    if high.wrapping_sub(TINY_HIGH) >= LARGE_HIGH - TINY_HIGH {
+        return outside_range(x, high);
     }
     // The shifted value's last bits are n's, so the quarter needs no conversion.
     let shifted = x * FRAC_2_PI + TO_INTEGER;
@@ -74,6 +72,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         f64::from_bits(sin_bits ^ ((quarter & 2) << 62)),
         f64::from_bits(cos_bits ^ ((quarter.wrapping_add(1) & 2) << 62)),
     )
+}
+
+/// [`sin_cos`] of a tiny argument (the argument and 1) or of one beyond the reduction's reach
+/// (the standard library's).
+#[cold]
+fn outside_range(x: f64, high: u32) -> (f64, f64) {
+    if high < TINY_HIGH { (x, 1.0) } else { x.sin_cos() }
 }
 
 /// `if condition { a } else { b }`, hinted to compile to no branch: the conditions here (a
