@@ -41,17 +41,17 @@ const GOALS: &[Goal] = &[
     },
     Goal {
         id: "dubins/distance",
-        what: "one Dubins shortest-path length (all six words), radius 1, random poses in [0, 100]²",
+        what: "the length of the shortest Dubins path between two states (every word considered; the Dubins distance a nearest-vertex search asks for), radius 1, random poses in [0, 100]²",
         target_ns: Some(150.0),
         peers: "a well-known Rust crate about 283 ns",
-        limit: "from two states, the sines and cosines of both headings come first (glibc's `sincos`: 25 ns each, measured alone); then, by branch and bound over cheap lower bounds, two or three arctangents (glibc's `atan2`: 29 ns a call at full throughput, 39 ns when each waits on the last; 39 % of the prepared query in a profile) and four square roots, leaving about 75 ns for everything else at the target. An arctangent of our own (a table of atan(k/8), one division, seven terms of the series; within 2 ulp of the library on a million pairs) measured 21.6 ns at full throughput and 41.5 ns chained, and its first version made the prepared query slower (195 → 209 ns), so it was dropped. Deeper cuts need fewer arctangents: LSL's and RSR's outer arcs sum to β − α or a full turn more, which an orientation test decides, but the distance and the curve's own arcs must then agree on that turn exactly where rounding bites; a throwaway trial without that care reached 171 ns prepared and 230 ns from states, short of the target either way. Inlining the per-word functions into the query made it slower (256 → 273 ns). Two sine-cosine pairs and the one arctangent of the winning word alone are about 85 ns",
+        limit: "from two states, the two sine-cosine pairs come first (ours, fdlibm's algorithm: about 40 ns of the query; glibc's `sincos` took 25 ns each). The rest, about 108 ns measured on prepared states: LSL's and RSR's outer arcs add up to the heading change or a full turn more, decided by signs of cross products, so they take no arctangent; LSR and RSL are pruned first by the straight run and the least turn, then by the quarter turn their first arc lies in (signs again), leaving 0.66 arctangents a query (ours, 21 ns; from 2.14 of glibc's at 29–39 ns); no three-arc word beyond 6.5 radii. Tried and dropped, measured: a rough polynomial arctangent as a second bound (worse once the quarter bound ran), all four two-arc words evaluated without branches (168 ns prepared), LSL and RSR from the circle centres in world coordinates (144 ns prepared), the two sine-cosine pairs in one two-lane pass (no gain), selects hinted unpredictable (no gain), inlining the per-word functions (slower each time it was tried)",
     },
     Goal {
         id: "dubins/distance-prepared",
         what: "the same between prepared states (headings' sines and cosines at hand, as a tree keeps its vertices)",
         target_ns: Some(150.0),
         peers: "–",
-        limit: "as `dubins/distance`, without its two sine-cosine pairs: the arctangents are about 75 ns of it",
+        limit: "as `dubins/distance`, without its two sine-cosine pairs",
     },
     Goal {
         id: "forest-12/rrt-connect",

@@ -103,7 +103,7 @@ impl Planner for DccppaDubins {
 
             let toward_goal = goal.position - current.position;
             let d = toward_goal.length();
-            let direction = toward_goal.y.atan2(toward_goal.x);
+            let direction = planner_core::trig::atan2(toward_goal.y, toward_goal.x);
             let mut found = None;
             for attempt in 0..params.attempts {
                 if counters.samples >= params.max_samples {
@@ -152,7 +152,7 @@ fn facing_goal(position: DVec2, goal: State) -> State {
     } else {
         State {
             position,
-            heading: toward.y.atan2(toward.x),
+            heading: planner_core::trig::atan2(toward.y, toward.x),
         }
     }
 }

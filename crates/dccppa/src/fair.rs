@@ -149,7 +149,7 @@ impl Planner for Dccppa {
                 }
             }
 
-            let heading = to_goal.y.atan2(to_goal.x);
+            let heading = planner_core::trig::atan2(to_goal.y, to_goal.x);
             let mut found = None;
             for attempt in 0..self.attempts {
                 if counters.samples >= self.max_samples {

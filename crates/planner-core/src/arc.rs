@@ -62,7 +62,7 @@ impl Arc {
     /// [`ANGLE_SLACK`]); `p` need not lie on the circle. The centre itself is in every direction.
     pub fn spans(&self, p: DVec2) -> bool {
         let v = p - self.center;
-        v == DVec2::ZERO || self.spans_angle(v.y.atan2(v.x))
+        v == DVec2::ZERO || self.spans_angle(crate::trig::atan2(v.y, v.x))
     }
 
     /// Whether the direction at `angle` (radians, any value) from the centre falls within the

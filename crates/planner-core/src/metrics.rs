@@ -165,7 +165,7 @@ impl Shape {
             last = p;
         }
         if let Some((_, u, v)) = sharpest {
-            shape.max_turn_deg = u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees();
+            shape.max_turn_deg = crate::trig::atan2(u.perp_dot(v).abs(), u.dot(v)).to_degrees();
         }
         shape
     }
@@ -217,7 +217,7 @@ pub fn path_length(points: &[DVec2]) -> f64 {
 /// [`PathMetrics::compute`] follows).
 pub fn turn_angle_deg(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     let (u, v) = (b - a, c - b);
-    u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees()
+    crate::trig::atan2(u.perp_dot(v).abs(), u.dot(v)).to_degrees()
 }
 
 /// Menger curvature of three points, `None` when two of them coincide (the definition

@@ -238,7 +238,7 @@ impl SteeringCurve for Segment {
 
     #[inline]
     fn to_curve(&self) -> Curve {
-        let heading = wrap_angle(self.direction.y.atan2(self.direction.x));
+        let heading = wrap_angle(crate::trig::atan2(self.direction.y, self.direction.x));
         Curve::from_oriented(
             Oriented::with_direction(
                 State {
