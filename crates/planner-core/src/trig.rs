@@ -93,25 +93,26 @@ fn select(condition: bool, a: f64, b: f64) -> f64 {
 #[inline]
 fn reduce(x: f64, n: f64) -> (f64, f64) {
     let exponent = |v: f64| ((v.to_bits() >> 52) & 0x7ff) as i64;
-    let mut r = x - n * PIO2_1;
-    let mut w = n * PIO2_1T;
-    let mut head = r - w;
     let cancelled = |head: f64| exponent(x) - exponent(head);
-    if cancelled(head) > 16 {
-        let t = r;
-        w = n * PIO2_2;
-        r = t - w;
-        w = n * PIO2_2T - ((t - r) - w);
-        head = r - w;
-        if cancelled(head) > 49 {
-            let t = r;
-            w = n * PIO2_3;
-            r = t - w;
-            w = n * PIO2_3T - ((t - r) - w);
-            head = r - w;
+    let (r, w) = (x - n * PIO2_1, n * PIO2_1T);
+    let mut step = (r, w, r - w);
+    if cancelled(step.2) > 16 {
+        step = refine(step.0, n, PIO2_2, PIO2_2T);
+        if cancelled(step.2) > 49 {
+            step = refine(step.0, n, PIO2_3, PIO2_3T);
         }
     }
+    let (r, w, head) = step;
     (head, (r - head) - w)
+}
+
+/// One more reduction step: `r` less `n` times the next part of π/2 (`part`, with its tail),
+/// as the new remainder, the amount still to subtract, and their difference, the new head.
+fn refine(r: f64, n: f64, part: f64, part_tail: f64) -> (f64, f64, f64) {
+    let w = n * part;
+    let next = r - w;
+    let w = n * part_tail - ((r - next) - w);
+    (next, w, next - w)
 }
 
 /// sin(x + y) for |x| ≤ π/4, `y` a tail below x's last place (fdlibm's longer form, used
