@@ -1,7 +1,8 @@
 //! The sine and cosine of a heading and the arctangent of a direction, computed here rather
 //! than by the platform's C library: every pose a Dubins planner touches takes a sine and
-//! cosine, every Dubins word an arctangent, and the library's (glibc's about 25 and 29 ns) were
-//! half of a Dubins distance query. These take about 18 and 21 ns, and their bits are the same
+//! cosine, every Dubins word an arctangent, and the library's were half of a Dubins distance
+//! query. Criterion medians (`cargo bench -p planner-core --bench trig`, one run): 16.5 ns for
+//! [`sin_cos`] against glibc's 24.7, 22.6 ns for [`atan2`] against 29.5. Their bits are the same
 //! on every platform (below 2^20·π/2 for the sine and cosine), where the C library's differ
 //! between libraries and their versions.
 //!
