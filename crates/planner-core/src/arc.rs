@@ -170,7 +170,7 @@ pub fn wrap_angle(angle: f64) -> f64 {
     // `rem_euclid` does, bit for bit (its `fmod` step is exact there by Sterbenz's lemma); the
     // general `fmod` is kept for the rest.
     let wrapped = if angle.abs() < TAU {
-        // A select, not a branch: an angle's sign is a coin toss no predictor wins.
+        // The common case first: one comparison, then the sign.
         if angle < 0.0 { angle + TAU } else { angle }
     } else if (TAU..2.0 * TAU).contains(&angle) {
         angle - TAU

@@ -65,7 +65,8 @@ fn outer(angle: f64) -> f64 {
 }
 
 /// How far from its heading a tangent must point, and a heading change from no turn, for
-/// [`Setup::outer_arcs_in_all`] to tell the arcs apart by signs alone: far above the rounding
+/// [`Setup::outer_arcs_in_all`] to tell the arcs apart by signs alone (and how far from a full
+/// turn [`Setup::first_arc_bound`] wants a first arc before trusting its last quarter): far above the rounding
 /// in those directions (about 1e-8 rad where it is worst) and above [`LOOP_SLACK`], so no arc
 /// it adds up could have been snapped; rare enough on random poses (about 1e-4 of them) that
 /// the arc-by-arc way costs nothing on average.
@@ -133,7 +134,7 @@ impl Setup {
             let (y, x) = (ca + cb, d - sa - sb);
             (x * p + 2.0 * y, y * p - 2.0 * x)
         };
-        (y * ca - x * sa, x * ca + y * sa)
+        self.turned_less_alpha(x, y)
     }
 
     /// A lower bound on LSR's (`k` = 1) or RSL's (2) length from the quarter turn its first arc
@@ -151,7 +152,7 @@ impl Setup {
             (true, true) => 0.0,
             (true, false) => FRAC_PI_2,
             (false, false) => PI,
-            (false, true) if -y > 1e-5 * (x - y) => 3.0 * FRAC_PI_2,
+            (false, true) if -y > CLEAR_ANGLE * (x - y) => 3.0 * FRAC_PI_2,
             (false, true) => return p,
         };
         if quarter >= way {
@@ -163,9 +164,15 @@ impl Setup {
         }
     }
 
+    /// (x, y) turned by −α, as (y, x) for an arctangent.
+    fn turned_less_alpha(&self, x: f64, y: f64) -> (f64, f64) {
+        (y * self.ca - x * self.sa, x * self.ca + y * self.sa)
+    }
+
     /// The angle of (x, y) less α, in (−π, π].
     fn less_alpha(&self, x: f64, y: f64) -> f64 {
-        trig::atan2(y * self.ca - x * self.sa, x * self.ca + y * self.sa)
+        let (y, x) = self.turned_less_alpha(x, y);
+        trig::atan2(y, x)
     }
 
     /// The angle of (x, y) plus α, in (−π, π].

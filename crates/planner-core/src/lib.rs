@@ -19,7 +19,7 @@
 //! - [`seed`]: per-trial seeds and generators.
 //! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
 //! - [`stats`]: running moments and agreement with a published mean.
-//! - [`trig`]: the sine and cosine of a heading, fast and the same bits on every platform.
+//! - [`trig`]: sine, cosine and arctangent, fast and the same bits on every platform.
 //!
 //! ```
 //! use planner_core::{seed, Scenario, SourceFile, validate_path, Pose};

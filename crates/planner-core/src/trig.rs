@@ -10,12 +10,14 @@
 //! less its nearest multiple n of π/2, taken in up to three steps of π/2 split into parts of
 //! 33 bits so each product is exact (Cody and Waite), kept as a head and a tail; then odd and
 //! even minimax polynomials on [−π/4, π/4], each within one unit in the last place; the
-//! quarter turn n picks which is the sine and their signs. [`atan2`]: see its doc. Both avoid
-//! branches on the data (bit masks, selects, factors of 0 or 1), since a random heading's
-//! quarter and a random direction's octant are coin tosses a branch predictor always loses.
+//! quarter turn n picks which is the sine and their signs. [`atan2`]: see its doc. Both are
+//! written to avoid branches on the data (bit masks, selects, factors of 0 or 1), since a
+//! random heading's quarter and a random direction's octant are coin tosses a branch predictor
+//! always loses; the compiler still turns some selects into short branches.
 //! Arguments out of range (huge, infinite, NaN, a zero vector) go to the standard library.
 //!
-//! Measured against the standard library's: on twenty million arguments up to 10⁶ the sine
+//! Measured once against the standard library's (a throwaway program, not a test): on twenty
+//! million arguments up to 10⁶ the sine
 //! and cosine are at most one unit in the last place apart (both are within one of the true
 //! value), the same bits in 94 %; on ten million random directions the arctangent is at most
 //! one unit apart, the same bits in 79 %. The tests allow one and two units.
@@ -82,8 +84,8 @@ fn outside_range(x: f64, high: u32) -> (f64, f64) {
     if high < TINY_HIGH { (x, 1.0) } else { x.sin_cos() }
 }
 
-/// `if condition { a } else { b }`, hinted to compile to no branch: the conditions here (a
-/// direction's octant, a heading's quarter) are coin tosses a branch predictor always loses.
+/// `if condition { a } else { b }`, hinted to compile to no branch: the conditions here (which
+/// octant a direction lies in) are coin tosses a branch predictor always loses.
 #[inline]
 fn select(condition: bool, a: f64, b: f64) -> f64 {
     std::hint::select_unpredictable(condition, a, b)
