@@ -4,18 +4,23 @@
 //! must be incremental; in 2D a uniform grid is the simplest index that is, with O(1) insertion,
 //! nearest queries that visit rings of cells outward from the query until no unvisited cell can
 //! hold a closer point, and radius queries that read the cells the disk's box spans (while there
-//! are few points a plain scan of all of them is faster, and is used instead). Points are filed
+//! are few points a plain scan of all of them is faster, and is used instead, screened in `f32`
+//! with exact answers: the `screen` module). Points are filed
 //! in cells only when a query first needs the cells, and the grid refines itself as they are
 //! filed, keeping cells about as wide as the typical gap between points, so a query touches a
 //! handful of cells whatever their number. A nearest query can also report a clearance, a
 //! distance no other point is nearer than (the runner-up's, while the points are scanned): a
-//! caller can then often answer a radius query near the nearest point without one.
+//! caller can then often answer a radius query near the nearest point without one, and the scan's
+//! distances answer the others ([`PointGrid::within_after_nearest`]).
 //! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
 //! deterministic: ties go to the smaller index.
+
+mod screen;
 
 use glam::DVec2;
 
 use crate::geometry::Aabb;
+use screen::{NONE, Screen};
 
 /// At most this many cells.
 const MAX_CELLS: usize = 1 << 16;
@@ -32,9 +37,6 @@ const LINEAR_LIMIT: usize = 256;
 
 /// The same for k-nearest queries, whose sorted insertions make a plain scan costlier sooner.
 const LINEAR_LIMIT_K: usize = 32;
-
-/// The end of a cell's list.
-const NONE: u32 = u32::MAX;
 
 /// An incremental 2D nearest-neighbour index.
 #[derive(Clone, Debug)]
@@ -56,6 +58,8 @@ pub struct PointGrid {
     target: usize,
     /// The smallest box of cells holding every point, `(x0, y0, x1, y1)`, inclusive.
     occupied: Option<(isize, isize, isize, isize)>,
+    /// The points again, for the plain scans.
+    screen: Screen,
 }
 
 impl PointGrid {
@@ -82,6 +86,7 @@ impl PointGrid {
             filed: 0,
             target: 1,
             occupied: None,
+            screen: Screen::new(bounds.center()),
         };
         grid.layout(1);
         grid
@@ -236,15 +241,8 @@ impl PointGrid {
         if self.points.len() > LINEAR_LIMIT {
             return self.nearest_in_cells(q);
         }
-        // Strict `<` in index order keeps the earliest of equals, as the grid search does.
-        let mut best = (f64::INFINITY, NONE);
-        for (i, p) in self.points.iter().enumerate() {
-            let d2 = (*p - q).length_squared();
-            if d2 < best.0 {
-                best = (d2, i as u32);
-            }
-        }
-        (best.1 != NONE).then(|| (best.1, best.0.sqrt()))
+        let (d2, i) = self.screen.nearest_alone(&self.points, q);
+        (i != NONE).then(|| (i, d2.sqrt()))
     }
 
     /// [`Self::nearest`] through the cells.
@@ -267,8 +265,9 @@ impl PointGrid {
     }
 
     /// [`Self::nearest`], with a clearance: no other point is nearer to `q` than that. While the
-    /// points are few enough to scan, it is the runner-up's distance (infinite when there is no
-    /// other point); past that, it is the nearest's own distance, a bound that says little,
+    /// points are few enough to scan, it is the runner-up's distance or a hair less (the screen's
+    /// tolerance: its square at most 2⁻¹⁸S² less, S bounding the offsets from the bounds' centre;
+    /// infinite when there is no other point); past that, it is the nearest's own distance, a bound that says little,
     /// since widening the ring search to find the runner-up cost more than it saved (the
     /// anytime RRT* on forest-12: about 5 %).
     #[inline]
@@ -276,7 +275,7 @@ impl PointGrid {
         if self.points.len() > LINEAR_LIMIT {
             return self.nearest_in_cells(q).map(|(i, d)| (i, d, d));
         }
-        let (d2, i, second) = runner_up_scan(&self.points, q);
+        let (d2, i, second) = self.screen.nearest(&self.points, q);
         (i != NONE).then(|| (i, d2.sqrt(), second.sqrt()))
     }
 
@@ -288,18 +287,15 @@ impl PointGrid {
     /// point inside the box is filed in one of them, whatever the rounding.
     pub fn within(&mut self, q: DVec2, r: f64, mut visit: impl FnMut(u32, f64)) {
         let r2 = r * r;
+        if self.points.len() <= LINEAR_LIMIT {
+            return self.screen.within(&self.points, q, r2, visit);
+        }
         let mut offer = |i: u32, p: DVec2| {
             let d2 = (p - q).length_squared();
             if d2 <= r2 {
                 visit(i, d2);
             }
         };
-        if self.points.len() <= LINEAR_LIMIT {
-            for (i, p) in self.points.iter().enumerate() {
-                offer(i as u32, *p);
-            }
-            return;
-        }
         self.file_pending();
         let Some((ox0, oy0, ox1, oy1)) = self.occupied else {
             return;
@@ -315,6 +311,17 @@ impl PointGrid {
                 }
             }
         }
+    }
+
+    /// [`Self::within`] for a disk around `p` near the last nearest query, at `q`: while the
+    /// points are few enough to scan and none was inserted since that query, its distances say
+    /// which points can lie in the disk, and only those are measured again. The points visited
+    /// are those [`Self::within`] visits, in index order.
+    pub fn within_after_nearest(&mut self, q: DVec2, p: DVec2, r: f64, visit: impl FnMut(u32, f64)) {
+        if self.points.len() <= LINEAR_LIMIT {
+            return self.screen.within_after(&self.points, q, p, r * r, visit);
+        }
+        self.within(p, r, visit)
     }
 
     /// The `k` points nearest to `q`, nearest first, as `(distance, index)` in `out` (cleared
@@ -347,65 +354,6 @@ impl PointGrid {
             c.0 = c.0.sqrt();
         }
     }
-}
-
-/// The nearest of `points` to `q` as (squared distance, index), ties to the earliest, and the
-/// runner-up's squared distance; `NONE` and infinities when there are none.
-///
-/// Branch-free, and in two interleaved halves (even and odd indices) so that no point waits on
-/// the comparisons of the one before it. Each half keeps its best, the earliest of equals (strict
-/// `<` in index order), and its runner-up, bounded by the larger of each point and the best
-/// before it; the halves merge as the winner's best and the smaller of the winner's runner-up
-/// and the loser's best. (`k_nearest` with k = 2 gives the same two, but its sorted insertions
-/// cost twice as much: 253 against 132 ns at 100 points.)
-#[inline]
-fn runner_up_scan(points: &[DVec2], q: DVec2) -> (f64, u32, f64) {
-    #[derive(Clone, Copy)]
-    struct Half {
-        best: f64,
-        at: u32,
-        second: f64,
-    }
-    impl Half {
-        #[inline]
-        fn offer(&mut self, d2: f64, i: u32) {
-            // Selects, not `f64::min`, whose NaN rules cost instructions on the chain.
-            let larger = if d2 > self.best { d2 } else { self.best };
-            self.second = if larger < self.second { larger } else { self.second };
-            (self.best, self.at) = if d2 < self.best {
-                (d2, i)
-            } else {
-                (self.best, self.at)
-            };
-        }
-    }
-    let none = Half {
-        best: f64::INFINITY,
-        at: NONE,
-        second: f64::INFINITY,
-    };
-    let (mut even, mut odd) = (none, none);
-    let pairs = points.chunks_exact(2);
-    let last = pairs.remainder();
-    for (k, pair) in pairs.enumerate() {
-        even.offer((pair[0] - q).length_squared(), 2 * k as u32);
-        odd.offer((pair[1] - q).length_squared(), 2 * k as u32 + 1);
-    }
-    // An odd count leaves the last point, at an even index, offered after every other one.
-    if let [last] = last {
-        even.offer((*last - q).length_squared(), points.len() as u32 - 1);
-    }
-    let (winner, loser) = if odd.best < even.best || (odd.best == even.best && odd.at < even.at) {
-        (odd, even)
-    } else {
-        (even, odd)
-    };
-    let second = if loser.best < winner.second {
-        loser.best
-    } else {
-        winner.second
-    };
-    (winner.best, winner.at, second)
 }
 
 /// Keeps `out` the `k` smallest `(squared distance, index)` pairs offered so far, sorted.
@@ -465,13 +413,13 @@ mod tests {
                     assert_eq!(found, want, "{bounds:?}, n {n}");
                     let want = brute_k(grid.points(), q, 1)[0];
                     assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
-                    // The clearance is the runner-up's distance while the points are scanned,
-                    // the nearest's past that.
+                    // The clearance is the runner-up's distance (to the screen's tolerance) while
+                    // the points are scanned, the nearest's past that.
                     let runner_up = brute_k(grid.points(), q, 2).get(1).map_or(f64::INFINITY, |c| c.0);
                     let (i, d, clearance) = grid.nearest_with_clearance(q).unwrap();
                     assert_eq!((i, d), (want.1, want.0), "{bounds:?}, n {n}");
                     if grid.len() <= LINEAR_LIMIT {
-                        assert_eq!(clearance, runner_up, "{bounds:?}, n {n}");
+                        assert_clearance(&grid, q, clearance, runner_up);
                     } else {
                         assert_eq!(clearance, d, "{bounds:?}, n {n}");
                     }
@@ -509,9 +457,23 @@ mod tests {
             grid.nearest_with_clearance(DVec2::new(5.0, 5.0)),
             Some((0, 1.0, 1.0))
         );
-        assert_eq!(
-            grid.nearest_with_clearance(DVec2::new(1.0, 0.0)),
-            Some((7, 0.0, 2.0))
+        let q = DVec2::new(1.0, 0.0);
+        let (i, d, clearance) = grid.nearest_with_clearance(q).unwrap();
+        assert_eq!((i, d), (7, 0.0));
+        assert_clearance(&grid, q, clearance, 2.0);
+    }
+
+    /// `clearance` is at most `runner_up` and its square at most 2⁻¹⁸ S² less, S bounding the
+    /// points' and `q`'s offsets from the bounds' centre on either axis (twice the screen's
+    /// tolerance, see `screen.rs`).
+    fn assert_clearance(grid: &PointGrid, q: DVec2, clearance: f64, runner_up: f64) {
+        let centre = grid.bounds.center();
+        let offset = |p: DVec2| (p - centre).abs().max_element();
+        let reach = grid.points().iter().map(|&p| offset(p)).fold(0.0, f64::max) + offset(q);
+        let slack = 2f64.powi(-18) * reach * reach;
+        assert!(
+            clearance <= runner_up && clearance * clearance >= runner_up * runner_up - slack,
+            "clearance {clearance}, runner-up {runner_up}, slack {slack}"
         );
     }
 

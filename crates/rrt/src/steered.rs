@@ -161,6 +161,7 @@ impl<S: Steering> SteeredTree<S> {
     }
 
     /// The vertices within Euclidean distance `r` of `p`, in `out` (cleared first), by index.
+    #[cfg(test)]
     pub(crate) fn within(&mut self, p: planner_core::DVec2, r: f64, out: &mut Vec<u32>) {
         out.clear();
         self.grid.within(p, r, |i, _| out.push(i));
@@ -178,10 +179,11 @@ impl<S: Steering> SteeredTree<S> {
         (q, nearest, clearance): (DVec2, u32, f64),
         out: &mut Vec<u32>,
     ) {
-        if !only_nearest_can_be_within(p, r, q, clearance) {
-            return self.within(p, r, out);
-        }
         out.clear();
+        if !only_nearest_can_be_within(p, r, q, clearance) {
+            self.grid.within_after_nearest(q, p, r, |i, _| out.push(i));
+            return out.sort_unstable();
+        }
         // The grid's own test, so the answer is the one `within` gives.
         if (self.grid.points()[nearest as usize] - p).length_squared() <= r * r {
             out.push(nearest);
