@@ -221,7 +221,9 @@ impl<S: Steering> SteeredTree<S> {
 /// (about 10⁻¹⁶ relatively), so a vertex this excludes is one the grid's own test of
 /// `|v − p|² ≤ r²` excludes too.
 fn only_nearest_can_be_within(p: DVec2, r: f64, q: DVec2, clearance: f64) -> bool {
-    (q - p).length() + r < clearance * (1.0 - 1e-12)
+    // |q − p| < room, compared squared: no square root on the way to the branch.
+    let room = clearance * (1.0 - 1e-12) - r;
+    room > 0.0 && (q - p).length_squared() < room * room
 }
 
 /// The path through the states of the start tree's chain to `v` as poses (with headings only when
