@@ -142,7 +142,7 @@ impl Screen {
     /// (squared distance, index), ties to the earliest, and a lower bound on every other point's
     /// squared distance: the exact runner-up's, or less by at most twice the tolerance.
     /// `NONE` and infinities when there are no points.
-    #[inline(never)]
+    #[inline]
     pub(super) fn nearest(&mut self, points: &[DVec2], q: DVec2) -> (f64, u32, f64) {
         self.catch_up(points);
         let Some(tolerance) = self.tolerance(q) else {
@@ -180,15 +180,7 @@ impl Screen {
     #[inline]
     pub(super) fn nearest_alone(&mut self, points: &[DVec2], q: DVec2) -> (f64, u32) {
         if points.len() < SCREEN_FROM {
-            // Strict `<` in index order keeps the earliest of equals.
-            let mut best = (f64::INFINITY, NONE);
-            for (i, p) in points.iter().enumerate() {
-                let d2 = (*p - q).length_squared();
-                if d2 < best.0 {
-                    best = (d2, i as u32);
-                }
-            }
-            return best;
+            return exact_nearest_alone(points, q);
         }
         let (d2, i, _) = self.nearest(points, q);
         (d2, i)
@@ -294,6 +286,36 @@ fn first_equal(squared: &[f32], value: f32) -> usize {
     }
     let start = squared.len() - tail.len();
     start + tail.iter().position(|&d| d == value).unwrap_or(0)
+}
+
+/// The nearest of `points` to `q` in `f64` as (squared distance, index), for sets too small to
+/// be worth screening: in two interleaved chains (even and odd indices), so that no point waits
+/// on the comparison before it. Strict `<` in index order keeps each chain's earliest of equals,
+/// and the chains merge by distance, then index.
+#[inline]
+fn exact_nearest_alone(points: &[DVec2], q: DVec2) -> (f64, u32) {
+    let offer = |best: &mut (f64, u32), p: DVec2, i: usize| {
+        let d = (p - q).length_squared();
+        if d < best.0 {
+            *best = (d, i as u32);
+        }
+    };
+    let (mut even, mut odd) = ((f64::INFINITY, NONE), (f64::INFINITY, NONE));
+    let pairs = points.chunks_exact(2);
+    let rest = pairs.remainder();
+    for (k, pair) in pairs.enumerate() {
+        offer(&mut even, pair[0], 2 * k);
+        offer(&mut odd, pair[1], 2 * k + 1);
+    }
+    // An odd count leaves the last point, at an even index, offered after every other one.
+    if let [last] = rest {
+        offer(&mut even, *last, points.len() - 1);
+    }
+    if odd.0 < even.0 || (odd.0 == even.0 && odd.1 < even.1) {
+        odd
+    } else {
+        even
+    }
 }
 
 /// The nearest of `points` to `q` in `f64` throughout, as [`Screen::nearest`] gives it (the
