@@ -265,11 +265,11 @@ impl PointGrid {
     }
 
     /// [`Self::nearest`], with a clearance: no other point is nearer to `q` than that. While the
-    /// points are few enough to scan, it is the runner-up's distance or a hair less (the screen's
-    /// tolerance: its square at most 2⁻¹⁸S² less, S bounding the offsets from the bounds' centre;
-    /// infinite when there is no other point); past that, it is the nearest's own distance, a bound that says little,
-    /// since widening the ring search to find the runner-up cost more than it saved (the
-    /// anytime RRT* on forest-12: about 5 %).
+    /// points are few enough to scan, it is the runner-up's distance or a hair less (its square
+    /// at most 2⁻¹⁸S² less, S bounding the offsets from the bounds' centre: the `screen`
+    /// module's tolerance), infinite when there is no other point; past that, it is the
+    /// nearest's own distance, a bound that says little, since widening the ring search to find
+    /// the runner-up cost more than it saved (the anytime RRT* on forest-12: about 5 %).
     #[inline]
     pub fn nearest_with_clearance(&mut self, q: DVec2) -> Option<(u32, f64, f64)> {
         if self.points.len() > LINEAR_LIMIT {
@@ -463,13 +463,14 @@ mod tests {
         assert_clearance(&grid, q, clearance, 2.0);
     }
 
-    /// `clearance` is at most `runner_up` and its square at most 2⁻¹⁸ S² less, S bounding the
-    /// points' and `q`'s offsets from the bounds' centre on either axis (twice the screen's
-    /// tolerance, see `screen.rs`).
+    /// `clearance` is at most `runner_up` and its square at most 2⁻¹⁸ S² less, S the points'
+    /// largest offset from the bounds' centre on either axis plus both of `q`'s (twice the
+    /// screen's tolerance, see `screen.rs`).
     fn assert_clearance(grid: &PointGrid, q: DVec2, clearance: f64, runner_up: f64) {
         let centre = grid.bounds.center();
         let offset = |p: DVec2| (p - centre).abs().max_element();
-        let reach = grid.points().iter().map(|&p| offset(p)).fold(0.0, f64::max) + offset(q);
+        let reach =
+            grid.points().iter().map(|&p| offset(p)).fold(0.0, f64::max) + (q - centre).abs().element_sum();
         let slack = 2f64.powi(-18) * reach * reach;
         assert!(
             clearance <= runner_up && clearance * clearance >= runner_up * runner_up - slack,

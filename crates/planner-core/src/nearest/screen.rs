@@ -8,8 +8,9 @@
 //! always one) are measured again in `f64`, so every answer is the exact scan's, ties to the
 //! smaller index included.
 //!
-//! The bound: let u = 2⁻²⁴ be `f32`'s unit roundoff and S bound every |coordinate − origin| of the
-//! points plus the query's largest. Rounding the offsets to `f32` errs by at most u·S each, their
+//! The bound: let u = 2⁻²⁴ be `f32`'s unit roundoff and S the points' largest |coordinate − origin|
+//! plus the query's two |coordinate − origin| (their sum bounds their larger, and is cheaper, and
+//! a NaN passes through it). Rounding the offsets to `f32` errs by at most u·S each, their
 //! difference by u·2S more, so a computed dx is within δ = 2.01·u·S of the exact one. Squaring and
 //! adding, |dx̃² − dx²| ≤ δ(|dx̃| + |dx|) ≤ 4.05·u·S² per axis, and the two products and the sum
 //! round by at most 4.09·u·S², so in all the `f32` squared distance is within 12.2·u·S² < 2⁻²⁰S²
@@ -65,6 +66,7 @@ impl Screen {
 
     /// Copies the points of `points` past the ones already screened (the screen's points are
     /// always the first of the caller's): a tree that stays small never pays for the columns.
+    #[inline]
     fn catch_up(&mut self, points: &[DVec2]) {
         if self.len == points.len() {
             return;
@@ -93,7 +95,8 @@ impl Screen {
     /// `None` when the offsets are too large for the screen (or `q` is not finite).
     fn tolerance(&self, q: DVec2) -> Option<f64> {
         let offset = q - self.origin;
-        let s = self.reach + offset.x.abs().max(offset.y.abs());
+        // The query's two offsets summed: at least their larger, and NaN passes through.
+        let s = self.reach + offset.x.abs() + offset.y.abs();
         (s < LARGEST_REACH).then(|| (s * s * 2f64.powi(-19)).max(2f64.powi(-100)))
     }
 
