@@ -158,7 +158,7 @@ impl Screen {
         // Every point is within `tolerance` of its screened distance, so none screened beyond
         // `limit` can be as near as the one screened nearest.
         let limit = f64::from(smallest) + 2.0 * tolerance;
-        let squared = &self.squared[..self.len];
+        let squared = &self.squared[..self.len.next_multiple_of(LANES)];
         if f64::from(runner_up) > limit {
             // One candidate: the first screened at the smallest.
             let at = first_equal(squared, smallest);
@@ -167,7 +167,7 @@ impl Screen {
         }
         // Several: measure each exactly; those left out are all beyond `limit - tolerance`.
         let (mut best, mut at, mut second) = (f64::INFINITY, NONE, limit - tolerance);
-        for_each_below(squared, limit, |i| {
+        for_each_below(squared, self.len, limit, |i| {
             let d = (points[i] - q).length_squared();
             if d < best {
                 second = second.min(best);
@@ -202,7 +202,8 @@ impl Screen {
         match self.tolerance(q) {
             Some(tolerance) => {
                 self.screen(q);
-                for_each_below(&self.squared[..self.len], widened(r2) + tolerance, offer);
+                let end = self.len.next_multiple_of(LANES);
+                for_each_below(&self.squared[..end], self.len, widened(r2) + tolerance, offer);
             }
             None => (0..points.len()).for_each(offer),
         }
@@ -229,8 +230,10 @@ impl Screen {
         // A point the exact test keeps is at most r (to rounding) from p, so at most
         // r + |p − q| from q; widened for the rounding of both.
         let reach = widened(widened(r2).sqrt() + (p - q).length());
+        let end = self.len.next_multiple_of(LANES);
         for_each_below(
-            &self.squared[..self.len],
+            &self.squared[..end],
+            self.len,
             widened(reach * reach) + tolerance,
             |i| {
                 let d = (points[i] - p).length_squared();
@@ -248,47 +251,41 @@ fn widened(x: f64) -> f64 {
     x * (1.0 + 2f64.powi(-40))
 }
 
-/// Calls `f` with the index of every entry of `squared` at most `limit`, in order, a block of
-/// [`LANES`] compared at once.
+/// Calls `f` with the index of every one of the first `len` entries of `squared` (whole blocks
+/// of [`LANES`], each compared at once) at most `limit`, in order.
 #[inline]
-fn for_each_below(squared: &[f32], limit: f64, mut f: impl FnMut(usize)) {
+fn for_each_below(squared: &[f32], len: usize, limit: f64, mut f: impl FnMut(usize)) {
     // Rounded up, so every `f32` at most `limit` passes (an infinite limit lets everything pass).
-    let limit = (limit as f32).next_up();
-    let blocks = squared.chunks_exact(LANES);
-    let tail = blocks.remainder();
-    for (k, block) in blocks.enumerate() {
-        let limit = Vec4::splat(limit);
+    let limit = Vec4::splat((limit as f32).next_up());
+    for (k, block) in squared.chunks_exact(LANES).enumerate() {
         let mut hits = Vec4::from_slice(&block[..4]).cmple(limit).bitmask()
             | Vec4::from_slice(&block[4..]).cmple(limit).bitmask() << 4;
+        // Past `len`, the padding: left out even where an infinite limit would let it pass.
+        let left = len - k * LANES;
+        if left < LANES {
+            hits &= (1 << left) - 1;
+        }
         while hits != 0 {
             f(k * LANES + hits.trailing_zeros() as usize);
             hits &= hits - 1;
         }
     }
-    let start = squared.len() - tail.len();
-    for (i, &d) in tail.iter().enumerate() {
-        if d <= limit {
-            f(start + i);
-        }
-    }
 }
 
 /// The index of the first entry of `squared` equal to `value` (which must occur), a block of
-/// [`LANES`] compared at once.
+/// [`LANES`] compared at once; `squared` is whole blocks (its padding is infinite, and `value`
+/// finite).
 #[inline]
 fn first_equal(squared: &[f32], value: f32) -> usize {
-    let blocks = squared.chunks_exact(LANES);
-    let tail = blocks.remainder();
-    for (k, block) in blocks.enumerate() {
-        let value = Vec4::splat(value);
+    let value = Vec4::splat(value);
+    for (k, block) in squared.chunks_exact(LANES).enumerate() {
         let hits = Vec4::from_slice(&block[..4]).cmpeq(value).bitmask()
             | Vec4::from_slice(&block[4..]).cmpeq(value).bitmask() << 4;
         if hits != 0 {
             return k * LANES + hits.trailing_zeros() as usize;
         }
     }
-    let start = squared.len() - tail.len();
-    start + tail.iter().position(|&d| d == value).unwrap_or(0)
+    0
 }
 
 /// The nearest of `points` to `q` in `f64` as (squared distance, index), for sets too small to
@@ -426,6 +423,8 @@ mod tests {
                     (radius * 0.999_999_999).powi(2),
                     radius * radius,
                     (2.0 * radius).powi(2),
+                    // Every point, and none of the padding.
+                    f64::INFINITY,
                 ] {
                     check(&points, centre, r2, beside);
                 }
