@@ -96,12 +96,17 @@ struct Costs {
 const NONE: u32 = u32::MAX;
 
 impl Costs {
-    /// The root alone, at cost 0.
-    fn new() -> Self {
+    /// The root alone, at cost 0, with room for `capacity` vertices before the lists grow.
+    fn new(capacity: usize) -> Self {
+        fn with_root<T>(first: T, capacity: usize) -> Vec<T> {
+            let mut v = Vec::with_capacity(capacity);
+            v.push(first);
+            v
+        }
         Self {
-            cost: vec![0.0],
-            first_child: vec![NONE],
-            next_sibling: vec![NONE],
+            cost: with_root(0.0, capacity),
+            first_child: with_root(NONE, capacity),
+            next_sibling: with_root(NONE, capacity),
             stack: Vec::new(),
         }
     }
@@ -211,7 +216,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let mut deadline = Deadline::new(options);
         let mut counters = Counters::default();
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
-        let mut costs = Costs::new();
+        let mut costs = Costs::new(tree.capacity());
         let size = world.bounds().size();
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         let rewire_radius = RewireRadius::new(self.step, gamma);

@@ -61,6 +61,11 @@ impl<S: Steering> SteeredTree<S> {
         self.prepared.len()
     }
 
+    /// Vertices the tree has room for before its storage grows.
+    pub(crate) fn capacity(&self) -> usize {
+        self.prepared.capacity()
+    }
+
     /// Vertex `v`'s state.
     pub(crate) fn state(&self, v: u32) -> State {
         S::state_of(&self.prepared[v as usize])
