@@ -319,7 +319,7 @@ impl PointGrid {
     /// are those [`Self::within`] visits, in index order.
     pub fn within_after_nearest(&mut self, q: DVec2, p: DVec2, r: f64, visit: impl FnMut(u32, f64)) {
         if self.points.len() <= LINEAR_LIMIT {
-            return self.screen.within_after(&self.points, q, p, r * r, visit);
+            return self.screen.within_after(&self.points, q, p, r, visit);
         }
         self.within(p, r, visit)
     }

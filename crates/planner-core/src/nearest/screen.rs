@@ -213,18 +213,19 @@ impl Screen {
         }
     }
 
-    /// [`Self::within`] for the disk of squared radius `r2` around `p`, knowing that the last
-    /// query screened was at `q`: while the points are unchanged since, its distances say which
-    /// points can lie in the disk (|v − q| ≤ |v − p| + |p − q|), and only those are measured
-    /// again. Otherwise a fresh [`Self::within`].
+    /// [`Self::within`] for the disk of radius `r` around `p` (squared, as `within` takes it),
+    /// knowing that the last query screened was at `q`: while the points are unchanged since,
+    /// its distances say which points can lie in the disk (|v − q| ≤ |v − p| + |p − q|), and
+    /// only those are measured again. Otherwise a fresh [`Self::within`].
     pub(super) fn within_after(
         &mut self,
         points: &[DVec2],
         q: DVec2,
         p: DVec2,
-        r2: f64,
+        r: f64,
         mut visit: impl FnMut(u32, f64),
     ) {
+        let r2 = r * r;
         if self.screened != Some((q, points.len())) {
             return self.within(points, p, r2, visit);
         }
@@ -232,8 +233,9 @@ impl Screen {
             return self.within(points, p, r2, visit);
         };
         // A point the exact test keeps is at most r (to rounding) from p, so at most
-        // r + |p − q| from q; widened for the rounding of both.
-        let reach = widened(widened(r2).sqrt() + (p - q).length());
+        // r + |p − q| from q; widened for the rounding of both. (Often p is q itself.)
+        let apart = if p == q { 0.0 } else { (p - q).length() };
+        let reach = widened(widened(r) + apart);
         let end = self.len.next_multiple_of(LANES);
         for_each_below(
             &self.squared[..end],
@@ -376,7 +378,8 @@ mod tests {
 
     /// Checks every query of a screen over `points` at `q` (a nearest query, then radius
     /// queries at `q` and beside it, fresh and after the nearest) against the exact scan.
-    fn check(points: &[DVec2], q: DVec2, r2: f64, beside: DVec2) {
+    fn check(points: &[DVec2], q: DVec2, r: f64, beside: DVec2) {
+        let r2 = r * r;
         let mut screen = Screen::new(DVec2::new(0.5, -0.25));
         let (d, at, runner_up) = brute(points, q);
         let (got_d, got_at, clearance) = screen.nearest(points, q);
@@ -392,7 +395,7 @@ mod tests {
         for p in [beside, q] {
             let want = brute_within(points, p, r2);
             let mut found = Vec::new();
-            screen.within_after(points, q, p, r2, |i, d| found.push((i, d)));
+            screen.within_after(points, q, p, r, |i, d| found.push((i, d)));
             assert_eq!(found, want, "after the nearest to {q}, within {r2} of {p}");
             found.clear();
             screen.within(points, p, r2, |i, d| found.push((i, d)));
@@ -422,20 +425,20 @@ mod tests {
                     points[count - 1 - k] = points[k];
                 }
                 let beside = centre + DVec2::new(radius * 0.3, 0.0);
-                for r2 in [
+                for r in [
                     0.0,
-                    (radius * 0.999_999_999).powi(2),
-                    radius * radius,
-                    (2.0 * radius).powi(2),
+                    radius * 0.999_999_999,
+                    radius,
+                    2.0 * radius,
                     // Every point, and none of the padding.
                     f64::INFINITY,
                 ] {
-                    check(&points, centre, r2, beside);
+                    check(&points, centre, r, beside);
                 }
                 // Anywhere about, and far away.
                 let q = centre + DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)) * scale;
-                check(&points, q, radius * radius, beside);
-                check(&points, q + DVec2::splat(1e9 * scale), radius * radius, beside);
+                check(&points, q, radius, beside);
+                check(&points, q + DVec2::splat(1e9 * scale), radius, beside);
             }
         }
     }
