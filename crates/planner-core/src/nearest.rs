@@ -316,7 +316,7 @@ impl PointGrid {
     /// [`Self::within`] for a disk around `p` near the last nearest query, at `q`: while the
     /// points are few enough to scan and none was inserted since that query, its distances say
     /// which points can lie in the disk, and only those are measured again. The points visited
-    /// are those [`Self::within`] visits, in index order.
+    /// are those [`Self::within`] visits (in index order while the points are scanned).
     pub fn within_after_nearest(&mut self, q: DVec2, p: DVec2, r: f64, visit: impl FnMut(u32, f64)) {
         if self.points.len() <= LINEAR_LIMIT {
             return self.screen.within_after(&self.points, q, p, r, visit);

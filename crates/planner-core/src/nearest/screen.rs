@@ -23,7 +23,8 @@ use glam::{DVec2, Vec4};
 /// running minima form two independent chains.
 const LANES: usize = 8;
 
-/// The end of nothing: no point.
+/// No point: the index a query returns when there is none (and, in the grid, the end of a
+/// cell's list).
 pub(super) const NONE: u32 = u32::MAX;
 
 /// Below this many points the exact scan alone is faster.
@@ -213,8 +214,8 @@ impl Screen {
         }
     }
 
-    /// [`Self::within`] for the disk of radius `r` around `p` (squared, as `within` takes it),
-    /// knowing that the last query screened was at `q`: while the points are unchanged since,
+    /// [`Self::within`] for the disk of radius `r` (the radius itself, where `within` takes its
+    /// square) around `p`, knowing that the last query screened was at `q`: while the points are unchanged since,
     /// its distances say which points can lie in the disk (|v − q| ≤ |v − p| + |p − q|), and
     /// only those are measured again. Otherwise a fresh [`Self::within`].
     pub(super) fn within_after(
