@@ -15,7 +15,8 @@
 //! sample (in a small tree, by the runner-up's), and when the disk around the new vertex lies
 //! inside that bound, the nearest vertex is the only candidate and the radius query is skipped:
 //! most iterations, since a new vertex cut short at `step` lies on the way from the nearest
-//! vertex to the sample.
+//! vertex to the sample. Otherwise the nearest query's distances pick the radius query's
+//! candidates.
 //!
 //! A vertex joins the goal when its free curve to the goal is at most `step` long (or, for a
 //! point robot, when it lies within the goal tolerance). The best solution is tracked as costs
@@ -36,6 +37,7 @@ use planner_core::{
 use serde::{Deserialize, Serialize};
 
 use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
+use crate::tree::with_root;
 
 /// Parameters of `rrt-star` and `rrt-star-dubins`.
 #[derive(Serialize, Deserialize)]
@@ -98,11 +100,6 @@ const NONE: u32 = u32::MAX;
 impl Costs {
     /// The root alone, at cost 0, with room for `capacity` vertices before the lists grow.
     fn new(capacity: usize) -> Self {
-        fn with_root<T>(first: T, capacity: usize) -> Vec<T> {
-            let mut v = Vec::with_capacity(capacity);
-            v.push(first);
-            v
-        }
         Self {
             cost: with_root(0.0, capacity),
             first_child: with_root(NONE, capacity),

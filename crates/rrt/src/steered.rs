@@ -13,14 +13,10 @@
 //! vertices within that bound's Euclidean disk can beat it, and they are all checked (ties to the
 //! earlier vertex). With straight steering the Euclidean nearest is the answer.
 
+use crate::tree::{INITIAL_CAPACITY, with_root};
 use planner_core::{
     Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, SteeringCurve, World,
 };
-
-/// Vertices a tree has room for before it first grows its storage: more than a typical first
-/// solution's tree (RRT* on forest-12 reaches about 150), so growing it rarely reallocates
-/// (RRT* to its first solution there: 52.1 against 51.0 µs with room for 128).
-const INITIAL_CAPACITY: usize = 256;
 
 /// A tree of states; vertex 0 is the root.
 pub(crate) struct SteeredTree<S: Steering> {
@@ -40,21 +36,15 @@ impl<S: Steering> SteeredTree<S> {
         let root = root.wrapped();
         let mut grid = PointGrid::with_capacity(bounds, INITIAL_CAPACITY);
         grid.insert(root.position);
-        // Room for a typical first solution's tree, so growing it rarely reallocates.
-        fn with_root<T>(first: T) -> Vec<T> {
-            let mut v = Vec::with_capacity(INITIAL_CAPACITY);
-            v.push(first);
-            v
-        }
         Self {
-            prepared: with_root(steering.prepare(root)),
+            prepared: with_root(steering.prepare(root), INITIAL_CAPACITY),
             curves: if S::NEEDS_HEADINGS {
-                with_root(steering.connect(root, root))
+                with_root(steering.connect(root, root), INITIAL_CAPACITY)
             } else {
                 Vec::new()
             },
             steering,
-            parents: with_root(0),
+            parents: with_root(0, INITIAL_CAPACITY),
             grid,
         }
     }
@@ -177,7 +167,8 @@ impl<S: Steering> SteeredTree<S> {
 
     /// [`Self::within`], knowing from a nearest query at `q` that every vertex but `nearest` lies
     /// at least `clearance` from `q`: when the disk lies inside that clearance, only `nearest`
-    /// can be in it, and the grid is not searched.
+    /// can be in it, and the grid is not searched; otherwise that query's distances pick the
+    /// candidates ([`PointGrid::within_after_nearest`]).
     #[inline]
     pub(crate) fn within_beside_nearest(
         &mut self,

@@ -10,18 +10,24 @@ pub(crate) struct Tree {
     parents: Vec<u32>,
 }
 
-/// Vertices a tree has room for before it first grows its storage: a typical first solution's.
+/// Vertices a tree has room for before it first grows its storage: more than a typical first
+/// solution's tree (RRT* on forest-12 reaches about 150), so growing it rarely reallocates (RRT*
+/// to its first solution there: 52.1 against 51.0 µs with room for 128).
 pub(crate) const INITIAL_CAPACITY: usize = 256;
+
+/// A vector holding `first`, with room for `capacity` elements: a tree's lists start at its root.
+pub(crate) fn with_root<T>(first: T, capacity: usize) -> Vec<T> {
+    let mut v = Vec::with_capacity(capacity);
+    v.push(first);
+    v
+}
 
 impl Tree {
     pub(crate) fn new(root: DVec2) -> Self {
-        let mut tree = Self {
-            points: Vec::with_capacity(INITIAL_CAPACITY),
-            parents: Vec::with_capacity(INITIAL_CAPACITY),
-        };
-        tree.points.push(root);
-        tree.parents.push(0);
-        tree
+        Self {
+            points: with_root(root, INITIAL_CAPACITY),
+            parents: with_root(0, INITIAL_CAPACITY),
+        }
     }
 
     pub(crate) fn len(&self) -> usize {

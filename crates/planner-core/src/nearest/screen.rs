@@ -30,10 +30,6 @@ pub(super) const NONE: u32 = u32::MAX;
 /// Below this many points the exact scan alone is faster.
 const SCREEN_FROM: usize = 64;
 
-/// Points the columns have room for when first made: as many as the grid scans (its
-/// `LINEAR_LIMIT`), so they are allocated once.
-const ROOM: usize = 256;
-
 /// Past this S (the bound on the offsets above) the screen is not used.
 const LARGEST_REACH: f64 = 1e15;
 
@@ -77,12 +73,9 @@ impl Screen {
             return;
         }
         if points.len() > self.xs.len() {
-            // Doubling, so the columns grow O(1) amortized; entries past `len` stay infinite.
-            let room = points
-                .len()
-                .next_multiple_of(LANES)
-                .max(2 * self.xs.len())
-                .max(ROOM);
+            // Room for as many points as the grid scans, so the columns are allocated once;
+            // entries past `len` stay infinite.
+            let room = points.len().next_multiple_of(LANES).max(super::LINEAR_LIMIT);
             self.xs.resize(room, f32::INFINITY);
             self.ys.resize(room, f32::INFINITY);
             self.squared.resize(room, 0.0);
