@@ -329,9 +329,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Harness measurements: 100 000 `dccppa-code` trials end to end on 2 threads, and `rrt` on
 /// forest-12 with 1 and 2 threads; each the median of three runs.
-fn harness_section(root: &Path, md: &mut String) -> anyhow::Result<()> {
-    let scratch = std::env::temp_dir().join(format!("bench-report-{}", std::process::id()));
-    std::fs::create_dir_all(&scratch)?;
+fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Result<()> {
     let dccppa = [
         "run",
         "--scenario",
@@ -377,7 +375,6 @@ fn harness_section(root: &Path, md: &mut String) -> anyhow::Result<()> {
         }
         per_threads.insert(threads, median(t));
     }
-    let _ = std::fs::remove_dir_all(&scratch);
     let wall = median(walls);
     let peak_mb = rss.iter().copied().max().map(|k| k as f64 / 1024.0);
     let speedup = per_threads["1"] / per_threads["2"];
@@ -432,15 +429,14 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     };
     let measured = read_criterion(root)?;
     let by_id: BTreeMap<&str, f64> = measured.iter().map(|m| (m.id.as_str(), m.median_ns)).collect();
+    // The harness's runs write their results here, removed when the report is written.
+    let scratch = std::env::temp_dir().join(format!("bench-report-{}", std::process::id()));
     let per_seed = if skip_harness {
         BTreeMap::new()
     } else {
-        super::harness(root, &["--version"])?; // builds target/release/harness for both sections
-        let scratch = std::env::temp_dir().join(format!("bench-report-seeds-{}", std::process::id()));
+        super::harness(root, &["--version"])?; // builds target/release/harness
         std::fs::create_dir_all(&scratch)?;
-        let medians = per_seed_medians(root, &scratch);
-        let _ = std::fs::remove_dir_all(&scratch);
-        medians?
+        per_seed_medians(root, &scratch)?
     };
     let commit = command_output("git", &["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
@@ -513,7 +509,8 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
             "## The harness\n\nNot measured in this run (`--skip-harness`).\n"
         );
     } else {
-        harness_section(root, &mut md)?;
+        harness_section(root, &scratch, &mut md)?;
+        let _ = std::fs::remove_dir_all(&scratch);
     }
     let _ = writeln!(md, "## Every benchmark\n");
     let _ = writeln!(md, "| benchmark | median |");
