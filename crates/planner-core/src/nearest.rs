@@ -282,7 +282,7 @@ impl PointGrid {
     /// Visits, in no particular order, every point within distance `r` of `q` (closed), with
     /// its index and squared distance. (Mutable for the reason [`Self::nearest`] is.)
     ///
-    /// Past [`LINEAR_LIMIT`] points it visits the cells the box around the disk spans:
+    /// Once the points are too many to scan, it visits the cells the box around the disk spans:
     /// a point's cell comes from the same never-decreasing function of its coordinates, so a
     /// point inside the box is filed in one of them, whatever the rounding.
     pub fn within(&mut self, q: DVec2, r: f64, mut visit: impl FnMut(u32, f64)) {
