@@ -1,11 +1,11 @@
 //! Every registered planner on `paper-code` and `forest-12`, one `plan` call per iteration, seeds
-//! cycling over 256 trial seeds so the figure is a distribution over trials, not one lucky seed.
+//! cycling over 256 trial seeds so the figure averages over trials instead of timing one lucky
+//! seed.
 //!
-//! Planners come from the registry with their default parameters, except on `forest-12` and
-//! `forest-12-dubins` where the RRT family runs as the peers did (range 5, goal bias 0.05:
-//! OMPL's setup in REFERENCE.md; RRT* to its first solution) and the fair DCCPPA takes steps of 1
-//! on the 100-unit map. Planners that steer a car run on `forest-12-dubins` only. A planner is
-//! benchmarked by being registered.
+//! Planners come from the registry with their default parameters, except where `planners.toml`
+//! sets others: on `forest-12` and `forest-12-dubins` the RRT family runs as the peers did and
+//! the fair DCCPPA takes steps of 1 on the 100-unit map. Planners that steer a car run on
+//! `forest-12-dubins` only. A planner is benchmarked by being registered.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -20,17 +20,13 @@ fn scenario(name: &str) -> Problem {
     Scenario::load(&file).expect("shipped scenarios load").problem
 }
 
+/// The parameters `planners.toml` gives planner `id` on map `scenario` (none: its defaults).
 fn params(scenario: &str, id: &str) -> toml::Table {
-    let text = match (scenario, id) {
-        ("forest-12" | "forest-12-dubins", "rrt" | "rrt-dubins") => "step = 5.0\ngoal_bias = 0.05",
-        ("forest-12" | "forest-12-dubins", "rrt-star" | "rrt-star-dubins") => {
-            "step = 5.0\ngoal_bias = 0.05\nstop_at_first = true"
-        }
-        ("forest-12" | "forest-12-dubins", id) if id.starts_with("rrt-connect") => "step = 5.0",
-        ("forest-12", "dccppa") => "step = 1.0",
-        _ => "",
-    };
-    toml::from_str(text).expect("valid parameters")
+    let all: toml::Table = toml::from_str(include_str!("planners.toml")).expect("planners.toml parses");
+    all.get(scenario)
+        .and_then(|planners| planners.get(id))
+        .and_then(|p| p.as_table().cloned())
+        .unwrap_or_default()
 }
 
 fn planners(c: &mut Criterion) {

@@ -27,14 +27,15 @@ struct Goal {
     per_seed: Option<PerSeed>,
 }
 
-/// A planner run by the harness, one trial per seed: its scenario (a file under `scenarios/`), its
-/// id, and the parameters its criterion benchmark gives it (`harness/benches/planners.rs`), as
-/// TOML lines of an experiment's planner entry.
+/// A planner run by the harness, one trial per seed: its scenario (a file under `scenarios/`) and
+/// its id; its parameters are those its criterion benchmark gives it ([`BENCH_PARAMS`]).
 struct PerSeed {
     scenario: &'static str,
     planner: &'static str,
-    params: &'static str,
 }
+
+/// The planner benchmarks' parameters by scenario and planner id, shared with them.
+const BENCH_PARAMS: &str = "harness/benches/planners.toml";
 
 const GOALS: &[Goal] = &[
     Goal {
@@ -46,7 +47,6 @@ const GOALS: &[Goal] = &[
         per_seed: Some(PerSeed {
             scenario: "forest-12",
             planner: "rrt",
-            params: "step = 5.0\ngoal_bias = 0.05",
         }),
     },
     Goal {
@@ -58,7 +58,6 @@ const GOALS: &[Goal] = &[
         per_seed: Some(PerSeed {
             scenario: "forest-12",
             planner: "prm",
-            params: "",
         }),
     },
     Goal {
@@ -86,7 +85,6 @@ const GOALS: &[Goal] = &[
         per_seed: Some(PerSeed {
             scenario: "forest-12",
             planner: "rrt-connect",
-            params: "step = 5.0",
         }),
     },
     Goal {
@@ -98,7 +96,6 @@ const GOALS: &[Goal] = &[
         per_seed: Some(PerSeed {
             scenario: "forest-12",
             planner: "rrt-star",
-            params: "step = 5.0\ngoal_bias = 0.05\nstop_at_first = true",
         }),
     },
     Goal {
@@ -110,7 +107,6 @@ const GOALS: &[Goal] = &[
         per_seed: Some(PerSeed {
             scenario: "forest-12-dubins",
             planner: "rrt-connect-dubins",
-            params: "step = 5.0",
         }),
     },
     Goal {
@@ -272,14 +268,20 @@ fn per_seed_medians(root: &Path, scratch: &Path) -> anyhow::Result<BTreeMap<&'st
         "name = \"per-seed\"\nseed = 1\ntrials = {PER_SEED_TRIALS}\nscenarios = {:?}\n",
         scenarios.iter().map(|s| file(s)).collect::<Vec<_>>()
     );
+    let params_file = root.join(BENCH_PARAMS);
+    let params: toml::Table = std::fs::read_to_string(&params_file)
+        .with_context(|| format!("{}", params_file.display()))?
+        .parse()
+        .with_context(|| format!("{}", params_file.display()))?;
     for (_, p) in &timed {
-        let _ = write!(
-            experiment,
-            "\n[[planners]]\nid = {:?}\n{}\nscenarios = [{:?}]\n",
-            p.planner,
-            p.params,
-            file(p.scenario)
-        );
+        let mut entry = params
+            .get(p.scenario)
+            .and_then(|planners| planners.get(p.planner))
+            .and_then(|t| t.as_table().cloned())
+            .unwrap_or_default();
+        entry.insert("id".into(), p.planner.into());
+        entry.insert("scenarios".into(), vec![file(p.scenario)].into());
+        let _ = write!(experiment, "\n[[planners]]\n{entry}");
     }
     let experiment_file = scratch.join("per-seed.toml");
     std::fs::write(&experiment_file, experiment)?;

@@ -66,10 +66,10 @@ fn outer(angle: f64) -> f64 {
 
 /// How far from its heading a tangent must point, and a heading change from no turn, for
 /// [`Setup::outer_arcs_in_all`] to tell the arcs apart by signs alone (and how far from a full
-/// turn [`Setup::first_arc_bound`] wants a first arc before trusting its last quarter): far above the rounding
-/// in those directions (about 1e-8 rad where it is worst) and above [`LOOP_SLACK`], so no arc
-/// it adds up could have been snapped; rare enough on random poses (about 1e-4 of them) that
-/// the arc-by-arc way costs nothing on average.
+/// turn [`Setup::first_arc_bound`] wants a first arc before trusting its last quarter): far
+/// above the rounding in those directions (about 1e-8 rad where it is worst) and above
+/// [`LOOP_SLACK`], so no arc it adds up could have been snapped; rare enough on random poses
+/// (about 1e-4 of them) that the arc-by-arc way costs nothing on average.
 const CLEAR_ANGLE: f64 = 1e-4;
 
 /// How long a straight run must be, relative to 1 + d, for its direction to be known well
