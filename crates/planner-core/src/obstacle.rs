@@ -8,7 +8,7 @@
 //! Polygons are validated once, when built ([`Polygon::new`]), so the predicates can assume a
 //! simple polygon of either orientation.
 
-use glam::DVec2;
+use glam::{DVec2, Vec4};
 
 use crate::arc::Arc;
 use crate::geometry::{
@@ -305,113 +305,88 @@ fn circle_meets_segment(c: &Circle, a: DVec2, b: DVec2) -> bool {
     cross * cross <= r2 * dd
 }
 
-/// Disks stored column by column, for testing one segment against many at once.
+/// Disks screened by their boxes, for testing one segment against many at once.
 ///
-/// Design choice: [`CircleBatch::meets_segment`] evaluates every case of the exact disk-segment
-/// predicate for four disks together and selects the answer without branching, so the compiler
-/// can vectorise it; it returns exactly what [`Obstacle::intersects_segment`] returns for each
-/// disk, the box rejection included, and is about twice as fast on a dozen disks. The groups are
-/// formed by place, and a group whose box the segment's box misses is skipped whole.
+/// Design choice: a short segment's box meets few of the disks' boxes (on forest-12, about one
+/// disk in thirty), so [`CircleBatch::meets_segment`] compares the boxes first, four disks per
+/// 128-bit vector in `f32`, and runs the exact [`circle_meets_segment`] only on the disks whose
+/// boxes it cannot rule out. The screen is exact without an error bound: each box bound is the
+/// very `f64` that the exact test's own box rejection compares (`x − r`, `x + r`, computed once),
+/// rounded to `f32`, and so is the segment's box; rounding to nearest never reverses a `≤`, so a
+/// box pair the exact test keeps is kept by the screen too. Its answer is the one-disk test's
+/// for every disk.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct CircleBatch {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    r: Vec<f64>,
-    /// Per group of [`BATCH`] disks, the box around all their boxes: `[min x, max x, min y, max
-    /// y]`, made of the very bounds each disk's own box test compares.
-    boxes: Vec<[f64; 4]>,
+    disks: Vec<Circle>,
+    /// The disks' boxes in `f32`, [`LANES`] at a time, the last block padded with empty boxes
+    /// (min +∞, max −∞) that no segment's box meets.
+    boxes: Vec<Boxes>,
 }
 
-/// Disks per group in [`CircleBatch::meets_segment`].
-const BATCH: usize = 4;
+/// Disks per block of boxes.
+const LANES: usize = 4;
+
+/// The boxes of [`LANES`] disks, one bound per vector.
+#[derive(Clone, Copy, Debug)]
+struct Boxes {
+    min_x: Vec4,
+    max_x: Vec4,
+    min_y: Vec4,
+    max_y: Vec4,
+}
 
 impl CircleBatch {
-    /// The disks among `obstacles`, grouped by place: split at the median x, each half at its
-    /// median y, and so on down to groups of [`BATCH`], so that a group's box is small and a
-    /// short segment's box misses most of them.
+    /// The disks among `obstacles`, in their order.
     pub(crate) fn new<'a>(obstacles: impl IntoIterator<Item = &'a Circle>) -> Self {
-        let mut disks: Vec<Circle> = obstacles.into_iter().copied().collect();
-        by_place(&mut disks, true);
-        let mut batch = Self::default();
-        for c in &disks {
-            batch.x.push(c.center.x);
-            batch.y.push(c.center.y);
-            batch.r.push(c.radius);
-        }
-        // Pad to whole groups with disks no segment meets (their box rejection always holds).
-        while batch.x.len() % BATCH != 0 {
-            batch.x.push(f64::INFINITY);
-            batch.y.push(f64::INFINITY);
-            batch.r.push(0.0);
-        }
-        for k in (0..batch.x.len()).step_by(BATCH) {
-            let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
-            for i in k..k + BATCH {
-                let (x, y, r) = (batch.x[i], batch.y[i], batch.r[i]);
-                if x.is_finite() {
-                    b = [b[0].min(x - r), b[1].max(x + r), b[2].min(y - r), b[3].max(y + r)];
+        let disks: Vec<Circle> = obstacles.into_iter().copied().collect();
+        let boxes = disks
+            .chunks(LANES)
+            .map(|block| {
+                let mut bounds =
+                    [[f32::INFINITY, f32::NEG_INFINITY, f32::INFINITY, f32::NEG_INFINITY]; LANES];
+                for (bound, c) in bounds.iter_mut().zip(block) {
+                    // The bounds `circle_meets_segment` compares, in the same arithmetic.
+                    *bound = [
+                        (c.center.x - c.radius) as f32,
+                        (c.center.x + c.radius) as f32,
+                        (c.center.y - c.radius) as f32,
+                        (c.center.y + c.radius) as f32,
+                    ];
                 }
-            }
-            batch.boxes.push(b);
-        }
-        batch
+                let column = |k: usize| Vec4::from_array(bounds.map(|b| b[k]));
+                Boxes {
+                    min_x: column(0),
+                    max_x: column(1),
+                    min_y: column(2),
+                    max_y: column(3),
+                }
+            })
+            .collect();
+        Self { disks, boxes }
     }
 
     /// Whether the closed segment `a b` meets any of the disks.
     pub(crate) fn meets_segment(&self, a: DVec2, b: DVec2) -> bool {
-        let (lo, hi) = (a.min(b), a.max(b));
-        let d = b - a;
-        let dd = d.length_squared();
-        let groups = self
-            .x
-            .chunks_exact(BATCH)
-            .zip(self.y.chunks_exact(BATCH))
-            .zip(self.r.chunks_exact(BATCH))
-            .zip(&self.boxes);
-        for (((x, y), r), group) in groups {
-            // Outside the group's box is outside every disk's box: the same comparisons, once.
-            if (group[1] < lo.x) | (group[0] > hi.x) | (group[3] < lo.y) | (group[2] > hi.y) {
-                continue;
-            }
-            let mut hit = [false; BATCH];
-            for k in 0..BATCH {
-                // The same arithmetic, in the same order, as `circle_meets_segment`.
-                let outside_box =
-                    (x[k] + r[k] < lo.x) | (x[k] - r[k] > hi.x) | (y[k] + r[k] < lo.y) | (y[k] - r[k] > hi.y);
-                let r2 = r[k] * r[k];
-                let (fx, fy) = (x[k] - a.x, y[k] - a.y);
-                let t = fx * d.x + fy * d.y;
-                let (gx, gy) = (x[k] - b.x, y[k] - b.y);
-                let near_a = fx * fx + fy * fy <= r2;
-                let near_b = gx * gx + gy * gy <= r2;
-                let cross = fx * d.y - fy * d.x;
-                let near_line = cross * cross <= r2 * dd;
-                let before = t <= 0.0;
-                let after = !before & (t >= dd);
-                let between = !before & !after;
-                hit[k] = !outside_box & ((before & near_a) | (after & near_b) | (between & near_line));
-            }
-            if hit.iter().any(|&h| h) {
-                return true;
+        let (lo, hi) = (a.min(b).as_vec2(), a.max(b).as_vec2());
+        let (lo_x, lo_y) = (Vec4::splat(lo.x), Vec4::splat(lo.y));
+        let (hi_x, hi_y) = (Vec4::splat(hi.x), Vec4::splat(hi.y));
+        for (k, block) in self.boxes.iter().enumerate() {
+            // Written as "the boxes meet", so a NaN (and the padding) meets nothing.
+            let meets = block.max_x.cmpge(lo_x)
+                & block.min_x.cmple(hi_x)
+                & block.max_y.cmpge(lo_y)
+                & block.min_y.cmple(hi_y);
+            let mut maybe = meets.bitmask();
+            while maybe != 0 {
+                let i = k * LANES + maybe.trailing_zeros() as usize;
+                if circle_meets_segment(&self.disks[i], a, b) {
+                    return true;
+                }
+                maybe &= maybe - 1;
             }
         }
         false
     }
-}
-
-/// Orders `disks` so that each run of [`BATCH`] lies close together: the median split of a k-d
-/// tree, alternating x and y.
-fn by_place(disks: &mut [Circle], along_x: bool) {
-    if disks.len() <= BATCH {
-        return;
-    }
-    let key = |c: &Circle| if along_x { c.center.x } else { c.center.y };
-    disks.sort_by(|a, b| key(a).total_cmp(&key(b)));
-    // Split at a whole number of groups, so no group straddles the halves.
-    let half = disks.len().div_ceil(2 * BATCH) * BATCH;
-    let (low, high) = disks.split_at_mut(half);
-    by_place(low, !along_x);
-    by_place(high, !along_x);
 }
 
 fn closed_loop(points: &[DVec2]) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
@@ -505,6 +480,43 @@ mod tests {
                 "{count} disks, {hits} hits"
             );
         }
+    }
+
+    /// Where a segment touches a disk's box only at its edge, the `f32` box screen must still
+    /// keep the disk: segments from outside that end on a disk's leftmost, rightmost, lowest or
+    /// highest point (computed as the exact test computes its box, `x ± r`), with centres and
+    /// radii that `f32` cannot hold, so the screen compares rounded bounds. About half of them
+    /// meet the disk exactly, half miss it by an ulp; the batch must agree every time.
+    #[test]
+    fn circle_batch_keeps_disks_touched_at_their_box_edge() {
+        let mut rng = trial_rng(8);
+        let area = Aabb::new(v(-50.0, -50.0), v(50.0, 50.0));
+        let (mut hits, mut total) = (0, 0);
+        for _ in 0..500 {
+            let circles: Vec<Circle> = (0..6)
+                .map(|_| Circle {
+                    center: uniform_point(&mut rng, &area),
+                    radius: 0.5 + uniform_point(&mut rng, &area).x.abs() / 7.0,
+                })
+                .collect();
+            let batch = CircleBatch::new(&circles);
+            for c in &circles {
+                let (x, y, r) = (c.center.x, c.center.y, c.radius);
+                for (edge, outward) in [
+                    (v(x + r, y), v(1.0, 0.0)),
+                    (v(x - r, y), v(-1.0, 0.0)),
+                    (v(x, y + r), v(0.0, 1.0)),
+                    (v(x, y - r), v(0.0, -1.0)),
+                ] {
+                    let from = edge + outward * 3.0;
+                    let each = circles.iter().any(|c| circle_meets_segment(c, from, edge));
+                    assert_eq!(batch.meets_segment(from, edge), each, "{from} -> {edge}");
+                    hits += usize::from(each);
+                    total += 1;
+                }
+            }
+        }
+        assert!(hits > total / 5 && hits < total * 4 / 5, "{hits} of {total}");
     }
 
     fn v(x: f64, y: f64) -> DVec2 {

@@ -10,7 +10,7 @@
 //! a query tests exactly only the obstacles listed in the cells its segment passes through, so its
 //! cost follows the obstacles near the segment, not their total number. Small worlds skip the
 //! grid: testing a dozen circles directly is faster than any index, and faster still when the
-//! disks are tested four at a time without branching (`CircleBatch`). Either way the final
+//! disks are screened four at a time by their boxes (`CircleBatch`). Either way the final
 //! verdict comes from the same exact predicates.
 
 use glam::DVec2;
