@@ -1,15 +1,13 @@
 //! The exact collision predicates: a point and a segment against each obstacle kind, over 1024
-//! fixed random queries cycled through (about half of them hits), one query per iteration; and a
-//! whole world's segment test on forest-12.
+//! fixed random queries cycled through (about half of them hits), one query per iteration.
 
 use std::hint::black_box;
-use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use planner_core::generate::star_polygon;
 use planner_core::sampling::uniform_point;
 use planner_core::seed::trial_rng;
-use planner_core::{Aabb, DVec2, Obstacle, Scenario};
+use planner_core::{Aabb, DVec2, Obstacle};
 
 fn collision(c: &mut Criterion) {
     let area = Aabb::new(DVec2::splat(-2.0), DVec2::splat(2.0));
@@ -47,27 +45,6 @@ fn collision(c: &mut Criterion) {
             })
         });
     }
-    // A whole world's segment test, as RRT calls it on forest-12: from a uniform point at most
-    // 5 toward another (the peers' range), about 30 % of them blocked.
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/forest-12.toml");
-    let world = Scenario::load(&file)
-        .expect("shipped scenarios load")
-        .problem
-        .world;
-    let steps: Vec<(DVec2, DVec2)> = (0..1024)
-        .map(|_| {
-            let a = uniform_point(&mut rng, world.bounds());
-            (a, a.move_towards(uniform_point(&mut rng, world.bounds()), 5.0))
-        })
-        .collect();
-    let mut i = 0;
-    group.bench_function("segment-forest-12", |b| {
-        b.iter(|| {
-            i = (i + 1) & 1023;
-            let (a, z) = steps[i];
-            black_box(world.segment_free(black_box(a), black_box(z)))
-        })
-    });
     group.finish();
 }
 
