@@ -311,6 +311,34 @@ mod tests {
         assert_eq!(w.clearance(DVec2::new(5.0, 8.0)), 2.0);
     }
 
+    /// Below the broad phase, the disks' box screen and the other obstacles' own tests together
+    /// answer as testing every obstacle does, in worlds of mixed kinds up to the last count
+    /// before the broad phase; both answers occur, so the comparison tests something.
+    #[test]
+    fn small_worlds_agree_with_brute_force() {
+        let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
+        let mut rng = trial_rng(10);
+        for count in [1, 4, 12, BROAD_PHASE_MIN - 1] {
+            let obstacles: Vec<Obstacle> = (0..count)
+                .map(|_| random_obstacle(&mut rng, &bounds, 12.0))
+                .collect();
+            let w = World::new(bounds, obstacles.clone());
+            assert!(w.index.is_none());
+            let mut blocked = 0;
+            for _ in 0..3000 {
+                let a = uniform_point(&mut rng, &bounds);
+                let b = a.move_towards(uniform_point(&mut rng, &bounds), 10.0);
+                let brute = !obstacles.iter().any(|o| o.intersects_segment(a, b));
+                assert_eq!(w.segment_free(a, b), brute, "{count} obstacles, {a} -> {b}");
+                blocked += usize::from(!brute);
+            }
+            assert!(
+                0 < blocked && blocked < 3000,
+                "{count} obstacles, {blocked} blocked"
+            );
+        }
+    }
+
     /// The broad phase changes the cost, never the answer: it agrees with testing every obstacle.
     #[test]
     fn broad_phase_agrees_with_brute_force() {
