@@ -5,15 +5,14 @@
 //! nearest queries that visit rings of cells outward from the query until no unvisited cell can
 //! hold a closer point, and radius queries that read the cells the disk's box spans (while there
 //! are few points a plain scan of all of them is faster, and is used instead, screened in `f32`
-//! with exact answers: the `screen` module). Points are filed
-//! in cells only when a query first needs the cells, and the grid refines itself as they are
-//! filed, keeping cells about as wide as the typical gap between points, so a query touches a
-//! handful of cells whatever their number. A nearest query can also report a clearance, a
-//! distance no other point is nearer than (the runner-up's, while the points are scanned): a
-//! caller can then often answer a radius query near the nearest point without one, and the scan's
-//! distances answer the others ([`PointGrid::within_after_nearest`]).
-//! Every point inserted must lie inside the grid's bounds; queries may lie anywhere. Results are
-//! deterministic: ties go to the smaller index.
+//! with exact answers: the `screen` module). Points are filed in cells only when a query first
+//! needs the cells, and the grid refines itself as they are filed, keeping cells about as wide
+//! as the typical gap between points, so a query touches a handful of cells whatever their
+//! number. A nearest query can also report a clearance, a distance no other point is nearer
+//! than (the runner-up's, while the points are scanned): a caller can then often answer a radius
+//! query near the nearest point without one, and the scan's distances answer the others
+//! ([`PointGrid::within_after_nearest`]). Every point inserted must lie inside the grid's
+//! bounds; queries may lie anywhere. Results are deterministic: ties go to the smaller index.
 
 mod screen;
 

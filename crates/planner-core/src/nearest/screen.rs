@@ -208,9 +208,10 @@ impl Screen {
     }
 
     /// [`Self::within`] for the disk of radius `r` (the radius itself, where `within` takes its
-    /// square) around `p`, knowing that the last query screened was at `q`: while the points are unchanged since,
-    /// its distances say which points can lie in the disk (|v − q| ≤ |v − p| + |p − q|), and
-    /// only those are measured again. Otherwise a fresh [`Self::within`].
+    /// square) around `p`, knowing that the last query screened was at `q`: while the points
+    /// are unchanged since, its distances say which points can lie in the disk
+    /// (|v − q| ≤ |v − p| + |p − q|), and only those are measured again. Otherwise a fresh
+    /// [`Self::within`].
     pub(super) fn within_after(
         &mut self,
         points: &[DVec2],
