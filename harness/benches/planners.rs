@@ -13,11 +13,12 @@ use std::path::Path;
 use criterion::{Criterion, criterion_group, criterion_main};
 use harness::registry::PLANNERS;
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{PlanOptions, Problem, Scenario};
+use planner_core::{PlanOptions, Problem};
+use scenario::Scenario;
 
 fn scenario(name: &str) -> Problem {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml"));
-    Scenario::load(&file).expect("shipped scenarios load").problem
+    Problem::new(&Scenario::load(&file).expect("shipped scenarios load").problem)
 }
 
 /// The parameters `planners.toml` gives planner `id` on map `scenario` (none: its defaults).

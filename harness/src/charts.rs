@@ -10,9 +10,10 @@
 use std::path::Path;
 
 use anyhow::anyhow;
-use planner_core::{Aabb, DVec2, EdgeKind, Graph, Obstacle, Problem};
+use planner_core::{Aabb, DVec2, EdgeKind, Graph, Obstacle};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use scenario::Problem;
 
 /// Tableau 10: distinguishable, colour-blind-aware, one per planner.
 const PALETTE: [RGBColor; 10] = [
@@ -83,7 +84,7 @@ fn map_chart<'a, 'b>(
         Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
     >,
 > {
-    let b = problem.world.bounds();
+    let b = &problem.bounds;
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (FONT, 18))
         .margin(12)
@@ -103,8 +104,7 @@ fn map_chart<'a, 'b>(
     chart
         .draw_series(
             problem
-                .world
-                .obstacles()
+                .obstacles
                 .iter()
                 .map(|o| Polygon::new(outline(o), OBSTACLE_FILL.mix(0.55).filled())),
         )
@@ -191,7 +191,7 @@ fn plural(n: usize, one: &str, many: &str) -> String {
 
 /// `scenario-<name>.svg`: the map (the paper's Fig. 2).
 pub fn scenario_map(file: &Path, name: &str, problem: &Problem) -> anyhow::Result<()> {
-    let (root, plot, side) = with_legend(file, map_size(problem.world.bounds(), 620))?;
+    let (root, plot, side) = with_legend(file, map_size(&problem.bounds, 620))?;
     map_chart(&plot, problem, &format!("Scenario {name}"))?;
     side_legend(&side, &map_legend())?;
     root.present().map_err(err)
@@ -205,7 +205,7 @@ pub fn dccppa_construction(
     problem: &Problem,
     panels: &[(&str, &Graph)],
 ) -> anyhow::Result<()> {
-    let (w, h) = map_size(problem.world.bounds(), 560);
+    let (w, h) = map_size(&problem.bounds, 560);
     let count = panels.len().max(1);
     let (root, plot, side) = with_legend(file, (w * count as u32, h + 30))?;
     let (title, body) = plot.split_vertically(30);
@@ -223,9 +223,11 @@ pub fn dccppa_construction(
             .edges
             .iter()
             .filter(|e| {
-                !problem
-                    .world
-                    .segment_free(graph.vertices[e.from as usize], graph.vertices[e.to as usize])
+                let (a, b) = (graph.vertices[e.from as usize], graph.vertices[e.to as usize]);
+                problem
+                    .obstacles
+                    .iter()
+                    .any(|o| judge::predicates::segment_meets(o, a, b))
             })
             .collect();
         let jumps = graph.edges.iter().filter(|e| e.kind == EdgeKind::Jump).count();
@@ -284,7 +286,7 @@ pub fn paths_overlay(
     problem: &Problem,
     paths: &[(String, usize, Vec<DVec2>, bool)],
 ) -> anyhow::Result<()> {
-    let (root, plot, side) = with_legend(file, map_size(problem.world.bounds(), 620))?;
+    let (root, plot, side) = with_legend(file, map_size(&problem.bounds, 620))?;
     let mut chart = map_chart(
         &plot,
         problem,

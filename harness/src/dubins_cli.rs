@@ -2,7 +2,7 @@
 //! other tools (or another Dubins implementation) can check it from outside.
 
 use anyhow::bail;
-use planner_core::dubins;
+use geometry::dubins;
 use planner_core::{Curve, DVec2, State};
 
 /// The shortest path from `[x, y, heading]` to `[x, y, heading]` at turning radius `radius`,

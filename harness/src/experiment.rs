@@ -12,15 +12,16 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use planner_core::source::Real;
-use planner_core::{Diagnostic, LoadError, Scenario, SourceFile};
+use planner_core::Problem;
+use scenario::source::Real;
+use scenario::{Diagnostic, LoadError, Scenario, SourceFile};
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::registry;
 
 /// The paper's default weight β of κ in the objective J.
-pub const DEFAULT_BETA: f64 = planner_core::metrics::DEFAULT_BETA;
+pub const DEFAULT_BETA: f64 = judge::metrics::DEFAULT_BETA;
 
 /// A validated experiment.
 #[derive(Debug, Clone)]
@@ -50,6 +51,8 @@ pub struct ScenarioEntry {
     pub digest: String,
     /// The loaded scenario.
     pub scenario: Scenario,
+    /// The planners' view of its problem, with the collision world built once for every trial.
+    pub problem: Problem,
 }
 
 /// One planner of an experiment.
@@ -112,10 +115,12 @@ impl ScenarioEntry {
     /// Loads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Self, LoadError> {
         let source = SourceFile::read(path)?;
+        let scenario = Scenario::from_source(&source)?;
         Ok(Self {
             path: path.to_path_buf(),
             digest: fnv1a64(source.text().as_bytes()),
-            scenario: Scenario::from_source(&source)?,
+            problem: Problem::new(&scenario.problem),
+            scenario,
         })
     }
 }
@@ -312,7 +317,7 @@ fn unsupported(planner: &PlannerEntry, scenarios: &[ScenarioEntry]) -> Option<St
     let spec = registry::find(&planner.id)?;
     let mut assigned = scenarios.iter().filter(|s| planner.runs_on(&s.scenario.name));
     assigned.find_map(|s| {
-        spec.supports(&s.scenario.problem).err().map(|why| {
+        spec.supports(&s.problem).err().map(|why| {
             format!(
                 "{:?} cannot run on scenario {:?} ({}): {why}",
                 planner.id,

@@ -197,7 +197,8 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                 .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
             let result = run_trial(&TrialInput {
                 scenario: &entry.scenario.name,
-                problem: &entry.scenario.problem,
+                spec: &entry.scenario.problem,
+                problem: &entry.problem,
                 planner_label: &planner,
                 planner: built.planner.as_ref(),
                 simplify_attempts: built.simplify_attempts,

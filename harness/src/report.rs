@@ -14,7 +14,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{EdgeKind, PlanOptions, Scenario};
+use planner_core::{EdgeKind, PlanOptions, Problem};
+use scenario::Scenario;
 
 use crate::charts;
 use crate::experiment::{PlannerEntry, ScenarioEntry};
@@ -174,7 +175,9 @@ fn replay_first(
         record_graph: true,
         ..PlanOptions::default()
     };
-    Ok(built.planner.plan(&scenario.problem, &mut rng, &options))
+    Ok(built
+        .planner
+        .plan(&Problem::new(&scenario.problem), &mut rng, &options))
 }
 
 /// Draws the charts of scenario `si`; returns (file, caption) pairs.
@@ -200,12 +203,8 @@ fn draw_scenario_charts(
                 let entry = &cx.meta.identity.planners[pi];
                 let outcome = replay_first(cx, entry, &scenario)?;
                 if !outcome.path.is_empty() {
-                    let valid = planner_core::validate::validate_route(
-                        &scenario.problem,
-                        &outcome.path,
-                        &outcome.curves,
-                    )
-                    .is_ok();
+                    let valid =
+                        judge::validate_route(&scenario.problem, &outcome.path, &outcome.curves).is_ok();
                     paths.push((
                         entry.label.clone(),
                         pi,

@@ -700,10 +700,11 @@ fn run_parallel(
                     let done: Vec<(Key, TrialResult, String)> = keys
                         .iter()
                         .map(|&key| {
-                            let scenario = &experiment.scenarios[key.scenario].scenario;
+                            let scenario = &experiment.scenarios[key.scenario];
                             let entry = &experiment.planners[key.planner];
                             let input = TrialInput {
-                                scenario: &scenario.name,
+                                scenario: &scenario.scenario.name,
+                                spec: &scenario.scenario.problem,
                                 problem: &scenario.problem,
                                 planner_label: &entry.label,
                                 planner: planners[key.planner].planner.as_ref(),

@@ -12,9 +12,9 @@ use std::panic::{self, AssertUnwindSafe};
 use std::sync::Once;
 use std::time::{Duration, Instant};
 
+use judge::{PathMetrics, validate_route};
 use planner_core::seed::trial_rng;
-use planner_core::validate::validate_route;
-use planner_core::{Failure, Outcome, PathMetrics, PlanOptions, Planner, Pose, Problem, Status};
+use planner_core::{Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
 
 use crate::record::{PathRow, TraceRow, TrialRecord};
 use crate::registry::simplify;
@@ -23,7 +23,9 @@ use crate::registry::simplify;
 pub struct TrialInput<'a> {
     /// Scenario name (for the row).
     pub scenario: &'a str,
-    /// The problem.
+    /// The problem as its scenario file states it, which the judge checks paths against.
+    pub spec: &'a scenario::Problem,
+    /// The planners' view of the same problem, with its collision world.
     pub problem: &'a Problem,
     /// Planner label (for the row).
     pub planner_label: &'a str,
@@ -132,12 +134,7 @@ fn measure(
     cpu_us: Option<f64>,
     wall_us: f64,
 ) -> TrialResult {
-    let metrics = PathMetrics::of_route(
-        &outcome.path,
-        &outcome.curves,
-        input.problem.world.obstacles(),
-        input.beta,
-    );
+    let metrics = PathMetrics::of_route(&outcome.path, &outcome.curves, &input.spec.obstacles, input.beta);
     let (status, failure) = match &outcome.status {
         Status::Solved => ("solved", None),
         Status::Failed(reason) => ("failed", Some(reason.to_string())),
@@ -158,7 +155,7 @@ fn measure(
         edges: c.edges,
         collision_checks: c.collision_checks,
         iterations: c.iterations,
-        valid: validate_route(input.problem, &outcome.path, &outcome.curves).is_ok(),
+        valid: validate_route(input.spec, &outcome.path, &outcome.curves).is_ok(),
         min_clearance: metrics.map(|m| m.min_clearance),
         max_turn_deg: metrics.map(|m| m.max_turn_deg),
         max_curvature: metrics.map(|m| m.max_curvature),
@@ -234,13 +231,14 @@ mod tests {
 
     #[test]
     fn a_panicking_planner_becomes_a_failed_row() {
-        let scenario = planner_core::Scenario::load(
+        let scenario = scenario::Scenario::load(
             &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-code.toml"),
         )
         .unwrap();
         let input = TrialInput {
             scenario: "paper-code",
-            problem: &scenario.problem,
+            spec: &scenario.problem,
+            problem: &Problem::new(&scenario.problem),
             planner_label: "panicky",
             planner: &Panicky,
             simplify_attempts: Some(10),

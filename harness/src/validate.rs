@@ -6,7 +6,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use planner_core::{LoadError, Scenario, SourceFile};
+use scenario::{LoadError, Scenario, SourceFile};
 
 use crate::experiment::{Experiment, is_experiment};
 
@@ -42,7 +42,7 @@ pub fn run(paths: &[PathBuf], out: &mut impl Write, err: &mut impl Write) -> std
                 "ok  {}: scenario {:?}, {} obstacles",
                 path.display(),
                 s.name,
-                s.problem.world.obstacles().len()
+                s.problem.obstacles.len()
             )?,
             Ok(Checked::Experiment(e)) => {
                 let restricted = if e.pairs() < e.scenarios.len() * e.planners.len() {

@@ -4,15 +4,21 @@
 //! must pass the validator; where the answer is known, it must be the answer.
 
 use harness::registry::PLANNERS;
+use judge::validate_path;
+use judge::validate_route;
 use planner_core::seed::trial_rng;
-use planner_core::validate::validate_route;
-use planner_core::{
-    Aabb, DVec2, Failure, Obstacle, Outcome, PlanOptions, Pose, Problem, Status, World, validate_path,
-};
+use planner_core::{Aabb, DVec2, Failure, Obstacle, Outcome, PlanOptions, Pose, Problem, Status};
 
-fn problem(bounds: Aabb, obstacles: Vec<Obstacle>, start: DVec2, goal: DVec2, tolerance: f64) -> Problem {
-    Problem {
-        world: World::new(bounds, obstacles),
+fn problem(
+    bounds: Aabb,
+    obstacles: Vec<Obstacle>,
+    start: DVec2,
+    goal: DVec2,
+    tolerance: f64,
+) -> scenario::Problem {
+    scenario::Problem {
+        bounds,
+        obstacles,
         start: Pose::point(start),
         goal: Pose::point(goal),
         goal_tolerance: tolerance,
@@ -27,7 +33,7 @@ fn square(side: f64) -> Aabb {
 /// Runs every planner (with small budgets, so unsolvable problems end quickly) and checks the
 /// validator agrees with every `solved`. A planner that needs headings gets the problem with
 /// both facing +x and a turning radius of a fortieth of the map.
-fn every_planner(p: &Problem) -> Vec<(&'static str, Outcome)> {
+fn every_planner(p: &scenario::Problem) -> Vec<(&'static str, Outcome)> {
     PLANNERS
         .iter()
         .map(|spec| {
@@ -42,12 +48,12 @@ fn every_planner(p: &Problem) -> Vec<(&'static str, Outcome)> {
             };
             let planner = spec.build(&toml::from_str(params).unwrap()).unwrap().planner;
             let mut p = p.clone();
-            if spec.supports(&p).is_err() {
+            if spec.supports(&Problem::new(&p)).is_err() {
                 p.start.heading = Some(0.0);
                 p.goal.heading = Some(0.0);
-                p.turning_radius = Some(p.world.bounds().size().max_element() / 40.0);
+                p.turning_radius = Some(p.bounds.size().max_element() / 40.0);
             }
-            let out = planner.plan(&p, &mut trial_rng(4), &PlanOptions::default());
+            let out = planner.plan(&Problem::new(&p), &mut trial_rng(4), &PlanOptions::default());
             if out.status == Status::Solved && !spec.id.ends_with("-code") {
                 assert_eq!(validate_route(&p, &out.path, &out.curves), Ok(()), "{}", spec.id);
             }
@@ -145,7 +151,7 @@ fn coordinates_of_a_billion() {
         .build(&toml::Table::new())
         .unwrap()
         .planner
-        .plan(&p, &mut trial_rng(1), &PlanOptions::default());
+        .plan(&Problem::new(&p), &mut trial_rng(1), &PlanOptions::default());
     assert_eq!(out.status, Status::Solved);
     assert_eq!(validate_path(&p, &out.path), Ok(()));
     let rrt = PLANNERS.iter().find(|s| s.id == "rrt").unwrap();
@@ -153,7 +159,7 @@ fn coordinates_of_a_billion() {
         .build(&toml::from_str("step = 5e8").unwrap())
         .unwrap()
         .planner
-        .plan(&p, &mut trial_rng(1), &PlanOptions::default());
+        .plan(&Problem::new(&p), &mut trial_rng(1), &PlanOptions::default());
     assert_eq!(out.status, Status::Solved);
     assert_eq!(validate_path(&p, &out.path), Ok(()));
     every_planner(&p);

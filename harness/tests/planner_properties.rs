@@ -14,15 +14,15 @@ use std::f64::consts::TAU;
 use std::path::Path;
 
 use harness::registry::{self, PLANNERS, PlannerSpec};
-use planner_core::generate::{MapSpec, random_problem};
+use judge::validate_path;
+use judge::validate_route;
 use planner_core::sampling::uniform;
 use planner_core::seed::trial_rng;
-use planner_core::validate::validate_route;
-use planner_core::{
-    Aabb, DVec2, Failure, PlanOptions, Planner, Pose, Problem, Scenario, Status, validate_path,
-};
+use planner_core::{Aabb, DVec2, Failure, PlanOptions, Planner, Pose, Problem, Status};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
+use scenario::Scenario;
+use scenario::generate::{MapSpec, random_problem};
 
 /// The turning radius of the random maps' vehicle (the maps are 10 wide).
 const RADIUS: f64 = 0.25;
@@ -58,7 +58,7 @@ fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
         .collect()
 }
 
-fn random_map(seed: u64, obstacles: usize) -> Problem {
+fn random_map(seed: u64, obstacles: usize) -> scenario::Problem {
     let spec = MapSpec {
         bounds: Aabb::new(DVec2::ZERO, DVec2::splat(10.0)),
         obstacles,
@@ -70,15 +70,15 @@ fn random_map(seed: u64, obstacles: usize) -> Problem {
 
 /// The map as `spec`'s planner needs it: unchanged, or with headings drawn from the map's seed
 /// and the vehicle's turning radius.
-fn map_for(spec: &PlannerSpec, seed: u64, obstacles: usize) -> Problem {
+fn map_for(spec: &PlannerSpec, seed: u64, obstacles: usize) -> scenario::Problem {
     let mut problem = random_map(seed, obstacles);
-    if spec.supports(&problem).is_err() {
+    if spec.supports(&Problem::new(&problem)).is_err() {
         let mut rng = trial_rng(seed ^ 0xD0B1);
         problem.start = Pose::with_heading(problem.start.position, uniform(&mut rng, 0.0, TAU));
         problem.goal = Pose::with_heading(problem.goal.position, uniform(&mut rng, 0.0, TAU));
         problem.turning_radius = Some(RADIUS);
     }
-    assert_eq!(spec.supports(&problem), Ok(()), "{}", spec.id);
+    assert_eq!(spec.supports(&Problem::new(&problem)), Ok(()), "{}", spec.id);
     problem
 }
 
@@ -94,7 +94,7 @@ proptest! {
     fn every_solved_path_is_valid(map_seed in any::<u64>(), plan_seed in any::<u64>(), obstacles in 0..16usize) {
         for (spec, planner) in quick_fair_planners() {
             let problem = map_for(spec, map_seed, obstacles);
-            let out = planner.plan(&problem, &mut trial_rng(plan_seed), &PlanOptions::default());
+            let out = planner.plan(&Problem::new(&problem), &mut trial_rng(plan_seed), &PlanOptions::default());
             if out.status == Status::Solved {
                 prop_assert_eq!(validate_route(&problem, &out.path, &out.curves), Ok(()), "{} on map {}", spec.id, map_seed);
                 prop_assert_eq!(out.reported_nodes, out.path.len() as u64);
@@ -117,7 +117,11 @@ fn fair_planners_solve_most_random_maps() {
             .filter(|&seed| {
                 let problem = map_for(spec, seed, (seed % 16) as usize);
                 planner
-                    .plan(&problem, &mut trial_rng(seed), &PlanOptions::default())
+                    .plan(
+                        &Problem::new(&problem),
+                        &mut trial_rng(seed),
+                        &PlanOptions::default(),
+                    )
                     .status
                     == Status::Solved
             })
@@ -137,13 +141,17 @@ fn fair_planners_run_to_their_budget_when_the_goal_is_walled_off() {
     let scenario = walled_goal();
     for (spec, planner) in quick_fair_planners() {
         let mut problem = scenario.problem.clone();
-        if spec.supports(&problem).is_err() {
+        if spec.supports(&Problem::new(&problem)).is_err() {
             problem.start.heading = Some(0.0);
             problem.goal.heading = Some(0.0);
             problem.turning_radius = Some(RADIUS);
         }
         for seed in 0..3 {
-            let out = planner.plan(&problem, &mut trial_rng(seed), &PlanOptions::default());
+            let out = planner.plan(
+                &Problem::new(&problem),
+                &mut trial_rng(seed),
+                &PlanOptions::default(),
+            );
             assert_eq!(
                 out.status,
                 Status::Failed(Failure::Budget),
@@ -160,8 +168,15 @@ fn fair_planners_run_to_their_budget_when_the_goal_is_walled_off() {
 #[test]
 fn planners_say_what_a_map_lacks() {
     let problem = random_map(1, 3);
-    for spec in PLANNERS.iter().filter(|spec| spec.supports(&problem).is_err()) {
-        let out = planner_with(spec.id, "").plan(&problem, &mut trial_rng(1), &PlanOptions::default());
+    for spec in PLANNERS
+        .iter()
+        .filter(|spec| spec.supports(&Problem::new(&problem)).is_err())
+    {
+        let out = planner_with(spec.id, "").plan(
+            &Problem::new(&problem),
+            &mut trial_rng(1),
+            &PlanOptions::default(),
+        );
         assert!(
             matches!(&out.status, Status::Failed(Failure::Unsupported(why)) if why.contains("turning_radius")),
             "{}: {:?}",
@@ -178,7 +193,11 @@ fn code_planners_claims_through_walls_are_rejected() {
     for spec in PLANNERS.iter().filter(|p| p.id.ends_with("-code")) {
         let planner = spec.build(&toml::Table::new()).unwrap().planner;
         for seed in 0..20 {
-            let out = planner.plan(&scenario.problem, &mut trial_rng(seed), &PlanOptions::default());
+            let out = planner.plan(
+                &Problem::new(&scenario.problem),
+                &mut trial_rng(seed),
+                &PlanOptions::default(),
+            );
             if out.status == Status::Solved {
                 claims += 1;
                 assert!(
@@ -206,13 +225,13 @@ fn same_seed_same_outcome() {
             ..PlanOptions::default()
         };
         let mut problem = scenario.problem.clone();
-        if spec.supports(&problem).is_err() {
+        if spec.supports(&Problem::new(&problem)).is_err() {
             problem.start.heading = Some(1.0);
             problem.goal.heading = Some(-2.0);
             problem.turning_radius = Some(RADIUS);
         }
-        let a = planner.plan(&problem, &mut trial_rng(42), &options);
-        let b = planner.plan(&problem, &mut trial_rng(42), &options);
+        let a = planner.plan(&Problem::new(&problem), &mut trial_rng(42), &options);
+        let b = planner.plan(&Problem::new(&problem), &mut trial_rng(42), &options);
         assert_eq!(a, b, "{}", spec.id);
     }
 }
@@ -227,7 +246,7 @@ fn shortcutting_keeps_paths_valid_and_shortens_them() {
         .unwrap()
         .problem;
     for spec in PLANNERS.iter().filter(|s| !s.id.ends_with("-code")) {
-        let problem = if spec.supports(&plain).is_ok() {
+        let problem = if spec.supports(&Problem::new(&plain)).is_ok() {
             &plain
         } else {
             &dubins
@@ -242,8 +261,16 @@ fn shortcutting_keeps_paths_valid_and_shortens_them() {
         let simplified = planner_with(spec.id, &format!("{step}simplify = true"));
         let (mut shorter, mut solved) = (0, 0);
         for seed in 0..10 {
-            let a = raw.plan(problem, &mut trial_rng(seed), &PlanOptions::default());
-            let b = simplified.plan(problem, &mut trial_rng(seed), &PlanOptions::default());
+            let a = raw.plan(
+                &Problem::new(problem),
+                &mut trial_rng(seed),
+                &PlanOptions::default(),
+            );
+            let b = simplified.plan(
+                &Problem::new(problem),
+                &mut trial_rng(seed),
+                &PlanOptions::default(),
+            );
             assert_eq!(
                 (&a.path, &a.curves),
                 (&b.path, &b.curves),

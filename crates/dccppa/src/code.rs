@@ -14,7 +14,7 @@
 //!
 //! Cost: O(iterations · obstacles + draws · obstacles).
 
-use planner_core::metrics::KappaField;
+use crate::kappa::KappaField;
 use planner_core::sampling::uniform_point;
 use planner_core::{
     ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,

@@ -26,7 +26,7 @@
 //! inside the bounds; every node but the start and the goal has κ ≤ threshold; the path ends at
 //! the goal pose. Not complete, like `dccppa`.
 
-use planner_core::metrics::KappaField;
+use crate::kappa::KappaField;
 use planner_core::steer::steering_for;
 use planner_core::{
     ChaCha8Rng, Counters, Curve, DVec2, Deadline, Dubins, Failure, Outcome, ParamError, PlanOptions, Planner,
@@ -103,7 +103,7 @@ impl Planner for DccppaDubins {
 
             let toward_goal = goal.position - current.position;
             let d = toward_goal.length();
-            let direction = planner_core::trig::atan2(toward_goal.y, toward_goal.x);
+            let direction = geometry::trig::atan2(toward_goal.y, toward_goal.x);
             let mut found = None;
             for attempt in 0..params.attempts {
                 if counters.samples >= params.max_samples {
@@ -152,7 +152,7 @@ fn facing_goal(position: DVec2, goal: State) -> State {
     } else {
         State {
             position,
-            heading: planner_core::trig::atan2(toward.y, toward.x),
+            heading: geometry::trig::atan2(toward.y, toward.x),
         }
     }
 }

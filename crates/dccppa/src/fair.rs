@@ -31,7 +31,7 @@
 
 use std::f64::consts::PI;
 
-use planner_core::metrics::KappaField;
+use crate::kappa::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
     ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
@@ -149,7 +149,7 @@ impl Planner for Dccppa {
                 }
             }
 
-            let heading = planner_core::trig::atan2(to_goal.y, to_goal.x);
+            let heading = geometry::trig::atan2(to_goal.y, to_goal.x);
             let mut found = None;
             for attempt in 0..self.attempts {
                 if counters.samples >= self.max_samples {

@@ -9,16 +9,18 @@
 //!   local steps and jumps Dubins curves.
 //!
 //! All three walk from the start toward the goal in short local steps and, when the paper's proximity
-//! score κ (see [`planner_core::metrics::paper_kappa`]) says a point is too close to obstacles,
+//! score κ ([`KappaField`]) says a point is too close to obstacles,
 //! make a "global search" jump. They share [`local_step`].
 
 mod code;
 mod dubins;
 mod fair;
+pub mod kappa;
 
 pub use code::DccppaCode;
 pub use dubins::DccppaDubins;
 pub use fair::Dccppa;
+pub use kappa::KappaField;
 
 use planner_core::{
     Counters, Curve, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, PlanOptions, Pose, Status,

@@ -5,10 +5,12 @@
 use std::path::Path;
 
 use dccppa::{Dccppa, DccppaCode, DccppaDubins, local_step};
-use planner_core::metrics::paper_kappa;
+use judge::metrics::paper_kappa;
+use judge::validate_path;
+use judge::validate_route;
 use planner_core::seed::trial_rng;
-use planner_core::validate::validate_route;
-use planner_core::{EdgeKind, PlanOptions, Planner, Scenario, Status, validate_path};
+use planner_core::{EdgeKind, PlanOptions, Planner, Problem, Status};
+use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
@@ -26,21 +28,21 @@ fn graph_options() -> PlanOptions {
 fn code_jumps_exactly_when_kappa_exceeds_the_threshold() {
     let s = scenario("paper-code");
     let p = &s.problem;
-    let kappa_start = paper_kappa(p.start.position, p.world.obstacles());
+    let kappa_start = paper_kappa(p.start.position, &p.obstacles);
     assert!((kappa_start - 0.5506).abs() < 5e-5);
 
     // Threshold 0.5 < κ(start): the first move is a jump to a point with κ ≤ 0.5.
-    let out = DccppaCode::default().plan(p, &mut trial_rng(1), &graph_options());
+    let out = DccppaCode::default().plan(&Problem::new(p), &mut trial_rng(1), &graph_options());
     let graph = out.graph.unwrap();
     assert_eq!(graph.edges[0].kind, EdgeKind::Jump);
-    assert!(paper_kappa(out.path[1].position, p.world.obstacles()) <= 0.5);
+    assert!(paper_kappa(out.path[1].position, &p.obstacles) <= 0.5);
 
     // Threshold 0.6 > κ(start): the first move is one local step of 0.1 toward the goal.
     let relaxed = DccppaCode {
         threshold: 0.6,
         ..DccppaCode::default()
     };
-    let out = relaxed.plan(p, &mut trial_rng(1), &graph_options());
+    let out = relaxed.plan(&Problem::new(p), &mut trial_rng(1), &graph_options());
     assert_eq!(out.graph.unwrap().edges[0].kind, EdgeKind::LocalStep);
     assert_eq!(
         out.path[1].position,
@@ -52,7 +54,11 @@ fn code_jumps_exactly_when_kappa_exceeds_the_threshold() {
 fn code_counts_points_including_the_start_and_ends_within_tolerance() {
     let s = scenario("paper-code");
     for seed in 0..50 {
-        let out = DccppaCode::default().plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+        let out = DccppaCode::default().plan(
+            &Problem::new(&s.problem),
+            &mut trial_rng(seed),
+            &PlanOptions::default(),
+        );
         assert_eq!(out.status, Status::Solved);
         assert_eq!(out.reported_nodes, out.path.len() as u64);
         assert_eq!(out.path[0], s.problem.start);
@@ -73,7 +79,7 @@ fn code_reports_no_sample_where_the_script_would_crash() {
         ..DccppaCode::default()
     };
     let out = strict.plan(
-        &scenario("paper-code").problem,
+        &Problem::new(&scenario("paper-code").problem),
         &mut trial_rng(3),
         &PlanOptions::default(),
     );
@@ -88,7 +94,7 @@ fn fair_nodes_respect_the_threshold_and_paths_are_valid() {
         let p = &s.problem;
         let mut solved = 0;
         for seed in 0..200 {
-            let out = Dccppa::default().plan(p, &mut trial_rng(seed), &PlanOptions::default());
+            let out = Dccppa::default().plan(&Problem::new(p), &mut trial_rng(seed), &PlanOptions::default());
             if out.status != Status::Solved {
                 continue;
             }
@@ -97,7 +103,7 @@ fn fair_nodes_respect_the_threshold_and_paths_are_valid() {
             // Every node but the start and the goal itself (a jump may end within the tolerance).
             for pose in out.path[1..].iter().filter(|q| q.position != p.goal.position) {
                 assert!(
-                    paper_kappa(pose.position, p.world.obstacles()) <= 0.5,
+                    paper_kappa(pose.position, &p.obstacles) <= 0.5,
                     "{name} seed {seed}"
                 );
             }
@@ -115,7 +121,7 @@ fn fair_steps_locally_when_the_step_is_acceptable() {
         ..Dccppa::default()
     };
     let p = &scenario("paper-code").problem;
-    let out = relaxed.plan(p, &mut trial_rng(1), &graph_options());
+    let out = relaxed.plan(&Problem::new(p), &mut trial_rng(1), &graph_options());
     assert!(
         out.graph
             .unwrap()
@@ -139,7 +145,7 @@ fn dubins_backs_out_of_dead_ends_and_drives_valid_paths_to_the_goal_pose() {
     let radius = p.turning_radius.unwrap();
     let mut solved = 0;
     for seed in 0..30 {
-        let out = DccppaDubins::default().plan(p, &mut trial_rng(seed), &graph_options());
+        let out = DccppaDubins::default().plan(&Problem::new(p), &mut trial_rng(seed), &graph_options());
         if out.status != Status::Solved {
             continue;
         }
@@ -153,10 +159,7 @@ fn dubins_backs_out_of_dead_ends_and_drives_valid_paths_to_the_goal_pose() {
         );
         let last = out.path.len() - 1;
         for pose in &out.path[1..last] {
-            assert!(
-                paper_kappa(pose.position, p.world.obstacles()) <= 0.5,
-                "seed {seed}"
-            );
+            assert!(paper_kappa(pose.position, &p.obstacles) <= 0.5, "seed {seed}");
         }
         let graph = out.graph.unwrap();
         assert!(

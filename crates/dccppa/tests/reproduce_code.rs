@@ -9,9 +9,11 @@
 use std::path::Path;
 
 use dccppa::DccppaCode;
+use judge::{PathMetrics, Violation, validate_path};
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::stats::{Moments, Reference, Z_999};
-use planner_core::{PathMetrics, PlanOptions, Planner, Scenario, Status, Violation, validate_path};
+use planner_core::{PlanOptions, Planner, Problem, Status};
+use scenario::Scenario;
+use testkit::{Moments, Reference, Z_999};
 
 const RUNS: u64 = 20_000;
 
@@ -27,10 +29,10 @@ fn matches_the_original_scripts_distributions() {
     let (mut count, mut length, mut crossing) = (Moments::default(), Moments::default(), Moments::default());
     for trial in 0..RUNS {
         let mut rng = trial_rng(trial_seed(0xDCC, trial));
-        let outcome = planner.plan(&scenario.problem, &mut rng, &options);
+        let outcome = planner.plan(&Problem::new(&scenario.problem), &mut rng, &options);
         assert_eq!(outcome.status, Status::Solved, "trial {trial}");
         let points: Vec<_> = outcome.path.iter().map(|p| p.position).collect();
-        let metrics = PathMetrics::compute(&points, scenario.problem.world.obstacles(), 1.0).unwrap();
+        let metrics = PathMetrics::compute(&points, &scenario.problem.obstacles, 1.0).unwrap();
         count.push(outcome.reported_nodes as f64);
         length.push(metrics.length);
         let crosses = matches!(

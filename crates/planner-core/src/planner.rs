@@ -15,9 +15,9 @@ use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use crate::curve::Curve;
-use crate::geometry::Pose;
-use crate::scenario::Problem;
+use crate::problem::Problem;
+use geometry::Curve;
+use geometry::Pose;
 
 /// A path planner. Implementations must be deterministic given the generator's state.
 pub trait Planner: Send + Sync {

@@ -10,12 +10,12 @@
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::curve::State;
-use crate::geometry::Pose;
 use crate::planner::Route;
-use crate::sampling::uniform;
 use crate::steer::{Dubins, Steering, SteeringCurve, Straight};
-use crate::world::World;
+use collision::World;
+use geometry::Pose;
+use geometry::curve::State;
+use geometry::sampling::uniform;
 
 /// `route` shortened by up to `attempts` random shortcuts.
 pub fn shortcut(world: &World, route: &Route, rng: &mut ChaCha8Rng, attempts: u64) -> Route {
@@ -78,9 +78,9 @@ fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Aabb;
-    use crate::obstacle::Obstacle;
-    use crate::seed::trial_rng;
+    use geometry::Aabb;
+    use geometry::Obstacle;
+    use geometry::seed::trial_rng;
     use glam::DVec2;
 
     fn zigzag() -> Route {

@@ -10,7 +10,7 @@
 //! costs), so [`Steering::distance`] is always from the first pose to the second, the direction a
 //! vehicle drives. Both distances are at least the Euclidean distance between the positions,
 //! which is what lets a Euclidean index find the exact nearest pose under either
-//! ([`crate::nearest`]'s users prune by it). A state measured against many others is prepared
+//! ([`collision::nearest`]'s users prune by it). A state measured against many others is prepared
 //! once ([`Steering::prepare`]): for Dubins, its heading's sine and cosine, which are most of a
 //! distance's cost besides its arctangents.
 //!
@@ -21,16 +21,14 @@
 
 use std::f64::consts::TAU;
 
-use glam::DVec2;
 use rand_chacha::ChaCha8Rng;
 
-use crate::arc::wrap_angle;
-use crate::curve::{Curve, Motion, Oriented, Piece, State};
-use crate::dubins;
 use crate::planner::{Counters, Failure, Outcome};
-use crate::sampling::{uniform, uniform_point};
-use crate::scenario::Problem;
-use crate::world::World;
+use crate::problem::Problem;
+use collision::World;
+use geometry::curve::{Curve, Oriented, Segment, State};
+use geometry::dubins;
+use geometry::sampling::{uniform, uniform_point};
 
 /// The steering `problem` gives `S`, or the failed outcome saying what the problem lacks
 /// ([`Failure::Unsupported`]), for a planner to return as it is.
@@ -157,102 +155,39 @@ impl SteeringCurve for Curve {
     }
 }
 
-/// A straight steering's curve: a start, a unit direction and a length, so its points are
-/// `start + s · direction`, bit for bit the arithmetic of a straight [`Curve`] piece.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Segment {
-    start: DVec2,
-    direction: DVec2,
-    length: f64,
-}
-
-impl Segment {
-    /// The segment from `a` to `b` (of length zero, pointing along +x, when they coincide).
-    #[inline]
-    pub fn new(a: DVec2, b: DVec2) -> Self {
-        let d = b - a;
-        let length = d.length();
-        let direction = if length == 0.0 { DVec2::X } else { d / length };
-        Self {
-            start: a,
-            direction,
-            length,
-        }
-    }
-
-    /// The start point.
-    #[inline]
-    pub fn start(&self) -> DVec2 {
-        self.start
-    }
-
-    /// The end point, `start + length · direction` (within rounding of the `b` it was made to).
-    #[inline]
-    pub fn end(&self) -> DVec2 {
-        self.start + self.length * self.direction
-    }
-}
-
 impl SteeringCurve for Segment {
     #[inline]
     fn length(&self) -> f64 {
-        self.length
+        Segment::length(self)
     }
 
     #[inline]
     fn truncated(&self, s: f64) -> Self {
-        Self {
-            length: s.max(0.0).min(self.length),
-            ..*self
-        }
+        Segment::truncated(self, s)
     }
 
     #[inline]
     fn split(&self, s: f64) -> (Self, Self) {
-        let first = self.truncated(s);
-        let rest = Self {
-            start: first.end(),
-            direction: self.direction,
-            length: self.length - first.length,
-        };
-        (first, rest)
+        Segment::split(self, s)
     }
 
     #[inline]
     fn reversed(&self) -> Self {
-        Self {
-            start: self.end(),
-            direction: -self.direction,
-            length: self.length,
-        }
+        Segment::reversed(self)
     }
 
     #[inline]
     fn is_free(&self, world: &World) -> bool {
-        if self.length > 0.0 {
-            world.segment_free(self.start, self.end())
+        if self.length() > 0.0 {
+            world.segment_free(self.start(), self.end())
         } else {
-            world.point_free(self.start)
+            world.point_free(self.start())
         }
     }
 
     #[inline]
     fn to_curve(&self) -> Curve {
-        let heading = wrap_angle(crate::trig::atan2(self.direction.y, self.direction.x));
-        Curve::from_oriented(
-            Oriented::with_direction(
-                State {
-                    position: self.start,
-                    heading,
-                },
-                self.direction,
-            ),
-            f64::INFINITY,
-            &[Piece {
-                motion: Motion::Straight,
-                length: self.length,
-            }],
-        )
+        Segment::to_curve(self)
     }
 }
 
@@ -370,10 +305,9 @@ impl Steering for Dubins {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Aabb;
-    use crate::obstacle::Obstacle;
-    use crate::sampling::uniform_point;
-    use crate::seed::trial_rng;
+    use geometry::sampling::uniform_point;
+    use geometry::seed::trial_rng;
+    use geometry::{Aabb, DVec2, Obstacle};
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)

@@ -4,17 +4,17 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use planner_core::generate::forest_problem;
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{PlanOptions, Planner};
+use planner_core::{PlanOptions, Planner, Problem};
 use prm::Prm;
+use scenario::generate::forest_problem;
 
 fn scaling(c: &mut Criterion) {
     let prm = Prm::default();
     let seeds: Vec<u64> = (0..64).map(|i| trial_seed(0x5CA1E, i)).collect();
     let mut group = c.benchmark_group("scaling");
     for count in [10, 100, 1000, 10_000] {
-        let problem = forest_problem(&mut trial_rng(count as u64), count);
+        let problem = Problem::new(&forest_problem(&mut trial_rng(count as u64), count));
         let mut i = 0;
         group.bench_with_input(BenchmarkId::new("prm", count), &problem, |b, p| {
             b.iter(|| {

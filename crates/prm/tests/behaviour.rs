@@ -2,9 +2,11 @@
 
 use std::path::Path;
 
+use judge::validate_path;
 use planner_core::seed::trial_rng;
-use planner_core::{PlanOptions, Planner, Scenario, Status, validate_path};
+use planner_core::{PlanOptions, Planner, Problem, Status};
 use prm::Prm;
+use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
@@ -16,7 +18,11 @@ fn free_straight_line_is_found_before_any_sample() {
     // On the original code's map the segment start → goal is free (clearance 0.414): the goal's
     // first connection, to the start, solves it.
     let s = scenario("paper-code");
-    let out = Prm::default().plan(&s.problem, &mut trial_rng(0), &PlanOptions::default());
+    let out = Prm::default().plan(
+        &Problem::new(&s.problem),
+        &mut trial_rng(0),
+        &PlanOptions::default(),
+    );
     assert_eq!(out.status, Status::Solved);
     assert_eq!(out.path, vec![s.problem.start, s.problem.goal]);
     assert_eq!(out.counters.samples, 0);
@@ -25,13 +31,14 @@ fn free_straight_line_is_found_before_any_sample() {
 #[test]
 fn fair_prm_paths_and_roadmaps_are_valid_on_the_figure_map() {
     let s = scenario("paper-figure");
-    let world = &s.problem.world;
+    let problem = Problem::new(&s.problem);
+    let world = &problem.world;
     let options = PlanOptions {
         record_graph: true,
         ..PlanOptions::default()
     };
     for seed in 0..100 {
-        let out = Prm::default().plan(&s.problem, &mut trial_rng(seed), &options);
+        let out = Prm::default().plan(&Problem::new(&s.problem), &mut trial_rng(seed), &options);
         assert_eq!(out.status, Status::Solved, "seed {seed}");
         assert_eq!(validate_path(&s.problem, &out.path), Ok(()));
         assert_eq!(out.reported_nodes, out.path.len() as u64);

@@ -10,9 +10,10 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::stats::{Moments, Reference, Z_999};
-use planner_core::{PlanOptions, Planner, Scenario};
+use planner_core::{PlanOptions, Planner, Problem};
 use prm::PrmCode;
+use scenario::Scenario;
+use testkit::{Moments, Reference, Z_999};
 
 #[test]
 fn stored_edges_and_vertices_match_the_original_script() {
@@ -23,7 +24,7 @@ fn stored_edges_and_vertices_match_the_original_script() {
     let (mut edges, mut vertices) = (Moments::default(), Moments::default());
     for trial in 0..2000 {
         let outcome = planner.plan(
-            &scenario.problem,
+            &Problem::new(&scenario.problem),
             &mut trial_rng(trial_seed(0x77, trial)),
             &PlanOptions::default(),
         );

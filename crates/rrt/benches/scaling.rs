@@ -5,11 +5,11 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use planner_core::generate::forest_problem;
 use planner_core::sampling::uniform_point;
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{DVec2, PlanOptions, Planner};
+use planner_core::{DVec2, PlanOptions, Planner, Problem};
 use rrt::Rrt;
+use scenario::generate::forest_problem;
 
 fn scaling(c: &mut Criterion) {
     let rrt = Rrt {
@@ -20,7 +20,7 @@ fn scaling(c: &mut Criterion) {
     let seeds: Vec<u64> = (0..64).map(|i| trial_seed(0x5CA1E, i)).collect();
     let mut group = c.benchmark_group("scaling");
     for count in [10, 100, 1000, 10_000] {
-        let problem = forest_problem(&mut trial_rng(count as u64), count);
+        let problem = Problem::new(&forest_problem(&mut trial_rng(count as u64), count));
         let mut rng = trial_rng(7);
         let segments: Vec<(DVec2, DVec2)> = (0..1024)
             .map(|_| {

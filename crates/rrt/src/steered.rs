@@ -275,7 +275,8 @@ mod tests {
     use planner_core::sampling::{uniform, uniform_point};
     use planner_core::seed::trial_rng;
     use planner_core::steer::random_state;
-    use planner_core::{Dubins, Scenario, Straight};
+    use planner_core::{Dubins, Problem, Straight};
+    use scenario::Scenario;
 
     /// The pruned search returns exactly the brute-force nearest under the Dubins distance
     /// (ties to the earlier vertex), on trees small (plain scans) and large (the grid).
@@ -283,7 +284,7 @@ mod tests {
     fn nearest_is_exact_under_the_dubins_distance() {
         let file =
             std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/forest-12-dubins.toml");
-        let problem = Scenario::load(&file).unwrap().problem;
+        let problem = Problem::new(&Scenario::load(&file).unwrap().problem);
         let steering = Dubins { radius: 1.0 };
         let mut rng = trial_rng(3);
         let root = random_state::<Dubins>(&mut rng, &problem);

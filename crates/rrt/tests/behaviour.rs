@@ -2,9 +2,11 @@
 
 use std::path::Path;
 
+use judge::validate_path;
 use planner_core::seed::trial_rng;
-use planner_core::{DVec2, PlanOptions, Planner, Pose, Scenario, Status, validate_path};
+use planner_core::{DVec2, PlanOptions, Planner, Pose, Problem, Status};
 use rrt::{Rrt, RrtCode};
+use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
@@ -16,7 +18,7 @@ fn code_path_runs_through_the_tree_to_the_goal() {
     let s = scenario("paper-code");
     for seed in 0..20 {
         let out = RrtCode::default().plan(
-            &s.problem,
+            &Problem::new(&s.problem),
             &mut trial_rng(seed),
             &PlanOptions {
                 record_graph: true,
@@ -41,7 +43,11 @@ fn code_path_runs_through_the_tree_to_the_goal() {
 fn fair_rrt_solves_with_valid_paths_and_stops_early() {
     let s = scenario("paper-figure");
     for seed in 0..100 {
-        let out = Rrt::default().plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+        let out = Rrt::default().plan(
+            &Problem::new(&s.problem),
+            &mut trial_rng(seed),
+            &PlanOptions::default(),
+        );
         assert_eq!(out.status, Status::Solved, "seed {seed}");
         assert_eq!(validate_path(&s.problem, &out.path), Ok(()));
         assert!(out.counters.iterations < 100_000);
@@ -52,7 +58,7 @@ fn fair_rrt_solves_with_valid_paths_and_stops_early() {
 fn start_within_tolerance_of_the_goal_is_one_node() {
     let mut p = scenario("paper-code").problem;
     p.goal = Pose::point(p.start.position + DVec2::new(0.05, 0.0));
-    let out = Rrt::default().plan(&p, &mut trial_rng(0), &PlanOptions::default());
+    let out = Rrt::default().plan(&Problem::new(&p), &mut trial_rng(0), &PlanOptions::default());
     assert_eq!(out.status, Status::Solved);
     assert_eq!(out.path, vec![p.start]);
     assert_eq!(out.reported_nodes, 1);

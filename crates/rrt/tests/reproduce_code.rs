@@ -7,9 +7,10 @@
 use std::path::Path;
 
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::stats::{Moments, Reference, Z_999};
-use planner_core::{PlanOptions, Planner, Scenario};
+use planner_core::{PlanOptions, Planner, Problem};
 use rrt::RrtCode;
+use scenario::Scenario;
+use testkit::{Moments, Reference, Z_999};
 
 #[test]
 fn stored_edges_match_the_original_script() {
@@ -20,7 +21,7 @@ fn stored_edges_match_the_original_script() {
     let mut edges = Moments::default();
     for trial in 0..2000 {
         let outcome = planner.plan(
-            &scenario.problem,
+            &Problem::new(&scenario.problem),
             &mut trial_rng(trial_seed(0x88, trial)),
             &PlanOptions::default(),
         );

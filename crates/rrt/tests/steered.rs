@@ -4,11 +4,13 @@
 
 use std::path::Path;
 
-use planner_core::arc::signed_angle;
+use geometry::arc::signed_angle;
+use judge::validate_path;
+use judge::validate_route;
 use planner_core::seed::trial_rng;
-use planner_core::validate::validate_route;
-use planner_core::{Dubins, PlanOptions, Planner, Scenario, Status, Straight, validate_path};
+use planner_core::{Dubins, PlanOptions, Planner, Problem, Status, Straight};
 use rrt::{RrtConnect, SteeredRrt};
+use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
@@ -30,7 +32,8 @@ fn planners() -> Vec<(&'static str, Box<dyn Planner>)> {
 #[test]
 fn dubins_paths_end_at_the_goal_pose_and_respect_the_radius() {
     let s = scenario("forest-12-dubins");
-    let problem = &s.problem;
+    let spec = &s.problem;
+    let problem = &Problem::new(spec);
     let radius = problem.turning_radius.unwrap();
     let goal = problem.goal;
     for (id, planner) in planners() {
@@ -40,7 +43,7 @@ fn dubins_paths_end_at_the_goal_pose_and_respect_the_radius() {
             assert!(out.status == Status::Solved, "{id} seed {seed}: {:?}", out.status);
             solved += 1;
             assert_eq!(
-                validate_route(problem, &out.path, &out.curves),
+                validate_route(spec, &out.path, &out.curves),
                 Ok(()),
                 "{id} seed {seed}"
             );
@@ -74,7 +77,11 @@ fn straight_rrt_connect_solves_forest_12() {
     let mut planner = RrtConnect::<Straight>::default();
     planner.step = 5.0;
     for seed in 0..40 {
-        let out = planner.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+        let out = planner.plan(
+            &Problem::new(&s.problem),
+            &mut trial_rng(seed),
+            &PlanOptions::default(),
+        );
         assert_eq!(out.status, Status::Solved, "seed {seed}");
         assert!(out.curves.is_empty(), "a polyline");
         assert_eq!(validate_path(&s.problem, &out.path), Ok(()), "seed {seed}");
@@ -95,11 +102,19 @@ fn full_and_first<S: planner_core::Steering>(
     let mut p = rrt::RrtStar::<S>::default();
     p.step = 5.0;
     p.max_iterations = 1500;
-    let full = p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default());
+    let full = p.plan(
+        &Problem::new(&s.problem),
+        &mut trial_rng(seed),
+        &PlanOptions::default(),
+    );
     p.stop_at_first = true;
     (
         full,
-        p.plan(&s.problem, &mut trial_rng(seed), &PlanOptions::default()),
+        p.plan(
+            &Problem::new(&s.problem),
+            &mut trial_rng(seed),
+            &PlanOptions::default(),
+        ),
     )
 }
 

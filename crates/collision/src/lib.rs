@@ -1,0 +1,20 @@
+//! The collision world planners query: every fast path of curvature-bench, behind narrow
+//! interfaces.
+//!
+//! - [`predicates`]: the exact segment and arc tests of each obstacle ([`Intersects`]) and the
+//!   batched disk screen.
+//! - [`world`]: the bounds and obstacles with a broad phase ([`World`]).
+//! - [`nearest`]: an incremental nearest-neighbour grid for tree and roadmap planners
+//!   ([`PointGrid`]).
+//!
+//! Design choice: nothing that judges a path depends on this crate. The `judge` decides the same
+//! questions with plain predicates of its own, so a bug here is committed by a planner and caught
+//! by the judge; the agreement tests in `tests/judge_agreement.rs` hold the two against each other.
+
+pub mod nearest;
+pub mod predicates;
+pub mod world;
+
+pub use nearest::PointGrid;
+pub use predicates::Intersects;
+pub use world::World;

@@ -1,0 +1,283 @@
+//! Obstacle shapes: closed disks, axis-aligned rectangles and simple polygons, as data.
+//!
+//! Every obstacle is a closed set: a point on its boundary is inside it. This module holds what a
+//! shape is (its validation, its box, point containment, the disk the paper's κ uses); the
+//! collision tests planners run live in the `collision` crate, and the judge has its own.
+//!
+//! Polygons are validated once, when built ([`Polygon::new`]), so every user can assume a simple
+//! polygon of either orientation.
+
+use glam::DVec2;
+
+use crate::primitives::{Aabb, orient, point_on_segment, segments_intersect};
+/// A closed disk.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Circle {
+    /// Centre.
+    pub center: DVec2,
+    /// Radius, positive.
+    pub radius: f64,
+}
+
+/// A closed simple polygon, stored with its bounding box for quick rejection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polygon {
+    points: Vec<DVec2>,
+    bbox: Aabb,
+}
+
+/// Why a list of points is not a simple polygon.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PolygonError {
+    /// Fewer than three points.
+    #[error("a polygon needs at least 3 points, got {0}")]
+    TooFewPoints(usize),
+    /// Two consecutive points coincide (a zero-length edge).
+    #[error("points {0} and {1} coincide (a zero-length edge)")]
+    RepeatedPoint(usize, usize),
+    /// All points lie on one line, so the polygon has no area.
+    #[error("all points are collinear, so the polygon has no area")]
+    Collinear,
+    /// Two edges cross or overlap.
+    #[error("edge {0} (points {0}-{1}) and edge {2} (points {2}-{3}) intersect: the polygon is not simple")]
+    SelfIntersecting(usize, usize, usize, usize),
+}
+
+impl Polygon {
+    /// Builds a polygon from its vertices in order (either orientation; closed implicitly).
+    ///
+    /// Rejects fewer than 3 points, coincident consecutive points (including a last point that
+    /// repeats the first), collinear point sets and self-intersecting outlines.
+    pub fn new(points: Vec<DVec2>) -> Result<Self, PolygonError> {
+        let n = points.len();
+        if n < 3 {
+            return Err(PolygonError::TooFewPoints(n));
+        }
+        for i in 0..n {
+            if points[i] == points[(i + 1) % n] {
+                return Err(PolygonError::RepeatedPoint(i, (i + 1) % n));
+            }
+        }
+        if (2..n).all(|i| orient(points[0], points[1], points[i]) == 0.0) {
+            return Err(PolygonError::Collinear);
+        }
+        for i in 0..n {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            for j in i + 1..n {
+                let (c, d) = (points[j], points[(j + 1) % n]);
+                let next = j == i + 1;
+                let wraps = i == 0 && j == n - 1;
+                let overlaps = if next {
+                    // Adjacent edges share `b == c`; they must not fold back onto each other.
+                    orient(a, b, d) == 0.0 && (a - b).dot(d - b) > 0.0
+                } else if wraps {
+                    // Edge n-1 ends where edge 0 starts (`d == a`).
+                    orient(c, d, b) == 0.0 && (c - a).dot(b - a) > 0.0
+                } else {
+                    segments_intersect(a, b, c, d)
+                };
+                if overlaps {
+                    return Err(PolygonError::SelfIntersecting(i, (i + 1) % n, j, (j + 1) % n));
+                }
+            }
+        }
+        let bbox = Aabb::around(&points);
+        Ok(Self { points, bbox })
+    }
+
+    /// The vertices in the order given.
+    pub fn points(&self) -> &[DVec2] {
+        &self.points
+    }
+
+    /// The bounding box.
+    pub fn bbox(&self) -> &Aabb {
+        &self.bbox
+    }
+
+    /// Closed point-in-polygon: on an edge counts as inside; otherwise the even-odd crossing rule.
+    pub fn contains(&self, p: DVec2) -> bool {
+        if !self.bbox.contains(p) {
+            return false;
+        }
+        let mut inside = false;
+        for (a, b) in self.edges() {
+            if point_on_segment(p, a, b) {
+                return true;
+            }
+            if (a.y > p.y) != (b.y > p.y) {
+                let x_cross = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+                if p.x < x_cross {
+                    inside = !inside;
+                }
+            }
+        }
+        inside
+    }
+
+    /// The edges as `(start, end)` pairs, the last closing back to the first vertex.
+    pub fn edges(&self) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
+        let n = self.points.len();
+        (0..n).map(move |i| (self.points[i], self.points[(i + 1) % n]))
+    }
+}
+
+/// An obstacle of any supported kind.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Obstacle {
+    /// A closed disk.
+    Circle(Circle),
+    /// A closed axis-aligned rectangle.
+    Rect(Aabb),
+    /// A closed simple polygon.
+    Polygon(Polygon),
+}
+
+impl Obstacle {
+    /// A disk obstacle.
+    pub fn circle(center: DVec2, radius: f64) -> Self {
+        Self::Circle(Circle { center, radius })
+    }
+
+    /// A rectangle obstacle from its lower-left and upper-right corners.
+    pub fn rect(min: DVec2, max: DVec2) -> Self {
+        Self::Rect(Aabb::new(min, max))
+    }
+
+    /// The smallest axis-aligned box around the obstacle.
+    pub fn bbox(&self) -> Aabb {
+        match self {
+            Self::Circle(c) => Aabb::new(c.center - c.radius, c.center + c.radius),
+            Self::Rect(r) => *r,
+            Self::Polygon(p) => p.bbox,
+        }
+    }
+
+    /// Whether `p` lies inside or on the obstacle.
+    pub fn contains(&self, p: DVec2) -> bool {
+        match self {
+            Self::Circle(c) => (p - c.center).length_squared() <= c.radius * c.radius,
+            Self::Rect(r) => r.contains(p),
+            Self::Polygon(poly) => poly.contains(p),
+        }
+    }
+
+    /// The centre and radius that the paper's proximity score κ uses for this obstacle.
+    ///
+    /// For a circle these are its own; the paper only has circles, so for a rectangle or polygon
+    /// we use the mean of its vertices and the largest distance from there to a vertex (the
+    /// circle around the vertex centroid that encloses the obstacle).
+    pub fn kappa_disk(&self) -> (DVec2, f64) {
+        match self {
+            Self::Circle(c) => (c.center, c.radius),
+            Self::Rect(r) => (r.center(), r.size().length() * 0.5),
+            Self::Polygon(poly) => {
+                let n = poly.points.len() as f64;
+                let centroid = poly.points.iter().copied().sum::<DVec2>() / n;
+                let reach = poly
+                    .points
+                    .iter()
+                    .map(|&q| (q - centroid).length())
+                    .fold(0.0, f64::max);
+                (centroid, reach)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    fn unit_circle() -> Obstacle {
+        Obstacle::circle(v(0.0, 0.0), 1.0)
+    }
+
+    /// A non-convex "L" polygon, clockwise, with a reflex corner at (1, 1).
+    fn ell() -> Obstacle {
+        Obstacle::Polygon(
+            Polygon::new(vec![
+                v(0.0, 0.0),
+                v(0.0, 2.0),
+                v(1.0, 2.0),
+                v(1.0, 1.0),
+                v(2.0, 1.0),
+                v(2.0, 0.0),
+            ])
+            .unwrap(),
+        )
+    }
+
+    #[test]
+    fn point_on_horizontal_polygon_edge() {
+        // The crossing rule alone is ambiguous on horizontal edges; the edge test settles it.
+        let l = ell();
+        assert!(l.contains(v(1.5, 1.0)));
+        assert!(l.contains(v(0.5, 0.0)));
+        assert!(l.contains(v(0.5, 1.5)));
+        assert!(!l.contains(v(2.5, 1.0)));
+    }
+
+    #[test]
+    fn polygon_validation() {
+        assert_eq!(
+            Polygon::new(vec![v(0.0, 0.0), v(1.0, 0.0)]),
+            Err(PolygonError::TooFewPoints(2))
+        );
+        assert_eq!(
+            Polygon::new(vec![v(0.0, 0.0), v(1.0, 1.0), v(2.0, 2.0)]),
+            Err(PolygonError::Collinear)
+        );
+        assert_eq!(
+            Polygon::new(vec![v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 0.0)]),
+            Err(PolygonError::RepeatedPoint(3, 0))
+        );
+        // A bow tie: edges 0 (0-1) and 2 (2-3) cross.
+        assert_eq!(
+            Polygon::new(vec![v(0.0, 0.0), v(1.0, 1.0), v(1.0, 0.0), v(0.0, 1.0)]),
+            Err(PolygonError::SelfIntersecting(0, 1, 2, 3))
+        );
+        // A spike folding back along its own edge.
+        assert!(matches!(
+            Polygon::new(vec![v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.0), v(1.0, 1.0)]),
+            Err(PolygonError::SelfIntersecting(..))
+        ));
+        // Both orientations of a triangle are accepted.
+        assert!(Polygon::new(vec![v(0.0, 0.0), v(1.0, 0.0), v(0.5, 1.0)]).is_ok());
+        assert!(Polygon::new(vec![v(0.0, 0.0), v(0.5, 1.0), v(1.0, 0.0)]).is_ok());
+    }
+
+    #[test]
+    fn kappa_disk_of_each_kind() {
+        assert_eq!(unit_circle().kappa_disk(), (v(0.0, 0.0), 1.0));
+        assert_eq!(
+            Obstacle::rect(v(0.0, 0.0), v(6.0, 8.0)).kappa_disk(),
+            (v(3.0, 4.0), 5.0)
+        );
+        let tri = Obstacle::Polygon(Polygon::new(vec![v(0.0, 0.0), v(3.0, 0.0), v(0.0, 3.0)]).unwrap());
+        let (c, r) = tri.kappa_disk();
+        assert_eq!(c, v(1.0, 1.0));
+        assert!((r - 5f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn points_on_the_boundary_are_inside() {
+        let c = unit_circle();
+        assert!(c.contains(v(1.0, 0.0)));
+        assert!(c.contains(v(0.0, -1.0)));
+        assert!(!c.contains(v(1.0, 1e-7)));
+        let r = Obstacle::rect(v(0.0, 0.0), v(1.0, 1.0));
+        assert!(r.contains(v(0.0, 0.0)));
+        assert!(r.contains(v(1.0, 0.5)));
+        assert!(!r.contains(v(1.0 + 1e-12, 0.5)));
+        let l = ell();
+        assert!(l.contains(v(1.0, 1.0)));
+        assert!(l.contains(v(0.0, 2.0)));
+        assert!(!l.contains(v(1.5, 1.5)));
+    }
+}

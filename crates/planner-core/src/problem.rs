@@ -1,0 +1,40 @@
+//! The problem as a planner sees it: the scenario's start, goal and tolerances, with the
+//! collision world built once from its bounds and obstacles.
+//!
+//! Design choice: a scenario's [`scenario::Problem`] is plain data, shared with the judge; the
+//! planners' [`Problem`] adds the [`World`] with its broad phase and screens, built once per
+//! scenario by the harness and shared by every trial, so no trial pays for it and no judge sees
+//! it.
+
+use collision::World;
+use geometry::Pose;
+
+/// What a planner is asked to solve: the world, the start and goal poses, the goal tolerance and,
+/// for a car-like vehicle, its turning radius.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Bounds and obstacles, with the collision queries planners call.
+    pub world: World,
+    /// Where the path starts.
+    pub start: Pose,
+    /// Where the path should end.
+    pub goal: Pose,
+    /// A path ends well when its last point is within this distance of the goal (positive).
+    pub goal_tolerance: f64,
+    /// The vehicle's minimum turning radius (positive), for curvature-constrained planners; they
+    /// also need the start and goal headings. Point-robot planners ignore both.
+    pub turning_radius: Option<f64>,
+}
+
+impl Problem {
+    /// The planners' view of `spec`: the same poses and tolerances, and its world.
+    pub fn new(spec: &scenario::Problem) -> Self {
+        Self {
+            world: World::new(spec.bounds, spec.obstacles.clone()),
+            start: spec.start,
+            goal: spec.goal,
+            goal_tolerance: spec.goal_tolerance,
+            turning_radius: spec.turning_radius,
+        }
+    }
+}

@@ -1,0 +1,516 @@
+//! Scenario files: loading the TOML format of `docs/formats.md`, validating it, and the
+//! [`Problem`] it describes.
+//!
+//! Design choice: the file is first deserialized into a raw mirror of its syntax (every value that
+//! a later check may complain about kept as [`toml::Spanned`]), then validated as a whole, so one
+//! run reports every problem in the file, each with its line, column and field, instead of
+//! stopping at the first.
+
+use std::path::Path;
+
+use glam::DVec2;
+use serde::Deserialize;
+use toml::Spanned;
+
+use geometry::{Aabb, Obstacle, Polygon, Pose};
+
+use crate::source::{Diagnostic, LoadError, Real, SourceFile};
+
+/// A planning problem as a scenario file states it: the bounds, the obstacles, the start and goal
+/// poses, the goal tolerance and, for a car-like vehicle, its turning radius. Plain data: the
+/// planners build their collision world from it, the judge checks paths against it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// The closed region a path must stay in.
+    pub bounds: Aabb,
+    /// The obstacles, each a closed set, in file order.
+    pub obstacles: Vec<Obstacle>,
+    /// Where the path starts.
+    pub start: Pose,
+    /// Where the path should end.
+    pub goal: Pose,
+    /// A path ends well when its last point is within this distance of the goal (positive).
+    pub goal_tolerance: f64,
+    /// The vehicle's minimum turning radius (positive), for curvature-constrained planners; they
+    /// also need the start and goal headings. Point-robot planners ignore both.
+    pub turning_radius: Option<f64>,
+}
+
+/// A named, described problem, as read from a scenario file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// Identifier used in outputs (file names, CSV rows).
+    pub name: String,
+    /// Free text for people.
+    pub description: String,
+    /// The planning problem.
+    pub problem: Problem,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScenario {
+    name: Option<Spanned<String>>,
+    #[serde(default)]
+    description: String,
+    bounds: Spanned<RawBounds>,
+    start: Spanned<Vec<Spanned<Real>>>,
+    goal: Spanned<Vec<Spanned<Real>>>,
+    goal_tolerance: Spanned<Real>,
+    turning_radius: Option<Spanned<Real>>,
+    #[serde(default)]
+    obstacles: Vec<Spanned<RawObstacle>>,
+}
+
+/// `[x, y]` with the position of each number and of the pair.
+type RawPoint = Spanned<[Spanned<Real>; 2]>;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBounds {
+    min: RawPoint,
+    max: RawPoint,
+}
+
+/// Every key any obstacle kind may have; which ones a kind needs is checked afterwards, so a
+/// misplaced key gets a message that names the kind.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawObstacle {
+    #[serde(rename = "type")]
+    kind: Spanned<String>,
+    center: Option<RawPoint>,
+    radius: Option<Spanned<Real>>,
+    min: Option<RawPoint>,
+    max: Option<RawPoint>,
+    points: Option<Spanned<Vec<RawPoint>>>,
+}
+
+const OBSTACLE_KINDS: &str = "\"circle\", \"rect\" or \"polygon\"";
+
+impl Scenario {
+    /// Reads and validates a scenario file. The name defaults to the file stem.
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        Self::from_source(&SourceFile::read(path)?)
+    }
+
+    /// Parses and validates scenario text; `source.path()` names it in messages and gives the
+    /// default name.
+    pub fn from_source(source: &SourceFile) -> Result<Self, LoadError> {
+        let raw: RawScenario = source.parse()?;
+        let mut checker = Checker {
+            source,
+            diagnostics: Vec::new(),
+        };
+        let scenario = checker.scenario(raw);
+        match scenario {
+            Some(s) if checker.diagnostics.is_empty() => Ok(s),
+            _ => Err(source.invalid(checker.diagnostics)),
+        }
+    }
+}
+
+/// Collects diagnostics while turning raw values into checked ones.
+struct Checker<'a> {
+    source: &'a SourceFile,
+    diagnostics: Vec<Diagnostic>,
+}
+
+impl Checker<'_> {
+    fn report<T>(&mut self, value: &Spanned<T>, field: &str, message: String) {
+        self.diagnostics
+            .push(self.source.diagnostic(value, field, message));
+    }
+
+    fn finite(&mut self, value: &Spanned<Real>, field: &str) -> Option<f64> {
+        let x = value.get_ref().0;
+        if x.is_finite() {
+            Some(x)
+        } else {
+            self.report(value, field, format!("must be a finite number, got {x}"));
+            None
+        }
+    }
+
+    fn point(&mut self, value: &RawPoint, field: &str) -> Option<DVec2> {
+        let [x, y] = value.get_ref();
+        let x = self.finite(x, &format!("{field}[0]"));
+        let y = self.finite(y, &format!("{field}[1]"));
+        Some(DVec2::new(x?, y?))
+    }
+
+    fn positive(&mut self, value: &Spanned<Real>, field: &str) -> Option<f64> {
+        let x = self.finite(value, field)?;
+        if x > 0.0 {
+            Some(x)
+        } else {
+            self.report(value, field, format!("must be positive, got {x}"));
+            None
+        }
+    }
+
+    fn scenario(&mut self, raw: RawScenario) -> Option<Scenario> {
+        let name = match &raw.name {
+            Some(name) => self.name(name),
+            None => self.default_name(),
+        };
+        let bounds = self.bounds(&raw.bounds);
+        let obstacles: Vec<Option<Obstacle>> = raw
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| self.obstacle(o, &format!("obstacles[{i}]")))
+            .collect();
+        let start = self.pose(&raw.start, "start");
+        let goal = self.pose(&raw.goal, "goal");
+        let goal_tolerance = self.positive(&raw.goal_tolerance, "goal_tolerance");
+        let turning_radius = raw
+            .turning_radius
+            .as_ref()
+            .map(|r| self.positive(r, "turning_radius"));
+
+        // Start and goal are checked against every obstacle that did parse, so their problems
+        // are reported even when another field is broken.
+        for (pose, raw_pose, field) in [(&start, &raw.start, "start"), (&goal, &raw.goal, "goal")] {
+            let Some(p) = pose.map(|p| p.position) else {
+                continue;
+            };
+            if bounds.is_some_and(|b| !b.contains(p)) {
+                self.report(
+                    raw_pose,
+                    field,
+                    format!("({}, {}) lies outside the bounds", p.x, p.y),
+                );
+            } else if let Some(i) = obstacles
+                .iter()
+                .position(|o| o.as_ref().is_some_and(|o| o.contains(p)))
+            {
+                self.report(
+                    raw_pose,
+                    field,
+                    format!("({}, {}) lies inside or on obstacles[{i}]", p.x, p.y),
+                );
+            }
+        }
+        let complete = obstacles.iter().all(Option::is_some);
+        let (bounds, obstacles) = (bounds?, obstacles.into_iter().flatten().collect());
+        if !complete {
+            return None;
+        }
+        Some(Scenario {
+            name: name?,
+            description: raw.description,
+            problem: Problem {
+                bounds,
+                obstacles,
+                start: start?,
+                goal: goal?,
+                goal_tolerance: goal_tolerance?,
+                turning_radius: match turning_radius {
+                    Some(checked) => Some(checked?),
+                    None => None,
+                },
+            },
+        })
+    }
+
+    fn name(&mut self, name: &Spanned<String>) -> Option<String> {
+        let text = name.get_ref();
+        if is_identifier(text) {
+            Some(text.clone())
+        } else {
+            self.report(
+                name,
+                "name",
+                format!("{text:?} is not usable in file names: use letters, digits, '-', '_' or '.'"),
+            );
+            None
+        }
+    }
+
+    fn default_name(&mut self) -> Option<String> {
+        let stem = self.source.path().file_stem()?.to_string_lossy().into_owned();
+        if is_identifier(&stem) {
+            Some(stem)
+        } else {
+            self.diagnostics.push(Diagnostic {
+                location: None,
+                field: Some("name".into()),
+                message: format!(
+                    "the file name {stem:?} is not a usable scenario name; set `name` to letters, digits, '-', '_' or '.'"
+                ),
+            });
+            None
+        }
+    }
+
+    fn bounds(&mut self, raw: &Spanned<RawBounds>) -> Option<Aabb> {
+        let min = self.point(&raw.get_ref().min, "bounds.min");
+        let max = self.point(&raw.get_ref().max, "bounds.max");
+        let (min, max) = (min?, max?);
+        if min.x < max.x && min.y < max.y {
+            Some(Aabb::new(min, max))
+        } else {
+            self.report(
+                raw,
+                "bounds",
+                format!(
+                    "must enclose an area: min ({}, {}) must be below and left of max ({}, {})",
+                    min.x, min.y, max.x, max.y
+                ),
+            );
+            None
+        }
+    }
+
+    fn pose(&mut self, raw: &Spanned<Vec<Spanned<Real>>>, field: &str) -> Option<Pose> {
+        let values = raw.get_ref();
+        if values.len() != 2 && values.len() != 3 {
+            self.report(
+                raw,
+                field,
+                format!(
+                    "must be [x, y] or [x, y, heading in radians], got {} numbers",
+                    values.len()
+                ),
+            );
+            return None;
+        }
+        let numbers: Vec<Option<f64>> = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| self.finite(v, &format!("{field}[{i}]")))
+            .collect();
+        let numbers: Vec<f64> = numbers.into_iter().collect::<Option<_>>()?;
+        let position = DVec2::new(numbers[0], numbers[1]);
+        Some(match numbers.get(2) {
+            Some(&heading) => Pose::with_heading(position, heading),
+            None => Pose::point(position),
+        })
+    }
+
+    fn obstacle(&mut self, raw: &Spanned<RawObstacle>, field: &str) -> Option<Obstacle> {
+        let o = raw.get_ref();
+        let kind = o.kind.get_ref().as_str();
+        let (needed, allowed): (&[&str], _) = match kind {
+            "circle" => (&["center", "radius"], ["center", "radius"].as_slice()),
+            "rect" => (&["min", "max"], ["min", "max"].as_slice()),
+            "polygon" => (&["points"], ["points"].as_slice()),
+            other => {
+                self.report(
+                    &o.kind,
+                    &format!("{field}.type"),
+                    format!("unknown obstacle type {other:?}; expected {OBSTACLE_KINDS}"),
+                );
+                return None;
+            }
+        };
+        let present = [
+            ("center", o.center.as_ref().map(|v| v.span())),
+            ("radius", o.radius.as_ref().map(|v| v.span())),
+            ("min", o.min.as_ref().map(|v| v.span())),
+            ("max", o.max.as_ref().map(|v| v.span())),
+            ("points", o.points.as_ref().map(|v| v.span())),
+        ];
+        let mut complete = true;
+        for (key, span) in present {
+            match span {
+                Some(span) if !allowed.contains(&key) => {
+                    complete = false;
+                    let d = self.source.diagnostic_at(
+                        span,
+                        format!("{field}.{key}"),
+                        format!(
+                            "a {kind} obstacle has no `{key}`; it takes {}",
+                            allowed.join(" and ")
+                        ),
+                    );
+                    self.diagnostics.push(d);
+                }
+                None if needed.contains(&key) => {
+                    complete = false;
+                    self.report(
+                        raw,
+                        &format!("{field}.{key}"),
+                        format!("a {kind} obstacle needs `{key}`"),
+                    );
+                }
+                _ => {}
+            }
+        }
+        if !complete {
+            return None;
+        }
+        match kind {
+            "circle" => {
+                let center = self.point(o.center.as_ref()?, &format!("{field}.center"));
+                let radius = self.positive(o.radius.as_ref()?, &format!("{field}.radius"));
+                Some(Obstacle::circle(center?, radius?))
+            }
+            "rect" => {
+                let min = self.point(o.min.as_ref()?, &format!("{field}.min"));
+                let max = self.point(o.max.as_ref()?, &format!("{field}.max"));
+                let (min, max) = (min?, max?);
+                if min.x < max.x && min.y < max.y {
+                    Some(Obstacle::rect(min, max))
+                } else {
+                    self.report(
+                        raw,
+                        field,
+                        format!(
+                            "a rect needs min below and left of max, got min ({}, {}) and max ({}, {})",
+                            min.x, min.y, max.x, max.y
+                        ),
+                    );
+                    None
+                }
+            }
+            _ => {
+                let raw_points = o.points.as_ref()?;
+                let points: Vec<Option<DVec2>> = raw_points
+                    .get_ref()
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| self.point(p, &format!("{field}.points[{i}]")))
+                    .collect();
+                let points: Vec<DVec2> = points.into_iter().collect::<Option<_>>()?;
+                match Polygon::new(points) {
+                    Ok(polygon) => Some(Obstacle::Polygon(polygon)),
+                    Err(e) => {
+                        self.report(raw_points, &format!("{field}.points"), e.to_string());
+                        None
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn is_identifier(text: &str) -> bool {
+    !text.is_empty()
+        && text
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str) -> Result<Scenario, LoadError> {
+        Scenario::from_source(&SourceFile::new("dir/test-map.toml", text))
+    }
+
+    const BASE: &str = r#"
+bounds = { min = [0, 0], max = [10.0, 10.0] }
+start = [1.0, 1.0]
+goal = [9.0, 9.0, 0.5]
+goal_tolerance = 0.1
+"#;
+
+    #[test]
+    fn minimal_file_loads_with_defaults() {
+        let s = load(BASE).unwrap();
+        assert_eq!(s.name, "test-map");
+        assert_eq!(s.description, "");
+        assert_eq!(s.problem.start, Pose::point(DVec2::new(1.0, 1.0)));
+        assert_eq!(s.problem.goal, Pose::with_heading(DVec2::new(9.0, 9.0), 0.5));
+        assert_eq!(s.problem.bounds, Aabb::new(DVec2::ZERO, DVec2::splat(10.0)));
+        assert!(s.problem.obstacles.is_empty());
+    }
+
+    #[test]
+    fn every_obstacle_kind_loads() {
+        let text = format!(
+            "{BASE}
+[[obstacles]]
+type = \"circle\"
+center = [5, 2]
+radius = 1
+[[obstacles]]
+type = \"rect\"
+min = [4.0, 4.0]
+max = [5.0, 7.0]
+[[obstacles]]
+type = \"polygon\"
+points = [[1.0, 3.0], [2.0, 3.0], [1.5, 4.0]]
+"
+        );
+        let s = load(&text).unwrap();
+        assert_eq!(s.problem.obstacles.len(), 3);
+        assert_eq!(
+            s.problem.obstacles[0],
+            Obstacle::circle(DVec2::new(5.0, 2.0), 1.0)
+        );
+    }
+
+    fn messages(text: &str) -> Vec<String> {
+        load(text)
+            .unwrap_err()
+            .to_string()
+            .lines()
+            .map(str::to_owned)
+            .collect()
+    }
+
+    #[test]
+    fn all_problems_are_reported_at_once() {
+        let text = format!(
+            "{BASE}
+[[obstacles]]
+type = \"circle\"
+center = [5, 2]
+radius = -1
+[[obstacles]]
+type = \"circle\"
+center = [9, 9]
+radius = 0.5
+"
+        )
+        .replace("goal_tolerance = 0.1", "goal_tolerance = 0");
+        let m = messages(&text);
+        assert_eq!(m.len(), 3, "{m:#?}");
+        assert!(
+            m[0].starts_with("dir/test-map.toml:10:10: field `obstacles[0].radius`: must be positive"),
+            "{}",
+            m[0]
+        );
+        assert!(
+            m[1].contains("field `goal_tolerance`: must be positive, got 0"),
+            "{}",
+            m[1]
+        );
+        assert!(
+            m[2].contains("field `goal`: (9, 9) lies inside or on obstacles[1]"),
+            "{}",
+            m[2]
+        );
+    }
+
+    #[test]
+    fn misplaced_and_missing_obstacle_keys() {
+        let text = format!("{BASE}\n[[obstacles]]\ntype = \"rect\"\nmin = [1, 1]\nradius = 2\n");
+        let m = messages(&text);
+        assert!(
+            m.iter()
+                .any(|l| l.contains("field `obstacles[0].radius`: a rect obstacle has no `radius`")),
+            "{m:#?}"
+        );
+        assert!(
+            m.iter()
+                .any(|l| l.contains("field `obstacles[0].max`: a rect obstacle needs `max`")),
+            "{m:#?}"
+        );
+    }
+
+    #[test]
+    fn start_outside_bounds() {
+        let m = messages(&BASE.replace("start = [1.0, 1.0]", "start = [11, 1]"));
+        assert_eq!(m.len(), 1);
+        assert!(
+            m[0].contains(":3:9: field `start`: (11, 1) lies outside the bounds"),
+            "{}",
+            m[0]
+        );
+    }
+}
