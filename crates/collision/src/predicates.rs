@@ -7,7 +7,7 @@
 //! and tests hold the two against each other.
 
 use geometry::arc::Arc;
-use geometry::primitives::{segment_intersects_aabb, segments_intersect};
+use geometry::primitives::{Aabb, segment_intersects_aabb, segments_intersect};
 use geometry::shape::{Circle, Obstacle, Polygon};
 use glam::{DVec2, Vec4};
 
@@ -44,7 +44,7 @@ impl Intersects for Obstacle {
             }
             Self::Rect(r) => {
                 let [a, b, c, d] = r.corners();
-                arc.bbox().overlaps(r)
+                reach_of(arc).overlaps(r)
                     && (r.contains(arc.start())
                         || r.contains(arc.end())
                         || [(a, b), (b, c), (c, d), (d, a)]
@@ -52,13 +52,25 @@ impl Intersects for Obstacle {
                             .any(|(p, q)| arc.meets_segment(p, q)))
             }
             Self::Polygon(poly) => {
-                arc.bbox().overlaps(poly.bbox())
+                reach_of(arc).overlaps(poly.bbox())
                     && (self.contains(arc.start())
                         || self.contains(arc.end())
                         || poly.edges().any(|(p, q)| arc.meets_segment(p, q)))
             }
         }
     }
+}
+
+/// The arc's box grown by a rounding margin, for screening obstacles before the exact tests.
+///
+/// The box comes from the arc's end points, which the sine and cosine put a few ulps off the
+/// ideal arc; an arc that touches an obstacle at its very end could then miss it by its box
+/// alone (found by the judge-agreement test: an end at (4, 6 + 5e-16) on a box whose top is
+/// y = 6). The margin keeps the screen on the side of "maybe touching"; the exact tests decide.
+pub fn reach_of(arc: &Arc) -> Aabb {
+    let b = arc.bbox();
+    let margin = 1e-9 * (arc.radius + arc.center.abs().max_element());
+    Aabb::new(b.min - margin, b.max + margin)
 }
 
 /// Whether the closed disk meets the closed segment `a b`, without division or square root:

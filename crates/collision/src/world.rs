@@ -15,7 +15,7 @@
 
 use glam::DVec2;
 
-use crate::predicates::{CircleBatch, Intersects};
+use crate::predicates::{CircleBatch, Intersects, reach_of};
 use geometry::arc::Arc;
 use geometry::curve::{Curve, Placed};
 use geometry::primitives::{Aabb, segment_intersects_aabb};
@@ -241,7 +241,7 @@ impl World {
             None => !self.obstacles.iter().any(|o| o.intersects_arc(arc)),
             Some(grid) => {
                 let mut hit = false;
-                grid.for_cells(&bbox, |c| {
+                grid.for_cells(&reach_of(arc), |c| {
                     hit = hit
                         || grid
                             .in_cell(c)
