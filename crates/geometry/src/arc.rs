@@ -15,7 +15,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use glam::DVec2;
 
-use crate::primitives::{Aabb, point_segment_distance};
+use crate::primitives::Aabb;
 
 /// Angular tolerance of [`Arc::spans`], in radians.
 pub const ANGLE_SLACK: f64 = 1e-12;
@@ -114,37 +114,6 @@ impl Arc {
             .any(|u| self.spans(a + e * u.clamp(0.0, 1.0)))
     }
 
-    /// Distance between the arc and the closed segment `a b` (zero when they meet).
-    ///
-    /// The nearest pair lies at an end of one of them, or on the line through the centre
-    /// perpendicular to the segment (the only place both can be normal to the joining line);
-    /// every candidate is a true distance between a point of each, so the least is exact.
-    pub fn segment_distance(&self, a: DVec2, b: DVec2) -> f64 {
-        if self.meets_segment(a, b) {
-            return 0.0;
-        }
-        let mut best = self
-            .distance_to_point(a)
-            .min(self.distance_to_point(b))
-            .min(point_segment_distance(self.start(), a, b))
-            .min(point_segment_distance(self.end(), a, b));
-        let e = b - a;
-        if e != DVec2::ZERO {
-            let u = (self.center - a).dot(e) / e.length_squared();
-            let foot = a + e * u;
-            let toward = foot - self.center;
-            if (0.0..=1.0).contains(&u) && toward != DVec2::ZERO {
-                let n = toward / toward.length();
-                for p in [self.center + n * self.radius, self.center - n * self.radius] {
-                    if self.spans(p) {
-                        best = best.min((p - foot).length());
-                    }
-                }
-            }
-        }
-        best
-    }
-
     /// The smallest box holding the arc: its end points and every axis extreme it sweeps over.
     pub fn bbox(&self) -> Aabb {
         let ends = Aabb::around(&[self.start(), self.end()]);
@@ -153,12 +122,6 @@ impl Arc {
             .filter(|&axis_angle| self.spans_angle(axis_angle))
             .map(|axis_angle| self.point_at_angle(axis_angle))
             .fold(ends, |b, p| Aabb::new(b.min.min(p), b.max.max(p)))
-    }
-
-    /// Whether the arc lies in the closed box `b`.
-    pub fn inside(&self, b: &Aabb) -> bool {
-        let bbox = self.bbox();
-        b.contains(bbox.min) && b.contains(bbox.max)
     }
 }
 
@@ -292,28 +255,10 @@ mod tests {
     }
 
     #[test]
-    fn segment_distances_by_hand() {
-        let arc = upper();
-        // Above the top: 1 away. Below the chord, beside the gap: to the end points.
-        assert!((arc.segment_distance(v(-2.0, 2.0), v(2.0, 2.0)) - 1.0).abs() < 1e-15);
-        assert!((arc.segment_distance(v(-3.0, -1.0), v(3.0, -1.0)) - 1.0).abs() < 1e-15);
-        // Inside the circle at height 0.5: its ends are nearest, radially, 1 - √0.5 from the arc.
-        let d = arc.segment_distance(v(-0.5, 0.5), v(0.5, 0.5));
-        assert!((d - (1.0 - 0.5f64.sqrt())).abs() < 1e-15, "{d}");
-        // A short piece inside, below the arc's gap: nearest the arc's end (1, 0).
-        let d = arc.segment_distance(v(0.5, -0.5), v(0.5, -0.2));
-        assert!((d - 0.5f64.hypot(0.2)).abs() < 1e-15, "{d}");
-        // Crossing: zero.
-        assert_eq!(arc.segment_distance(v(0.0, 0.0), v(0.0, 2.0)), 0.0);
-    }
-
-    #[test]
-    fn bbox_and_inside() {
+    fn bbox_by_hand() {
         let arc = upper();
         let b = arc.bbox();
         assert!((b.min - v(-1.0, 0.0)).length() < 1e-15 && (b.max - v(1.0, 1.0)).length() < 1e-15);
-        assert!(arc.inside(&Aabb::new(v(-1.0, 0.0), v(1.0, 1.0))));
-        assert!(!arc.inside(&Aabb::new(v(-1.0, 0.0), v(1.0, 0.99))));
         // A quarter arc from (0, 1) to (-1, 0) reaches no further than its ends.
         let quarter = Arc {
             start_angle: FRAC_PI_2,

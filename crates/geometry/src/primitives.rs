@@ -130,42 +130,6 @@ pub fn segments_intersect(p1: DVec2, p2: DVec2, q1: DVec2, q2: DVec2) -> bool {
         || (d4 == 0.0 && within_segment_box(p1, p2, q2))
 }
 
-/// The point of the closed segment `a b` nearest to `p`.
-pub fn closest_point_on_segment(p: DVec2, a: DVec2, b: DVec2) -> DVec2 {
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    if len2 == 0.0 {
-        return a;
-    }
-    let t = ((p - a).dot(ab) / len2).clamp(0.0, 1.0);
-    a + ab * t
-}
-
-/// Squared Euclidean distance from `p` to the closed segment `a b`.
-pub fn point_segment_distance_squared(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    (p - closest_point_on_segment(p, a, b)).length_squared()
-}
-
-/// Euclidean distance from `p` to the closed segment `a b`.
-pub fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    point_segment_distance_squared(p, a, b).sqrt()
-}
-
-/// Euclidean distance between the closed segments `p1 p2` and `q1 q2` (zero when they meet).
-///
-/// Two disjoint segments attain their distance at an endpoint of one of them, so the minimum of
-/// the four endpoint-to-segment distances is exact.
-pub fn segment_segment_distance(p1: DVec2, p2: DVec2, q1: DVec2, q2: DVec2) -> f64 {
-    if segments_intersect(p1, p2, q1, q2) {
-        return 0.0;
-    }
-    point_segment_distance_squared(p1, q1, q2)
-        .min(point_segment_distance_squared(p2, q1, q2))
-        .min(point_segment_distance_squared(q1, p1, p2))
-        .min(point_segment_distance_squared(q2, p1, p2))
-        .sqrt()
-}
-
 /// Whether the closed segment `a b` meets the closed box, by Liang–Barsky slab clipping.
 pub fn segment_intersects_aabb(a: DVec2, b: DVec2, bx: &Aabb) -> bool {
     let d = b - a;
@@ -293,35 +257,6 @@ mod tests {
             v(1.0, 2.0),
             v(1.0, 2.0)
         ));
-    }
-
-    #[test]
-    fn point_segment_distance_cases() {
-        // Perpendicular foot inside the segment, beyond each end, and a degenerate segment.
-        assert_eq!(point_segment_distance(v(1.0, 2.0), v(0.0, 0.0), v(2.0, 0.0)), 2.0);
-        assert_eq!(point_segment_distance(v(5.0, 4.0), v(0.0, 0.0), v(2.0, 0.0)), 5.0);
-        assert_eq!(
-            point_segment_distance(v(-3.0, -4.0), v(0.0, 0.0), v(2.0, 0.0)),
-            5.0
-        );
-        assert_eq!(point_segment_distance(v(3.0, 4.0), v(0.0, 0.0), v(0.0, 0.0)), 5.0);
-    }
-
-    #[test]
-    fn segment_segment_distance_cases() {
-        assert_eq!(
-            segment_segment_distance(v(0.0, 0.0), v(2.0, 0.0), v(0.0, 3.0), v(2.0, 3.0)),
-            3.0
-        );
-        assert_eq!(
-            segment_segment_distance(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)),
-            0.0
-        );
-        // Nearest points are an endpoint of one and the interior of the other.
-        assert_eq!(
-            segment_segment_distance(v(1.0, 1.0), v(1.0, 5.0), v(0.0, 0.0), v(2.0, 0.0)),
-            1.0
-        );
     }
 
     #[test]
