@@ -18,7 +18,7 @@ use scenario::{Diagnostic, LoadError, Scenario, SourceFile};
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
-use crate::registry;
+use crate::registry::{self, Kind, SteeringKind};
 
 /// The paper's default weight β of κ in the objective J.
 pub const DEFAULT_BETA: f64 = judge::metrics::DEFAULT_BETA;
@@ -62,6 +62,10 @@ pub struct PlannerEntry {
     pub id: String,
     /// Name in outputs (the `planner` column); defaults to the id, unique within an experiment.
     pub label: String,
+    /// The registry's word on what it is: as coded, fair or reference.
+    pub kind: Kind,
+    /// Point or Dubins.
+    pub steering: SteeringKind,
     /// Every parameter the planner runs with: the file's values over the defaults.
     pub params: toml::Table,
     /// The names of the scenarios it runs on; empty means every scenario of the experiment.
@@ -289,6 +293,8 @@ impl Experiment {
             planners.push(PlannerEntry {
                 id: id.clone(),
                 label: id.clone(),
+                kind: spec.kind,
+                steering: spec.steering,
                 params: spec.defaults(),
                 scenarios: Vec::new(),
             });
@@ -402,6 +408,8 @@ fn planner_entry(
     Ok(PlannerEntry {
         label: label.unwrap_or_else(|| id.clone()),
         id,
+        kind: spec.kind,
+        steering: spec.steering,
         params: built.params,
         scenarios,
     })

@@ -259,7 +259,14 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Command::Planners => {
             for p in registry::PLANNERS {
-                writeln!(out, "{}\n    {}", p.id, p.summary)?;
+                writeln!(
+                    out,
+                    "{} ({}, {})\n    {}",
+                    p.id,
+                    p.kind.name(),
+                    p.steering.name(),
+                    p.summary
+                )?;
                 for (name, default) in p.defaults() {
                     writeln!(out, "    {name} = {default}")?;
                 }

@@ -1,11 +1,23 @@
-//! The rows of `trials.csv` and `paths.csv`, exactly as DESIGN.md fixes their columns.
+//! The rows of `trials.csv` and `paths.csv`, exactly as `docs/formats.md` fixes their columns.
 //!
 //! Design choice: a row is a plain serde struct whose field order is the column order, so the
 //! CSV header, the writer, the reader used by `merge` and the resume journal can never disagree.
 //! Numbers are written in Rust's shortest round-trip form, so a value read back and written again
 //! is byte-identical.
 
+use planner_core::Failure;
 use serde::{Deserialize, Serialize};
+
+/// The `status` column: whether the planner claims a solution (the `valid` column says whether
+/// the judge agrees).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrialStatus {
+    /// The planner returned a path it calls a solution.
+    Solved,
+    /// The planner gave up; the `failure` column says why.
+    Failed,
+}
 
 /// One row of `trials.csv`: one (scenario, planner, trial).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -19,10 +31,10 @@ pub struct TrialRecord {
     /// The trial's seed, `trial_seed(master, trial)`.
     pub seed: u64,
     /// `solved` or `failed`.
-    pub status: String,
+    pub status: TrialStatus,
     /// Why it failed (`budget`, `no_sample`, `disconnected`, `timeout`, `panic: ...`,
     /// `unsupported: ...`); empty when solved.
-    pub failure: Option<String>,
+    pub failure: Option<Failure>,
     /// The count the planner's own publication reports.
     pub reported_nodes: u64,
     /// Points in the returned path.
@@ -189,8 +201,8 @@ mod tests {
             planner: "rrt".into(),
             trial: 3,
             seed: 18_446_744_073_709_551_615,
-            status: "failed".into(),
-            failure: Some("panic: a, b".into()),
+            status: TrialStatus::Failed,
+            failure: Some(Failure::Panic("a, b".into())),
             reported_nodes: 0,
             path_nodes: 0,
             path_length: None,

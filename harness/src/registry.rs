@@ -15,12 +15,60 @@ use planner_core::{
 };
 use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
 use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
+use serde::{Deserialize, Serialize};
+
+/// What a planner is there for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kind {
+    /// The paper's original code, defects included, reporting the counts that code reports.
+    AsCoded,
+    /// One of the paper's planners as a fair planner: exact checks, a goal test, a budget.
+    Fair,
+    /// A planner the field uses, set beside the paper's (RRT-Connect, RRT*, PRM*, ...).
+    Reference,
+}
+
+/// How a planner joins poses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SteeringKind {
+    /// Straight segments for a point robot.
+    Point,
+    /// Dubins curves for a car of the scenario's turning radius.
+    Dubins,
+}
+
+impl Kind {
+    /// The name `meta.json` and `harness planners` use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::AsCoded => "as-coded",
+            Self::Fair => "fair",
+            Self::Reference => "reference",
+        }
+    }
+}
+
+impl SteeringKind {
+    /// The name `meta.json` and `harness planners` use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Point => "point",
+            Self::Dubins => "dubins",
+        }
+    }
+}
 
 /// One runnable planner.
 #[derive(Clone, Copy)]
 pub struct PlannerSpec {
     /// The id used in experiment files and outputs (`dccppa-code`, `rrt`, ...).
     pub id: &'static str,
+    /// As coded, fair or reference.
+    pub kind: Kind,
+    /// Point or Dubins.
+    pub steering: SteeringKind,
     /// What it is, in one line.
     pub summary: &'static str,
     defaults: fn() -> toml::Table,
@@ -108,9 +156,16 @@ impl std::fmt::Display for ParamProblem {
     }
 }
 
-const fn spec<P: PlannerConfig>(id: &'static str, summary: &'static str) -> PlannerSpec {
+const fn spec<P: PlannerConfig>(
+    id: &'static str,
+    kind: Kind,
+    steering: SteeringKind,
+    summary: &'static str,
+) -> PlannerSpec {
     PlannerSpec {
         id,
+        kind,
+        steering,
         summary,
         defaults: defaults_of::<P>,
         build: build_as::<P>,
@@ -122,58 +177,86 @@ const fn spec<P: PlannerConfig>(id: &'static str, summary: &'static str) -> Plan
 pub const PLANNERS: &[PlannerSpec] = &[
     spec::<DccppaCode>(
         "dccppa-code",
+        Kind::AsCoded,
+        SteeringKind::Point,
         "DCCPPA exactly as the paper's original code behaves (no collision checks)",
     ),
     spec::<RrtCode>(
         "rrt-code",
+        Kind::AsCoded,
+        SteeringKind::Point,
         "RRT exactly as the paper's original code behaves (1000 iterations, edges unchecked)",
     ),
     spec::<PrmCode>(
         "prm-code",
+        Kind::AsCoded,
+        SteeringKind::Point,
         "PRM exactly as the paper's original code behaves (200 samples, edges unchecked)",
     ),
     spec::<Dccppa>(
         "dccppa",
+        Kind::Fair,
+        SteeringKind::Point,
         "DCCPPA as the paper describes it, defects fixed: exact checks, directional search",
     ),
     spec::<Rrt>(
         "rrt",
+        Kind::Fair,
+        SteeringKind::Point,
         "standard RRT: exact edge checks, goal test, stops at the first solution",
     ),
     spec::<Prm>(
         "prm",
+        Kind::Fair,
+        SteeringKind::Point,
         "standard PRM: k nearest neighbours, exact edge checks, A* query",
     ),
     spec::<RrtConnect<Straight>>(
         "rrt-connect",
+        Kind::Reference,
+        SteeringKind::Point,
         "RRT-Connect: trees from start and goal grown toward each other, exact edge checks",
     ),
     spec::<RrtStar<Straight>>(
         "rrt-star",
+        Kind::Reference,
+        SteeringKind::Point,
         "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget ends",
     ),
     spec::<PrmStar>(
         "prm-star",
+        Kind::Reference,
+        SteeringKind::Point,
         "PRM*: neighbours growing as log n, the whole sample budget drawn, then the shortest roadmap path",
     ),
     spec::<SteeredRrt<Dubins>>(
         "rrt-dubins",
+        Kind::Reference,
+        SteeringKind::Dubins,
         "RRT for a car that turns no tighter than the scenario's turning_radius (Dubins curves)",
     ),
     spec::<RrtConnect<Dubins>>(
         "rrt-connect-dubins",
+        Kind::Reference,
+        SteeringKind::Dubins,
         "RRT-Connect with Dubins curves of the scenario's turning_radius",
     ),
     spec::<RrtStar<Dubins>>(
         "rrt-star-dubins",
+        Kind::Reference,
+        SteeringKind::Dubins,
         "RRT* with Dubins curves of the scenario's turning_radius",
     ),
     spec::<SteeredPrm<Dubins>>(
         "prm-dubins",
+        Kind::Reference,
+        SteeringKind::Dubins,
         "PRM with Dubins curves of the scenario's turning_radius, each edge checked in both directions",
     ),
     spec::<DccppaDubins>(
         "dccppa-dubins",
+        Kind::Fair,
+        SteeringKind::Dubins,
         "DCCPPA whose local steps and jumps are Dubins curves of the scenario's turning_radius",
     ),
 ];
@@ -351,6 +434,25 @@ mod tests {
                 .build(&toml::Table::new())
                 .unwrap_or_else(|e| panic!("{}: {e}", p.id));
             assert_eq!(built.params, p.defaults());
+        }
+    }
+
+    /// A planner's recorded steering is what it needs: a Dubins planner refuses a problem
+    /// without a turning radius and headings, a point planner takes it.
+    #[test]
+    fn steering_matches_what_each_planner_needs() {
+        let spec = scenario::Problem {
+            bounds: planner_core::Aabb::new(planner_core::DVec2::ZERO, planner_core::DVec2::splat(10.0)),
+            obstacles: Vec::new(),
+            start: planner_core::Pose::point(planner_core::DVec2::splat(1.0)),
+            goal: planner_core::Pose::point(planner_core::DVec2::splat(9.0)),
+            goal_tolerance: 0.1,
+            turning_radius: None,
+        };
+        let problem = Problem::new(&spec);
+        for p in PLANNERS {
+            let needs_a_car = p.supports(&problem).is_err();
+            assert_eq!(needs_a_car, p.steering == SteeringKind::Dubins, "{}", p.id);
         }
     }
 

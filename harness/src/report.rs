@@ -20,7 +20,7 @@ use scenario::Scenario;
 use crate::charts;
 use crate::experiment::{PlannerEntry, ScenarioEntry};
 use crate::peers::{OMPL_CONDITIONS, PeerFigure, figures_for};
-use crate::record::{TraceRow, TrialRecord, write_csv};
+use crate::record::{TraceRow, TrialRecord, TrialStatus, write_csv};
 use crate::registry;
 use crate::run::{Meta, Results, load_results, write_atomically};
 use crate::stats::{mann_whitney, quantile};
@@ -714,7 +714,7 @@ fn table3(cx: &Inputs<'_>, md: &mut String) {
                     .find(|r| &r.scenario == scenario && r.planner == *label && r.trial == t)
                     .map_or("–".to_string(), |r| {
                         let mark = if r.valid { "" } else { "×" };
-                        if r.status == "solved" {
+                        if r.status == TrialStatus::Solved {
                             format!("{}{mark}", r.path_nodes)
                         } else {
                             "failed".to_string()

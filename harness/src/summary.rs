@@ -10,7 +10,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::record::TrialRecord;
+use crate::record::{TrialRecord, TrialStatus};
 use crate::stats::{
     BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd, quantile, wilson,
 };
@@ -59,7 +59,7 @@ pub const METRICS: [Metric; 18] = [
     Metric {
         name: "success_rate",
         over: Over::Rate,
-        value: |r| Some(f64::from(u8::from(r.status == "solved"))),
+        value: |r| Some(f64::from(u8::from(r.status == TrialStatus::Solved))),
     },
     Metric {
         name: "valid_rate",
@@ -92,7 +92,7 @@ pub fn metric(name: &str) -> Option<&'static Metric> {
 /// The values of `metric` over the trials it is defined on.
 pub fn values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
     rows.iter()
-        .filter(|r| metric.over != Over::Solved || r.status == "solved")
+        .filter(|r| metric.over != Over::Solved || r.status == TrialStatus::Solved)
         .filter_map(|r| (metric.value)(r))
         .collect()
 }

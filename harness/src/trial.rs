@@ -16,7 +16,7 @@ use judge::{PathMetrics, validate_route};
 use planner_core::seed::trial_rng;
 use planner_core::{Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
 
-use crate::record::{PathRow, TraceRow, TrialRecord};
+use crate::record::{PathRow, TraceRow, TrialRecord, TrialStatus};
 use crate::registry::simplify;
 
 /// Everything that identifies one trial and what it needs to run.
@@ -136,8 +136,8 @@ fn measure(
 ) -> TrialResult {
     let metrics = PathMetrics::of_route(&outcome.path, &outcome.curves, &input.spec.obstacles, input.beta);
     let (status, failure) = match &outcome.status {
-        Status::Solved => ("solved", None),
-        Status::Failed(reason) => ("failed", Some(reason.to_string())),
+        Status::Solved => (TrialStatus::Solved, None),
+        Status::Failed(reason) => (TrialStatus::Failed, Some(reason.clone())),
     };
     let c = &outcome.counters;
     let record = TrialRecord {
@@ -145,7 +145,7 @@ fn measure(
         planner: input.planner_label.to_string(),
         trial: input.trial,
         seed,
-        status: status.to_string(),
+        status,
         failure,
         reported_nodes: outcome.reported_nodes,
         path_nodes: outcome.path.len() as u64,
@@ -249,8 +249,11 @@ mod tests {
             keep_path: true,
         };
         let r = run_trial(&input);
-        assert_eq!(r.record.status, "failed");
-        assert_eq!(r.record.failure.as_deref(), Some("panic: planner bug at step 7"));
+        assert_eq!(r.record.status, TrialStatus::Failed);
+        assert_eq!(
+            r.record.failure,
+            Some(Failure::Panic("planner bug at step 7".into()))
+        );
         assert!(!r.record.valid);
         assert_eq!(r.record.path_length, None);
         assert!(r.path.is_empty());

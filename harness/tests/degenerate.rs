@@ -3,7 +3,10 @@
 //! wall, and coordinates of 1e9. Every planner must terminate, and every path it calls solved
 //! must pass the validator; where the answer is known, it must be the answer.
 
-use harness::registry::PLANNERS;
+mod common;
+
+use common::with_budgets;
+use harness::registry::{Kind, PLANNERS};
 use judge::validate_path;
 use judge::validate_route;
 use planner_core::seed::trial_rng;
@@ -46,7 +49,7 @@ fn every_planner(p: &scenario::Problem) -> Vec<(&'static str, Outcome)> {
                 id if id.starts_with("rrt-star") => "max_iterations = 600",
                 _ => "max_iterations = 3000",
             };
-            let planner = spec.build(&toml::from_str(params).unwrap()).unwrap().planner;
+            let planner = with_budgets(spec, params).planner;
             let mut p = p.clone();
             if spec.supports(&Problem::new(&p)).is_err() {
                 p.start.heading = Some(0.0);
@@ -54,7 +57,7 @@ fn every_planner(p: &scenario::Problem) -> Vec<(&'static str, Outcome)> {
                 p.turning_radius = Some(p.bounds.size().max_element() / 40.0);
             }
             let out = planner.plan(&Problem::new(&p), &mut trial_rng(4), &PlanOptions::default());
-            if out.status == Status::Solved && !spec.id.ends_with("-code") {
+            if out.status == Status::Solved && spec.kind != Kind::AsCoded {
                 assert_eq!(validate_route(&p, &out.path, &out.curves), Ok(()), "{}", spec.id);
             }
             (spec.id, out)
@@ -122,7 +125,7 @@ fn tangent_circles_form_a_closed_wall() {
         0.1,
     );
     for (id, out) in every_planner(&p) {
-        if !id.ends_with("-code") {
+        if harness::registry::find(id).unwrap().kind != Kind::AsCoded {
             assert!(
                 matches!(out.status, Status::Failed(Failure::Budget)),
                 "{id} must not get through a closed wall: {:?}",

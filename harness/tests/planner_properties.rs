@@ -2,7 +2,7 @@
 //! is covered by adding it there.
 //!
 //! - Over random maps of circles, rectangles and polygons, every `solved` outcome of a fair
-//!   planner (every id without `-code`) passes the independent validator, curves included, and
+//!   planner (every one not of kind as-coded) passes the independent validator, curves included, and
 //!   its reported count is its path's node count. Planners that need headings get the same maps
 //!   with random start and goal headings and a turning radius, and their curves must turn no
 //!   tighter than it.
@@ -13,7 +13,10 @@
 use std::f64::consts::TAU;
 use std::path::Path;
 
-use harness::registry::{self, PLANNERS, PlannerSpec};
+mod common;
+
+use common::with_budgets;
+use harness::registry::{self, Kind, PLANNERS, PlannerSpec};
 use judge::validate_path;
 use judge::validate_route;
 use planner_core::sampling::uniform;
@@ -29,12 +32,7 @@ const RADIUS: f64 = 0.25;
 
 /// The planner as built from `params`, shortcutting included when they ask for it.
 fn planner_with(id: &str, params: &str) -> Box<dyn Planner> {
-    Box::new(
-        registry::find(id)
-            .unwrap()
-            .build(&toml::from_str(params).unwrap())
-            .unwrap(),
-    )
+    Box::new(with_budgets(registry::find(id).unwrap(), params))
 }
 
 /// Every fair planner, with budgets small enough for hundreds of random maps. On cluttered maps
@@ -43,7 +41,7 @@ fn planner_with(id: &str, params: &str) -> Box<dyn Planner> {
 fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
     PLANNERS
         .iter()
-        .filter(|spec| !spec.id.ends_with("-code"))
+        .filter(|spec| spec.kind != Kind::AsCoded)
         .map(|spec| {
             let params = match spec.id {
                 "dccppa" | "dccppa-dubins" => "max_iterations = 2000\nmax_samples = 20000",
@@ -190,7 +188,7 @@ fn planners_say_what_a_map_lacks() {
 fn code_planners_claims_through_walls_are_rejected() {
     let scenario = walled_goal();
     let mut claims = 0;
-    for spec in PLANNERS.iter().filter(|p| p.id.ends_with("-code")) {
+    for spec in PLANNERS.iter().filter(|p| p.kind == Kind::AsCoded) {
         let planner = spec.build(&toml::Table::new()).unwrap().planner;
         for seed in 0..20 {
             let out = planner.plan(
@@ -245,7 +243,7 @@ fn shortcutting_keeps_paths_valid_and_shortens_them() {
     let dubins = Scenario::load(&dir.join("forest-12-dubins.toml"))
         .unwrap()
         .problem;
-    for spec in PLANNERS.iter().filter(|s| !s.id.ends_with("-code")) {
+    for spec in PLANNERS.iter().filter(|s| s.kind != Kind::AsCoded) {
         let problem = if spec.supports(&Problem::new(&plain)).is_ok() {
             &plain
         } else {

@@ -21,7 +21,7 @@ pub use geometry::{sampling, seed};
 
 pub use planner::{
     Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Route, Status,
+    PlannerConfig, Route, Status, UnknownFailure,
 };
 pub use problem::Problem;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};

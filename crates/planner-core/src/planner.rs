@@ -8,12 +8,13 @@
 //! metrics) is left to the core's validator and metrics, never to the planner itself.
 
 use std::fmt;
+use std::str::FromStr;
 use std::time::Instant;
 
 use glam::DVec2;
 use rand_chacha::ChaCha8Rng;
-use serde::Serialize;
 use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
 
 use crate::problem::Problem;
 use geometry::Curve;
@@ -173,6 +174,49 @@ impl fmt::Display for Failure {
     }
 }
 
+/// A `failure` column value that names no known reason.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "unknown failure reason {0:?}; expected budget, no_sample, disconnected, timeout, panic: ... or unsupported: ..."
+)]
+pub struct UnknownFailure(pub String);
+
+impl FromStr for Failure {
+    type Err = UnknownFailure;
+
+    /// Reads the `failure` column back: the inverse of `Display`.
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        Ok(match text {
+            "budget" => Self::Budget,
+            "no_sample" => Self::NoSample,
+            "disconnected" => Self::Disconnected,
+            "timeout" => Self::Timeout,
+            _ => {
+                if let Some(message) = text.strip_prefix("panic: ") {
+                    Self::Panic(message.to_string())
+                } else if let Some(message) = text.strip_prefix("unsupported: ") {
+                    Self::Unsupported(message.to_string())
+                } else {
+                    return Err(UnknownFailure(text.to_string()));
+                }
+            }
+        })
+    }
+}
+
+impl Serialize for Failure {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for Failure {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(deserializer)?;
+        text.parse().map_err(serde::de::Error::custom)
+    }
+}
+
 /// The planner's own work counters. Each counts events of the planner's run, not of any
 /// post-processing the harness does.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -297,6 +341,21 @@ mod tests {
             Failure::Panic("index out of bounds".into()).to_string(),
             "panic: index out of bounds"
         );
+    }
+
+    #[test]
+    fn failure_reasons_read_back_as_written() {
+        for reason in [
+            Failure::Budget,
+            Failure::NoSample,
+            Failure::Disconnected,
+            Failure::Timeout,
+            Failure::Panic("at step 7: budget".into()),
+            Failure::Unsupported("the scenario has no `turning_radius`".into()),
+        ] {
+            assert_eq!(reason.to_string().parse::<Failure>(), Ok(reason));
+        }
+        assert!("out of time".parse::<Failure>().is_err());
     }
 
     #[test]

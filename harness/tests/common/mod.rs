@@ -88,3 +88,15 @@ pub fn without_timing_of(csv_text: &[u8]) -> String {
     }
     String::from_utf8(writer.into_inner().unwrap()).unwrap()
 }
+
+/// The planner `spec` with small budgets from `budgets` (TOML), keeping only the parameters it
+/// has, so a planner with other parameters runs on its defaults instead of being refused.
+pub fn with_budgets(spec: &harness::registry::PlannerSpec, budgets: &str) -> harness::registry::Built {
+    let wanted: toml::Table = toml::from_str(budgets).unwrap();
+    let own = spec.defaults();
+    let params = wanted
+        .into_iter()
+        .filter(|(name, _)| own.contains_key(name))
+        .collect();
+    spec.build(&params).unwrap()
+}
