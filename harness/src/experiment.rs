@@ -40,7 +40,13 @@ pub struct Experiment {
     pub scenarios: Vec<ScenarioEntry>,
     /// The planners, in file order.
     pub planners: Vec<PlannerEntry>,
+    /// The report's optional sections this experiment asks for ([`REPORT_SECTIONS`]).
+    pub report: Vec<String>,
 }
+
+/// The optional sections of a report: `paper`, the paper's Table III, its claim and the
+/// differences from it; `peers`, this run's figures beside the peers' published ones.
+pub const REPORT_SECTIONS: [&str; 2] = ["paper", "peers"];
 
 /// One scenario of an experiment.
 #[derive(Debug, Clone)]
@@ -49,6 +55,8 @@ pub struct ScenarioEntry {
     pub path: PathBuf,
     /// FNV-1a 64 digest of the file's text, in hex.
     pub digest: String,
+    /// The file's text, as read (results directories keep a copy).
+    pub text: String,
     /// The loaded scenario.
     pub scenario: Scenario,
     /// The planners' view of its problem, with the collision world built once for every trial.
@@ -90,6 +98,8 @@ struct RawExperiment {
     time_limit_ms: Option<Spanned<i64>>,
     scenarios: Spanned<Vec<Spanned<String>>>,
     planners: Spanned<Vec<Spanned<RawPlanner>>>,
+    #[serde(default)]
+    report: Vec<Spanned<String>>,
 }
 
 /// A `[[planners]]` table with the position of every key and value.
@@ -123,6 +133,7 @@ impl ScenarioEntry {
         Ok(Self {
             path: path.to_path_buf(),
             digest: fnv1a64(source.text().as_bytes()),
+            text: source.text().to_string(),
             problem: Problem::new(&scenario.problem),
             scenario,
         })
@@ -162,71 +173,9 @@ impl Experiment {
             None => DEFAULT_BETA,
         };
 
-        if raw.scenarios.get_ref().is_empty() {
-            diagnostics.push(source.diagnostic(&raw.scenarios, "scenarios", "names no scenario file"));
-        }
-        let base = path.parent().unwrap_or(Path::new(""));
-        let mut scenarios: Vec<ScenarioEntry> = Vec::new();
-        // Each entry as written, with the name of its scenario once loaded.
-        let mut listed: Vec<(&str, Option<String>)> = Vec::new();
-        for (i, entry) in raw.scenarios.get_ref().iter().enumerate() {
-            listed.push((entry.get_ref().as_str(), None));
-            let resolved = base.join(entry.get_ref());
-            if !resolved.is_file() {
-                diagnostics.push(source.diagnostic(
-                    entry,
-                    format!("scenarios[{i}]"),
-                    format!(
-                        "no scenario file at {} (paths are relative to this file)",
-                        resolved.display()
-                    ),
-                ));
-                continue;
-            }
-            match ScenarioEntry::load(&resolved) {
-                Ok(s) if scenarios.iter().any(|t| t.scenario.name == s.scenario.name) => {
-                    diagnostics.push(source.diagnostic(
-                        entry,
-                        format!("scenarios[{i}]"),
-                        format!(
-                            "a second scenario named {:?}; scenario names must be unique",
-                            s.scenario.name
-                        ),
-                    ));
-                }
-                Ok(s) => {
-                    listed[i].1 = Some(s.scenario.name.clone());
-                    scenarios.push(s);
-                }
-                Err(e) => scenario_errors.push(e),
-            }
-        }
-
-        if raw.planners.get_ref().is_empty() {
-            diagnostics.push(source.diagnostic(&raw.planners, "planners", "names no planner"));
-        }
-        let mut planners: Vec<PlannerEntry> = Vec::new();
-        for (i, table) in raw.planners.get_ref().iter().enumerate() {
-            match planner_entry(&source, table, i, &listed) {
-                Ok(p) if planners.iter().any(|q| q.label == p.label) => {
-                    diagnostics.push(source.diagnostic(
-                        table,
-                        format!("planners[{i}].label"),
-                        format!(
-                            "a second planner named {:?}; give each entry a distinct `label`",
-                            p.label
-                        ),
-                    ));
-                }
-                Ok(p) => {
-                    if let Some(problem) = unsupported(&p, &scenarios) {
-                        diagnostics.push(source.diagnostic(table, format!("planners[{i}].id"), problem));
-                    }
-                    planners.push(p);
-                }
-                Err(d) => diagnostics.push(d),
-            }
-        }
+        let (scenarios, listed) = load_scenarios(&source, &raw, path, &mut diagnostics, &mut scenario_errors);
+        let planners = load_planners(&source, &raw, &listed, &scenarios, &mut diagnostics);
+        let report = report_sections(&source, &raw.report, &mut diagnostics);
 
         let mut errors = Vec::new();
         if !diagnostics.is_empty() {
@@ -242,6 +191,7 @@ impl Experiment {
                 time_limit_ms,
                 scenarios,
                 planners,
+                report,
             }),
             _ => Err(errors),
         }
@@ -313,8 +263,123 @@ impl Experiment {
             time_limit_ms: None,
             scenarios,
             planners,
+            report: Vec::new(),
         })
     }
+}
+
+/// Loads the experiment's scenario files (relative to it): the scenarios that loaded, and each
+/// entry as written with the name of its scenario once loaded.
+fn load_scenarios<'a>(
+    source: &SourceFile,
+    raw: &'a RawExperiment,
+    path: &Path,
+    diagnostics: &mut Vec<Diagnostic>,
+    scenario_errors: &mut Vec<LoadError>,
+) -> (Vec<ScenarioEntry>, Vec<(&'a str, Option<String>)>) {
+    if raw.scenarios.get_ref().is_empty() {
+        diagnostics.push(source.diagnostic(&raw.scenarios, "scenarios", "names no scenario file"));
+    }
+    let base = path.parent().unwrap_or(Path::new(""));
+    let mut scenarios: Vec<ScenarioEntry> = Vec::new();
+    // Each entry as written, with the name of its scenario once loaded.
+    let mut listed: Vec<(&str, Option<String>)> = Vec::new();
+    for (i, entry) in raw.scenarios.get_ref().iter().enumerate() {
+        listed.push((entry.get_ref().as_str(), None));
+        let resolved = base.join(entry.get_ref());
+        if !resolved.is_file() {
+            diagnostics.push(source.diagnostic(
+                entry,
+                format!("scenarios[{i}]"),
+                format!(
+                    "no scenario file at {} (paths are relative to this file)",
+                    resolved.display()
+                ),
+            ));
+            continue;
+        }
+        match ScenarioEntry::load(&resolved) {
+            Ok(s) if scenarios.iter().any(|t| t.scenario.name == s.scenario.name) => {
+                diagnostics.push(source.diagnostic(
+                    entry,
+                    format!("scenarios[{i}]"),
+                    format!(
+                        "a second scenario named {:?}; scenario names must be unique",
+                        s.scenario.name
+                    ),
+                ));
+            }
+            Ok(s) => {
+                listed[i].1 = Some(s.scenario.name.clone());
+                scenarios.push(s);
+            }
+            Err(e) => scenario_errors.push(e),
+        }
+    }
+    (scenarios, listed)
+}
+
+/// Checks and builds the experiment's planners.
+fn load_planners(
+    source: &SourceFile,
+    raw: &RawExperiment,
+    listed: &[(&str, Option<String>)],
+    scenarios: &[ScenarioEntry],
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<PlannerEntry> {
+    if raw.planners.get_ref().is_empty() {
+        diagnostics.push(source.diagnostic(&raw.planners, "planners", "names no planner"));
+    }
+    let mut planners: Vec<PlannerEntry> = Vec::new();
+    for (i, table) in raw.planners.get_ref().iter().enumerate() {
+        match planner_entry(source, table, i, listed) {
+            Ok(p) if planners.iter().any(|q| q.label == p.label) => {
+                diagnostics.push(source.diagnostic(
+                    table,
+                    format!("planners[{i}].label"),
+                    format!(
+                        "a second planner named {:?}; give each entry a distinct `label`",
+                        p.label
+                    ),
+                ));
+            }
+            Ok(p) => {
+                if let Some(problem) = unsupported(&p, scenarios) {
+                    diagnostics.push(source.diagnostic(table, format!("planners[{i}].id"), problem));
+                }
+                planners.push(p);
+            }
+            Err(d) => diagnostics.push(d),
+        }
+    }
+    planners
+}
+
+/// The report sections the experiment asks for, each one of [`REPORT_SECTIONS`] and named once.
+fn report_sections(
+    source: &SourceFile,
+    raw: &[Spanned<String>],
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<String> {
+    let mut sections: Vec<String> = Vec::new();
+    for (i, section) in raw.iter().enumerate() {
+        let name = section.get_ref();
+        let problem = if !REPORT_SECTIONS.contains(&name.as_str()) {
+            Some(format!(
+                "unknown report section {name:?}; known sections: {}",
+                REPORT_SECTIONS.join(", ")
+            ))
+        } else if sections.contains(name) {
+            Some(format!("the section {name:?} is named twice"))
+        } else {
+            None
+        };
+        match problem {
+            Some(message) => diagnostics.push(source.diagnostic(section, format!("report[{i}]"), message)),
+            None => sections.push(name.clone()),
+        }
+    }
+    sections
 }
 
 /// The first scenario `planner` is to run on but cannot, as a message naming both and what is

@@ -5,6 +5,7 @@
 //! - [`experiment`]: experiment files and their validation.
 //! - [`trial`]: one seeded, timed, validated trial.
 //! - [`record`]: the `trials.csv` and `paths.csv` rows.
+//! - [`figures`]: what the report draws of trial 0, recorded at run time.
 //! - [`run`]: parallel, resumable, shardable experiment runs.
 //! - [`merge`]: shard directories into one result.
 //! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
@@ -15,6 +16,7 @@
 pub mod charts;
 pub mod dubins_cli;
 pub mod experiment;
+pub mod figures;
 pub mod merge;
 pub mod peers;
 pub mod record;

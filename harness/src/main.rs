@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
-use harness::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry};
+use harness::experiment::{DEFAULT_BETA, Experiment, REPORT_SECTIONS, ScenarioEntry};
 use harness::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
 use harness::registry;
 use harness::run::{RunOptions, Shard};
@@ -136,6 +136,9 @@ struct RunArgs {
     /// Per-trial time limit in milliseconds (overrides the experiment file's).
     #[arg(long, value_name = "MS")]
     time_limit_ms: Option<u64>,
+    /// The report's optional sections, comma-separated: paper, peers (overrides the file's).
+    #[arg(long, value_delimiter = ',', value_name = "SECTIONS")]
+    report: Option<Vec<String>>,
 }
 
 fn main() -> ExitCode {
@@ -306,6 +309,15 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     if args.time_limit_ms.is_some() {
         experiment.time_limit_ms = args.time_limit_ms;
+    }
+    if let Some(sections) = &args.report {
+        if let Some(unknown) = sections.iter().find(|s| !REPORT_SECTIONS.contains(&s.as_str())) {
+            usage_error(&format!(
+                "--report: unknown section {unknown:?}; known sections: {}",
+                REPORT_SECTIONS.join(", ")
+            ));
+        }
+        experiment.report = sections.clone();
     }
     if args.experiment.is_some() {
         if args.trials == Some(0) {

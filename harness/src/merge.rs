@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
+use crate::figures::{Figures, FirstTrial, copy_scenario_copies, read_figures, write_figures};
 use crate::record::{PATH_HEADER, PathRow, TRIAL_HEADER, TraceRow, TrialRecord, write_csv};
 use crate::run::{
     Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_results, write_atomically, write_meta,
@@ -36,6 +37,19 @@ fn list(items: &[u64]) -> String {
     format!("{}{more}", shown.join(", "))
 }
 
+/// One shard directory, read.
+struct ShardResults {
+    dir: PathBuf,
+    meta: Meta,
+    records: Vec<TrialRecord>,
+    paths: Option<Vec<PathRow>>,
+    traces: Vec<TraceRow>,
+    figures: Figures,
+}
+
+/// A row's place in a whole run: (scenario, planner, trial) in the experiment's order.
+type Place = (usize, usize, u64);
+
 /// Merges the shard directories `inputs` into `out`.
 pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Result<MergeReport> {
     if inputs.is_empty() {
@@ -44,26 +58,70 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     let mut loaded = Vec::new();
     for dir in inputs {
         let results = load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
-        loaded.push((dir, results.meta, results.records, results.paths, results.traces));
+        let figures = read_figures(dir)?.unwrap_or_default();
+        loaded.push(ShardResults {
+            dir: dir.clone(),
+            meta: results.meta,
+            records: results.records,
+            paths: results.paths,
+            traces: results.traces,
+            figures,
+        });
     }
+    let identity = common_identity(&loaded)?;
+    check_every_shard_once(&loaded, &identity)?;
+    let order = Order::of(&identity);
+    let merged = Merged::collect(&loaded, &order)?;
+    merged.check_complete(&identity)?;
+    refuse_other_results(out, &identity)?;
+    let trials = merged.rows.len();
+    merged.write(out, &identity)?;
+    copy_scenario_copies(&loaded[0].dir, out, &identity)?;
+    let first = &loaded[0].meta;
+    let meta = Meta {
+        identity,
+        command,
+        threads: loaded.iter().map(|s| s.meta.threads).max().unwrap_or(1),
+        harness_version: env!("CARGO_PKG_VERSION").to_string(),
+        git_commit: first.git_commit.clone(),
+        scenario_files: first.scenario_files.clone(),
+        report: first.report.clone(),
+        trials_total: trials as u64,
+        complete: true,
+        trials_seconds: loaded.iter().map(|s| s.meta.trials_seconds).sum(),
+        peak_rss_kib: loaded.iter().filter_map(|s| s.meta.peak_rss_kib).max(),
+    };
+    write_meta(out, &meta)?;
+    Ok(MergeReport {
+        shards: loaded.len(),
+        trials,
+    })
+}
+
+/// The experiment every shard comes from (its identity without the shard).
+fn common_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
     let whole = |m: &Meta| Identity {
         shard: None,
         ..m.identity.clone()
     };
-    let identity = whole(&loaded[0].1);
-    for (dir, meta, ..) in &loaded[1..] {
-        if whole(meta) != identity {
+    let identity = whole(&loaded[0].meta);
+    for shard in &loaded[1..] {
+        if whole(&shard.meta) != identity {
             bail!(
                 "{} comes from a different experiment than {} (names, seeds, trials, scenarios or planner parameters differ)",
-                dir.display(),
-                loaded[0].0.display()
+                shard.dir.display(),
+                loaded[0].dir.display()
             );
         }
     }
+    Ok(identity)
+}
 
+/// Every shard `1..=N` of one split is present exactly once.
+fn check_every_shard_once(loaded: &[ShardResults], identity: &Identity) -> anyhow::Result<()> {
     let mut by_shard: BTreeMap<u64, &Path> = BTreeMap::new();
-    let count = loaded[0].1.identity.shard.map(|s| s.count);
-    for (dir, meta, ..) in &loaded {
+    let count = loaded[0].meta.identity.shard.map(|s| s.count);
+    for ShardResults { dir, meta, .. } in loaded {
         let Some(shard) = meta.identity.shard else {
             bail!(
                 "{} is a whole run, not a shard: there is nothing to merge it with",
@@ -74,7 +132,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
             bail!(
                 "{} is shard {shard}, but {} splits the trials into {} shards",
                 dir.display(),
-                loaded[0].0.display(),
+                loaded[0].dir.display(),
                 count.unwrap_or(0)
             );
         }
@@ -98,103 +156,144 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
             .collect();
         bail!("missing {}", parts.join("; "));
     }
+    Ok(())
+}
 
-    // Check and order every row as a whole run orders it.
-    let scenario_index: BTreeMap<&str, usize> = identity
-        .scenarios
-        .iter()
-        .enumerate()
-        .map(|(i, s)| (s.name.as_str(), i))
-        .collect();
-    let planner_index: BTreeMap<&str, usize> = identity
-        .planners
-        .iter()
-        .enumerate()
-        .map(|(i, p)| (p.label.as_str(), i))
-        .collect();
-    let key_of = |scenario: &str, planner: &str, trial: u64| -> anyhow::Result<(usize, usize, u64)> {
+/// The experiment's order of scenarios and planners, by name.
+struct Order<'a> {
+    scenarios: BTreeMap<&'a str, usize>,
+    planners: BTreeMap<&'a str, usize>,
+}
+
+impl<'a> Order<'a> {
+    fn of(identity: &'a Identity) -> Self {
+        Self {
+            scenarios: identity
+                .scenarios
+                .iter()
+                .enumerate()
+                .map(|(i, s)| (s.name.as_str(), i))
+                .collect(),
+            planners: identity
+                .planners
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (p.label.as_str(), i))
+                .collect(),
+        }
+    }
+
+    fn place(&self, scenario: &str, planner: &str, trial: u64) -> anyhow::Result<Place> {
         Ok((
-            *scenario_index
+            *self
+                .scenarios
                 .get(scenario)
                 .with_context(|| format!("unknown scenario {scenario:?} in a shard"))?,
-            *planner_index
+            *self
+                .planners
                 .get(planner)
                 .with_context(|| format!("unknown planner {planner:?} in a shard"))?,
             trial,
         ))
-    };
-    let mut rows: BTreeMap<(usize, usize, u64), TrialRecord> = BTreeMap::new();
-    let mut doubled = Vec::new();
-    let mut paths: Vec<((usize, usize, u64, u64), PathRow)> = Vec::new();
-    let mut traces: Vec<((usize, usize, u64), TraceRow)> = Vec::new();
-    for (_, _, records, shard_paths, shard_traces) in loaded.iter() {
-        for r in records {
-            let key = key_of(&r.scenario, &r.planner, r.trial)?;
-            if rows.insert(key, r.clone()).is_some() {
-                doubled.push(r.trial);
+    }
+}
+
+/// Every shard's rows, each at its place in a whole run.
+struct Merged {
+    rows: BTreeMap<Place, TrialRecord>,
+    paths: Vec<((Place, u64), PathRow)>,
+    traces: Vec<(Place, TraceRow)>,
+    figures: Vec<(Place, FirstTrial)>,
+}
+
+impl Merged {
+    /// Places every row; a trial in two shards is an error naming it.
+    fn collect(loaded: &[ShardResults], order: &Order<'_>) -> anyhow::Result<Self> {
+        let mut merged = Self {
+            rows: BTreeMap::new(),
+            paths: Vec::new(),
+            traces: Vec::new(),
+            figures: Vec::new(),
+        };
+        let mut doubled = Vec::new();
+        for shard in loaded {
+            for r in &shard.records {
+                if merged
+                    .rows
+                    .insert(order.place(&r.scenario, &r.planner, r.trial)?, r.clone())
+                    .is_some()
+                {
+                    doubled.push(r.trial);
+                }
+            }
+            for p in shard.paths.iter().flatten() {
+                let place = order.place(&p.scenario, &p.planner, p.trial)?;
+                merged.paths.push(((place, p.index), p.clone()));
+            }
+            for r in &shard.traces {
+                merged
+                    .traces
+                    .push((order.place(&r.scenario, &r.planner, r.trial)?, r.clone()));
+            }
+            for f in &shard.figures.first_trials {
+                merged
+                    .figures
+                    .push((order.place(&f.scenario, &f.planner, 0)?, f.clone()));
             }
         }
-        for p in shard_paths.iter().flatten() {
-            let (s, pl, t) = key_of(&p.scenario, &p.planner, p.trial)?;
-            paths.push(((s, pl, t, p.index), p.clone()));
+        if !doubled.is_empty() {
+            doubled.sort_unstable();
+            doubled.dedup();
+            bail!("trials {} appear in more than one shard", list(&doubled));
         }
-        for r in shard_traces {
-            traces.push((key_of(&r.scenario, &r.planner, r.trial)?, r.clone()));
-        }
-    }
-    if !doubled.is_empty() {
-        doubled.sort_unstable();
-        doubled.dedup();
-        bail!("trials {} appear in more than one shard", list(&doubled));
-    }
-    let expected = identity.pairs() * identity.trials as usize;
-    if rows.len() != expected {
-        let present: std::collections::BTreeSet<u64> = rows.keys().map(|k| k.2).collect();
-        let absent: Vec<u64> = (0..identity.trials).filter(|t| !present.contains(t)).collect();
-        bail!(
-            "the shards hold {} of {expected} trial rows; missing trials {}",
-            rows.len(),
-            list(&absent)
-        );
+        Ok(merged)
     }
 
+    /// Every trial of the experiment is present.
+    fn check_complete(&self, identity: &Identity) -> anyhow::Result<()> {
+        let expected = identity.pairs() * identity.trials as usize;
+        if self.rows.len() != expected {
+            let present: std::collections::BTreeSet<u64> = self.rows.keys().map(|k| k.2).collect();
+            let absent: Vec<u64> = (0..identity.trials).filter(|t| !present.contains(t)).collect();
+            bail!(
+                "the shards hold {} of {expected} trial rows; missing trials {}",
+                self.rows.len(),
+                list(&absent)
+            );
+        }
+        Ok(())
+    }
+
+    /// Writes the tables and figures in a whole run's order.
+    fn write(mut self, out: &Path, identity: &Identity) -> anyhow::Result<()> {
+        let records: Vec<TrialRecord> = self.rows.into_values().collect();
+        write_atomically(out, TRIALS_FILE, |w| Ok(write_csv(&records, &TRIAL_HEADER, w)?))?;
+        if identity.paths {
+            self.paths.sort_by_key(|(k, _)| *k);
+            let rows: Vec<PathRow> = self.paths.into_iter().map(|(_, r)| r).collect();
+            write_atomically(out, PATHS_FILE, |w| Ok(write_csv(&rows, &PATH_HEADER, w)?))?;
+        }
+        // A stable sort keeps each trial's improvements in the order the planner recorded them.
+        self.traces.sort_by_key(|(k, _)| *k);
+        let traces: Vec<TraceRow> = self.traces.into_iter().map(|(_, r)| r).collect();
+        write_traces(out, &traces)?;
+        self.figures.sort_by_key(|(k, _)| *k);
+        let first_trials = self.figures.into_iter().map(|(_, f)| f).collect();
+        write_figures(out, &Figures { first_trials })
+    }
+}
+
+/// Refuses an output directory that holds another experiment's results.
+fn refuse_other_results(out: &Path, identity: &Identity) -> anyhow::Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     if let Ok(text) = std::fs::read_to_string(out.join(META_FILE)) {
         let existing: Option<Meta> = serde_json::from_str(&text).ok();
-        if existing.is_none_or(|m| m.identity != identity) {
+        if existing.is_none_or(|m| m.identity != *identity) {
             bail!(
                 "{} already holds other results; remove them or choose another --out",
                 out.display()
             );
         }
     }
-    let records: Vec<TrialRecord> = rows.into_values().collect();
-    write_atomically(out, TRIALS_FILE, |w| Ok(write_csv(&records, &TRIAL_HEADER, w)?))?;
-    if identity.paths {
-        paths.sort_by_key(|(k, _)| *k);
-        let rows: Vec<PathRow> = paths.into_iter().map(|(_, r)| r).collect();
-        write_atomically(out, PATHS_FILE, |w| Ok(write_csv(&rows, &PATH_HEADER, w)?))?;
-    }
-    // A stable sort keeps each trial's improvements in the order the planner recorded them.
-    traces.sort_by_key(|(k, _)| *k);
-    let traces: Vec<TraceRow> = traces.into_iter().map(|(_, r)| r).collect();
-    write_traces(out, &traces)?;
-    let first = &loaded[0].1;
-    let meta = Meta {
-        identity,
-        command,
-        threads: loaded.iter().map(|(_, m, ..)| m.threads).max().unwrap_or(1),
-        harness_version: env!("CARGO_PKG_VERSION").to_string(),
-        git_commit: first.git_commit.clone(),
-        scenario_files: first.scenario_files.clone(),
-        trials_total: records.len() as u64,
-        complete: true,
-        trials_seconds: loaded.iter().map(|(_, m, ..)| m.trials_seconds).sum(),
-        peak_rss_kib: loaded.iter().filter_map(|(_, m, ..)| m.peak_rss_kib).max(),
-    };
-    write_meta(out, &meta)?;
-    Ok(MergeReport {
-        shards: loaded.len(),
-        trials: records.len(),
-    })
+    Ok(())
 }

@@ -1,27 +1,27 @@
 //! `harness report DIR`: statistics, charts and a Markdown report from a results directory.
 //!
-//! Design choices: everything is derived from `DIR/trials.csv` and `DIR/meta.json`; where a chart
-//! needs more than a row (a path, DCCPPA's jumps), trial 0 is replayed from its recorded seed and
-//! parameters, which reproduces it exactly. Every number in the report's prose and tables is
+//! Design choices: the report only reads DIR: `trials.csv`, `meta.json`, `convergence.csv`, and
+//! what the run recorded for the charts ([`crate::figures`]: the scenario files' copies and trial
+//! 0's path and construction); it runs no planner and needs no file outside DIR, so a copied
+//! results directory reports identically. Every number in the report's prose and tables is
 //! computed here, never typed in; the only typed numbers are the paper's own Table III and the
-//! peers' figures ([`crate::peers`]), quoted as data. The paper's sections appear when the
-//! experiment runs a `-code` planner, the peers' where it runs a planner they measured. Timing, which differs between machines and runs, is kept to its own section and charts,
-//! so the rest of the report is reproduced byte for byte.
+//! peers' figures ([`crate::peers`]), quoted as data. The optional sections appear because the
+//! experiment asks for them (`report = ["paper", "peers"]`), never because of planner ids.
+//! Timing, which differs between machines and runs, is kept to its own section and charts, so
+//! the rest of the report is reproduced byte for byte.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::Context;
-use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{EdgeKind, PlanOptions, Problem};
-use scenario::Scenario;
+use scenario::{Scenario, SourceFile};
 
 use crate::charts;
-use crate::experiment::{PlannerEntry, ScenarioEntry};
+use crate::experiment::fnv1a64;
+use crate::figures::{Figures, FirstTrial, read_figures, scenario_copy};
 use crate::peers::{OMPL_CONDITIONS, PeerFigure, figures_for};
 use crate::record::{TraceRow, TrialRecord, TrialStatus, write_csv};
-use crate::registry;
 use crate::run::{Meta, Results, load_results, write_atomically};
 use crate::stats::{mann_whitney, quantile};
 use crate::summary::{
@@ -72,6 +72,7 @@ struct Inputs<'a> {
     meta: &'a Meta,
     records: &'a [TrialRecord],
     traces: &'a [TraceRow],
+    figures: Option<&'a Figures>,
     scenarios: Vec<String>,
     planners: Vec<String>,
     summary: Vec<SummaryRow>,
@@ -89,13 +90,17 @@ impl Inputs<'_> {
             .collect()
     }
 
-    /// Whether the experiment reproduces the paper: it runs a `-code` planner.
-    fn reproduces_paper(&self) -> bool {
-        self.meta
-            .identity
-            .planners
+    /// Whether the experiment asks for the optional section `name`.
+    fn asks_for(&self, name: &str) -> bool {
+        self.meta.report.iter().any(|s| s == name)
+    }
+
+    /// Trial 0 of a pair as the run recorded it for the charts.
+    fn first_trial(&self, scenario: &str, planner: &str) -> Option<&FirstTrial> {
+        self.figures?
+            .first_trials
             .iter()
-            .any(|p| p.id.ends_with("-code"))
+            .find(|f| f.scenario == scenario && f.planner == planner)
     }
 }
 
@@ -107,6 +112,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         traces,
         ..
     } = load_results(dir)?;
+    let figures = read_figures(dir)?;
     let scenarios: Vec<String> = meta.identity.scenarios.iter().map(|s| s.name.clone()).collect();
     let planners: Vec<String> = meta.identity.planners.iter().map(|p| p.label.clone()).collect();
     let summary = summarize(&records, &scenarios, &planners, meta.identity.seed);
@@ -124,6 +130,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         meta: &meta,
         records: &records,
         traces: &traces,
+        figures: figures.as_ref(),
         scenarios,
         planners,
         summary,
@@ -146,38 +153,16 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
     Ok(ReportOutput { files, warnings })
 }
 
-/// The scenario of the run, if its file is still where the run read it and unchanged.
+/// The scenario of the run, from the copy in the results directory, if it is there and is the
+/// file the run read (its digest is the one in `meta.json`).
 fn scenario_of(cx: &Inputs<'_>, si: usize) -> Result<Scenario, String> {
-    let path: &PathBuf = cx
-        .meta
-        .scenario_files
-        .get(si)
-        .ok_or("meta.json lists no file for it")?;
-    let entry = ScenarioEntry::load(path).map_err(|e| format!("cannot load {}: {e}", path.display()))?;
-    if entry.digest != cx.meta.identity.scenarios[si].digest {
-        return Err(format!("{} has changed since the run", path.display()));
+    let recorded = &cx.meta.identity.scenarios[si];
+    let path = scenario_copy(cx.dir, &recorded.name);
+    let source = SourceFile::read(&path).map_err(|e| format!("no copy of the scenario file: {e}"))?;
+    if fnv1a64(source.text().as_bytes()) != recorded.digest {
+        return Err(format!("{} is not the file the run read", path.display()));
     }
-    Ok(entry.scenario)
-}
-
-/// Replays trial 0 of a planner with its recorded parameters.
-fn replay_first(
-    cx: &Inputs<'_>,
-    entry: &PlannerEntry,
-    scenario: &Scenario,
-) -> anyhow::Result<planner_core::Outcome> {
-    let spec = registry::find(&entry.id).with_context(|| format!("unknown planner {:?}", entry.id))?;
-    let built = spec
-        .build(&entry.params)
-        .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", entry.label))?;
-    let mut rng = trial_rng(trial_seed(cx.meta.identity.seed, 0));
-    let options = PlanOptions {
-        record_graph: true,
-        ..PlanOptions::default()
-    };
-    Ok(built
-        .planner
-        .plan(&Problem::new(&scenario.problem), &mut rng, &options))
+    Scenario::from_source(&source).map_err(|e| format!("cannot load {}: {e}", path.display()))
 }
 
 /// Draws the charts of scenario `si`; returns (file, caption) pairs.
@@ -188,56 +173,11 @@ fn draw_scenario_charts(
 ) -> anyhow::Result<Vec<(String, String)>> {
     let name = &cx.scenarios[si];
     let mut out = Vec::new();
-
     match scenario_of(cx, si) {
-        Ok(scenario) => {
-            let file = format!("scenario-{name}.svg");
-            charts::scenario_map(&cx.dir.join(&file), name, &scenario.problem)?;
-            out.push((file, format!("The map of {name}")));
-
-            // Trial 0 of every planner, replayed once: its path for the overlay and, for planners
-            // whose graph records local steps and jumps (DCCPPA's walk), the construction chart.
-            let mut panels = Vec::new();
-            let mut paths = Vec::new();
-            for (pi, _) in cx.planners_on(si) {
-                let entry = &cx.meta.identity.planners[pi];
-                let outcome = replay_first(cx, entry, &scenario)?;
-                if !outcome.path.is_empty() {
-                    let valid =
-                        judge::validate_route(&scenario.problem, &outcome.path, &outcome.curves).is_ok();
-                    paths.push((
-                        entry.label.clone(),
-                        pi,
-                        crate::trial::drawn_poses(&outcome)
-                            .iter()
-                            .map(|p| p.position)
-                            .collect(),
-                        valid,
-                    ));
-                }
-                if let Some(graph) = outcome.graph.filter(|g| {
-                    g.edges
-                        .iter()
-                        .any(|e| matches!(e.kind, EdgeKind::LocalStep | EdgeKind::Jump))
-                }) {
-                    panels.push((entry.label.clone(), graph));
-                }
-            }
-            if !panels.is_empty() {
-                let file = format!("dccppa-path-{name}.svg");
-                let refs: Vec<(&str, &planner_core::Graph)> =
-                    panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
-                charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
-                out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
-            }
-            let file = format!("paths-{name}.svg");
-            charts::paths_overlay(&cx.dir.join(&file), name, &scenario.problem, &paths)?;
-            out.push((file, format!("Trial 0 of every planner on {name}")));
-        }
+        Ok(scenario) => map_charts(cx, si, &scenario, warnings, &mut out)?,
         Err(why) => warnings.push(format!("no map charts for {name}: {why}")),
     }
-
-    if cx.reproduces_paper() {
+    if cx.asks_for("paper") {
         trial_bars(cx, si, &mut out)?;
     }
     box_plots(cx, si, &mut out)?;
@@ -260,8 +200,54 @@ fn draw_scenario_charts(
     Ok(out)
 }
 
-/// The anytime planners' median best length at a tenth, a quarter, half and all of their
-/// iterations, the numbers behind the convergence charts.
+/// The map, DCCPPA's construction and the overlay of every planner's trial 0 on scenario `si`,
+/// from what the run recorded.
+fn map_charts(
+    cx: &Inputs<'_>,
+    si: usize,
+    scenario: &Scenario,
+    warnings: &mut Vec<String>,
+    out: &mut Vec<(String, String)>,
+) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
+    let file = format!("scenario-{name}.svg");
+    charts::scenario_map(&cx.dir.join(&file), name, &scenario.problem)?;
+    out.push((file, format!("The map of {name}")));
+    let mut panels = Vec::new();
+    let mut paths = Vec::new();
+    for (pi, label) in cx.planners_on(si) {
+        let Some(first) = cx.first_trial(name, label) else {
+            warnings.push(format!("no recorded trial 0 of {label} on {name}"));
+            continue;
+        };
+        if !first.drawn.is_empty() {
+            let valid = cx
+                .records
+                .iter()
+                .find(|r| &r.scenario == name && r.planner == label && r.trial == 0)
+                .is_some_and(|r| r.valid);
+            let drawn = first.drawn.iter().map(|&p| p.into()).collect();
+            paths.push((label.to_string(), pi, drawn, valid));
+        }
+        if let Some(construction) = &first.construction {
+            let graph = construction
+                .graph()
+                .with_context(|| format!("the recorded construction of {label} on {name}"))?;
+            panels.push((label.to_string(), graph));
+        }
+    }
+    if !panels.is_empty() {
+        let file = format!("dccppa-path-{name}.svg");
+        let refs: Vec<(&str, &planner_core::Graph)> = panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
+        charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
+        out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
+    }
+    let file = format!("paths-{name}.svg");
+    charts::paths_overlay(&cx.dir.join(&file), name, &scenario.problem, &paths)?;
+    out.push((file, format!("Trial 0 of every planner on {name}")));
+    Ok(())
+}
+
 fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
     let rows: Vec<(usize, charts::Convergence)> = (0..cx.scenarios.len())
         .flat_map(|si| {
@@ -540,8 +526,8 @@ fn markdown(
     } else {
         format!("{pairs} (scenario, planner) pairs")
     };
-    let peers = has_peer_figures(cx);
-    let typed = match (cx.reproduces_paper(), peers) {
+    let peers = cx.asks_for("peers") && has_peer_figures(cx);
+    let typed = match (cx.asks_for("paper"), peers) {
         (true, true) => "the paper's own Table III and the peers' figures (from REFERENCE.md)",
         (true, false) => "the paper's own Table III",
         (false, true) => "the peers' figures (from REFERENCE.md)",
@@ -572,7 +558,7 @@ fn markdown(
             "`convergence.csv` (every improvement of an anytime planner's best path: trial, iteration, length), "
         }
     );
-    if cx.reproduces_paper() {
+    if cx.asks_for("paper") {
         table3(cx, &mut md);
         claim(cx, &mut md);
     }
@@ -582,7 +568,7 @@ fn markdown(
     convergence_table(cx, &mut md);
     summary_tables(cx, &mut md);
     definitions(&mut md);
-    if cx.reproduces_paper() {
+    if cx.asks_for("paper") {
         differences(&mut md);
     }
 
@@ -1015,7 +1001,11 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         }
     }
     md.push('\n');
-    let pairs = peer_pairs(cx);
+    let pairs = if cx.asks_for("peers") {
+        peer_pairs(cx)
+    } else {
+        Vec::new()
+    };
     if !pairs.is_empty() {
         let _ = writeln!(
             md,

@@ -32,6 +32,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::experiment::{Experiment, PlannerEntry};
+use crate::figures::{FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, write_figures};
 use crate::record::{
     PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, csv_lines, parse_csv_lines,
     read_csv, write_csv,
@@ -160,6 +161,9 @@ pub struct Meta {
     pub git_commit: Option<String>,
     /// Scenario files as given.
     pub scenario_files: Vec<PathBuf>,
+    /// The report's optional sections the experiment asks for (`paper`, `peers`).
+    #[serde(default)]
+    pub report: Vec<String>,
     /// Trials this run (or shard) holds in all.
     pub trials_total: u64,
     /// Whether every trial is done and the tables are written.
@@ -370,17 +374,38 @@ fn remove_if_present(path: &Path) -> anyhow::Result<()> {
 
 /// Removes every file a run owns, leaving other files in the directory alone.
 fn clear_results(dir: &Path) -> anyhow::Result<()> {
-    for name in [TRIALS_FILE, PATHS_FILE, CONVERGENCE_FILE, META_FILE, JOURNAL_FILE]
-        .into_iter()
-        .chain(DERIVED_FILES)
+    for name in [
+        TRIALS_FILE,
+        PATHS_FILE,
+        CONVERGENCE_FILE,
+        META_FILE,
+        JOURNAL_FILE,
+        FIGURES_FILE,
+    ]
+    .into_iter()
+    .chain(DERIVED_FILES)
     {
         remove_if_present(&dir.join(name))?;
     }
-    Ok(())
+    match fs::remove_dir_all(dir.join(SCENARIOS_DIR)) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("cannot remove {}", dir.join(SCENARIOS_DIR).display()))
+        }
+        _ => Ok(()),
+    }
 }
 
-/// Removes temporary files left by a crash during a final write.
+/// Removes temporary files left by a crash during a final write, in the directory and in its
+/// scenario copies' folder.
 fn clear_temporaries(dir: &Path) -> anyhow::Result<()> {
+    let copies = dir.join(SCENARIOS_DIR);
+    if copies.is_dir() {
+        clear_temporaries_in(&copies)?;
+    }
+    clear_temporaries_in(dir)
+}
+
+fn clear_temporaries_in(dir: &Path) -> anyhow::Result<()> {
     for entry in fs::read_dir(dir)? {
         let path = entry?.path();
         let name = path
@@ -471,8 +496,16 @@ enum Start {
 
 /// Decides, from what the directory holds and the flags, how the run starts.
 fn prepare_directory(dir: &Path, identity: &Identity, options: &RunOptions) -> anyhow::Result<Start> {
-    let Some(meta) = read_meta(dir)? else {
-        return Ok(Start::Fresh);
+    // With --force, a meta.json this version cannot read (another version's, a broken one) is
+    // replaced like any other experiment's.
+    let meta = match read_meta(dir) {
+        Err(_) if options.force => {
+            clear_results(dir)?;
+            return Ok(Start::Fresh);
+        }
+        Err(e) => return Err(e.context("use --force to replace it, or choose another --out")),
+        Ok(None) => return Ok(Start::Fresh),
+        Ok(Some(meta)) => meta,
     };
     if meta.identity != *identity && !options.force {
         bail!(
@@ -509,23 +542,10 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     clear_temporaries(dir)?;
     let identity = Identity::of(experiment, options);
     let start = prepare_directory(dir, &identity, options)?;
-
     let threads = options
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let keys: Vec<Key> = (0..experiment.scenarios.len())
-        .flat_map(|scenario| {
-            (0..experiment.planners.len()).flat_map(move |planner| {
-                (0..experiment.trials).map(move |trial| Key {
-                    scenario,
-                    planner,
-                    trial,
-                })
-            })
-        })
-        .filter(|k| experiment.planners[k.planner].runs_on(&experiment.scenarios[k.scenario].scenario.name))
-        .filter(|k| options.shard.is_none_or(|s| s.holds(k.trial)))
-        .collect();
+    let keys = trial_keys(experiment, options);
     let mut meta = Meta {
         identity,
         command: options.command.clone(),
@@ -533,12 +553,12 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         harness_version: env!("CARGO_PKG_VERSION").to_string(),
         git_commit: git_commit(),
         scenario_files: experiment.scenarios.iter().map(|s| s.path.clone()).collect(),
+        report: experiment.report.clone(),
         trials_total: keys.len() as u64,
         complete: false,
         trials_seconds: 0.0,
         peak_rss_kib: None,
     };
-
     if start == Start::AlreadyComplete {
         return Ok(RunReport {
             total: keys.len(),
@@ -549,56 +569,27 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     }
 
     let journal_path = dir.join(JOURNAL_FILE);
-    let mut finished: Vec<(Key, TrialResult)> = Vec::new();
-    if start == Start::Continue {
-        for line in read_journal(&journal_path)? {
-            let record: TrialRecord = parse_csv_lines(&line.row, &TRIAL_HEADER)
-                .ok()
-                .and_then(|mut rows| rows.pop())
-                .with_context(|| {
-                    format!(
-                        "{} has a malformed row; start over with --force",
-                        journal_path.display()
-                    )
-                })?;
-            let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
-                .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
-            let trace: Vec<TraceRow> = parse_csv_lines(&line.trace, &TRACE_HEADER)
-                .with_context(|| format!("{} has malformed convergence rows", journal_path.display()))?;
-            finished.push((line.key, TrialResult { record, path, trace }));
-        }
-        let mut seen = HashSet::new();
-        finished.retain(|(k, _)| seen.insert(*k));
+    let mut finished = if start == Start::Continue {
+        load_journal(&journal_path)?
     } else {
         remove_if_present(&journal_path)?;
-    }
+        Vec::new()
+    };
     write_meta(dir, &meta)?;
+    copy_scenarios(dir, &experiment.scenarios)?;
 
     let done: HashSet<Key> = finished.iter().map(|(k, _)| *k).collect();
     let todo: Vec<Key> = keys.iter().copied().filter(|k| !done.contains(k)).collect();
     let resumed = keys.len() - todo.len();
-
-    let planners: Vec<registry::Built> = experiment
-        .planners
-        .iter()
-        .map(|p| {
-            let spec = registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
-            spec.build(&p.params)
-                .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
-        })
-        .collect::<anyhow::Result<_>>()?;
-
+    let planners = build_planners(experiment)?;
     let bar = progress_bar(keys.len() as u64, resumed as u64, options.quiet);
     let started = Instant::now();
-    let fresh = run_parallel(
+    let work = Work {
         experiment,
-        &planners,
-        &todo,
-        threads,
-        options.paths,
-        &journal_path,
-        &bar,
-    )?;
+        planners: &planners,
+        keep_paths: options.paths,
+    };
+    let fresh = run_parallel(&work, &todo, threads, &journal_path, &bar)?;
     let elapsed = started.elapsed();
     bar.finish_and_clear();
     let ran = fresh.len();
@@ -611,11 +602,83 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         keys.len()
     );
 
+    write_tables(dir, &finished, options.paths)?;
+    write_figures(dir, &record_figures(&work, &keys))?;
+    meta.complete = true;
+    meta.trials_seconds = elapsed.as_secs_f64();
+    meta.peak_rss_kib = peak_rss_kib();
+    write_meta(dir, &meta)?;
+    remove_if_present(&journal_path)?;
+    Ok(RunReport {
+        total: keys.len(),
+        resumed,
+        ran,
+        elapsed,
+    })
+}
+
+/// Every trial of the experiment this run (or shard) holds, in the experiment's order.
+fn trial_keys(experiment: &Experiment, options: &RunOptions) -> Vec<Key> {
+    (0..experiment.scenarios.len())
+        .flat_map(|scenario| {
+            (0..experiment.planners.len()).flat_map(move |planner| {
+                (0..experiment.trials).map(move |trial| Key {
+                    scenario,
+                    planner,
+                    trial,
+                })
+            })
+        })
+        .filter(|k| experiment.planners[k.planner].runs_on(&experiment.scenarios[k.scenario].scenario.name))
+        .filter(|k| options.shard.is_none_or(|s| s.holds(k.trial)))
+        .collect()
+}
+
+/// The trials an interrupted run finished, from its journal (a trial journaled twice once).
+fn load_journal(journal_path: &Path) -> anyhow::Result<Vec<(Key, TrialResult)>> {
+    let mut finished = Vec::new();
+    for line in read_journal(journal_path)? {
+        let record: TrialRecord = parse_csv_lines(&line.row, &TRIAL_HEADER)
+            .ok()
+            .and_then(|mut rows| rows.pop())
+            .with_context(|| {
+                format!(
+                    "{} has a malformed row; start over with --force",
+                    journal_path.display()
+                )
+            })?;
+        let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
+            .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
+        let trace: Vec<TraceRow> = parse_csv_lines(&line.trace, &TRACE_HEADER)
+            .with_context(|| format!("{} has malformed convergence rows", journal_path.display()))?;
+        finished.push((line.key, TrialResult { record, path, trace }));
+    }
+    let mut seen = HashSet::new();
+    finished.retain(|(k, _)| seen.insert(*k));
+    Ok(finished)
+}
+
+/// Every planner of the experiment, built with its recorded parameters.
+fn build_planners(experiment: &Experiment) -> anyhow::Result<Vec<registry::Built>> {
+    experiment
+        .planners
+        .iter()
+        .map(|p| {
+            let spec = registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
+            spec.build(&p.params)
+                .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
+        })
+        .collect()
+}
+
+/// Writes `trials.csv`, `paths.csv` (or removes a stale one) and `convergence.csv` from the
+/// finished trials in order, and removes the report's files of an earlier run.
+fn write_tables(dir: &Path, finished: &[(Key, TrialResult)], paths: bool) -> anyhow::Result<()> {
     let records: Vec<TrialRecord> = finished.iter().map(|(_, r)| r.record.clone()).collect();
     write_atomically(dir, TRIALS_FILE, |out| {
         Ok(write_csv(&records, &TRIAL_HEADER, out)?)
     })?;
-    if options.paths {
+    if paths {
         let rows: Vec<PathRow> = finished
             .iter()
             .flat_map(|(_, r)| r.path.iter().cloned())
@@ -632,17 +695,45 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     for name in DERIVED_FILES {
         remove_if_present(&dir.join(name))?;
     }
-    meta.complete = true;
-    meta.trials_seconds = elapsed.as_secs_f64();
-    meta.peak_rss_kib = peak_rss_kib();
-    write_meta(dir, &meta)?;
-    remove_if_present(&journal_path)?;
-    Ok(RunReport {
-        total: keys.len(),
-        resumed,
-        ran,
-        elapsed,
-    })
+    Ok(())
+}
+
+/// What every trial of a run shares: the experiment, its built planners, whether paths are kept.
+struct Work<'a> {
+    experiment: &'a Experiment,
+    planners: &'a [registry::Built],
+    keep_paths: bool,
+}
+
+impl Work<'_> {
+    /// The input of the trial `key`.
+    fn input(&self, key: Key) -> TrialInput<'_> {
+        let scenario = &self.experiment.scenarios[key.scenario];
+        let built = &self.planners[key.planner];
+        TrialInput {
+            scenario: &scenario.scenario.name,
+            spec: &scenario.scenario.problem,
+            problem: &scenario.problem,
+            planner_label: &self.experiment.planners[key.planner].label,
+            planner: built.planner.as_ref(),
+            simplify_attempts: built.simplify_attempts,
+            trial: key.trial,
+            seed: trial_seed(self.experiment.seed, key.trial),
+            beta: self.experiment.beta,
+            time_limit: self.experiment.time_limit_ms.map(Duration::from_millis),
+            keep_path: self.keep_paths,
+        }
+    }
+}
+
+/// Trial 0 of every pair among `keys`, replayed for the report's figures.
+fn record_figures(work: &Work<'_>, keys: &[Key]) -> Figures {
+    let first_trials = keys
+        .iter()
+        .filter(|k| k.trial == 0)
+        .filter_map(|&key| first_trial(&work.input(key)))
+        .collect();
+    Figures { first_trials }
 }
 
 fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {
@@ -661,11 +752,9 @@ fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {
 
 /// Runs `todo` on a pool of `threads`, journaling each batch of results as it arrives.
 fn run_parallel(
-    experiment: &Experiment,
-    planners: &[registry::Built],
+    work: &Work<'_>,
     todo: &[Key],
     threads: usize,
-    keep_paths: bool,
     journal_path: &Path,
     bar: &ProgressBar,
 ) -> anyhow::Result<Vec<(Key, TrialResult)>> {
@@ -683,7 +772,6 @@ fn run_parallel(
     // Workers encode their own journal lines, so the writing thread only copies bytes and the
     // run scales with the worker count.
     let (sender, receiver) = mpsc::sync_channel::<Vec<(Key, TrialResult, String)>>(256);
-    let time_limit = experiment.time_limit_ms.map(Duration::from_millis);
 
     std::thread::scope(|scope| {
         let cancel = &cancel;
@@ -700,22 +788,7 @@ fn run_parallel(
                     let done: Vec<(Key, TrialResult, String)> = keys
                         .iter()
                         .map(|&key| {
-                            let scenario = &experiment.scenarios[key.scenario];
-                            let entry = &experiment.planners[key.planner];
-                            let input = TrialInput {
-                                scenario: &scenario.scenario.name,
-                                spec: &scenario.scenario.problem,
-                                problem: &scenario.problem,
-                                planner_label: &entry.label,
-                                planner: planners[key.planner].planner.as_ref(),
-                                simplify_attempts: planners[key.planner].simplify_attempts,
-                                trial: key.trial,
-                                seed: trial_seed(experiment.seed, key.trial),
-                                beta: experiment.beta,
-                                time_limit,
-                                keep_path: keep_paths,
-                            };
-                            let result = run_trial(&input);
+                            let result = run_trial(&work.input(key));
                             let line = serde_json::to_string(&JournalLine {
                                 key,
                                 row: csv_lines(std::slice::from_ref(&result.record)),

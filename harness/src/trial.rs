@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 
 use judge::{PathMetrics, validate_route};
 use planner_core::seed::trial_rng;
-use planner_core::{Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
+use planner_core::{ChaCha8Rng, Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
 
 use crate::record::{PathRow, TraceRow, TrialRecord, TrialStatus};
 use crate::registry::simplify;
@@ -88,30 +88,9 @@ fn thread_cpu_now() -> Option<Duration> {
 
 /// Runs one trial.
 pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
-    quiet_trial_panics();
-    let seed = input.seed;
-    let mut rng = trial_rng(seed);
-    let options = PlanOptions {
-        deadline: input.time_limit.map(|limit| Instant::now() + limit),
-        record_graph: false,
-    };
-
-    IN_TRIAL.with(|f| f.set(true));
-    let cpu_start = thread_cpu_now();
-    let wall_start = Instant::now();
-    let planned = panic::catch_unwind(AssertUnwindSafe(|| {
-        input.planner.plan(input.problem, &mut rng, &options)
-    }));
-    let wall = wall_start.elapsed();
-    let cpu = cpu_start.zip(thread_cpu_now()).map(|(a, b)| b.saturating_sub(a));
-    IN_TRIAL.with(|f| f.set(false));
-
-    let mut outcome = planned.unwrap_or_else(|payload| {
-        Outcome::failed(
-            Failure::Panic(panic_message(payload.as_ref())),
-            Default::default(),
-        )
-    });
+    // Shortcutting draws from the generator where planning left it.
+    let mut rng = trial_rng(input.seed);
+    let (mut outcome, cpu, wall) = plan_isolated(input, &mut rng, false);
     if input.simplify_attempts.is_some() {
         IN_TRIAL.with(|f| f.set(true));
         let shortcut = panic::catch_unwind(AssertUnwindSafe(|| {
@@ -124,7 +103,45 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
         }
     }
     let micros = |d: Duration| d.as_nanos() as f64 / 1000.0;
-    measure(input, seed, &outcome, cpu.map(micros), micros(wall))
+    measure(input, input.seed, &outcome, cpu.map(micros), micros(wall))
+}
+
+/// Plans the trial again, untimed, with the explored graph recorded: the outcome of the trial's
+/// row (planners are deterministic given the seed), or `None` when the planner panicked.
+pub fn replay_trial(input: &TrialInput<'_>) -> Option<Outcome> {
+    let (outcome, ..) = plan_isolated(input, &mut trial_rng(input.seed), true);
+    let panicked = matches!(&outcome.status, Status::Failed(Failure::Panic(_)));
+    (!panicked).then_some(outcome)
+}
+
+/// The planner's outcome on the trial, a panic turned into a failure, with the planning
+/// thread's CPU time and the wall time of `plan` alone.
+fn plan_isolated(
+    input: &TrialInput<'_>,
+    rng: &mut ChaCha8Rng,
+    record_graph: bool,
+) -> (Outcome, Option<Duration>, Duration) {
+    quiet_trial_panics();
+    let options = PlanOptions {
+        deadline: input.time_limit.map(|limit| Instant::now() + limit),
+        record_graph,
+    };
+    IN_TRIAL.with(|f| f.set(true));
+    let cpu_start = thread_cpu_now();
+    let wall_start = Instant::now();
+    let planned = panic::catch_unwind(AssertUnwindSafe(|| {
+        input.planner.plan(input.problem, rng, &options)
+    }));
+    let wall = wall_start.elapsed();
+    let cpu = cpu_start.zip(thread_cpu_now()).map(|(a, b)| b.saturating_sub(a));
+    IN_TRIAL.with(|f| f.set(false));
+    let outcome = planned.unwrap_or_else(|payload| {
+        Outcome::failed(
+            Failure::Panic(panic_message(payload.as_ref())),
+            Default::default(),
+        )
+    });
+    (outcome, cpu, wall)
 }
 
 fn measure(

@@ -40,6 +40,8 @@ fn reported(name: &str) -> PathBuf {
             "3",
             "--out",
             "out",
+            "--report",
+            "paper",
             "--quiet",
         ],
         &dir,
@@ -203,6 +205,7 @@ fn a_report_beside_the_peers_without_the_papers_sections() {
 seed = 8
 trials = 9
 scenarios = ["{plain}", "{car}"]
+report = ["peers"]
 
 [[planners]]
 id = "rrt-connect"
@@ -297,4 +300,52 @@ max_iterations = 400
         .unwrap_or_else(|| panic!("no convergence row in\n{md}"));
     let full = row.split('|').map(str::trim).nth(6).unwrap();
     assert_eq!(full, format!("{} (iteration 400)", as_shown(median)), "{row}");
+}
+
+/// The report reads its directory and nothing else: a results directory copied to where no
+/// scenario file is, with the originals gone, reports byte for byte as it did in place (timing
+/// aside).
+#[test]
+fn a_copied_results_directory_reports_identically() {
+    let out = reported("copied");
+    let far = scratch("copied-far").join("results");
+    std::fs::create_dir_all(&far).unwrap();
+    for entry in std::fs::read_dir(&out).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            let into = far.join(path.file_name().unwrap());
+            std::fs::create_dir_all(&into).unwrap();
+            for inner in std::fs::read_dir(&path).unwrap() {
+                let inner = inner.unwrap().path();
+                std::fs::copy(&inner, into.join(inner.file_name().unwrap())).unwrap();
+            }
+        } else {
+            std::fs::copy(&path, far.join(path.file_name().unwrap())).unwrap();
+        }
+    }
+    let origin = out.parent().unwrap();
+    for name in ["paper-code", "paper-figure"] {
+        std::fs::remove_file(origin.join(format!("{name}.toml"))).unwrap();
+    }
+    check(harness().args(["report"]).arg(&far).output().unwrap());
+    let untimed = |dir: &Path| {
+        let text = std::fs::read_to_string(dir.join("README.md")).unwrap();
+        text.split("## Timing").next().unwrap().to_string()
+    };
+    assert_eq!(untimed(&out), untimed(&far));
+    assert!(!untimed(&far).contains("Not drawn"), "{}", untimed(&far));
+    for entry in std::fs::read_dir(&out).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        if name.ends_with(".svg") && !name.contains("cpu_us") {
+            assert_eq!(
+                std::fs::read(out.join(&name)).unwrap(),
+                std::fs::read(far.join(&name)).unwrap(),
+                "{name} differs"
+            );
+        }
+    }
+    assert_eq!(
+        std::fs::read(out.join("summary.csv")).unwrap().len(),
+        std::fs::read(far.join("summary.csv")).unwrap().len()
+    );
 }

@@ -60,11 +60,22 @@ fn assert_same_results(a: &Path, b: &Path) {
         without_timing(&a.join("trials.csv")),
         without_timing(&b.join("trials.csv"))
     );
-    assert_eq!(
-        std::fs::read(a.join("paths.csv")).unwrap(),
-        std::fs::read(b.join("paths.csv")).unwrap(),
-        "paths.csv differs"
-    );
+    for file in ["paths.csv", "figures.json"] {
+        let text = |dir: &Path| std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(text(a) == text(b), "{file} differs:\n{}\n{}", text(a), text(b));
+    }
+    let copies = |dir: &Path| {
+        let mut names: Vec<_> = std::fs::read_dir(dir.join("scenarios"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        names.sort();
+        names
+            .iter()
+            .map(|p| std::fs::read(p).unwrap())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(copies(a), copies(b), "the scenario copies differ");
 }
 
 #[test]

@@ -1,0 +1,181 @@
+//! What the report draws beyond the tables, recorded into the results directory at run time, so
+//! that `harness report DIR` reads DIR and nothing else.
+//!
+//! Two things are kept: a copy of every scenario file (`scenarios/<name>.toml`, the text the run
+//! read, checked against its digest in `meta.json`), for the maps; and `figures.json`, trial 0 of
+//! every (scenario, planner) pair as it was planned: the poses its path is drawn through and, for
+//! a planner whose explored graph has local steps or jumps (DCCPPA's walk), that graph.
+//!
+//! Design choice: trial 0 is planned a second time at the end of the run, untimed, with the
+//! explored graph recorded and the same panic isolation as every trial; planners are
+//! deterministic given the seed, so this is the trial of the row, and the trials themselves keep
+//! their memory low and their timing clean. A planner that panics on the replay gets no figure,
+//! and the report says so.
+
+use std::fs;
+use std::path::Path;
+
+use anyhow::Context;
+use planner_core::{DVec2, Edge, EdgeKind, Graph};
+use serde::{Deserialize, Serialize};
+
+use crate::experiment::ScenarioEntry;
+use crate::run::{Identity, write_atomically};
+use crate::trial::{TrialInput, drawn_poses, replay_trial};
+
+/// The trial-0 figures of a run.
+pub const FIGURES_FILE: &str = "figures.json";
+/// The folder holding the scenario files' copies.
+pub const SCENARIOS_DIR: &str = "scenarios";
+
+/// Trial 0 of one (scenario, planner) pair, as the charts need it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FirstTrial {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label.
+    pub planner: String,
+    /// The points its path is drawn through (along the curves, for a curved path).
+    pub drawn: Vec<[f64; 2]>,
+    /// The explored graph, when it holds local steps or jumps.
+    pub construction: Option<Construction>,
+}
+
+/// An explored graph: vertex positions and edges between vertex indices, with their kinds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Construction {
+    /// Vertex positions.
+    pub vertices: Vec<[f64; 2]>,
+    /// `(from, to, kind)`, the kind `connection`, `local_step` or `jump`.
+    pub edges: Vec<(u32, u32, String)>,
+}
+
+/// Every pair's trial 0, in the experiment's order.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Figures {
+    /// One entry per pair whose trial 0 this run (or shard) holds and could replay.
+    pub first_trials: Vec<FirstTrial>,
+}
+
+fn kind_name(kind: EdgeKind) -> &'static str {
+    match kind {
+        EdgeKind::Connection => "connection",
+        EdgeKind::LocalStep => "local_step",
+        EdgeKind::Jump => "jump",
+    }
+}
+
+fn kind_of(name: &str) -> anyhow::Result<EdgeKind> {
+    Ok(match name {
+        "connection" => EdgeKind::Connection,
+        "local_step" => EdgeKind::LocalStep,
+        "jump" => EdgeKind::Jump,
+        other => anyhow::bail!("unknown edge kind {other:?}"),
+    })
+}
+
+impl Construction {
+    /// The graph's record, when it has local steps or jumps to show.
+    fn of(graph: &Graph) -> Option<Self> {
+        let walked = graph
+            .edges
+            .iter()
+            .any(|e| matches!(e.kind, EdgeKind::LocalStep | EdgeKind::Jump));
+        walked.then(|| Self {
+            vertices: graph.vertices.iter().map(|v| v.to_array()).collect(),
+            edges: graph
+                .edges
+                .iter()
+                .map(|e| (e.from, e.to, kind_name(e.kind).to_string()))
+                .collect(),
+        })
+    }
+
+    /// Back to a graph, checking every edge's kind and ends.
+    pub fn graph(&self) -> anyhow::Result<Graph> {
+        let vertices: Vec<DVec2> = self.vertices.iter().map(|&v| DVec2::from(v)).collect();
+        let edges = self
+            .edges
+            .iter()
+            .map(|(from, to, kind)| {
+                anyhow::ensure!(
+                    (*from as usize) < vertices.len() && (*to as usize) < vertices.len(),
+                    "edge {from}-{to} names a vertex beyond the {} recorded",
+                    vertices.len()
+                );
+                Ok(Edge {
+                    from: *from,
+                    to: *to,
+                    kind: kind_of(kind)?,
+                })
+            })
+            .collect::<anyhow::Result<_>>()?;
+        Ok(Graph { vertices, edges })
+    }
+}
+
+/// Trial 0 replayed for the figure, or `None` when the planner panicked on it.
+pub fn first_trial(input: &TrialInput<'_>) -> Option<FirstTrial> {
+    let outcome = replay_trial(input)?;
+    Some(FirstTrial {
+        scenario: input.scenario.to_string(),
+        planner: input.planner_label.to_string(),
+        drawn: drawn_poses(&outcome)
+            .iter()
+            .map(|p| p.position.to_array())
+            .collect(),
+        construction: outcome.graph.as_ref().and_then(Construction::of),
+    })
+}
+
+/// Writes `figures.json`.
+pub fn write_figures(dir: &Path, figures: &Figures) -> anyhow::Result<()> {
+    write_atomically(dir, FIGURES_FILE, |out| {
+        serde_json::to_writer(&mut *out, figures)?;
+        Ok(())
+    })
+}
+
+/// Reads `figures.json`, or nothing when the directory has none.
+pub fn read_figures(dir: &Path) -> anyhow::Result<Option<Figures>> {
+    let path = dir.join(FIGURES_FILE);
+    match fs::read_to_string(&path) {
+        Ok(text) => serde_json::from_str(&text)
+            .map(Some)
+            .with_context(|| format!("{} is not a harness figures.json", path.display())),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
+    }
+}
+
+/// The copy of scenario `name` in a results directory.
+pub fn scenario_copy(dir: &Path, name: &str) -> std::path::PathBuf {
+    dir.join(SCENARIOS_DIR).join(format!("{name}.toml"))
+}
+
+/// Copies every scenario file's text, as the run read it, into `dir/scenarios/`.
+pub fn copy_scenarios(dir: &Path, scenarios: &[ScenarioEntry]) -> anyhow::Result<()> {
+    for entry in scenarios {
+        write_scenario_copy(dir, &entry.scenario.name, entry.text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Copies the scenario copies of one results directory into another.
+pub fn copy_scenario_copies(from: &Path, to: &Path, identity: &Identity) -> anyhow::Result<()> {
+    for scenario in &identity.scenarios {
+        let source = scenario_copy(from, &scenario.name);
+        let text = fs::read(&source).with_context(|| format!("cannot read {}", source.display()))?;
+        write_scenario_copy(to, &scenario.name, &text)?;
+    }
+    Ok(())
+}
+
+fn write_scenario_copy(dir: &Path, name: &str, text: &[u8]) -> anyhow::Result<()> {
+    let folder = dir.join(SCENARIOS_DIR);
+    fs::create_dir_all(&folder).with_context(|| format!("cannot create {}", folder.display()))?;
+    write_atomically(&folder, &format!("{name}.toml"), |out| {
+        use std::io::Write;
+        Ok(out.write_all(text)?)
+    })
+}
