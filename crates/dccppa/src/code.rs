@@ -17,7 +17,7 @@
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
+    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
     Problem,
 };
 use serde::{Deserialize, Serialize};
@@ -62,7 +62,7 @@ impl Planner for DccppaCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let kappa = KappaField::new(problem.world.obstacles());
         let goal = problem.goal.position;
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
@@ -75,11 +75,8 @@ impl Planner for DccppaCode {
             if d <= problem.goal_tolerance {
                 break None;
             }
-            if counters.iterations >= self.max_iterations {
-                break Some(Failure::Budget);
-            }
-            if deadline.passed() {
-                break Some(Failure::Timeout);
+            if let Some(reason) = budget.exhausted(counters.iterations) {
+                break Some(reason);
             }
             counters.iterations += 1;
             if kappa.at(current) > self.threshold {

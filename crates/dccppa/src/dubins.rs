@@ -29,7 +29,7 @@
 use crate::kappa::KappaField;
 use planner_core::steer::steering_for;
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, DVec2, Deadline, Dubins, Failure, Outcome, ParamError, PlanOptions, Planner,
+    Budget, ChaCha8Rng, Counters, Curve, DVec2, Dubins, Failure, Outcome, ParamError, PlanOptions, Planner,
     PlannerConfig, Problem, State, Steering,
 };
 use serde::{Deserialize, Serialize};
@@ -62,7 +62,7 @@ impl Planner for DccppaDubins {
         let goal = State::of(problem.goal);
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal.position || kappa.at(p) <= params.threshold;
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(params.max_iterations, options);
         let mut counters = Counters::default();
         let mut states = Vec::with_capacity(128);
         states.push(State::of(problem.start));
@@ -77,11 +77,8 @@ impl Planner for DccppaDubins {
             if remaining == 0.0 {
                 break None;
             }
-            if counters.iterations >= params.max_iterations {
-                break Some(Failure::Budget);
-            }
-            if deadline.passed() {
-                break Some(Failure::Timeout);
+            if let Some(reason) = budget.exhausted(counters.iterations) {
+                break Some(reason);
             }
             counters.iterations += 1;
 

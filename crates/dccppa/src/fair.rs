@@ -34,7 +34,7 @@ use std::f64::consts::PI;
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
-    ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Budget, ChaCha8Rng, Counters, DVec2, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
     Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
@@ -117,7 +117,7 @@ impl Planner for Dccppa {
         let goal = problem.goal.position;
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal || kappa.at(p) <= self.threshold;
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
@@ -130,11 +130,8 @@ impl Planner for Dccppa {
             if d <= problem.goal_tolerance {
                 break None;
             }
-            if counters.iterations >= self.max_iterations {
-                break Some(Failure::Budget);
-            }
-            if deadline.passed() {
-                break Some(Failure::Timeout);
+            if let Some(reason) = budget.exhausted(counters.iterations) {
+                break Some(reason);
             }
             counters.iterations += 1;
 

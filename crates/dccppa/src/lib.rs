@@ -53,16 +53,9 @@ fn walk_outcome(
 ) -> Outcome {
     counters.vertices = path.len() as u64;
     counters.edges = path.len() as u64 - 1;
-    Outcome {
-        status: failure.map_or(Status::Solved, Status::Failed),
-        reported_nodes: path.len() as u64,
-        graph: options.record_graph.then(|| path_graph(&path, jumps)),
-        path,
-        counters,
-        curves,
-        cost_trace: Vec::new(),
-        simplified: None,
-    }
+    let graph = options.record_graph.then(|| path_graph(&path, jumps));
+    let status = failure.map_or(Status::Solved, Status::Failed);
+    Outcome::new(status, path, curves, counters).with_graph(graph)
 }
 
 /// The path as a graph whose edges say whether each is a local step or a jump.

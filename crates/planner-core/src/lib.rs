@@ -20,7 +20,7 @@ pub mod steer;
 pub use geometry::{sampling, seed};
 
 pub use planner::{
-    Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions, Planner,
+    Budget, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions, Planner,
     PlannerConfig, Route, Status, UnknownFailure,
 };
 pub use problem::Problem;

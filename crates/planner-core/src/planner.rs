@@ -312,17 +312,86 @@ impl Route {
 }
 
 impl Outcome {
-    /// A failure with no path.
-    pub fn failed(reason: Failure, counters: Counters) -> Self {
+    /// An outcome with `status` and `path` (joined by `curves`; none: straight segments),
+    /// reporting the path's node count, with no graph, cost trace or shortcut path.
+    pub fn new(status: Status, path: Vec<Pose>, curves: Vec<Curve>, counters: Counters) -> Self {
         Self {
-            status: Status::Failed(reason),
-            path: Vec::new(),
+            status,
+            reported_nodes: path.len() as u64,
+            path,
             counters,
-            reported_nodes: 0,
             graph: None,
-            curves: Vec::new(),
+            curves,
             cost_trace: Vec::new(),
             simplified: None,
+        }
+    }
+
+    /// A solution: `path` joined by `curves` (none: straight segments).
+    pub fn solved(path: Vec<Pose>, curves: Vec<Curve>, counters: Counters) -> Self {
+        Self::new(Status::Solved, path, curves, counters)
+    }
+
+    /// A failure with no path.
+    pub fn failed(reason: Failure, counters: Counters) -> Self {
+        Self::new(Status::Failed(reason), Vec::new(), Vec::new(), counters)
+    }
+
+    /// A solution when `result` holds the path and its curves, else the failure it names.
+    pub fn of(result: Result<(Vec<Pose>, Vec<Curve>), Failure>, counters: Counters) -> Self {
+        match result {
+            Ok((path, curves)) => Self::solved(path, curves, counters),
+            Err(reason) => Self::failed(reason, counters),
+        }
+    }
+
+    /// The same outcome with the explored graph (when recorded).
+    pub fn with_graph(self, graph: Option<Graph>) -> Self {
+        Self { graph, ..self }
+    }
+
+    /// The same outcome with the best cost's improvements.
+    pub fn with_cost_trace(self, cost_trace: Vec<(u64, f64)>) -> Self {
+        Self { cost_trace, ..self }
+    }
+
+    /// The same outcome reporting `count` instead of the path's nodes: for a planner that
+    /// reproduces a publication which counts something else.
+    pub fn reporting(self, count: u64) -> Self {
+        Self {
+            reported_nodes: count,
+            ..self
+        }
+    }
+}
+
+/// A planner's hard budget: a cap on a count it keeps (iterations or samples) and the trial's
+/// deadline, checked together at the top of its main loop.
+#[derive(Clone, Debug)]
+pub struct Budget {
+    limit: u64,
+    deadline: Deadline,
+}
+
+impl Budget {
+    /// At most `limit` of the counted units, and the deadline of `options`.
+    pub fn new(limit: u64, options: &PlanOptions) -> Self {
+        Self {
+            limit,
+            deadline: Deadline::new(options),
+        }
+    }
+
+    /// Why the planner must stop having used `used` units, if it must: [`Failure::Budget`] once
+    /// `used` reaches the limit, else [`Failure::Timeout`] once the deadline has passed.
+    #[inline]
+    pub fn exhausted(&mut self, used: u64) -> Option<Failure> {
+        if used >= self.limit {
+            Some(Failure::Budget)
+        } else if self.deadline.passed() {
+            Some(Failure::Timeout)
+        } else {
+            None
         }
     }
 }
@@ -359,23 +428,41 @@ mod tests {
     }
 
     #[test]
+    fn a_budget_runs_out_at_its_limit_and_never_without_a_deadline() {
+        let mut budget = Budget::new(3, &PlanOptions::default());
+        assert_eq!((0..3).filter_map(|used| budget.exhausted(used)).count(), 0);
+        assert_eq!(budget.exhausted(3), Some(Failure::Budget));
+        let past = PlanOptions {
+            deadline: Some(Instant::now()),
+            record_graph: false,
+        };
+        let mut late = Budget::new(u64::MAX, &past);
+        let first = (0..1000).find_map(|used| late.exhausted(used));
+        assert_eq!(first, Some(Failure::Timeout));
+    }
+
+    #[test]
     fn planner_is_object_safe() {
         struct Straight;
         impl Planner for Straight {
             fn plan(&self, problem: &Problem, _: &mut ChaCha8Rng, _: &PlanOptions) -> Outcome {
-                Outcome {
-                    status: Status::Solved,
-                    path: vec![problem.start, problem.goal],
-                    counters: Counters::default(),
-                    reported_nodes: 2,
-                    graph: None,
-                    curves: Vec::new(),
-                    cost_trace: Vec::new(),
-                    simplified: None,
-                }
+                Outcome::solved(vec![problem.start, problem.goal], Vec::new(), Counters::default())
             }
         }
         let planners: Vec<Box<dyn Planner>> = vec![Box::new(Straight)];
-        assert_eq!(planners.len(), 1);
+        let problem = Problem::new(&scenario::Problem {
+            bounds: geometry::Aabb::new(DVec2::ZERO, DVec2::ONE),
+            obstacles: Vec::new(),
+            start: Pose::point(DVec2::ZERO),
+            goal: Pose::point(DVec2::ONE),
+            goal_tolerance: 0.1,
+            turning_radius: None,
+        });
+        let out = planners[0].plan(
+            &problem,
+            &mut geometry::seed::trial_rng(1),
+            &PlanOptions::default(),
+        );
+        assert_eq!((out.status, out.reported_nodes), (Status::Solved, 2));
     }
 }

@@ -15,7 +15,7 @@
 use planner_core::sampling::uniform_point;
 use planner_core::{
     ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Pose, Problem, Status,
+    Planner, PlannerConfig, Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -86,12 +86,12 @@ impl Planner for PrmCode {
         counters.edges = targets.len() as u64;
         let neighbours = |v: usize| &targets[starts[v]..starts[v + 1]];
 
-        let (status, path) = match shortest_path(&points, neighbours, 0, 1) {
-            Some(route) => (
-                Status::Solved,
+        let route = match shortest_path(&points, neighbours, 0, 1) {
+            Some(route) => Ok((
                 route.iter().map(|&v| Pose::point(points[v as usize])).collect(),
-            ),
-            None => (Status::Failed(Failure::Disconnected), Vec::new()),
+                Vec::new(),
+            )),
+            None => Err(Failure::Disconnected),
         };
         let graph = options.record_graph.then(|| Graph {
             edges: (0..points.len())
@@ -105,16 +105,8 @@ impl Planner for PrmCode {
                 .collect(),
             vertices: points,
         });
-        Outcome {
-            status,
-            path,
-            reported_nodes: counters.edges,
-            counters,
-            graph,
-            curves: Vec::new(),
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        let edges = counters.edges;
+        Outcome::of(route, counters).reporting(edges).with_graph(graph)
     }
 }
 
@@ -122,7 +114,7 @@ impl Planner for PrmCode {
 mod tests {
     use super::*;
     use planner_core::seed::trial_rng;
-    use planner_core::{Aabb, DVec2, World};
+    use planner_core::{Aabb, DVec2, Status, World};
 
     #[test]
     fn connection_rule_counts_self_loops_and_both_directions() {

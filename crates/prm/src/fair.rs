@@ -14,8 +14,8 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, DVec2, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, PointGrid, Pose, Problem, Status, World,
+    Budget, ChaCha8Rng, Counters, DVec2, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, PointGrid, Pose, Problem, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -106,18 +106,9 @@ impl Planner for Prm {
         let mut counters = Counters::default();
         if (start - goal).length() <= problem.goal_tolerance {
             counters.vertices = 1;
-            return Outcome {
-                status: Status::Solved,
-                path: vec![problem.start],
-                counters,
-                reported_nodes: 1,
-                graph: None,
-                curves: Vec::new(),
-                cost_trace: Vec::new(),
-                simplified: None,
-            };
+            return Outcome::solved(vec![problem.start], Vec::new(), counters);
         }
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_samples, options);
         let mut roadmap = Roadmap {
             world,
             grid: PointGrid::new(world.bounds()),
@@ -133,11 +124,8 @@ impl Planner for Prm {
             if roadmap.components.find(0) == roadmap.components.find(1) {
                 break Ok(());
             }
-            if counters.samples >= self.max_samples {
-                break Err(Failure::Budget);
-            }
-            if deadline.passed() {
-                break Err(Failure::Timeout);
+            if let Some(reason) = budget.exhausted(counters.samples) {
+                break Err(reason);
             }
             counters.iterations += 1;
             counters.samples += 1;
@@ -150,27 +138,18 @@ impl Planner for Prm {
 
         let points = roadmap.grid.points();
         counters.vertices = points.len() as u64;
-        let path: Vec<Pose> = match result {
-            Ok(()) => shortest_path(points, |v| &roadmap.adjacency[v], 0, 1)
+        let route = result.map(|()| {
+            let path = shortest_path(points, |v| &roadmap.adjacency[v], 0, 1)
                 .expect("start and goal share a component")
                 .iter()
                 .map(|&v| Pose::point(points[v as usize]))
-                .collect(),
-            Err(_) => Vec::new(),
-        };
+                .collect();
+            (path, Vec::new())
+        });
         let graph = options
             .record_graph
             .then(|| roadmap_graph(points, &roadmap.adjacency));
-        Outcome {
-            status: result.map_or_else(Status::Failed, |()| Status::Solved),
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves: Vec::new(),
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        Outcome::of(route, counters).with_graph(graph)
     }
 }
 

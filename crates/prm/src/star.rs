@@ -13,8 +13,8 @@ use std::f64::consts::E;
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    PointGrid, Pose, Problem, Status,
+    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    PointGrid, Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -52,7 +52,7 @@ impl Planner for PrmStar {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
         let mut counters = Counters::default();
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_samples, options);
         let mut roadmap = Roadmap {
             world,
             grid: PointGrid::new(world.bounds()),
@@ -65,7 +65,7 @@ impl Planner for PrmStar {
         roadmap.insert(start, &mut counters);
         roadmap.k = k_of(2);
         roadmap.insert(goal, &mut counters);
-        while counters.samples < self.max_samples && !deadline.passed() {
+        while budget.exhausted(counters.samples).is_none() {
             counters.iterations += 1;
             counters.samples += 1;
             let p = uniform_point(rng, world.bounds());
@@ -92,19 +92,11 @@ impl Planner for PrmStar {
         let graph = options
             .record_graph
             .then(|| roadmap_graph(points, &roadmap.adjacency));
-        Outcome {
-            status: if path.is_empty() {
-                Status::Failed(Failure::Budget)
-            } else {
-                Status::Solved
-            },
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves: Vec::new(),
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        let route = if path.is_empty() {
+            Err(Failure::Budget)
+        } else {
+            Ok((path, Vec::new()))
+        };
+        Outcome::of(route, counters).with_graph(graph)
     }
 }

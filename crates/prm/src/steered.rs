@@ -13,8 +13,8 @@ use std::marker::PhantomData;
 
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, PointGrid, Pose, Problem, State, Status, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, PointGrid, Pose, Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -111,7 +111,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut counters = Counters::default();
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_samples, options);
         let mut roadmap = Roadmap {
             steering: steering.clone(),
             states: Vec::new(),
@@ -134,11 +134,8 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                 {
                     break Ok(found);
                 }
-                if counters.samples >= self.max_samples {
-                    break Err(Failure::Budget);
-                }
-                if deadline.passed() {
-                    break Err(Failure::Timeout);
+                if let Some(reason) = budget.exhausted(counters.samples) {
+                    break Err(reason);
                 }
                 counters.iterations += 1;
                 counters.samples += 1;
@@ -151,26 +148,23 @@ impl<S: Steering> Planner for SteeredPrm<S> {
         };
 
         counters.vertices = roadmap.states.len() as u64;
-        let (status, path, curves) = match result {
-            Ok(vertices) => {
-                let path: Vec<Pose> = vertices
-                    .iter()
-                    .map(|&v| roadmap.states[v as usize].pose())
-                    .collect();
-                let curves = vertices
-                    .windows(2)
-                    .map(|w| {
-                        roadmap.out[w[0] as usize]
-                            .iter()
-                            .find(|(to, _)| *to == w[1])
-                            .map(|(_, c)| c.to_curve())
-                            .expect("the path follows stored edges")
-                    })
-                    .collect();
-                (Status::Solved, path, curves)
-            }
-            Err(reason) => (Status::Failed(reason), Vec::new(), Vec::new()),
-        };
+        let route = result.map(|vertices| {
+            let path: Vec<Pose> = vertices
+                .iter()
+                .map(|&v| roadmap.states[v as usize].pose())
+                .collect();
+            let curves = vertices
+                .windows(2)
+                .map(|w| {
+                    roadmap.out[w[0] as usize]
+                        .iter()
+                        .find(|(to, _)| *to == w[1])
+                        .map(|(_, c)| c.to_curve())
+                        .expect("the path follows stored edges")
+                })
+                .collect();
+            (path, curves)
+        });
         let graph = options.record_graph.then(|| Graph {
             vertices: roadmap.states.iter().map(|s| s.position).collect(),
             edges: roadmap
@@ -186,15 +180,6 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                 })
                 .collect(),
         });
-        Outcome {
-            status,
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves,
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        Outcome::of(route, counters).with_graph(graph)
     }
 }

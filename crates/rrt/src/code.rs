@@ -14,7 +14,7 @@
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
     ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, Status,
+    Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -99,21 +99,15 @@ impl Planner for RrtCode {
             .points
             .iter()
             .position(|p| (*p - goal).length() <= problem.goal_tolerance);
-        let (status, path) = match (reached, timed_out) {
-            (_, true) => (Status::Failed(Failure::Timeout), Vec::new()),
-            (Some(end), false) => (Status::Solved, tree.path_to(end as u32)),
-            (None, false) => (Status::Failed(Failure::Budget), Vec::new()),
+        let route = match (reached, timed_out) {
+            (_, true) => Err(Failure::Timeout),
+            (Some(end), false) => Ok((tree.path_to(end as u32), Vec::new())),
+            (None, false) => Err(Failure::Budget),
         };
-        Outcome {
-            status,
-            path,
-            reported_nodes: counters.edges,
-            counters,
-            graph: options.record_graph.then(|| tree.graph()),
-            curves: Vec::new(),
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        let edges = counters.edges;
+        Outcome::of(route, counters)
+            .reporting(edges)
+            .with_graph(options.record_graph.then(|| tree.graph()))
     }
 }
 

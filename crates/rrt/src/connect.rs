@@ -21,8 +21,8 @@ use std::marker::PhantomData;
 
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Pose, Problem, State, Status, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Curve, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
+    Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -69,7 +69,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
         let mut trees = [
             SteeredTree::new(start, steering.clone(), world.bounds()),
@@ -80,11 +80,8 @@ impl<S: Steering> Planner for RrtConnect<S> {
             Ok(None)
         } else {
             'search: loop {
-                if counters.iterations >= self.max_iterations {
-                    break Err(Failure::Budget);
-                }
-                if deadline.passed() {
-                    break Err(Failure::Timeout);
+                if let Some(reason) = budget.exhausted(counters.iterations) {
+                    break Err(reason);
                 }
                 counters.iterations += 1;
                 counters.samples += 1;
@@ -96,11 +93,8 @@ impl<S: Steering> Planner for RrtConnect<S> {
                     let other = 1 - grow;
                     let (mut from, mut rest) = trees[other].curve_from_nearest(target);
                     loop {
-                        if counters.iterations >= self.max_iterations {
-                            break 'search Err(Failure::Budget);
-                        }
-                        if deadline.passed() {
-                            break 'search Err(Failure::Timeout);
+                        if let Some(reason) = budget.exhausted(counters.iterations) {
+                            break 'search Err(reason);
                         }
                         counters.iterations += 1;
                         counters.collision_checks += 1;
@@ -128,24 +122,11 @@ impl<S: Steering> Planner for RrtConnect<S> {
         counters.vertices = (trees[0].len() + trees[1].len()) as u64;
         counters.edges = counters.vertices - 2;
         let graph = options.record_graph.then(|| graph_of(&trees));
-        let (status, path, curves) = match result {
-            Ok(None) => (Status::Solved, vec![pose_of::<S>(start)], Vec::new()),
-            Ok(Some((v_start, v_goal))) => {
-                let (path, curves) = joined(&trees, v_start, v_goal);
-                (Status::Solved, path, curves)
-            }
-            Err(reason) => (Status::Failed(reason), Vec::new(), Vec::new()),
-        };
-        Outcome {
-            status,
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves,
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        let route = result.map(|meeting| match meeting {
+            None => (vec![pose_of::<S>(start)], Vec::new()),
+            Some((v_start, v_goal)) => joined(&trees, v_start, v_goal),
+        });
+        Outcome::of(route, counters).with_graph(graph)
     }
 }
 

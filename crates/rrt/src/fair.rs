@@ -14,8 +14,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    PointGrid, Pose, Problem, Status,
+    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, PointGrid,
+    Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -56,7 +56,7 @@ impl Planner for Rrt {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
         let mut tree = Tree::new(start);
         let mut grid = PointGrid::with_capacity(world.bounds(), crate::tree::INITIAL_CAPACITY);
@@ -66,11 +66,8 @@ impl Planner for Rrt {
             Ok(0)
         } else {
             loop {
-                if counters.iterations >= self.max_iterations {
-                    break Err(Failure::Budget);
-                }
-                if deadline.passed() {
-                    break Err(Failure::Timeout);
+                if let Some(reason) = budget.exhausted(counters.iterations) {
+                    break Err(reason);
                 }
                 counters.iterations += 1;
                 counters.samples += 1;
@@ -104,19 +101,6 @@ impl Planner for Rrt {
         counters.vertices = tree.len() as u64;
         counters.edges = tree.len() as u64 - 1;
         let graph = options.record_graph.then(|| tree.graph());
-        let (status, path): (Status, Vec<Pose>) = match result {
-            Ok(end) => (Status::Solved, tree.path_to(end)),
-            Err(reason) => (Status::Failed(reason), Vec::new()),
-        };
-        Outcome {
-            status,
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves: Vec::new(),
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        Outcome::of(result.map(|end| (tree.path_to(end), Vec::new())), counters).with_graph(graph)
     }
 }

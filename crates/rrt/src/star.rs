@@ -31,8 +31,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, State, Status, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Problem,
+    State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -210,7 +210,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
         let mut costs = Costs::new(tree.capacity());
@@ -240,11 +240,8 @@ impl<S: Steering> Planner for RrtStar<S> {
             if best.is_some() && (self.stop_at_first || at_goal.iter().any(|(v, _)| *v == 0)) {
                 break None;
             }
-            if counters.iterations >= self.max_iterations {
-                break Some(Failure::Budget);
-            }
-            if deadline.passed() {
-                break Some(Failure::Timeout);
+            if let Some(reason) = budget.exhausted(counters.iterations) {
+                break Some(reason);
             }
             counters.iterations += 1;
             counters.samples += 1;
@@ -339,7 +336,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         let graph = options
             .record_graph
             .then(|| graph_of(std::slice::from_ref(&tree)));
-        let (status, path, curves) = match best_solution(&at_goal, &costs) {
+        let route = match best_solution(&at_goal, &costs) {
             Some((_, v, last)) => {
                 let (mut path, mut curves) = forward_path(&tree, v);
                 if let Some(last) = last {
@@ -348,24 +345,13 @@ impl<S: Steering> Planner for RrtStar<S> {
                         curves.push(last.to_curve());
                     }
                 }
-                (Status::Solved, path, curves)
+                Ok((path, curves))
             }
-            None => (
-                Status::Failed(ended.unwrap_or(Failure::Budget)),
-                Vec::new(),
-                Vec::new(),
-            ),
+            None => Err(ended.unwrap_or(Failure::Budget)),
         };
-        Outcome {
-            status,
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves,
-            cost_trace: trace,
-            simplified: None,
-        }
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_cost_trace(trace)
     }
 }
 

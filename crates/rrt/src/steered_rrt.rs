@@ -12,8 +12,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, State, Status, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Problem, State,
+    Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -64,7 +64,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
         let reaches_goal = |s: State| at_goal(&steering, problem, s);
@@ -73,11 +73,8 @@ impl<S: Steering> Planner for SteeredRrt<S> {
             Ok(0)
         } else {
             loop {
-                if counters.iterations >= self.max_iterations {
-                    break Err(Failure::Budget);
-                }
-                if deadline.passed() {
-                    break Err(Failure::Timeout);
+                if let Some(reason) = budget.exhausted(counters.iterations) {
+                    break Err(reason);
                 }
                 counters.iterations += 1;
                 counters.samples += 1;
@@ -109,23 +106,10 @@ impl<S: Steering> Planner for SteeredRrt<S> {
         let graph = options
             .record_graph
             .then(|| graph_of(std::slice::from_ref(&tree)));
-        let (status, path, curves) = match result {
-            Ok(0) => (Status::Solved, vec![pose_of::<S>(start)], Vec::new()),
-            Ok(end) => {
-                let (path, curves) = forward_path(&tree, end);
-                (Status::Solved, path, curves)
-            }
-            Err(reason) => (Status::Failed(reason), Vec::new(), Vec::new()),
-        };
-        Outcome {
-            status,
-            reported_nodes: path.len() as u64,
-            path,
-            counters,
-            graph,
-            curves,
-            cost_trace: Vec::new(),
-            simplified: None,
-        }
+        let route = result.map(|end| match end {
+            0 => (vec![pose_of::<S>(start)], Vec::new()),
+            end => forward_path(&tree, end),
+        });
+        Outcome::of(route, counters).with_graph(graph)
     }
 }
