@@ -1,5 +1,5 @@
 //! The `harness` command-line tool: run experiments, replay one trial, merge shards, validate
-//! inputs and list planners. The command line is a contract (DESIGN.md): keep it stable.
+//! inputs and list planners. The command line is a contract (`docs/cli.md`): keep it stable.
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -1,4 +1,4 @@
-//! The peers' figures on our maps (OMPL, Rust crates), quoted from REFERENCE.md as data, so a
+//! The peers' figures on our maps (OMPL, Rust crates), quoted from `docs/peers.md` as data, so a
 //! report can set them beside ours.
 //!
 //! Design choice: a figure names the scenario and the planner id of ours it is comparable with,
@@ -7,7 +7,7 @@
 //! where an experiment ran that planner on that scenario. These are the only typed numbers
 //! besides the paper's Table III; each carries the conditions it was measured under.
 
-/// How the OMPL figures were measured (REFERENCE.md), for the report to state once.
+/// How the OMPL figures were measured (`docs/peers.md`), for the report to state once.
 pub const OMPL_CONDITIONS: &str = "OMPL 1.5.2 (C++, g++ -O2), point robot or Dubins car with ρ = 1, motions checked \
      every 0.5 units, range 5, goal bias 0.05, exact goal, 100 seeded runs to the first solution, each in a fresh \
      process; the Rust crates on the same map, release builds, medians of 200 seeds";
@@ -64,7 +64,7 @@ const fn figure(scenario: &'static str, planner: &'static str, peer: &'static st
     }
 }
 
-/// Every figure, in REFERENCE.md's order.
+/// Every figure, in `docs/peers.md`'s order.
 pub const PEERS: &[PeerFigure] = &[
     PeerFigure {
         time_ms: Some(0.043),

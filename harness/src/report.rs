@@ -528,9 +528,9 @@ fn markdown(
     };
     let peers = cx.asks_for("peers") && has_peer_figures(cx);
     let typed = match (cx.asks_for("paper"), peers) {
-        (true, true) => "the paper's own Table III and the peers' figures (from REFERENCE.md)",
+        (true, true) => "the paper's own Table III and the peers' figures (from `docs/peers.md`)",
         (true, false) => "the paper's own Table III",
-        (false, true) => "the peers' figures (from REFERENCE.md)",
+        (false, true) => "the peers' figures (from `docs/peers.md`)",
         (false, false) => "none",
     };
     let _ = writeln!(
@@ -828,7 +828,7 @@ fn beside_peers(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(
         md,
         "Each of our planners that a peer measured on the same map, its medians (vertices over all trials, path \
-         metrics over solved trials) and, under it, the peers' figures as REFERENCE.md gives them: {OMPL_CONDITIONS}. \
+         metrics over solved trials) and, under it, the peers' figures as `docs/peers.md` gives them: {OMPL_CONDITIONS}. \
          A peer's simplified length is after its own simplifier, ours after `simplify = true` (random shortcuts with \
          the planner's steering). Times are in the timing section.\n"
     );
@@ -1009,7 +1009,7 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
     if !pairs.is_empty() {
         let _ = writeln!(
             md,
-            "Beside the peers (their medians as REFERENCE.md gives them, measured on another run of a machine of the \
+            "Beside the peers (their medians as `docs/peers.md` gives them, measured on another run of a machine of the \
              same kind; ratio = peer's time / ours, above 1 when ours is faster). A ratio compares the time each took to \
              solve the map, not the same work: the vertices each built are in the table beside the peers.\n"
         );

@@ -4,7 +4,7 @@
 //! Design choice: the report only reads what the tools wrote (criterion's
 //! `target/criterion/**/new/{benchmark,estimates}.json`, the harness's `meta.json`), so its
 //! numbers are exactly those measurements; the targets and peer figures are the and
-//! REFERENCE.md's, quoted with their source.
+//! `docs/peers.md`'s, quoted with their source.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -468,7 +468,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     );
     let _ = writeln!(
         md,
-        "| benchmark | what | criterion | median over seeds | target | met | peers (REFERENCE.md, same kind of machine) |"
+        "| benchmark | what | criterion | median over seeds | target | met | peers (docs/peers.md, same kind of machine) |"
     );
     let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | :---: | --- |");
     for goal in GOALS {

@@ -1,5 +1,5 @@
 //! Hand-checkable behaviour of the DCCPPA variants: `dccppa-code` and `dccppa` on the original
-//! code's map, whose start has κ = 0.5506 (REFERENCE.md), and `dccppa-dubins` on forest-12 for a
+//! code's map, whose start has κ = 0.5506 (`docs/paper.md`), and `dccppa-dubins` on forest-12 for a
 //! car, whose straight line from start to goal runs into the first circle head-on.
 
 use std::path::Path;

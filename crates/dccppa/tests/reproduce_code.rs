@@ -1,5 +1,5 @@
 //! Statistical reproduction: `dccppa-code` on the original code's map matches the distributions
-//! measured on the original Python script (REFERENCE.md: 5000 runs, mean count 38.5 with sd 24.9,
+//! measured on the original Python script (`docs/paper.md`: 5000 runs, mean count 38.5 with sd 24.9,
 //! mean path length 14.27, 47.5 % of runs with a jump across an obstacle).
 //!
 //! Bounds are two-sample z tests at 99.9 % confidence that combine our standard error with the

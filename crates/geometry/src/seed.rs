@@ -1,6 +1,6 @@
 //! Seeding: one master seed per experiment, one derived seed per trial, one generator per trial.
 //!
-//! Design choice (fixed by DESIGN.md): trial `i` gets
+//! Design choice (fixed by `docs/formats.md`): trial `i` gets
 //! `splitmix64(master + (i + 1) · 0x9E3779B97F4A7C15)` in wrapping `u64` arithmetic, i.e. the
 //! `(i + 1)`-th output of Vigna's SplitMix64 generator started at `master`. Every planner on every
 //! scenario gets the same seed for trial `i` (common random numbers), and the seed depends only on

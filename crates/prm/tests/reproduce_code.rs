@@ -1,5 +1,5 @@
 //! Statistical reproduction: `prm-code` on the original code's map stores as many edges as the
-//! original script (REFERENCE.md: mean 3615, sd 218, over 500 runs of the original) and keeps as
+//! original script (`docs/paper.md`: mean 3615, sd 218, over 500 runs of the original) and keeps as
 //! many vertices as geometry predicts (200 · (1 − 3π/100) + 2 = 183.15: the three unit circles
 //! cover 3π/100 of the square).
 //!

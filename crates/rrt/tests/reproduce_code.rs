@@ -1,5 +1,5 @@
 //! Statistical reproduction: `rrt-code` on the original code's map stores as many edges as the
-//! original script (REFERENCE.md: mean 912, sd 10.8, over 500 runs of the original).
+//! original script (`docs/paper.md`: mean 912, sd 10.8, over 500 runs of the original).
 //!
 //! The bound is a two-sample z test at 99.9 % confidence combining our standard error with the
 //! reference's, plus half a unit of its last printed digit. Seeds are fixed.
