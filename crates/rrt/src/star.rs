@@ -31,8 +31,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Problem,
-    State, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Curve, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem, State, Steering, SteeringCurve, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -202,6 +202,175 @@ fn best_solution<C: SteeringCurve>(
         .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
 }
 
+/// The tree as RRT* grows it: its vertices with their costs-to-come, the goal's connections, and
+/// the scratch lists one iteration reuses.
+struct Growth<'a, S: Steering> {
+    steering: S,
+    world: &'a World,
+    tree: SteeredTree<S>,
+    costs: Costs,
+    /// Vertices that reach the goal, with the curve that does it (none: within tolerance).
+    at_goal: Vec<(u32, Option<S::Curve>)>,
+    near: Vec<u32>,
+    candidates: Vec<(f64, u32)>,
+}
+
+impl<S: Steering> Growth<'_, S> {
+    /// Adds the state at the end of `piece` (a free curve from `nearest`, found for `sample` at
+    /// `clearance`) with the cheapest free parent among its neighbours within `radius`: cheapest
+    /// cost-to-come first, the first free one wins; lengths come from distances, and a curve is
+    /// built only for a candidate that is checked. Returns the vertex and its cost-to-come.
+    #[inline]
+    fn add_with_cheapest_parent(
+        &mut self,
+        (sample, nearest, clearance): (State, u32, f64),
+        piece: S::Curve,
+        new: &S::Prepared,
+        radius: f64,
+        counters: &mut Counters,
+    ) -> (u32, u32, f64) {
+        self.near.clear();
+        self.tree.within_beside_nearest(
+            S::state_of(new).position,
+            radius,
+            (sample.position, nearest, clearance),
+            &mut self.near,
+        );
+        self.candidates.clear();
+        self.candidates
+            .push((self.costs.cost[nearest as usize] + piece.length(), nearest));
+        for &u in &self.near {
+            if u == nearest {
+                continue;
+            }
+            let length = self.steering.prepared_distance(self.tree.prepared(u), new);
+            if length <= radius {
+                self.candidates.push((self.costs.cost[u as usize] + length, u));
+            }
+        }
+        self.candidates
+            .sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let mut chosen = None;
+        for &(cost, u) in &self.candidates {
+            if u == nearest {
+                chosen = Some((cost, u, piece));
+                break;
+            }
+            counters.collision_checks += 1;
+            let c = self.steering.prepared_connect(self.tree.prepared(u), new);
+            if c.is_free(self.world) {
+                chosen = Some((cost, u, c));
+                break;
+            }
+        }
+        let (cost, parent, into) = chosen.expect("the nearest vertex's piece is free");
+        let v = self.tree.add(into, parent);
+        self.costs.push(parent, cost);
+        (v, parent, cost)
+    }
+
+    /// Rewires the neighbours that the new vertex `v` (of cost-to-come `cost`, child of
+    /// `parent`) reaches more cheaply by a free curve within `radius`.
+    #[inline]
+    fn rewire(
+        &mut self,
+        (v, parent, cost): (u32, u32, f64),
+        new: &S::Prepared,
+        radius: f64,
+        counters: &mut Counters,
+    ) {
+        for &u in &self.near {
+            if u == parent {
+                continue;
+            }
+            let length = self.steering.prepared_distance(new, self.tree.prepared(u));
+            let through = cost + length;
+            if length <= radius && through < self.costs.cost[u as usize] {
+                counters.collision_checks += 1;
+                let c = self.steering.prepared_connect(new, self.tree.prepared(u));
+                if c.is_free(self.world) {
+                    let old = self.tree.parent(u);
+                    self.tree.reparent(u, v, c);
+                    self.costs.reparent(u, old, v, through);
+                }
+            }
+        }
+    }
+
+    /// One RRT* extension toward `sample`: at most `step` from the nearest vertex, checked; the
+    /// new vertex with its cheapest free parent; its neighbours rewired through it. Returns the
+    /// vertex (with its parent and cost-to-come) and its prepared state, or `None` when the
+    /// extension collides.
+    #[inline]
+    fn grow(
+        &mut self,
+        sample: State,
+        step: f64,
+        rewire_radius: &RewireRadius,
+        counters: &mut Counters,
+    ) -> Option<((u32, u32, f64), S::Prepared)> {
+        let (nearest, curve, clearance) = self.tree.curve_from_nearest_with_clearance(sample);
+        let piece = if curve.length() <= step {
+            curve
+        } else {
+            curve.truncated(step)
+        };
+        counters.collision_checks += 1;
+        if !piece.is_free(self.world) {
+            return None;
+        }
+        let new = self.steering.end(&piece);
+        let radius = rewire_radius.at(self.tree.len() as f64 + 1.0);
+        let added =
+            self.add_with_cheapest_parent((sample, nearest, clearance), piece, &new, radius, counters);
+        self.rewire(added, &new, radius, counters);
+        Some((added, new))
+    }
+
+    /// The cost of the best solution so far.
+    #[inline]
+    fn best_cost(&self) -> Option<f64> {
+        best_solution(&self.at_goal, &self.costs).map(|(cost, ..)| cost)
+    }
+
+    /// Joins `v` to the goal when its curve there is at most `step` long and free.
+    #[inline]
+    fn join_goal(
+        &mut self,
+        v: u32,
+        new: &S::Prepared,
+        goal: &S::Prepared,
+        step: f64,
+        counters: &mut Counters,
+    ) {
+        if self.steering.prepared_distance(new, goal) <= step {
+            let to_goal = self.steering.prepared_connect(new, goal);
+            counters.collision_checks += 1;
+            if to_goal.is_free(self.world) {
+                self.at_goal.push((v, Some(to_goal)));
+            }
+        }
+    }
+
+    /// The best solution as a route, or the reason there is none.
+    fn route(
+        &self,
+        goal: State,
+        ended: Option<Failure>,
+    ) -> Result<(Vec<planner_core::Pose>, Vec<Curve>), Failure> {
+        let (_, v, last) =
+            best_solution(&self.at_goal, &self.costs).ok_or(ended.unwrap_or(Failure::Budget))?;
+        let (mut path, mut curves) = forward_path(&self.tree, v);
+        if let Some(last) = last {
+            path.push(pose_of::<S>(goal));
+            if S::NEEDS_HEADINGS {
+                curves.push(last.to_curve());
+            }
+        }
+        Ok((path, curves))
+    }
+}
+
 impl<S: Steering> Planner for RrtStar<S> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let steering: S = match steering_for(problem) {
@@ -212,32 +381,36 @@ impl<S: Steering> Planner for RrtStar<S> {
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::new(self.max_iterations, options);
         let mut counters = Counters::default();
-        let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
-        let mut costs = Costs::new(tree.capacity());
+        let tree = SteeredTree::new(start, steering.clone(), world.bounds());
         let size = world.bounds().size();
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         let rewire_radius = RewireRadius::new(self.step, gamma);
-        // Vertices that reach the goal, with the curve that does it (none: within tolerance).
-        let mut at_goal: Vec<(u32, Option<S::Curve>)> = Vec::new();
         let reaches = |s: State| steer::at_goal(&steering, problem, s);
         let goal_prepared = steering.prepare(goal);
-        if reaches(start) {
-            at_goal.push((0, None));
-        }
+        let mut g = Growth {
+            costs: Costs::new(tree.capacity()),
+            at_goal: if reaches(start) {
+                vec![(0, None)]
+            } else {
+                Vec::new()
+            },
+            steering: steering.clone(),
+            world,
+            tree,
+            near: Vec::new(),
+            candidates: Vec::new(),
+        };
         let mut trace: Vec<(u64, f64)> = Vec::new();
         let mut best_cost = f64::INFINITY;
-        let mut near: Vec<u32> = Vec::new();
-        let mut candidates: Vec<(f64, u32)> = Vec::new();
 
         let ended = loop {
-            let best = best_solution(&at_goal, &costs);
-            if let Some((cost, ..)) = best
+            if let Some(cost) = g.best_cost()
                 && cost < best_cost
             {
                 best_cost = cost;
                 trace.push((counters.iterations, cost));
             }
-            if best.is_some() && (self.stop_at_first || at_goal.iter().any(|(v, _)| *v == 0)) {
+            if best_cost.is_finite() && (self.stop_at_first || g.at_goal.iter().any(|(v, _)| *v == 0)) {
                 break None;
             }
             if let Some(reason) = budget.exhausted(counters.iterations) {
@@ -250,106 +423,23 @@ impl<S: Steering> Planner for RrtStar<S> {
             } else {
                 random_state::<S>(rng, problem)
             };
-            let (nearest, curve, clearance) = tree.curve_from_nearest_with_clearance(sample);
-            let piece = if curve.length() <= self.step {
-                curve
-            } else {
-                curve.truncated(self.step)
-            };
-            counters.collision_checks += 1;
-            if !piece.is_free(world) {
+            let Some((added, new_prepared)) = g.grow(sample, self.step, &rewire_radius, &mut counters) else {
                 continue;
-            }
-            let new_prepared = steering.end(&piece);
+            };
             let new = S::state_of(&new_prepared);
-            let radius = rewire_radius.at(tree.len() as f64 + 1.0);
-
-            // Choose the parent: cheapest cost-to-come first, the first free one wins. Lengths
-            // come from distances; a curve is built only for a candidate that is checked.
-            near.clear();
-            tree.within_beside_nearest(
-                new.position,
-                radius,
-                (sample.position, nearest, clearance),
-                &mut near,
-            );
-            candidates.clear();
-            candidates.push((costs.cost[nearest as usize] + piece.length(), nearest));
-            for &u in &near {
-                if u == nearest {
-                    continue;
-                }
-                let length = steering.prepared_distance(tree.prepared(u), &new_prepared);
-                if length <= radius {
-                    candidates.push((costs.cost[u as usize] + length, u));
-                }
-            }
-            candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            let mut chosen = None;
-            for &(cost, u) in &candidates {
-                if u == nearest {
-                    chosen = Some((cost, u, piece));
-                    break;
-                }
-                counters.collision_checks += 1;
-                let c = steering.prepared_connect(tree.prepared(u), &new_prepared);
-                if c.is_free(world) {
-                    chosen = Some((cost, u, c));
-                    break;
-                }
-            }
-            let (cost, parent, into) = chosen.expect("the nearest vertex's piece is free");
-            let v = tree.add(into, parent);
-            costs.push(parent, cost);
-
-            // Rewire the neighbours the new vertex reaches more cheaply.
-            for &u in &near {
-                if u == parent {
-                    continue;
-                }
-                let length = steering.prepared_distance(&new_prepared, tree.prepared(u));
-                let through = cost + length;
-                if length <= radius && through < costs.cost[u as usize] {
-                    counters.collision_checks += 1;
-                    let c = steering.prepared_connect(&new_prepared, tree.prepared(u));
-                    if c.is_free(world) {
-                        let old = tree.parent(u);
-                        tree.reparent(u, v, c);
-                        costs.reparent(u, old, v, through);
-                    }
-                }
-            }
-
             if reaches(new) {
-                at_goal.push((v, None));
-            } else if steering.prepared_distance(&new_prepared, &goal_prepared) <= self.step {
-                let to_goal = steering.prepared_connect(&new_prepared, &goal_prepared);
-                counters.collision_checks += 1;
-                if to_goal.is_free(world) {
-                    at_goal.push((v, Some(to_goal)));
-                }
+                g.at_goal.push((added.0, None));
+            } else {
+                g.join_goal(added.0, &new_prepared, &goal_prepared, self.step, &mut counters);
             }
         };
 
-        counters.vertices = tree.len() as u64;
-        counters.edges = tree.len() as u64 - 1;
+        counters.vertices = g.tree.len() as u64;
+        counters.edges = g.tree.len() as u64 - 1;
         let graph = options
             .record_graph
-            .then(|| graph_of(std::slice::from_ref(&tree)));
-        let route = match best_solution(&at_goal, &costs) {
-            Some((_, v, last)) => {
-                let (mut path, mut curves) = forward_path(&tree, v);
-                if let Some(last) = last {
-                    path.push(pose_of::<S>(goal));
-                    if S::NEEDS_HEADINGS {
-                        curves.push(last.to_curve());
-                    }
-                }
-                Ok((path, curves))
-            }
-            None => Err(ended.unwrap_or(Failure::Budget)),
-        };
-        Outcome::of(route, counters)
+            .then(|| graph_of(std::slice::from_ref(&g.tree)));
+        Outcome::of(g.route(goal, ended), counters)
             .with_graph(graph)
             .with_cost_trace(trace)
     }
