@@ -4,7 +4,8 @@
 //! Design choice: the report only reads what the tools wrote (criterion's
 //! `target/criterion/**/new/{benchmark,estimates}.json`, the harness's `meta.json`), so its
 //! numbers are exactly those measurements; the targets and peer figures are the issue's and
-//! `docs/peers.md`'s, quoted with their source.
+//! `docs/peers.md`'s, quoted with their source from `xtask/bench-goals.toml`, which also holds
+//! the prose on what limits a missed target.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -12,16 +13,21 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, bail};
+use serde::Deserialize;
 
-/// A target and what the peers measured, for one criterion benchmark id.
+/// A target and what the peers measured, for one criterion benchmark id (one `[[goal]]` of
+/// [`GOALS_FILE`]).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Goal {
-    id: &'static str,
-    what: &'static str,
+    id: String,
+    what: String,
     /// Largest acceptable median, nanoseconds.
     target_ns: Option<f64>,
-    peers: &'static str,
+    peers: String,
     /// What bounds the time, said when the target is missed.
-    limit: &'static str,
+    #[serde(default)]
+    limit: String,
     /// For a planner the peers timed run by run: how the harness runs it for the median over
     /// seeds, the peers' statistic.
     per_seed: Option<PerSeed>,
@@ -29,111 +35,31 @@ struct Goal {
 
 /// A planner run by the harness, one trial per seed: its scenario (a file under `scenarios/`) and
 /// its id; its parameters are those its criterion benchmark gives it ([`BENCH_PARAMS`]).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PerSeed {
-    scenario: &'static str,
-    planner: &'static str,
+    scenario: String,
+    planner: String,
 }
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Goals {
+    goal: Vec<Goal>,
+}
+
+/// The targets, the peers' figures and what limits a missed target, with their prose.
+const GOALS_FILE: &str = "xtask/bench-goals.toml";
 
 /// The planner benchmarks' parameters by scenario and planner id, shared with them.
 const BENCH_PARAMS: &str = "harness/benches/planners.toml";
 
-const GOALS: &[Goal] = &[
-    Goal {
-        id: "forest-12/rrt",
-        what: "RRT to the first solution (range 5, goal bias 0.05)",
-        target_ns: Some(40_000.0),
-        peers: "oxmpl 0.10 ms, OMPL 0.22 ms",
-        limit: "about 205 iterations (median) of roughly 140 ns each (the machine runs at 2.0 GHz). Once the tree has 64 vertices the nearest query is screened in `f32` (`nearest/screen.rs`: two vectors of four through glam's `Vec4`, a proven tolerance, the few points it cannot rule out measured again in `f64`): about 0.35 ns a vertex and 40 ns a query fixed, against 1 ns a vertex for the exact scan, which smaller trees keep (in two interleaved chains); the world's segment test about 28 ns on forest-12's steps in a one-off micro-benchmark (the twelve disks screened by their boxes in `f32`, four to a vector, the exact test run only on the one disk in thirty whose box the segment's box meets; grouped by place and evaluated whole without branches they took about 40 ns; `scaling/segment_free/10` went from 30 to 19 ns, rrt from 32.0 to 28.2 µs in one A/B run). Starting the tree and its grid with room for 256 vertices took off the reallocations (42.4 → 40.3 µs in one run), inlining the small functions the planners call across crates 1.8 µs more, the screen 38.1 → 33.2 µs. Earlier tries the screen supersedes: scans keeping several `f64` minima (eight lanes and two passes: 42.3 → 52.2 µs), and an `f32` first pass written for the compiler to vectorise (53 ns fixed: rrt 38.0 → 39.5 µs; the compiler vectorised across each point's x and y, not across points). Wider vectors do not help as the code stands: built for AVX2 (x86-64-v3) rrt measured 37.9 µs, and 16 lanes a block instead of 8 gave no clear change (rrt 32.1 to 33.0, rrt-star 50.9 to 53.7 µs in four runs)",
-        per_seed: Some(PerSeed {
-            scenario: "forest-12",
-            planner: "rrt",
-        }),
-    },
-    Goal {
-        id: "forest-12/prm",
-        what: "PRM to the first solution",
-        target_ns: Some(100_000.0),
-        peers: "oxmpl 0.115 ms (tuned budget), OMPL 2.5 ms",
-        limit: "",
-        per_seed: Some(PerSeed {
-            scenario: "forest-12",
-            planner: "prm",
-        }),
-    },
-    Goal {
-        id: "dubins/distance",
-        what: "the length of the shortest Dubins path between two states (every word considered; the Dubins distance a nearest-vertex search asks for), radius 1, random poses in [0, 100]²",
-        target_ns: Some(150.0),
-        peers: "a well-known Rust crate about 283 ns",
-        limit: "from two states, the two sine-cosine pairs come first (ours, fdlibm's algorithm: about 40 ns of the query; glibc's `sincos` took 25 ns each). The rest, about 108 ns measured on prepared states: LSL's and RSR's outer arcs add up to the heading change or a full turn more, decided by signs of cross products, so they take no arctangent; LSR and RSL are pruned first by the straight run and the least turn, then by the quarter turn their first arc lies in (signs again), leaving 0.66 arctangents a query (ours, 21 ns; from 2.14 of glibc's at 29–39 ns); no three-arc word beyond 6.5 radii. Tried and dropped, measured: a rough polynomial arctangent as a second bound (worse once the quarter bound ran), all four two-arc words evaluated without branches (168 ns prepared), LSL and RSR from the circle centres in world coordinates (144 ns prepared), the two sine-cosine pairs in one two-lane pass (no gain), selects hinted unpredictable (no gain), inlining the per-word functions (slower each time it was tried)",
-        per_seed: None,
-    },
-    Goal {
-        id: "dubins/distance-prepared",
-        what: "the same between prepared states (headings' sines and cosines at hand, as a tree keeps its vertices)",
-        target_ns: Some(150.0),
-        peers: "–",
-        limit: "as `dubins/distance`, without its two sine-cosine pairs",
-        per_seed: None,
-    },
-    Goal {
-        id: "forest-12/rrt-connect",
-        what: "RRT-Connect to the first solution (range 5)",
-        target_ns: Some(10_000.0),
-        peers: "oxmpl 0.021 ms, OMPL 0.043 ms",
-        limit: "about 86 extensions (median) of roughly 110 ns each: the nearest-vertex scan (24 % of the run) and the extension's own arithmetic, the segment's square root and division (19 %), the twelve disk tests of a piece (29 %, since they are screened by their boxes in `f32`: 9.64 → 9.26 µs in one A/B run), sampling (7 %). Straight steering drives a `Segment` (start, direction, length) instead of the general three-piece curve, so an extension takes no arctangent and no walk over pieces (21.4 → 12.2 µs); trees start with room for 128 vertices (12.2 → 11.8; 256 since, for RRT*'s trees); the small functions called across crates are inlined, a polyline tree keeps no curves and a path is allocated once (11.8 → 9.7). Trees this small are scanned exactly, in two interleaved chains (10.0 → 9.6 µs in one run; screening them in `f32` cost 10.2). Tried and dropped: per-cell bit masks of the disks (tried again with the `f32` screen in place: rrt-connect 9.6 → 11.3 µs, and masks choosing the groups instead 13.3), testing only a segment's candidates (12.2 → 13.3 µs: their loops branch where the batch does not; the box screen that has since replaced the batch also tests only candidates, but finds them with one vector comparison per four disks and leaves about one disk in thirty), disks in groups of two instead of four (3 % faster here, but rrt-star 5 % and prm 13 % slower), and whole-program optimisation (fat LTO, one codegen unit: mixed, rrt and rrt-star slower)",
-        per_seed: Some(PerSeed {
-            scenario: "forest-12",
-            planner: "rrt-connect",
-        }),
-    },
-    Goal {
-        id: "forest-12/rrt-star",
-        what: "RRT* to its first solution (range 5, goal bias 0.05)",
-        target_ns: Some(50_000.0),
-        peers: "cu-rrt-star 0.08 ms, OMPL about 1.9 ms",
-        limit: "about 210 iterations (median) of roughly 0.23 µs over a tree growing to ~150 vertices, 1.7 times RRT's 28 µs on the same iterations (the vertices are the same; only parents differ). The nearest query, screened in `f32` with its runner-up kept (30 % of the run, about 0.35 ns a vertex and 40 ns a query fixed), the disk tests (16 %; 20 % before they were screened by their boxes in `f32`, which took the run from 52.3 to 48.4 µs in one A/B run), RRT*'s own work the rest: timed without radius queries (wrong answers, timing only) the run takes 39.9 µs, so the ~34 radius queries a run the runner-up cannot settle, with their parent choices and rewiring, cost about 11 µs, some 330 ns each (their filter over the nearest scan's distances, about 110 ns, 1.7 candidates' distances, 32 extra collision checks a run, subtree cost updates). Steps: straight steering's `Segment` (108 → 87 µs); child lists linked through the vertices (87.9 → 79.1); inlining across crates (→ 76.5); the runner-up's clearance settling 77 % of radius queries (77 → 69.9, every truncated step being one); the radius without its logarithm while it is surely `step` (→ 67.8); radius queries scanning up to 256 vertices (71.5 → 66.6 in one A/B run). Then, one run each: the `f32` screen, and radius queries filtered by the nearest scan's distances (66.7 → 56.5); the skip test without a square root (→ 56.1); the index search over whole blocks (→ 54.3); cost lists and screen columns allocated once (→ 52.1); trees with room for 256 vertices (→ 51.0); the radius passed whole (→ 50.3). Tried and dropped: recomputing the screen's distances instead of keeping them (56.8 against 54.6), a fast path for a lone candidate, cost lists inlined, the goal's distance measured once (no change beyond noise), per-cell bit masks of the disks (rrt-star 51.0 → 54.0 µs, rrt-connect 9.6 → 11.3). Changes that should not matter (a sort skipped when already sorted) moved it by up to 1.5 µs, so differences below that are layout, not cause. Later ablations (timing only, wrong answers, base 51.3 µs in that run): without the unsettled radius queries 43.3 µs, of which their filter is 3.5 µs and parent choice with rewiring 4.6 µs (per run about 22 parent-choice and 9 rewiring checks, 9 subtree updates); cut down to RRT's own steps on the steered tree 39.4 µs against RRT's 32.1, and no one part of that gap stands out (the plain nearest query for the clearance one, the goal's distance once, `Screen::nearest` inlined, segments that keep their exact end: each under 0.5 µs). Also dropped, no gain: the radius query's squared distances reused for both directions (51.9), candidates and rewiring pre-filtered by cost (52.5), the rare many-neighbour path out of line (51.1), an exact runner-up scan below 64 vertices (45 against 40 ns at 16 points), scans up to 384 or 512 vertices (51.1, 51.5), one codegen unit (58.7)",
-        per_seed: Some(PerSeed {
-            scenario: "forest-12",
-            planner: "rrt-star",
-        }),
-    },
-    Goal {
-        id: "forest-12-dubins/rrt-connect-dubins",
-        what: "RRT-Connect with Dubins curves (ρ = 1) to the first solution (range 5)",
-        target_ns: Some(250_000.0),
-        peers: "OMPL 1.26 ms (with assertion aborts in some runs)",
-        limit: "",
-        per_seed: Some(PerSeed {
-            scenario: "forest-12-dubins",
-            planner: "rrt-connect-dubins",
-        }),
-    },
-    Goal {
-        id: "paper-code/dccppa-code",
-        what: "the original DCCPPA script, 100× faster than Python",
-        target_ns: Some(900.0),
-        peers: "Python original 0.09 ms",
-        limit: "every pass depends on the point before: its κ (three square roots and divisions) and its step (one of each) form a chain of roughly 90 cycles, so the ~38 passes take about 1.3 µs; 0.9 µs needs the straight runs between jumps evaluated ahead, several points at once",
-        per_seed: None,
-    },
-    Goal {
-        id: "paper-code/prm-code",
-        what: "the original PRM script, 100× faster than Python",
-        target_ns: Some(137_000.0),
-        peers: "Python original 13.7 ms",
-        limit: "",
-        per_seed: None,
-    },
-    Goal {
-        id: "paper-code/rrt-code",
-        what: "the original RRT script, 100× faster than Python",
-        target_ns: Some(910_000.0),
-        peers: "Python original 91 ms",
-        limit: "",
-        per_seed: None,
-    },
-];
+fn read_goals(root: &Path) -> anyhow::Result<Vec<Goal>> {
+    let path = root.join(GOALS_FILE);
+    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    let goals: Goals = toml::from_str(&text).with_context(|| format!("{}", path.display()))?;
+    Ok(goals.goal)
+}
 
 struct Measured {
     id: String,
@@ -251,12 +177,16 @@ const PER_SEED_TRIALS: u32 = 1000;
 
 /// Each planner target's median over seeds of one run's CPU time (the harness's `cpu_us`, one
 /// thread, [`PER_SEED_TRIALS`] seeds), the median of three runs, in nanoseconds by goal id.
-fn per_seed_medians(root: &Path, scratch: &Path) -> anyhow::Result<BTreeMap<&'static str, f64>> {
-    let timed: Vec<(&Goal, &PerSeed)> = GOALS
+fn per_seed_medians<'a>(
+    root: &Path,
+    goals: &'a [Goal],
+    scratch: &Path,
+) -> anyhow::Result<BTreeMap<&'a str, f64>> {
+    let timed: Vec<(&Goal, &PerSeed)> = goals
         .iter()
         .filter_map(|g| g.per_seed.as_ref().map(|p| (g, p)))
         .collect();
-    let mut scenarios: Vec<&str> = timed.iter().map(|(_, p)| p.scenario).collect();
+    let mut scenarios: Vec<&str> = timed.iter().map(|(_, p)| p.scenario.as_str()).collect();
     scenarios.sort_unstable();
     scenarios.dedup();
     let file = |name: &str| {
@@ -275,12 +205,12 @@ fn per_seed_medians(root: &Path, scratch: &Path) -> anyhow::Result<BTreeMap<&'st
         .with_context(|| format!("{}", params_file.display()))?;
     for (_, p) in &timed {
         let mut entry = params
-            .get(p.scenario)
-            .and_then(|planners| planners.get(p.planner))
+            .get(&p.scenario)
+            .and_then(|planners| planners.get(&p.planner))
             .and_then(|t| t.as_table().cloned())
             .unwrap_or_default();
-        entry.insert("id".into(), p.planner.into());
-        entry.insert("scenarios".into(), vec![file(p.scenario)].into());
+        entry.insert("id".into(), p.planner.as_str().into());
+        entry.insert("scenarios".into(), vec![file(&p.scenario)].into());
         let _ = write!(experiment, "\n[[planners]]\n{entry}");
     }
     let experiment_file = scratch.join("per-seed.toml");
@@ -288,7 +218,7 @@ fn per_seed_medians(root: &Path, scratch: &Path) -> anyhow::Result<BTreeMap<&'st
     let exp = experiment_file.to_string_lossy().into_owned();
     let out = scratch.join("per-seed");
     let out_text = out.to_string_lossy().into_owned();
-    let mut runs: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
+    let mut runs: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
     for _ in 0..3 {
         timed_run(root, &["run", "--experiment", &exp, "--threads", "1"], &out)?;
         let report = std::process::Command::new(root.join("target/release/harness"))
@@ -304,12 +234,12 @@ fn per_seed_medians(root: &Path, scratch: &Path) -> anyhow::Result<BTreeMap<&'st
         let summary = out.join("summary.csv");
         let text = std::fs::read_to_string(&summary).with_context(|| format!("{}", summary.display()))?;
         for (goal, p) in &timed {
-            let planner = p.planner;
+            let planner = &p.planner;
             // scenario,planner,metric,n,mean,sd,median,...: no field here holds a comma.
             let median_us = text
                 .lines()
                 .map(|line| line.split(',').collect::<Vec<_>>())
-                .find(|f| f.len() > 6 && f[0] == p.scenario && f[1] == planner && f[2] == "cpu_us")
+                .find(|f| f.len() > 6 && f[0] == p.scenario && f[1] == planner.as_str() && f[2] == "cpu_us")
                 .and_then(|f| f[6].parse::<f64>().ok())
                 .with_context(|| {
                     format!(
@@ -318,7 +248,7 @@ fn per_seed_medians(root: &Path, scratch: &Path) -> anyhow::Result<BTreeMap<&'st
                         p.scenario
                     )
                 })?;
-            runs.entry(goal.id).or_default().push(median_us * 1e3);
+            runs.entry(goal.id.as_str()).or_default().push(median_us * 1e3);
         }
     }
     Ok(runs.into_iter().map(|(id, v)| (id, median(v))).collect())
@@ -332,6 +262,51 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// Harness measurements: 100 000 `dccppa-code` trials end to end on 2 threads, and `rrt` on
 /// forest-12 with 1 and 2 threads; each the median of three runs.
 fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Result<()> {
+    let (wall, peak_mb) = end_to_end(root, scratch)?;
+    let per_threads = thread_scaling(root, scratch)?;
+    let speedup = per_threads[0] / per_threads[1];
+    let _ = writeln!(md, "## The harness\n");
+    let _ = writeln!(md, "Each the median of three runs of `target/release/harness`.\n");
+    let _ = writeln!(md, "| measurement | median | target | met |");
+    let _ = writeln!(md, "| --- | ---: | ---: | :---: |");
+    let yes = |ok: bool| if ok { "yes" } else { "no" };
+    let _ = writeln!(
+        md,
+        "| 100 000 trials of `dccppa-code` on `paper-code`, 2 threads, end to end (process start to CSV written) | {wall:.2} s | < 2 s | {} |",
+        yes(wall < 2.0)
+    );
+    let _ = match peak_mb {
+        Some(mb) => writeln!(
+            md,
+            "| peak resident memory of that run (no `--paths`) | {mb:.0} MB | < 200 MB | {} |",
+            yes(mb < 200.0)
+        ),
+        None => writeln!(
+            md,
+            "| peak resident memory of that run | not reported on this platform | < 200 MB | – |"
+        ),
+    };
+    let _ = writeln!(
+        md,
+        "| `rrt` on `forest-12`, 20 000 trials: trial phase 1 thread / 2 threads | {:.2} s / {:.2} s = {speedup:.2}× | ≥ 1.8× | {} |\n",
+        per_threads[0],
+        per_threads[1],
+        yes(speedup >= 1.8)
+    );
+    if speedup < 1.8 {
+        let _ = writeln!(
+            md,
+            "The speed-up is short of the target because each trial's bookkeeping (metrics, validation, journal \
+             line) runs on the workers while one thread writes the journal: with one worker that writer has the \
+             second core to itself, with two it shares them.\n"
+        );
+    }
+    Ok(())
+}
+
+/// 100 000 `dccppa-code` trials on 2 threads, end to end: the median wall time of three runs and
+/// the largest peak memory, MB.
+fn end_to_end(root: &Path, scratch: &Path) -> anyhow::Result<(f64, Option<f64>)> {
     let dccppa = [
         "run",
         "--scenario",
@@ -352,6 +327,13 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
         walls.push(wall);
         rss.extend(peak);
     }
+    let peak_mb = rss.iter().copied().max().map(|k| k as f64 / 1024.0);
+    Ok((median(walls), peak_mb))
+}
+
+/// `rrt` on forest-12, 20 000 trials: the median trial-phase time of three runs on 1 and on 2
+/// threads, seconds.
+fn thread_scaling(root: &Path, scratch: &Path) -> anyhow::Result<[f64; 2]> {
     let experiment = scratch.join("rrt-forest.toml");
     let forest = root.join("scenarios/forest-12.toml");
     std::fs::write(
@@ -362,64 +344,16 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
         ),
     )?;
     let exp = experiment.to_string_lossy().into_owned();
-    let mut per_threads = BTreeMap::new();
-    for threads in ["1", "2"] {
+    let mut per_threads = [0.0; 2];
+    for (slot, threads) in per_threads.iter_mut().zip(["1", "2"]) {
         let mut t = Vec::new();
         for _ in 0..3 {
-            t.push(
-                timed_run(
-                    root,
-                    &["run", "--experiment", &exp, "--threads", threads],
-                    &scratch.join("rrt"),
-                )?
-                .1,
-            );
+            let args = ["run", "--experiment", &exp, "--threads", threads];
+            t.push(timed_run(root, &args, &scratch.join("rrt"))?.1);
         }
-        per_threads.insert(threads, median(t));
+        *slot = median(t);
     }
-    let wall = median(walls);
-    let peak_mb = rss.iter().copied().max().map(|k| k as f64 / 1024.0);
-    let speedup = per_threads["1"] / per_threads["2"];
-    let _ = writeln!(md, "## The harness\n");
-    let _ = writeln!(md, "Each the median of three runs of `target/release/harness`.\n");
-    let _ = writeln!(md, "| measurement | median | target | met |");
-    let _ = writeln!(md, "| --- | ---: | ---: | :---: |");
-    let _ = writeln!(
-        md,
-        "| 100 000 trials of `dccppa-code` on `paper-code`, 2 threads, end to end (process start to CSV written) | {wall:.2} s | < 2 s | {} |",
-        if wall < 2.0 { "yes" } else { "no" }
-    );
-    match peak_mb {
-        Some(mb) => {
-            let _ = writeln!(
-                md,
-                "| peak resident memory of that run (no `--paths`) | {mb:.0} MB | < 200 MB | {} |",
-                if mb < 200.0 { "yes" } else { "no" }
-            );
-        }
-        None => {
-            let _ = writeln!(
-                md,
-                "| peak resident memory of that run | not reported on this platform | < 200 MB | – |"
-            );
-        }
-    }
-    let _ = writeln!(
-        md,
-        "| `rrt` on `forest-12`, 20 000 trials: trial phase 1 thread / 2 threads | {:.2} s / {:.2} s = {speedup:.2}× | ≥ 1.8× | {} |\n",
-        per_threads["1"],
-        per_threads["2"],
-        if speedup >= 1.8 { "yes" } else { "no" }
-    );
-    if speedup < 1.8 {
-        let _ = writeln!(
-            md,
-            "The speed-up is short of the target because each trial's bookkeeping (metrics, validation, journal \
-             line) runs on the workers while one thread writes the journal: with one worker that writer has the \
-             second core to itself, with two it shares them.\n"
-        );
-    }
-    Ok(())
+    Ok(per_threads)
 }
 
 /// Entry point.
@@ -429,6 +363,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         [flag] if flag == "--skip-harness" => true,
         _ => bail!("usage: cargo xtask bench-report [--skip-harness]"),
     };
+    let goals = read_goals(root)?;
     let measured = read_criterion(root)?;
     let by_id: BTreeMap<&str, f64> = measured.iter().map(|m| (m.id.as_str(), m.median_ns)).collect();
     // The harness's runs write their results here, removed when the report is written.
@@ -438,11 +373,33 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     } else {
         super::harness(root, &["--version"])?; // builds target/release/harness
         std::fs::create_dir_all(&scratch)?;
-        per_seed_medians(root, &scratch)?
+        per_seed_medians(root, &goals, &scratch)?
     };
+    let mut md = String::new();
+    header(&mut md);
+    targets(&goals, &by_id, &per_seed, &mut md);
+    if skip_harness {
+        let _ = writeln!(
+            md,
+            "## The harness\n\nNot measured in this run (`--skip-harness`).\n"
+        );
+    } else {
+        harness_section(root, &scratch, &mut md)?;
+        let _ = std::fs::remove_dir_all(&scratch);
+    }
+    every_benchmark(&measured, &mut md);
+    scaling(&measured, &by_id, &mut md);
+    let out: PathBuf = root.join("results/bench");
+    std::fs::create_dir_all(&out)?;
+    std::fs::write(out.join("README.md"), md)?;
+    println!("wrote {}", out.join("README.md").display());
+    Ok(())
+}
+
+/// The title, the machine and commit, and how to rerun.
+fn header(md: &mut String) {
     let commit = command_output("git", &["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let mut md = String::new();
     let _ = writeln!(md, "# Benchmarks\n");
     let _ = writeln!(
         md,
@@ -455,6 +412,11 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         md,
         "Rerun: `cargo bench --workspace` (about ten minutes on 2 cores; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
     );
+}
+
+/// Every goal beside its criterion figure, its median over seeds and the peers', then what limits
+/// each target missed.
+fn targets(goals: &[Goal], by_id: &BTreeMap<&str, f64>, per_seed: &BTreeMap<&str, f64>, md: &mut String) {
     let _ = writeln!(md, "## Targets\n");
     let _ = writeln!(
         md,
@@ -471,8 +433,8 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         "| benchmark | what | criterion | median over seeds | target | met | peers (docs/peers.md, same kind of machine) |"
     );
     let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | :---: | --- |");
-    for goal in GOALS {
-        let (median, met) = match by_id.get(goal.id) {
+    for goal in goals {
+        let (median, met) = match by_id.get(goal.id.as_str()) {
             Some(&ns) => (
                 time_text(ns),
                 goal.target_ns.map_or("–", |t| if ns <= t { "yes" } else { "no" }),
@@ -482,7 +444,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         let target = goal
             .target_ns
             .map_or("–".to_string(), |t| format!("≤ {}", time_text(t)));
-        let over_seeds = match (&goal.per_seed, per_seed.get(goal.id)) {
+        let over_seeds = match (&goal.per_seed, per_seed.get(goal.id.as_str())) {
             (Some(_), Some(&ns)) => time_text(ns),
             (Some(_), None) => "not run".to_string(),
             (None, _) => "–".to_string(),
@@ -494,9 +456,9 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         );
     }
     md.push('\n');
-    let missed: Vec<&Goal> = GOALS
+    let missed: Vec<&Goal> = goals
         .iter()
-        .filter(|g| matches!((by_id.get(g.id), g.target_ns), (Some(&ns), Some(t)) if ns > t))
+        .filter(|g| matches!((by_id.get(g.id.as_str()), g.target_ns), (Some(&ns), Some(t)) if ns > t))
         .collect();
     if !missed.is_empty() {
         let _ = writeln!(md, "Targets not met, and what limits them:\n");
@@ -505,51 +467,66 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         }
         md.push('\n');
     }
-    if skip_harness {
-        let _ = writeln!(
-            md,
-            "## The harness\n\nNot measured in this run (`--skip-harness`).\n"
-        );
-    } else {
-        harness_section(root, &scratch, &mut md)?;
-        let _ = std::fs::remove_dir_all(&scratch);
-    }
+}
+
+/// Every criterion median.
+fn every_benchmark(measured: &[Measured], md: &mut String) {
     let _ = writeln!(md, "## Every benchmark\n");
     let _ = writeln!(md, "| benchmark | median |");
     let _ = writeln!(md, "| --- | ---: |");
-    for m in &measured {
+    for m in measured {
         let _ = writeln!(md, "| `{}` | {} |", m.id, time_text(m.median_ns));
     }
     md.push('\n');
-    let scaling: Vec<&Measured> = measured.iter().filter(|m| m.id.starts_with("scaling/")).collect();
-    if !scaling.is_empty() {
-        let _ = writeln!(md, "## Scaling with the number of obstacles\n");
+}
+
+/// The obstacle-scaling benchmarks as a table by obstacle count.
+fn scaling(measured: &[Measured], by_id: &BTreeMap<&str, f64>, md: &mut String) {
+    if !measured.iter().any(|m| m.id.starts_with("scaling/")) {
+        return;
+    }
+    let _ = writeln!(md, "## Scaling with the number of obstacles\n");
+    let _ = writeln!(
+        md,
+        "Forests of equal circles covering 10 % of [0, 100]² (`scenario::generate::forest_problem`). From 32 \
+         obstacles on (`collision::world::BROAD_PHASE_MIN`), queries go through the broad-phase grid.\n"
+    );
+    let _ = writeln!(md, "| obstacles | segment_free | rrt | prm |");
+    let _ = writeln!(md, "| ---: | ---: | ---: | ---: |");
+    for n in ["10", "100", "1000", "10000"] {
+        let cell = |kind: &str| {
+            by_id
+                .get(format!("scaling/{kind}/{n}").as_str())
+                .map_or("–".to_string(), |&ns| time_text(ns))
+        };
         let _ = writeln!(
             md,
-            "Forests of equal circles covering 10 % of [0, 100]² (`planner_core::generate::forest_problem`). From 32 \
-             obstacles on (`planner_core::world::BROAD_PHASE_MIN`), queries go through the broad-phase grid.\n"
+            "| {n} | {} | {} | {} |",
+            cell("segment_free"),
+            cell("rrt"),
+            cell("prm")
         );
-        let _ = writeln!(md, "| obstacles | segment_free | rrt | prm |");
-        let _ = writeln!(md, "| ---: | ---: | ---: | ---: |");
-        for n in ["10", "100", "1000", "10000"] {
-            let cell = |kind: &str| {
-                by_id
-                    .get(format!("scaling/{kind}/{n}").as_str())
-                    .map_or("–".to_string(), |&ns| time_text(ns))
-            };
-            let _ = writeln!(
-                md,
-                "| {n} | {} | {} | {} |",
-                cell("segment_free"),
-                cell("rrt"),
-                cell("prm")
-            );
-        }
-        md.push('\n');
     }
-    let out: PathBuf = root.join("results/bench");
-    std::fs::create_dir_all(&out)?;
-    std::fs::write(out.join("README.md"), md)?;
-    println!("wrote {}", out.join("README.md").display());
-    Ok(())
+    md.push('\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The goals file reads, names each benchmark once, and every scenario it times a planner
+    /// on is a shipped scenario file.
+    #[test]
+    fn the_goals_file_reads_and_names_shipped_scenarios() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let goals = read_goals(root).unwrap();
+        let mut ids: Vec<&str> = goals.iter().map(|g| g.id.as_str()).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), goals.len(), "a benchmark named twice");
+        for (goal, p) in goals.iter().filter_map(|g| g.per_seed.as_ref().map(|p| (g, p))) {
+            let file = root.join(format!("scenarios/{}.toml", p.scenario));
+            assert!(file.is_file(), "{}: no {}", goal.id, file.display());
+        }
+    }
 }
