@@ -29,26 +29,7 @@ enum Command {
     /// Run an experiment (from a file, or from --scenario/--planner/--trials/--seed) into DIR.
     Run(RunArgs),
     /// Rerun one trial from its scenario, planner and seed; print its row and its path.
-    Replay {
-        /// Scenario file.
-        #[arg(long)]
-        scenario: PathBuf,
-        /// Planner id.
-        #[arg(long)]
-        planner: String,
-        /// The trial's seed (the `seed` column of trials.csv).
-        #[arg(long)]
-        seed: u64,
-        /// The trial index to print in the row (the seed alone decides the result).
-        #[arg(long, default_value_t = 0)]
-        trial: u64,
-        /// A planner parameter as NAME=VALUE (TOML value), repeatable.
-        #[arg(long = "param", value_name = "NAME=VALUE")]
-        params: Vec<String>,
-        /// β of the objective J.
-        #[arg(long, default_value_t = DEFAULT_BETA)]
-        beta: f64,
-    },
+    Replay(ReplayArgs),
     /// Statistics, charts and a Markdown report from DIR/trials.csv.
     Report {
         /// Results directory.
@@ -93,6 +74,28 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+}
+
+#[derive(clap::Args)]
+struct ReplayArgs {
+    /// Scenario file.
+    #[arg(long)]
+    scenario: PathBuf,
+    /// Planner id.
+    #[arg(long)]
+    planner: String,
+    /// The trial's seed (the `seed` column of trials.csv).
+    #[arg(long)]
+    seed: u64,
+    /// The trial index to print in the row (the seed alone decides the result).
+    #[arg(long, default_value_t = 0)]
+    trial: u64,
+    /// A planner parameter as NAME=VALUE (TOML value), repeatable.
+    #[arg(long = "param", value_name = "NAME=VALUE")]
+    params: Vec<String>,
+    /// β of the objective J.
+    #[arg(long, default_value_t = DEFAULT_BETA)]
+    beta: f64,
 }
 
 #[derive(clap::Args)]
@@ -169,53 +172,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     let mut out = std::io::stdout().lock();
     match cli.command {
         Command::Run(args) => run(args),
-        Command::Replay {
-            scenario,
-            planner,
-            seed,
-            trial,
-            params,
-            beta,
-        } => {
-            let entry = ScenarioEntry::load(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
-            let spec = registry::find(&planner).with_context(|| {
-                format!(
-                    "unknown planner {planner:?}; known planners: {}",
-                    registry::known_ids()
-                )
-            })?;
-            let mut table = toml::Table::new();
-            for param in &params {
-                let (name, value) = param
-                    .split_once('=')
-                    .with_context(|| format!("--param {param:?}: expected NAME=VALUE"))?;
-                let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
-                    .ok()
-                    .and_then(|mut t| t.remove("v"))
-                    .unwrap_or_else(|| toml::Value::String(value.to_string()));
-                table.insert(name.trim().to_string(), value);
-            }
-            let built = spec
-                .build(&table)
-                .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
-            let result = run_trial(&TrialInput {
-                scenario: &entry.scenario.name,
-                spec: &entry.scenario.problem,
-                problem: &entry.problem,
-                planner_label: &planner,
-                planner: built.planner.as_ref(),
-                simplify_attempts: built.simplify_attempts,
-                trial,
-                seed,
-                beta,
-                time_limit: None,
-                keep_path: true,
-            });
-            write_csv(std::slice::from_ref(&result.record), &TRIAL_HEADER, &mut out)?;
-            writeln!(out)?;
-            write_csv(&result.path, &PATH_HEADER, &mut out)?;
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::Replay(args) => replay(&args, &mut out),
         Command::Dubins {
             x0,
             y0,
@@ -260,24 +217,75 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                 ExitCode::FAILURE
             })
         }
-        Command::Planners => {
-            for p in registry::PLANNERS {
-                writeln!(
-                    out,
-                    "{} ({}, {})\n    {}",
-                    p.id,
-                    p.kind.name(),
-                    p.steering.name(),
-                    p.summary
-                )?;
-                for (name, default) in p.defaults() {
-                    writeln!(out, "    {name} = {default}")?;
-                }
-                writeln!(out)?;
-            }
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::Planners => list_planners(&mut out),
     }
+}
+
+/// `harness replay`: the trial's row and its path, as `trials.csv` and `paths.csv` write them.
+fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
+    let entry = ScenarioEntry::load(&args.scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let planner = &args.planner;
+    let spec = registry::find(planner).with_context(|| {
+        format!(
+            "unknown planner {planner:?}; known planners: {}",
+            registry::known_ids()
+        )
+    })?;
+    let built = spec
+        .build(&param_table(&args.params)?)
+        .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
+    let result = run_trial(&TrialInput {
+        scenario: &entry.scenario.name,
+        spec: &entry.scenario.problem,
+        problem: &entry.problem,
+        planner_label: planner,
+        planner: built.planner.as_ref(),
+        simplify_attempts: built.simplify_attempts,
+        trial: args.trial,
+        seed: args.seed,
+        beta: args.beta,
+        time_limit: None,
+        keep_path: true,
+    });
+    write_csv(std::slice::from_ref(&result.record), &TRIAL_HEADER, &mut *out)?;
+    writeln!(out)?;
+    write_csv(&result.path, &PATH_HEADER, &mut *out)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `--param NAME=VALUE` arguments as a parameter table; a value that is not TOML is a string.
+fn param_table(params: &[String]) -> anyhow::Result<toml::Table> {
+    let mut table = toml::Table::new();
+    for param in params {
+        let (name, value) = param
+            .split_once('=')
+            .with_context(|| format!("--param {param:?}: expected NAME=VALUE"))?;
+        let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
+            .ok()
+            .and_then(|mut t| t.remove("v"))
+            .unwrap_or_else(|| toml::Value::String(value.to_string()));
+        table.insert(name.trim().to_string(), value);
+    }
+    Ok(table)
+}
+
+/// `harness planners`: every id with its kind, steering, summary and parameter defaults.
+fn list_planners(out: &mut impl Write) -> anyhow::Result<ExitCode> {
+    for p in registry::PLANNERS {
+        writeln!(
+            out,
+            "{} ({}, {})\n    {}",
+            p.id,
+            p.kind.name(),
+            p.steering.name(),
+            p.summary
+        )?;
+        for (name, default) in p.defaults() {
+            writeln!(out, "    {name} = {default}")?;
+        }
+        writeln!(out)?;
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 fn run(args: RunArgs) -> anyhow::Result<ExitCode> {

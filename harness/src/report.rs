@@ -507,13 +507,9 @@ fn id_of<'a>(cx: &'a Inputs<'_>, id: &str) -> Option<&'a str> {
         .map(|p| p.label.as_str())
 }
 
-fn markdown(
-    cx: &Inputs<'_>,
-    charts_of: &BTreeMap<String, Vec<(String, String)>>,
-    warnings: &[String],
-) -> String {
+/// The title, what the numbers are computed from, and the files of the directory.
+fn preamble(cx: &Inputs<'_>, md: &mut String) {
     let id = &cx.meta.identity;
-    let mut md = String::new();
     let total = cx.records.len();
     let _ = writeln!(md, "# Report: experiment `{}`\n", id.name);
     let pairs = id.pairs();
@@ -558,11 +554,20 @@ fn markdown(
             "`convergence.csv` (every improvement of an anytime planner's best path: trial, iteration, length), "
         }
     );
+}
+
+fn markdown(
+    cx: &Inputs<'_>,
+    charts_of: &BTreeMap<String, Vec<(String, String)>>,
+    warnings: &[String],
+) -> String {
+    let mut md = String::new();
+    preamble(cx, &mut md);
     if cx.asks_for("paper") {
         table3(cx, &mut md);
         claim(cx, &mut md);
     }
-    if peers {
+    if cx.asks_for("peers") && has_peer_figures(cx) {
         beside_peers(cx, &mut md);
     }
     convergence_table(cx, &mut md);
@@ -614,67 +619,85 @@ fn table3(cx: &Inputs<'_>, md: &mut String) {
         .map(|k| PAPER_TABLE3.iter().map(|r| r[k]).sum::<f64>() / 10.0)
         .collect();
     for scenario in &cx.scenarios {
-        let cols: Vec<(&str, Vec<f64>)> = code
-            .iter()
-            .flatten()
-            .map(|&label| {
-                let v = (0..shown)
-                    .map(|t| {
-                        cx.records
-                            .iter()
-                            .find(|r| &r.scenario == scenario && r.planner == label && r.trial == t)
-                            .map_or(f64::NAN, |r| r.reported_nodes as f64)
-                    })
-                    .collect();
-                (label, v)
-            })
-            .collect();
-        if cols.is_empty() {
-            continue;
-        }
-        let _ = writeln!(md, "**{scenario}**\n");
-        let mut header = "| trial | paper DCCPPA | paper PRM | paper RRT |".to_string();
-        let mut rule = "| ---: | ---: | ---: | ---: |".to_string();
-        for (label, _) in &cols {
-            let _ = write!(header, " {label} |");
-            rule.push_str(" ---: |");
-        }
-        let _ = writeln!(md, "{header}\n{rule}");
-        for t in 0..shown as usize {
-            let paper = PAPER_TABLE3
-                .get(t)
-                .map_or(["–".to_string(), "–".into(), "–".into()], |r| {
-                    r.map(|v| format!("{v}"))
-                });
-            let mut line = format!("| {t} | {} | {} | {} |", paper[0], paper[1], paper[2]);
-            for (_, v) in &cols {
-                let _ = write!(line, " {} |", num(v[t]));
-            }
-            let _ = writeln!(md, "{line}");
-        }
-        let mut line = format!(
-            "| **mean** | **{}** | **{}** | **{}** |",
-            num(paper_means[0]),
-            num(paper_means[1]),
-            num(paper_means[2])
-        );
-        for (_, v) in &cols {
-            let _ = write!(line, " **{}** |", num(v.iter().sum::<f64>() / v.len() as f64));
-        }
-        let _ = writeln!(md, "{line}\n");
-        let mut over_all = String::new();
-        for (label, _) in &cols {
-            let row = summary_row(cx, scenario, label, "reported_nodes");
-            let _ = write!(over_all, "{label} {}, ", mean_ci(row));
-        }
-        let _ = writeln!(
-            md,
-            "Over all {} trials the means [95 % bootstrap interval] are: {}.\n",
-            cx.meta.identity.trials,
-            over_all.trim_end_matches(", ")
-        );
+        code_counts_table(cx, scenario, &code, shown, &paper_means, md);
     }
 
+    path_nodes_tables(cx, shown, md);
+}
+
+/// The paper's Table III beside the `-code` planners' own counts on one scenario, trials 0-9,
+/// with their means over all trials.
+fn code_counts_table(
+    cx: &Inputs<'_>,
+    scenario: &str,
+    code: &[Option<&str>; 3],
+    shown: u64,
+    paper_means: &[f64],
+    md: &mut String,
+) {
+    let cols: Vec<(&str, Vec<f64>)> = code
+        .iter()
+        .flatten()
+        .map(|&label| {
+            let v = (0..shown)
+                .map(|t| {
+                    cx.records
+                        .iter()
+                        .find(|r| r.scenario == scenario && r.planner == label && r.trial == t)
+                        .map_or(f64::NAN, |r| r.reported_nodes as f64)
+                })
+                .collect();
+            (label, v)
+        })
+        .collect();
+    if cols.is_empty() {
+        return;
+    }
+    let _ = writeln!(md, "**{scenario}**\n");
+    let mut header = "| trial | paper DCCPPA | paper PRM | paper RRT |".to_string();
+    let mut rule = "| ---: | ---: | ---: | ---: |".to_string();
+    for (label, _) in &cols {
+        let _ = write!(header, " {label} |");
+        rule.push_str(" ---: |");
+    }
+    let _ = writeln!(md, "{header}\n{rule}");
+    for t in 0..shown as usize {
+        let paper = PAPER_TABLE3
+            .get(t)
+            .map_or(["–".to_string(), "–".into(), "–".into()], |r| {
+                r.map(|v| format!("{v}"))
+            });
+        let mut line = format!("| {t} | {} | {} | {} |", paper[0], paper[1], paper[2]);
+        for (_, v) in &cols {
+            let _ = write!(line, " {} |", num(v[t]));
+        }
+        let _ = writeln!(md, "{line}");
+    }
+    let mut line = format!(
+        "| **mean** | **{}** | **{}** | **{}** |",
+        num(paper_means[0]),
+        num(paper_means[1]),
+        num(paper_means[2])
+    );
+    for (_, v) in &cols {
+        let _ = write!(line, " **{}** |", num(v.iter().sum::<f64>() / v.len() as f64));
+    }
+    let _ = writeln!(md, "{line}\n");
+    let mut over_all = String::new();
+    for (label, _) in &cols {
+        let row = summary_row(cx, scenario, label, "reported_nodes");
+        let _ = write!(over_all, "{label} {}, ", mean_ci(row));
+    }
+    let _ = writeln!(
+        md,
+        "Over all {} trials the means [95 % bootstrap interval] are: {}.\n",
+        cx.meta.identity.trials,
+        over_all.trim_end_matches(", ")
+    );
+}
+
+/// Trials 0-9 of every planner with one definition for all: the returned path's nodes.
+fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
     let fair: Vec<&str> = cx.planners.iter().map(String::as_str).collect();
     let _ = writeln!(
         md,

@@ -176,6 +176,31 @@ pub struct Meta {
     pub peak_rss_kib: Option<u64>,
 }
 
+impl Meta {
+    /// The description of a run of `experiment` that has not finished its `trials` yet.
+    fn unfinished(
+        experiment: &Experiment,
+        options: &RunOptions,
+        identity: Identity,
+        threads: usize,
+        trials: usize,
+    ) -> Self {
+        Self {
+            identity,
+            command: options.command.clone(),
+            threads,
+            harness_version: env!("CARGO_PKG_VERSION").to_string(),
+            git_commit: git_commit(),
+            scenario_files: experiment.scenarios.iter().map(|s| s.path.clone()).collect(),
+            report: experiment.report.clone(),
+            trials_total: trials as u64,
+            complete: false,
+            trials_seconds: 0.0,
+            peak_rss_kib: None,
+        }
+    }
+}
+
 /// The process's peak resident set size (`VmHWM` in `/proc/self/status`), where the platform
 /// reports it.
 fn peak_rss_kib() -> Option<u64> {
@@ -546,19 +571,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let keys = trial_keys(experiment, options);
-    let mut meta = Meta {
-        identity,
-        command: options.command.clone(),
-        threads,
-        harness_version: env!("CARGO_PKG_VERSION").to_string(),
-        git_commit: git_commit(),
-        scenario_files: experiment.scenarios.iter().map(|s| s.path.clone()).collect(),
-        report: experiment.report.clone(),
-        trials_total: keys.len() as u64,
-        complete: false,
-        trials_seconds: 0.0,
-        peak_rss_kib: None,
-    };
+    let mut meta = Meta::unfinished(experiment, options, identity, threads, keys.len());
     if start == Start::AlreadyComplete {
         return Ok(RunReport {
             total: keys.len(),

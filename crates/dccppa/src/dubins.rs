@@ -30,7 +30,7 @@ use crate::kappa::KappaField;
 use planner_core::steer::steering_for;
 use planner_core::{
     Budget, ChaCha8Rng, Counters, Curve, DVec2, Dubins, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Problem, State, Steering,
+    PlannerConfig, Problem, State, Steering, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -98,27 +98,10 @@ impl Planner for DccppaDubins {
                 }
             }
 
-            let toward_goal = goal.position - current.position;
-            let d = toward_goal.length();
-            let direction = geometry::trig::atan2(toward_goal.y, toward_goal.x);
-            let mut found = None;
-            for attempt in 0..params.attempts {
-                if counters.samples >= params.max_samples {
-                    break 'search Some(Failure::Budget);
-                }
-                counters.samples += 1;
-                let position = params.jump_candidate(rng, current.position, direction, d, attempt);
-                if !world.bounds().contains(position) || !acceptable(position) {
-                    continue;
-                }
-                let candidate = facing_goal(position, goal);
-                let jump = steering.connect(current, candidate);
-                counters.collision_checks += 1;
-                if world.curve_free(&jump) {
-                    found = Some((candidate, jump));
-                    break;
-                }
-            }
+            let found = match self.jump(&steering, world, rng, (current, goal), &acceptable, &mut counters) {
+                Ok(found) => found,
+                Err(reason) => break 'search Some(reason),
+            };
             match found {
                 Some((next, jump)) => {
                     states.push(next);
@@ -138,6 +121,42 @@ impl Planner for DccppaDubins {
 
         let path = states.iter().map(|s| s.pose()).collect();
         walk_outcome(path, curves, &jumps, failure, counters, options)
+    }
+}
+
+impl DccppaDubins {
+    /// The global search from `current`: up to `attempts` candidates facing the goal, the first
+    /// acceptable one joined by a free Dubins curve; `Err` when the sample budget runs out.
+    fn jump(
+        &self,
+        steering: &Dubins,
+        world: &World,
+        rng: &mut ChaCha8Rng,
+        (current, goal): (State, State),
+        acceptable: &impl Fn(DVec2) -> bool,
+        counters: &mut Counters,
+    ) -> Result<Option<(State, Curve)>, Failure> {
+        let params = &self.0;
+        let toward_goal = goal.position - current.position;
+        let d = toward_goal.length();
+        let direction = geometry::trig::atan2(toward_goal.y, toward_goal.x);
+        for attempt in 0..params.attempts {
+            if counters.samples >= params.max_samples {
+                return Err(Failure::Budget);
+            }
+            counters.samples += 1;
+            let position = params.jump_candidate(rng, current.position, direction, d, attempt);
+            if !world.bounds().contains(position) || !acceptable(position) {
+                continue;
+            }
+            let candidate = facing_goal(position, goal);
+            let jump = steering.connect(current, candidate);
+            counters.collision_checks += 1;
+            if world.curve_free(&jump) {
+                return Ok(Some((candidate, jump)));
+            }
+        }
+        Ok(None)
     }
 }
 

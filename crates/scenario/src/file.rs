@@ -305,40 +305,7 @@ impl Checker<'_> {
                 return None;
             }
         };
-        let present = [
-            ("center", o.center.as_ref().map(|v| v.span())),
-            ("radius", o.radius.as_ref().map(|v| v.span())),
-            ("min", o.min.as_ref().map(|v| v.span())),
-            ("max", o.max.as_ref().map(|v| v.span())),
-            ("points", o.points.as_ref().map(|v| v.span())),
-        ];
-        let mut complete = true;
-        for (key, span) in present {
-            match span {
-                Some(span) if !allowed.contains(&key) => {
-                    complete = false;
-                    let d = self.source.diagnostic_at(
-                        span,
-                        format!("{field}.{key}"),
-                        format!(
-                            "a {kind} obstacle has no `{key}`; it takes {}",
-                            allowed.join(" and ")
-                        ),
-                    );
-                    self.diagnostics.push(d);
-                }
-                None if needed.contains(&key) => {
-                    complete = false;
-                    self.report(
-                        raw,
-                        &format!("{field}.{key}"),
-                        format!("a {kind} obstacle needs `{key}`"),
-                    );
-                }
-                _ => {}
-            }
-        }
-        if !complete {
+        if !self.obstacle_keys(raw, field, kind, needed, allowed) {
             return None;
         }
         match kind {
@@ -383,6 +350,53 @@ impl Checker<'_> {
                 }
             }
         }
+    }
+
+    /// Reports every key the obstacle has but its kind does not take, and every key its kind
+    /// needs but it lacks; whether it has exactly what it needs.
+    fn obstacle_keys(
+        &mut self,
+        raw: &Spanned<RawObstacle>,
+        field: &str,
+        kind: &str,
+        needed: &[&str],
+        allowed: &[&str],
+    ) -> bool {
+        let o = raw.get_ref();
+        let present = [
+            ("center", o.center.as_ref().map(|v| v.span())),
+            ("radius", o.radius.as_ref().map(|v| v.span())),
+            ("min", o.min.as_ref().map(|v| v.span())),
+            ("max", o.max.as_ref().map(|v| v.span())),
+            ("points", o.points.as_ref().map(|v| v.span())),
+        ];
+        let mut complete = true;
+        for (key, span) in present {
+            match span {
+                Some(span) if !allowed.contains(&key) => {
+                    complete = false;
+                    let d = self.source.diagnostic_at(
+                        span,
+                        format!("{field}.{key}"),
+                        format!(
+                            "a {kind} obstacle has no `{key}`; it takes {}",
+                            allowed.join(" and ")
+                        ),
+                    );
+                    self.diagnostics.push(d);
+                }
+                None if needed.contains(&key) => {
+                    complete = false;
+                    self.report(
+                        raw,
+                        &format!("{field}.{key}"),
+                        format!("a {kind} obstacle needs `{key}`"),
+                    );
+                }
+                _ => {}
+            }
+        }
+        complete
     }
 }
 
