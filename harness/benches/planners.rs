@@ -18,12 +18,17 @@ use scenario::Scenario;
 
 fn scenario(name: &str) -> Problem {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml"));
-    Problem::new(&Scenario::load(&file).expect("shipped scenarios load").problem)
+    Problem::new(
+        &Scenario::load(&file)
+            .expect("shipped scenarios load")
+            .problem,
+    )
 }
 
 /// The parameters `planners.toml` gives planner `id` on map `scenario` (none: its defaults).
 fn params(scenario: &str, id: &str) -> toml::Table {
-    let all: toml::Table = toml::from_str(include_str!("planners.toml")).expect("planners.toml parses");
+    let all: toml::Table =
+        toml::from_str(include_str!("planners.toml")).expect("planners.toml parses");
     all.get(scenario)
         .and_then(|planners| planners.get(id))
         .and_then(|p| p.as_table().cloned())
@@ -48,7 +53,11 @@ fn planners(c: &mut Criterion) {
             group.bench_function(spec.id, |b| {
                 b.iter(|| {
                     i = (i + 1) % seeds.len();
-                    black_box(planner.plan(&problem, &mut trial_rng(seeds[i]), &PlanOptions::default()))
+                    black_box(planner.plan(
+                        &problem,
+                        &mut trial_rng(seeds[i]),
+                        &PlanOptions::default(),
+                    ))
                 })
             });
         }

@@ -63,7 +63,8 @@ fn outline(obstacle: &Obstacle) -> Vec<(f64, f64)> {
     match obstacle {
         Obstacle::Circle(c) => (0..96)
             .map(|i| {
-                let p = c.center + c.radius * DVec2::from_angle(i as f64 / 96.0 * std::f64::consts::TAU);
+                let p = c.center
+                    + c.radius * DVec2::from_angle(i as f64 / 96.0 * std::f64::consts::TAU);
                 (p.x, p.y)
             })
             .collect(),
@@ -112,7 +113,8 @@ fn map_chart<'a, 'b>(
     let (s, g) = (problem.start.position, problem.goal.position);
     let tolerance: Vec<(f64, f64)> = (0..=64)
         .map(|i| {
-            let p = g + problem.goal_tolerance * DVec2::from_angle(i as f64 / 64.0 * std::f64::consts::TAU);
+            let p = g + problem.goal_tolerance
+                * DVec2::from_angle(i as f64 / 64.0 * std::f64::consts::TAU);
             (p.x, p.y)
         })
         .collect();
@@ -123,7 +125,11 @@ fn map_chart<'a, 'b>(
         .draw_series(std::iter::once(Circle::new((s.x, s.y), 6, START.filled())))
         .map_err(err)?;
     chart
-        .draw_series(std::iter::once(TriangleMarker::new((g.x, g.y), 7, GOAL.filled())))
+        .draw_series(std::iter::once(TriangleMarker::new(
+            (g.x, g.y),
+            7,
+            GOAL.filled(),
+        )))
         .map_err(err)?;
     Ok(chart)
 }
@@ -154,23 +160,35 @@ fn side_legend(area: &Area<'_>, entries: &[(String, Mark)]) -> anyhow::Result<()
             Mark::Fill(c) => area.draw(&Rectangle::new([(x, y - 6), (x + 16, y + 6)], c.filled())),
             Mark::Dot(c) => area.draw(&Circle::new((x + 8, y), 5, c.filled())),
             Mark::Triangle(c) => area.draw(&TriangleMarker::new((x + 8, y), 6, c.filled())),
-            Mark::Line(c, w) => area.draw(&PathElement::new([(x, y), (x + 18, y)], c.stroke_width(w))),
+            Mark::Line(c, w) => {
+                area.draw(&PathElement::new([(x, y), (x + 18, y)], c.stroke_width(w)))
+            }
             Mark::Dashed(c, w) => {
                 area.draw(&PathElement::new([(x, y), (x + 6, y)], c.stroke_width(w)))
                     .map_err(err)?;
-                area.draw(&PathElement::new([(x + 11, y), (x + 18, y)], c.stroke_width(w)))
+                area.draw(&PathElement::new(
+                    [(x + 11, y), (x + 18, y)],
+                    c.stroke_width(w),
+                ))
             }
         }
         .map_err(err)?;
-        area.draw(&Text::new(label.clone(), (x + 26, y - 7), (FONT, 13).into_font()))
-            .map_err(err)?;
+        area.draw(&Text::new(
+            label.clone(),
+            (x + 26, y - 7),
+            (FONT, 13).into_font(),
+        ))
+        .map_err(err)?;
         y += 22;
     }
     Ok(())
 }
 
 /// A figure of `size` (without the legend) with a legend strip on its right: (plot, legend).
-fn with_legend<'a>(file: &'a Path, size: (u32, u32)) -> anyhow::Result<(Area<'a>, Area<'a>, Area<'a>)> {
+fn with_legend<'a>(
+    file: &'a Path,
+    size: (u32, u32),
+) -> anyhow::Result<(Area<'a>, Area<'a>, Area<'a>)> {
     let root = SVGBackend::new(file, (size.0 + LEGEND_WIDTH, size.1)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let (plot, side) = root.split_horizontally(size.0);
@@ -223,14 +241,21 @@ pub fn dccppa_construction(
             .edges
             .iter()
             .filter(|e| {
-                let (a, b) = (graph.vertices[e.from as usize], graph.vertices[e.to as usize]);
+                let (a, b) = (
+                    graph.vertices[e.from as usize],
+                    graph.vertices[e.to as usize],
+                );
                 problem
                     .obstacles
                     .iter()
                     .any(|o| judge::predicates::segment_meets(o, a, b))
             })
             .collect();
-        let jumps = graph.edges.iter().filter(|e| e.kind == EdgeKind::Jump).count();
+        let jumps = graph
+            .edges
+            .iter()
+            .filter(|e| e.kind == EdgeKind::Jump)
+            .count();
         let caption = format!(
             "{label}: {}, {}, {} through obstacles",
             plural(graph.vertices.len(), "point", "points"),
@@ -239,7 +264,10 @@ pub fn dccppa_construction(
         );
         let mut chart = map_chart(panel, problem, &caption)?;
         let segment = |e: &&planner_core::Edge| {
-            let (a, b) = (graph.vertices[e.from as usize], graph.vertices[e.to as usize]);
+            let (a, b) = (
+                graph.vertices[e.from as usize],
+                graph.vertices[e.to as usize],
+            );
             [(a.x, a.y), (b.x, b.y)]
         };
         for e in graph.edges.iter().filter(|e| e.kind == EdgeKind::LocalStep) {
@@ -254,7 +282,10 @@ pub fn dccppa_construction(
         }
         for e in &crossing {
             chart
-                .draw_series(LineSeries::new(segment(e), CROSSING.mix(0.6).stroke_width(6)))
+                .draw_series(LineSeries::new(
+                    segment(e),
+                    CROSSING.mix(0.6).stroke_width(6),
+                ))
                 .map_err(err)?;
         }
         chart
@@ -269,8 +300,14 @@ pub fn dccppa_construction(
     let mut entries = map_legend();
     entries.extend([
         ("local step".to_string(), Mark::Line(PALETTE[0], 3)),
-        ("jump (global search)".to_string(), Mark::Dashed(PALETTE[1], 2)),
-        ("edge through an obstacle".to_string(), Mark::Line(CROSSING, 6)),
+        (
+            "jump (global search)".to_string(),
+            Mark::Dashed(PALETTE[1], 2),
+        ),
+        (
+            "edge through an obstacle".to_string(),
+            Mark::Line(CROSSING, 6),
+        ),
         ("path point".to_string(), Mark::Dot(BLACK)),
     ]);
     side_legend(&side, &entries)?;
@@ -418,7 +455,11 @@ pub struct Convergence {
 /// (dashed) against its iterations, each line drawn where it is finite.
 pub fn convergence(file: &Path, caption: &str, series: &[Convergence]) -> anyhow::Result<()> {
     let (root, plot, side) = with_legend(file, (860, 480))?;
-    let values = || series.iter().flat_map(|s| s.quartiles.iter().flatten().copied());
+    let values = || {
+        series
+            .iter()
+            .flat_map(|s| s.quartiles.iter().flatten().copied())
+    };
     let (lo, hi) = value_range(values(), false);
     let last = series
         .iter()
@@ -445,7 +486,12 @@ pub fn convergence(file: &Path, caption: &str, series: &[Convergence]) -> anyhow
         for (k, line) in s.quartiles.iter().enumerate() {
             let median = k == 1;
             // Runs of finite values: a line starts where its quantile first has a solution.
-            let points: Vec<(f64, f64)> = s.iterations.iter().copied().zip(line.iter().copied()).collect();
+            let points: Vec<(f64, f64)> = s
+                .iterations
+                .iter()
+                .copied()
+                .zip(line.iter().copied())
+                .collect();
             for run in points.split(|p| !p.1.is_finite()).filter(|r| !r.is_empty()) {
                 let run = run.iter().copied();
                 if median {
@@ -497,7 +543,11 @@ impl BoxStats {
         let inside = |v: &&f64| **v >= q1 - reach && **v <= q3 + reach;
         let low = sorted.iter().find(inside).copied().unwrap_or(q1);
         let high = sorted.iter().rev().find(inside).copied().unwrap_or(q3);
-        let outliers = sorted.iter().copied().filter(|v| *v < low || *v > high).collect();
+        let outliers = sorted
+            .iter()
+            .copied()
+            .filter(|v| *v < low || *v > high)
+            .collect();
         Self {
             q1,
             median,
@@ -530,7 +580,10 @@ pub fn box_plot(
     // The two axis kinds are different types, so each branch draws on its own chart.
     if log {
         let mut chart = box_builder(&plot, &caption)
-            .build_cartesian_2d(-0.5..n as f64 - 0.5, (lo.max(f64::MIN_POSITIVE)..hi).log_scale())
+            .build_cartesian_2d(
+                -0.5..n as f64 - 0.5,
+                (lo.max(f64::MIN_POSITIVE)..hi).log_scale(),
+            )
             .map_err(err)?;
         mesh(&mut chart, &labels, y_desc)?;
         draw_boxes(&mut chart, series)?;
@@ -556,7 +609,10 @@ pub fn box_plot(
     root.present().map_err(err)
 }
 
-fn box_builder<'a, 'b>(area: &'a Area<'b>, caption: &str) -> ChartBuilder<'a, 'static, SVGBackend<'b>> {
+fn box_builder<'a, 'b>(
+    area: &'a Area<'b>,
+    caption: &str,
+) -> ChartBuilder<'a, 'static, SVGBackend<'b>> {
     let mut builder = ChartBuilder::on(area);
     builder
         .caption(caption, (FONT, 18))
@@ -567,7 +623,11 @@ fn box_builder<'a, 'b>(area: &'a Area<'b>, caption: &str) -> ChartBuilder<'a, 's
 }
 
 fn mesh<Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>>(
-    chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
+    chart: &mut ChartContext<
+        '_,
+        SVGBackend<'_>,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, Y>,
+    >,
     labels: &[String],
     y_desc: &str,
 ) -> anyhow::Result<()> {
@@ -593,7 +653,11 @@ fn mesh<Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f
 }
 
 fn draw_boxes<Y: Ranged<ValueType = f64>>(
-    chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
+    chart: &mut ChartContext<
+        '_,
+        SVGBackend<'_>,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, Y>,
+    >,
     series: &[(String, usize, Vec<f64>)],
 ) -> anyhow::Result<()> {
     for (k, (_, index, values)) in series.iter().enumerate() {
@@ -605,9 +669,17 @@ fn draw_boxes<Y: Ranged<ValueType = f64>>(
         let x = k as f64;
         let line = BLACK.stroke_width(1);
         let mut shapes: Vec<DynElement<'static, SVGBackend<'_>, (f64, f64)>> = vec![
-            Rectangle::new([(x - 0.3, b.q1), (x + 0.3, b.q3)], colour.mix(0.75).filled()).into_dyn(),
+            Rectangle::new(
+                [(x - 0.3, b.q1), (x + 0.3, b.q3)],
+                colour.mix(0.75).filled(),
+            )
+            .into_dyn(),
             Rectangle::new([(x - 0.3, b.q1), (x + 0.3, b.q3)], line).into_dyn(),
-            PathElement::new([(x - 0.3, b.median), (x + 0.3, b.median)], BLACK.stroke_width(2)).into_dyn(),
+            PathElement::new(
+                [(x - 0.3, b.median), (x + 0.3, b.median)],
+                BLACK.stroke_width(2),
+            )
+            .into_dyn(),
             PathElement::new([(x, b.q3), (x, b.high)], line).into_dyn(),
             PathElement::new([(x, b.q1), (x, b.low)], line).into_dyn(),
             PathElement::new([(x - 0.12, b.high), (x + 0.12, b.high)], line).into_dyn(),

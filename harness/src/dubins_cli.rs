@@ -45,7 +45,12 @@ pub fn render(curve: &Curve, csv: bool) -> String {
             .iter()
             .map(|p| format!("{} {}", p.motion.letter(), p.length))
             .collect();
-        format!("{} {} ({})\n", curve.word(), curve.length(), parts.join(", "))
+        format!(
+            "{} {} ({})\n",
+            curve.word(),
+            curve.length(),
+            parts.join(", ")
+        )
     }
 }
 

@@ -173,7 +173,8 @@ impl Experiment {
             None => DEFAULT_BETA,
         };
 
-        let (scenarios, listed) = load_scenarios(&source, &raw, path, &mut diagnostics, &mut scenario_errors);
+        let (scenarios, listed) =
+            load_scenarios(&source, &raw, path, &mut diagnostics, &mut scenario_errors);
         let planners = load_planners(&source, &raw, &listed, &scenarios, &mut diagnostics);
         let report = report_sections(&source, &raw.report, &mut diagnostics);
 
@@ -221,7 +222,10 @@ impl Experiment {
         let mut scenarios: Vec<ScenarioEntry> = Vec::new();
         for path in scenario_files {
             let entry = ScenarioEntry::load(path).map_err(|e| anyhow::anyhow!("{e}"))?;
-            if scenarios.iter().any(|s| s.scenario.name == entry.scenario.name) {
+            if scenarios
+                .iter()
+                .any(|s| s.scenario.name == entry.scenario.name)
+            {
                 anyhow::bail!(
                     "two scenarios are named {:?}; scenario names must be unique",
                     entry.scenario.name
@@ -345,7 +349,11 @@ fn load_planners(
             }
             Ok(p) => {
                 if let Some(problem) = unsupported(&p, scenarios) {
-                    diagnostics.push(source.diagnostic(table, format!("planners[{i}].id"), problem));
+                    diagnostics.push(source.diagnostic(
+                        table,
+                        format!("planners[{i}].id"),
+                        problem,
+                    ));
                 }
                 planners.push(p);
             }
@@ -375,7 +383,9 @@ fn report_sections(
             None
         };
         match problem {
-            Some(message) => diagnostics.push(source.diagnostic(section, format!("report[{i}]"), message)),
+            Some(message) => {
+                diagnostics.push(source.diagnostic(section, format!("report[{i}]"), message))
+            }
             None => sections.push(name.clone()),
         }
     }
@@ -386,7 +396,9 @@ fn report_sections(
 /// missing.
 fn unsupported(planner: &PlannerEntry, scenarios: &[ScenarioEntry]) -> Option<String> {
     let spec = registry::find(&planner.id)?;
-    let mut assigned = scenarios.iter().filter(|s| planner.runs_on(&s.scenario.name));
+    let mut assigned = scenarios
+        .iter()
+        .filter(|s| planner.runs_on(&s.scenario.name));
     assigned.find_map(|s| {
         spec.supports(&s.problem).err().map(|why| {
             format!(
@@ -410,7 +422,11 @@ fn whole_number(
     match u64::try_from(x) {
         Ok(n) if n >= min => Some(n),
         _ => {
-            diagnostics.push(source.diagnostic(value, field, format!("must be at least {min}, got {x}")));
+            diagnostics.push(source.diagnostic(
+                value,
+                field,
+                format!("must be at least {min}, got {x}"),
+            ));
             None
         }
     }
@@ -468,7 +484,11 @@ fn planner_entry(
             .get(problem.param())
             .cloned()
             .unwrap_or_else(|| table.span());
-        source.diagnostic_at(span, format!("{field}.{}", problem.param()), problem.to_string())
+        source.diagnostic_at(
+            span,
+            format!("{field}.{}", problem.param()),
+            problem.to_string(),
+        )
     })?;
     Ok(PlannerEntry {
         label: label.unwrap_or_else(|| id.clone()),

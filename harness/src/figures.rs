@@ -165,7 +165,8 @@ pub fn copy_scenarios(dir: &Path, scenarios: &[ScenarioEntry]) -> anyhow::Result
 pub fn copy_scenario_copies(from: &Path, to: &Path, identity: &Identity) -> anyhow::Result<()> {
     for scenario in &identity.scenarios {
         let source = scenario_copy(from, &scenario.name);
-        let text = fs::read(&source).with_context(|| format!("cannot read {}", source.display()))?;
+        let text =
+            fs::read(&source).with_context(|| format!("cannot read {}", source.display()))?;
         write_scenario_copy(to, &scenario.name, &text)?;
     }
     Ok(())

@@ -247,7 +247,11 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
         time_limit: None,
         keep_path: true,
     });
-    write_csv(std::slice::from_ref(&result.record), &TRIAL_HEADER, &mut *out)?;
+    write_csv(
+        std::slice::from_ref(&result.record),
+        &TRIAL_HEADER,
+        &mut *out,
+    )?;
     writeln!(out)?;
     write_csv(&result.path, &PATH_HEADER, &mut *out)?;
     Ok(ExitCode::SUCCESS)
@@ -301,10 +305,14 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         },
         None => {
             let (Some(trials), Some(seed)) = (args.trials, args.seed) else {
-                usage_error("without --experiment, give --scenario, --planner, --trials and --seed");
+                usage_error(
+                    "without --experiment, give --scenario, --planner, --trials and --seed",
+                );
             };
             if args.scenario.is_empty() || args.planner.is_empty() {
-                usage_error("without --experiment, give --scenario, --planner, --trials and --seed");
+                usage_error(
+                    "without --experiment, give --scenario, --planner, --trials and --seed",
+                );
             }
             Experiment::from_flags(&args.scenario, &args.planner, trials, seed)?
         }
@@ -319,7 +327,10 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         experiment.time_limit_ms = args.time_limit_ms;
     }
     if let Some(sections) = &args.report {
-        if let Some(unknown) = sections.iter().find(|s| !REPORT_SECTIONS.contains(&s.as_str())) {
+        if let Some(unknown) = sections
+            .iter()
+            .find(|s| !REPORT_SECTIONS.contains(&s.as_str()))
+        {
             usage_error(&format!(
                 "--report: unknown section {unknown:?}; known sections: {}",
                 REPORT_SECTIONS.join(", ")

@@ -57,7 +57,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     }
     let mut loaded = Vec::new();
     for dir in inputs {
-        let results = load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
+        let results =
+            load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
         let figures = read_figures(dir)?.unwrap_or_default();
         loaded.push(ShardResults {
             dir: dir.clone(),
@@ -108,7 +109,8 @@ fn common_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
     for shard in &loaded[1..] {
         if whole(&shard.meta) != identity {
             bail!(
-                "{} comes from a different experiment than {} (names, seeds, trials, scenarios or planner parameters differ)",
+                "{} comes from a different experiment than {} (names, seeds, trials, scenarios or \
+                    planner parameters differ)",
                 shard.dir.display(),
                 loaded[0].dir.display()
             );
@@ -150,7 +152,9 @@ fn check_every_shard_once(loaded: &[ShardResults], identity: &Identity) -> anyho
         let parts: Vec<String> = missing
             .iter()
             .map(|&k| {
-                let trials: Vec<u64> = (0..identity.trials).filter(|t| t % count == k - 1).collect();
+                let trials: Vec<u64> = (0..identity.trials)
+                    .filter(|t| t % count == k - 1)
+                    .collect();
                 format!("shard {k}/{count} (trials {})", list(&trials))
             })
             .collect();
@@ -254,7 +258,9 @@ impl Merged {
         let expected = identity.pairs() * identity.trials as usize;
         if self.rows.len() != expected {
             let present: std::collections::BTreeSet<u64> = self.rows.keys().map(|k| k.2).collect();
-            let absent: Vec<u64> = (0..identity.trials).filter(|t| !present.contains(t)).collect();
+            let absent: Vec<u64> = (0..identity.trials)
+                .filter(|t| !present.contains(t))
+                .collect();
             bail!(
                 "the shards hold {} of {expected} trial rows; missing trials {}",
                 self.rows.len(),
@@ -267,7 +273,9 @@ impl Merged {
     /// Writes the tables and figures in a whole run's order.
     fn write(mut self, out: &Path, identity: &Identity) -> anyhow::Result<()> {
         let records: Vec<TrialRecord> = self.rows.into_values().collect();
-        write_atomically(out, TRIALS_FILE, |w| Ok(write_csv(&records, &TRIAL_HEADER, w)?))?;
+        write_atomically(out, TRIALS_FILE, |w| {
+            Ok(write_csv(&records, &TRIAL_HEADER, w)?)
+        })?;
         if identity.paths {
             self.paths.sort_by_key(|(k, _)| *k);
             let rows: Vec<PathRow> = self.paths.into_iter().map(|(_, r)| r).collect();

@@ -8,9 +8,10 @@
 //! besides the paper's Table III; each carries the conditions it was measured under.
 
 /// How the OMPL figures were measured (`docs/peers.md`), for the report to state once.
-pub const OMPL_CONDITIONS: &str = "OMPL 1.5.2 (C++, g++ -O2), point robot or Dubins car with ρ = 1, motions checked \
-     every 0.5 units, range 5, goal bias 0.05, exact goal, 100 seeded runs to the first solution, each in a fresh \
-     process; the Rust crates on the same map, release builds, medians of 200 seeds";
+pub const OMPL_CONDITIONS: &str = "OMPL 1.5.2 (C++, g++ -O2), point robot or Dubins car with \
+     ρ = 1, motions checked every 0.5 units, range 5, goal bias 0.05, exact goal, 100 seeded runs \
+     to the first solution, each in a fresh process; the Rust crates on the same map, release \
+     builds, medians of 200 seeds";
 
 /// One peer's figure.
 #[derive(Clone, Copy, Debug)]
@@ -191,7 +192,10 @@ mod tests {
             ]
         );
         assert_eq!(peers(&anytime), ["OMPL RRT* (1 s)"]);
-        assert_eq!(figures_for("forest-12-dubins", "rrt-star", &first).count(), 0);
+        assert_eq!(
+            figures_for("forest-12-dubins", "rrt-star", &first).count(),
+            0
+        );
     }
 
     /// Every figure names a registered planner, so none can silently never match.

@@ -110,8 +110,14 @@ pub struct TraceRow {
 pub const TIMING_COLUMNS: [&str; 2] = ["cpu_us", "wall_us"];
 
 /// Writes rows as CSV with a header (an empty table still gets its header).
-pub fn write_csv<T: Serialize>(rows: &[T], header: &[&str], out: impl std::io::Write) -> csv::Result<()> {
-    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(out);
+pub fn write_csv<T: Serialize>(
+    rows: &[T],
+    header: &[&str],
+    out: impl std::io::Write,
+) -> csv::Result<()> {
+    let mut writer = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(out);
     writer.write_record(header)?;
     for row in rows {
         writer.serialize(row)?;
@@ -171,12 +177,18 @@ pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
 }
 
 /// Parses header-less CSV text whose columns are `header`.
-pub fn parse_csv_lines<T: serde::de::DeserializeOwned>(text: &str, header: &[&str]) -> csv::Result<Vec<T>> {
+pub fn parse_csv_lines<T: serde::de::DeserializeOwned>(
+    text: &str,
+    header: &[&str],
+) -> csv::Result<Vec<T>> {
     let header = csv::StringRecord::from(header.to_vec());
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .from_reader(text.as_bytes());
-    reader.records().map(|r| r?.deserialize(Some(&header))).collect()
+    reader
+        .records()
+        .map(|r| r?.deserialize(Some(&header)))
+        .collect()
 }
 
 /// Reads every row of a CSV file with a header.
@@ -187,7 +199,9 @@ pub fn read_csv<T: serde::de::DeserializeOwned>(path: &std::path::Path) -> anyho
     reader
         .deserialize()
         .enumerate()
-        .map(|(i, row)| row.with_context(|| format!("{}: row {} is malformed", path.display(), i + 2)))
+        .map(|(i, row)| {
+            row.with_context(|| format!("{}: row {} is malformed", path.display(), i + 2))
+        })
         .collect()
 }
 
@@ -231,7 +245,8 @@ mod tests {
         let text = String::from_utf8(first.clone()).unwrap();
         assert_eq!(
             text.lines().nth(1).unwrap(),
-            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,"
+            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, \
+                b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,"
         );
         let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

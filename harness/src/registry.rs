@@ -11,7 +11,8 @@
 use dccppa::{Dccppa, DccppaCode, DccppaDubins};
 use planner_core::shortcut::shortcut;
 use planner_core::{
-    ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status, Straight,
+    ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status,
+    Straight,
 };
 use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
 use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
@@ -97,7 +98,12 @@ impl Planner for Built {
 
 /// With `attempts`, shortcuts a solved outcome's path into [`Outcome::simplified`], continuing
 /// the planner's generator so the result is reproduced from the trial's seed.
-pub fn simplify(problem: &Problem, outcome: &mut Outcome, rng: &mut ChaCha8Rng, attempts: Option<u64>) {
+pub fn simplify(
+    problem: &Problem,
+    outcome: &mut Outcome,
+    rng: &mut ChaCha8Rng,
+    attempts: Option<u64>,
+) {
     if let Some(attempts) = attempts.filter(|_| outcome.status == Status::Solved) {
         let route = Route {
             path: outcome.path.clone(),
@@ -221,13 +227,15 @@ pub const PLANNERS: &[PlannerSpec] = &[
         "rrt-star",
         Kind::Reference,
         SteeringKind::Point,
-        "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget ends",
+        "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget \
+            ends",
     ),
     spec::<PrmStar>(
         "prm-star",
         Kind::Reference,
         SteeringKind::Point,
-        "PRM*: neighbours growing as log n, the whole sample budget drawn, then the shortest roadmap path",
+        "PRM*: neighbours growing as log n, the whole sample budget drawn, then the shortest \
+            roadmap path",
     ),
     spec::<SteeredRrt<Dubins>>(
         "rrt-dubins",
@@ -251,7 +259,8 @@ pub const PLANNERS: &[PlannerSpec] = &[
         "prm-dubins",
         Kind::Reference,
         SteeringKind::Dubins,
-        "PRM with Dubins curves of the scenario's turning_radius, each edge checked in both directions",
+        "PRM with Dubins curves of the scenario's turning_radius, each edge checked in both \
+            directions",
     ),
     spec::<DccppaDubins>(
         "dccppa-dubins",
@@ -322,7 +331,12 @@ fn simplify_of(params: &toml::Table) -> Result<Option<u64>, ParamProblem> {
     let attempts = match params.get(SIMPLIFY_ATTEMPTS) {
         None => DEFAULT_SIMPLIFY_ATTEMPTS as u64,
         Some(toml::Value::Integer(n)) if *n >= 1 => *n as u64,
-        Some(_) => return Err(invalid(SIMPLIFY_ATTEMPTS, "must be a whole number of at least 1")),
+        Some(_) => {
+            return Err(invalid(
+                SIMPLIFY_ATTEMPTS,
+                "must be a whole number of at least 1",
+            ));
+        }
     };
     Ok(on.then_some(attempts))
 }
@@ -384,7 +398,8 @@ fn build_own<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProbl
         param: e.param.to_string(),
         message: e.message,
     })?;
-    let params = toml::Table::try_from(&planner).expect("planner parameters serialize to a TOML table");
+    let params =
+        toml::Table::try_from(&planner).expect("planner parameters serialize to a TOML table");
     Ok(Built {
         planner: Box::new(planner),
         params,
@@ -411,7 +426,9 @@ fn edit_distance(a: &str, b: &str) -> usize {
         row[0] = i + 1;
         for (j, &cb) in b.iter().enumerate() {
             let above = row[j + 1];
-            row[j + 1] = (above + 1).min(row[j] + 1).min(diagonal + usize::from(ca != cb));
+            row[j + 1] = (above + 1)
+                .min(row[j] + 1)
+                .min(diagonal + usize::from(ca != cb));
             diagonal = above;
         }
     }
@@ -429,7 +446,11 @@ mod tests {
     #[test]
     fn ids_are_unique_and_every_default_set_builds() {
         for (i, p) in PLANNERS.iter().enumerate() {
-            assert!(PLANNERS[..i].iter().all(|q| q.id != p.id), "duplicate {}", p.id);
+            assert!(
+                PLANNERS[..i].iter().all(|q| q.id != p.id),
+                "duplicate {}",
+                p.id
+            );
             let built = p
                 .build(&toml::Table::new())
                 .unwrap_or_else(|e| panic!("{}: {e}", p.id));
@@ -442,7 +463,10 @@ mod tests {
     #[test]
     fn steering_matches_what_each_planner_needs() {
         let spec = scenario::Problem {
-            bounds: planner_core::Aabb::new(planner_core::DVec2::ZERO, planner_core::DVec2::splat(10.0)),
+            bounds: planner_core::Aabb::new(
+                planner_core::DVec2::ZERO,
+                planner_core::DVec2::splat(10.0),
+            ),
             obstacles: Vec::new(),
             start: planner_core::Pose::point(planner_core::DVec2::splat(1.0)),
             goal: planner_core::Pose::point(planner_core::DVec2::splat(9.0)),
@@ -462,18 +486,39 @@ mod tests {
         let built = rrt.build(&table("step = 5.0\ngoal_bias = 0.05")).unwrap();
         assert_eq!(built.params["step"].as_float(), Some(5.0));
         assert_eq!(built.params["goal_bias"].as_float(), Some(0.05));
-        assert_eq!(built.params["max_iterations"], rrt.defaults()["max_iterations"]);
+        assert_eq!(
+            built.params["max_iterations"],
+            rrt.defaults()["max_iterations"]
+        );
     }
 
     #[test]
     fn unknown_parameter_suggests_the_nearest_name() {
-        let e = find("rrt").unwrap().build(&table("stpe = 1.0")).err().unwrap();
+        let e = find("rrt")
+            .unwrap()
+            .build(&table("stpe = 1.0"))
+            .err()
+            .unwrap();
         assert_eq!(
             e.to_string(),
-            "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, max_iterations, simplify, simplify_attempts, step)"
+            "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, \
+                max_iterations, simplify, simplify_attempts, step)"
         );
-        let e = find("rrt").unwrap().build(&table("colour = 1")).err().unwrap();
-        assert!(matches!(e, ParamProblem::Unknown { suggestion: None, .. }), "{e}");
+        let e = find("rrt")
+            .unwrap()
+            .build(&table("colour = 1"))
+            .err()
+            .unwrap();
+        assert!(
+            matches!(
+                e,
+                ParamProblem::Unknown {
+                    suggestion: None,
+                    ..
+                }
+            ),
+            "{e}"
+        );
     }
 
     #[test]

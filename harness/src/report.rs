@@ -25,7 +25,8 @@ use crate::record::{TraceRow, TrialRecord, TrialStatus, write_csv};
 use crate::run::{Meta, Results, load_results, write_atomically};
 use crate::stats::{mann_whitney, quantile};
 use crate::summary::{
-    COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, metric, summarize, values,
+    COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, metric,
+    summarize, values,
 };
 
 /// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
@@ -54,7 +55,11 @@ const BOXES: [(&str, &str, &str); 4] = [
         "Path length (solved trials)",
         "path length (world units)",
     ),
-    ("path_nodes", "Path nodes (solved trials)", "path nodes (count)"),
+    (
+        "path_nodes",
+        "Path nodes (solved trials)",
+        "path nodes (count)",
+    ),
     ("cpu_us", "CPU time of plan", "CPU time (µs)"),
 ];
 
@@ -113,8 +118,18 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         ..
     } = load_results(dir)?;
     let figures = read_figures(dir)?;
-    let scenarios: Vec<String> = meta.identity.scenarios.iter().map(|s| s.name.clone()).collect();
-    let planners: Vec<String> = meta.identity.planners.iter().map(|p| p.label.clone()).collect();
+    let scenarios: Vec<String> = meta
+        .identity
+        .scenarios
+        .iter()
+        .map(|s| s.name.clone())
+        .collect();
+    let planners: Vec<String> = meta
+        .identity
+        .planners
+        .iter()
+        .map(|p| p.label.clone())
+        .collect();
     let summary = summarize(&records, &scenarios, &planners, meta.identity.seed);
     let comparisons = compare(&records, &scenarios, &planners);
     let mut files = vec!["summary.csv".to_string(), "comparisons.csv".to_string()];
@@ -158,7 +173,8 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
 fn scenario_of(cx: &Inputs<'_>, si: usize) -> Result<Scenario, String> {
     let recorded = &cx.meta.identity.scenarios[si];
     let path = scenario_copy(cx.dir, &recorded.name);
-    let source = SourceFile::read(&path).map_err(|e| format!("no copy of the scenario file: {e}"))?;
+    let source =
+        SourceFile::read(&path).map_err(|e| format!("no copy of the scenario file: {e}"))?;
     if fnv1a64(source.text().as_bytes()) != recorded.digest {
         return Err(format!("{} is not the file the run read", path.display()));
     }
@@ -193,7 +209,8 @@ fn draw_scenario_charts(
         out.push((
             file,
             format!(
-                "How the anytime planners' best path shortens on {name}: median and quartiles over trials"
+                "How the anytime planners' best path shortens on {name}: median and quartiles \
+                    over trials"
             ),
         ));
     }
@@ -238,7 +255,8 @@ fn map_charts(
     }
     if !panels.is_empty() {
         let file = format!("dccppa-path-{name}.svg");
-        let refs: Vec<(&str, &planner_core::Graph)> = panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
+        let refs: Vec<(&str, &planner_core::Graph)> =
+            panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
         charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
         out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
     }
@@ -266,8 +284,10 @@ fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
     );
     let _ = writeln!(
         md,
-        "The median over trials of the best path length found by each iteration (from `convergence.csv`; a trial \
-         not yet solved counts as infinitely long), at a tenth, a quarter, half and all of the planner's iterations. \
+        "The median over trials of the best path length found by each iteration (from \
+            `convergence.csv`; a trial \
+         not yet solved counts as infinitely long), at a tenth, a quarter, half and all of the \
+         planner's iterations. \
          The charts below draw the whole curve with its quartiles.\n"
     );
     let _ = writeln!(md, "| scenario | planner | 10 % | 25 % | 50 % | 100 % |");
@@ -319,7 +339,10 @@ fn convergence_of(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<charts::Conve
         .iter()
         .filter(|r| &r.scenario == scenario && &r.planner == label)
     {
-        per_trial.entry(r.trial).or_default().push((r.iteration, r.cost));
+        per_trial
+            .entry(r.trial)
+            .or_default()
+            .push((r.iteration, r.cost));
     }
     if !per_trial.values().any(|t| t.len() > 1) {
         return None;
@@ -416,7 +439,12 @@ fn box_plots(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> any
             })
             .collect();
         let file = format!("box-{metric_name}-{name}.svg");
-        charts::box_plot(&cx.dir.join(&file), &format!("{title} on {name}"), axis, &series)?;
+        charts::box_plot(
+            &cx.dir.join(&file),
+            &format!("{title} on {name}"),
+            axis,
+            &series,
+        )?;
         out.push((file, format!("{title} per planner on {name}")));
     }
     Ok(())
@@ -532,9 +560,11 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(
         md,
         "Generated by `harness report` from `trials.csv`: {total} trials ({shape} × {} trials), \
-         master seed {}, β = {} in J. Produced by harness {} at commit `{}`. Every number below is computed from \
+         master seed {}, β = {} in J. Produced by harness {} at commit `{}`. Every number below \
+         is computed from \
          `trials.csv`; the only numbers typed in are {typed}. Regenerate with `cargo xtask \
-         bench-trials` (for `results/paper/`; `--suite curvature` for `results/curvature/`) or `harness report DIR`; `meta.json` holds the exact command and every \
+         bench-trials` (for `results/paper/`; `--suite curvature` for `results/curvature/`) or \
+         `harness report DIR`; `meta.json` holds the exact command and every \
          planner parameter.\n",
         id.trials,
         id.seed,
@@ -545,13 +575,16 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
 
     let _ = writeln!(
         md,
-        "Files: `trials.csv` (one row per trial), `summary.csv` (statistics per scenario, planner and metric), \
-         `comparisons.csv` (Mann-Whitney U and A12 for every pair of planners on every metric), `meta.json` (how the \
+        "Files: `trials.csv` (one row per trial), `summary.csv` (statistics per scenario, planner \
+            and metric), \
+         `comparisons.csv` (Mann-Whitney U and A12 for every pair of planners on every metric), \
+         `meta.json` (how the \
          trials were run), {}and the SVG charts shown below.\n",
         if cx.traces.is_empty() {
             ""
         } else {
-            "`convergence.csv` (every improvement of an anytime planner's best path: trial, iteration, length), "
+            "`convergence.csv` (every improvement of an anytime planner's best path: trial, \
+                iteration, length), "
         }
     );
 }
@@ -580,8 +613,10 @@ fn markdown(
     let _ = writeln!(md, "## Charts\n");
     let _ = writeln!(
         md,
-        "Each planner keeps its colour in every chart. Box plots: the box spans the quartiles, the bar is the median, \
-         whiskers reach the furthest values within 1.5 IQR of the box (Tukey), dots are values beyond them.\n"
+        "Each planner keeps its colour in every chart. Box plots: the box spans the quartiles, \
+            the bar is the median, \
+         whiskers reach the furthest values within 1.5 IQR of the box (Tukey), dots are values \
+         beyond them.\n"
     );
     for (scenario, list) in charts_of {
         let _ = writeln!(md, "### {scenario}\n");
@@ -610,9 +645,12 @@ fn table3(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(md, "## The paper's Table III and ours\n");
     let _ = writeln!(
         md,
-        "The paper counts \"nodes to reach the goal\", but its code prints three different things: DCCPPA the points of \
-         one path, PRM every directed edge of its roadmap (self-loops included), RRT every edge of its tree. The \
-         `-code` planners reproduce that code and report the same counts. Trials 0-{} of this run:\n",
+        "The paper counts \"nodes to reach the goal\", but its code prints three different \
+            things: DCCPPA the points of \
+         one path, PRM every directed edge of its roadmap (self-loops included), RRT every edge \
+         of its tree. The \
+         `-code` planners reproduce that code and report the same counts. Trials 0-{} of this \
+         run:\n",
         shown.saturating_sub(1)
     );
     let paper_means: Vec<f64> = (0..3)
@@ -680,7 +718,11 @@ fn code_counts_table(
         num(paper_means[2])
     );
     for (_, v) in &cols {
-        let _ = write!(line, " **{}** |", num(v.iter().sum::<f64>() / v.len() as f64));
+        let _ = write!(
+            line,
+            " **{}** |",
+            num(v.iter().sum::<f64>() / v.len() as f64)
+        );
     }
     let _ = writeln!(md, "{line}\n");
     let mut over_all = String::new();
@@ -701,7 +743,8 @@ fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
     let fair: Vec<&str> = cx.planners.iter().map(String::as_str).collect();
     let _ = writeln!(
         md,
-        "With one definition for every planner, the nodes of the returned path (`path_nodes`, solved trials), trials \
+        "With one definition for every planner, the nodes of the returned path (`path_nodes`, \
+            solved trials), trials \
          0-{}:\n",
         shown.saturating_sub(1)
     );
@@ -737,7 +780,8 @@ fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
     }
     let _ = writeln!(
         md,
-        "× marks a path the independent validator rejects (it crosses an obstacle or misses the goal).\n"
+        "× marks a path the independent validator rejects (it crosses an obstacle or misses the \
+            goal).\n"
     );
 }
 
@@ -745,9 +789,12 @@ fn claim(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(md, "## Does the paper's claim hold?\n");
     let _ = writeln!(
         md,
-        "The paper claims DCCPPA needs fewer nodes than RRT and far fewer than PRM. Each line tests \"DCCPPA against \
-         the other\" with a two-sided Mann-Whitney U test; A12 is the probability that a DCCPPA trial needs more \
-         than the other planner's (0.5: no difference; ≤ 0.29 or ≥ 0.71: a large effect). The verdict reads \
+        "The paper claims DCCPPA needs fewer nodes than RRT and far fewer than PRM. Each line \
+            tests \"DCCPPA against \
+         the other\" with a two-sided Mann-Whitney U test; A12 is the probability that a DCCPPA \
+         trial needs more \
+         than the other planner's (0.5: no difference; ≤ 0.29 or ≥ 0.71: a large effect). The \
+         verdict reads \
          \"DCCPPA needs ... than the other\" at the 5 % level.\n"
     );
     let paper_d: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[0]).collect();
@@ -776,8 +823,18 @@ fn claim(cx: &Inputs<'_>, md: &mut String) {
         );
     }
     let pairs = [
-        ("dccppa-code", "rrt-code", "reported_nodes", "their code's counts"),
-        ("dccppa-code", "prm-code", "reported_nodes", "their code's counts"),
+        (
+            "dccppa-code",
+            "rrt-code",
+            "reported_nodes",
+            "their code's counts",
+        ),
+        (
+            "dccppa-code",
+            "prm-code",
+            "reported_nodes",
+            "their code's counts",
+        ),
         ("dccppa", "rrt", "path_nodes", "fair planners, path nodes"),
         ("dccppa", "prm", "path_nodes", "fair planners, path nodes"),
     ];
@@ -787,11 +844,15 @@ fn claim(cx: &Inputs<'_>, md: &mut String) {
                 continue;
             };
             if let Some(c) = cx.comparisons.iter().find(|c| {
-                &c.scenario == scenario && c.metric == metric && c.planner_a == la && c.planner_b == lb
+                &c.scenario == scenario
+                    && c.metric == metric
+                    && c.planner_a == la
+                    && c.planner_b == lb
             }) {
                 let _ = writeln!(
                     md,
-                    "| {scenario}, {what} | {la} vs {lb} | {} / {} | {} | {} | {:.3} | {} ({}) | {} |",
+                    "| {scenario}, {what} | {la} vs {lb} | {} / {} | {} | {} | {:.3} | {} ({}) | \
+                        {} |",
                     c.n_a,
                     c.n_b,
                     num(c.median_a),
@@ -807,8 +868,10 @@ fn claim(cx: &Inputs<'_>, md: &mut String) {
     md.push('\n');
     let _ = writeln!(
         md,
-        "The `-code` comparisons set one path's points against a whole tree's or roadmap's edges, so they measure the \
-         definitions, not the planners; the fair lines compare like with like. Every pair of planners, on every \
+        "The `-code` comparisons set one path's points against a whole tree's or roadmap's edges, \
+            so they measure the \
+         definitions, not the planners; the fair lines compare like with like. Every pair of \
+         planners, on every \
          metric, is in `comparisons.csv`.\n"
     );
 }
@@ -850,14 +913,18 @@ fn beside_peers(cx: &Inputs<'_>, md: &mut String) {
     );
     let _ = writeln!(
         md,
-        "Each of our planners that a peer measured on the same map, its medians (vertices over all trials, path \
-         metrics over solved trials) and, under it, the peers' figures as `docs/peers.md` gives them: {OMPL_CONDITIONS}. \
-         A peer's simplified length is after its own simplifier, ours after `simplify = true` (random shortcuts with \
+        "Each of our planners that a peer measured on the same map, its medians (vertices over \
+            all trials, path \
+         metrics over solved trials) and, under it, the peers' figures as `docs/peers.md` gives \
+         them: {OMPL_CONDITIONS}. \
+         A peer's simplified length is after its own simplifier, ours after `simplify = true` \
+         (random shortcuts with \
          the planner's steering). Times are in the timing section.\n"
     );
     let _ = writeln!(
         md,
-        "| scenario | planner | solved | vertices | path length | simplified | max curvature | note |"
+        "| scenario | planner | solved | vertices | path length | simplified | max curvature | \
+            note |"
     );
     let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |");
     for (si, pi, figures) in peer_pairs(cx) {
@@ -898,16 +965,22 @@ fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(md, "## Summary\n");
     let _ = writeln!(
         md,
-        "Means with 95 % intervals (bootstrap for means, Wilson for rates). Path metrics are over solved trials; the \
-         rest over all trials. Every metric, with sd, median, quartiles and extremes, is in `summary.csv`.\n"
+        "Means with 95 % intervals (bootstrap for means, Wilson for rates). Path metrics are over \
+            solved trials; the \
+         rest over all trials. Every metric, with sd, median, quartiles and extremes, is in \
+         `summary.csv`.\n"
     );
     for (si, scenario) in cx.scenarios.iter().enumerate() {
         let _ = writeln!(md, "**{scenario}**\n");
         let _ = writeln!(
             md,
-            "| planner | solved | valid | reported count | path nodes | path length | min clearance | max turn (°) |"
+            "| planner | solved | valid | reported count | path nodes | path length | min \
+                clearance | max turn (°) |"
         );
-        let _ = writeln!(md, "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+        let _ = writeln!(
+            md,
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+        );
         for (_, planner) in cx.planners_on(si) {
             let get = |m: &str| summary_row(cx, scenario, planner, m);
             let _ = writeln!(
@@ -931,32 +1004,44 @@ fn definitions(md: &mut String) {
     for (name, text) in [
         (
             "reported_nodes",
-            "the count the planner's own publication or code reports: for `-code` planners what the original code printed (DCCPPA: the points of its path, start included; RRT: stored tree edges; PRM: stored directed roadmap edges, self-loops included), for fair planners the path's node count",
+            "the count the planner's own publication or code reports: for `-code` planners what \
+                the original code printed (DCCPPA: the points of its path, start included; RRT: \
+            stored tree edges; PRM: stored directed roadmap edges, self-loops included), for fair \
+            planners the path's node count",
         ),
         ("path_nodes", "points in the returned path"),
         (
             "path_length",
-            "length of the path as driven: its segments, or for a curved path its segments and arcs",
+            "length of the path as driven: its segments, or for a curved path its segments and \
+                arcs",
         ),
         (
             "valid",
-            "the independent validator's verdict: starts at the start, ends within the goal tolerance (a curved path: at the goal pose, heading included), stays in the bounds, no segment or arc touches an obstacle, and a curved path's pieces join and turn no tighter than the turning radius (exact tests)",
+            "the independent validator's verdict: starts at the start, ends within the goal \
+                tolerance (a curved path: at the goal pose, heading included), stays in the \
+            bounds, no segment or arc touches an obstacle, and a curved path's pieces join and \
+            turn no tighter than the turning radius (exact tests)",
         ),
         (
             "min_clearance",
-            "smallest distance from the path's segments and arcs to an obstacle (0 when the path touches or crosses one)",
+            "smallest distance from the path's segments and arcs to an obstacle (0 when the path \
+                touches or crosses one)",
         ),
         (
             "max_turn_deg",
-            "largest heading change between consecutive segments or pieces, degrees (180: the path doubles back; about 0 for a curved path, whose pieces join smoothly)",
+            "largest heading change between consecutive segments or pieces, degrees (180: the \
+                path doubles back; about 0 for a curved path, whose pieces join smoothly)",
         ),
         (
             "max_curvature",
-            "for a polyline, the largest discrete (Menger) curvature over consecutive point triples; for a curved path, the largest curvature of its arcs (1/ρ when it turns at all)",
+            "for a polyline, the largest discrete (Menger) curvature over consecutive point \
+                triples; for a curved path, the largest curvature of its arcs (1/ρ when it turns \
+            at all)",
         ),
         (
             "paper_kappa_max",
-            "largest value of the paper's proximity score κ(p) = Σ 1/(r_j + d_j) over the path's points; κ is not a curvature of the path",
+            "largest value of the paper's proximity score κ(p) = Σ 1/(r_j + d_j) over the path's \
+                points; κ is not a curvature of the path",
         ),
         (
             "objective_j",
@@ -968,7 +1053,8 @@ fn definitions(md: &mut String) {
         ),
         (
             "path_length_simplified",
-            "length after random shortcutting with the planner's own steering (`simplify = true`); empty otherwise",
+            "length after random shortcutting with the planner's own steering (`simplify = \
+                true`); empty otherwise",
         ),
     ] {
         let _ = writeln!(md, "- `{name}`: {text}.");
@@ -983,11 +1069,20 @@ fn definitions(md: &mut String) {
 fn differences(md: &mut String) {
     let _ = writeln!(md, "## What differs from the paper\n");
     for line in [
-        "The map: the original code's map (`paper-code`: three unit circles, the straight line from start to goal is free) is not the one the paper's figures show. `paper-figure` estimates the figure's map from the marker sizes; its true radii cannot be recovered.",
-        "The counts: the paper's table compares one path's points (DCCPPA) with a whole roadmap's directed edges (PRM) and a whole tree's edges (RRT). The `-code` planners reproduce those definitions; the fair planners all report path nodes.",
-        "Collision checks: the original code checks no DCCPPA edge, no PRM edge and only the new points of RRT; the fair planners check every edge exactly, and the validator judges every path the same way.",
-        "Trials: the paper ran 10; the statistical run uses the same master seed, so its first 10 trials are the 10-trial table's.",
-        "DCCPPA's fair version adds what the paper describes but does not define (a directional search cone that widens, backtracking at dead ends, budgets); see the `dccppa` crate's documentation.",
+        "The map: the original code's map (`paper-code`: three unit circles, the straight line \
+            from start to goal is free) is not the one the paper's figures show. `paper-figure` \
+        estimates the figure's map from the marker sizes; its true radii cannot be recovered.",
+        "The counts: the paper's table compares one path's points (DCCPPA) with a whole roadmap's \
+            directed edges (PRM) and a whole tree's edges (RRT). The `-code` planners reproduce \
+        those definitions; the fair planners all report path nodes.",
+        "Collision checks: the original code checks no DCCPPA edge, no PRM edge and only the new \
+            points of RRT; the fair planners check every edge exactly, and the validator judges \
+        every path the same way.",
+        "Trials: the paper ran 10; the statistical run uses the same master seed, so its first 10 \
+            trials are the 10-trial table's.",
+        "DCCPPA's fair version adds what the paper describes but does not define (a directional \
+            search cone that widens, backtracking at dead ends, budgets); see the `dccppa` \
+        crate's documentation.",
     ] {
         let _ = writeln!(md, "- {line}");
     }
@@ -998,7 +1093,8 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
     let _ = writeln!(md, "## Timing (machine-dependent)\n");
     let _ = writeln!(
         md,
-        "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({} threads); this section \
+        "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({} \
+            threads); this section \
          and the CPU-time charts change from run to run.\n",
         cx.meta.threads
     );
@@ -1007,7 +1103,11 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         let _ = writeln!(md, "| scenario | {} |", cx.planners.join(" | "));
         let _ = writeln!(md, "| --- |{}", " ---: |".repeat(cx.planners.len()));
         for scenario in &cx.scenarios {
-            let cells: Vec<String> = cx.planners.iter().map(|p| median_cpu(scenario, p)).collect();
+            let cells: Vec<String> = cx
+                .planners
+                .iter()
+                .map(|p| median_cpu(scenario, p))
+                .collect();
             let _ = writeln!(md, "| {scenario} | {} |", cells.join(" | "));
         }
     } else {
@@ -1032,9 +1132,12 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
     if !pairs.is_empty() {
         let _ = writeln!(
             md,
-            "Beside the peers (their medians as `docs/peers.md` gives them, measured on another run of a machine of the \
-             same kind; ratio = peer's time / ours, above 1 when ours is faster). A ratio compares the time each took to \
-             solve the map, not the same work: the vertices each built are in the table beside the peers.\n"
+            "Beside the peers (their medians as `docs/peers.md` gives them, measured on another \
+                run of a machine of the \
+             same kind; ratio = peer's time / ours, above 1 when ours is faster). A ratio \
+             compares the time each took to \
+             solve the map, not the same work: the vertices each built are in the table beside \
+             the peers.\n"
         );
         let _ = writeln!(
             md,

@@ -32,10 +32,12 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::experiment::{Experiment, PlannerEntry};
-use crate::figures::{FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, write_figures};
+use crate::figures::{
+    FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, write_figures,
+};
 use crate::record::{
-    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, csv_lines, parse_csv_lines,
-    read_csv, write_csv,
+    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, csv_lines,
+    parse_csv_lines, read_csv, write_csv,
 };
 use crate::registry;
 use crate::trial::{TrialInput, TrialResult, run_trial};
@@ -191,7 +193,11 @@ impl Meta {
             threads,
             harness_version: env!("CARGO_PKG_VERSION").to_string(),
             git_commit: git_commit(),
-            scenario_files: experiment.scenarios.iter().map(|s| s.path.clone()).collect(),
+            scenario_files: experiment
+                .scenarios
+                .iter()
+                .map(|s| s.path.clone())
+                .collect(),
             report: experiment.report.clone(),
             trials_total: trials as u64,
             complete: false,
@@ -253,7 +259,11 @@ impl Identity {
     /// How many (scenario, planner) pairs run.
     pub fn pairs(&self) -> usize {
         (0..self.scenarios.len())
-            .map(|s| (0..self.planners.len()).filter(|&p| self.runs(s, p)).count())
+            .map(|s| {
+                (0..self.planners.len())
+                    .filter(|&p| self.runs(s, p))
+                    .count()
+            })
             .sum()
     }
 }
@@ -288,12 +298,14 @@ pub fn write_atomically(
     let tmp = dir.join(format!(".{name}.tmp"));
     let target = dir.join(name);
     let result = (|| {
-        let mut out =
-            BufWriter::new(File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?);
+        let mut out = BufWriter::new(
+            File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?,
+        );
         write(&mut out)?;
         let file = out.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
-        fs::rename(&tmp, &target).with_context(|| format!("cannot move {} into place", target.display()))
+        fs::rename(&tmp, &target)
+            .with_context(|| format!("cannot move {} into place", target.display()))
     })();
     if result.is_err() {
         let _ = fs::remove_file(&tmp);
@@ -353,7 +365,11 @@ fn git_commit() -> Option<String> {
         ":(top,exclude)results",
     ])
     .is_some_and(|s| !s.is_empty());
-    Some(if dirty { format!("{commit}-dirty") } else { commit })
+    Some(if dirty {
+        format!("{commit}-dirty")
+    } else {
+        commit
+    })
 }
 
 /// Reads the journal's complete lines, truncating a torn last line so appends start clean.
@@ -469,20 +485,26 @@ impl DirLock {
                         .and_then(|t| t.trim().parse::<u32>().ok());
                     match holder {
                         Some(pid) if process_is_harness(pid) => bail!(
-                            "{} is in use by another harness run (process {pid}); wait for it, or choose another --out",
+                            "{} is in use by another harness run (process {pid}); wait for it, or \
+                                choose another --out",
                             dir.display()
                         ),
                         _ => {
                             eprintln!(
-                                "warning: {} was locked by a run that is no longer running ({}); taking it over",
+                                "warning: {} was locked by a run that is no longer running ({}); \
+                                    taking it over",
                                 dir.display(),
-                                holder.map_or("unreadable lock".to_string(), |p| format!("process {p}"))
+                                holder.map_or("unreadable lock".to_string(), |p| format!(
+                                    "process {p}"
+                                ))
                             );
                             remove_if_present(&path)?;
                         }
                     }
                 }
-                Err(e) => return Err(e).with_context(|| format!("cannot create {}", path.display())),
+                Err(e) => {
+                    return Err(e).with_context(|| format!("cannot create {}", path.display()));
+                }
             }
         }
         bail!(
@@ -520,7 +542,11 @@ enum Start {
 }
 
 /// Decides, from what the directory holds and the flags, how the run starts.
-fn prepare_directory(dir: &Path, identity: &Identity, options: &RunOptions) -> anyhow::Result<Start> {
+fn prepare_directory(
+    dir: &Path,
+    identity: &Identity,
+    options: &RunOptions,
+) -> anyhow::Result<Start> {
     // With --force, a meta.json this version cannot read (another version's, a broken one) is
     // replaced like any other experiment's.
     let meta = match read_meta(dir) {
@@ -551,7 +577,8 @@ fn prepare_directory(dir: &Path, identity: &Identity, options: &RunOptions) -> a
         (true, _, true) => Ok(Start::AlreadyComplete),
         (false, true, true) => Ok(Start::Continue),
         (false, true, false) => bail!(
-            "{} holds an interrupted run of this experiment; continue it with --resume, or start over with --force",
+            "{} holds an interrupted run of this experiment; continue it with --resume, or start \
+                over with --force",
             dir.display()
         ),
         _ => Ok(Start::Fresh),
@@ -642,7 +669,9 @@ fn trial_keys(experiment: &Experiment, options: &RunOptions) -> Vec<Key> {
                 })
             })
         })
-        .filter(|k| experiment.planners[k.planner].runs_on(&experiment.scenarios[k.scenario].scenario.name))
+        .filter(|k| {
+            experiment.planners[k.planner].runs_on(&experiment.scenarios[k.scenario].scenario.name)
+        })
         .filter(|k| options.shard.is_none_or(|s| s.holds(k.trial)))
         .collect()
 }
@@ -662,9 +691,18 @@ fn load_journal(journal_path: &Path) -> anyhow::Result<Vec<(Key, TrialResult)>> 
             })?;
         let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
             .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
-        let trace: Vec<TraceRow> = parse_csv_lines(&line.trace, &TRACE_HEADER)
-            .with_context(|| format!("{} has malformed convergence rows", journal_path.display()))?;
-        finished.push((line.key, TrialResult { record, path, trace }));
+        let trace: Vec<TraceRow> =
+            parse_csv_lines(&line.trace, &TRACE_HEADER).with_context(|| {
+                format!("{} has malformed convergence rows", journal_path.display())
+            })?;
+        finished.push((
+            line.key,
+            TrialResult {
+                record,
+                path,
+                trace,
+            },
+        ));
     }
     let mut seen = HashSet::new();
     finished.retain(|(k, _)| seen.insert(*k));
@@ -677,7 +715,8 @@ fn build_planners(experiment: &Experiment) -> anyhow::Result<Vec<registry::Built
         .planners
         .iter()
         .map(|p| {
-            let spec = registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
+            let spec =
+                registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
             spec.build(&p.params)
                 .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
         })
@@ -696,7 +735,9 @@ fn write_tables(dir: &Path, finished: &[(Key, TrialResult)], paths: bool) -> any
             .iter()
             .flat_map(|(_, r)| r.path.iter().cloned())
             .collect();
-        write_atomically(dir, PATHS_FILE, |out| Ok(write_csv(&rows, &PATH_HEADER, out)?))?;
+        write_atomically(dir, PATHS_FILE, |out| {
+            Ok(write_csv(&rows, &PATH_HEADER, out)?)
+        })?;
     } else {
         remove_if_present(&dir.join(PATHS_FILE))?;
     }
@@ -794,28 +835,29 @@ fn run_parallel(
                 // batch rather than once per trial; batches stay small enough to keep both cores
                 // busy on short experiments.
                 let batch = (todo.len() / (threads * 64)).clamp(1, 64);
-                todo.par_chunks(batch).for_each_with(sender, |sender, keys| {
-                    if cancel.load(Ordering::Relaxed) {
-                        return;
-                    }
-                    let done: Vec<(Key, TrialResult, String)> = keys
-                        .iter()
-                        .map(|&key| {
-                            let result = run_trial(&work.input(key));
-                            let line = serde_json::to_string(&JournalLine {
-                                key,
-                                row: csv_lines(std::slice::from_ref(&result.record)),
-                                path: csv_lines(&result.path),
-                                trace: csv_lines(&result.trace),
+                todo.par_chunks(batch)
+                    .for_each_with(sender, |sender, keys| {
+                        if cancel.load(Ordering::Relaxed) {
+                            return;
+                        }
+                        let done: Vec<(Key, TrialResult, String)> = keys
+                            .iter()
+                            .map(|&key| {
+                                let result = run_trial(&work.input(key));
+                                let line = serde_json::to_string(&JournalLine {
+                                    key,
+                                    row: csv_lines(std::slice::from_ref(&result.record)),
+                                    path: csv_lines(&result.path),
+                                    trace: csv_lines(&result.trace),
+                                })
+                                .expect("journal lines serialize");
+                                (key, result, line)
                             })
-                            .expect("journal lines serialize");
-                            (key, result, line)
-                        })
-                        .collect();
-                    if sender.send(done).is_err() {
-                        cancel.store(true, Ordering::Relaxed);
-                    }
-                });
+                            .collect();
+                        if sender.send(done).is_err() {
+                            cancel.store(true, Ordering::Relaxed);
+                        }
+                    });
             });
         });
 

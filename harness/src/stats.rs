@@ -165,7 +165,8 @@ pub fn mann_whitney(a: &[f64], b: &[f64]) -> MannWhitney {
 /// `2 · min(P(U ≤ u), P(U ≥ u))`, at most 1.
 fn exact_p(u: usize, n1: usize, n2: usize) -> f64 {
     // counts[i][j][k]: arrangements of i values of the first sample and j of the second with
-    // U = k; built row by row over i with the recursion f(i, j, k) = f(i − 1, j, k − j) + f(i, j − 1, k).
+    // U = k; built row by row over i with the recursion
+    // f(i, j, k) = f(i − 1, j, k − j) + f(i, j − 1, k).
     let max_u = n1 * n2;
     let mut previous: Vec<Vec<f64>> = (0..=n2).map(|_| vec![1.0]).collect();
     for i in 1..=n1 {
@@ -272,7 +273,11 @@ mod tests {
     fn mann_whitney_matches_scipy() {
         let m = mann_whitney(&[1.1, 3.4, 2.2, 5.0, 4.1], &[6.3, 2.9, 7.7, 8.4, 5.5, 9.1]);
         assert_eq!((m.u, m.method), (3.0, PMethod::Exact));
-        assert!(close(m.p_value, 0.030303030303030304, 1e-12), "{}", m.p_value);
+        assert!(
+            close(m.p_value, 0.030303030303030304, 1e-12),
+            "{}",
+            m.p_value
+        );
         assert!(close(m.a12, 0.1, 1e-15));
 
         let a = [0.5, 1.7, 2.3, 2.9, 3.3, 4.8, 5.2, 6.6, 7.1, 8.0, 9.4, 10.2];
@@ -286,12 +291,20 @@ mod tests {
         // The paper's own numbers: DCCPPA vs PRM, no ties, exact.
         let m = mann_whitney(&DCCPPA, &PRM);
         assert_eq!((m.u, m.a12), (0.0, 0.0));
-        assert!(close(m.p_value, 1.082508822446903e-05, 1e-12), "{}", m.p_value);
+        assert!(
+            close(m.p_value, 1.082508822446903e-05, 1e-12),
+            "{}",
+            m.p_value
+        );
 
         // DCCPPA vs RRT has ties (44, 50 and 78 appear in both): normal approximation.
         let m = mann_whitney(&DCCPPA, &RRT);
         assert_eq!((m.u, m.method), (40.5, PMethod::Normal));
-        assert!(close(m.p_value, 0.49564282405872084, 1e-12), "{}", m.p_value);
+        assert!(
+            close(m.p_value, 0.49564282405872084, 1e-12),
+            "{}",
+            m.p_value
+        );
     }
 
     #[test]
@@ -342,7 +355,8 @@ mod tests {
             .map(|_| planner_core::sampling::uniform(&mut rng, -3f64.sqrt(), 3f64.sqrt()))
             .collect();
         let (mean, sd) = mean_sd(&values);
-        let (lo, hi) = bootstrap_mean_ci(&values, BOOTSTRAP_RESAMPLES, &mut bootstrap_rng(5, 0, 1, 2));
+        let (lo, hi) =
+            bootstrap_mean_ci(&values, BOOTSTRAP_RESAMPLES, &mut bootstrap_rng(5, 0, 1, 2));
         let half = Z_95 * sd / (values.len() as f64).sqrt();
         assert!(
             (lo - (mean - half)).abs() < 0.15 * half,
@@ -358,7 +372,13 @@ mod tests {
             bootstrap_mean_ci(&values, BOOTSTRAP_RESAMPLES, &mut bootstrap_rng(5, 0, 1, 2)),
             (lo, hi)
         );
-        assert_eq!(bootstrap_mean_ci(&[4.0], 100, &mut trial_rng(0)), (4.0, 4.0));
-        assert_eq!(bootstrap_mean_ci(&[2.0; 7], 100, &mut trial_rng(0)), (2.0, 2.0));
+        assert_eq!(
+            bootstrap_mean_ci(&[4.0], 100, &mut trial_rng(0)),
+            (4.0, 4.0)
+        );
+        assert_eq!(
+            bootstrap_mean_ci(&[2.0; 7], 100, &mut trial_rng(0)),
+            (2.0, 2.0)
+        );
     }
 }

@@ -130,8 +130,8 @@ pub struct SummaryRow {
 
 /// The header of `summary.csv`.
 pub const SUMMARY_HEADER: [&str; 13] = [
-    "scenario", "planner", "metric", "n", "mean", "sd", "median", "q1", "q3", "min", "max", "ci_low",
-    "ci_high",
+    "scenario", "planner", "metric", "n", "mean", "sd", "median", "q1", "q3", "min", "max",
+    "ci_low", "ci_high",
 ];
 
 /// Records grouped by (scenario, planner), in the given orders.
@@ -180,7 +180,10 @@ pub fn summarize(
                 (f64::NAN, f64::NAN)
             };
             let (ci_low, ci_high) = match metric.over {
-                Over::Rate => wilson(v.iter().filter(|&&x| x == 1.0).count() as u64, v.len() as u64),
+                Over::Rate => wilson(
+                    v.iter().filter(|&&x| x == 1.0).count() as u64,
+                    v.len() as u64,
+                ),
                 _ => bootstrap_mean_ci(
                     &v,
                     BOOTSTRAP_RESAMPLES,
@@ -254,7 +257,11 @@ pub const COMPARISON_HEADER: [&str; 12] = [
 
 /// Every pair of planners on every non-rate metric of every scenario (pairs with an empty side
 /// are left out).
-pub fn compare(records: &[TrialRecord], scenarios: &[String], planners: &[String]) -> Vec<ComparisonRow> {
+pub fn compare(
+    records: &[TrialRecord],
+    scenarios: &[String],
+    planners: &[String],
+) -> Vec<ComparisonRow> {
     let groups = groups(records, scenarios, planners);
     let mut jobs = Vec::new();
     for (si, scenario) in scenarios.iter().enumerate() {

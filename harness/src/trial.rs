@@ -83,7 +83,9 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 fn thread_cpu_now() -> Option<Duration> {
-    cpu_time::ThreadTime::try_now().ok().map(|t| t.as_duration())
+    cpu_time::ThreadTime::try_now()
+        .ok()
+        .map(|t| t.as_duration())
 }
 
 /// Runs one trial.
@@ -94,7 +96,12 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
     if input.simplify_attempts.is_some() {
         IN_TRIAL.with(|f| f.set(true));
         let shortcut = panic::catch_unwind(AssertUnwindSafe(|| {
-            simplify(input.problem, &mut outcome, &mut rng, input.simplify_attempts);
+            simplify(
+                input.problem,
+                &mut outcome,
+                &mut rng,
+                input.simplify_attempts,
+            );
         }));
         IN_TRIAL.with(|f| f.set(false));
         if let Err(payload) = shortcut {
@@ -133,7 +140,9 @@ fn plan_isolated(
         input.planner.plan(input.problem, rng, &options)
     }));
     let wall = wall_start.elapsed();
-    let cpu = cpu_start.zip(thread_cpu_now()).map(|(a, b)| b.saturating_sub(a));
+    let cpu = cpu_start
+        .zip(thread_cpu_now())
+        .map(|(a, b)| b.saturating_sub(a));
     IN_TRIAL.with(|f| f.set(false));
     let outcome = planned.unwrap_or_else(|payload| {
         Outcome::failed(
@@ -151,7 +160,12 @@ fn measure(
     cpu_us: Option<f64>,
     wall_us: f64,
 ) -> TrialResult {
-    let metrics = PathMetrics::of_route(&outcome.path, &outcome.curves, &input.spec.obstacles, input.beta);
+    let metrics = PathMetrics::of_route(
+        &outcome.path,
+        &outcome.curves,
+        &input.spec.obstacles,
+        input.beta,
+    );
     let (status, failure) = match &outcome.status {
         Status::Solved => (TrialStatus::Solved, None),
         Status::Failed(reason) => (TrialStatus::Failed, Some(reason.clone())),
@@ -210,7 +224,11 @@ fn measure(
             cost,
         })
         .collect();
-    TrialResult { record, path, trace }
+    TrialResult {
+        record,
+        path,
+        trace,
+    }
 }
 
 /// Path points per turning radius along a curved path in `paths.csv`.

@@ -56,9 +56,18 @@ fn every_planner(p: &scenario::Problem) -> Vec<(&'static str, Outcome)> {
                 p.goal.heading = Some(0.0);
                 p.turning_radius = Some(p.bounds.size().max_element() / 40.0);
             }
-            let out = planner.plan(&Problem::new(&p), &mut trial_rng(4), &PlanOptions::default());
+            let out = planner.plan(
+                &Problem::new(&p),
+                &mut trial_rng(4),
+                &PlanOptions::default(),
+            );
             if out.status == Status::Solved && spec.kind != Kind::AsCoded {
-                assert_eq!(validate_route(&p, &out.path, &out.curves), Ok(()), "{}", spec.id);
+                assert_eq!(
+                    validate_route(&p, &out.path, &out.curves),
+                    Ok(()),
+                    "{}",
+                    spec.id
+                );
             }
             (spec.id, out)
         })
@@ -84,7 +93,13 @@ fn start_equal_to_the_goal() {
 
 #[test]
 fn no_obstacles() {
-    let p = problem(square(10.0), vec![], DVec2::splat(1.0), DVec2::splat(9.0), 0.1);
+    let p = problem(
+        square(10.0),
+        vec![],
+        DVec2::splat(1.0),
+        DVec2::splat(9.0),
+        0.1,
+    );
     for (id, out) in every_planner(&p) {
         assert_eq!(out.status, Status::Solved, "{id}: nothing to hit");
     }
@@ -154,7 +169,11 @@ fn coordinates_of_a_billion() {
         .build(&toml::Table::new())
         .unwrap()
         .planner
-        .plan(&Problem::new(&p), &mut trial_rng(1), &PlanOptions::default());
+        .plan(
+            &Problem::new(&p),
+            &mut trial_rng(1),
+            &PlanOptions::default(),
+        );
     assert_eq!(out.status, Status::Solved);
     assert_eq!(validate_path(&p, &out.path), Ok(()));
     let rrt = PLANNERS.iter().find(|s| s.id == "rrt").unwrap();
@@ -162,7 +181,11 @@ fn coordinates_of_a_billion() {
         .build(&toml::from_str("step = 5e8").unwrap())
         .unwrap()
         .planner
-        .plan(&Problem::new(&p), &mut trial_rng(1), &PlanOptions::default());
+        .plan(
+            &Problem::new(&p),
+            &mut trial_rng(1),
+            &PlanOptions::default(),
+        );
     assert_eq!(out.status, Status::Solved);
     assert_eq!(validate_path(&p, &out.path), Ok(()));
     every_planner(&p);

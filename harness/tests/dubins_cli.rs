@@ -98,7 +98,11 @@ fn a_dubins_run_writes_valid_rows_and_headed_paths() {
     let mut rows = 0;
     for line in lines {
         let f: Vec<&str> = line.split(',').collect();
-        assert_eq!((f[col("status")], f[col("valid")]), ("solved", "true"), "{line}");
+        assert_eq!(
+            (f[col("status")], f[col("valid")]),
+            ("solved", "true"),
+            "{line}"
+        );
         assert!(
             f[col("max_curvature")].parse::<f64>().unwrap() <= 1.0 + 1e-9,
             "{line}"
@@ -123,7 +127,9 @@ fn a_dubins_run_writes_valid_rows_and_headed_paths() {
             && (first[2] - quarter).abs() < 1e-12
     );
     assert!(
-        (last[0] - 95.0).abs() < 1e-9 && (last[1] - 95.0).abs() < 1e-9 && (last[2] - quarter).abs() < 1e-9
+        (last[0] - 95.0).abs() < 1e-9
+            && (last[1] - 95.0).abs() < 1e-9
+            && (last[2] - quarter).abs() < 1e-9
     );
     for w in trial0.windows(2) {
         let step = ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt();

@@ -21,7 +21,9 @@ use proptest::test_runner::RngSeed;
 
 fn base_experiment() -> String {
     format!(
-        "name = \"fuzz\"\nseed = 3\ntrials = 5\nbeta = 1.0\nscenarios = [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nstep = 0.5\n\n[[planners]]\nid = \"dccppa\"\nlabel = \"D\"\ncone_deg = 30\n",
+        "name = \"fuzz\"\nseed = 3\ntrials = 5\nbeta = 1.0\nscenarios = \
+            [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nstep = 0.5\n\n[[planners]]\nid = \
+        \"dccppa\"\nlabel = \"D\"\ncone_deg = 30\n",
         scenario("paper-code").display()
     )
 }
@@ -69,7 +71,9 @@ fn time_limits_end_trials_with_timeout() {
     std::fs::write(
         &experiment,
         format!(
-            "name = \"tl\"\nseed = 1\ntrials = 3\ntime_limit_ms = 20\nscenarios = [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nmax_iterations = 1000000000\n\n[[planners]]\nid = \"prm\"\nmax_samples = 1000000000\n",
+            "name = \"tl\"\nseed = 1\ntrials = 3\ntime_limit_ms = 20\nscenarios = \
+                [\"{}\"]\n\n[[planners]]\nid = \"rrt\"\nmax_iterations = \
+            1000000000\n\n[[planners]]\nid = \"prm\"\nmax_samples = 1000000000\n",
             scenario("walled-goal").display()
         ),
     )
@@ -82,7 +86,11 @@ fn time_limits_end_trials_with_timeout() {
         .arg(dir.join("out"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     // Without the limit these budgets would take minutes.
     assert!(started.elapsed() < Duration::from_secs(60));
     let rows = std::fs::read_to_string(dir.join("out/trials.csv")).unwrap();
@@ -117,7 +125,11 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
         if attempt > 0 {
             child.arg("--resume");
         }
-        let mut child = child.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        let mut child = child
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
         std::thread::sleep(wait);
         if child.try_wait().unwrap().is_none() {
             child.kill().unwrap();
@@ -178,7 +190,9 @@ fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    wait_while_running(&mut child, "the disk could fill", || journal_lines(&out) >= 50);
+    wait_while_running(&mut child, "the disk could fill", || {
+        journal_lines(&out) >= 50
+    });
     std::os::unix::fs::symlink("/dev/full", out.join(".trials.csv.tmp")).unwrap();
     let failed = child.wait_with_output().unwrap();
     assert_eq!(failed.status.code(), Some(1));
@@ -193,7 +207,10 @@ fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
         before,
         "the previous table is intact"
     );
-    assert!(!out.join(".trials.csv.tmp").exists(), "no temporary file is left");
+    assert!(
+        !out.join(".trials.csv.tmp").exists(),
+        "no temporary file is left"
+    );
 
     assert!(run(&out).arg("--resume").status().unwrap().success());
     assert_eq!(

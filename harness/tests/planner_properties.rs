@@ -2,10 +2,10 @@
 //! is covered by adding it there.
 //!
 //! - Over random maps of circles, rectangles and polygons, every `solved` outcome of a fair
-//!   planner (every one not of kind as-coded) passes the independent validator, curves included, and
-//!   its reported count is its path's node count. Planners that need headings get the same maps
-//!   with random start and goal headings and a turning radius, and their curves must turn no
-//!   tighter than it.
+//!   planner (every one not of kind as-coded) passes the independent validator, curves
+//!   included, and its reported count is its path's node count. Planners that need headings get
+//!   the same maps with random start and goal headings and a turning radius, and their curves
+//!   must turn no tighter than it.
 //! - On a map whose goal is walled off, every fair planner stops with `budget`, and every path a
 //!   `-code` planner claims is rejected by the validator.
 //! - The same seed gives the same outcome.
@@ -76,7 +76,12 @@ fn map_for(spec: &PlannerSpec, seed: u64, obstacles: usize) -> scenario::Problem
         problem.goal = Pose::with_heading(problem.goal.position, uniform(&mut rng, 0.0, TAU));
         problem.turning_radius = Some(RADIUS);
     }
-    assert_eq!(spec.supports(&Problem::new(&problem)), Ok(()), "{}", spec.id);
+    assert_eq!(
+        spec.supports(&Problem::new(&problem)),
+        Ok(()),
+        "{}",
+        spec.id
+    );
     problem
 }
 
@@ -89,18 +94,30 @@ proptest! {
     })]
 
     #[test]
-    fn every_solved_path_is_valid(map_seed in any::<u64>(), plan_seed in any::<u64>(), obstacles in 0..16usize) {
+    fn every_solved_path_is_valid(
+        map_seed in any::<u64>(),
+        plan_seed in any::<u64>(),
+        obstacles in 0..16usize,
+    ) {
         for (spec, planner) in quick_fair_planners() {
             let problem = map_for(spec, map_seed, obstacles);
-            let out = planner.plan(&Problem::new(&problem), &mut trial_rng(plan_seed), &PlanOptions::default());
+            let planning = Problem::new(&problem);
+            let out = planner.plan(&planning, &mut trial_rng(plan_seed), &PlanOptions::default());
             if out.status == Status::Solved {
-                prop_assert_eq!(validate_route(&problem, &out.path, &out.curves), Ok(()), "{} on map {}", spec.id, map_seed);
+                prop_assert_eq!(
+                    validate_route(&problem, &out.path, &out.curves),
+                    Ok(()),
+                    "{} on map {}",
+                    spec.id,
+                    map_seed
+                );
                 prop_assert_eq!(out.reported_nodes, out.path.len() as u64);
                 for curve in &out.curves {
                     prop_assert!(curve.max_curvature() <= 1.0 / RADIUS + 1e-9, "{}", spec.id);
                 }
             } else {
-                prop_assert!(out.path.is_empty() || validate_route(&problem, &out.path, &out.curves).is_err());
+                let rejected = validate_route(&problem, &out.path, &out.curves).is_err();
+                prop_assert!(out.path.is_empty() || rejected);
             }
         }
     }
@@ -124,14 +141,19 @@ fn fair_planners_solve_most_random_maps() {
                     == Status::Solved
             })
             .count();
-        let floor = if spec.id.starts_with("dccppa") { 10 } else { 60 };
+        let floor = if spec.id.starts_with("dccppa") {
+            10
+        } else {
+            60
+        };
         eprintln!("{}: solved {solved} of 100 random maps", spec.id);
         assert!(solved >= floor, "{} solved {solved} of 100", spec.id);
     }
 }
 
 fn walled_goal() -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/walled-goal.toml")).unwrap()
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/walled-goal.toml"))
+        .unwrap()
 }
 
 #[test]
@@ -176,7 +198,10 @@ fn planners_say_what_a_map_lacks() {
             &PlanOptions::default(),
         );
         assert!(
-            matches!(&out.status, Status::Failed(Failure::Unsupported(why)) if why.contains("turning_radius")),
+            matches!(
+                &out.status,
+                Status::Failed(Failure::Unsupported(why)) if why.contains("turning_radius")
+            ),
             "{}: {:?}",
             spec.id,
             out.status
@@ -213,9 +238,10 @@ fn code_planners_claims_through_walls_are_rejected() {
 
 #[test]
 fn same_seed_same_outcome() {
-    let scenario =
-        Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-figure.toml"))
-            .unwrap();
+    let scenario = Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-figure.toml"),
+    )
+    .unwrap();
     for spec in PLANNERS {
         let planner = spec.build(&toml::Table::new()).unwrap().planner;
         let options = PlanOptions {

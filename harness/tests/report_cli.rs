@@ -72,9 +72,18 @@ fn every_chart_parses_and_shows_each_planner() {
             format!("dccppa-path-{s}.svg"),
             ("DCCPPA paths as constructed", false),
         );
-        expected.insert(format!("paths-{s}.svg"), ("One path of every planner", true));
-        expected.insert(format!("trials-{s}.svg"), ("Reported count per trial", true));
-        expected.insert(format!("box-reported_nodes-{s}.svg"), ("Reported count", true));
+        expected.insert(
+            format!("paths-{s}.svg"),
+            ("One path of every planner", true),
+        );
+        expected.insert(
+            format!("trials-{s}.svg"),
+            ("Reported count per trial", true),
+        );
+        expected.insert(
+            format!("box-reported_nodes-{s}.svg"),
+            ("Reported count", true),
+        );
         expected.insert(format!("box-path_length-{s}.svg"), ("Path length", true));
         expected.insert(format!("box-path_nodes-{s}.svg"), ("Path nodes", true));
         expected.insert(format!("box-cpu_us-{s}.svg"), ("CPU time of plan", true));
@@ -86,8 +95,10 @@ fn every_chart_parses_and_shows_each_planner() {
         .collect();
     assert_eq!(found.len(), expected.len(), "{found:?}");
     for (file, (title, per_planner)) in &expected {
-        let text = std::fs::read_to_string(out.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
-        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{file} is not XML: {e}"));
+        let text =
+            std::fs::read_to_string(out.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let doc =
+            roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{file} is not XML: {e}"));
         assert_eq!(doc.root_element().tag_name().name(), "svg");
         let labels = texts(&doc);
         assert!(
@@ -125,7 +136,10 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     let metrics = harness::summary::METRICS.len();
     assert_eq!(summary.lines().count(), 1 + 2 * PLANNERS.len() * metrics);
-    assert!(summary.starts_with("scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high\n"));
+    assert!(
+        summary
+            .starts_with("scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high\n")
+    );
     // Every planner solves the original code's map: its success rate row is 12 of 12.
     assert!(
         summary.contains("paper-code,prm,success_rate,12,1.0,0.0,1.0,1.0,1.0,1.0,1.0,"),
@@ -164,11 +178,18 @@ fn tables_have_every_row_and_reports_are_reproducible() {
         .map(|c| std::fs::read(out.join(c)).unwrap())
         .collect();
     harness_in(&["report", "out"], out.parent().unwrap());
-    assert_eq!(std::fs::read_to_string(out.join("summary.csv")).unwrap(), first);
+    assert_eq!(
+        std::fs::read_to_string(out.join("summary.csv")).unwrap(),
+        first
+    );
     let again = std::fs::read_to_string(out.join("README.md")).unwrap();
     assert_eq!(again.split("## Timing").next().unwrap(), readme);
     for (chart, bytes) in charts.iter().zip(before) {
-        assert_eq!(std::fs::read(out.join(chart)).unwrap(), bytes, "{chart} changed");
+        assert_eq!(
+            std::fs::read(out.join(chart)).unwrap(),
+            bytes,
+            "{chart} changed"
+        );
     }
 }
 
@@ -229,7 +250,14 @@ max_iterations = 400
     );
     std::fs::write(dir.join("peers.toml"), text).unwrap();
     harness_in(
-        &["run", "--experiment", "peers.toml", "--out", "out", "--quiet"],
+        &[
+            "run",
+            "--experiment",
+            "peers.toml",
+            "--out",
+            "out",
+            "--quiet",
+        ],
         &dir,
     );
     harness_in(&["report", "out"], &dir);
@@ -299,7 +327,11 @@ max_iterations = 400
         .find(|l| l.starts_with("| forest-12 | rrt-star |"))
         .unwrap_or_else(|| panic!("no convergence row in\n{md}"));
     let full = row.split('|').map(str::trim).nth(6).unwrap();
-    assert_eq!(full, format!("{} (iteration 400)", as_shown(median)), "{row}");
+    assert_eq!(
+        full,
+        format!("{} (iteration 400)", as_shown(median)),
+        "{row}"
+    );
 }
 
 /// The report reads its directory and nothing else: a results directory copied to where no

@@ -62,7 +62,12 @@ fn assert_same_results(a: &Path, b: &Path) {
     );
     for file in ["paths.csv", "figures.json"] {
         let text = |dir: &Path| std::fs::read_to_string(dir.join(file)).unwrap();
-        assert!(text(a) == text(b), "{file} differs:\n{}\n{}", text(a), text(b));
+        assert!(
+            text(a) == text(b),
+            "{file} differs:\n{}\n{}",
+            text(a),
+            text(b)
+        );
     }
     let copies = |dir: &Path| {
         let mut names: Vec<_> = std::fs::read_dir(dir.join("scenarios"))
@@ -91,7 +96,10 @@ fn one_and_two_threads_write_identical_files() {
     let second = rows.lines().nth(1).unwrap();
     assert!(second.starts_with("paper-code,dccppa-code,0,"), "{second}");
     let last = rows.lines().last().unwrap();
-    assert!(last.starts_with("paper-figure,rrt-long-steps,11,"), "{last}");
+    assert!(
+        last.starts_with("paper-figure,rrt-long-steps,11,"),
+        "{last}"
+    );
     assert!(
         !dir.join("one/journal.jsonl").exists(),
         "the journal is removed once the run is complete"
@@ -170,7 +178,10 @@ fn merged_shards_match_the_whole_run_and_gaps_are_named() {
         .unwrap();
     assert_eq!(gap.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&gap.stderr);
-    assert!(stderr.contains("missing shard 2/3 (trials 1, 4)"), "{stderr}");
+    assert!(
+        stderr.contains("missing shard 2/3 (trials 1, 4)"),
+        "{stderr}"
+    );
 
     let doubled = harness()
         .arg("merge")
@@ -296,7 +307,10 @@ fn a_live_run_locks_its_directory_and_a_dead_ones_lock_is_taken_over() {
     assert!(out.join(".lock").exists(), "SIGKILL leaves the lock behind");
     let resumed = check(args(&out).arg("--resume").output().unwrap());
     assert!(String::from_utf8_lossy(&resumed.stderr).contains("no longer running"));
-    assert!(!out.join(".lock").exists(), "a finished run removes its lock");
+    assert!(
+        !out.join(".lock").exists(),
+        "a finished run removes its lock"
+    );
     assert!(out.join("trials.csv").exists());
 }
 
@@ -341,7 +355,8 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
     let experiment = assigned_experiment(&dir, 5);
     let validated = check(harness().arg("validate").arg(&experiment).output().unwrap());
     assert!(
-        String::from_utf8_lossy(&validated.stdout).contains("2 scenarios x 4 planners (5 pairs) x 5 trials"),
+        String::from_utf8_lossy(&validated.stdout)
+            .contains("2 scenarios x 4 planners (5 pairs) x 5 trials"),
         "{}",
         String::from_utf8_lossy(&validated.stdout)
     );
@@ -351,7 +366,9 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
     let mut pairs = std::collections::BTreeMap::new();
     for row in reader.records() {
         let row = row.unwrap();
-        *pairs.entry((row[0].to_string(), row[1].to_string())).or_insert(0) += 1;
+        *pairs
+            .entry((row[0].to_string(), row[1].to_string()))
+            .or_insert(0) += 1;
     }
     let expected: std::collections::BTreeMap<(String, String), i32> = [
         ("forest-12-dubins", "prm"),
@@ -416,7 +433,10 @@ fn assert_traces_end_at_the_paths(dir: &Path) {
     let mut traces: std::collections::BTreeMap<_, Vec<(u64, f64)>> = Default::default();
     let mut reader = csv::Reader::from_path(dir.join("convergence.csv")).unwrap();
     for row in reader.records().map(Result::unwrap) {
-        assert_eq!(&row[1], "rrt-star", "only the anytime planner records its cost");
+        assert_eq!(
+            &row[1], "rrt-star",
+            "only the anytime planner records its cost"
+        );
         traces
             .entry((row[0].to_string(), row[1].to_string(), row[2].to_string()))
             .or_default()

@@ -33,7 +33,11 @@ fn shipped_scenarios_are_valid() {
     let refs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     let out = harness(&refs);
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert_eq!(
         stdout.lines().filter(|l| l.starts_with("ok  ")).count(),
         files.len()
@@ -45,9 +49,14 @@ fn shipped_scenarios_are_valid() {
 
 #[test]
 fn valid_experiment_is_described() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/valid/small-experiment.toml");
+    let file =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/valid/small-experiment.toml");
     let out = harness(&[&file]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         stdout.contains("experiment \"small\", 2 scenarios x 2 planners x 3 trials"),

@@ -56,7 +56,8 @@ const BENCH_PARAMS: &str = "harness/benches/planners.toml";
 
 fn read_goals(root: &Path) -> anyhow::Result<Vec<Goal>> {
     let path = root.join(GOALS_FILE);
-    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("cannot read {}", path.display()))?;
     let goals: Goals = toml::from_str(&text).with_context(|| format!("{}", path.display()))?;
     Ok(goals.goal)
 }
@@ -132,7 +133,10 @@ fn time_text(ns: f64) -> String {
 }
 
 fn command_output(program: &str, args: &[&str]) -> Option<String> {
-    let out = std::process::Command::new(program).args(args).output().ok()?;
+    let out = std::process::Command::new(program)
+        .args(args)
+        .output()
+        .ok()?;
     out.status
         .success()
         .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
@@ -164,7 +168,8 @@ fn timed_run(root: &Path, args: &[&str], out: &Path) -> anyhow::Result<(f64, f64
     if !status.success() {
         bail!("harness {} failed", all.join(" "));
     }
-    let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("meta.json"))?)?;
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("meta.json"))?)?;
     Ok((
         wall,
         meta["trials_seconds"].as_f64().unwrap_or(f64::NAN),
@@ -232,14 +237,20 @@ fn per_seed_medians<'a>(
             );
         }
         let summary = out.join("summary.csv");
-        let text = std::fs::read_to_string(&summary).with_context(|| format!("{}", summary.display()))?;
+        let text =
+            std::fs::read_to_string(&summary).with_context(|| format!("{}", summary.display()))?;
         for (goal, p) in &timed {
             let planner = &p.planner;
             // scenario,planner,metric,n,mean,sd,median,...: no field here holds a comma.
             let median_us = text
                 .lines()
                 .map(|line| line.split(',').collect::<Vec<_>>())
-                .find(|f| f.len() > 6 && f[0] == p.scenario && f[1] == planner.as_str() && f[2] == "cpu_us")
+                .find(|f| {
+                    f.len() > 6
+                        && f[0] == p.scenario
+                        && f[1] == planner.as_str()
+                        && f[2] == "cpu_us"
+                })
                 .and_then(|f| f[6].parse::<f64>().ok())
                 .with_context(|| {
                     format!(
@@ -248,7 +259,9 @@ fn per_seed_medians<'a>(
                         p.scenario
                     )
                 })?;
-            runs.entry(goal.id.as_str()).or_default().push(median_us * 1e3);
+            runs.entry(goal.id.as_str())
+                .or_default()
+                .push(median_us * 1e3);
         }
     }
     Ok(runs.into_iter().map(|(id, v)| (id, median(v))).collect())
@@ -266,13 +279,17 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
     let per_threads = thread_scaling(root, scratch)?;
     let speedup = per_threads[0] / per_threads[1];
     let _ = writeln!(md, "## The harness\n");
-    let _ = writeln!(md, "Each the median of three runs of `target/release/harness`.\n");
+    let _ = writeln!(
+        md,
+        "Each the median of three runs of `target/release/harness`.\n"
+    );
     let _ = writeln!(md, "| measurement | median | target | met |");
     let _ = writeln!(md, "| --- | ---: | ---: | :---: |");
     let yes = |ok: bool| if ok { "yes" } else { "no" };
     let _ = writeln!(
         md,
-        "| 100 000 trials of `dccppa-code` on `paper-code`, 2 threads, end to end (process start to CSV written) | {wall:.2} s | < 2 s | {} |",
+        "| 100 000 trials of `dccppa-code` on `paper-code`, 2 threads, end to end (process start \
+            to CSV written) | {wall:.2} s | < 2 s | {} |",
         yes(wall < 2.0)
     );
     let _ = match peak_mb {
@@ -288,7 +305,8 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
     };
     let _ = writeln!(
         md,
-        "| `rrt` on `forest-12`, 20 000 trials: trial phase 1 thread / 2 threads | {:.2} s / {:.2} s = {speedup:.2}× | ≥ 1.8× | {} |\n",
+        "| `rrt` on `forest-12`, 20 000 trials: trial phase 1 thread / 2 threads | {:.2} s / \
+            {:.2} s = {speedup:.2}× | ≥ 1.8× | {} |\n",
         per_threads[0],
         per_threads[1],
         yes(speedup >= 1.8)
@@ -296,8 +314,10 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
     if speedup < 1.8 {
         let _ = writeln!(
             md,
-            "The speed-up is short of the target because each trial's bookkeeping (metrics, validation, journal \
-             line) runs on the workers while one thread writes the journal: with one worker that writer has the \
+            "The speed-up is short of the target because each trial's bookkeeping (metrics, \
+                validation, journal \
+             line) runs on the workers while one thread writes the journal: with one worker that \
+             writer has the \
              second core to itself, with two it shares them.\n"
         );
     }
@@ -339,7 +359,8 @@ fn thread_scaling(root: &Path, scratch: &Path) -> anyhow::Result<[f64; 2]> {
     std::fs::write(
         &experiment,
         format!(
-            "name = \"rrt-forest\"\nseed = 1\ntrials = 20000\nscenarios = [{:?}]\n\n[[planners]]\nid = \"rrt\"\nstep = 5.0\ngoal_bias = 0.05\n",
+            "name = \"rrt-forest\"\nseed = 1\ntrials = 20000\nscenarios = \
+                [{:?}]\n\n[[planners]]\nid = \"rrt\"\nstep = 5.0\ngoal_bias = 0.05\n",
             forest.to_string_lossy()
         ),
     )?;
@@ -365,7 +386,10 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     };
     let goals = read_goals(root)?;
     let measured = read_criterion(root)?;
-    let by_id: BTreeMap<&str, f64> = measured.iter().map(|m| (m.id.as_str(), m.median_ns)).collect();
+    let by_id: BTreeMap<&str, f64> = measured
+        .iter()
+        .map(|m| (m.id.as_str(), m.median_ns))
+        .collect();
     // The harness's runs write their results here, removed when the report is written.
     let scratch = std::env::temp_dir().join(format!("bench-report-{}", std::process::id()));
     let per_seed = if skip_harness {
@@ -403,41 +427,57 @@ fn header(md: &mut String) {
     let _ = writeln!(md, "# Benchmarks\n");
     let _ = writeln!(
         md,
-        "Generated by `cargo xtask bench-report` from criterion's output files and timed harness runs. Machine: {} \
-         ({cores} cores). Commit `{commit}`. Criterion's medians, single thread unless stated, release build. These \
+        "Generated by `cargo xtask bench-report` from criterion's output files and timed harness \
+            runs. Machine: {} \
+         ({cores} cores). Commit `{commit}`. Criterion's medians, single thread unless stated, \
+         release build. These \
          machines are noisy: compare figures measured in one run.\n",
         cpu_model()
     );
     let _ = writeln!(
         md,
-        "Rerun: `cargo bench --workspace` (about ten minutes on 2 cores; `-- --quick` for a rough pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
+        "Rerun: `cargo bench --workspace` (about ten minutes on 2 cores; `-- --quick` for a rough \
+            pass), then `cargo xtask bench-report`. One crate: `cargo bench -p rrt`.\n"
     );
 }
 
 /// Every goal beside its criterion figure, its median over seeds and the peers', then what limits
 /// each target missed.
-fn targets(goals: &[Goal], by_id: &BTreeMap<&str, f64>, per_seed: &BTreeMap<&str, f64>, md: &mut String) {
+fn targets(
+    goals: &[Goal],
+    by_id: &BTreeMap<&str, f64>,
+    per_seed: &BTreeMap<&str, f64>,
+    md: &mut String,
+) {
     let _ = writeln!(md, "## Targets\n");
     let _ = writeln!(
         md,
-        "A planner benchmark's criterion figure is the median of criterion's samples, each the mean time of runs \
-         cycling over 256 seeds: it estimates the mean run over seeds, long runs included. The peers' figures are \
-         medians over seeds, run by run, so for the planners the report also gives that statistic, measured by the \
-         harness ({PER_SEED_TRIALS} seeds, one thread, the CPU time of each `plan` call, the median of three runs). \
-         It is no kinder: each run is timed alone, with the harness's two reads of the thread's CPU clock and \
-         whatever its work between trials left in the caches. `met` compares the criterion figure with the \
+        "A planner benchmark's criterion figure is the median of criterion's samples, each the \
+            mean time of runs \
+         cycling over 256 seeds: it estimates the mean run over seeds, long runs included. The \
+         peers' figures are \
+         medians over seeds, run by run, so for the planners the report also gives that \
+         statistic, measured by the \
+         harness ({PER_SEED_TRIALS} seeds, one thread, the CPU time of each `plan` call, the \
+         median of three runs). \
+         It is no kinder: each run is timed alone, with the harness's two reads of the thread's \
+         CPU clock and \
+         whatever its work between trials left in the caches. `met` compares the criterion figure \
+         with the \
          target.\n"
     );
     let _ = writeln!(
         md,
-        "| benchmark | what | criterion | median over seeds | target | met | peers (docs/peers.md, same kind of machine) |"
+        "| benchmark | what | criterion | median over seeds | target | met | peers \
+            (docs/peers.md, same kind of machine) |"
     );
     let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | :---: | --- |");
     for goal in goals {
         let (median, met) = match by_id.get(goal.id.as_str()) {
             Some(&ns) => (
                 time_text(ns),
-                goal.target_ns.map_or("–", |t| if ns <= t { "yes" } else { "no" }),
+                goal.target_ns
+                    .map_or("–", |t| if ns <= t { "yes" } else { "no" }),
             ),
             None => ("not run".to_string(), "–"),
         };
@@ -458,7 +498,9 @@ fn targets(goals: &[Goal], by_id: &BTreeMap<&str, f64>, per_seed: &BTreeMap<&str
     md.push('\n');
     let missed: Vec<&Goal> = goals
         .iter()
-        .filter(|g| matches!((by_id.get(g.id.as_str()), g.target_ns), (Some(&ns), Some(t)) if ns > t))
+        .filter(
+            |g| matches!((by_id.get(g.id.as_str()), g.target_ns), (Some(&ns), Some(t)) if ns > t),
+        )
         .collect();
     if !missed.is_empty() {
         let _ = writeln!(md, "Targets not met, and what limits them:\n");
@@ -488,8 +530,10 @@ fn scaling(measured: &[Measured], by_id: &BTreeMap<&str, f64>, md: &mut String) 
     let _ = writeln!(md, "## Scaling with the number of obstacles\n");
     let _ = writeln!(
         md,
-        "Forests of equal circles covering 10 % of [0, 100]² (`scenario::generate::forest_problem`). From 32 \
-         obstacles on (`collision::world::BROAD_PHASE_MIN`), queries go through the broad-phase grid.\n"
+        "Forests of equal circles covering 10 % of [0, 100]² \
+            (`scenario::generate::forest_problem`). From 32 \
+         obstacles on (`collision::world::BROAD_PHASE_MIN`), queries go through the broad-phase \
+         grid.\n"
     );
     let _ = writeln!(md, "| obstacles | segment_free | rrt | prm |");
     let _ = writeln!(md, "| ---: | ---: | ---: | ---: |");
@@ -524,7 +568,10 @@ mod tests {
         ids.sort_unstable();
         ids.dedup();
         assert_eq!(ids.len(), goals.len(), "a benchmark named twice");
-        for (goal, p) in goals.iter().filter_map(|g| g.per_seed.as_ref().map(|p| (g, p))) {
+        for (goal, p) in goals
+            .iter()
+            .filter_map(|g| g.per_seed.as_ref().map(|p| (g, p)))
+        {
             let file = root.join(format!("scenarios/{}.toml", p.scenario));
             assert!(file.is_file(), "{}: no {}", goal.id, file.display());
         }

@@ -76,7 +76,9 @@ fn options<'a>(args: &'a [String], known: &[&str]) -> anyhow::Result<Vec<(&'a st
                     .join(", ")
             );
         };
-        let value = rest.next().with_context(|| format!("{flag} needs a value"))?;
+        let value = rest
+            .next()
+            .with_context(|| format!("{flag} needs a value"))?;
         pairs.push((name, value.as_str()));
     }
     Ok(pairs)
@@ -114,7 +116,9 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
                     .parse::<u64>()
                     .ok()
                     .filter(|&n| n > 0)
-                    .with_context(|| format!("--trials {value}: expected a positive whole number"))?;
+                    .with_context(|| {
+                        format!("--trials {value}: expected a positive whole number")
+                    })?;
                 trials = Some(value);
             }
             _ => out = Some(value),
@@ -158,7 +162,9 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
     for dir in [table3.as_str(), out] {
         harness(&root, &["report", dir])?;
     }
-    println!("\nResults:\n  {out}/README.md  (the report: Table III, the claim, statistics, charts)");
+    println!(
+        "\nResults:\n  {out}/README.md  (the report: Table III, the claim, statistics, charts)"
+    );
     println!("  {out}/trials.csv, summary.csv, comparisons.csv  ({trials} trials)");
     println!("  {table3}/  (the paper's 10 trials, with paths.csv and its own report)");
     println!("Each directory's meta.json records the command, seed, parameters and commit.");

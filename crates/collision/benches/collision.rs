@@ -22,7 +22,10 @@ fn collision(c: &mut Criterion) {
         .collect();
     let obstacles = [
         ("circle", Obstacle::circle(DVec2::ZERO, 1.0)),
-        ("rect", Obstacle::rect(DVec2::splat(-1.0), DVec2::splat(1.0))),
+        (
+            "rect",
+            Obstacle::rect(DVec2::splat(-1.0), DVec2::splat(1.0)),
+        ),
         (
             "polygon-8",
             Obstacle::Polygon(star_polygon(&mut rng, DVec2::ZERO, 1.4, 8)),

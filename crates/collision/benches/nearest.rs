@@ -13,7 +13,9 @@ use geometry::{Aabb, DVec2};
 fn nearest(c: &mut Criterion) {
     let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(100.0));
     let mut rng = trial_rng(2);
-    let queries: Vec<DVec2> = (0..1024).map(|_| uniform_point(&mut rng, &bounds)).collect();
+    let queries: Vec<DVec2> = (0..1024)
+        .map(|_| uniform_point(&mut rng, &bounds))
+        .collect();
     let mut group = c.benchmark_group("nearest");
     for n in [100, 1000, 10_000] {
         let mut grid = PointGrid::new(&bounds);

@@ -316,7 +316,13 @@ impl PointGrid {
     /// points are few enough to scan and none was inserted since that query, its distances say
     /// which points can lie in the disk, and only those are measured again. The points visited
     /// are those [`Self::within`] visits (in index order while the points are scanned).
-    pub fn within_after_nearest(&mut self, q: DVec2, p: DVec2, r: f64, visit: impl FnMut(u32, f64)) {
+    pub fn within_after_nearest(
+        &mut self,
+        q: DVec2,
+        p: DVec2,
+        r: f64,
+        visit: impl FnMut(u32, f64),
+    ) {
         if self.points.len() <= LINEAR_LIMIT {
             return self.screen.within_after(&self.points, q, p, r, visit);
         }
@@ -400,7 +406,8 @@ mod tests {
                     + bounds.size() * spread * DVec2::new(rng.random::<f64>(), rng.random::<f64>());
                 // Queries inside and outside the bounds.
                 let q = bounds.min
-                    + bounds.size() * DVec2::new(rng.random_range(-0.5..1.5), rng.random_range(-0.5..1.5));
+                    + bounds.size()
+                        * DVec2::new(rng.random_range(-0.5..1.5), rng.random_range(-0.5..1.5));
                 if n > 0 && (n < 100 || n % 37 == 0) {
                     let r = bounds.size().max_element() * 0.1;
                     let mut found = Vec::new();
@@ -414,7 +421,9 @@ mod tests {
                     assert_eq!(grid.nearest(q), Some((want.1, want.0)), "{bounds:?}, n {n}");
                     // The clearance is the runner-up's distance (to the screen's tolerance) while
                     // the points are scanned, the nearest's past that.
-                    let runner_up = brute_k(grid.points(), q, 2).get(1).map_or(f64::INFINITY, |c| c.0);
+                    let runner_up = brute_k(grid.points(), q, 2)
+                        .get(1)
+                        .map_or(f64::INFINITY, |c| c.0);
                     let (i, d, clearance) = grid.nearest_with_clearance(q).unwrap();
                     assert_eq!((i, d), (want.1, want.0), "{bounds:?}, n {n}");
                     if grid.len() <= LINEAR_LIMIT {
@@ -468,8 +477,8 @@ mod tests {
     fn assert_clearance(grid: &PointGrid, q: DVec2, clearance: f64, runner_up: f64) {
         let centre = grid.bounds.center();
         let offset = |p: DVec2| (p - centre).abs().max_element();
-        let reach =
-            grid.points().iter().map(|&p| offset(p)).fold(0.0, f64::max) + (q - centre).abs().element_sum();
+        let reach = grid.points().iter().map(|&p| offset(p)).fold(0.0, f64::max)
+            + (q - centre).abs().element_sum();
         let slack = 2f64.powi(-18) * reach * reach;
         assert!(
             clearance <= runner_up && clearance * clearance >= runner_up * runner_up - slack,

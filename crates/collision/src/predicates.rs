@@ -139,8 +139,12 @@ impl CircleBatch {
         let boxes = disks
             .chunks(LANES)
             .map(|block| {
-                let mut bounds =
-                    [[f32::INFINITY, f32::NEG_INFINITY, f32::INFINITY, f32::NEG_INFINITY]; LANES];
+                let mut bounds = [[
+                    f32::INFINITY,
+                    f32::NEG_INFINITY,
+                    f32::INFINITY,
+                    f32::NEG_INFINITY,
+                ]; LANES];
                 for (bound, c) in bounds.iter_mut().zip(block) {
                     // The bounds `circle_meets_segment` compares, in the same arithmetic.
                     *bound = [
@@ -218,7 +222,11 @@ mod tests {
         ];
         for (a, b, want) in touching {
             assert_eq!(circle_meets_segment(&unit, a, b), want, "{a} {b}");
-            assert_eq!(CircleBatch::new([&unit]).meets_segment(a, b), want, "{a} {b}");
+            assert_eq!(
+                CircleBatch::new([&unit]).meets_segment(a, b),
+                want,
+                "{a} {b}"
+            );
         }
         for count in 0..20 {
             let circles: Vec<Circle> = (0..count)
@@ -278,7 +286,10 @@ mod tests {
                 }
             }
         }
-        assert!(hits > total / 5 && hits < total * 4 / 5, "{hits} of {total}");
+        assert!(
+            hits > total / 5 && hits < total * 4 / 5,
+            "{hits} of {total}"
+        );
     }
 
     fn v(x: f64, y: f64) -> DVec2 {
@@ -330,7 +341,13 @@ mod tests {
     #[test]
     fn zero_length_segment_is_a_point_test() {
         for obstacle in [unit_circle(), unit_square(), ell()] {
-            for p in [v(0.5, 0.5), v(1.0, 0.0), v(1.5, 1.5), v(3.0, 3.0), v(0.0, 1.0)] {
+            for p in [
+                v(0.5, 0.5),
+                v(1.0, 0.0),
+                v(1.5, 1.5),
+                v(3.0, 3.0),
+                v(0.0, 1.0),
+            ] {
                 assert_eq!(
                     obstacle.intersects_segment(p, p),
                     obstacle.contains(p),

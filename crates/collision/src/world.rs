@@ -65,7 +65,9 @@ impl ObstacleGrid {
             .map(|o| o.bbox().size().max_element())
             .sum::<f64>()
             / obstacles.len() as f64;
-        let mut cell = typical.max(size.max_element() / 4096.0).max(f64::MIN_POSITIVE);
+        let mut cell = typical
+            .max(size.max_element() / 4096.0)
+            .max(f64::MIN_POSITIVE);
         let dims = |cell: f64| {
             (
                 ((size.x / cell).ceil() as usize).max(1),
@@ -144,7 +146,8 @@ impl ObstacleGrid {
 impl World {
     /// A world of `bounds` and `obstacles`; builds the broad phase when there are many obstacles.
     pub fn new(bounds: Aabb, obstacles: Vec<Obstacle>) -> Self {
-        let index = (obstacles.len() >= BROAD_PHASE_MIN).then(|| ObstacleGrid::new(&bounds, &obstacles));
+        let index =
+            (obstacles.len() >= BROAD_PHASE_MIN).then(|| ObstacleGrid::new(&bounds, &obstacles));
         let (circles, others) = if index.is_some() {
             (CircleBatch::default(), Vec::new())
         } else {
@@ -207,7 +210,8 @@ impl World {
         }
         match &self.index {
             None => {
-                !self.circles.meets_segment(a, b) && !self.others.iter().any(|o| o.intersects_segment(a, b))
+                !self.circles.meets_segment(a, b)
+                    && !self.others.iter().any(|o| o.intersects_segment(a, b))
             }
             Some(grid) => {
                 let (x0, y0, x1, y1) = grid.span(&Aabb::around(&[a, b]));
@@ -215,7 +219,9 @@ impl World {
                     for x in x0..=x1 {
                         let c = y * grid.nx + x;
                         let candidates = grid.in_cell(c);
-                        if candidates.is_empty() || !segment_intersects_aabb(a, b, &grid.cell_box(x, y)) {
+                        if candidates.is_empty()
+                            || !segment_intersects_aabb(a, b, &grid.cell_box(x, y))
+                        {
                             continue;
                         }
                         if candidates
@@ -345,7 +351,9 @@ mod tests {
             for _ in 0..3000 {
                 let a = uniform_point(&mut rng, &bounds);
                 // Short, long and degenerate segments.
-                let b = match uniform_point(&mut rng, &Aabb::new(DVec2::ZERO, DVec2::splat(3.0))).x as u32 {
+                let b = match uniform_point(&mut rng, &Aabb::new(DVec2::ZERO, DVec2::splat(3.0))).x
+                    as u32
+                {
                     0 => a + (uniform_point(&mut rng, &bounds) - a) * 0.05,
                     1 => uniform_point(&mut rng, &bounds),
                     _ => a,

@@ -27,18 +27,25 @@ fn obstacle() -> impl Strategy<Value = Obstacle> {
         (point(), 0.1..5.0f64, 0.1..5.0f64)
             .prop_map(|(min, w, h)| Obstacle::rect(min, min + DVec2::new(w, h))),
         (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-            Obstacle::Polygon(generate::star_polygon(&mut trial_rng(seed), center, radius, n))
+            Obstacle::Polygon(generate::star_polygon(
+                &mut trial_rng(seed),
+                center,
+                radius,
+                n,
+            ))
         }),
     ]
 }
 
 fn arc() -> impl Strategy<Value = Arc> {
-    (point(), 0.1..6.0f64, -20.0..20.0f64, -TAU..TAU).prop_map(|(center, radius, start_angle, sweep)| Arc {
-        center,
-        radius,
-        start_angle,
-        sweep,
-    })
+    (point(), 0.1..6.0f64, -20.0..20.0f64, -TAU..TAU).prop_map(
+        |(center, radius, start_angle, sweep)| Arc {
+            center,
+            radius,
+            start_angle,
+            sweep,
+        },
+    )
 }
 
 proptest! {
@@ -64,7 +71,10 @@ proptest! {
                 .iter()
                 .map(|&p| segment_distance(&obstacle, p, p))
                 .fold(f64::INFINITY, f64::min);
-            prop_assert!(nearest <= spacing + 1e-9, "exact hit, but the nearest sample is {nearest} away");
+            prop_assert!(
+                nearest <= spacing + 1e-9,
+                "exact hit, but the nearest sample is {nearest} away"
+            );
         }
         // The box holds every sample, and touches the arc on each side.
         let b = arc.bbox();

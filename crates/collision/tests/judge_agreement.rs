@@ -82,7 +82,10 @@ fn random_of_kind(rng: &mut ChaCha8Rng, kind: usize) -> Obstacle {
     let centre = uniform_point(rng, &area());
     match kind {
         0 => Obstacle::circle(centre, uniform(rng, 0.1, 5.0)),
-        1 => Obstacle::rect(centre, centre + v(uniform(rng, 0.1, 5.0), uniform(rng, 0.1, 5.0))),
+        1 => Obstacle::rect(
+            centre,
+            centre + v(uniform(rng, 0.1, 5.0), uniform(rng, 0.1, 5.0)),
+        ),
         _ => {
             let (radius, vertices) = (uniform(rng, 0.3, 5.0), 3 + int(rng, 0, 6) as usize);
             Obstacle::Polygon(star_polygon(rng, centre, radius, vertices))
@@ -110,12 +113,18 @@ fn boundary_points(obstacle: &Obstacle) -> Vec<DVec2> {
     match obstacle {
         Obstacle::Circle(c) => {
             let mut points: Vec<DVec2> = ON_FIVE.iter().map(|&(x, y)| c.center + v(x, y)).collect();
-            points.extend([v(5.0, 5.0), v(-5.0, 5.0), v(5.0, -5.0), v(-5.0, -5.0)].map(|d| c.center + d));
+            points.extend(
+                [v(5.0, 5.0), v(-5.0, 5.0), v(5.0, -5.0), v(-5.0, -5.0)].map(|d| c.center + d),
+            );
             points
         }
         Obstacle::Rect(r) => {
             let mut points = r.corners().to_vec();
-            points.extend([r.center(), v(r.min.x, r.center().y), v(r.center().x, r.max.y)]);
+            points.extend([
+                r.center(),
+                v(r.min.x, r.center().y),
+                v(r.center().x, r.max.y),
+            ]);
             points
         }
         Obstacle::Polygon(p) => {
@@ -198,12 +207,14 @@ fn special_arc(rng: &mut ChaCha8Rng, obstacle: &Obstacle) -> Arc {
         Obstacle::Circle(c) => {
             let (x, y) = ON_FIVE[int(rng, 0, 11) as usize];
             let scale = int(rng, 1, 3);
-            let radius = [5.0 * scale - 5.0, 5.0 * scale + 5.0, int(rng, 1, 6)][int(rng, 0, 2) as usize];
+            let radius =
+                [5.0 * scale - 5.0, 5.0 * scale + 5.0, int(rng, 1, 6)][int(rng, 0, 2) as usize];
             (c.center + v(x, y) * scale, radius.max(1.0))
         }
         _ => (anchor + v(int(rng, -4, 4), int(rng, -4, 4)), int(rng, 1, 4)),
     };
-    let start_angle = [0.0, FRAC_PI_2, PI, -FRAC_PI_2, uniform(rng, -TAU, TAU)][int(rng, 0, 4) as usize];
+    let start_angle =
+        [0.0, FRAC_PI_2, PI, -FRAC_PI_2, uniform(rng, -TAU, TAU)][int(rng, 0, 4) as usize];
     let magnitude = [FRAC_PI_2, PI, TAU, 1e-9, uniform(rng, 0.0, TAU)][int(rng, 0, 4) as usize];
     let sign = if int(rng, 0, 1) == 0.0 { 1.0 } else { -1.0 };
     Arc {
@@ -257,7 +268,10 @@ fn segment_disagreements(
     (wrong, hits)
 }
 
-fn arc_disagreements(cases: &[ArcCase], fast: impl Fn(&Obstacle, &Arc) -> bool) -> (Vec<String>, usize) {
+fn arc_disagreements(
+    cases: &[ArcCase],
+    fast: impl Fn(&Obstacle, &Arc) -> bool,
+) -> (Vec<String>, usize) {
     let mut hits = 0;
     let mut wrong = Vec::new();
     for (o, arc) in cases {
@@ -325,9 +339,14 @@ fn worlds_agree_with_the_judge() {
         for _ in 0..5000 {
             let a = uniform_point(&mut rng, &bounds);
             let b = a + (uniform_point(&mut rng, &bounds) - a) * 0.1;
-            let judged =
-                bounds.contains(a) && bounds.contains(b) && !obstacles.iter().any(|o| segment_meets(o, a, b));
-            assert_eq!(world.segment_free(a, b), judged, "{count} obstacles, {a} -> {b}");
+            let judged = bounds.contains(a)
+                && bounds.contains(b)
+                && !obstacles.iter().any(|o| segment_meets(o, a, b));
+            assert_eq!(
+                world.segment_free(a, b),
+                judged,
+                "{count} obstacles, {a} -> {b}"
+            );
             blocked += usize::from(!judged);
             let arc = Arc {
                 center: a,
@@ -335,7 +354,8 @@ fn worlds_agree_with_the_judge() {
                 start_angle: uniform(&mut rng, 0.0, TAU),
                 sweep: uniform(&mut rng, -TAU, TAU),
             };
-            let judged = arc_inside_box(&arc, &bounds) && !obstacles.iter().any(|o| arc_meets(o, &arc));
+            let judged =
+                arc_inside_box(&arc, &bounds) && !obstacles.iter().any(|o| arc_meets(o, &arc));
             assert_eq!(world.arc_free(&arc), judged, "{count} obstacles, {arc:?}");
             arcs_blocked += usize::from(!judged);
         }
@@ -368,10 +388,15 @@ fn lattice_worlds_agree_with_the_judge() {
                 let judged = box_holds(&bounds, a)
                     && box_holds(&bounds, b)
                     && !obstacles.iter().any(|o| segment_meets(o, a, b));
-                assert_eq!(world.segment_free(a, b), judged, "{a} -> {b} among {obstacles:?}");
+                assert_eq!(
+                    world.segment_free(a, b),
+                    judged,
+                    "{a} -> {b} among {obstacles:?}"
+                );
                 blocked += usize::from(!judged);
                 let arc = special_arc(&mut rng, o);
-                let judged = arc_inside_box(&arc, &bounds) && !obstacles.iter().any(|o| arc_meets(o, &arc));
+                let judged =
+                    arc_inside_box(&arc, &bounds) && !obstacles.iter().any(|o| arc_meets(o, &arc));
                 assert_eq!(world.arc_free(&arc), judged, "{arc:?} among {obstacles:?}");
             }
         }
@@ -390,8 +415,8 @@ fn the_check_catches_a_broken_predicate() {
     // Touching no longer counts (a strict comparison where `<=` belongs).
     let strict = |o: &Obstacle, a: DVec2, b: DVec2| match o {
         Obstacle::Circle(c) => {
-            let t =
-                ((c.center - a).dot(b - a) / (b - a).length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+            let t = ((c.center - a).dot(b - a) / (b - a).length_squared().max(f64::MIN_POSITIVE))
+                .clamp(0.0, 1.0);
             (c.center - (a + (b - a) * t)).length_squared() < c.radius * c.radius
         }
         _ => o.intersects_segment(a, b),
@@ -399,7 +424,9 @@ fn the_check_catches_a_broken_predicate() {
     assert!(!segment_disagreements(&circles, strict).0.is_empty());
     // A radius off by one part in 10^9.
     let shrunk = |o: &Obstacle, a: DVec2, b: DVec2| match o {
-        Obstacle::Circle(c) => Obstacle::circle(c.center, c.radius * (1.0 - 1e-9)).intersects_segment(a, b),
+        Obstacle::Circle(c) => {
+            Obstacle::circle(c.center, c.radius * (1.0 - 1e-9)).intersects_segment(a, b)
+        }
         _ => o.intersects_segment(a, b),
     };
     assert!(!segment_disagreements(&circles, shrunk).0.is_empty());

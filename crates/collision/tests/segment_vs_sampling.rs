@@ -20,7 +20,12 @@ fn point() -> impl Strategy<Value = DVec2> {
 
 fn star_polygon() -> impl Strategy<Value = Obstacle> {
     (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-        Obstacle::Polygon(generate::star_polygon(&mut trial_rng(seed), center, radius, n))
+        Obstacle::Polygon(generate::star_polygon(
+            &mut trial_rng(seed),
+            center,
+            radius,
+            n,
+        ))
     })
 }
 
@@ -44,7 +49,8 @@ proptest! {
 
     #[test]
     fn exact_test_agrees_with_dense_sampling(obstacle in obstacle(), a in point(), b in point()) {
-        let samples: Vec<DVec2> = (0..=SAMPLES).map(|i| a.lerp(b, i as f64 / SAMPLES as f64)).collect();
+        let samples: Vec<DVec2> =
+            (0..=SAMPLES).map(|i| a.lerp(b, i as f64 / SAMPLES as f64)).collect();
         let hit = obstacle.intersects_segment(a, b);
         let spacing = (b - a).length() / SAMPLES as f64;
 
@@ -56,7 +62,10 @@ proptest! {
                 .iter()
                 .map(|&p| segment_distance(&obstacle, p, p))
                 .fold(f64::INFINITY, f64::min);
-            prop_assert!(nearest <= spacing + 1e-9, "exact hit, but the nearest sample is {nearest} away");
+            prop_assert!(
+                nearest <= spacing + 1e-9,
+                "exact hit, but the nearest sample is {nearest} away"
+            );
         }
         // The degenerate segment is the point test.
         prop_assert_eq!(obstacle.intersects_segment(a, a), obstacle.contains(a));

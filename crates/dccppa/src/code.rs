@@ -17,8 +17,8 @@
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
-    Problem,
+    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 

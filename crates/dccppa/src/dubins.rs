@@ -29,8 +29,8 @@
 use crate::kappa::KappaField;
 use planner_core::steer::steering_for;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, DVec2, Dubins, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Problem, State, Steering, World,
+    Budget, ChaCha8Rng, Counters, Curve, DVec2, Dubins, Failure, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, Problem, State, Steering, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -98,7 +98,14 @@ impl Planner for DccppaDubins {
                 }
             }
 
-            let found = match self.jump(&steering, world, rng, (current, goal), &acceptable, &mut counters) {
+            let found = match self.jump(
+                &steering,
+                world,
+                rng,
+                (current, goal),
+                &acceptable,
+                &mut counters,
+            ) {
                 Ok(found) => found,
                 Err(reason) => break 'search Some(reason),
             };
@@ -181,7 +188,10 @@ mod tests {
 
     fn open_problem(start: Pose, goal: Pose, radius: f64) -> Problem {
         Problem {
-            world: World::new(Aabb::new(DVec2::splat(-20.0), DVec2::splat(20.0)), Vec::new()),
+            world: World::new(
+                Aabb::new(DVec2::splat(-20.0), DVec2::splat(20.0)),
+                Vec::new(),
+            ),
             start,
             goal,
             goal_tolerance: 0.1,
@@ -197,7 +207,8 @@ mod tests {
         let start = Pose::with_heading(DVec2::new(-3.0, -3.0), -0.78);
         let goal = Pose::with_heading(DVec2::new(1.0, 1.0), 0.78);
         let problem = open_problem(start, goal, 1.0);
-        let out = DccppaDubins::default().plan(&problem, &mut trial_rng(1), &PlanOptions::default());
+        let out =
+            DccppaDubins::default().plan(&problem, &mut trial_rng(1), &PlanOptions::default());
         assert_eq!(out.status, planner_core::Status::Solved);
         let distance = Dubins { radius: 1.0 }.distance(State::of(start), State::of(goal));
         let total: f64 = out.curves.iter().map(Curve::length).sum();

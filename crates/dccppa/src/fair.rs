@@ -34,8 +34,8 @@ use std::f64::consts::PI;
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, DVec2, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Pose, Problem,
+    Budget, ChaCha8Rng, Counters, DVec2, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 

@@ -8,9 +8,9 @@
 //! - [`DccppaDubins`] (`dccppa-dubins`): `dccppa` for a car with a minimum turning radius, its
 //!   local steps and jumps Dubins curves.
 //!
-//! All three walk from the start toward the goal in short local steps and, when the paper's proximity
-//! score κ ([`KappaField`]) says a point is too close to obstacles,
-//! make a "global search" jump. They share [`local_step`].
+//! All three walk from the start toward the goal in short local steps and, when the paper's
+//! proximity score κ ([`KappaField`]) says a point is too close to obstacles, make a "global
+//! search" jump. They share [`local_step`].
 
 mod code;
 mod dubins;
@@ -36,7 +36,11 @@ pub fn local_step(p: DVec2, goal: DVec2, step: f64) -> DVec2 {
 /// [`local_step`] with `to_goal = goal − p` and its length `d` already at hand.
 #[inline]
 fn step_toward(p: DVec2, goal: DVec2, to_goal: DVec2, d: f64, step: f64) -> DVec2 {
-    if d <= step { goal } else { p + to_goal * (step / d) }
+    if d <= step {
+        goal
+    } else {
+        p + to_goal * (step / d)
+    }
 }
 
 /// The outcome of a walk from the start: `path` with `jumps[i]` telling whether the move from
@@ -68,7 +72,11 @@ fn path_graph(path: &[Pose], jumps: &[bool]) -> Graph {
             .map(|(i, &jump)| Edge {
                 from: i as u32,
                 to: i as u32 + 1,
-                kind: if jump { EdgeKind::Jump } else { EdgeKind::LocalStep },
+                kind: if jump {
+                    EdgeKind::Jump
+                } else {
+                    EdgeKind::LocalStep
+                },
             })
             .collect(),
     }

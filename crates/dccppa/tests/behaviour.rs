@@ -13,8 +13,10 @@ use planner_core::{EdgeKind, PlanOptions, Planner, Problem, Status};
 use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
-        .unwrap()
+    Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")),
+    )
+    .unwrap()
 }
 
 fn graph_options() -> PlanOptions {
@@ -94,14 +96,21 @@ fn fair_nodes_respect_the_threshold_and_paths_are_valid() {
         let p = &s.problem;
         let mut solved = 0;
         for seed in 0..200 {
-            let out = Dccppa::default().plan(&Problem::new(p), &mut trial_rng(seed), &PlanOptions::default());
+            let out = Dccppa::default().plan(
+                &Problem::new(p),
+                &mut trial_rng(seed),
+                &PlanOptions::default(),
+            );
             if out.status != Status::Solved {
                 continue;
             }
             solved += 1;
             assert_eq!(validate_path(p, &out.path), Ok(()), "{name} seed {seed}");
             // Every node but the start and the goal itself (a jump may end within the tolerance).
-            for pose in out.path[1..].iter().filter(|q| q.position != p.goal.position) {
+            for pose in out.path[1..]
+                .iter()
+                .filter(|q| q.position != p.goal.position)
+            {
                 assert!(
                     paper_kappa(pose.position, &p.obstacles) <= 0.5,
                     "{name} seed {seed}"
@@ -145,12 +154,17 @@ fn dubins_backs_out_of_dead_ends_and_drives_valid_paths_to_the_goal_pose() {
     let radius = p.turning_radius.unwrap();
     let mut solved = 0;
     for seed in 0..30 {
-        let out = DccppaDubins::default().plan(&Problem::new(p), &mut trial_rng(seed), &graph_options());
+        let out =
+            DccppaDubins::default().plan(&Problem::new(p), &mut trial_rng(seed), &graph_options());
         if out.status != Status::Solved {
             continue;
         }
         solved += 1;
-        assert_eq!(validate_route(p, &out.path, &out.curves), Ok(()), "seed {seed}");
+        assert_eq!(
+            validate_route(p, &out.path, &out.curves),
+            Ok(()),
+            "seed {seed}"
+        );
         assert_eq!(*out.path.last().unwrap(), p.goal, "seed {seed}");
         assert!(
             out.curves
@@ -159,7 +173,10 @@ fn dubins_backs_out_of_dead_ends_and_drives_valid_paths_to_the_goal_pose() {
         );
         let last = out.path.len() - 1;
         for pose in &out.path[1..last] {
-            assert!(paper_kappa(pose.position, &p.obstacles) <= 0.5, "seed {seed}");
+            assert!(
+                paper_kappa(pose.position, &p.obstacles) <= 0.5,
+                "seed {seed}"
+            );
         }
         let graph = out.graph.unwrap();
         assert!(

@@ -1,6 +1,6 @@
 //! Statistical reproduction: `dccppa-code` on the original code's map matches the distributions
-//! measured on the original Python script (`docs/paper.md`: 5000 runs, mean count 38.5 with sd 24.9,
-//! mean path length 14.27, 47.5 % of runs with a jump across an obstacle).
+//! measured on the original Python script (`docs/paper.md`: 5000 runs, mean count 38.5 with sd
+//! 24.9, mean path length 14.27, 47.5 % of runs with a jump across an obstacle).
 //!
 //! Bounds are two-sample z tests at 99.9 % confidence that combine our standard error with the
 //! reference's own, plus half a unit of the reference's last printed digit
@@ -18,7 +18,8 @@ use testkit::{Moments, Reference, Z_999};
 const RUNS: u64 = 20_000;
 
 fn paper_code() -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper-code.toml")).unwrap()
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper-code.toml"))
+        .unwrap()
 }
 
 #[test]
@@ -26,7 +27,8 @@ fn matches_the_original_scripts_distributions() {
     let scenario = paper_code();
     let planner = DccppaCode::default();
     let options = PlanOptions::default();
-    let (mut count, mut length, mut crossing) = (Moments::default(), Moments::default(), Moments::default());
+    let (mut count, mut length, mut crossing) =
+        (Moments::default(), Moments::default(), Moments::default());
     for trial in 0..RUNS {
         let mut rng = trial_rng(trial_seed(0xDCC, trial));
         let outcome = planner.plan(&Problem::new(&scenario.problem), &mut rng, &options);

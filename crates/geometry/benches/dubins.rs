@@ -37,7 +37,11 @@ fn queries(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & 1023;
             let (from, to) = &prepared[i];
-            black_box(dubins::distance_oriented(black_box(from), black_box(to), 1.0))
+            black_box(dubins::distance_oriented(
+                black_box(from),
+                black_box(to),
+                1.0,
+            ))
         })
     });
     group.bench_function("shortest", |b| {

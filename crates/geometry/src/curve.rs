@@ -368,26 +368,29 @@ impl Curve {
     /// Each non-empty piece placed in the plane, in driving order.
     pub fn placed(&self) -> impl Iterator<Item = Placed> + '_ {
         let mut at = self.start_moving();
-        self.pieces().iter().filter(|p| p.length > 0.0).map(move |piece| {
-            let from = at;
-            at = from.advance(piece.motion, piece.length, self.radius);
-            let (from, (cos, sin)) = (from.state, (from.direction.x, from.direction.y));
-            match piece.motion {
-                Motion::Straight => Placed::Segment(from.position, at.state.position),
-                Motion::Left => Placed::Arc(Arc {
-                    center: from.position + self.radius * DVec2::new(-sin, cos),
-                    radius: self.radius,
-                    start_angle: from.heading - std::f64::consts::FRAC_PI_2,
-                    sweep: piece.length / self.radius,
-                }),
-                Motion::Right => Placed::Arc(Arc {
-                    center: from.position + self.radius * DVec2::new(sin, -cos),
-                    radius: self.radius,
-                    start_angle: from.heading + std::f64::consts::FRAC_PI_2,
-                    sweep: -piece.length / self.radius,
-                }),
-            }
-        })
+        self.pieces()
+            .iter()
+            .filter(|p| p.length > 0.0)
+            .map(move |piece| {
+                let from = at;
+                at = from.advance(piece.motion, piece.length, self.radius);
+                let (from, (cos, sin)) = (from.state, (from.direction.x, from.direction.y));
+                match piece.motion {
+                    Motion::Straight => Placed::Segment(from.position, at.state.position),
+                    Motion::Left => Placed::Arc(Arc {
+                        center: from.position + self.radius * DVec2::new(-sin, cos),
+                        radius: self.radius,
+                        start_angle: from.heading - std::f64::consts::FRAC_PI_2,
+                        sweep: piece.length / self.radius,
+                    }),
+                    Motion::Right => Placed::Arc(Arc {
+                        center: from.position + self.radius * DVec2::new(sin, -cos),
+                        radius: self.radius,
+                        start_angle: from.heading + std::f64::consts::FRAC_PI_2,
+                        sweep: -piece.length / self.radius,
+                    }),
+                }
+            })
     }
 
     /// Poses along the curve, start and end included, no further apart (along the curve) than
@@ -578,7 +581,10 @@ mod tests {
             assert_eq!(head, lsr.truncated(cut), "cut {cut}");
             assert_eq!(head.end(), rest.start(), "cut {cut}");
             let done = cut.min(lsr.length());
-            assert!((rest.length() - (lsr.length() - done)).abs() < 1e-12, "cut {cut}");
+            assert!(
+                (rest.length() - (lsr.length() - done)).abs() < 1e-12,
+                "cut {cut}"
+            );
             for u in [0.0, 0.5, 2.0, 5.0] {
                 assert!(
                     close(rest.state_at(u), lsr.state_at(done + u)),

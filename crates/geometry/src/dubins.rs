@@ -42,7 +42,14 @@ use crate::trig;
 /// The six Dubins words, in the order ties are broken.
 pub const WORDS: [[Motion; 3]; 6] = {
     use Motion::{Left as L, Right as R, Straight as S};
-    [[L, S, L], [L, S, R], [R, S, L], [R, S, R], [R, L, R], [L, R, L]]
+    [
+        [L, S, L],
+        [L, S, R],
+        [R, S, L],
+        [R, S, R],
+        [R, L, R],
+        [L, R, L],
+    ]
 };
 
 /// How far past its domain a rounded quantity may be and still be taken as on its edge.
@@ -192,8 +199,9 @@ impl Setup {
         let root = |square: f64| (square > -DOMAIN_SLACK).then(|| square.max(0.0).sqrt());
         // The middle arc of a three-arc word turns between π and 2π; it is not wrapped, since a
         // full middle turn (when the poses nearly coincide) is what that word really is.
-        let arc =
-            |cosine: f64| (cosine.abs() <= 1.0 + DOMAIN_SLACK).then(|| TAU - cosine.clamp(-1.0, 1.0).acos());
+        let arc = |cosine: f64| {
+            (cosine.abs() <= 1.0 + DOMAIN_SLACK).then(|| TAU - cosine.clamp(-1.0, 1.0).acos())
+        };
         match k {
             // LSL and RSR always exist: their squared straight length is a sum of squares.
             0 => Some((d + sa - sb).hypot_fast(cb - ca)),
@@ -345,7 +353,8 @@ impl Setup {
         let least_way = (self.delta.min(wrap_angle(-self.delta)) - LOOP_SLACK).max(0.0);
         let straight = [0, 1, 2, 3].map(|k| self.middle(k));
         let turns = [one_way, least_way, least_way, other_way];
-        let bounds: [f64; 4] = std::array::from_fn(|k| straight[k].map_or(f64::INFINITY, |p| p + turns[k]));
+        let bounds: [f64; 4] =
+            std::array::from_fn(|k| straight[k].map_or(f64::INFINITY, |p| p + turns[k]));
         let first = (1..4).fold(0, |m, k| if bounds[k] < bounds[m] { k } else { m });
         let mut best = (f64::INFINITY, usize::MAX, [0.0; 3]);
         let consider = |k: usize, p: f64, best: &mut (f64, usize, [f64; 3])| {

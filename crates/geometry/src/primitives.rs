@@ -135,7 +135,10 @@ pub fn segment_intersects_aabb(a: DVec2, b: DVec2, bx: &Aabb) -> bool {
     let d = b - a;
     let mut t_enter: f64 = 0.0;
     let mut t_exit: f64 = 1.0;
-    for (start, delta, lo, hi) in [(a.x, d.x, bx.min.x, bx.max.x), (a.y, d.y, bx.min.y, bx.max.y)] {
+    for (start, delta, lo, hi) in [
+        (a.x, d.x, bx.min.x, bx.max.x),
+        (a.y, d.y, bx.min.y, bx.max.y),
+    ] {
         if delta == 0.0 {
             if start < lo || start > hi {
                 return false;

@@ -40,7 +40,10 @@ pub enum PolygonError {
     #[error("all points are collinear, so the polygon has no area")]
     Collinear,
     /// Two edges cross or overlap.
-    #[error("edge {0} (points {0}-{1}) and edge {2} (points {2}-{3}) intersect: the polygon is not simple")]
+    #[error(
+        "edge {0} (points {0}-{1}) and edge {2} (points {2}-{3}) intersect: the polygon is not \
+            simple"
+    )]
     SelfIntersecting(usize, usize, usize, usize),
 }
 
@@ -78,7 +81,12 @@ impl Polygon {
                     segments_intersect(a, b, c, d)
                 };
                 if overlaps {
-                    return Err(PolygonError::SelfIntersecting(i, (i + 1) % n, j, (j + 1) % n));
+                    return Err(PolygonError::SelfIntersecting(
+                        i,
+                        (i + 1) % n,
+                        j,
+                        (j + 1) % n,
+                    ));
                 }
             }
         }
@@ -259,7 +267,8 @@ mod tests {
             Obstacle::rect(v(0.0, 0.0), v(6.0, 8.0)).kappa_disk(),
             (v(3.0, 4.0), 5.0)
         );
-        let tri = Obstacle::Polygon(Polygon::new(vec![v(0.0, 0.0), v(3.0, 0.0), v(0.0, 3.0)]).unwrap());
+        let tri =
+            Obstacle::Polygon(Polygon::new(vec![v(0.0, 0.0), v(3.0, 0.0), v(0.0, 3.0)]).unwrap());
         let (c, r) = tri.kappa_disk();
         assert_eq!(c, v(1.0, 1.0));
         assert!((r - 5f64.sqrt()).abs() < 1e-15);

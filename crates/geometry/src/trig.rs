@@ -81,7 +81,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// (the standard library's).
 #[cold]
 fn outside_range(x: f64, high: u32) -> (f64, f64) {
-    if high < TINY_HIGH { (x, 1.0) } else { x.sin_cos() }
+    if high < TINY_HIGH {
+        (x, 1.0)
+    } else {
+        x.sin_cos()
+    }
 }
 
 /// `if condition { a } else { b }`, hinted to compile to no branch: the conditions here (which
@@ -223,7 +227,8 @@ mod tests {
         let (want_sin, want_cos) = x.sin_cos();
         assert!(
             ulps_apart(sin, want_sin) <= 1 && ulps_apart(cos, want_cos) <= 1,
-            "sin_cos({x:e}) = ({sin:e}, {cos:e}), the standard library's ({want_sin:e}, {want_cos:e})"
+            "sin_cos({x:e}) = ({sin:e}, {cos:e}), the standard library's ({want_sin:e}, \
+                {want_cos:e})"
         );
     }
 
@@ -240,7 +245,8 @@ mod tests {
 
     /// Near multiples of π/2, where the first reduction step cancels and the later ones must
     /// keep the sine (or cosine) right to its last place although it is tiny; and the range
-    /// edges: zeros, tiny and subnormal arguments, either side of π/4 and the end of the reduced range.
+    /// edges: zeros, tiny and subnormal arguments, either side of π/4 and the end of the
+    /// reduced range.
     #[test]
     fn where_the_reduction_cancels_and_at_the_range_edges() {
         for k in -4000..=4000 {

@@ -18,7 +18,8 @@ fn state(x: f64, y: f64, heading: f64) -> State {
 /// Whether the curve ends at `to` to within `tol` in position and heading.
 fn ends_at(curve: &Curve, to: State, tol: f64) -> bool {
     let end = curve.end();
-    (end.position - to.position).length() <= tol && signed_angle(end.heading - to.heading).abs() <= tol
+    (end.position - to.position).length() <= tol
+        && signed_angle(end.heading - to.heading).abs() <= tol
 }
 
 fn lengths(curve: &Curve) -> Vec<f64> {
@@ -111,7 +112,10 @@ fn rounding_cases() {
             "{radius}: {quarter:?}"
         );
         let half = dubins::shortest(origin, state(0.0, 2.0 * radius, PI), radius);
-        assert!((half.length() - PI * radius).abs() < 1e-12, "{radius}: {half:?}");
+        assert!(
+            (half.length() - PI * radius).abs() < 1e-12,
+            "{radius}: {half:?}"
+        );
         let right_half = dubins::shortest(origin, state(0.0, -2.0 * radius, PI), radius);
         assert!(
             (right_half.length() - PI * radius).abs() < 1e-12,
@@ -185,12 +189,18 @@ fn agrees_with_an_independent_implementation() {
         if all.len() < 2 || all[1] - all[0] > 1e-9 * scale {
             assert_eq!(best.word(), f[7], "row {n}");
             for (k, got) in lengths(&best).iter().enumerate() {
-                assert!((got - num(9 + k)).abs() <= 1e-9 * scale, "row {n} piece {k}");
+                assert!(
+                    (got - num(9 + k)).abs() <= 1e-9 * scale,
+                    "row {n} piece {k}"
+                );
             }
             words_compared += 1;
         }
     }
-    assert!(words_compared > 900, "only {words_compared} rows without ties");
+    assert!(
+        words_compared > 900,
+        "only {words_compared} rows without ties"
+    );
 }
 
 fn any_state(span: f64) -> impl Strategy<Value = State> {
@@ -209,11 +219,18 @@ proptest! {
     /// no shorter than the one `shortest` picks; `distance` is that length; the reversed curve
     /// drives back from the goal facing backwards.
     #[test]
-    fn every_word_ends_at_the_goal(from in any_state(30.0), to in any_state(30.0), radius in 0.05..10.0f64,
-                                   close in any::<bool>()) {
+    fn every_word_ends_at_the_goal(
+        from in any_state(30.0),
+        to in any_state(30.0),
+        radius in 0.05..10.0f64,
+        close in any::<bool>(),
+    ) {
         // Half the cases bring the goal within a few radii, where the three-arc words matter.
         let to = if close {
-            State { position: from.position + (to.position - from.position) * (radius / 15.0), ..to }
+            State {
+                position: from.position + (to.position - from.position) * (radius / 15.0),
+                ..to
+            }
         } else {
             to
         };
@@ -224,12 +241,19 @@ proptest! {
             let Some(curve) = curve else { continue };
             count += 1;
             let letters: String = word.iter().map(|m| m.letter()).collect();
-            prop_assert!(ends_at(curve, to, tol), "{letters} ends at {:?}, not {to:?}", curve.end());
+            prop_assert!(
+                ends_at(curve, to, tol),
+                "{letters} ends at {:?}, not {to:?}",
+                curve.end()
+            );
             prop_assert!(curve.length() >= best.length(), "{letters} is shorter than the pick");
             prop_assert!(curve.max_curvature() <= 1.0 / radius + 1e-9);
             prop_assert!(curve.pieces().iter().all(|p| p.length >= 0.0));
-            prop_assert!(curve.pieces().iter().filter(|p| p.motion != geometry::curve::Motion::Straight)
-                .all(|p| p.length < TAU * radius + 1e-9));
+            let mut turning = curve
+                .pieces()
+                .iter()
+                .filter(|p| p.motion != geometry::curve::Motion::Straight);
+            prop_assert!(turning.all(|p| p.length < TAU * radius + 1e-9));
         }
         prop_assert!(count >= 2, "LSL and RSR always exist");
         prop_assert!(best.length() >= (to.position - from.position).length() - tol);
@@ -242,8 +266,12 @@ proptest! {
     /// rest, so the distance falls by `step` each time, never by a spurious loop. Poses on a
     /// shortest path are where two words meet (a straight run of zero), the rounding bites.
     #[test]
-    fn stepping_along_a_shortest_path_leaves_the_rest(from in any_state(10.0), to in any_state(10.0),
-                                                      radius in 0.2..3.0f64, steps in 2..40usize) {
+    fn stepping_along_a_shortest_path_leaves_the_rest(
+        from in any_state(10.0),
+        to in any_state(10.0),
+        radius in 0.2..3.0f64,
+        steps in 2..40usize,
+    ) {
         let total = dubins::distance(from, to, radius);
         prop_assume!(total > 1e-6);
         let step = total / steps as f64;
@@ -252,7 +280,10 @@ proptest! {
             at = dubins::shortest(at, to, radius).truncated(step).end();
             let left = dubins::distance(at, to, radius);
             let want = total - k as f64 * step;
-            prop_assert!((left - want).abs() <= 1e-6 * (1.0 + total), "after {k} steps {left}, not {want}");
+            prop_assert!(
+                (left - want).abs() <= 1e-6 * (1.0 + total),
+                "after {k} steps {left}, not {want}"
+            );
         }
     }
 }
@@ -318,6 +349,9 @@ fn distance_is_the_shortest_length_where_words_meet() {
             best.word()
         );
         // The arcs may be snapped (loops below a millionth of a radian taken as none).
-        assert!(distance <= reached.length() + 1e-5 * radius, "{from:?} -> {to:?}");
+        assert!(
+            distance <= reached.length() + 1e-5 * radius,
+            "{from:?} -> {to:?}"
+        );
     }
 }

@@ -80,7 +80,12 @@ impl PathMetrics {
 impl PathMetrics {
     /// Metrics of the path through `path` joined by `curves` (`curves[i]` from pose `i` to pose
     /// `i + 1`; with no curves, straight segments: [`Self::compute`]). `None` for an empty path.
-    pub fn of_route(path: &[Pose], curves: &[Curve], obstacles: &[Obstacle], beta: f64) -> Option<Self> {
+    pub fn of_route(
+        path: &[Pose],
+        curves: &[Curve],
+        obstacles: &[Obstacle],
+        beta: f64,
+    ) -> Option<Self> {
         let points: Vec<DVec2> = path.iter().map(|p| p.position).collect();
         let mut metrics = Self::compute(&points, obstacles, beta)?;
         if curves.is_empty() {
@@ -152,7 +157,8 @@ impl Shape {
                 if sharpest.is_none_or(|(c, ..)| cos < c) {
                     sharpest = Some((cos, u, v));
                 }
-                // Menger curvature of (a, b, c) with b − a = u, c − b = v: 2|u × v| / (|u||v||u + v|).
+                // Menger curvature of (a, b, c) with b − a = u, c − b = v:
+                // 2|u × v| / (|u||v||u + v|).
                 let chord = (u + v).length();
                 if chord > 0.0 {
                     shape.max_curvature = shape
@@ -234,7 +240,8 @@ mod tests {
         // (0,0) → (3,0) → (3,4): length 7, one 90° turn, circle through the three points has the
         // hypotenuse (length 5) as diameter, so curvature 1/2.5 = 0.4.
         let obstacles = [Obstacle::circle(v(6.0, 0.0), 1.0)];
-        let m = PathMetrics::compute(&[v(0.0, 0.0), v(3.0, 0.0), v(3.0, 4.0)], &obstacles, 2.0).unwrap();
+        let m = PathMetrics::compute(&[v(0.0, 0.0), v(3.0, 0.0), v(3.0, 4.0)], &obstacles, 2.0)
+            .unwrap();
         assert_eq!(m.nodes, 3);
         assert_eq!(m.length, 7.0);
         assert!(close(m.max_turn_deg, 90.0));
@@ -290,8 +297,12 @@ mod tests {
 
     #[test]
     fn reversal_turns_180_and_repeats_are_ignored() {
-        let m =
-            PathMetrics::compute(&[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 0.0)], &[], 1.0).unwrap();
+        let m = PathMetrics::compute(
+            &[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 0.0)],
+            &[],
+            1.0,
+        )
+        .unwrap();
         assert_eq!(m.nodes, 4);
         assert_eq!(m.length, 2.0);
         assert!(close(m.max_turn_deg, 180.0));
@@ -307,7 +318,10 @@ mod tests {
             turn_angle_deg(v(0.0, 0.0), v(1.0, 0.0), v(0.5, 3f64.sqrt() / 2.0)),
             120.0
         ));
-        assert_eq!(menger_curvature(v(0.0, 0.0), v(0.0, 0.0), v(1.0, 0.0)), None);
+        assert_eq!(
+            menger_curvature(v(0.0, 0.0), v(0.0, 0.0), v(1.0, 0.0)),
+            None
+        );
     }
 
     #[test]

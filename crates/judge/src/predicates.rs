@@ -46,7 +46,9 @@ pub fn segment_meets(obstacle: &Obstacle, a: DVec2, b: DVec2) -> bool {
             (c.center - closest_on_segment(c.center, a, b)).length_squared() <= c.radius * c.radius
         }
         Obstacle::Rect(r) => {
-            box_holds(r, a) || box_holds(r, b) || box_edges(r).any(|(p, q)| segments_meet(a, b, p, q))
+            box_holds(r, a)
+                || box_holds(r, b)
+                || box_edges(r).any(|(p, q)| segments_meet(a, b, p, q))
         }
         Obstacle::Polygon(poly) => {
             polygon_holds(poly.points(), a)
@@ -63,7 +65,9 @@ pub fn arc_meets(obstacle: &Obstacle, arc: &Arc) -> bool {
         Obstacle::Circle(c) => arc_point_distance(arc, c.center) <= c.radius,
         _ if point_meets(obstacle, arc.start()) || point_meets(obstacle, arc.end()) => true,
         Obstacle::Rect(r) => box_edges(r).any(|(p, q)| arc_meets_segment(arc, p, q)),
-        Obstacle::Polygon(poly) => loop_edges(poly.points()).any(|(p, q)| arc_meets_segment(arc, p, q)),
+        Obstacle::Polygon(poly) => {
+            loop_edges(poly.points()).any(|(p, q)| arc_meets_segment(arc, p, q))
+        }
     }
 }
 
@@ -85,7 +89,9 @@ pub fn segment_distance(obstacle: &Obstacle, a: DVec2, b: DVec2) -> f64 {
     match obstacle {
         Obstacle::Circle(c) => (point_segment_distance(c.center, a, b) - c.radius).max(0.0),
         _ if segment_meets(obstacle, a, b) => 0.0,
-        Obstacle::Rect(r) => fold_min(box_edges(r).map(|(p, q)| segment_segment_distance(a, b, p, q))),
+        Obstacle::Rect(r) => {
+            fold_min(box_edges(r).map(|(p, q)| segment_segment_distance(a, b, p, q)))
+        }
         Obstacle::Polygon(poly) => {
             fold_min(loop_edges(poly.points()).map(|(p, q)| segment_segment_distance(a, b, p, q)))
         }
@@ -224,7 +230,8 @@ fn within_sweep(arc: &Arc, v: DVec2) -> bool {
         left_of(first, u) >= -SLACK && left_of(u, last) >= -SLACK && u.dot(middle) >= -SLACK
     } else {
         let middle = bisector(last, first);
-        let strictly_outside = left_of(last, u) > SLACK && left_of(u, first) > SLACK && u.dot(middle) > 0.0;
+        let strictly_outside =
+            left_of(last, u) > SLACK && left_of(u, first) > SLACK && u.dot(middle) > 0.0;
         !strictly_outside
     }
 }
@@ -371,7 +378,11 @@ mod tests {
     fn segments_by_hand() {
         let c = unit_circle();
         assert!(segment_meets(&c, v(-2.0, 1.0), v(2.0, 1.0))); // tangent
-        assert!(!segment_meets(&c, v(-2.0, 1.0 + 1e-12), v(2.0, 1.0 + 1e-12)));
+        assert!(!segment_meets(
+            &c,
+            v(-2.0, 1.0 + 1e-12),
+            v(2.0, 1.0 + 1e-12)
+        ));
         assert!(segment_meets(&c, v(3.0, 0.0), v(1.0, 0.0))); // ends on the circle
         assert!(segment_meets(&c, v(-0.1, 0.0), v(0.1, 0.0))); // inside
         let r = unit_square();
@@ -429,7 +440,10 @@ mod tests {
             &Obstacle::rect(v(-0.5, 1.0 + 1e-9), v(0.5, 2.0)),
             &arc
         ));
-        assert!(!arc_meets(&Obstacle::rect(v(-0.5, -0.5), v(0.5, 0.5)), &arc)); // inside the circle
+        assert!(!arc_meets(
+            &Obstacle::rect(v(-0.5, -0.5), v(0.5, 0.5)),
+            &arc
+        )); // inside the circle
         assert!(arc_inside_box(&arc, &Aabb::new(v(-1.0, 0.0), v(1.0, 1.0))));
         assert!(!arc_inside_box(
             &arc,
@@ -441,7 +455,11 @@ mod tests {
             ..arc
         };
         let from_end = 10f64.sqrt() - 1.0; // (3, 0) is nearest the arc's start (0, 1)
-        assert!((arc_distance(&Obstacle::circle(v(3.0, 0.0), 1.0), &quarter) - from_end).abs() < 1e-15);
-        assert!((arc_distance(&Obstacle::rect(v(-0.5, 2.0), v(0.5, 3.0)), &arc) - 1.0).abs() < 1e-15);
+        assert!(
+            (arc_distance(&Obstacle::circle(v(3.0, 0.0), 1.0), &quarter) - from_end).abs() < 1e-15
+        );
+        assert!(
+            (arc_distance(&Obstacle::rect(v(-0.5, 2.0), v(0.5, 3.0)), &arc) - 1.0).abs() < 1e-15
+        );
     }
 }

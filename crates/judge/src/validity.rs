@@ -100,8 +100,12 @@ impl fmt::Display for Violation {
         match self {
             Self::Empty => f.write_str("the path is empty"),
             Self::NotFinite { index } => write!(f, "point {index} is not finite"),
-            Self::WrongStart { distance } => write!(f, "the path starts {distance} away from the start"),
-            Self::GoalMissed { distance } => write!(f, "the path ends {distance} away from the goal"),
+            Self::WrongStart { distance } => {
+                write!(f, "the path starts {distance} away from the start")
+            }
+            Self::GoalMissed { distance } => {
+                write!(f, "the path ends {distance} away from the goal")
+            }
             Self::OutOfBounds { index } => write!(f, "point {index} lies outside the bounds"),
             Self::Collision { segment, obstacle } => {
                 write!(f, "segment {segment} touches obstacle {obstacle}")
@@ -158,12 +162,17 @@ pub fn validate_route(problem: &Problem, path: &[Pose], curves: &[Curve]) -> Res
         if let Some(radius) = problem.turning_radius {
             let curvature = curve.max_curvature();
             if curvature * radius > 1.0 + START_SLACK {
-                return Err(Violation::TooSharp { curve: i, curvature });
+                return Err(Violation::TooSharp {
+                    curve: i,
+                    curvature,
+                });
             }
         }
         for piece in curve.placed() {
             let inside = match piece {
-                Placed::Segment(a, b) => box_holds(&problem.bounds, a) && box_holds(&problem.bounds, b),
+                Placed::Segment(a, b) => {
+                    box_holds(&problem.bounds, a) && box_holds(&problem.bounds, b)
+                }
                 Placed::Arc(arc) => arc_inside_box(&arc, &problem.bounds),
             };
             if !inside {
@@ -173,7 +182,10 @@ pub fn validate_route(problem: &Problem, path: &[Pose], curves: &[Curve]) -> Res
                 Placed::Segment(a, b) => segment_meets(o, a, b),
                 Placed::Arc(arc) => arc_meets(o, &arc),
             }) {
-                return Err(Violation::Collision { segment: i, obstacle });
+                return Err(Violation::Collision {
+                    segment: i,
+                    obstacle,
+                });
             }
         }
     }
@@ -196,7 +208,11 @@ pub fn validate_path(problem: &Problem, path: &[Pose]) -> Result<(), Violation> 
         .map(|w| (w[0].position, w[1].position))
         .chain((path.len() == 1).then_some((first.position, first.position)));
     for (segment, (a, b)) in segments.enumerate() {
-        if let Some(obstacle) = problem.obstacles.iter().position(|o| segment_meets(o, a, b)) {
+        if let Some(obstacle) = problem
+            .obstacles
+            .iter()
+            .position(|o| segment_meets(o, a, b))
+        {
             return Err(Violation::Collision { segment, obstacle });
         }
     }
@@ -225,7 +241,10 @@ fn check_ends<'a>(problem: &Problem, path: &'a [Pose]) -> Result<&'a Pose, Viola
             distance: goal_distance,
         });
     }
-    if let Some(index) = path.iter().position(|p| !box_holds(&problem.bounds, p.position)) {
+    if let Some(index) = path
+        .iter()
+        .position(|p| !box_holds(&problem.bounds, p.position))
+    {
         return Err(Violation::OutOfBounds { index });
     }
     Ok(first)
@@ -328,14 +347,20 @@ mod tests {
             Err(Violation::GoalHeadingMissed { .. })
         ));
         // A curve that does not reach the next pose, and a count that does not match.
-        let moved = vec![path[0], Pose::with_heading(DVec2::new(9.0, 8.95), FRAC_PI_2)];
+        let moved = vec![
+            path[0],
+            Pose::with_heading(DVec2::new(9.0, 8.95), FRAC_PI_2),
+        ];
         assert!(matches!(
             validate_route(&p, &moved, &curves),
             Err(Violation::CurveBroken { curve: 0, .. })
         ));
         assert_eq!(
             validate_route(&p, &[path[0], path[1], path[1]], &curves),
-            Err(Violation::CurveCount { curves: 1, points: 3 })
+            Err(Violation::CurveCount {
+                curves: 1,
+                points: 3
+            })
         );
         // No curves: the straight segment from start to goal, through the circle.
         assert!(matches!(

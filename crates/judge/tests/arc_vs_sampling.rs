@@ -31,18 +31,25 @@ fn obstacle() -> impl Strategy<Value = Obstacle> {
         (point(), 0.1..5.0f64, 0.1..5.0f64)
             .prop_map(|(min, w, h)| Obstacle::rect(min, min + DVec2::new(w, h))),
         (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-            Obstacle::Polygon(generate::star_polygon(&mut trial_rng(seed), center, radius, n))
+            Obstacle::Polygon(generate::star_polygon(
+                &mut trial_rng(seed),
+                center,
+                radius,
+                n,
+            ))
         }),
     ]
 }
 
 fn arc() -> impl Strategy<Value = Arc> {
-    (point(), 0.1..6.0f64, -20.0..20.0f64, -TAU..TAU).prop_map(|(center, radius, start_angle, sweep)| Arc {
-        center,
-        radius,
-        start_angle,
-        sweep,
-    })
+    (point(), 0.1..6.0f64, -20.0..20.0f64, -TAU..TAU).prop_map(
+        |(center, radius, start_angle, sweep)| Arc {
+            center,
+            radius,
+            start_angle,
+            sweep,
+        },
+    )
 }
 
 proptest! {
@@ -66,12 +73,18 @@ proptest! {
         let nearest = samples.iter().map(|&p| distance(&obstacle, p)).fold(f64::INFINITY, f64::min);
         let d = arc_distance(&obstacle, &arc);
         if hit {
-            prop_assert!(nearest <= spacing + 1e-9, "exact hit, but the nearest sample is {nearest} away");
+            prop_assert!(
+                nearest <= spacing + 1e-9,
+                "exact hit, but the nearest sample is {nearest} away"
+            );
             prop_assert_eq!(d, 0.0);
         } else {
             // The exact distance is a lower bound of every sample's and close to the nearest.
             prop_assert!(d > 0.0, "no hit but distance {d}");
-            prop_assert!(nearest >= d - 1e-9 && nearest <= d + spacing + 1e-9, "distance {d}, nearest sample {nearest}");
+            prop_assert!(
+                nearest >= d - 1e-9 && nearest <= d + spacing + 1e-9,
+                "distance {d}, nearest sample {nearest}"
+            );
         }
         // The arc lies in the box of its samples grown by a spacing, not in one shrunk by it.
         let lo = samples.iter().fold(DVec2::INFINITY, |m, &p| m.min(p));

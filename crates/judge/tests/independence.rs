@@ -49,7 +49,8 @@ fn the_judge_calls_none_of_geometrys_predicates() {
 /// The manifest names no crate that holds the collision world or a planner.
 #[test]
 fn the_judge_depends_on_geometry_and_scenarios_only() {
-    let manifest = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")).unwrap();
+    let manifest =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")).unwrap();
     let table: toml::Table = toml::from_str(&manifest).unwrap();
     let deps: Vec<&String> = table["dependencies"].as_table().unwrap().keys().collect();
     assert_eq!(deps, ["geometry", "scenario"]);

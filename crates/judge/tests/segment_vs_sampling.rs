@@ -24,7 +24,12 @@ fn point() -> impl Strategy<Value = DVec2> {
 
 fn star_polygon() -> impl Strategy<Value = Obstacle> {
     (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-        Obstacle::Polygon(generate::star_polygon(&mut trial_rng(seed), center, radius, n))
+        Obstacle::Polygon(generate::star_polygon(
+            &mut trial_rng(seed),
+            center,
+            radius,
+            n,
+        ))
     })
 }
 
@@ -48,7 +53,8 @@ proptest! {
 
     #[test]
     fn exact_test_agrees_with_dense_sampling(obstacle in obstacle(), a in point(), b in point()) {
-        let samples: Vec<DVec2> = (0..=SAMPLES).map(|i| a.lerp(b, i as f64 / SAMPLES as f64)).collect();
+        let samples: Vec<DVec2> =
+            (0..=SAMPLES).map(|i| a.lerp(b, i as f64 / SAMPLES as f64)).collect();
         let hit = segment_meets(&obstacle, a, b);
         let spacing = (b - a).length() / SAMPLES as f64;
 
@@ -56,14 +62,21 @@ proptest! {
             prop_assert!(hit, "a sample lies inside but the exact test says no hit");
         }
         if hit {
-            let nearest = samples.iter().map(|&p| distance(&obstacle, p)).fold(f64::INFINITY, f64::min);
-            prop_assert!(nearest <= spacing + 1e-9, "exact hit, but the nearest sample is {nearest} away");
+            let nearest =
+                samples.iter().map(|&p| distance(&obstacle, p)).fold(f64::INFINITY, f64::min);
+            prop_assert!(
+                nearest <= spacing + 1e-9,
+                "exact hit, but the nearest sample is {nearest} away"
+            );
             prop_assert_eq!(segment_distance(&obstacle, a, b), 0.0);
         } else {
             let d = segment_distance(&obstacle, a, b);
             prop_assert!(d > 0.0, "no hit but distance {d}");
             for &p in &samples {
-                prop_assert!(distance(&obstacle, p) >= d - 1e-9, "a sample is closer than the segment distance");
+                prop_assert!(
+                    distance(&obstacle, p) >= d - 1e-9,
+                    "a sample is closer than the segment distance"
+                );
             }
         }
         // The degenerate segment is the point test.

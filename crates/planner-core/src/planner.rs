@@ -177,7 +177,8 @@ impl fmt::Display for Failure {
 /// A `failure` column value that names no known reason.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error(
-    "unknown failure reason {0:?}; expected budget, no_sample, disconnected, timeout, panic: ... or unsupported: ..."
+    "unknown failure reason {0:?}; expected budget, no_sample, disconnected, timeout, panic: ... \
+        or unsupported: ..."
 )]
 pub struct UnknownFailure(pub String);
 
@@ -446,7 +447,11 @@ mod tests {
         struct Straight;
         impl Planner for Straight {
             fn plan(&self, problem: &Problem, _: &mut ChaCha8Rng, _: &PlanOptions) -> Outcome {
-                Outcome::solved(vec![problem.start, problem.goal], Vec::new(), Counters::default())
+                Outcome::solved(
+                    vec![problem.start, problem.goal],
+                    Vec::new(),
+                    Counters::default(),
+                )
             }
         }
         let planners: Vec<Box<dyn Planner>> = vec![Box::new(Straight)];

@@ -36,7 +36,8 @@ pub fn shortcut(world: &World, route: &Route, rng: &mut ChaCha8Rng, attempts: u6
             let dubins = Dubins {
                 radius: curve.radius(),
             };
-            let (path, curves) = shortcut_with(&dubins, world, path, route.curves.clone(), rng, attempts);
+            let (path, curves) =
+                shortcut_with(&dubins, world, path, route.curves.clone(), rng, attempts);
             Route { path, curves }
         }
     }

@@ -358,12 +358,18 @@ mod tests {
         let mut rng = trial_rng(5);
         let (mut free, mut blocked) = (0, 0);
         for _ in 0..2000 {
-            let (a, b) = (uniform_point(&mut rng, &bounds), uniform_point(&mut rng, &bounds));
+            let (a, b) = (
+                uniform_point(&mut rng, &bounds),
+                uniform_point(&mut rng, &bounds),
+            );
             let s = uniform_point(&mut rng, &bounds).x;
             let segment = Segment::new(a, b);
             let curve = segment.to_curve();
             assert_eq!(segment.length(), curve.length());
-            assert_eq!((curve.start().position, curve.end().position), (a, segment.end()));
+            assert_eq!(
+                (curve.start().position, curve.end().position),
+                (a, segment.end())
+            );
             let ((sf, sr), (cf, cr)) = (segment.split(s), curve.split(s));
             assert_eq!(sf.end(), cf.end().position);
             assert_eq!(sr.end(), cr.end().position);
@@ -375,6 +381,9 @@ mod tests {
                 blocked += 1;
             }
         }
-        assert!(free > 100 && blocked > 100, "{free} free, {blocked} blocked");
+        assert!(
+            free > 100 && blocked > 100,
+            "{free} free, {blocked} blocked"
+        );
     }
 }

@@ -14,8 +14,8 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Pose, Problem,
+    ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError,
+    PlanOptions, Planner, PlannerConfig, Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -66,8 +66,9 @@ impl Planner for PrmCode {
             }
         }
 
-        // The roadmap in compressed rows: the neighbours of v are `targets[starts[v]..starts[v + 1]]`,
-        // in index order, as the script's double loop stores them.
+        // The roadmap in compressed rows: the neighbours of v are
+        // `targets[starts[v]..starts[v + 1]]`, in index order, as the script's double loop
+        // stores them.
         let radius2 = self.radius * self.radius;
         let mut starts = Vec::with_capacity(points.len() + 1);
         let mut targets: Vec<u32> = Vec::with_capacity(points.len() * 24);
@@ -88,7 +89,10 @@ impl Planner for PrmCode {
 
         let route = match shortest_path(&points, neighbours, 0, 1) {
             Some(route) => Ok((
-                route.iter().map(|&v| Pose::point(points[v as usize])).collect(),
+                route
+                    .iter()
+                    .map(|&v| Pose::point(points[v as usize]))
+                    .collect(),
                 Vec::new(),
             )),
             None => Err(Failure::Disconnected),
@@ -106,7 +110,9 @@ impl Planner for PrmCode {
             vertices: points,
         });
         let edges = counters.edges;
-        Outcome::of(route, counters).reporting(edges).with_graph(graph)
+        Outcome::of(route, counters)
+            .reporting(edges)
+            .with_graph(graph)
     }
 }
 

@@ -3,8 +3,9 @@
 //! The roadmap starts with the start and the goal and grows one collision-free sample at a time
 //! (samples inside an obstacle are drawn and discarded). Every new vertex is connected to its
 //! `neighbors` nearest vertices ([`planner_core::PointGrid`]: a plain scan up to 32 vertices, a
-//! self-refining uniform grid beyond) by each edge that passes the exact segment test. A union-find structure tracks components, so the A* query
-//! runs once, as soon as start and goal share one; growing by batches of one sample makes the
+//! self-refining uniform grid beyond) by each edge that passes the exact segment test. A
+//! union-find structure tracks components, so the A* query runs once, as soon as start and goal
+//! share one; growing by batches of one sample makes the
 //! first solution as early as possible at no extra cost. When `max_samples` draws pass without
 //! that, it fails with [`Failure::Budget`].
 //!
@@ -14,8 +15,8 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, DVec2, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, PointGrid, Pose, Problem, World,
+    Budget, ChaCha8Rng, Counters, DVec2, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, PointGrid, Pose, Problem, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -161,11 +162,13 @@ pub(crate) fn roadmap_graph(points: &[DVec2], adjacency: &[Vec<u32>]) -> Graph {
             .iter()
             .enumerate()
             .flat_map(|(v, ns)| {
-                ns.iter().filter(move |&&u| u > v as u32).map(move |&u| Edge {
-                    from: v as u32,
-                    to: u,
-                    kind: EdgeKind::Connection,
-                })
+                ns.iter()
+                    .filter(move |&&u| u > v as u32)
+                    .map(move |&u| Edge {
+                        from: v as u32,
+                        to: u,
+                        kind: EdgeKind::Connection,
+                    })
             })
             .collect(),
     }

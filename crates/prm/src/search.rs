@@ -131,6 +131,9 @@ mod tests {
         let points = [DVec2::ZERO, DVec2::ONE, DVec2::new(5.0, 5.0)];
         let adjacency = [vec![0, 1], vec![0], vec![2]];
         assert_eq!(shortest_path(&points, |v| &adjacency[v], 0, 2), None);
-        assert_eq!(shortest_path(&points, |v| &adjacency[v], 0, 0), Some(vec![0]));
+        assert_eq!(
+            shortest_path(&points, |v| &adjacency[v], 0, 0),
+            Some(vec![0])
+        );
     }
 }

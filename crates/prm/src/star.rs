@@ -13,8 +13,8 @@ use std::f64::consts::E;
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    PointGrid, Pose, Problem,
+    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, PointGrid, Pose, Problem,
 };
 use serde::{Deserialize, Serialize};
 

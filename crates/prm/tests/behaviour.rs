@@ -9,8 +9,10 @@ use prm::Prm;
 use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
-        .unwrap()
+    Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -48,7 +50,10 @@ fn fair_prm_paths_and_roadmaps_are_valid_on_the_figure_map() {
         assert_eq!(graph.edges.len() as u64, out.counters.edges);
         assert!(graph.vertices.iter().all(|&v| world.point_free(v)));
         for e in &graph.edges {
-            assert!(world.segment_free(graph.vertices[e.from as usize], graph.vertices[e.to as usize]));
+            assert!(world.segment_free(
+                graph.vertices[e.from as usize],
+                graph.vertices[e.to as usize]
+            ));
         }
     }
 }

@@ -17,9 +17,10 @@ use testkit::{Moments, Reference, Z_999};
 
 #[test]
 fn stored_edges_and_vertices_match_the_original_script() {
-    let scenario =
-        Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper-code.toml"))
-            .unwrap();
+    let scenario = Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper-code.toml"),
+    )
+    .unwrap();
     let planner = PrmCode::default();
     let (mut edges, mut vertices) = (Moments::default(), Moments::default());
     for trial in 0..2000 {
@@ -37,7 +38,9 @@ fn stored_edges_and_vertices_match_the_original_script() {
         standard_error: 218.0 / 500f64.sqrt(),
         half_digit: 0.5,
     };
-    edges.check_agrees("stored edges", &reference, Z_999).unwrap();
+    edges
+        .check_agrees("stored edges", &reference, Z_999)
+        .unwrap();
     // The vertex count is 2 + Binomial(200, 1 − 3π/100): an exact prediction with no error.
     let p_free = 1.0 - 3.0 * PI / 100.0;
     let predicted = Reference {
@@ -45,7 +48,9 @@ fn stored_edges_and_vertices_match_the_original_script() {
         standard_error: 0.0,
         half_digit: 0.0,
     };
-    vertices.check_agrees("vertices", &predicted, Z_999).unwrap();
+    vertices
+        .check_agrees("vertices", &predicted, Z_999)
+        .unwrap();
     eprintln!(
         "prm-code: edges {:.1} (sd {:.1}), vertices {:.2}",
         edges.mean(),

@@ -13,8 +13,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem,
+    ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Problem,
 };
 use serde::{Deserialize, Serialize};
 

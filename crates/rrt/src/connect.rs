@@ -7,7 +7,8 @@
 //! drives the other tree toward the new vertex step after step until it reaches it (solved) or is
 //! blocked; then the trees swap roles. Every piece is checked exactly (segments and arcs), so the
 //! first connection is a path. Cost per iteration: two nearest queries and two steering curves,
-//! and one curve check per step. Probabilistically complete; not optimal (the raw path is long; `simplify` shortens it).
+//! and one curve check per step. Probabilistically complete; not optimal (the raw path is
+//! long; `simplify` shortens it).
 //!
 //! The connection drives along one curve: the steering's curve from the other tree's nearest
 //! vertex to the new one, cut into pieces of `step`, each checked and added in turn until one is
@@ -21,8 +22,8 @@ use std::marker::PhantomData;
 
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
-    Problem, State, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Curve, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Pose, Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -132,7 +133,11 @@ impl<S: Steering> Planner for RrtConnect<S> {
 
 /// The path from the start tree's root to `v_start`, then from the goal tree's `v_goal` (the same
 /// place, facing the other way) back to its root, driven forward.
-fn joined<S: Steering>(trees: &[SteeredTree<S>; 2], v_start: u32, v_goal: u32) -> (Vec<Pose>, Vec<Curve>) {
+fn joined<S: Steering>(
+    trees: &[SteeredTree<S>; 2],
+    v_start: u32,
+    v_goal: u32,
+) -> (Vec<Pose>, Vec<Curve>) {
     let (mut path, mut curves) = forward_path(&trees[0], v_start);
     let chain = trees[1].chain(v_goal);
     path.reserve(chain.len());

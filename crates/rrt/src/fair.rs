@@ -5,8 +5,8 @@
 //! the edge is collision-free by the exact segment test. It stops at the first solution: a new
 //! vertex within the goal tolerance, or one within `step` of the goal whose straight connection
 //! to the goal is free (the goal is then added). The nearest vertex comes from
-//! [`planner_core::PointGrid`]: a plain scan while the tree has at most 256 vertices (faster at that
-//! size), a self-refining uniform grid beyond.
+//! [`planner_core::PointGrid`]: a plain scan while the tree has at most 256 vertices (faster at
+//! that size), a self-refining uniform grid beyond.
 //!
 //! Guarantee: every edge of a solved path is collision-free and inside the bounds.
 //! Probabilistically complete; not optimal. Cost per iteration: a grid query plus one segment
@@ -14,8 +14,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, PointGrid,
-    Problem,
+    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    PointGrid, Problem,
 };
 use serde::{Deserialize, Serialize};
 

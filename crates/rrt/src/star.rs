@@ -31,8 +31,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, State, Steering, SteeringCurve, World,
+    Budget, ChaCha8Rng, Counters, Curve, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Problem, State, Steering, SteeringCurve, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -198,7 +198,13 @@ fn best_solution<C: SteeringCurve>(
 ) -> Option<(f64, u32, Option<C>)> {
     at_goal
         .iter()
-        .map(|(v, c)| (costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()), *v, *c))
+        .map(|(v, c)| {
+            (
+                costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()),
+                *v,
+                *c,
+            )
+        })
         .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
 }
 
@@ -245,7 +251,8 @@ impl<S: Steering> Growth<'_, S> {
             }
             let length = self.steering.prepared_distance(self.tree.prepared(u), new);
             if length <= radius {
-                self.candidates.push((self.costs.cost[u as usize] + length, u));
+                self.candidates
+                    .push((self.costs.cost[u as usize] + length, u));
             }
         }
         self.candidates
@@ -321,8 +328,13 @@ impl<S: Steering> Growth<'_, S> {
         }
         let new = self.steering.end(&piece);
         let radius = rewire_radius.at(self.tree.len() as f64 + 1.0);
-        let added =
-            self.add_with_cheapest_parent((sample, nearest, clearance), piece, &new, radius, counters);
+        let added = self.add_with_cheapest_parent(
+            (sample, nearest, clearance),
+            piece,
+            &new,
+            radius,
+            counters,
+        );
         self.rewire(added, &new, radius, counters);
         Some((added, new))
     }
@@ -410,7 +422,9 @@ impl<S: Steering> Planner for RrtStar<S> {
                 best_cost = cost;
                 trace.push((counters.iterations, cost));
             }
-            if best_cost.is_finite() && (self.stop_at_first || g.at_goal.iter().any(|(v, _)| *v == 0)) {
+            if best_cost.is_finite()
+                && (self.stop_at_first || g.at_goal.iter().any(|(v, _)| *v == 0))
+            {
                 break None;
             }
             if let Some(reason) = budget.exhausted(counters.iterations) {
@@ -423,14 +437,22 @@ impl<S: Steering> Planner for RrtStar<S> {
             } else {
                 random_state::<S>(rng, problem)
             };
-            let Some((added, new_prepared)) = g.grow(sample, self.step, &rewire_radius, &mut counters) else {
+            let Some((added, new_prepared)) =
+                g.grow(sample, self.step, &rewire_radius, &mut counters)
+            else {
                 continue;
             };
             let new = S::state_of(&new_prepared);
             if reaches(new) {
                 g.at_goal.push((added.0, None));
             } else {
-                g.join_goal(added.0, &new_prepared, &goal_prepared, self.step, &mut counters);
+                g.join_goal(
+                    added.0,
+                    &new_prepared,
+                    &goal_prepared,
+                    self.step,
+                    &mut counters,
+                );
             }
         };
 
@@ -455,7 +477,12 @@ mod tests {
     #[test]
     fn rewire_radius_is_the_formula() {
         let forest_gamma = 1.1 * 2.0 * (1.5 * 100.0 * 100.0 / PI).sqrt();
-        for (step, gamma) in [(0.5, forest_gamma), (5.0, forest_gamma), (1e9, 1.0), (1e-9, 1e3)] {
+        for (step, gamma) in [
+            (0.5, forest_gamma),
+            (5.0, forest_gamma),
+            (1e9, 1.0),
+            (1e-9, 1e3),
+        ] {
             let radius = RewireRadius::new(step, gamma);
             for n in 1..20_000u32 {
                 let n = f64::from(n);

@@ -15,7 +15,8 @@
 
 use crate::tree::{INITIAL_CAPACITY, with_root};
 use planner_core::{
-    Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, SteeringCurve, World,
+    Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, SteeringCurve,
+    World,
 };
 
 /// A tree of states; vertex 0 is the root.
@@ -114,7 +115,8 @@ impl<S: Steering> SteeredTree<S> {
 
     /// The steering's curve from vertex `v` to the prepared state `to`.
     fn curve_to(&self, v: u32, to: &S::Prepared) -> S::Curve {
-        self.steering.prepared_connect(&self.prepared[v as usize], to)
+        self.steering
+            .prepared_connect(&self.prepared[v as usize], to)
     }
 
     /// [`Self::curve_from_nearest`], with a clearance: every other vertex is at least that far
@@ -130,17 +132,32 @@ impl<S: Steering> SteeredTree<S> {
             .grid
             .nearest_with_clearance(to.position)
             .expect("the tree has its root");
-        (near, self.curve_to(near, &self.steering.prepare(to)), clearance)
+        (
+            near,
+            self.curve_to(near, &self.steering.prepare(to)),
+            clearance,
+        )
     }
 
     /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
     /// if that piece is free: `Some((vertex, reached))`, where `reached` says the new vertex is
     /// `target` itself (to rounding). One collision check.
-    pub(crate) fn extend(&mut self, world: &World, target: State, step: f64) -> Option<(u32, bool)> {
+    pub(crate) fn extend(
+        &mut self,
+        world: &World,
+        target: State,
+        step: f64,
+    ) -> Option<(u32, bool)> {
         let (near, curve) = self.curve_from_nearest(target);
         let reached = curve.length() <= step;
-        let piece = if reached { curve } else { curve.truncated(step) };
-        piece.is_free(world).then(|| (self.add(piece, near), reached))
+        let piece = if reached {
+            curve
+        } else {
+            curve.truncated(step)
+        };
+        piece
+            .is_free(world)
+            .then(|| (self.add(piece, near), reached))
     }
 
     /// The vertices from the root to `v`.
@@ -282,8 +299,8 @@ mod tests {
     /// (ties to the earlier vertex), on trees small (plain scans) and large (the grid).
     #[test]
     fn nearest_is_exact_under_the_dubins_distance() {
-        let file =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/forest-12-dubins.toml");
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/forest-12-dubins.toml");
         let problem = Problem::new(&Scenario::load(&file).unwrap().problem);
         let steering = Dubins { radius: 1.0 };
         let mut rng = trial_rng(3);
@@ -294,7 +311,10 @@ mod tests {
             if n % 7 == 0 {
                 let brute = (0..tree.len() as u32)
                     .map(|i| (steering.distance(tree.state(i), q), i))
-                    .fold((f64::INFINITY, u32::MAX), |b, c| if c.0 < b.0 { c } else { b });
+                    .fold(
+                        (f64::INFINITY, u32::MAX),
+                        |b, c| if c.0 < b.0 { c } else { b },
+                    );
                 assert_eq!(tree.nearest(q), brute.1, "n {n}");
             }
             let parent = n / 2;
@@ -325,7 +345,8 @@ mod tests {
                 tree.curve_from_nearest_with_clearance(State::of(Pose::point(q)));
             let r = uniform(&mut rng, 0.5, 8.0);
             let toward = tree.state(nearest).position.move_towards(q, r);
-            let anywhere = q + DVec2::new(uniform(&mut rng, -1.0, 1.0), uniform(&mut rng, -1.0, 1.0)) * r;
+            let anywhere =
+                q + DVec2::new(uniform(&mut rng, -1.0, 1.0), uniform(&mut rng, -1.0, 1.0)) * r;
             if small {
                 small_toward += 1;
                 skipped += usize::from(only_nearest_can_be_within(toward, r, q, clearance));
@@ -338,6 +359,9 @@ mod tests {
             }
             tree.add(curve, nearest);
         }
-        assert!(skipped * 2 > small_toward, "skipped {skipped} of {small_toward}");
+        assert!(
+            skipped * 2 > small_toward,
+            "skipped {skipped} of {small_toward}"
+        );
     }
 }

@@ -12,8 +12,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Problem, State,
-    Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 

@@ -9,8 +9,10 @@ use rrt::{Rrt, RrtCode};
 use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
-        .unwrap()
+    Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -58,7 +60,11 @@ fn fair_rrt_solves_with_valid_paths_and_stops_early() {
 fn start_within_tolerance_of_the_goal_is_one_node() {
     let mut p = scenario("paper-code").problem;
     p.goal = Pose::point(p.start.position + DVec2::new(0.05, 0.0));
-    let out = Rrt::default().plan(&Problem::new(&p), &mut trial_rng(0), &PlanOptions::default());
+    let out = Rrt::default().plan(
+        &Problem::new(&p),
+        &mut trial_rng(0),
+        &PlanOptions::default(),
+    );
     assert_eq!(out.status, Status::Solved);
     assert_eq!(out.path, vec![p.start]);
     assert_eq!(out.reported_nodes, 1);

@@ -14,9 +14,10 @@ use testkit::{Moments, Reference, Z_999};
 
 #[test]
 fn stored_edges_match_the_original_script() {
-    let scenario =
-        Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper-code.toml"))
-            .unwrap();
+    let scenario = Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper-code.toml"),
+    )
+    .unwrap();
     let planner = RrtCode::default();
     let mut edges = Moments::default();
     for trial in 0..2000 {
@@ -34,6 +35,8 @@ fn stored_edges_match_the_original_script() {
         standard_error: 10.8 / 500f64.sqrt(),
         half_digit: 0.5,
     };
-    edges.check_agrees("stored edges", &reference, Z_999).unwrap();
+    edges
+        .check_agrees("stored edges", &reference, Z_999)
+        .unwrap();
     eprintln!("rrt-code: edges {:.2} (sd {:.2})", edges.mean(), edges.sd());
 }

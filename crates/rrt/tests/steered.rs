@@ -13,8 +13,10 @@ use rrt::{RrtConnect, SteeredRrt};
 use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")))
-        .unwrap()
+    Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml")),
+    )
+    .unwrap()
 }
 
 fn planners() -> Vec<(&'static str, Box<dyn Planner>)> {
@@ -40,7 +42,11 @@ fn dubins_paths_end_at_the_goal_pose_and_respect_the_radius() {
         let mut solved = 0;
         for seed in 0..40 {
             let out = planner.plan(problem, &mut trial_rng(seed), &PlanOptions::default());
-            assert!(out.status == Status::Solved, "{id} seed {seed}: {:?}", out.status);
+            assert!(
+                out.status == Status::Solved,
+                "{id} seed {seed}: {:?}",
+                out.status
+            );
             solved += 1;
             assert_eq!(
                 validate_route(spec, &out.path, &out.curves),

@@ -222,14 +222,21 @@ impl Checker<'_> {
             self.report(
                 name,
                 "name",
-                format!("{text:?} is not usable in file names: use letters, digits, '-', '_' or '.'"),
+                format!(
+                    "{text:?} is not usable in file names: use letters, digits, '-', '_' or '.'"
+                ),
             );
             None
         }
     }
 
     fn default_name(&mut self) -> Option<String> {
-        let stem = self.source.path().file_stem()?.to_string_lossy().into_owned();
+        let stem = self
+            .source
+            .path()
+            .file_stem()?
+            .to_string_lossy()
+            .into_owned();
         if is_identifier(&stem) {
             Some(stem)
         } else {
@@ -237,7 +244,8 @@ impl Checker<'_> {
                 location: None,
                 field: Some("name".into()),
                 message: format!(
-                    "the file name {stem:?} is not a usable scenario name; set `name` to letters, digits, '-', '_' or '.'"
+                    "the file name {stem:?} is not a usable scenario name; set `name` to letters, \
+                        digits, '-', '_' or '.'"
                 ),
             });
             None
@@ -325,7 +333,8 @@ impl Checker<'_> {
                         raw,
                         field,
                         format!(
-                            "a rect needs min below and left of max, got min ({}, {}) and max ({}, {})",
+                            "a rect needs min below and left of max, got min ({}, {}) and max \
+                                ({}, {})",
                             min.x, min.y, max.x, max.y
                         ),
                     );
@@ -428,7 +437,10 @@ goal_tolerance = 0.1
         assert_eq!(s.name, "test-map");
         assert_eq!(s.description, "");
         assert_eq!(s.problem.start, Pose::point(DVec2::new(1.0, 1.0)));
-        assert_eq!(s.problem.goal, Pose::with_heading(DVec2::new(9.0, 9.0), 0.5));
+        assert_eq!(
+            s.problem.goal,
+            Pose::with_heading(DVec2::new(9.0, 9.0), 0.5)
+        );
         assert_eq!(s.problem.bounds, Aabb::new(DVec2::ZERO, DVec2::splat(10.0)));
         assert!(s.problem.obstacles.is_empty());
     }
@@ -485,7 +497,9 @@ radius = 0.5
         let m = messages(&text);
         assert_eq!(m.len(), 3, "{m:#?}");
         assert!(
-            m[0].starts_with("dir/test-map.toml:10:10: field `obstacles[0].radius`: must be positive"),
+            m[0].starts_with(
+                "dir/test-map.toml:10:10: field `obstacles[0].radius`: must be positive"
+            ),
             "{}",
             m[0]
         );
@@ -507,7 +521,8 @@ radius = 0.5
         let m = messages(&text);
         assert!(
             m.iter()
-                .any(|l| l.contains("field `obstacles[0].radius`: a rect obstacle has no `radius`")),
+                .any(|l| l
+                    .contains("field `obstacles[0].radius`: a rect obstacle has no `radius`")),
             "{m:#?}"
         );
         assert!(

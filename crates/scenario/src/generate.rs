@@ -138,7 +138,10 @@ mod tests {
                 })
                 .sum();
             // Nominal 10 % of 10 000, less the few circles dropped near start and goal.
-            assert!((800.0..=1000.0 + 1e-9).contains(&covered), "{count}: {covered}");
+            assert!(
+                (800.0..=1000.0 + 1e-9).contains(&covered),
+                "{count}: {covered}"
+            );
             assert!(free(&p, p.start.position) && free(&p, p.goal.position));
         }
     }

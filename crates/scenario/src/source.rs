@@ -224,14 +224,13 @@ fn value_field_at(value: &DeValue<'_>, span: &Range<usize>) -> Option<String> {
     match value {
         DeValue::Table(table) => table_field_at(table, span),
         DeValue::Array(items) => {
-            items
-                .iter()
-                .enumerate()
-                .find_map(|(i, item)| match value_field_at(item.get_ref(), span) {
+            items.iter().enumerate().find_map(|(i, item)| {
+                match value_field_at(item.get_ref(), span) {
                     Some(inner) if inner.starts_with('[') => Some(format!("[{i}]{inner}")),
                     Some(inner) => Some(format!("[{i}].{inner}")),
                     None => holds(&item.span(), span).then(|| format!("[{i}]")),
-                })
+                }
+            })
         }
         _ => None,
     }
@@ -314,7 +313,11 @@ mod tests {
         let d = first(src.parse::<Doc>().unwrap_err());
         assert_eq!(d.field.as_deref(), Some("colour"));
         assert_eq!(d.location.map(|l| l.line), Some(2));
-        assert!(d.message.contains("unknown field `colour`"), "{}", d.message);
+        assert!(
+            d.message.contains("unknown field `colour`"),
+            "{}",
+            d.message
+        );
     }
 
     #[test]
@@ -328,7 +331,10 @@ mod tests {
     fn display_puts_every_part_on_one_line() {
         let src = SourceFile::new("dir/x.toml", "title = 3\n");
         let shown = src.parse::<Doc>().unwrap_err().to_string();
-        assert!(shown.starts_with("dir/x.toml:1:9: field `title`: "), "{shown}");
+        assert!(
+            shown.starts_with("dir/x.toml:1:9: field `title`: "),
+            "{shown}"
+        );
         assert_eq!(shown.lines().count(), 1);
     }
 

@@ -97,11 +97,18 @@ fn apply(text: &str, edit: &Edit) -> Vec<u8> {
             while let Some(c) = chars.next() {
                 if c.is_ascii_digit() {
                     let mut token = c.to_string();
-                    while chars.peek().is_some_and(|d| d.is_ascii_digit() || *d == '.') {
+                    while chars
+                        .peek()
+                        .is_some_and(|d| d.is_ascii_digit() || *d == '.')
+                    {
                         token.push(chars.next().unwrap());
                     }
                     let total = text.matches(|ch: char| ch.is_ascii_digit()).count().max(1);
-                    out.push_str(if count == i % total { EXTREMES[k] } else { &token });
+                    out.push_str(if count == i % total {
+                        EXTREMES[k]
+                    } else {
+                        &token
+                    });
                     count += 1;
                 } else {
                     out.push(c);
@@ -122,7 +129,9 @@ proptest! {
     })]
 
     #[test]
-    fn mutated_scenarios_load_or_fail_without_panicking(edits in prop::collection::vec(edit(), 1..4)) {
+    fn mutated_scenarios_load_or_fail_without_panicking(
+        edits in prop::collection::vec(edit(), 1..4),
+    ) {
         let mut text = BASE.to_string();
         for e in &edits {
             text = String::from_utf8_lossy(&apply(&text, e)).into_owned();

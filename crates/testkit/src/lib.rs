@@ -62,7 +62,8 @@ impl Moments {
     /// The largest difference from `reference` that a two-sided two-sample z test at critical
     /// value `z` accepts: `z · √(se² + se_ref²) + half_digit`.
     pub fn agreement_bound(&self, reference: &Reference, z: f64) -> f64 {
-        z * (self.standard_error().powi(2) + reference.standard_error.powi(2)).sqrt() + reference.half_digit
+        z * (self.standard_error().powi(2) + reference.standard_error.powi(2)).sqrt()
+            + reference.half_digit
     }
 
     /// `Ok` when the mean agrees with `reference` at critical value `z`, else a message with
@@ -74,7 +75,8 @@ impl Moments {
             Ok(())
         } else {
             Err(format!(
-                "{what}: mean {:.4} (se {:.4}, n {}) vs reference {} (se {}): |difference| {diff:.4} > bound {bound:.4}",
+                "{what}: mean {:.4} (se {:.4}, n {}) vs reference {} (se {}): |difference| \
+                    {diff:.4} > bound {bound:.4}",
                 self.mean(),
                 self.standard_error(),
                 self.n,
@@ -119,6 +121,9 @@ mod tests {
         };
         assert!((m.agreement_bound(&r, 2.0) - 2.5).abs() < 1e-12);
         assert!(m.check_agrees("x", &r, 2.0).is_ok());
-        assert!(m.check_agrees("x", &Reference { mean: 12.6, ..r }, 2.0).is_err());
+        assert!(
+            m.check_agrees("x", &Reference { mean: 12.6, ..r }, 2.0)
+                .is_err()
+        );
     }
 }

@@ -27,7 +27,13 @@ pub fn scratch(name: &str) -> PathBuf {
 }
 
 /// `harness run --quiet` on one shipped scenario from flags, into `out`; more flags may follow.
-pub fn flag_run(scenario_name: &str, planners: &str, trials: u32, seed: u32, out: &Path) -> Command {
+pub fn flag_run(
+    scenario_name: &str,
+    planners: &str,
+    trials: u32,
+    seed: u32,
+    out: &Path,
+) -> Command {
     let mut c = harness();
     c.args(["run", "--quiet", "--planner", planners])
         .args(["--trials", &trials.to_string(), "--seed", &seed.to_string()])
@@ -59,7 +65,10 @@ pub fn journal_lines(dir: &Path) -> usize {
 pub fn wait_while_running(child: &mut Child, what: &str, mut ready: impl FnMut() -> bool) {
     let started = Instant::now();
     while !ready() {
-        assert!(child.try_wait().unwrap().is_none(), "the run ended before {what}");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before {what}"
+        );
         assert!(
             started.elapsed() < Duration::from_secs(60),
             "no progress toward {what}"
@@ -81,7 +90,9 @@ pub fn without_timing_of(csv_text: &[u8]) -> String {
         .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
         .collect();
     let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(keep.iter().map(|&i| &headers[i])).unwrap();
+    writer
+        .write_record(keep.iter().map(|&i| &headers[i]))
+        .unwrap();
     for row in reader.records() {
         let row = row.unwrap();
         writer.write_record(keep.iter().map(|&i| &row[i])).unwrap();
@@ -91,7 +102,10 @@ pub fn without_timing_of(csv_text: &[u8]) -> String {
 
 /// The planner `spec` with small budgets from `budgets` (TOML), keeping only the parameters it
 /// has, so a planner with other parameters runs on its defaults instead of being refused.
-pub fn with_budgets(spec: &harness::registry::PlannerSpec, budgets: &str) -> harness::registry::Built {
+pub fn with_budgets(
+    spec: &harness::registry::PlannerSpec,
+    budgets: &str,
+) -> harness::registry::Built {
     let wanted: toml::Table = toml::from_str(budgets).unwrap();
     let own = spec.defaults();
     let params = wanted

@@ -75,7 +75,10 @@ impl Screen {
         if points.len() > self.xs.len() {
             // Room for as many points as the grid scans, so the columns are allocated once;
             // entries past `len` stay infinite.
-            let room = points.len().next_multiple_of(LANES).max(super::LINEAR_LIMIT);
+            let room = points
+                .len()
+                .next_multiple_of(LANES)
+                .max(super::LINEAR_LIMIT);
             self.xs.resize(room, f32::INFINITY);
             self.ys.resize(room, f32::INFINITY);
             self.squared.resize(room, 0.0);
@@ -189,7 +192,13 @@ impl Screen {
 
     /// Visits, in index order, every one of `points` (the exact coordinates of the screened
     /// points) within squared distance `r2` of `q`, with its squared distance.
-    pub(super) fn within(&mut self, points: &[DVec2], q: DVec2, r2: f64, mut visit: impl FnMut(u32, f64)) {
+    pub(super) fn within(
+        &mut self,
+        points: &[DVec2],
+        q: DVec2,
+        r2: f64,
+        mut visit: impl FnMut(u32, f64),
+    ) {
         self.catch_up(points);
         let offer = |i: usize| {
             let d = (points[i] - q).length_squared();
@@ -201,7 +210,12 @@ impl Screen {
             Some(tolerance) => {
                 self.screen(q);
                 let end = self.len.next_multiple_of(LANES);
-                for_each_below(&self.squared[..end], self.len, widened(r2) + tolerance, offer);
+                for_each_below(
+                    &self.squared[..end],
+                    self.len,
+                    widened(r2) + tolerance,
+                    offer,
+                );
             }
             None => (0..points.len()).for_each(offer),
         }
@@ -378,7 +392,11 @@ mod tests {
         let mut screen = Screen::new(DVec2::new(0.5, -0.25));
         let (d, at, runner_up) = brute(points, q);
         let (got_d, got_at, clearance) = screen.nearest(points, q);
-        assert_eq!((got_d.to_bits(), got_at), (d.to_bits(), at), "nearest to {q}");
+        assert_eq!(
+            (got_d.to_bits(), got_at),
+            (d.to_bits(), at),
+            "nearest to {q}"
+        );
         if let Some(tolerance) = screen.tolerance(q) {
             assert!(
                 clearance <= runner_up && clearance >= runner_up - 2.0 * tolerance,
@@ -407,7 +425,8 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(17);
         for scale in [1e-30, 1e-22, 1e-20, 1e-3, 1.0, 100.0, 1e6, 1e16] {
             for count in [0, 1, 2, 7, 8, 9, 64, 200] {
-                let centre = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)) * scale;
+                let centre =
+                    DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)) * scale;
                 let radius = scale * rng.random_range(0.01..0.5);
                 let mut points: Vec<DVec2> = (0..count)
                     .map(|_| {
@@ -431,7 +450,8 @@ mod tests {
                     check(&points, centre, r, beside);
                 }
                 // Anywhere about, and far away.
-                let q = centre + DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)) * scale;
+                let q = centre
+                    + DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)) * scale;
                 check(&points, q, radius, beside);
                 check(&points, q + DVec2::splat(1e9 * scale), radius, beside);
             }
@@ -457,7 +477,11 @@ mod tests {
     fn a_query_not_finite_finds_nothing() {
         let points = [DVec2::new(1.0, 2.0), DVec2::new(-3.0, 0.5)];
         let mut screen = Screen::new(DVec2::ZERO);
-        for q in [DVec2::NAN, DVec2::INFINITY, DVec2::new(0.0, f64::NEG_INFINITY)] {
+        for q in [
+            DVec2::NAN,
+            DVec2::INFINITY,
+            DVec2::new(0.0, f64::NEG_INFINITY),
+        ] {
             assert_eq!(screen.nearest(&points, q).1, NONE);
             let mut found = 0;
             screen.within(&points, q, 4.0, |_, _| found += 1);

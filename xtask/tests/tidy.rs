@@ -1,0 +1,148 @@
+//! Tidiness the compiler does not check, over every file of the repository: every Rust module
+//! opens with a `//!` paragraph saying what it is for; no Rust line is longer than 100
+//! characters; every repository file a comment, a doc or a Markdown page names exists.
+
+use std::path::{Path, PathBuf};
+
+const MAX_LINE: usize = 100;
+
+/// The top-level folders a path named in a comment or document may start with.
+const TOP_LEVEL: [&str; 7] = [
+    "crates",
+    "docs",
+    "examples",
+    "harness",
+    "results",
+    "scenarios",
+    "xtask",
+];
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// Every file under `dir` (relative to the repository), build output and git's folder aside.
+fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if path.is_dir() {
+            if name != "target" && !name.starts_with('.') {
+                files_under(&path, out);
+            }
+        } else {
+            out.push(path);
+        }
+    }
+}
+
+fn repository_files() -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    files_under(&root(), &mut files);
+    files.sort();
+    files
+}
+
+fn with_extension<'a>(files: &'a [PathBuf], ext: &'a str) -> impl Iterator<Item = &'a PathBuf> {
+    files
+        .iter()
+        .filter(move |p| p.extension().is_some_and(|e| e == ext))
+}
+
+#[test]
+fn every_module_opens_with_its_purpose() {
+    let files = repository_files();
+    let rust: Vec<&PathBuf> = with_extension(&files, "rs").collect();
+    assert!(rust.len() > 50, "found {} Rust files", rust.len());
+    let missing: Vec<String> = rust
+        .iter()
+        .filter(|p| !std::fs::read_to_string(p).unwrap().starts_with("//!"))
+        .map(|p| p.display().to_string())
+        .collect();
+    assert!(missing.is_empty(), "no `//!` at the top of {missing:#?}");
+}
+
+#[test]
+fn no_rust_line_is_longer_than_100_characters() {
+    let files = repository_files();
+    let mut long = Vec::new();
+    for path in with_extension(&files, "rs") {
+        for (n, line) in std::fs::read_to_string(path).unwrap().lines().enumerate() {
+            let width = line.chars().count();
+            if width > MAX_LINE {
+                long.push(format!("{}:{}: {width} characters", path.display(), n + 1));
+            }
+        }
+    }
+    assert!(long.is_empty(), "{long:#?}");
+}
+
+/// The repository paths named in `text`: a top-level folder, then path characters, ending in a
+/// file extension (`docs/formats.md`, `crates/judge/src/validity.rs`). A pattern (`<name>`, `*`)
+/// ends the name before it, so it is not taken for a path.
+fn named_paths(text: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    let bytes = text.as_bytes();
+    for top in TOP_LEVEL {
+        let needle = format!("{top}/");
+        let mut from = 0;
+        while let Some(at) = text[from..].find(&needle) {
+            let start = from + at;
+            from = start + needle.len();
+            let before = start.checked_sub(1).map(|i| bytes[i]);
+            if before
+                .is_some_and(|b| b.is_ascii_alphanumeric() || b == b'/' || b == b'_' || b == b'-')
+            {
+                continue;
+            }
+            let end = text[start..]
+                .find(|c: char| !(c.is_ascii_alphanumeric() || "/._-".contains(c)))
+                .map_or(text.len(), |e| start + e);
+            let name = text[start..end].trim_end_matches('.');
+            let has_extension = name
+                .rsplit('/')
+                .next()
+                .is_some_and(|last| last.contains('.') && !last.starts_with('.'));
+            let followed_by_pattern = text[end..].starts_with(['<', '*', '{']);
+            if has_extension && !followed_by_pattern {
+                found.push(name.to_string());
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn every_file_named_exists() {
+    let root = root();
+    let files = repository_files();
+    let mut checked = 0;
+    let mut missing = Vec::new();
+    let texts = ["rs", "md", "toml"]
+        .into_iter()
+        .flat_map(|ext| with_extension(&files, ext).collect::<Vec<_>>());
+    for path in texts {
+        let text = std::fs::read_to_string(path).unwrap();
+        for name in named_paths(&text) {
+            checked += 1;
+            if !root.join(&name).exists() {
+                missing.push(format!("{} names {name}", path.display()));
+            }
+        }
+    }
+    assert!(checked > 20, "only {checked} names checked");
+    assert!(missing.is_empty(), "{missing:#?}");
+}
+
+#[test]
+fn names_are_found_in_prose_and_patterns_are_not() {
+    let text = "see `docs/formats.md`, crates/judge/src/validity.rs; not scenarios/<name>.toml, \
+                crates/*/tests/x.rs, results/ alone, or harness/tests/ (a folder).";
+    assert_eq!(
+        named_paths(text),
+        ["crates/judge/src/validity.rs", "docs/formats.md"]
+    );
+}
