@@ -10,13 +10,14 @@
 //! - [`merge`]: shard directories into one result.
 //! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
 //!   Markdown report of a results directory; [`peers`]: the peers' figures it quotes.
-//! - [`validate`]: the `harness validate` command over scenario and experiment files.
+//! - [`input_check`]: the `harness validate` command over scenario and experiment files.
 //! - [`dubins_cli`]: the `harness dubins` command.
 
 pub mod charts;
 pub mod dubins_cli;
 pub mod experiment;
 pub mod figures;
+pub mod input_check;
 pub mod merge;
 pub mod peers;
 pub mod record;
@@ -26,4 +27,3 @@ pub mod run;
 pub mod stats;
 pub mod summary;
 pub mod trial;
-pub mod validate;

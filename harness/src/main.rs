@@ -210,7 +210,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Validate { files } => {
-            let valid = harness::validate::run(&files, &mut out, &mut std::io::stderr())?;
+            let valid = harness::input_check::run(&files, &mut out, &mut std::io::stderr())?;
             Ok(if valid {
                 ExitCode::SUCCESS
             } else {
