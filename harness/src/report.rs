@@ -587,6 +587,25 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
                 iteration, length), "
         }
     );
+    let planners: Vec<String> = id
+        .planners
+        .iter()
+        .map(|p| {
+            let named = if p.label == p.id {
+                format!("`{}`", p.id)
+            } else {
+                format!("`{}` (`{}`)", p.label, p.id)
+            };
+            format!("{named}: {}, {}", p.kind.name(), p.steering.name())
+        })
+        .collect();
+    let _ = writeln!(
+        md,
+        "Planners, with their kind (as-coded: the paper's original code, defects included; fair: \
+         the paper's planners with exact checks, a goal test and a budget; reference: the \
+         planners the field uses) and steering: {}.\n",
+        planners.join("; ")
+    );
 }
 
 fn markdown(

@@ -164,6 +164,10 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     ] {
         assert!(report.contains(heading), "missing {heading}");
     }
+    // Each planner's kind and steering, as meta.json records them from the registry.
+    for listed in ["`dccppa-code`: as-coded, point", "`dccppa`: fair, point"] {
+        assert!(report.contains(listed), "missing {listed}");
+    }
 
     // A second report over the same trials: identical, except the timing section and charts.
     let first = std::fs::read_to_string(out.join("summary.csv")).unwrap();
