@@ -5,48 +5,13 @@
 //! test must never invent one (when it reports a hit, some sample lies within one sample spacing
 //! of the obstacle, by the judge's distance).
 
-use std::f64::consts::TAU;
-
 use collision::Intersects;
-use geometry::arc::Arc;
-use geometry::seed::trial_rng;
-use geometry::{Aabb, DVec2, Obstacle};
+use geometry::{Aabb, DVec2};
 use judge::predicates::segment_distance;
 use proptest::prelude::*;
-use scenario::generate;
+use testkit::strategies::{arc, obstacle};
 
 const SAMPLES: usize = 2000;
-
-fn point() -> impl Strategy<Value = DVec2> {
-    (-10.0..10.0f64, -10.0..10.0f64).prop_map(|(x, y)| DVec2::new(x, y))
-}
-
-fn obstacle() -> impl Strategy<Value = Obstacle> {
-    prop_oneof![
-        (point(), 0.1..5.0f64).prop_map(|(c, r)| Obstacle::circle(c, r)),
-        (point(), 0.1..5.0f64, 0.1..5.0f64)
-            .prop_map(|(min, w, h)| Obstacle::rect(min, min + DVec2::new(w, h))),
-        (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-            Obstacle::Polygon(generate::star_polygon(
-                &mut trial_rng(seed),
-                center,
-                radius,
-                n,
-            ))
-        }),
-    ]
-}
-
-fn arc() -> impl Strategy<Value = Arc> {
-    (point(), 0.1..6.0f64, -20.0..20.0f64, -TAU..TAU).prop_map(
-        |(center, radius, start_angle, sweep)| Arc {
-            center,
-            radius,
-            start_angle,
-            sweep,
-        },
-    )
-}
 
 proptest! {
     #![proptest_config(ProptestConfig {

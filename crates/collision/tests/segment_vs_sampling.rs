@@ -6,37 +6,12 @@
 //! spacing of the obstacle, by the judge's distance).
 
 use collision::Intersects;
-use geometry::seed::trial_rng;
-use geometry::{DVec2, Obstacle};
+use geometry::DVec2;
 use judge::predicates::segment_distance;
 use proptest::prelude::*;
-use scenario::generate;
+use testkit::strategies::{obstacle, point};
 
 const SAMPLES: usize = 400;
-
-fn point() -> impl Strategy<Value = DVec2> {
-    (-10.0..10.0f64, -10.0..10.0f64).prop_map(|(x, y)| DVec2::new(x, y))
-}
-
-fn star_polygon() -> impl Strategy<Value = Obstacle> {
-    (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-        Obstacle::Polygon(generate::star_polygon(
-            &mut trial_rng(seed),
-            center,
-            radius,
-            n,
-        ))
-    })
-}
-
-fn obstacle() -> impl Strategy<Value = Obstacle> {
-    prop_oneof![
-        (point(), 0.1..5.0f64).prop_map(|(c, r)| Obstacle::circle(c, r)),
-        (point(), 0.1..5.0f64, 0.1..5.0f64)
-            .prop_map(|(min, w, h)| Obstacle::rect(min, min + DVec2::new(w, h))),
-        star_polygon(),
-    ]
-}
 
 proptest! {
     // A fixed seed: the suite is the same on every run and every machine.

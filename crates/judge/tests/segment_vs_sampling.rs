@@ -5,42 +5,17 @@
 //! exact test must never invent one (when it reports a hit, some sample lies within one sample
 //! spacing of the obstacle). Distances must agree with the verdict too.
 
-use geometry::seed::trial_rng;
 use geometry::{DVec2, Obstacle};
 use judge::predicates::{point_meets, segment_distance, segment_meets};
-use scenario::generate;
+use proptest::prelude::*;
+use testkit::strategies::{obstacle, point};
 
 /// The judge's distance from a point: the one-point path's.
 fn distance(obstacle: &Obstacle, p: DVec2) -> f64 {
     segment_distance(obstacle, p, p)
 }
-use proptest::prelude::*;
 
 const SAMPLES: usize = 400;
-
-fn point() -> impl Strategy<Value = DVec2> {
-    (-10.0..10.0f64, -10.0..10.0f64).prop_map(|(x, y)| DVec2::new(x, y))
-}
-
-fn star_polygon() -> impl Strategy<Value = Obstacle> {
-    (point(), 0.3..4.0f64, 3..9usize, any::<u64>()).prop_map(|(center, radius, n, seed)| {
-        Obstacle::Polygon(generate::star_polygon(
-            &mut trial_rng(seed),
-            center,
-            radius,
-            n,
-        ))
-    })
-}
-
-fn obstacle() -> impl Strategy<Value = Obstacle> {
-    prop_oneof![
-        (point(), 0.1..5.0f64).prop_map(|(c, r)| Obstacle::circle(c, r)),
-        (point(), 0.1..5.0f64, 0.1..5.0f64)
-            .prop_map(|(min, w, h)| Obstacle::rect(min, min + DVec2::new(w, h))),
-        star_polygon(),
-    ]
-}
 
 proptest! {
     // A fixed seed: the suite is the same on every run and every machine.
