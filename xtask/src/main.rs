@@ -27,6 +27,10 @@ Commands:
         Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
         first) and from harness runs it times itself (100 000 trials; the 1- and 2-thread
         speed-up), each median beside its target and the peers' figure.
+  movingai-check [DIR]
+        Check that the octile grid A* (crates/reference) reproduces the published optimum of
+        every problem of every Moving AI .scen file in DIR (default ../shared/data/movingai,
+        beside the repository): the files are test data this repository may not ship.
   help  Print this help.
 ";
 
@@ -35,6 +39,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("bench-trials") => bench_trials(&args[1..]),
         Some("bench-report") => bench_report::run(&workspace_root(), &args[1..]),
+        Some("movingai-check") => movingai_check(&args[1..]),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;
@@ -95,6 +100,41 @@ pub(crate) fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
         .context("cannot run the harness through cargo")?;
     if !status.success() {
         bail!("harness {} failed", args.join(" "));
+    }
+    Ok(())
+}
+
+/// Runs the reference crate's Moving AI test, which `cargo test` ignores, on the files in `DIR`.
+fn movingai_check(args: &[String]) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let dir = match args {
+        [] => root.join("../shared/data/movingai"),
+        [dir] => PathBuf::from(dir),
+        _ => bail!("usage: cargo xtask movingai-check [DIR]"),
+    };
+    if !dir.is_dir() {
+        bail!(
+            "{} is not a folder of Moving AI .map and .scen files",
+            dir.display()
+        );
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .current_dir(&root)
+        .env("MOVINGAI_DIR", dir.canonicalize()?)
+        .args([
+            "test",
+            "--release",
+            "--package",
+            "reference",
+            "--test",
+            "movingai_optima",
+        ])
+        .args(["--", "--ignored", "--nocapture"])
+        .status()
+        .context("cannot run cargo test")?;
+    if !status.success() {
+        bail!("the Moving AI optima check failed");
     }
     Ok(())
 }

@@ -5,6 +5,7 @@
 //! - [`source`]: TOML input with errors that name file, line, column and field, shared with the
 //!   harness's experiment files.
 //! - [`generate`]: random maps and problems from a seed.
+//! - [`movingai`]: Moving AI grid benchmark files (`.map`, `.scen`).
 //!
 //! Design choice: a [`Problem`] is data only (bounds, obstacles, start, goal, tolerance, turning
 //! radius). Planners build their collision world from it and the judge checks paths against it,
@@ -31,6 +32,7 @@
 
 pub mod file;
 pub mod generate;
+pub mod movingai;
 pub mod source;
 
 pub use file::{Problem, Scenario};
