@@ -1,4 +1,4 @@
-//! planner-core's sine-cosine and arctangent against the standard library's (the platform's C
+//! geometry's sine-cosine and arctangent against the standard library's (the platform's C
 //! library), on 1024 fixed random headings in [0, 2π) and directions in [−1, 1]², cycled
 //! through: what a Dubins query pays for each.
 

@@ -4,10 +4,10 @@
 //! A [`Curve`] is stored as its start pose and its pieces' kinds and lengths (in world units);
 //! positions along it are computed in closed form from the start of each piece, so the end pose
 //! of a long path carries only the rounding of a few sines and cosines, never an integration's
-//! drift. Every curved path a planner reports is made of these, checked by the exact collision
-//! test of [`crate::World::curve_free`] and by the validator; a straight segment is a one-piece
-//! curve (while planning, straight steering drives the leaner [`crate::Segment`], which turns into
-//! one exactly).
+//! drift. Every curved path a planner reports is made of these, checked by the planners' exact
+//! collision test (`collision::World::curve_free`) and by the judge's own; a straight segment is
+//! a one-piece curve (while planning, straight steering drives the leaner [`crate::Segment`],
+//! which turns into one exactly).
 
 use glam::DVec2;
 
@@ -118,7 +118,7 @@ impl State {
 
 /// A state with its heading's direction (cos, sin), so driving a run of pieces takes each sine
 /// and cosine once (a straight piece none, an arc those of its end heading), and a state
-/// measured against many others ([`crate::Steering::prepare`]) takes them once. The direction
+/// measured against many others (`planner_core::Steering::prepare`) takes them once. The direction
 /// is the sine and cosine of the heading bit for bit, except along a straight segment
 /// ([`crate::Segment`]), whose direction is the segment's own.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,5 +1,6 @@
-//! Plane geometry on `glam::DVec2`: poses, axis-aligned boxes and the segment primitives every
-//! obstacle predicate is built from.
+//! Plane geometry on `glam::DVec2`: poses, axis-aligned boxes and the segment primitives the
+//! planners' obstacle predicates (`collision::predicates`) and polygon validation are built
+//! from; the judge has its own.
 //!
 //! Design choice: every predicate here is a small pure function over closed sets, evaluated
 //! analytically (orientation signs, projections, slab clipping), never by sampling points along a

@@ -5,7 +5,7 @@
 //! `ChaCha8Rng`, so it stays object-safe (the harness holds `Box<dyn Planner>`) without dynamic
 //! dispatch on every random draw, and a trial is fully determined by (problem, planner parameters,
 //! seed). Everything a planner reports is data in [`Outcome`]; judging the path (validity,
-//! metrics) is left to the core's validator and metrics, never to the planner itself.
+//! metrics) is left to the judge (`judge`), never to the planner itself.
 
 use std::fmt;
 use std::str::FromStr;

@@ -1,6 +1,6 @@
 //! Scenario files and the problems they describe.
 //!
-//! - [`file`]: the scenario file format, its validation, and [`Problem`], the plain data a
+//! - [`mod@file`]: the scenario file format, its validation, and [`Problem`], the plain data a
 //!   planner and the judge both start from.
 //! - [`source`]: TOML input with errors that name file, line, column and field, shared with the
 //!   harness's experiment files.
