@@ -53,8 +53,6 @@ pub const REPORT_SECTIONS: [&str; 2] = ["paper", "peers"];
 pub struct ScenarioEntry {
     /// The scenario file, as resolved.
     pub path: PathBuf,
-    /// FNV-1a 64 digest of the file's text, in hex.
-    pub digest: String,
     /// The file's text, as read (results directories keep a copy).
     pub text: String,
     /// The loaded scenario.
@@ -126,13 +124,17 @@ pub fn fnv1a64(bytes: &[u8]) -> String {
 }
 
 impl ScenarioEntry {
+    /// FNV-1a 64 digest of the file's text, in hex.
+    pub fn digest(&self) -> String {
+        fnv1a64(self.text.as_bytes())
+    }
+
     /// Loads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Self, LoadError> {
         let source = SourceFile::read(path)?;
         let scenario = Scenario::from_source(&source)?;
         Ok(Self {
             path: path.to_path_buf(),
-            digest: fnv1a64(source.text().as_bytes()),
             text: source.text().to_string(),
             problem: Problem::new(&scenario.problem),
             scenario,

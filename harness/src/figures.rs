@@ -46,8 +46,8 @@ pub struct FirstTrial {
 pub struct Construction {
     /// Vertex positions.
     pub vertices: Vec<[f64; 2]>,
-    /// `(from, to, kind)`, the kind `connection`, `local_step` or `jump`.
-    pub edges: Vec<(u32, u32, String)>,
+    /// `(from, to, kind)`.
+    pub edges: Vec<(u32, u32, EdgeKind)>,
 }
 
 /// Every pair's trial 0, in the experiment's order.
@@ -55,23 +55,6 @@ pub struct Construction {
 pub struct Figures {
     /// One entry per pair whose trial 0 this run (or shard) holds and could replay.
     pub first_trials: Vec<FirstTrial>,
-}
-
-fn kind_name(kind: EdgeKind) -> &'static str {
-    match kind {
-        EdgeKind::Connection => "connection",
-        EdgeKind::LocalStep => "local_step",
-        EdgeKind::Jump => "jump",
-    }
-}
-
-fn kind_of(name: &str) -> anyhow::Result<EdgeKind> {
-    Ok(match name {
-        "connection" => EdgeKind::Connection,
-        "local_step" => EdgeKind::LocalStep,
-        "jump" => EdgeKind::Jump,
-        other => anyhow::bail!("unknown edge kind {other:?}"),
-    })
 }
 
 impl Construction {
@@ -83,15 +66,11 @@ impl Construction {
             .any(|e| matches!(e.kind, EdgeKind::LocalStep | EdgeKind::Jump));
         walked.then(|| Self {
             vertices: graph.vertices.iter().map(|v| v.to_array()).collect(),
-            edges: graph
-                .edges
-                .iter()
-                .map(|e| (e.from, e.to, kind_name(e.kind).to_string()))
-                .collect(),
+            edges: graph.edges.iter().map(|e| (e.from, e.to, e.kind)).collect(),
         })
     }
 
-    /// Back to a graph, checking every edge's kind and ends.
+    /// Back to a graph, checking every edge's ends.
     pub fn graph(&self) -> anyhow::Result<Graph> {
         let vertices: Vec<DVec2> = self.vertices.iter().map(|&v| DVec2::from(v)).collect();
         let edges = self
@@ -106,7 +85,7 @@ impl Construction {
                 Ok(Edge {
                     from: *from,
                     to: *to,
-                    kind: kind_of(kind)?,
+                    kind: *kind,
                 })
             })
             .collect::<anyhow::Result<_>>()?;

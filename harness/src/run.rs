@@ -244,7 +244,7 @@ impl Identity {
                 .iter()
                 .map(|s| ScenarioIdentity {
                     name: s.scenario.name.clone(),
-                    digest: s.digest.clone(),
+                    digest: s.digest(),
                 })
                 .collect(),
             planners: experiment.planners.clone(),

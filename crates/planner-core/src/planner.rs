@@ -234,8 +234,10 @@ pub struct Counters {
     pub iterations: u64,
 }
 
-/// What an edge of the explored graph is, for drawing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// What an edge of the explored graph is, for drawing; written `connection`, `local_step` or
+/// `jump`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum EdgeKind {
     /// A tree or roadmap connection.
     Connection,
