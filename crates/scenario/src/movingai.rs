@@ -10,7 +10,8 @@
 //! Design choice: both parsers keep the file's own coordinates (cells, y down) and report every
 //! problem with the file and line it is on; placing the grid in the world (the square
 //! [x, x + 1] × [H − 1 − y, H − y] for cell (x, y)) is the scenario's business, not the format's.
-//! Line ends may be `\n` or `\r\n` (one of the shared maps has the latter).
+//! Line ends may be `\n` or `\r\n` (one of the shared maps has the latter; `str::lines` takes
+//! both).
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -25,6 +26,16 @@ pub struct FormatError {
     pub line: usize,
     /// What is wrong.
     pub message: String,
+}
+
+impl FormatError {
+    fn at(file: &Path, line: usize, message: String) -> Self {
+        Self {
+            file: file.to_path_buf(),
+            line,
+            message,
+        }
+    }
 }
 
 /// An occupancy grid read from a `.map` file.
@@ -64,15 +75,8 @@ impl GridMap {
 
     /// Parses `.map` text; `path` names it in errors.
     pub fn parse(path: &Path, text: &str) -> Result<Self, FormatError> {
-        let error = |line: usize, message: String| FormatError {
-            file: path.to_path_buf(),
-            line,
-            message,
-        };
-        let mut lines = text
-            .lines()
-            .map(|l| l.strip_suffix('\r').unwrap_or(l))
-            .enumerate();
+        let error = |line, message| FormatError::at(path, line, message);
+        let mut lines = text.lines().enumerate();
         let mut header = |want: &str| -> Result<String, FormatError> {
             let (n, line) = lines
                 .next()
@@ -178,15 +182,8 @@ pub fn load_scen(path: &Path) -> Result<Vec<ScenProblem>, FormatError> {
 
 /// Parses `.scen` text; `path` names it in errors.
 pub fn parse_scen(path: &Path, text: &str) -> Result<Vec<ScenProblem>, FormatError> {
-    let error = |line: usize, message: String| FormatError {
-        file: path.to_path_buf(),
-        line,
-        message,
-    };
-    let mut lines = text
-        .lines()
-        .map(|l| l.strip_suffix('\r').unwrap_or(l))
-        .enumerate();
+    let error = |line, message| FormatError::at(path, line, message);
+    let mut lines = text.lines().enumerate();
     let fields = match lines.next() {
         Some((_, "version 1" | "version 1.0")) => 9,
         Some((_, "version 0" | "version 0.0")) => 7,
@@ -248,11 +245,7 @@ pub fn parse_scen(path: &Path, text: &str) -> Result<Vec<ScenProblem>, FormatErr
 /// Checks that `problem` fits `map`: its stated size is the map's, and its start and goal are
 /// passable cells of it.
 pub fn check_fits(problem: &ScenProblem, map: &GridMap, file: &Path) -> Result<(), FormatError> {
-    let error = |message: String| FormatError {
-        file: file.to_path_buf(),
-        line: problem.line,
-        message,
-    };
+    let error = |message| FormatError::at(file, problem.line, message);
     if let Some((w, h)) = problem.size
         && (w, h) != (map.width, map.height)
     {
@@ -274,11 +267,8 @@ pub fn check_fits(problem: &ScenProblem, map: &GridMap, file: &Path) -> Result<(
 }
 
 fn read(path: &Path) -> Result<String, FormatError> {
-    std::fs::read_to_string(path).map_err(|e| FormatError {
-        file: path.to_path_buf(),
-        line: 0,
-        message: format!("cannot read the file: {e}"),
-    })
+    std::fs::read_to_string(path)
+        .map_err(|e| FormatError::at(path, 0, format!("cannot read the file: {e}")))
 }
 
 #[cfg(test)]
