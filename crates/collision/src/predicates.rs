@@ -202,6 +202,7 @@ mod tests {
     use geometry::primitives::Aabb;
     use geometry::sampling::uniform_point;
     use geometry::seed::trial_rng;
+    use testkit::shapes::{ell, unit_circle, unit_square, v};
 
     /// The batched disk test answers exactly as the one-disk predicate, for every count of disks
     /// (padding included), on tangent and endpoint-touching segments and on random ones.
@@ -290,33 +291,6 @@ mod tests {
             hits > total / 5 && hits < total * 4 / 5,
             "{hits} of {total}"
         );
-    }
-
-    fn v(x: f64, y: f64) -> DVec2 {
-        DVec2::new(x, y)
-    }
-
-    fn unit_circle() -> Obstacle {
-        Obstacle::circle(v(0.0, 0.0), 1.0)
-    }
-
-    fn unit_square() -> Obstacle {
-        Obstacle::rect(v(0.0, 0.0), v(1.0, 1.0))
-    }
-
-    /// A non-convex "L" polygon, clockwise, with a reflex corner at (1, 1).
-    fn ell() -> Obstacle {
-        Obstacle::Polygon(
-            Polygon::new(vec![
-                v(0.0, 0.0),
-                v(0.0, 2.0),
-                v(1.0, 2.0),
-                v(1.0, 1.0),
-                v(2.0, 1.0),
-                v(2.0, 0.0),
-            ])
-            .unwrap(),
-        )
     }
 
     #[test]

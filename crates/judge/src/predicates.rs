@@ -316,33 +316,8 @@ fn arc_segment_distance(arc: &Arc, a: DVec2, b: DVec2) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use geometry::Polygon;
     use std::f64::consts::{FRAC_PI_2, PI};
-
-    fn v(x: f64, y: f64) -> DVec2 {
-        DVec2::new(x, y)
-    }
-
-    fn unit_circle() -> Obstacle {
-        Obstacle::circle(v(0.0, 0.0), 1.0)
-    }
-
-    fn unit_square() -> Obstacle {
-        Obstacle::rect(v(0.0, 0.0), v(1.0, 1.0))
-    }
-
-    /// A non-convex "L", clockwise, with a reflex corner at (1, 1).
-    fn ell() -> Obstacle {
-        let points = vec![
-            v(0.0, 0.0),
-            v(0.0, 2.0),
-            v(1.0, 2.0),
-            v(1.0, 1.0),
-            v(2.0, 1.0),
-            v(2.0, 0.0),
-        ];
-        Obstacle::Polygon(Polygon::new(points).unwrap())
-    }
+    use testkit::shapes::{ell, unit_circle, unit_square, v};
 
     /// The upper half of the unit circle, counter-clockwise from (1, 0) to (-1, 0).
     fn upper() -> Arc {
