@@ -550,7 +550,7 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
     } else {
         format!("{pairs} (scenario, planner) pairs")
     };
-    let peers = cx.asks_for("peers") && has_peer_figures(cx);
+    let peers = !peer_pairs(cx).is_empty();
     let typed = match (cx.asks_for("paper"), peers) {
         (true, true) => "the paper's own Table III and the peers' figures (from `docs/peers.md`)",
         (true, false) => "the paper's own Table III",
@@ -619,7 +619,7 @@ fn markdown(
         table3(cx, &mut md);
         claim(cx, &mut md);
     }
-    if cx.asks_for("peers") && has_peer_figures(cx) {
+    if !peer_pairs(cx).is_empty() {
         beside_peers(cx, &mut md);
     }
     convergence_table(cx, &mut md);
@@ -895,9 +895,13 @@ fn claim(cx: &Inputs<'_>, md: &mut String) {
     );
 }
 
-/// Our planners that peers measured, per scenario: (scenario index, planner index, figures).
+/// Our planners that peers measured, per scenario: (scenario index, planner index, figures);
+/// none unless the experiment asks for the `peers` section.
 fn peer_pairs(cx: &Inputs<'_>) -> Vec<(usize, usize, Vec<&'static PeerFigure>)> {
     let mut out = Vec::new();
+    if !cx.asks_for("peers") {
+        return out;
+    }
     for (si, scenario) in cx.scenarios.iter().enumerate() {
         for (pi, _) in cx.planners_on(si) {
             let entry = &cx.meta.identity.planners[pi];
@@ -908,10 +912,6 @@ fn peer_pairs(cx: &Inputs<'_>) -> Vec<(usize, usize, Vec<&'static PeerFigure>)> 
         }
     }
     out
-}
-
-fn has_peer_figures(cx: &Inputs<'_>) -> bool {
-    !peer_pairs(cx).is_empty()
 }
 
 fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> String {
@@ -1143,11 +1143,7 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         }
     }
     md.push('\n');
-    let pairs = if cx.asks_for("peers") {
-        peer_pairs(cx)
-    } else {
-        Vec::new()
-    };
+    let pairs = peer_pairs(cx);
     if !pairs.is_empty() {
         let _ = writeln!(
             md,

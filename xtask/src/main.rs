@@ -91,15 +91,25 @@ fn options<'a>(args: &'a [String], known: &[&str]) -> anyhow::Result<Vec<(&'a st
 
 /// Runs the harness (release build) with `args` in the workspace root.
 pub(crate) fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .current_dir(root)
-        .args(["run", "--quiet", "--release", "--package", "harness", "--"])
-        .args(args)
+    let mut command = cargo(root);
+    command.args(["run", "--quiet", "--release", "--package", "harness", "--"]);
+    run(command.args(args), &format!("harness {}", args.join(" ")))
+}
+
+/// `cargo` (the one running this xtask) in the workspace root.
+fn cargo(root: &Path) -> Command {
+    let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    command.current_dir(root);
+    command
+}
+
+/// Runs `command`, an error naming `what` unless it succeeds.
+fn run(command: &mut Command, what: &str) -> anyhow::Result<()> {
+    let status = command
         .status()
-        .context("cannot run the harness through cargo")?;
+        .with_context(|| format!("cannot start {what}"))?;
     if !status.success() {
-        bail!("harness {} failed", args.join(" "));
+        bail!("{what} failed");
     }
     Ok(())
 }
@@ -118,25 +128,18 @@ fn movingai_check(args: &[String]) -> anyhow::Result<()> {
             dir.display()
         );
     }
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .current_dir(&root)
+    let mut command = cargo(&root);
+    command
         .env("MOVINGAI_DIR", dir.canonicalize()?)
+        .args(["test", "--release", "--package", "reference"])
         .args([
-            "test",
-            "--release",
-            "--package",
-            "reference",
             "--test",
             "movingai_optima",
-        ])
-        .args(["--", "--ignored", "--nocapture"])
-        .status()
-        .context("cannot run cargo test")?;
-    if !status.success() {
-        bail!("the Moving AI optima check failed");
-    }
-    Ok(())
+            "--",
+            "--ignored",
+            "--nocapture",
+        ]);
+    run(&mut command, "the Moving AI optima check")
 }
 
 fn bench_trials(args: &[String]) -> anyhow::Result<()> {
