@@ -365,6 +365,21 @@ fn load_planners(
     planners
 }
 
+/// What is wrong with asking for the report section `name` after `earlier`: not one of
+/// [`REPORT_SECTIONS`], or named twice.
+pub fn section_problem(name: &str, earlier: &[String]) -> Option<String> {
+    if !REPORT_SECTIONS.contains(&name) {
+        Some(format!(
+            "unknown report section {name:?}; known sections: {}",
+            REPORT_SECTIONS.join(", ")
+        ))
+    } else if earlier.iter().any(|e| e == name) {
+        Some(format!("the section {name:?} is named twice"))
+    } else {
+        None
+    }
+}
+
 /// The report sections the experiment asks for, each one of [`REPORT_SECTIONS`] and named once.
 fn report_sections(
     source: &SourceFile,
@@ -374,17 +389,7 @@ fn report_sections(
     let mut sections: Vec<String> = Vec::new();
     for (i, section) in raw.iter().enumerate() {
         let name = section.get_ref();
-        let problem = if !REPORT_SECTIONS.contains(&name.as_str()) {
-            Some(format!(
-                "unknown report section {name:?}; known sections: {}",
-                REPORT_SECTIONS.join(", ")
-            ))
-        } else if sections.contains(name) {
-            Some(format!("the section {name:?} is named twice"))
-        } else {
-            None
-        };
-        match problem {
+        match section_problem(name, &sections) {
             Some(message) => {
                 diagnostics.push(source.diagnostic(section, format!("report[{i}]"), message))
             }

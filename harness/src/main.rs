@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
-use harness::experiment::{DEFAULT_BETA, Experiment, REPORT_SECTIONS, ScenarioEntry};
+use harness::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry, section_problem};
 use harness::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
 use harness::registry;
 use harness::run::{RunOptions, Shard};
@@ -327,14 +327,10 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         experiment.time_limit_ms = args.time_limit_ms;
     }
     if let Some(sections) = &args.report {
-        if let Some(unknown) = sections
-            .iter()
-            .find(|s| !REPORT_SECTIONS.contains(&s.as_str()))
-        {
-            usage_error(&format!(
-                "--report: unknown section {unknown:?}; known sections: {}",
-                REPORT_SECTIONS.join(", ")
-            ));
+        for (i, name) in sections.iter().enumerate() {
+            if let Some(problem) = section_problem(name, &sections[..i]) {
+                usage_error(&format!("--report: {problem}"));
+            }
         }
         experiment.report = sections.clone();
     }

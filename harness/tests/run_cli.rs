@@ -456,3 +456,24 @@ fn assert_traces_end_at_the_paths(dir: &Path) {
         );
     }
 }
+
+/// `--report` takes the sections an experiment file may name, each once, and says what is wrong
+/// otherwise, with the usage exit code.
+#[test]
+fn report_sections_on_the_command_line_are_checked() {
+    let out = scratch("report-flag");
+    for (sections, message) in [
+        ("papers", "unknown report section \"papers\""),
+        ("paper,paper", "the section \"paper\" is named twice"),
+    ] {
+        let refused = flag_run("paper-code", "rrt", 1, 1, &out)
+            .args(["--report", sections])
+            .output()
+            .unwrap();
+        assert_eq!(refused.status.code(), Some(2), "{sections}");
+        assert!(
+            String::from_utf8_lossy(&refused.stderr).contains(message),
+            "{sections}"
+        );
+    }
+}
