@@ -252,36 +252,40 @@ fn arc_cases(kind: usize) -> Vec<ArcCase> {
 }
 
 /// The segment cases on which `fast` and the judge disagree, and how many of all cases hit.
+/// The cases on which `fast` and `judged` disagree, and how many the judge calls hits.
+fn disagreements<C: std::fmt::Debug>(
+    cases: &[C],
+    judged: impl Fn(&C) -> bool,
+    fast: impl Fn(&C) -> bool,
+) -> (Vec<String>, usize) {
+    let mut hits = 0;
+    let mut wrong = Vec::new();
+    for case in cases {
+        let verdict = judged(case);
+        hits += usize::from(verdict);
+        if fast(case) != verdict {
+            wrong.push(format!("{case:?}: judge says {verdict}"));
+        }
+    }
+    (wrong, hits)
+}
+
 fn segment_disagreements(
     cases: &[SegmentCase],
     fast: impl Fn(&Obstacle, DVec2, DVec2) -> bool,
 ) -> (Vec<String>, usize) {
-    let mut hits = 0;
-    let mut wrong = Vec::new();
-    for (o, a, b) in cases {
-        let judged = segment_meets(o, *a, *b);
-        hits += usize::from(judged);
-        if fast(o, *a, *b) != judged {
-            wrong.push(format!("{o:?} {a} -> {b}: judge says {judged}"));
-        }
-    }
-    (wrong, hits)
+    disagreements(
+        cases,
+        |(o, a, b)| segment_meets(o, *a, *b),
+        |(o, a, b)| fast(o, *a, *b),
+    )
 }
 
 fn arc_disagreements(
     cases: &[ArcCase],
     fast: impl Fn(&Obstacle, &Arc) -> bool,
 ) -> (Vec<String>, usize) {
-    let mut hits = 0;
-    let mut wrong = Vec::new();
-    for (o, arc) in cases {
-        let judged = arc_meets(o, arc);
-        hits += usize::from(judged);
-        if fast(o, arc) != judged {
-            wrong.push(format!("{o:?} {arc:?}: judge says {judged}"));
-        }
-    }
-    (wrong, hits)
+    disagreements(cases, |(o, arc)| arc_meets(o, arc), |(o, arc)| fast(o, arc))
 }
 
 /// Both verdicts must occur often, so agreement is not agreement on one answer.
