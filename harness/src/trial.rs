@@ -92,7 +92,9 @@ fn thread_cpu_now() -> Option<Duration> {
 pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
     // Shortcutting draws from the generator where planning left it.
     let mut rng = trial_rng(input.seed);
-    let (mut outcome, cpu, wall) = plan_isolated(input, &mut rng, false);
+    let (planned, cpu, wall) = plan_isolated(input, &mut rng, false);
+    let mut outcome = planned
+        .unwrap_or_else(|message| Outcome::failed(Failure::Panic(message), Default::default()));
     if input.simplify_attempts.is_some() {
         IN_TRIAL.with(|f| f.set(true));
         let shortcut = panic::catch_unwind(AssertUnwindSafe(|| {
@@ -116,18 +118,18 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
 /// Plans the trial again, untimed, with the explored graph recorded: the outcome of the trial's
 /// row (planners are deterministic given the seed), or `None` when the planner panicked.
 pub fn replay_trial(input: &TrialInput<'_>) -> Option<Outcome> {
-    let (outcome, ..) = plan_isolated(input, &mut trial_rng(input.seed), true);
-    let panicked = matches!(&outcome.status, Status::Failed(Failure::Panic(_)));
-    (!panicked).then_some(outcome)
+    plan_isolated(input, &mut trial_rng(input.seed), true)
+        .0
+        .ok()
 }
 
-/// The planner's outcome on the trial, a panic turned into a failure, with the planning
-/// thread's CPU time and the wall time of `plan` alone.
+/// The planner's outcome on the trial, or its panic's message, with the planning thread's CPU
+/// time and the wall time of `plan` alone.
 fn plan_isolated(
     input: &TrialInput<'_>,
     rng: &mut ChaCha8Rng,
     record_graph: bool,
-) -> (Outcome, Option<Duration>, Duration) {
+) -> (Result<Outcome, String>, Option<Duration>, Duration) {
     quiet_trial_panics();
     let options = PlanOptions {
         deadline: input.time_limit.map(|limit| Instant::now() + limit),
@@ -144,13 +146,11 @@ fn plan_isolated(
         .zip(thread_cpu_now())
         .map(|(a, b)| b.saturating_sub(a));
     IN_TRIAL.with(|f| f.set(false));
-    let outcome = planned.unwrap_or_else(|payload| {
-        Outcome::failed(
-            Failure::Panic(panic_message(payload.as_ref())),
-            Default::default(),
-        )
-    });
-    (outcome, cpu, wall)
+    (
+        planned.map_err(|payload| panic_message(payload.as_ref())),
+        cpu,
+        wall,
+    )
 }
 
 fn measure(
