@@ -1,0 +1,147 @@
+//! The anytime planners' convergence: the best path length over iterations, per trial from
+//! `convergence.csv`, as quartiles over trials on a grid of iterations, and the table of it.
+//!
+//! Design choice: a trial not yet solved counts as infinitely long, so a quantile that leans on
+//! unsolved trials is infinite rather than an optimistic mean of the solved ones.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use super::format::num;
+use super::{Inputs, rows_of};
+use crate::charts;
+use crate::stats::quantile;
+
+pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
+    let rows: Vec<(usize, charts::Convergence)> = (0..cx.scenarios.len())
+        .flat_map(|si| {
+            cx.planners_on(si)
+                .into_iter()
+                .filter_map(move |(pi, _)| convergence_of(cx, si, pi).map(|c| (si, c)))
+        })
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "## How the anytime planners converge
+"
+    );
+    let _ = writeln!(
+        md,
+        "The median over trials of the best path length found by each iteration (from \
+            `convergence.csv`; a trial \
+         not yet solved counts as infinitely long), at a tenth, a quarter, half and all of the \
+         planner's iterations. \
+         The charts below draw the whole curve with its quartiles.\n"
+    );
+    let _ = writeln!(md, "| scenario | planner | 10 % | 25 % | 50 % | 100 % |");
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: |");
+    let at = |c: &charts::Convergence, share: u64| {
+        let g = (CONVERGENCE_GRID * share / 100) as usize;
+        let median = c.quartiles[1][g];
+        let length = if median.is_finite() {
+            num(median)
+        } else {
+            "unsolved".to_string()
+        };
+        format!("{length} (iteration {})", c.iterations[g])
+    };
+    for (si, c) in &rows {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} |",
+            cx.scenarios[*si],
+            c.label,
+            at(c, 10),
+            at(c, 25),
+            at(c, 50),
+            at(c, 100)
+        );
+    }
+    md.push('\n');
+}
+
+/// Points on the iteration axis of a convergence chart.
+pub(super) const CONVERGENCE_GRID: u64 = 200;
+
+/// The `q`-quantile of sorted `values` by linear interpolation (type 7, numpy's default: the
+/// median of an even count is the mean of the two middle values), where infinite values (trials
+/// not yet solved) are values: a quantile that leans on one is infinite.
+pub(super) fn quantile_with_unsolved(sorted: &[f64], q: f64) -> f64 {
+    let h = (sorted.len() - 1) as f64 * q;
+    let (lo, hi) = (sorted[h.floor() as usize], sorted[h.ceil() as usize]);
+    if lo == hi {
+        lo
+    } else if !hi.is_finite() {
+        f64::INFINITY
+    } else {
+        quantile(sorted, q)
+    }
+}
+
+/// The best cost of planner `pi` on scenario `si` over its iterations, from `convergence.csv`:
+/// at each grid iteration the quartiles over all its trials of the best cost reached by then
+/// (infinite for a trial not yet solved). `None` unless it improves a path after its first
+/// solution in some trial (a planner stopping at its first solution has nothing to show).
+pub(super) fn convergence_of(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<charts::Convergence> {
+    let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
+    let mut per_trial: BTreeMap<u64, Vec<(u64, f64)>> = BTreeMap::new();
+    for r in cx
+        .traces
+        .iter()
+        .filter(|r| &r.scenario == scenario && &r.planner == label)
+    {
+        per_trial
+            .entry(r.trial)
+            .or_default()
+            .push((r.iteration, r.cost));
+    }
+    if !per_trial.values().any(|t| t.len() > 1) {
+        return None;
+    }
+    let trials = rows_of(cx, scenario, label);
+    let last = trials.iter().map(|r| r.iterations).max()?;
+    let best_by = |trial: u64, iteration: u64| {
+        per_trial
+            .get(&trial)
+            .and_then(|t| t.iter().take_while(|(i, _)| *i <= iteration).last())
+            .map_or(f64::INFINITY, |&(_, cost)| cost)
+    };
+    let mut iterations = Vec::new();
+    let mut quartiles: [Vec<f64>; 3] = Default::default();
+    for g in 0..=CONVERGENCE_GRID {
+        let iteration = last * g / CONVERGENCE_GRID;
+        let mut costs: Vec<f64> = trials.iter().map(|r| best_by(r.trial, iteration)).collect();
+        costs.sort_by(f64::total_cmp);
+        iterations.push(iteration as f64);
+        for (line, q) in quartiles.iter_mut().zip([0.25, 0.5, 0.75]) {
+            line.push(quantile_with_unsolved(&costs, q));
+        }
+    }
+    Some(charts::Convergence {
+        label: label.clone(),
+        index: pi,
+        iterations,
+        quartiles,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_interpolate_like_numpy_and_lean_on_unsolved_trials() {
+        let inf = f64::INFINITY;
+        // numpy.median([1, 2, 3, 4]) = 2.5; numpy.quantile([1, 2, 3, 4], 0.25) = 1.75.
+        assert_eq!(quantile_with_unsolved(&[1.0, 2.0, 3.0, 4.0], 0.5), 2.5);
+        assert_eq!(quantile_with_unsolved(&[1.0, 2.0, 3.0, 4.0], 0.25), 1.75);
+        assert_eq!(quantile_with_unsolved(&[1.0, 2.0, 3.0, inf], 0.5), 2.5);
+        assert_eq!(quantile_with_unsolved(&[1.0, 2.0, inf, inf], 0.5), inf);
+        assert_eq!(quantile_with_unsolved(&[1.0, inf, inf], 0.5), inf);
+        assert_eq!(quantile_with_unsolved(&[1.0, inf], 0.0), 1.0);
+        assert_eq!(quantile_with_unsolved(&[inf, inf], 0.5), inf);
+    }
+}

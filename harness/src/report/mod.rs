@@ -1,0 +1,532 @@
+//! `harness report DIR`: statistics, charts and a Markdown report from a results directory.
+//!
+//! Design choices: the report only reads DIR: `trials.csv`, `meta.json`, `convergence.csv`, and
+//! what the run recorded for the charts ([`crate::figures`]: the scenario files' copies and trial
+//! 0's path and construction); it runs no planner and needs no file outside DIR, so a copied
+//! results directory reports identically. Every number in the report's prose and tables is
+//! computed here, never typed in; the only typed numbers are the paper's own Table III and the
+//! peers' figures ([`crate::peers`]), quoted as data. The optional sections appear because the
+//! experiment asks for them (`report = ["paper", "peers"]`), never because of planner ids.
+//! Timing, which differs between machines and runs, is kept to its own section and charts, so
+//! the rest of the report is reproduced byte for byte.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::Context;
+
+use crate::figures::{Figures, FirstTrial, read_figures};
+use crate::record::{TraceRow, TrialRecord, write_csv};
+use crate::run::{Meta, Results, load_results, write_atomically};
+use crate::summary::{
+    COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, summarize,
+};
+
+use convergence::convergence_table;
+use draw::draw_scenario_charts;
+use format::{BOOTSTRAP_MIN_N, NOISE, given, mean_ci, num, rate};
+use paper::{claim, differences, table3};
+use peers::{beside_peers, peer_pairs};
+
+mod convergence;
+mod draw;
+mod format;
+mod paper;
+mod peers;
+
+/// What a report wrote.
+#[derive(Debug)]
+pub struct ReportOutput {
+    /// Files written, relative to the results directory.
+    pub files: Vec<String>,
+    /// Things that could not be drawn, and why.
+    pub warnings: Vec<String>,
+}
+
+struct Inputs<'a> {
+    dir: &'a Path,
+    meta: &'a Meta,
+    records: &'a [TrialRecord],
+    traces: &'a [TraceRow],
+    figures: Option<&'a Figures>,
+    scenarios: Vec<String>,
+    planners: Vec<String>,
+    summary: Vec<SummaryRow>,
+    comparisons: Vec<ComparisonRow>,
+    /// Whether each scenario gets its own charts and tables ([`crate::sweep::in_full`]).
+    in_full: Vec<bool>,
+}
+
+impl Inputs<'_> {
+    /// The note on which scenarios the per-scenario parts show, when not all.
+    fn in_full_note(&self) -> Option<String> {
+        let shown = self.in_full.iter().filter(|&&f| f).count();
+        (shown < self.scenarios.len()).then(|| {
+            format!(
+                "This run has {} scenarios; per-scenario charts and tables show the first of each \
+                 series ({shown} scenarios: a series is the scenarios named alike but for a \
+                 trailing `-N`, such as the maps of one swept value or the problems of one Moving \
+                 AI map). `summary.csv` and `comparisons.csv` hold every scenario.\n",
+                self.scenarios.len()
+            )
+        })
+    }
+
+    /// The planners that run on scenario `si`, as (index, label).
+    fn planners_on(&self, si: usize) -> Vec<(usize, &str)> {
+        self.planners
+            .iter()
+            .enumerate()
+            .filter(|&(pi, _)| self.meta.identity.runs(si, pi))
+            .map(|(pi, label)| (pi, label.as_str()))
+            .collect()
+    }
+
+    /// Whether the experiment asks for the optional section `name`.
+    fn asks_for(&self, name: &str) -> bool {
+        self.meta.report.iter().any(|s| s == name)
+    }
+
+    /// Trial 0 of a pair as the run recorded it for the charts.
+    fn first_trial(&self, scenario: &str, planner: &str) -> Option<&FirstTrial> {
+        self.figures?
+            .first_trials
+            .iter()
+            .find(|f| f.scenario == scenario && f.planner == planner)
+    }
+}
+
+/// Builds `summary.csv`, `comparisons.csv`, the charts and `README.md` in `dir`.
+pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
+    let Results {
+        meta,
+        records,
+        traces,
+        ..
+    } = load_results(dir)?;
+    let figures = read_figures(dir)?;
+    let scenarios: Vec<String> = meta
+        .identity
+        .scenarios
+        .iter()
+        .map(|s| s.name.clone())
+        .collect();
+    let planners: Vec<String> = meta
+        .identity
+        .planners
+        .iter()
+        .map(|p| p.label.clone())
+        .collect();
+    let scenario_names = scenarios.clone();
+    let summary = summarize(&records, &scenarios, &planners, meta.identity.seed);
+    let comparisons = compare(&records, &scenarios, &planners);
+    let mut files = vec!["summary.csv".to_string(), "comparisons.csv".to_string()];
+    write_atomically(dir, "summary.csv", |w| {
+        Ok(write_csv(&summary, &SUMMARY_HEADER, w)?)
+    })?;
+    write_atomically(dir, "comparisons.csv", |w| {
+        Ok(write_csv(&comparisons, &COMPARISON_HEADER, w)?)
+    })?;
+
+    let cx = Inputs {
+        dir,
+        meta: &meta,
+        records: &records,
+        traces: &traces,
+        figures: figures.as_ref(),
+        scenarios,
+        planners,
+        summary,
+        comparisons,
+        in_full: crate::sweep::in_full(&scenario_names),
+    };
+    let mut warnings = Vec::new();
+    let mut charts_of: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
+    for (si, name) in cx.scenarios.iter().enumerate() {
+        if !cx.in_full[si] {
+            continue;
+        }
+        let drawn = draw_scenario_charts(&cx, si, &mut warnings)
+            .with_context(|| format!("drawing the charts of scenario {name}"))?;
+        files.extend(drawn.iter().map(|(f, _)| f.clone()));
+        charts_of.insert(name.clone(), drawn);
+    }
+    let sweeps = crate::sweep_report::section(dir, &meta.identity, &records)?;
+    files.extend(sweeps.files.iter().cloned());
+    let text = markdown(&cx, &charts_of, &sweeps, &warnings);
+    write_atomically(dir, "README.md", |w| {
+        use std::io::Write;
+        Ok(w.write_all(text.as_bytes())?)
+    })?;
+    files.push("README.md".to_string());
+    Ok(ReportOutput { files, warnings })
+}
+
+/// The rows of `planner` on `scenario`.
+fn rows_of<'a>(cx: &Inputs<'a>, scenario: &str, planner: &str) -> Vec<&'a TrialRecord> {
+    cx.records
+        .iter()
+        .filter(|r| r.scenario == scenario && r.planner == planner)
+        .collect()
+}
+
+fn summary_row<'a>(
+    cx: &'a Inputs<'_>,
+    scenario: &str,
+    planner: &str,
+    metric: &str,
+) -> Option<&'a SummaryRow> {
+    cx.summary
+        .iter()
+        .find(|r| r.scenario == scenario && r.planner == planner && r.metric == metric)
+}
+
+fn id_of<'a>(cx: &'a Inputs<'_>, id: &str) -> Option<&'a str> {
+    cx.meta
+        .identity
+        .planners
+        .iter()
+        .find(|p| p.id == id)
+        .map(|p| p.label.as_str())
+}
+
+/// The title, what the numbers are computed from, and the files of the directory.
+fn preamble(cx: &Inputs<'_>, md: &mut String) {
+    let id = &cx.meta.identity;
+    let total = cx.records.len();
+    // The trial count is in the title: one experiment's 10-trial and 1000-trial runs (the
+    // paper's Table III and its statistical run) are different reports.
+    let _ = writeln!(
+        md,
+        "# Report: experiment `{}`, {} trials per pair\n",
+        id.name, id.trials
+    );
+    let pairs = id.pairs();
+    let shape = if pairs == cx.scenarios.len() * cx.planners.len() {
+        format!(
+            "{} scenarios × {} planners",
+            cx.scenarios.len(),
+            cx.planners.len()
+        )
+    } else {
+        format!("{pairs} (scenario, planner) pairs")
+    };
+    let peers = !peer_pairs(cx).is_empty();
+    let typed = match (cx.asks_for("paper"), peers) {
+        (true, true) => {
+            "the only numbers typed in are the paper's own Table III and the peers' figures \
+             (from `docs/peers.md`)"
+        }
+        (true, false) => "the only numbers typed in are the paper's own Table III",
+        (false, true) => "the only numbers typed in are the peers' figures (from `docs/peers.md`)",
+        (false, false) => "none is typed in",
+    };
+    let _ = writeln!(
+        md,
+        "Generated by `harness report` from `trials.csv`: {total} trials ({shape} × {} trials), \
+         master seed {}, β = {} in J. Produced by harness {} at commit `{}`. Every number below \
+         is computed from \
+         `trials.csv`; {typed}. Regenerate with `cargo xtask bench-trials` (for \
+         `results/paper/`; `--suite curvature` or `--suite maps` for `results/curvature/` or \
+         `results/maps/`) or `harness report DIR`; `meta.json` holds the exact command and every \
+         planner parameter.\n",
+        id.trials,
+        id.seed,
+        id.beta,
+        cx.meta.harness_version,
+        cx.meta.git_commit.as_deref().unwrap_or("unknown"),
+    );
+
+    let _ = writeln!(
+        md,
+        "Files: `trials.csv` (one row per trial), `summary.csv` (statistics per scenario, planner \
+            and metric), \
+         `comparisons.csv` (Mann-Whitney U and A12 for every pair of planners on every metric), \
+         `meta.json` (how the \
+         trials were run), {}and the SVG charts shown below.\n",
+        if cx.traces.is_empty() {
+            ""
+        } else {
+            "`convergence.csv` (every improvement of an anytime planner's best path: trial, \
+                iteration, length), "
+        }
+    );
+    let planners: Vec<String> = id
+        .planners
+        .iter()
+        .map(|p| {
+            let named = if p.label == p.id {
+                format!("`{}`", p.id)
+            } else {
+                format!("`{}` (`{}`)", p.label, p.id)
+            };
+            format!("{named}: {}, {}", p.kind.name(), p.steering.name())
+        })
+        .collect();
+    let _ = writeln!(
+        md,
+        "Planners, with their kind (as-coded: the paper's original code, defects included; fair: \
+         the paper's planners with exact checks, a goal test and a budget; standard: the \
+         planners the field uses; reference: exact oracles, whose answers are the optima the \
+         others are measured against) and steering: {}.\n",
+        planners.join("; ")
+    );
+}
+
+fn markdown(
+    cx: &Inputs<'_>,
+    charts_of: &BTreeMap<String, Vec<(String, String)>>,
+    sweeps: &crate::sweep_report::SweepSection,
+    warnings: &[String],
+) -> String {
+    let mut md = String::new();
+    preamble(cx, &mut md);
+    if cx.asks_for("paper") {
+        table3(cx, &mut md);
+        claim(cx, &mut md);
+    }
+    if !peer_pairs(cx).is_empty() {
+        beside_peers(cx, &mut md);
+    }
+    convergence_table(cx, &mut md);
+    md.push_str(&sweeps.results);
+    summary_tables(cx, &mut md);
+    definitions(&mut md);
+    if cx.asks_for("paper") {
+        differences(&mut md);
+    }
+
+    let _ = writeln!(md, "## Charts\n");
+    let _ = writeln!(
+        md,
+        "Each planner keeps its colour in every chart. Box plots: the box spans the quartiles, \
+            the bar is the median, \
+         whiskers reach the furthest values within 1.5 IQR of the box (Tukey), dots are values \
+         beyond them.\n"
+    );
+    for (scenario, list) in charts_of {
+        let _ = writeln!(md, "### {scenario}\n");
+        for (file, caption) in list.iter().filter(|(f, _)| !f.contains("cpu_us")) {
+            let _ = writeln!(md, "![{caption}]({file})\n");
+        }
+    }
+    if !warnings.is_empty() {
+        let _ = writeln!(md, "Not drawn:\n");
+        for w in warnings {
+            let _ = writeln!(md, "- {w}");
+        }
+        md.push('\n');
+    }
+    timing(cx, charts_of, &mut md);
+    md.push_str(&sweeps.timing);
+    md
+}
+
+fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> String {
+    summary_row(cx, scenario, planner, metric)
+        .and_then(|r| r.median)
+        .map_or("–".into(), num)
+}
+
+fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
+    let _ = writeln!(md, "## Summary\n");
+    let _ = writeln!(
+        md,
+        "Means with 95 % intervals (bootstrap for means, Wilson for rates). Path metrics are over \
+            solved trials; the \
+         rest over all trials. Every metric, with sd, median, quartiles and extremes, is in \
+         `summary.csv`. † marks a bootstrap interval from fewer than {BOOTSTRAP_MIN_N} values: \
+         it cannot reach past the few values drawn and understates the uncertainty.\n"
+    );
+    if let Some(note) = cx.in_full_note() {
+        let _ = writeln!(md, "{note}");
+    }
+    for (si, scenario) in cx.scenarios.iter().enumerate() {
+        if !cx.in_full[si] {
+            continue;
+        }
+        let _ = writeln!(md, "**{scenario}**\n");
+        let _ = writeln!(
+            md,
+            "| planner | solved | valid | reported count | path nodes | path length | min \
+                clearance | max turn (°) |"
+        );
+        let _ = writeln!(
+            md,
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+        );
+        for (_, planner) in cx.planners_on(si) {
+            let get = |m: &str| summary_row(cx, scenario, planner, m);
+            let _ = writeln!(
+                md,
+                "| {planner} | {} | {} | {} | {} | {} | {} | {} |",
+                rate(get("success_rate")),
+                rate(get("valid_rate")),
+                mean_ci(get("reported_nodes")),
+                mean_ci(get("path_nodes")),
+                mean_ci(get("path_length")),
+                mean_ci(get("min_clearance")),
+                mean_ci(get("max_turn_deg")),
+            );
+        }
+        md.push('\n');
+    }
+}
+
+fn definitions(md: &mut String) {
+    let _ = writeln!(md, "## Metric definitions\n");
+    for (name, text) in [
+        (
+            "reported_nodes",
+            "the count the planner's own publication or code reports: for `-code` planners what \
+                the original code printed (DCCPPA: the points of its path, start included; RRT: \
+            stored tree edges; PRM: stored directed roadmap edges, self-loops included), for fair \
+            planners the path's node count",
+        ),
+        ("path_nodes", "points in the returned path"),
+        (
+            "path_length",
+            "length of the path as driven: its segments, or for a curved path its segments and \
+                arcs",
+        ),
+        (
+            "valid",
+            "the independent validator's verdict: starts at the start, ends within the goal \
+                tolerance (a curved path: at the goal pose, heading included), stays in the \
+            bounds, no segment or arc touches an obstacle, and a curved path's pieces join and \
+            turn no tighter than the turning radius (exact tests)",
+        ),
+        (
+            "min_clearance",
+            "smallest distance from the path's segments and arcs to an obstacle (0 when the path \
+                touches or crosses one)",
+        ),
+        (
+            "max_turn_deg",
+            "largest heading change between consecutive segments or pieces, degrees (180: the \
+                path doubles back; about 0 for a curved path, whose pieces join smoothly)",
+        ),
+        (
+            "max_curvature",
+            "for a polyline, the largest discrete (Menger) curvature over consecutive point \
+                triples; for a curved path, the largest curvature of its arcs (1/ρ when it turns \
+            at all)",
+        ),
+        (
+            "paper_kappa_max",
+            "largest value of the paper's proximity score κ(p) = Σ 1/(r_j + d_j) over the path's \
+                points; κ is not a curvature of the path",
+        ),
+        (
+            "objective_j",
+            "the paper's J(p) = length + β Σ κ(p_i), κ summed over the path's points",
+        ),
+        (
+            "cpu_us, wall_us",
+            "CPU time of the planning thread and wall time of the `plan` call, µs",
+        ),
+        (
+            "path_length_simplified",
+            "length after random shortcutting with the planner's own steering (`simplify = \
+                true`); empty otherwise",
+        ),
+    ] {
+        let _ = writeln!(md, "- `{name}`: {text}.");
+    }
+    let count = METRICS.len();
+    let _ = writeln!(
+        md,
+        "\n`summary.csv` covers {count} metrics, including `success_rate` and `valid_rate`. In \
+         the tables a value below {NOISE:e} in magnitude is floating-point noise and prints as 0; \
+         `summary.csv` keeps it as computed.\n"
+    );
+}
+
+fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, md: &mut String) {
+    let _ = writeln!(md, "## Timing (machine-dependent)\n");
+    let _ = writeln!(
+        md,
+        "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({} \
+            threads); this section \
+         and the CPU-time charts change from run to run.\n",
+        cx.meta.threads
+    );
+    let median_cpu = |scenario: &str, planner: &str| median_of(cx, scenario, planner, "cpu_us");
+    if cx.meta.identity.pairs() == cx.scenarios.len() * cx.planners.len() {
+        let _ = writeln!(md, "| scenario | {} |", cx.planners.join(" | "));
+        let _ = writeln!(md, "| --- |{}", " ---: |".repeat(cx.planners.len()));
+        for (_, scenario) in cx
+            .scenarios
+            .iter()
+            .enumerate()
+            .filter(|(si, _)| cx.in_full[*si])
+        {
+            let cells: Vec<String> = cx
+                .planners
+                .iter()
+                .map(|p| median_cpu(scenario, p))
+                .collect();
+            let _ = writeln!(md, "| {scenario} | {} |", cells.join(" | "));
+        }
+    } else {
+        let _ = writeln!(md, "| scenario | planner | median CPU (µs) |");
+        let _ = writeln!(md, "| --- | --- | ---: |");
+        for (si, scenario) in cx
+            .scenarios
+            .iter()
+            .enumerate()
+            .filter(|(si, _)| cx.in_full[*si])
+        {
+            for (_, planner) in cx.planners_on(si) {
+                let _ = writeln!(
+                    md,
+                    "| {scenario} | {planner} | {} |",
+                    median_cpu(scenario, planner)
+                );
+            }
+        }
+    }
+    md.push('\n');
+    let pairs = peer_pairs(cx);
+    if !pairs.is_empty() {
+        let _ = writeln!(
+            md,
+            "Beside the peers (their medians as `docs/peers.md` gives them, measured on another \
+                run of a machine of the \
+             same kind; ratio = peer's time / ours, above 1 when ours is faster). A ratio \
+             compares the time each took to \
+             solve the map, not the same work: the vertices each built are in the table beside \
+             the peers.\n"
+        );
+        let _ = writeln!(
+            md,
+            "| scenario | planner | ours (ms) | peer | peer (ms) | ratio | note |"
+        );
+        let _ = writeln!(md, "| --- | --- | ---: | --- | ---: | ---: | --- |");
+        for (si, pi, figures) in pairs {
+            let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
+            let ours = summary_row(cx, scenario, label, "cpu_us")
+                .and_then(|r| r.median)
+                .map(|us| us / 1000.0);
+            for f in figures.iter().filter(|f| f.time_ms.is_some()) {
+                let ratio = ours.zip(f.time_ms).map(|(o, p)| p / o);
+                let _ = writeln!(
+                    md,
+                    "| {scenario} | {label} | {} | {} | {} | {} | {} |",
+                    given(ours),
+                    f.peer,
+                    given(f.time_ms),
+                    ratio.map_or("–".into(), |r| format!("{r:.2}")),
+                    f.time_note
+                );
+            }
+        }
+        md.push('\n');
+    }
+    for list in charts_of.values() {
+        for (file, caption) in list.iter().filter(|(f, _)| f.contains("cpu_us")) {
+            let _ = writeln!(md, "![{caption}]({file})\n");
+        }
+    }
+}

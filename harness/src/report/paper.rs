@@ -1,0 +1,291 @@
+//! The paper's sections of a report: its Table III beside ours, the test of its claim, and what
+//! differs from it.
+//!
+//! Design choice: the paper's own numbers are data ([`PAPER_TABLE3`]), tested like ours; every
+//! other number here comes from `trials.csv`.
+
+use std::fmt::Write as _;
+
+use super::format::{BOOTSTRAP_MIN_N, mean_ci, num, p_text, verdict};
+use super::{Inputs, id_of, summary_row};
+use crate::record::TrialStatus;
+use crate::stats::{mann_whitney, quantile};
+
+/// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
+pub const PAPER_TABLE3: [[f64; 3]; 10] = [
+    [47.0, 204.0, 37.0],
+    [28.0, 321.0, 53.0],
+    [23.0, 318.0, 37.0],
+    [78.0, 184.0, 44.0],
+    [50.0, 264.0, 88.0],
+    [74.0, 261.0, 40.0],
+    [33.0, 417.0, 50.0],
+    [60.0, 287.0, 55.0],
+    [44.0, 293.0, 49.0],
+    [43.0, 294.0, 78.0],
+];
+
+pub(super) fn table3(cx: &Inputs<'_>, md: &mut String) {
+    let code = [
+        id_of(cx, "dccppa-code"),
+        id_of(cx, "prm-code"),
+        id_of(cx, "rrt-code"),
+    ];
+    let shown = cx.meta.identity.trials.min(10);
+    let _ = writeln!(md, "## The paper's Table III and ours\n");
+    let _ = writeln!(
+        md,
+        "The paper counts \"nodes to reach the goal\", but its code prints three different \
+            things: DCCPPA the points of \
+         one path, PRM every directed edge of its roadmap (self-loops included), RRT every edge \
+         of its tree. The \
+         `-code` planners reproduce that code and report the same counts. Trials 0-{} of this \
+         run:\n",
+        shown.saturating_sub(1)
+    );
+    let paper_means: Vec<f64> = (0..3)
+        .map(|k| PAPER_TABLE3.iter().map(|r| r[k]).sum::<f64>() / 10.0)
+        .collect();
+    for scenario in &cx.scenarios {
+        code_counts_table(cx, scenario, &code, shown, &paper_means, md);
+    }
+
+    path_nodes_tables(cx, shown, md);
+}
+
+/// The paper's Table III beside the `-code` planners' own counts on one scenario, trials 0-9,
+/// with their means over all trials.
+pub(super) fn code_counts_table(
+    cx: &Inputs<'_>,
+    scenario: &str,
+    code: &[Option<&str>; 3],
+    shown: u64,
+    paper_means: &[f64],
+    md: &mut String,
+) {
+    let cols: Vec<(&str, Vec<f64>)> = code
+        .iter()
+        .flatten()
+        .map(|&label| {
+            let v = (0..shown)
+                .map(|t| {
+                    cx.records
+                        .iter()
+                        .find(|r| r.scenario == scenario && r.planner == label && r.trial == t)
+                        .map_or(f64::NAN, |r| r.reported_nodes as f64)
+                })
+                .collect();
+            (label, v)
+        })
+        .collect();
+    if cols.is_empty() {
+        return;
+    }
+    let _ = writeln!(md, "**{scenario}**\n");
+    let mut header = "| trial | paper DCCPPA | paper PRM | paper RRT |".to_string();
+    let mut rule = "| ---: | ---: | ---: | ---: |".to_string();
+    for (label, _) in &cols {
+        let _ = write!(header, " {label} |");
+        rule.push_str(" ---: |");
+    }
+    let _ = writeln!(md, "{header}\n{rule}");
+    for t in 0..shown as usize {
+        let paper = PAPER_TABLE3
+            .get(t)
+            .map_or(["–".to_string(), "–".into(), "–".into()], |r| {
+                r.map(|v| format!("{v}"))
+            });
+        let mut line = format!("| {t} | {} | {} | {} |", paper[0], paper[1], paper[2]);
+        for (_, v) in &cols {
+            let _ = write!(line, " {} |", num(v[t]));
+        }
+        let _ = writeln!(md, "{line}");
+    }
+    let mut line = format!(
+        "| **mean** | **{}** | **{}** | **{}** |",
+        num(paper_means[0]),
+        num(paper_means[1]),
+        num(paper_means[2])
+    );
+    for (_, v) in &cols {
+        let _ = write!(
+            line,
+            " **{}** |",
+            num(v.iter().sum::<f64>() / v.len() as f64)
+        );
+    }
+    let _ = writeln!(md, "{line}\n");
+    let mut over_all = String::new();
+    for (label, _) in &cols {
+        let row = summary_row(cx, scenario, label, "reported_nodes");
+        let _ = write!(over_all, "{label} {}, ", mean_ci(row));
+    }
+    let _ = writeln!(
+        md,
+        "Over all {} trials the means [95 % bootstrap interval; † from fewer than \
+         {BOOTSTRAP_MIN_N} values, unreliable] are: {}.\n",
+        cx.meta.identity.trials,
+        over_all.trim_end_matches(", ")
+    );
+}
+
+/// Trials 0-9 of every planner with one definition for all: the returned path's nodes.
+pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
+    let fair: Vec<&str> = cx.planners.iter().map(String::as_str).collect();
+    let _ = writeln!(
+        md,
+        "With one definition for every planner, the nodes of the returned path (`path_nodes`, \
+            solved trials), trials \
+         0-{}:\n",
+        shown.saturating_sub(1)
+    );
+    for scenario in &cx.scenarios {
+        let _ = writeln!(md, "**{scenario}**\n");
+        let mut header = "| trial |".to_string();
+        let mut rule = "| ---: |".to_string();
+        for label in &fair {
+            let _ = write!(header, " {label} |");
+            rule.push_str(" ---: |");
+        }
+        let _ = writeln!(md, "{header}\n{rule}");
+        for t in 0..shown {
+            let mut line = format!("| {t} |");
+            for label in &fair {
+                let cell = cx
+                    .records
+                    .iter()
+                    .find(|r| &r.scenario == scenario && r.planner == *label && r.trial == t)
+                    .map_or("–".to_string(), |r| {
+                        let mark = if r.valid { "" } else { "×" };
+                        if r.status == TrialStatus::Solved {
+                            format!("{}{mark}", r.path_nodes)
+                        } else {
+                            "failed".to_string()
+                        }
+                    });
+                let _ = write!(line, " {cell} |");
+            }
+            let _ = writeln!(md, "{line}");
+        }
+        md.push('\n');
+    }
+    let _ = writeln!(
+        md,
+        "× marks a path the independent validator rejects (it crosses an obstacle or misses the \
+            goal).\n"
+    );
+}
+
+pub(super) fn claim(cx: &Inputs<'_>, md: &mut String) {
+    let _ = writeln!(md, "## Does the paper's claim hold?\n");
+    let _ = writeln!(
+        md,
+        "The paper claims DCCPPA needs fewer nodes than RRT and far fewer than PRM. Each line \
+            tests \"DCCPPA against \
+         the other\" with a two-sided Mann-Whitney U test; A12 is the probability that a DCCPPA \
+         trial needs more \
+         than the other planner's (0.5: no difference; ≤ 0.29 or ≥ 0.71: a large effect). The \
+         verdict reads \
+         \"DCCPPA needs ... than the other\" at the 5 % level.\n"
+    );
+    let paper_d: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[0]).collect();
+    let paper_p: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[1]).collect();
+    let paper_r: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[2]).collect();
+    let _ = writeln!(
+        md,
+        "| data | comparison | n | median DCCPPA | median other | A12 | p | verdict |"
+    );
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |");
+    for (other, values) in [("RRT", &paper_r), ("PRM", &paper_p)] {
+        let t = mann_whitney(&paper_d, values);
+        let mut s = values.to_vec();
+        s.sort_by(f64::total_cmp);
+        let mut d = paper_d.clone();
+        d.sort_by(f64::total_cmp);
+        let _ = writeln!(
+            md,
+            "| the paper's Table III | DCCPPA vs {other} | 10 | {} | {} | {:.3} | {} ({}) | {} |",
+            num(quantile(&d, 0.5)),
+            num(quantile(&s, 0.5)),
+            t.a12,
+            p_text(t.p_value),
+            t.method.name(),
+            verdict(t.p_value, t.a12)
+        );
+    }
+    let pairs = [
+        (
+            "dccppa-code",
+            "rrt-code",
+            "reported_nodes",
+            "their code's counts",
+        ),
+        (
+            "dccppa-code",
+            "prm-code",
+            "reported_nodes",
+            "their code's counts",
+        ),
+        ("dccppa", "rrt", "path_nodes", "fair planners, path nodes"),
+        ("dccppa", "prm", "path_nodes", "fair planners, path nodes"),
+    ];
+    for scenario in &cx.scenarios {
+        for (a, b, metric, what) in pairs {
+            let (Some(la), Some(lb)) = (id_of(cx, a), id_of(cx, b)) else {
+                continue;
+            };
+            if let Some(c) = cx.comparisons.iter().find(|c| {
+                &c.scenario == scenario
+                    && c.metric == metric
+                    && c.planner_a == la
+                    && c.planner_b == lb
+            }) {
+                let _ = writeln!(
+                    md,
+                    "| {scenario}, {what} | {la} vs {lb} | {} / {} | {} | {} | {:.3} | {} ({}) | \
+                        {} |",
+                    c.n_a,
+                    c.n_b,
+                    num(c.median_a),
+                    num(c.median_b),
+                    c.a12,
+                    p_text(c.p_value),
+                    c.method,
+                    verdict(c.p_value, c.a12)
+                );
+            }
+        }
+    }
+    md.push('\n');
+    let _ = writeln!(
+        md,
+        "The `-code` comparisons set one path's points against a whole tree's or roadmap's edges, \
+            so they measure the \
+         definitions, not the planners; the fair lines compare like with like. Every pair of \
+         planners, on every \
+         metric, is in `comparisons.csv`.\n"
+    );
+}
+
+pub(super) fn differences(md: &mut String) {
+    let _ = writeln!(md, "## What differs from the paper\n");
+    for line in [
+        "The map: the original code's map (`paper-code`: three unit circles, the straight line \
+            from start to goal is free) is not the one the paper's figures show. `paper-figure` \
+        estimates the figure's map from the marker sizes; its true radii cannot be recovered.",
+        "The counts: the paper's table compares one path's points (DCCPPA) with a whole roadmap's \
+            directed edges (PRM) and a whole tree's edges (RRT). The `-code` planners reproduce \
+        those definitions; the fair planners all report path nodes.",
+        "Collision checks: the original code checks no DCCPPA edge, no PRM edge and only the new \
+            points of RRT; the fair planners check every edge exactly, and the validator judges \
+        every path the same way.",
+        "Trials: the paper ran 10; the statistical run uses the same master seed, so its first 10 \
+            trials are the 10-trial table's.",
+        "DCCPPA's fair version adds what the paper describes but does not define (a directional \
+            search cone that widens, backtracking at dead ends, budgets); see the `dccppa` \
+        crate's documentation.",
+    ] {
+        let _ = writeln!(md, "- {line}");
+    }
+    md.push('\n');
+}
