@@ -3,9 +3,11 @@
 //!
 //! Design choice: which trials a metric is computed over is part of its definition and is the
 //! same everywhere: counters, the reported count and timing over every trial; path metrics
-//! (`path_nodes` to `objective_j`) over solved trials only, since a failed trial has no path (or a
-//! partial one) and a zero would drag the mean; the two rates over every trial, with Wilson
-//! intervals instead of bootstrap ones.
+//! (`path_nodes` to `objective_j`, `length_ratio`) over valid paths only, since a failed trial
+//! has no path and an invalid one is not an answer (a path through an obstacle is short, and would
+//! make its planner look best); the rates over every trial, with Wilson intervals instead of
+//! bootstrap ones. Solved-but-invalid paths are counted on their own (`invalid_rate`), and
+//! [`invalid_values`] gives their path metrics for a report to show apart.
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -20,8 +22,8 @@ use crate::stats::{
 pub enum Over {
     /// Every trial.
     All,
-    /// Solved trials only.
-    Solved,
+    /// Trials with a valid path only (solved, and accepted by the judge).
+    Valid,
     /// A rate over every trial: the value is 0 or 1.
     Rate,
 }
@@ -55,7 +57,7 @@ macro_rules! metric {
 }
 
 /// Every summarized metric, in output order.
-pub const METRICS: [Metric; 20] = [
+pub const METRICS: [Metric; 21] = [
     Metric {
         name: "success_rate",
         over: Over::Rate,
@@ -66,24 +68,29 @@ pub const METRICS: [Metric; 20] = [
         over: Over::Rate,
         value: |r| Some(f64::from(u8::from(r.valid))),
     },
+    Metric {
+        name: "invalid_rate",
+        over: Over::Rate,
+        value: |r| Some(f64::from(u8::from(is_invalid_path(r)))),
+    },
     metric!(reported_nodes, Over::All),
-    metric!(path_nodes, Over::Solved),
-    metric!(path_length?, Over::Solved),
+    metric!(path_nodes, Over::Valid),
+    metric!(path_length?, Over::Valid),
     metric!(samples, Over::All),
     metric!(vertices, Over::All),
     metric!(edges, Over::All),
     metric!(collision_checks, Over::All),
     metric!(iterations, Over::All),
-    metric!(min_clearance?, Over::Solved),
-    metric!(max_turn_deg?, Over::Solved),
-    metric!(max_curvature?, Over::Solved),
-    metric!(paper_kappa_max?, Over::Solved),
-    metric!(objective_j?, Over::Solved),
+    metric!(min_clearance?, Over::Valid),
+    metric!(max_turn_deg?, Over::Valid),
+    metric!(max_curvature?, Over::Valid),
+    metric!(paper_kappa_max?, Over::Valid),
+    metric!(objective_j?, Over::Valid),
     metric!(cpu_us?, Over::All),
     metric!(wall_us, Over::All),
-    metric!(path_length_simplified?, Over::Solved),
+    metric!(path_length_simplified?, Over::Valid),
     metric!(optimal_length?, Over::All),
-    metric!(length_ratio?, Over::Solved),
+    metric!(length_ratio?, Over::Valid),
 ];
 
 /// The metric named `name`.
@@ -91,10 +98,35 @@ pub fn metric(name: &str) -> Option<&'static Metric> {
     METRICS.iter().find(|m| m.name == name)
 }
 
+/// Whether the trial returned a path that the judge rejects.
+pub fn is_invalid_path(r: &TrialRecord) -> bool {
+    r.status == TrialStatus::Solved && !r.valid
+}
+
+/// Whether the trial counts for a metric computed over `over`.
+fn counts(over: Over, r: &TrialRecord) -> bool {
+    match over {
+        Over::All | Over::Rate => true,
+        Over::Valid => r.status == TrialStatus::Solved && r.valid,
+    }
+}
+
 /// The values of `metric` over the trials it is defined on.
 pub fn values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
     rows.iter()
-        .filter(|r| metric.over != Over::Solved || r.status == TrialStatus::Solved)
+        .filter(|r| counts(metric.over, r))
+        .filter_map(|r| (metric.value)(r))
+        .collect()
+}
+
+/// The values of a path metric over the solved-but-invalid paths, which [`values`] leaves out;
+/// empty for other metrics.
+pub fn invalid_values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
+    if metric.over != Over::Valid {
+        return Vec::new();
+    }
+    rows.iter()
+        .filter(|r| is_invalid_path(r))
         .filter_map(|r| (metric.value)(r))
         .collect()
 }

@@ -146,6 +146,28 @@ fn tables_have_every_row_and_reports_are_reproducible() {
         "{summary}"
     );
 
+    // Path metrics are over valid paths: n is each planner's count of valid paths, counted here.
+    let valid = |scenario: &str, planner: &str| {
+        let mut reader = csv::Reader::from_path(out.join("trials.csv")).unwrap();
+        let headers = reader.headers().unwrap().clone();
+        let at = |name: &str| headers.iter().position(|h| h == name).unwrap();
+        let (s, p, v) = (at("scenario"), at("planner"), at("valid"));
+        reader
+            .records()
+            .map(Result::unwrap)
+            .filter(|r| &r[s] == scenario && &r[p] == planner && &r[v] == "true")
+            .count()
+    };
+    let mut checked = 0;
+    for line in summary.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        if ["path_length", "path_nodes", "min_clearance", "max_turn_deg"].contains(&cells[2]) {
+            assert_eq!(cells[3].parse::<usize>().unwrap(), valid(cells[0], cells[1]), "{line}");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 2 * PLANNERS.len() * 4);
+
     let comparisons = std::fs::read_to_string(out.join("comparisons.csv")).unwrap();
     let pairs = PLANNERS.len() * (PLANNERS.len() - 1) / 2;
     // Without `simplify` no trial has a simplified length, and empty groups are not compared.
@@ -165,7 +187,10 @@ fn tables_have_every_row_and_reports_are_reproducible() {
         assert!(report.contains(heading), "missing {heading}");
     }
     // Each planner's kind and steering, as meta.json records them from the registry.
-    for listed in ["`dccppa-code`: as-coded, point", "`dccppa`: fair, point"] {
+    for listed in [
+        "| dccppa-code | `dccppa-code` | as-coded | point |",
+        "| dccppa | `dccppa` | fair | point |",
+    ] {
         assert!(report.contains(listed), "missing {listed}");
     }
 
@@ -197,17 +222,17 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     }
 }
 
-/// The median of `column` over the solved rows of `planner` in `dir/trials.csv`, computed here
-/// independently of the harness's statistics.
-fn solved_median(dir: &Path, planner: &str, column: &str) -> f64 {
+/// The median of `column` over the rows of `planner` in `dir/trials.csv` with a valid path,
+/// computed here independently of the harness's statistics.
+fn valid_median(dir: &Path, planner: &str, column: &str) -> f64 {
     let mut reader = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
     let headers = reader.headers().unwrap().clone();
     let at = |name: &str| headers.iter().position(|h| h == name).unwrap();
-    let (p, s, c) = (at("planner"), at("status"), at(column));
+    let (p, s, ok, c) = (at("planner"), at("status"), at("valid"), at(column));
     let mut v: Vec<f64> = reader
         .records()
         .map(Result::unwrap)
-        .filter(|r| &r[p] == planner && &r[s] == "solved")
+        .filter(|r| &r[p] == planner && &r[s] == "solved" && &r[ok] == "true")
         .map(|r| r[c].parse().unwrap())
         .collect();
     v.sort_by(f64::total_cmp);
@@ -297,11 +322,11 @@ max_iterations = 400
     };
     assert_eq!(
         cells[5],
-        as_shown(solved_median(&out, "rrt-connect", "path_length"))
+        as_shown(valid_median(&out, "rrt-connect", "path_length"))
     );
     assert_eq!(
         cells[6],
-        as_shown(solved_median(&out, "rrt-connect", "path_length_simplified"))
+        as_shown(valid_median(&out, "rrt-connect", "path_length_simplified"))
     );
     assert!(!md.contains("| forest-12-dubins | **rrt-connect** (ours)"));
     assert!(md.contains("| | OMPL RRT* (1 s) | | – | 130.9 | – | | after a 1 s budget |"));

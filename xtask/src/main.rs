@@ -36,6 +36,10 @@ Commands:
         Check that the octile grid A* (crates/reference) reproduces the published optimum of
         every problem of every Moving AI .scen file in DIR (default ../shared/data/movingai,
         beside the repository): the files are test data this repository may not ship.
+  numpy-check [DIR...]
+        Recompute every row of DIR/summary.csv (n, mean, median, quartiles, extremes) from
+        DIR/trials.csv with numpy, in a virtual environment under target/xtask/venv (made with
+        python3 -m venv and pip on first use); default: every results folder with a summary.
   help  Print this help.
 ";
 
@@ -45,6 +49,7 @@ fn main() -> ExitCode {
         Some("bench-trials") => bench_trials(&args[1..]),
         Some("bench-report") => bench_report::run(&workspace_root(), &args[1..]),
         Some("movingai-check") => movingai_check(&args[1..]),
+        Some("numpy-check") => numpy_check(&args[1..]),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;
@@ -145,6 +150,39 @@ fn movingai_check(args: &[String]) -> anyhow::Result<()> {
             "--nocapture",
         ]);
     run(&mut command, "the Moving AI optima check")
+}
+
+/// The numpy release the summary check pins.
+const NUMPY: &str = "numpy==2.2.1";
+
+fn numpy_check(args: &[String]) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let dirs: Vec<PathBuf> = if args.is_empty() {
+        ["results/paper", "results/paper/table3", "results/curvature", "results/maps"]
+            .iter()
+            .map(|d| root.join(d))
+            .collect()
+    } else {
+        args.iter().map(PathBuf::from).collect()
+    };
+    for dir in &dirs {
+        if !dir.join("summary.csv").is_file() || !dir.join("trials.csv").is_file() {
+            bail!("{} has no summary.csv and trials.csv to check", dir.display());
+        }
+    }
+    let venv = root.join("target/xtask/venv");
+    let python = venv.join("bin/python");
+    if !python.is_file() {
+        let mut make = Command::new("python3");
+        make.args(["-m", "venv"]).arg(&venv);
+        run(&mut make, "python3 -m venv")?;
+    }
+    let mut install = Command::new(&python);
+    install.args(["-m", "pip", "install", "--quiet", NUMPY]);
+    run(&mut install, "pip install numpy")?;
+    let mut check = Command::new(&python);
+    check.arg(root.join("xtask/numpy_check.py")).args(&dirs);
+    run(&mut check, "the numpy check of summary.csv")
 }
 
 fn bench_trials(args: &[String]) -> anyhow::Result<()> {

@@ -22,12 +22,12 @@ pub(super) const BOXES: [(&str, &str, &str); 4] = [
     ),
     (
         "path_length",
-        "Path length (solved trials)",
+        "Path length (valid paths)",
         "path length (world units)",
     ),
     (
         "path_nodes",
-        "Path nodes (solved trials)",
+        "Path nodes (valid paths)",
         "path nodes (count)",
     ),
     ("cpu_us", "CPU time of plan", "CPU time (µs)"),

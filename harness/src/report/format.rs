@@ -75,14 +75,51 @@ pub(super) fn rate(row: Option<&SummaryRow>) -> String {
     }
 }
 
-/// The verdict on "A needs fewer than B" from a two-sided test at 5 %.
-pub(super) fn verdict(p: f64, a12: f64) -> &'static str {
+/// Which way a two-sided Mann-Whitney test at 5 % points, read as "A is ... than B".
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Direction {
+    /// A's values tend to be lower (A12 < 0.5).
+    Lower,
+    /// A's values tend to be higher.
+    Higher,
+    /// No significant difference.
+    Neither,
+}
+
+/// The direction of a test with two-sided `p` and Vargha-Delaney `a12` (P(A > B) + P(A = B)/2).
+pub(super) fn direction(p: f64, a12: f64) -> Direction {
     match (p < 0.05, a12 < 0.5) {
-        (false, _) => "no significant difference",
-        (true, true) if a12 <= 0.29 => "fewer (large effect)",
-        (true, true) => "fewer",
-        (true, false) if a12 >= 0.71 => "more (large effect)",
-        (true, false) => "more",
+        (false, _) => Direction::Neither,
+        (true, true) => Direction::Lower,
+        (true, false) => Direction::Higher,
+    }
+}
+
+/// How lower and higher values of `metric` read: time is faster or slower, a length shorter or
+/// longer, a count fewer or more.
+pub(super) fn words(metric: &str) -> (&'static str, &'static str) {
+    match metric {
+        "cpu_us" | "wall_us" => ("faster", "slower"),
+        "path_length" | "path_length_simplified" | "length_ratio" => ("shorter", "longer"),
+        "min_clearance" => ("less clearance", "more clearance"),
+        _ => ("fewer", "more"),
+    }
+}
+
+/// The verdict on "A is ... than B" on `metric`, with the effect's size (Vargha and Delaney's
+/// thresholds: A12 ≤ 0.29 or ≥ 0.71 is large).
+pub(super) fn verdict(p: f64, a12: f64, metric: &str) -> String {
+    let (lower, higher) = words(metric);
+    let large = a12 <= 0.29 || a12 >= 0.71;
+    let word = match direction(p, a12) {
+        Direction::Neither => return "no significant difference".to_string(),
+        Direction::Lower => lower,
+        Direction::Higher => higher,
+    };
+    if large {
+        format!("{word} (large effect)")
+    } else {
+        word.to_string()
     }
 }
 
@@ -113,5 +150,13 @@ mod tests {
         assert_eq!(num(-3e-12), "0");
         assert_eq!(num(1e-6), "1.00e-6");
         assert_eq!(num(0.25), "0.250");
+    }
+
+    #[test]
+    fn verdicts_read_by_metric_and_effect() {
+        assert_eq!(verdict(0.01, 0.2, "path_nodes"), "fewer (large effect)");
+        assert_eq!(verdict(0.01, 0.6, "cpu_us"), "slower");
+        assert_eq!(verdict(0.01, 0.71, "path_length"), "longer (large effect)");
+        assert_eq!(verdict(0.2, 0.1, "samples"), "no significant difference");
     }
 }

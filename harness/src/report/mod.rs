@@ -23,17 +23,23 @@ use crate::summary::{
     COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, summarize,
 };
 
+use answer::answer;
+use claim::claim;
 use convergence::convergence_table;
 use draw::draw_scenario_charts;
-use format::{BOOTSTRAP_MIN_N, NOISE, given, mean_ci, num, rate};
-use paper::{claim, differences, table3};
+use format::{NOISE, given, num};
+use paper::{differences, table3};
 use peers::{beside_peers, peer_pairs};
+use tables::{planners_table, summary_tables};
 
+mod answer;
+mod claim;
 mod convergence;
 mod draw;
 mod format;
 mod paper;
 mod peers;
+mod tables;
 
 /// What a report wrote.
 #[derive(Debug)]
@@ -202,6 +208,8 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
         "# Report: experiment `{}`, {} trials per pair\n",
         id.name, id.trials
     );
+    answer(cx, md);
+    let _ = writeln!(md, "## What was run\n");
     let pairs = id.pairs();
     let shape = if pairs == cx.scenarios.len() * cx.planners.len() {
         format!(
@@ -252,26 +260,7 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
                 iteration, length), "
         }
     );
-    let planners: Vec<String> = id
-        .planners
-        .iter()
-        .map(|p| {
-            let named = if p.label == p.id {
-                format!("`{}`", p.id)
-            } else {
-                format!("`{}` (`{}`)", p.label, p.id)
-            };
-            format!("{named}: {}, {}", p.kind.name(), p.steering.name())
-        })
-        .collect();
-    let _ = writeln!(
-        md,
-        "Planners, with their kind (as-coded: the paper's original code, defects included; fair: \
-         the paper's planners with exact checks, a goal test and a budget; standard: the \
-         planners the field uses; reference: exact oracles, whose answers are the optima the \
-         others are measured against) and steering: {}.\n",
-        planners.join("; ")
-    );
+    planners_table(cx, md);
 }
 
 fn markdown(
@@ -327,51 +316,6 @@ fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> St
     summary_row(cx, scenario, planner, metric)
         .and_then(|r| r.median)
         .map_or("–".into(), num)
-}
-
-fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
-    let _ = writeln!(md, "## Summary\n");
-    let _ = writeln!(
-        md,
-        "Means with 95 % intervals (bootstrap for means, Wilson for rates). Path metrics are over \
-            solved trials; the \
-         rest over all trials. Every metric, with sd, median, quartiles and extremes, is in \
-         `summary.csv`. † marks a bootstrap interval from fewer than {BOOTSTRAP_MIN_N} values: \
-         it cannot reach past the few values drawn and understates the uncertainty.\n"
-    );
-    if let Some(note) = cx.in_full_note() {
-        let _ = writeln!(md, "{note}");
-    }
-    for (si, scenario) in cx.scenarios.iter().enumerate() {
-        if !cx.in_full[si] {
-            continue;
-        }
-        let _ = writeln!(md, "**{scenario}**\n");
-        let _ = writeln!(
-            md,
-            "| planner | solved | valid | reported count | path nodes | path length | min \
-                clearance | max turn (°) |"
-        );
-        let _ = writeln!(
-            md,
-            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
-        );
-        for (_, planner) in cx.planners_on(si) {
-            let get = |m: &str| summary_row(cx, scenario, planner, m);
-            let _ = writeln!(
-                md,
-                "| {planner} | {} | {} | {} | {} | {} | {} | {} |",
-                rate(get("success_rate")),
-                rate(get("valid_rate")),
-                mean_ci(get("reported_nodes")),
-                mean_ci(get("path_nodes")),
-                mean_ci(get("path_length")),
-                mean_ci(get("min_clearance")),
-                mean_ci(get("max_turn_deg")),
-            );
-        }
-        md.push('\n');
-    }
 }
 
 fn definitions(md: &mut String) {

@@ -6,10 +6,10 @@
 
 use std::fmt::Write as _;
 
-use super::format::{BOOTSTRAP_MIN_N, mean_ci, num, p_text, verdict};
+use super::draw::scenario_of;
+use super::format::{BOOTSTRAP_MIN_N, mean_ci, num};
 use super::{Inputs, id_of, summary_row};
 use crate::record::TrialStatus;
-use crate::stats::{mann_whitney, quantile};
 
 /// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
 pub const PAPER_TABLE3: [[f64; 3]; 10] = [
@@ -49,8 +49,94 @@ pub(super) fn table3(cx: &Inputs<'_>, md: &mut String) {
     for scenario in &cx.scenarios {
         code_counts_table(cx, scenario, &code, shown, &paper_means, md);
     }
-
+    what_table3_is(cx, &paper_means, md);
     path_nodes_tables(cx, shown, md);
+}
+
+/// What the shipped code can and cannot print, from this run: its RRT's and PRM's counts against
+/// the paper's means, whether its DCCPPA can start with a local step, and which maps are
+/// degenerate (the straight line from start to goal is free).
+fn what_table3_is(cx: &Inputs<'_>, paper_means: &[f64], md: &mut String) {
+    let mut facts = Vec::new();
+    for (id, k, what) in [
+        ("rrt-code", 2, "tree edges"),
+        ("prm-code", 1, "roadmap edges"),
+    ] {
+        let Some(label) = id_of(cx, id) else { continue };
+        let means: Vec<String> = cx
+            .scenarios
+            .iter()
+            .filter_map(|s| {
+                let m = summary_row(cx, s, label, "reported_nodes")?.mean?;
+                Some(format!(
+                    "{} on {s} ({:.1}× the paper's {})",
+                    num(m),
+                    m / paper_means[k],
+                    num(paper_means[k])
+                ))
+            })
+            .collect();
+        if !means.is_empty() {
+            facts.push(format!(
+                "its {} counts a mean of {} {what} per trial",
+                id.trim_end_matches("-code").to_uppercase(),
+                means.join(" and ")
+            ));
+        }
+    }
+    let threshold = cx
+        .meta
+        .identity
+        .planners
+        .iter()
+        .find(|p| p.id == "dccppa-code")
+        .and_then(|p| p.params.get("threshold")?.as_float());
+    let mut degenerate = Vec::new();
+    let mut jumps = Vec::new();
+    for (si, name) in cx.scenarios.iter().enumerate() {
+        let Ok(scenario) = scenario_of(cx, si) else {
+            continue;
+        };
+        let problem = &scenario.problem;
+        let (start, goal) = (problem.start.position, problem.goal.position);
+        let kappa = judge::metrics::paper_kappa(start, &problem.obstacles);
+        if threshold.is_some_and(|t| kappa > t) {
+            jumps.push(format!("{} on {name}", num(kappa)));
+        }
+        let free = !problem
+            .obstacles
+            .iter()
+            .any(|o| judge::predicates::segment_meets(o, start, goal));
+        if free {
+            degenerate.push(name.as_str());
+        }
+    }
+    if let (Some(threshold), false) = (threshold, jumps.is_empty()) {
+        facts.push(format!(
+            "κ at the start is {}, above its DCCPPA's threshold {}, so that DCCPPA's first move \
+             is always a global-search jump, never the local steps the paper's Fig. 3 begins \
+             with",
+            jumps.join(" and "),
+            num(threshold)
+        ));
+    }
+    if !facts.is_empty() {
+        let _ = writeln!(
+            md,
+            "**What Table III is.** The shipped code cannot print the paper's numbers: {}.\n",
+            facts.join("; ")
+        );
+    }
+    if !degenerate.is_empty() {
+        let _ = writeln!(
+            md,
+            "**Degenerate maps.** On {} the straight line from start to goal is free, so a \
+             planner that tries it first (fair PRM joins start and goal before it samples) \
+             answers with 2 path nodes and no samples; node counts there say little about \
+             planning.\n",
+            degenerate.join(" and ")
+        );
+    }
 }
 
 /// The paper's Table III beside the `-code` planners' own counts on one scenario, trials 0-9,
@@ -135,7 +221,7 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
     let _ = writeln!(
         md,
         "With one definition for every planner, the nodes of the returned path (`path_nodes`, \
-            solved trials), trials \
+            every returned path, valid or not), trials \
          0-{}:\n",
         shown.saturating_sub(1)
     );
@@ -173,97 +259,6 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
         md,
         "× marks a path the independent validator rejects (it crosses an obstacle or misses the \
             goal).\n"
-    );
-}
-
-pub(super) fn claim(cx: &Inputs<'_>, md: &mut String) {
-    let _ = writeln!(md, "## Does the paper's claim hold?\n");
-    let _ = writeln!(
-        md,
-        "The paper claims DCCPPA needs fewer nodes than RRT and far fewer than PRM. Each line \
-            tests \"DCCPPA against \
-         the other\" with a two-sided Mann-Whitney U test; A12 is the probability that a DCCPPA \
-         trial needs more \
-         than the other planner's (0.5: no difference; ≤ 0.29 or ≥ 0.71: a large effect). The \
-         verdict reads \
-         \"DCCPPA needs ... than the other\" at the 5 % level.\n"
-    );
-    let paper_d: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[0]).collect();
-    let paper_p: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[1]).collect();
-    let paper_r: Vec<f64> = PAPER_TABLE3.iter().map(|r| r[2]).collect();
-    let _ = writeln!(
-        md,
-        "| data | comparison | n | median DCCPPA | median other | A12 | p | verdict |"
-    );
-    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |");
-    for (other, values) in [("RRT", &paper_r), ("PRM", &paper_p)] {
-        let t = mann_whitney(&paper_d, values);
-        let mut s = values.to_vec();
-        s.sort_by(f64::total_cmp);
-        let mut d = paper_d.clone();
-        d.sort_by(f64::total_cmp);
-        let _ = writeln!(
-            md,
-            "| the paper's Table III | DCCPPA vs {other} | 10 | {} | {} | {:.3} | {} ({}) | {} |",
-            num(quantile(&d, 0.5)),
-            num(quantile(&s, 0.5)),
-            t.a12,
-            p_text(t.p_value),
-            t.method.name(),
-            verdict(t.p_value, t.a12)
-        );
-    }
-    let pairs = [
-        (
-            "dccppa-code",
-            "rrt-code",
-            "reported_nodes",
-            "their code's counts",
-        ),
-        (
-            "dccppa-code",
-            "prm-code",
-            "reported_nodes",
-            "their code's counts",
-        ),
-        ("dccppa", "rrt", "path_nodes", "fair planners, path nodes"),
-        ("dccppa", "prm", "path_nodes", "fair planners, path nodes"),
-    ];
-    for scenario in &cx.scenarios {
-        for (a, b, metric, what) in pairs {
-            let (Some(la), Some(lb)) = (id_of(cx, a), id_of(cx, b)) else {
-                continue;
-            };
-            if let Some(c) = cx.comparisons.iter().find(|c| {
-                &c.scenario == scenario
-                    && c.metric == metric
-                    && c.planner_a == la
-                    && c.planner_b == lb
-            }) {
-                let _ = writeln!(
-                    md,
-                    "| {scenario}, {what} | {la} vs {lb} | {} / {} | {} | {} | {:.3} | {} ({}) | \
-                        {} |",
-                    c.n_a,
-                    c.n_b,
-                    num(c.median_a),
-                    num(c.median_b),
-                    c.a12,
-                    p_text(c.p_value),
-                    c.method,
-                    verdict(c.p_value, c.a12)
-                );
-            }
-        }
-    }
-    md.push('\n');
-    let _ = writeln!(
-        md,
-        "The `-code` comparisons set one path's points against a whole tree's or roadmap's edges, \
-            so they measure the \
-         definitions, not the planners; the fair lines compare like with like. Every pair of \
-         planners, on every \
-         metric, is in `comparisons.csv`.\n"
     );
 }
 

@@ -39,7 +39,7 @@ pub(super) fn beside_peers(cx: &Inputs<'_>, md: &mut String) {
         md,
         "Each of our planners that a peer measured on the same map, its medians (vertices over \
             all trials, path \
-         metrics over solved trials) and, under it, the peers' figures as `docs/peers.md` gives \
+         metrics over valid paths) and, under it, the peers' figures as `docs/peers.md` gives \
          them: {OMPL_CONDITIONS}. \
          A peer's simplified length is after its own simplifier, ours after `simplify = true` \
          (random shortcuts with \

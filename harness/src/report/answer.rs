@@ -1,0 +1,172 @@
+//! The answer paragraph a report opens with: which planner is fastest, which finds the shortest
+//! valid paths and which fails, on which maps; for the paper's experiment, the verdict on its
+//! claim first.
+//!
+//! Design choice: the criteria are fixed and stated in the paragraph (fastest and shortest among
+//! the planners with a valid path in at least [`RELIABLE`] of the trials; failing below
+//! [`FAILING`]), reference planners are left out (they are the yardstick), and every name and
+//! number comes from `summary.csv`'s rows, so the paragraph is reproduced with the report.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use super::claim::claim_verdict;
+use super::format::num;
+use super::{Inputs, summary_row};
+use crate::registry::Kind;
+
+/// A planner counts for "fastest" and "shortest" with valid paths in at least this share of
+/// trials.
+const RELIABLE: f64 = 0.9;
+
+/// A planner "fails" on a map with valid paths in fewer than this share of its trials.
+const FAILING: f64 = 0.5;
+
+/// Up to this many scenarios, the paragraph names each; past it, it counts them.
+const NAMED: usize = 4;
+
+/// Per scenario: the fastest, the shortest, and the failing planners with their valid shares.
+struct Standing<'a> {
+    scenario: &'a str,
+    fastest: Option<(&'a str, f64)>,
+    shortest: Option<(&'a str, f64)>,
+    failing: Vec<(&'a str, f64)>,
+}
+
+fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
+    let scenario = cx.scenarios[si].as_str();
+    let median = |p: &str, m: &str| summary_row(cx, scenario, p, m).and_then(|r| r.median);
+    let mut out = Standing {
+        scenario,
+        fastest: None,
+        shortest: None,
+        failing: Vec::new(),
+    };
+    for (pi, label) in cx.planners_on(si) {
+        if cx.meta.identity.planners[pi].kind == Kind::Reference {
+            continue;
+        }
+        let Some(valid) = summary_row(cx, scenario, label, "valid_rate").and_then(|r| r.mean)
+        else {
+            continue;
+        };
+        if valid < FAILING {
+            out.failing.push((label, valid));
+        }
+        if valid < RELIABLE {
+            continue;
+        }
+        let better = |best: Option<(&str, f64)>, x: f64| best.is_none_or(|(_, b)| x < b);
+        if let Some(cpu) = median(label, "cpu_us") {
+            if better(out.fastest, cpu) {
+                out.fastest = Some((label, cpu));
+            }
+        }
+        if let Some(length) = median(label, "path_length") {
+            if better(out.shortest, length) {
+                out.shortest = Some((label, length));
+            }
+        }
+    }
+    out
+}
+
+/// `label on 3 of 20 maps (a, b, c, ...)` for each label, most maps first.
+fn tally(scenarios: Vec<(&str, &str)>, total: usize) -> String {
+    let mut by: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for (label, scenario) in scenarios {
+        by.entry(label).or_default().push(scenario);
+    }
+    let mut rows: Vec<(&str, Vec<&str>)> = by.into_iter().collect();
+    rows.sort_by(|a, b| b.1.len().cmp(&a.1.len()).then(a.0.cmp(b.0)));
+    rows.iter()
+        .map(|(label, list)| {
+            let examples: Vec<&str> = list.iter().take(3).copied().collect();
+            let more = if list.len() > 3 { ", ..." } else { "" };
+            format!(
+                "{label} on {} of {total} ({}{more})",
+                list.len(),
+                examples.join(", ")
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
+    let standings: Vec<Standing<'_>> = (0..cx.scenarios.len()).map(|si| standing(cx, si)).collect();
+    let _ = writeln!(md, "## Answer\n");
+    if cx.asks_for("paper") {
+        if let Some(verdict) = claim_verdict(cx) {
+            let _ = writeln!(md, "{verdict}\n");
+        }
+    }
+    let mut lines = Vec::new();
+    if standings.len() <= NAMED {
+        for s in &standings {
+            let mut parts = Vec::new();
+            if let Some((p, cpu)) = s.fastest {
+                parts.push(format!("fastest {p} ({} µs median CPU)", num(cpu)));
+            }
+            if let Some((p, length)) = s.shortest {
+                parts.push(format!(
+                    "shortest valid paths {p} (median length {})",
+                    num(length)
+                ));
+            }
+            if !s.failing.is_empty() {
+                let list: Vec<String> = s
+                    .failing
+                    .iter()
+                    .map(|(p, v)| format!("{p} ({:.1} % valid)", v * 100.0))
+                    .collect();
+                parts.push(format!("failing {}", list.join(", ")));
+            }
+            if parts.is_empty() {
+                parts.push("no planner has valid paths in 90 % of its trials".to_string());
+            }
+            lines.push(format!("- **{}**: {}.", s.scenario, parts.join("; ")));
+        }
+    } else {
+        let total = standings.len();
+        let fastest = standings
+            .iter()
+            .filter_map(|s| Some((s.fastest?.0, s.scenario)));
+        let shortest = standings
+            .iter()
+            .filter_map(|s| Some((s.shortest?.0, s.scenario)));
+        lines.push(format!(
+            "- **Fastest**: {}.",
+            tally(fastest.collect(), total)
+        ));
+        lines.push(format!(
+            "- **Shortest valid paths**: {}.",
+            tally(shortest.collect(), total)
+        ));
+        let failing: Vec<(&str, &str)> = standings
+            .iter()
+            .flat_map(|s| s.failing.iter().map(|(p, _)| (*p, s.scenario)))
+            .collect();
+        lines.push(format!(
+            "- **Failing**: {}.",
+            if failing.is_empty() {
+                "none".to_string()
+            } else {
+                tally(failing, total)
+            }
+        ));
+    }
+    let _ = writeln!(
+        md,
+        "Fastest is the lowest median CPU time of `plan` (machine-dependent) and shortest the \
+         lowest median length of valid paths, both among the planners with a valid path in at \
+         least {:.0} % of their trials; failing means a valid path in fewer than {:.0} %. \
+         Reference planners, the yardstick, are left out.\n",
+        RELIABLE * 100.0,
+        FAILING * 100.0
+    );
+    for line in lines {
+        let _ = writeln!(md, "{line}");
+    }
+    md.push('\n');
+}
