@@ -43,6 +43,27 @@ pub struct FirstTrial {
     pub construction: Option<Construction>,
 }
 
+/// A solved trial among trials 1 to [`DRAWN_TRIALS`] − 1 of a pair, for the chart that overlays
+/// many trials: its path's drawn points, rounded to [`DRAWN_DECIMALS`] decimals.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LaterTrial {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label.
+    pub planner: String,
+    /// Trial index.
+    pub trial: u64,
+    /// The points its path is drawn through.
+    pub drawn: Vec<[f64; 2]>,
+}
+
+/// How many of a pair's first trials the paths chart overlays.
+pub const DRAWN_TRIALS: u64 = 10;
+
+/// Decimals kept of a later trial's drawn points: far below a pixel on any map, and a third of
+/// the file.
+pub const DRAWN_DECIMALS: i32 = 3;
+
 /// An explored graph: vertex positions and edges between vertex indices, with their kinds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Construction {
@@ -52,11 +73,14 @@ pub struct Construction {
     pub edges: Vec<(u32, u32, EdgeKind)>,
 }
 
-/// Every pair's trial 0, in the experiment's order.
+/// Every pair's trial 0 and its next solved trials, in the experiment's order.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Figures {
     /// One entry per pair whose trial 0 this run (or shard) holds and could replay.
     pub first_trials: Vec<FirstTrial>,
+    /// The solved trials 1 to [`DRAWN_TRIALS`] − 1 this run (or shard) holds and could replay.
+    #[serde(default)]
+    pub later_trials: Vec<LaterTrial>,
 }
 
 /// The most edges a recorded construction holds: a walk that ran its budget out (10^5 steps and
@@ -116,6 +140,23 @@ pub fn first_trial(input: &TrialInput<'_>) -> Option<FirstTrial> {
         planner: input.planner_label.to_string(),
         drawn: drawn.iter().map(|p| p.position.to_array()).collect(),
         construction: outcome.graph.as_ref().and_then(Construction::of),
+    })
+}
+
+/// A later trial's path replayed for the overlay chart, its points rounded to
+/// [`DRAWN_DECIMALS`] decimals; `None` when it panicked, has no path or too many points.
+pub fn later_trial(input: &TrialInput<'_>) -> Option<LaterTrial> {
+    let drawn = drawn_poses(&replay_trial(input)?);
+    let scale = 10f64.powi(DRAWN_DECIMALS);
+    let round = |v: f64| (v * scale).round() / scale;
+    (!drawn.is_empty() && drawn.len() <= MAX_DRAWN_POINTS).then(|| LaterTrial {
+        scenario: input.scenario.to_string(),
+        planner: input.planner_label.to_string(),
+        trial: input.trial,
+        drawn: drawn
+            .iter()
+            .map(|p| [round(p.position.x), round(p.position.y)])
+            .collect(),
     })
 }
 

@@ -11,7 +11,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use crate::figures::{Figures, FirstTrial, copy_scenario_copies, read_figures, write_figures};
+use crate::figures::{
+    Figures, FirstTrial, LaterTrial, copy_scenario_copies, read_figures, write_figures,
+};
 use crate::record::{PATH_HEADER, PathRow, TRIAL_HEADER, TraceRow, TrialRecord, write_csv};
 use crate::run::{
     Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_results, write_atomically, write_meta,
@@ -208,6 +210,7 @@ struct Merged {
     paths: Vec<((Place, u64), PathRow)>,
     traces: Vec<(Place, TraceRow)>,
     figures: Vec<(Place, FirstTrial)>,
+    later: Vec<(Place, LaterTrial)>,
 }
 
 impl Merged {
@@ -218,6 +221,7 @@ impl Merged {
             paths: Vec::new(),
             traces: Vec::new(),
             figures: Vec::new(),
+            later: Vec::new(),
         };
         let mut doubled = Vec::new();
         for shard in loaded {
@@ -243,6 +247,11 @@ impl Merged {
                 merged
                     .figures
                     .push((order.place(&f.scenario, &f.planner, 0)?, f.clone()));
+            }
+            for f in &shard.figures.later_trials {
+                merged
+                    .later
+                    .push((order.place(&f.scenario, &f.planner, f.trial)?, f.clone()));
             }
         }
         if !doubled.is_empty() {
@@ -286,8 +295,12 @@ impl Merged {
         let traces: Vec<TraceRow> = self.traces.into_iter().map(|(_, r)| r).collect();
         write_traces(out, &traces)?;
         self.figures.sort_by_key(|(k, _)| *k);
-        let first_trials = self.figures.into_iter().map(|(_, f)| f).collect();
-        write_figures(out, &Figures { first_trials })
+        self.later.sort_by_key(|(k, _)| *k);
+        let figures = Figures {
+            first_trials: self.figures.into_iter().map(|(_, f)| f).collect(),
+            later_trials: self.later.into_iter().map(|(_, f)| f).collect(),
+        };
+        write_figures(out, &figures)
     }
 }
 

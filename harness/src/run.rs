@@ -33,11 +33,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::experiment::{Experiment, PlannerEntry};
 use crate::figures::{
-    FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, write_figures,
+    DRAWN_TRIALS, FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, later_trial,
+    write_figures,
 };
 use crate::record::{
-    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, csv_lines,
-    parse_csv_lines, read_csv, write_csv,
+    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, TrialStatus,
+    csv_lines, parse_csv_lines, read_csv, write_csv,
 };
 use crate::registry;
 use crate::trial::{TrialInput, TrialResult, run_trial};
@@ -657,7 +658,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     );
 
     write_tables(dir, &finished, options.paths)?;
-    write_figures(dir, &record_figures(&work, &keys))?;
+    write_figures(dir, &record_figures(&work, &finished, threads)?)?;
     meta.complete = true;
     meta.trials_seconds = elapsed.as_secs_f64();
     meta.peak_rss_kib = peak_rss_kib();
@@ -797,9 +798,14 @@ impl Work<'_> {
     }
 }
 
-/// Trial 0 of every pair among `keys` whose scenario the report draws
-/// ([`crate::sweep::in_full`]), replayed for the report's figures.
-fn record_figures(work: &Work<'_>, keys: &[Key]) -> Figures {
+/// Trial 0 of every pair among `finished` whose scenario the report draws
+/// ([`crate::sweep::in_full`]), and its solved trials below [`DRAWN_TRIALS`], replayed for the
+/// report's figures on `threads` threads (replaying costs what the trials did).
+fn record_figures(
+    work: &Work<'_>,
+    finished: &[(Key, TrialResult)],
+    threads: usize,
+) -> anyhow::Result<Figures> {
     let names: Vec<String> = work
         .experiment
         .scenarios
@@ -807,12 +813,37 @@ fn record_figures(work: &Work<'_>, keys: &[Key]) -> Figures {
         .map(|s| s.scenario.name.clone())
         .collect();
     let drawn = crate::sweep::in_full(&names);
-    let first_trials = keys
-        .iter()
-        .filter(|k| k.trial == 0 && drawn[k.scenario])
-        .filter_map(|&key| first_trial(&work.input(key)))
-        .collect();
-    Figures { first_trials }
+    let chosen = |later: bool| -> Vec<Key> {
+        finished
+            .iter()
+            .filter(|(k, r)| {
+                drawn[k.scenario]
+                    && if later {
+                        k.trial > 0
+                            && k.trial < DRAWN_TRIALS
+                            && r.record.status == TrialStatus::Solved
+                    } else {
+                        k.trial == 0
+                    }
+            })
+            .map(|(k, _)| *k)
+            .collect()
+    };
+    let (firsts, laters) = (chosen(false), chosen(true));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .context("cannot start the figure threads")?;
+    Ok(pool.install(|| Figures {
+        first_trials: firsts
+            .par_iter()
+            .filter_map(|&key| first_trial(&work.input(key)))
+            .collect(),
+        later_trials: laters
+            .par_iter()
+            .filter_map(|&key| later_trial(&work.input(key)))
+            .collect(),
+    }))
 }
 
 fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {

@@ -105,7 +105,7 @@ fn length_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
 /// A line's trials at each swept value.
 type Points<'a> = BTreeMap<Value, Vec<&'a TrialRecord>>;
 
-/// A line: its label, its colour index and its points.
+/// A line: its label, its planner's index in the experiment (its place) and its points.
 type Line<'a> = (String, usize, Points<'a>);
 
 /// One swept quantity: its title, its key, and for each line its trials at each swept value.
@@ -388,9 +388,8 @@ fn chart(dir: &Path, axis: &Axis<'_>, q: &Quantity) -> anyhow::Result<String> {
     let lines: Vec<SweepLine> = axis
         .lines
         .iter()
-        .map(|(label, index, points)| SweepLine {
+        .map(|(label, _, points)| SweepLine {
             label: label.clone(),
-            index: *index,
             points: points
                 .iter()
                 .filter_map(|(x, rows)| (q.estimate)(rows).map(|p| SweepPoint { x: x.0, ..p }))

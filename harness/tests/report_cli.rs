@@ -72,14 +72,10 @@ fn every_chart_parses_and_shows_each_planner() {
             format!("dccppa-path-{s}.svg"),
             ("DCCPPA paths as constructed", false),
         );
-        expected.insert(
-            format!("paths-{s}.svg"),
-            ("One path of every planner", true),
-        );
-        expected.insert(
-            format!("trials-{s}.svg"),
-            ("Reported count per trial", true),
-        );
+        expected.insert(format!("paths-{s}.svg"), ("Paths of the first", true));
+        expected.insert(format!("trials-{s}.svg"), ("Table III beside", true));
+        expected.insert(format!("rates-{s}.svg"), ("Trials solved and with", true));
+        expected.insert(format!("cpu-length-{s}.svg"), ("CPU time against", true));
         expected.insert(
             format!("box-reported_nodes-{s}.svg"),
             ("Reported count", true),
@@ -106,14 +102,14 @@ fn every_chart_parses_and_shows_each_planner() {
             "{file}: no title {title:?} in {labels:?}"
         );
         if *per_planner {
-            for (i, planner) in PLANNERS.iter().enumerate() {
+            for planner in PLANNERS {
                 let entries = labels
                     .iter()
-                    .filter(|t| t.split(' ').next() == Some(planner))
+                    .filter(|t| t.split([' ', ':']).next() == Some(planner))
                     .count();
                 assert!(entries >= 1, "{file}: no legend entry for {planner}");
                 assert!(
-                    uses_colour(&doc, &hex(planner_colour(i))),
+                    uses_colour(&doc, &hex(planner_colour(planner))),
                     "{file}: nothing drawn in {planner}'s colour"
                 );
             }
@@ -128,6 +124,71 @@ fn every_chart_parses_and_shows_each_planner() {
         .collect();
     assert_eq!(panels.len(), 2, "{panels:?}");
     assert!(panels[0].starts_with("dccppa-code:") && panels[1].starts_with("dccppa:"));
+}
+
+/// Whether `text` names the planner `label`: the label alone, or followed by what a legend or
+/// panel adds (` (n = 20)`, `: 10 paths`, ` median`).
+fn names_planner(text: &str, label: &str) -> bool {
+    text.strip_prefix(label).is_some_and(|rest| {
+        rest.is_empty()
+            || [" (", ":", " median", " quartiles"]
+                .iter()
+                .any(|p| rest.starts_with(p))
+    })
+}
+
+/// Every chart committed under `results/` draws each planner it names in that planner's colour,
+/// which is a function of the label alone: one colour per label in every SVG of every folder.
+#[test]
+fn committed_charts_colour_every_planner_by_its_label() {
+    let results = Path::new(env!("CARGO_MANIFEST_DIR")).join("../results");
+    let mut checked = 0;
+    for meta in walk(&results)
+        .into_iter()
+        .filter(|p| p.ends_with("meta.json"))
+    {
+        let dir = meta.parent().unwrap();
+        let meta: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&meta).unwrap()).unwrap();
+        let labels: Vec<String> = meta["identity"]["planners"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["label"].as_str().unwrap().to_string())
+            .collect();
+        for svg in std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()) {
+            if svg.extension().is_none_or(|e| e != "svg") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&svg).unwrap();
+            let doc = roxmltree::Document::parse(&text).unwrap();
+            let shown = texts(&doc);
+            for label in &labels {
+                if shown.iter().any(|t| names_planner(t, label)) {
+                    assert!(
+                        uses_colour(&doc, &hex(planner_colour(label))),
+                        "{}: names {label} but draws nothing in its colour",
+                        svg.display()
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 100, "only {checked} (chart, planner) pairs found");
+}
+
+/// Every file under `dir`, recursively.
+fn walk(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()) {
+        if entry.is_dir() {
+            out.extend(walk(&entry));
+        } else {
+            out.push(entry);
+        }
+    }
+    out
 }
 
 #[test]
@@ -162,7 +223,11 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     for line in summary.lines().skip(1) {
         let cells: Vec<&str> = line.split(',').collect();
         if ["path_length", "path_nodes", "min_clearance", "max_turn_deg"].contains(&cells[2]) {
-            assert_eq!(cells[3].parse::<usize>().unwrap(), valid(cells[0], cells[1]), "{line}");
+            assert_eq!(
+                cells[3].parse::<usize>().unwrap(),
+                valid(cells[0], cells[1]),
+                "{line}"
+            );
             checked += 1;
         }
     }
@@ -333,7 +398,12 @@ max_iterations = 400
 
     // The anytime planner's convergence: its file is named and its chart drawn, only where it ran.
     assert!(md.contains("`convergence.csv` (every improvement"));
-    assert!(md.contains("![How the anytime planners' best path shortens on forest-12"));
+    assert!(
+        md.contains("![How the anytime planners' best path shortens over iterations on forest-12")
+    );
+    assert!(md.contains(
+        "![How the anytime planners' best path shortens over estimated time on forest-12"
+    ));
     let svg = std::fs::read_to_string(out.join("convergence-forest-12.svg")).unwrap();
     let doc = roxmltree::Document::parse(&svg).unwrap();
     let shown = texts(&doc);

@@ -10,14 +10,15 @@ use std::fmt::Write as _;
 use super::format::num;
 use super::{Inputs, rows_of};
 use crate::charts;
+use crate::record::TrialRecord;
 use crate::stats::quantile;
 
 pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
     let rows: Vec<(usize, charts::Convergence)> = (0..cx.scenarios.len())
         .flat_map(|si| {
-            cx.planners_on(si)
-                .into_iter()
-                .filter_map(move |(pi, _)| convergence_of(cx, si, pi).map(|c| (si, c)))
+            cx.planners_on(si).into_iter().filter_map(move |(pi, _)| {
+                convergence_of(cx, si, pi, Axis::Iterations).map(|c| (si, c))
+            })
         })
         .collect();
     if rows.is_empty() {
@@ -46,7 +47,7 @@ pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
         } else {
             "unsolved".to_string()
         };
-        format!("{length} (iteration {})", c.iterations[g])
+        format!("{length} (iteration {})", c.x[g])
     };
     for (si, c) in &rows {
         let _ = writeln!(
@@ -81,11 +82,27 @@ pub(super) fn quantile_with_unsolved(sorted: &[f64], q: f64) -> f64 {
     }
 }
 
-/// The best cost of planner `pi` on scenario `si` over its iterations, from `convergence.csv`:
-/// at each grid iteration the quartiles over all its trials of the best cost reached by then
-/// (infinite for a trial not yet solved). `None` unless it improves a path after its first
-/// solution in some trial (a planner stopping at its first solution has nothing to show).
-pub(super) fn convergence_of(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<charts::Convergence> {
+/// What a convergence curve is drawn against.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Axis {
+    /// The planner's iterations, on a linear grid.
+    Iterations,
+    /// Estimated CPU time, on a logarithmic grid: a trial's iteration `i` is taken to happen at
+    /// `i / iterations × cpu_us` (even cost per iteration), since `convergence.csv` records
+    /// iterations, not times, to stay the same on every machine.
+    Time,
+}
+
+/// The best cost of planner `pi` on scenario `si` over `axis`, from `convergence.csv`: at each
+/// grid point the quartiles over all its trials of the best cost reached by then (infinite for a
+/// trial not yet solved). `None` unless it improves a path after its first solution in some
+/// trial (a planner stopping at its first solution has nothing to show).
+pub(super) fn convergence_of(
+    cx: &Inputs<'_>,
+    si: usize,
+    pi: usize,
+    axis: Axis,
+) -> Option<charts::Convergence> {
     let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
     let mut per_trial: BTreeMap<u64, Vec<(u64, f64)>> = BTreeMap::new();
     for r in cx
@@ -102,30 +119,61 @@ pub(super) fn convergence_of(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<ch
         return None;
     }
     let trials = rows_of(cx, scenario, label);
-    let last = trials.iter().map(|r| r.iterations).max()?;
-    let best_by = |trial: u64, iteration: u64| {
+    let best_by = |trial: u64, iteration: f64| {
         per_trial
             .get(&trial)
-            .and_then(|t| t.iter().take_while(|(i, _)| *i <= iteration).last())
+            .and_then(|t| t.iter().take_while(|(i, _)| *i as f64 <= iteration).last())
             .map_or(f64::INFINITY, |&(_, cost)| cost)
     };
-    let mut iterations = Vec::new();
+    // The iteration a trial has reached at grid point x.
+    let reached = |r: &TrialRecord, x: f64| match axis {
+        Axis::Iterations => x,
+        Axis::Time => match r.cpu_us {
+            Some(cpu) if cpu > 0.0 => (x / cpu).min(1.0) * r.iterations as f64,
+            _ => r.iterations as f64,
+        },
+    };
+    let grid = grid(axis, &trials)?;
     let mut quartiles: [Vec<f64>; 3] = Default::default();
-    for g in 0..=CONVERGENCE_GRID {
-        let iteration = last * g / CONVERGENCE_GRID;
-        let mut costs: Vec<f64> = trials.iter().map(|r| best_by(r.trial, iteration)).collect();
+    for &x in &grid {
+        let mut costs: Vec<f64> = trials
+            .iter()
+            .map(|r| best_by(r.trial, reached(r, x).floor()))
+            .collect();
         costs.sort_by(f64::total_cmp);
-        iterations.push(iteration as f64);
         for (line, q) in quartiles.iter_mut().zip([0.25, 0.5, 0.75]) {
             line.push(quantile_with_unsolved(&costs, q));
         }
     }
     Some(charts::Convergence {
         label: label.clone(),
-        index: pi,
-        iterations,
+        x: grid,
         quartiles,
     })
+}
+
+/// The grid of a curve: [`CONVERGENCE_GRID`] + 1 iterations from 0 to the last, or as many
+/// times spread evenly on a log scale from the shortest to the longest trial's CPU time.
+fn grid(axis: Axis, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
+    let n = CONVERGENCE_GRID;
+    match axis {
+        Axis::Iterations => {
+            let last = trials.iter().map(|r| r.iterations).max()?;
+            Some((0..=n).map(|g| (last * g / n) as f64).collect())
+        }
+        Axis::Time => {
+            let times = || trials.iter().filter_map(|r| r.cpu_us).filter(|t| *t > 0.0);
+            let (lo, hi) = (times().reduce(f64::min)?, times().reduce(f64::max)?);
+            // A tenth of the shortest trial: early improvements show.
+            let lo = lo / 10.0;
+            let ratio = (hi / lo).max(1.0 + 1e-9);
+            Some(
+                (0..=n)
+                    .map(|g| lo * ratio.powf(g as f64 / n as f64))
+                    .collect(),
+            )
+        }
+    }
 }
 
 #[cfg(test)]

@@ -1,17 +1,23 @@
 //! The charts of one scenario: which ones a report draws and from which rows.
 //!
 //! Design choice: the drawing itself is in [`crate::charts`]; this module only chooses the data
-//! (the scenario copy the run recorded, trial 0's path, the metrics' values).
+//! (the scenario copy the run recorded, the recorded trials' paths, the metrics' values) and one
+//! axis scale per metric for every scenario of the report, so the same metric reads the same
+//! way in every chart.
 
 use anyhow::Context;
 use scenario::{Scenario, SourceFile};
 
-use super::convergence::convergence_of;
-use super::{Inputs, rows_of};
-use crate::charts;
+use super::convergence::{Axis, convergence_of};
+use super::paper::PAPER_TABLE3;
+use super::peers::peer_pairs;
+use super::{Inputs, id_of, rows_of, summary_row};
+use crate::charts::{self, Scale};
 use crate::experiment::{read_scenario_files, scenario_digest};
 use crate::figures::scenario_copy;
-use crate::summary::{metric, values};
+use crate::record::TrialStatus;
+use crate::registry::Kind;
+use crate::summary::{Metric, invalid_values, metric, values};
 
 /// Metrics that get a box plot, with their titles and axis descriptions.
 pub(super) const BOXES: [(&str, &str, &str); 4] = [
@@ -58,36 +64,121 @@ pub(super) fn draw_scenario_charts(
 ) -> anyhow::Result<Vec<(String, String)>> {
     let name = &cx.scenarios[si];
     let mut out = Vec::new();
-    match scenario_of(cx, si) {
-        Ok(scenario) => map_charts(cx, si, &scenario, warnings, &mut out)?,
+    let scenario = scenario_of(cx, si);
+    match &scenario {
+        Ok(scenario) => map_charts(cx, si, scenario, warnings, &mut out)?,
         Err(why) => warnings.push(format!("no map charts for {name}: {why}")),
     }
     if cx.asks_for("paper") {
-        trial_bars(cx, si, &mut out)?;
+        table3_chart(cx, si, &mut out)?;
     }
+    rates_chart(cx, si, &mut out)?;
     box_plots(cx, si, &mut out)?;
-    let curves: Vec<charts::Convergence> = cx
-        .planners_on(si)
-        .into_iter()
-        .filter_map(|(pi, _)| convergence_of(cx, si, pi))
-        .collect();
-    if !curves.is_empty() {
-        let file = format!("convergence-{name}.svg");
-        let caption = format!("Best path length over the iterations on {name}");
-        charts::convergence(&cx.dir.join(&file), &caption, &curves)?;
-        out.push((
-            file,
-            format!(
-                "How the anytime planners' best path shortens on {name}: median and quartiles \
-                    over trials"
-            ),
-        ));
-    }
+    effort_chart(cx, si, &mut out)?;
+    let dubins = scenario
+        .as_ref()
+        .is_ok_and(|s| s.problem.turning_radius.is_some());
+    convergence_charts(cx, si, dubins, &mut out)?;
     Ok(out)
 }
 
-/// The map, DCCPPA's construction and the overlay of every planner's trial 0 on scenario `si`,
-/// from what the run recorded.
+/// The convergence charts of scenario `si`, against iterations and against estimated time, with
+/// the optimum, PRM*'s median and the peers' figures as reference lines.
+fn convergence_charts(
+    cx: &Inputs<'_>,
+    si: usize,
+    dubins: bool,
+    out: &mut Vec<(String, String)>,
+) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
+    let references = references(cx, si, dubins);
+    for (axis, suffix, x_desc, log) in [
+        (Axis::Iterations, "", "iteration", false),
+        (
+            Axis::Time,
+            "-time",
+            "estimated CPU time (µs, log scale; even cost per iteration assumed)",
+            true,
+        ),
+    ] {
+        let curves: Vec<charts::Convergence> = cx
+            .planners_on(si)
+            .into_iter()
+            .filter_map(|(pi, _)| convergence_of(cx, si, pi, axis))
+            .collect();
+        if curves.is_empty() {
+            return Ok(());
+        }
+        let file = format!("convergence-{name}{suffix}.svg");
+        let against = if log { "estimated time" } else { "iterations" };
+        let caption = format!("Best path length over {against} on {name}");
+        charts::convergence(
+            &cx.dir.join(&file),
+            &caption,
+            (x_desc, log),
+            &curves,
+            &references,
+        )?;
+        out.push((
+            file,
+            format!(
+                "How the anytime planners' best path shortens over {against} on {name}: median                  and quartiles over trials, with reference lengths"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The lengths a convergence chart is read against on scenario `si`.
+fn references(cx: &Inputs<'_>, si: usize, dubins: bool) -> Vec<charts::Reference> {
+    let name = &cx.scenarios[si];
+    let mut out = Vec::new();
+    let optimum = cx
+        .records
+        .iter()
+        .find(|r| &r.scenario == name)
+        .and_then(|r| r.optimal_length);
+    if let Some(value) = optimum {
+        let label = if dubins {
+            "point-robot optimum (a lower bound)"
+        } else {
+            "optimum (exact)"
+        };
+        out.push(charts::Reference {
+            label: label.to_string(),
+            value,
+        });
+    }
+    for (pi, label) in cx.planners_on(si) {
+        let id = &cx.meta.identity.planners[pi].id;
+        if id.starts_with("prm-star") {
+            if let Some(value) = summary_row(cx, name, label, "path_length").and_then(|r| r.median)
+            {
+                out.push(charts::Reference {
+                    label: format!("{label} median"),
+                    value,
+                });
+            }
+        }
+    }
+    for (psi, pi, figures) in peer_pairs(cx) {
+        if psi != si {
+            continue;
+        }
+        for f in figures {
+            if let Some(value) = f.path_length {
+                out.push(charts::Reference {
+                    label: format!("{} ({})", f.peer, cx.planners[pi]),
+                    value,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// The map, DCCPPA's construction and the recorded trials' paths of every planner on scenario
+/// `si`, from what the run recorded.
 pub(super) fn map_charts(
     cx: &Inputs<'_>,
     si: usize,
@@ -101,20 +192,12 @@ pub(super) fn map_charts(
     out.push((file, format!("The map of {name}")));
     let mut panels = Vec::new();
     let mut paths = Vec::new();
-    for (pi, label) in cx.planners_on(si) {
+    for (_, label) in cx.planners_on(si) {
         let Some(first) = cx.first_trial(name, label) else {
             warnings.push(format!("no recorded trial 0 of {label} on {name}"));
             continue;
         };
-        if !first.drawn.is_empty() {
-            let valid = cx
-                .records
-                .iter()
-                .find(|r| &r.scenario == name && r.planner == label && r.trial == 0)
-                .is_some_and(|r| r.valid);
-            let drawn = first.drawn.iter().map(|&p| p.into()).collect();
-            paths.push((label.to_string(), pi, drawn, valid));
-        }
+        paths.push(drawn_paths(cx, name, label, &first.drawn));
         if let Some(construction) = &first.construction {
             let graph = construction
                 .graph()
@@ -131,54 +214,234 @@ pub(super) fn map_charts(
     }
     let file = format!("paths-{name}.svg");
     charts::paths_overlay(&cx.dir.join(&file), name, &scenario.problem, &paths)?;
-    out.push((file, format!("Trial 0 of every planner on {name}")));
-    Ok(())
-}
-
-/// Table III as bars: each planner's reported count in trials 0-9.
-pub(super) fn trial_bars(
-    cx: &Inputs<'_>,
-    si: usize,
-    out: &mut Vec<(String, String)>,
-) -> anyhow::Result<()> {
-    let name = &cx.scenarios[si];
-    let shown = cx.meta.identity.trials.min(10) as usize;
-    let bars: Vec<(String, usize, Vec<f64>)> = cx
-        .planners_on(si)
-        .into_iter()
-        .map(|(pi, label)| {
-            let rows = rows_of(cx, name, label);
-            let v = (0..shown as u64)
-                .map(|t| {
-                    rows.iter()
-                        .find(|r| r.trial == t)
-                        .map_or(0.0, |r| r.reported_nodes as f64)
-                })
-                .collect();
-            (label.to_string(), pi, v)
-        })
-        .collect();
-    let file = format!("trials-{name}.svg");
-    charts::trial_bars(
-        &cx.dir.join(&file),
-        &format!(
-            "Reported count per trial on {name} (trials 0-{}, log scale)",
-            shown - 1
-        ),
-        "reported count (each planner's own definition)",
-        &bars,
-    )?;
     out.push((
         file,
-        format!(
-            "Table III as bars: each planner's reported count, trials 0-{} on {name}",
-            shown - 1
-        ),
+        format!("The first trials' paths of every planner on {name}, rejected ones marked"),
     ));
     Ok(())
 }
 
-/// A box plot per metric of [`BOXES`] over the planners that ran on scenario `si`.
+/// Trial 0's path and the later recorded ones of a pair, each with the judge's verdict.
+fn drawn_paths(
+    cx: &Inputs<'_>,
+    scenario: &str,
+    label: &str,
+    first: &[[f64; 2]],
+) -> charts::PlannerPaths {
+    let valid = |trial: u64| {
+        cx.records
+            .iter()
+            .any(|r| r.scenario == scenario && r.planner == label && r.trial == trial && r.valid)
+    };
+    let mut paths = Vec::new();
+    let mut push = |trial: u64, points: &[[f64; 2]]| {
+        if !points.is_empty() {
+            paths.push(charts::DrawnPath {
+                points: points.iter().map(|&p| p.into()).collect(),
+                valid: valid(trial),
+            });
+        }
+    };
+    push(0, first);
+    for later in cx.figures.iter().flat_map(|f| &f.later_trials) {
+        if later.scenario == scenario && later.planner == label {
+            push(later.trial, &later.drawn);
+        }
+    }
+    charts::PlannerPaths {
+        label: label.to_string(),
+        paths,
+    }
+}
+
+/// The Table III chart: a panel per count definition, the paper's column beside the `-code`
+/// planner that prints that count, and a panel of the fair planners' path nodes.
+fn table3_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
+    let shown = cx.meta.identity.trials.min(10);
+    let counts = |label: &str| -> Vec<Option<f64>> {
+        let rows = rows_of(cx, name, label);
+        (0..shown)
+            .map(|t| {
+                rows.iter()
+                    .find(|r| r.trial == t && r.status == TrialStatus::Solved)
+                    .map(|r| r.reported_nodes as f64)
+            })
+            .collect()
+    };
+    let mut panels = Vec::new();
+    for (id, column, title) in [
+        ("dccppa-code", 0, "DCCPPA: the points of its path"),
+        ("rrt-code", 2, "RRT: the edges of its tree"),
+        (
+            "prm-code",
+            1,
+            "PRM: the directed edges of its roadmap, self-loops included",
+        ),
+    ] {
+        let Some(label) = id_of(cx, id) else { continue };
+        let paper = PAPER_TABLE3
+            .iter()
+            .take(shown as usize)
+            .map(|r| Some(r[column]));
+        panels.push(charts::Table3Panel {
+            title: title.to_string(),
+            bars: vec![
+                charts::Bars {
+                    label: "the paper's Table III".to_string(),
+                    paper: true,
+                    values: paper.collect(),
+                },
+                charts::Bars {
+                    label: label.to_string(),
+                    paper: false,
+                    values: counts(label),
+                },
+            ],
+        });
+    }
+    let fair: Vec<charts::Bars> = cx
+        .planners_on(si)
+        .into_iter()
+        .filter(|&(pi, _)| cx.meta.identity.planners[pi].kind == Kind::Fair)
+        .map(|(_, label)| charts::Bars {
+            label: label.to_string(),
+            paper: false,
+            values: counts(label),
+        })
+        .collect();
+    if !fair.is_empty() {
+        panels.push(charts::Table3Panel {
+            title: "Fair planners: the points of the returned path".to_string(),
+            bars: fair,
+        });
+    }
+    if panels.is_empty() {
+        return Ok(());
+    }
+    let file = format!("trials-{name}.svg");
+    let last = shown.saturating_sub(1);
+    charts::table3_panels(
+        &cx.dir.join(&file),
+        &format!("Table III beside our counts on {name}, trials 0-{last}, one panel per count"),
+        &panels,
+    )?;
+    out.push((
+        file,
+        format!("Table III as bars on {name}: the paper's counts beside ours, trials 0-{last}"),
+    ));
+    Ok(())
+}
+
+/// The success and validity rates of every planner on scenario `si`, with Wilson intervals.
+fn rates_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
+    let estimate = |label: &str, m: &str| {
+        let r = summary_row(cx, name, label, m)?;
+        Some(charts::Estimate {
+            value: r.mean?,
+            low: r.ci_low?,
+            high: r.ci_high?,
+        })
+    };
+    let series: Vec<charts::RateSeries> = cx
+        .planners_on(si)
+        .into_iter()
+        .filter_map(|(_, label)| {
+            Some(charts::RateSeries {
+                label: label.to_string(),
+                solved: estimate(label, "success_rate")?,
+                valid: estimate(label, "valid_rate")?,
+            })
+        })
+        .collect();
+    let file = format!("rates-{name}.svg");
+    charts::rates(
+        &cx.dir.join(&file),
+        &format!("Trials solved and with a valid path on {name}"),
+        &series,
+    )?;
+    out.push((
+        file,
+        format!("Share of trials solved and with a valid path per planner on {name} (Wilson 95 %)"),
+    ));
+    Ok(())
+}
+
+/// CPU time against path quality on scenario `si`: length over the optimum when the run knows
+/// one, else path length, both over valid paths.
+fn effort_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
+    let quartiles = |m: &Metric, label: &str| {
+        let mut v = values(m, &rows_of(cx, name, label));
+        v.retain(|x| x.is_finite());
+        v.sort_by(f64::total_cmp);
+        (!v.is_empty()).then(|| charts::Quartiles {
+            q1: crate::stats::quantile(&v, 0.25),
+            median: crate::stats::quantile(&v, 0.5),
+            q3: crate::stats::quantile(&v, 0.75),
+        })
+    };
+    let ratio = metric("length_ratio").expect("length_ratio is summarized");
+    let length = metric("path_length").expect("path_length is summarized");
+    let cpu = metric("cpu_us").expect("cpu_us is summarized");
+    let with_ratio = cx
+        .planners_on(si)
+        .iter()
+        .any(|(_, l)| quartiles(ratio, l).is_some());
+    let (quality, y_desc) = if with_ratio {
+        (ratio, "path length / optimum, valid paths")
+    } else {
+        (length, "path length (world units), valid paths")
+    };
+    let points: Vec<charts::EffortPoint> = cx
+        .planners_on(si)
+        .into_iter()
+        .filter_map(|(_, label)| {
+            Some(charts::EffortPoint {
+                label: label.to_string(),
+                cpu: quartiles(cpu, label)?,
+                quality: quartiles(quality, label)?,
+            })
+        })
+        .collect();
+    if points.is_empty() {
+        return Ok(());
+    }
+    let file = format!("cpu-length-{name}.svg");
+    charts::effort_quality(
+        &cx.dir.join(&file),
+        &format!("CPU time against path quality on {name} (medians, quartile whiskers)"),
+        y_desc,
+        &points,
+    )?;
+    out.push((
+        file,
+        format!("CPU time against path quality per planner on {name}: lower left is better"),
+    ));
+    Ok(())
+}
+
+/// The axis of `metric` for every chart of the report: logarithmic when its values over every
+/// drawn scenario span more than [`charts::needs_log`] allows.
+fn scale_of(cx: &Inputs<'_>, metric: &Metric) -> Scale {
+    let all = cx
+        .scenarios
+        .iter()
+        .enumerate()
+        .filter(|(si, _)| cx.in_full[*si])
+        .flat_map(|(si, name)| {
+            cx.planners_on(si)
+                .into_iter()
+                .flat_map(move |(_, label)| values(metric, &rows_of(cx, name, label)))
+        });
+    Scale {
+        log: charts::needs_log(all),
+    }
+}
+
+/// A box plot per metric of [`BOXES`] over the planners that ran on scenario `si`, rejected
+/// paths apart.
 pub(super) fn box_plots(
     cx: &Inputs<'_>,
     si: usize,
@@ -187,16 +450,21 @@ pub(super) fn box_plots(
     let name = &cx.scenarios[si];
     for (metric_name, title, axis) in BOXES {
         let metric = metric(metric_name).expect("box metrics are summarized metrics");
-        let series: Vec<(String, usize, Vec<f64>)> = cx
+        let series: Vec<charts::BoxSeries> = cx
             .planners_on(si)
             .into_iter()
-            .map(|(pi, label)| {
-                let mut v: Vec<f64> = values(metric, &rows_of(cx, name, label))
-                    .into_iter()
-                    .filter(|x| x.is_finite())
-                    .collect();
-                v.sort_by(f64::total_cmp);
-                (label.to_string(), pi, v)
+            .map(|(_, label)| {
+                let rows = rows_of(cx, name, label);
+                let finite_sorted = |mut v: Vec<f64>| {
+                    v.retain(|x| x.is_finite());
+                    v.sort_by(f64::total_cmp);
+                    v
+                };
+                charts::BoxSeries {
+                    label: label.to_string(),
+                    values: finite_sorted(values(metric, &rows)),
+                    rejected: finite_sorted(invalid_values(metric, &rows)),
+                }
             })
             .collect();
         let file = format!("box-{metric_name}-{name}.svg");
@@ -205,6 +473,7 @@ pub(super) fn box_plots(
             &format!("{title} on {name}"),
             axis,
             &series,
+            scale_of(cx, metric),
         )?;
         out.push((file, format!("{title} per planner on {name}")));
     }

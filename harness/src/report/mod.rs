@@ -16,6 +16,7 @@ use std::path::Path;
 
 use anyhow::Context;
 
+use crate::charts;
 use crate::figures::{Figures, FirstTrial, read_figures};
 use crate::record::{TraceRow, TrialRecord, write_csv};
 use crate::run::{Meta, Results, load_results, write_atomically};
@@ -263,6 +264,11 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
     planners_table(cx, md);
 }
 
+/// Whether a chart draws CPU time, which changes from run to run (it goes in the timing section).
+fn machine_dependent(file: &str) -> bool {
+    file.contains("cpu") || file.ends_with("-time.svg")
+}
+
 fn markdown(
     cx: &Inputs<'_>,
     charts_of: &BTreeMap<String, Vec<(String, String)>>,
@@ -289,14 +295,18 @@ fn markdown(
     let _ = writeln!(md, "## Charts\n");
     let _ = writeln!(
         md,
-        "Each planner keeps its colour in every chart. Box plots: the box spans the quartiles, \
-            the bar is the median, \
-         whiskers reach the furthest values within 1.5 IQR of the box (Tukey), dots are values \
-         beyond them.\n"
+        "A planner's colour follows its label, the same in every chart of every results \
+         folder. Box plots: the box spans the quartiles, the bar is the median, whiskers reach \
+         the furthest values within 1.5 IQR of the box (Tukey), dots are values beyond them; \
+         below {} values every value is a dot, with the median as a bar. Red crosses beside a \
+         box are the solved paths the validator rejects, kept out of the box. A metric has one \
+         axis kind (linear or log) in every scenario's chart. The charts against CPU time are \
+         in the timing section.\n",
+        charts::DOT_PLOT_BELOW
     );
     for (scenario, list) in charts_of {
         let _ = writeln!(md, "### {scenario}\n");
-        for (file, caption) in list.iter().filter(|(f, _)| !f.contains("cpu_us")) {
+        for (file, caption) in list.iter().filter(|(f, _)| !machine_dependent(f)) {
             let _ = writeln!(md, "![{caption}]({file})\n");
         }
     }
@@ -469,7 +479,7 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         md.push('\n');
     }
     for list in charts_of.values() {
-        for (file, caption) in list.iter().filter(|(f, _)| f.contains("cpu_us")) {
+        for (file, caption) in list.iter().filter(|(f, _)| machine_dependent(f)) {
             let _ = writeln!(md, "![{caption}]({file})\n");
         }
     }

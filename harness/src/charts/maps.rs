@@ -1,0 +1,401 @@
+//! Charts on the map: the scenario, DCCPPA's construction, and planners' paths over it.
+//!
+//! Design choice: obstacles are drawn as outlines sampled finely enough to look exact; that
+//! sampling is for the eye only, while edges marked as crossing an obstacle are decided by the
+//! judge's exact predicates. Many trials' paths are drawn translucent over each other, so where
+//! they agree the line darkens; a rejected path's pieces that meet an obstacle are marked.
+
+use std::path::Path;
+
+use planner_core::{Aabb, DVec2, EdgeKind, Graph, Obstacle};
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use scenario::Problem;
+
+use super::{
+    Area, CROSSING, FONT, GOAL, Mark, OBSTACLE_FILL, START, err, planner_colour, plural,
+    side_legend, tick, with_legend,
+};
+
+/// DCCPPA's construction: local steps and jumps.
+const STEP_COLOUR: RGBColor = RGBColor(0x21, 0x71, 0xb5);
+const JUMP_COLOUR: RGBColor = RGBColor(0xe6, 0x55, 0x0d);
+
+/// Pixel size of a map panel `width` wide, keeping the bounds' aspect ratio (plus room for
+/// caption and axes).
+fn map_size(bounds: &Aabb, width: u32) -> (u32, u32) {
+    let size = bounds.size();
+    let plot = f64::from(width - 90);
+    (width, (plot * size.y / size.x) as u32 + 110)
+}
+
+/// The obstacle as filled outlines: one for a shape, one per horizontal run of blocked cells
+/// for a grid (so a 512 x 512 map draws as runs, not as each of its cells).
+fn outlines(obstacle: &Obstacle) -> Vec<Vec<(f64, f64)>> {
+    let corners = |r: &Aabb| r.corners().iter().map(|p| (p.x, p.y)).collect();
+    match obstacle {
+        Obstacle::Circle(c) => vec![
+            (0..96)
+                .map(|i| {
+                    let p = c.center
+                        + c.radius * DVec2::from_angle(i as f64 / 96.0 * std::f64::consts::TAU);
+                    (p.x, p.y)
+                })
+                .collect(),
+        ],
+        Obstacle::Rect(r) => vec![corners(r)],
+        Obstacle::Polygon(p) => vec![p.points().iter().map(|p| (p.x, p.y)).collect()],
+        Obstacle::Grid(g) => {
+            let mut runs = Vec::new();
+            for row in 0..g.height() as i64 {
+                let mut col = 0;
+                while col < g.width() as i64 {
+                    if !g.is_blocked(col, row) {
+                        col += 1;
+                        continue;
+                    }
+                    let first = col;
+                    while g.is_blocked(col, row) {
+                        col += 1;
+                    }
+                    runs.push(corners(
+                        &g.cell_box(first, row).union(&g.cell_box(col - 1, row)),
+                    ));
+                }
+            }
+            runs
+        }
+    }
+}
+
+/// A chart of the map on `area`: bounds as axes, obstacles, start, goal and its tolerance.
+fn map_chart<'a, 'b>(
+    area: &'b Area<'a>,
+    problem: &Problem,
+    caption: &str,
+) -> anyhow::Result<ChartContext<'b, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>> {
+    let b = &problem.bounds;
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(48)
+        .build_cartesian_2d(b.min.x..b.max.x, b.min.y..b.max.y)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 15))
+        .x_desc("x (world units)")
+        .y_desc("y (world units)")
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(
+            problem
+                .obstacles
+                .iter()
+                .flat_map(outlines)
+                .map(|o| Polygon::new(o, OBSTACLE_FILL.mix(0.55).filled())),
+        )
+        .map_err(err)?;
+    let (s, g) = (problem.start.position, problem.goal.position);
+    let tolerance: Vec<(f64, f64)> = (0..=64)
+        .map(|i| {
+            let p = g + problem.goal_tolerance
+                * DVec2::from_angle(i as f64 / 64.0 * std::f64::consts::TAU);
+            (p.x, p.y)
+        })
+        .collect();
+    chart
+        .draw_series(LineSeries::new(tolerance, GOAL.stroke_width(1)))
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(Circle::new((s.x, s.y), 6, START.filled())))
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(TriangleMarker::new(
+            (g.x, g.y),
+            7,
+            GOAL.filled(),
+        )))
+        .map_err(err)?;
+    // A Dubins map's poses have headings: an arrow a twentieth of the map long shows each.
+    let length = b.size().max_element() / 20.0;
+    for (pose, colour) in [(&problem.start, START), (&problem.goal, GOAL)] {
+        if let Some(heading) = pose.heading {
+            let from = pose.position;
+            let to = from + length * DVec2::from_angle(heading);
+            let side = length * 0.3 * DVec2::from_angle(heading + 2.6);
+            let other = length * 0.3 * DVec2::from_angle(heading - 2.6);
+            let style = colour.stroke_width(2);
+            chart
+                .draw_series([
+                    PathElement::new([(from.x, from.y), (to.x, to.y)], style),
+                    PathElement::new([(to.x, to.y), ((to + side).x, (to + side).y)], style),
+                    PathElement::new([(to.x, to.y), ((to + other).x, (to + other).y)], style),
+                ])
+                .map_err(err)?;
+        }
+    }
+    Ok(chart)
+}
+
+fn map_legend(problem: &Problem) -> Vec<(String, Mark)> {
+    let mut entries = vec![
+        ("obstacle".to_string(), Mark::Fill(OBSTACLE_FILL.mix(0.55))),
+        ("start".to_string(), Mark::Dot(START)),
+        ("goal (circle: tolerance)".to_string(), Mark::Triangle(GOAL)),
+    ];
+    if problem.start.heading.is_some() || problem.goal.heading.is_some() {
+        entries.push(("heading at start / goal".to_string(), Mark::Line(START, 2)));
+    }
+    entries
+}
+
+/// `scenario-<name>.svg`: the map (the paper's Fig. 2).
+pub fn scenario_map(file: &Path, name: &str, problem: &Problem) -> anyhow::Result<()> {
+    let entries = map_legend(problem);
+    let (root, plot, side) = with_legend(file, map_size(&problem.bounds, 620), &entries)?;
+    map_chart(&plot, problem, &format!("Scenario {name}"))?;
+    side_legend(&side, &entries)?;
+    root.present().map_err(err)
+}
+
+/// The segments of a polyline that meet an obstacle, by the judge's exact test.
+fn crossing_segments(points: &[DVec2], problem: &Problem) -> Vec<(DVec2, DVec2)> {
+    points
+        .windows(2)
+        .map(|w| (w[0], w[1]))
+        .filter(|&(a, b)| {
+            problem
+                .obstacles
+                .iter()
+                .any(|o| judge::predicates::segment_meets(o, a, b))
+        })
+        .collect()
+}
+
+/// `dccppa-path-<name>.svg`: DCCPPA's path as constructed, one panel per variant, local steps and
+/// jumps drawn differently and edges through obstacles marked (the paper's Fig. 3).
+pub fn dccppa_construction(
+    file: &Path,
+    name: &str,
+    problem: &Problem,
+    panels: &[(&str, &Graph)],
+) -> anyhow::Result<()> {
+    let mut entries = map_legend(problem);
+    entries.extend([
+        ("local step".to_string(), Mark::Line(STEP_COLOUR, 3)),
+        (
+            "jump (global search)".to_string(),
+            Mark::Dashed(JUMP_COLOUR, 2),
+        ),
+        (
+            "edge through an obstacle".to_string(),
+            Mark::Line(CROSSING, 6),
+        ),
+        ("path point".to_string(), Mark::Dot(BLACK)),
+    ]);
+    let (w, h) = map_size(&problem.bounds, 560);
+    let count = panels.len().max(1);
+    let (root, plot, side) = with_legend(file, (w * count as u32, h + 30), &entries)?;
+    let (title, body) = plot.split_vertically(30);
+    title
+        .titled(
+            &format!("DCCPPA paths as constructed on {name} (trial 0)"),
+            (FONT, 20),
+        )
+        .map_err(err)?;
+    let cells = body.split_evenly((1, count));
+    for (panel, (label, graph)) in cells.iter().zip(panels) {
+        construction_panel(panel, problem, label, graph)?;
+    }
+    side_legend(&side, &entries)?;
+    root.present().map_err(err)
+}
+
+fn construction_panel(
+    panel: &Area<'_>,
+    problem: &Problem,
+    label: &str,
+    graph: &Graph,
+) -> anyhow::Result<()> {
+    let ends = |e: &planner_core::Edge| {
+        (
+            graph.vertices[e.from as usize],
+            graph.vertices[e.to as usize],
+        )
+    };
+    let crossing: Vec<(DVec2, DVec2)> = graph
+        .edges
+        .iter()
+        .map(ends)
+        .filter(|&(a, b)| {
+            problem
+                .obstacles
+                .iter()
+                .any(|o| judge::predicates::segment_meets(o, a, b))
+        })
+        .collect();
+    let jumps = graph
+        .edges
+        .iter()
+        .filter(|e| e.kind == EdgeKind::Jump)
+        .count();
+    let caption = format!(
+        "{label}: {}, {}, {} through obstacles",
+        plural(graph.vertices.len(), "point", "points"),
+        plural(jumps, "jump", "jumps"),
+        crossing.len()
+    );
+    let mut chart = map_chart(panel, problem, &caption)?;
+    let xy = |(a, b): (DVec2, DVec2)| [(a.x, a.y), (b.x, b.y)];
+    for e in &graph.edges {
+        let style = match e.kind {
+            EdgeKind::Jump => {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        xy(ends(e)),
+                        7,
+                        5,
+                        JUMP_COLOUR.stroke_width(2),
+                    ))
+                    .map_err(err)?;
+                continue;
+            }
+            EdgeKind::LocalStep => STEP_COLOUR.stroke_width(3),
+            _ => continue,
+        };
+        chart
+            .draw_series(LineSeries::new(xy(ends(e)), style))
+            .map_err(err)?;
+    }
+    for &c in &crossing {
+        chart
+            .draw_series(LineSeries::new(xy(c), CROSSING.mix(0.6).stroke_width(6)))
+            .map_err(err)?;
+    }
+    chart
+        .draw_series(
+            graph
+                .vertices
+                .iter()
+                .map(|p| Circle::new((p.x, p.y), 1, BLACK.filled())),
+        )
+        .map_err(err)?;
+    Ok(())
+}
+
+/// One trial's path as drawn (through points along its curves, for a curved path), with the
+/// judge's verdict.
+pub struct DrawnPath {
+    /// Points along the path.
+    pub points: Vec<DVec2>,
+    /// Whether the judge accepts the path.
+    pub valid: bool,
+}
+
+/// The paths of one planner's first trials.
+pub struct PlannerPaths {
+    /// Planner label.
+    pub label: String,
+    /// Its drawn trials, in trial order.
+    pub paths: Vec<DrawnPath>,
+}
+
+/// Panels per row of a paths chart.
+const PANELS_PER_ROW: usize = 3;
+
+/// `paths-<name>.svg`: a panel per planner with its first trials' paths drawn translucent over
+/// the map (darker where trials agree), rejected paths dashed, and their pieces through an
+/// obstacle marked with a red band and cross.
+pub fn paths_overlay(
+    file: &Path,
+    name: &str,
+    problem: &Problem,
+    planners: &[PlannerPaths],
+) -> anyhow::Result<()> {
+    let mut entries = map_legend(problem);
+    entries.extend([
+        (
+            "valid path (translucent)".to_string(),
+            Mark::Line(RGBColor(0x80, 0x80, 0x80), 2),
+        ),
+        ("rejected path".to_string(), Mark::Dashed(BLACK, 1)),
+        (
+            "piece through an obstacle".to_string(),
+            Mark::Cross(CROSSING),
+        ),
+    ]);
+    let columns = planners.len().clamp(1, PANELS_PER_ROW);
+    let rows = planners.len().div_ceil(columns).max(1);
+    let (w, h) = map_size(&problem.bounds, 440);
+    let size = (w * columns as u32, h * rows as u32 + 36);
+    let (root, plot, side) = with_legend(file, size, &entries)?;
+    let (title, body) = plot.split_vertically(36);
+    let trials = planners.iter().map(|p| p.paths.len()).max().unwrap_or(0);
+    title
+        .titled(
+            &format!(
+                "Paths of the first {} on {name}, one panel per planner",
+                plural(trials, "trial", "trials")
+            ),
+            (FONT, 20),
+        )
+        .map_err(err)?;
+    for (panel, planner) in body.split_evenly((rows, columns)).iter().zip(planners) {
+        paths_panel(panel, problem, planner)?;
+    }
+    side_legend(&side, &entries)?;
+    root.present().map_err(err)
+}
+
+fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> anyhow::Result<()> {
+    let rejected = planner.paths.iter().filter(|p| !p.valid).count();
+    let caption = format!(
+        "{}: {}, {rejected} rejected",
+        planner.label,
+        plural(planner.paths.len(), "path", "paths")
+    );
+    let mut chart = map_chart(panel, problem, &caption)?;
+    let colour = planner_colour(&planner.label);
+    // One path is drawn solid; many translucent, so agreement shows as depth of colour.
+    let alpha = if planner.paths.len() > 1 { 0.3 } else { 1.0 };
+    let xy = |points: &[DVec2]| points.iter().map(|p| (p.x, p.y)).collect::<Vec<_>>();
+    for path in &planner.paths {
+        if path.valid {
+            chart
+                .draw_series(LineSeries::new(
+                    xy(&path.points),
+                    colour.mix(alpha).stroke_width(2),
+                ))
+                .map_err(err)?;
+        } else {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    xy(&path.points),
+                    5,
+                    4,
+                    colour.stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
+    }
+    for path in planner.paths.iter().filter(|p| !p.valid) {
+        for (a, b) in crossing_segments(&path.points, problem) {
+            let mid = (a + b) / 2.0;
+            chart
+                .draw_series([
+                    PathElement::new([(a.x, a.y), (b.x, b.y)], CROSSING.mix(0.35).stroke_width(5))
+                        .into_dyn(),
+                    Cross::new((mid.x, mid.y), 5, CROSSING.stroke_width(2)).into_dyn(),
+                ])
+                .map_err(err)?;
+        }
+    }
+    Ok(())
+}
