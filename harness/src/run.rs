@@ -357,7 +357,9 @@ pub fn write_meta(dir: &Path, meta: &Meta) -> anyhow::Result<()> {
     })
 }
 
-fn git_commit() -> Option<String> {
+/// The commit the harness was built from (its source tree's `HEAD`), `-dirty` when code outside
+/// `results/` has uncommitted changes; `None` outside a git checkout.
+pub fn git_commit() -> Option<String> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
     let git = |args: &[&str]| {
         std::process::Command::new("git")

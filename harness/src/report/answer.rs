@@ -57,15 +57,15 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
             continue;
         }
         let better = |best: Option<(&str, f64)>, x: f64| best.is_none_or(|(_, b)| x < b);
-        if let Some(cpu) = median(label, "cpu_us") {
-            if better(out.fastest, cpu) {
-                out.fastest = Some((label, cpu));
-            }
+        if let Some(cpu) = median(label, "cpu_us")
+            && better(out.fastest, cpu)
+        {
+            out.fastest = Some((label, cpu));
         }
-        if let Some(length) = median(label, "path_length") {
-            if better(out.shortest, length) {
-                out.shortest = Some((label, length));
-            }
+        if let Some(length) = median(label, "path_length")
+            && better(out.shortest, length)
+        {
+            out.shortest = Some((label, length));
         }
     }
     out
@@ -96,10 +96,10 @@ fn tally(scenarios: Vec<(&str, &str)>, total: usize) -> String {
 pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
     let standings: Vec<Standing<'_>> = (0..cx.scenarios.len()).map(|si| standing(cx, si)).collect();
     let _ = writeln!(md, "## Answer\n");
-    if cx.asks_for("paper") {
-        if let Some(verdict) = claim_verdict(cx) {
-            let _ = writeln!(md, "{verdict}\n");
-        }
+    if cx.asks_for("paper")
+        && let Some(verdict) = claim_verdict(cx)
+    {
+        let _ = writeln!(md, "{verdict}\n");
     }
     let mut lines = Vec::new();
     if standings.len() <= NAMED {

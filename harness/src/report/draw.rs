@@ -151,14 +151,13 @@ fn references(cx: &Inputs<'_>, si: usize, dubins: bool) -> Vec<charts::Reference
     }
     for (pi, label) in cx.planners_on(si) {
         let id = &cx.meta.identity.planners[pi].id;
-        if id.starts_with("prm-star") {
-            if let Some(value) = summary_row(cx, name, label, "path_length").and_then(|r| r.median)
-            {
-                out.push(charts::Reference {
-                    label: format!("{label} median"),
-                    value,
-                });
-            }
+        if id.starts_with("prm-star")
+            && let Some(value) = summary_row(cx, name, label, "path_length").and_then(|r| r.median)
+        {
+            out.push(charts::Reference {
+                label: format!("{label} median"),
+                value,
+            });
         }
     }
     for (psi, pi, figures) in peer_pairs(cx) {
