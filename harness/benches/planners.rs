@@ -5,7 +5,10 @@
 //! Planners come from the registry with their default parameters, except where `planners.toml`
 //! sets others: on `forest-12` and `forest-12-dubins` the RRT family runs as the peers did and
 //! the fair DCCPPA takes steps of 1 on the 100-unit map. Planners that steer a car run on
-//! `forest-12-dubins` only. A planner is benchmarked by being registered.
+//! `forest-12-dubins` only. A planner is benchmarked by being registered. A benchmark is named by
+//! the planner's label as the experiments name it: an anytime planner stopped at its first
+//! solution is `<id>-first` (`rrt-star-first`), as in `scenarios/curvature.toml`, so one name
+//! means one thing in every results folder.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -45,12 +48,18 @@ fn planners(c: &mut Criterion) {
             spec.supports(&problem).is_ok()
                 && (name != "forest-12-dubins" || spec.supports(&scenario("forest-12")).is_err())
         }) {
+            let params = params(name, spec.id);
             let planner = spec
-                .build(&params(name, spec.id))
+                .build(&params)
                 .expect("registered defaults build")
                 .planner;
+            let label = if params.get("stop_at_first") == Some(&true.into()) {
+                format!("{}-first", spec.id)
+            } else {
+                spec.id.to_string()
+            };
             let mut i = 0;
-            group.bench_function(spec.id, |b| {
+            group.bench_function(label, |b| {
                 b.iter(|| {
                     i = (i + 1) % seeds.len();
                     black_box(planner.plan(

@@ -415,10 +415,12 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         harness_section(root, &scratch, &mut md)?;
         let _ = std::fs::remove_dir_all(&scratch);
     }
+    settings(root, &measured, &mut md)?;
     every_benchmark(&measured, &mut md);
-    scaling(&measured, &by_id, &mut md);
     let out: PathBuf = root.join("results/bench");
     std::fs::create_dir_all(&out)?;
+    scaling(&measured, &by_id, &mut md);
+    scaling_charts(&by_id, &out, &mut md)?;
     std::fs::write(out.join("README.md"), md)?;
     println!("wrote {}", out.join("README.md").display());
     Ok(())
@@ -540,6 +542,126 @@ fn every_benchmark(measured: &[Measured], md: &mut String) {
         let _ = writeln!(md, "| `{}` | {} |", m.id, time_text(m.median_ns));
     }
     md.push('\n');
+}
+
+/// The criterion groups of `harness/benches/planners.rs`: one per map, named by it.
+const PLANNER_GROUPS: [&str; 3] = ["paper-code", "forest-12", "forest-12-dubins"];
+
+/// The experiment whose planners the settings table compares with the benchmarks'.
+const CURVATURE: &str = "scenarios/curvature.toml";
+
+/// `step 5, goal_bias 0.05` from a table of parameters (`defaults` when empty), `simplify`
+/// left out: it runs outside the timed `plan` call.
+fn params_text(params: &toml::Table) -> String {
+    let shown: Vec<String> = params
+        .iter()
+        .filter(|(k, _)| !["id", "label", "scenarios", "simplify"].contains(&k.as_str()))
+        .map(|(k, v)| format!("{k} {v}"))
+        .collect();
+    if shown.is_empty() {
+        "defaults".to_string()
+    } else {
+        shown.join(", ")
+    }
+}
+
+/// Each planner benchmark's settings beside those `results/curvature/` runs the same planner on
+/// the same map with, so a reader sees when one name was measured two ways.
+fn settings(root: &Path, measured: &[Measured], md: &mut String) -> anyhow::Result<()> {
+    let read = |file: &str| -> anyhow::Result<toml::Table> {
+        let path = root.join(file);
+        std::fs::read_to_string(&path)
+            .with_context(|| format!("{}", path.display()))?
+            .parse()
+            .with_context(|| format!("{}", path.display()))
+    };
+    let bench = read(BENCH_PARAMS)?;
+    let curvature = read(CURVATURE)?;
+    let runs: Vec<&toml::Table> = curvature
+        .get("planners")
+        .and_then(|p| p.as_array())
+        .map(|a| a.iter().filter_map(|p| p.as_table()).collect())
+        .unwrap_or_default();
+    let _ = writeln!(
+        md,
+        "## Settings
+"
+    );
+    let _ = writeln!(
+        md,
+        "Each planner benchmark runs its registry defaults with `{BENCH_PARAMS}` over them; \
+         beside it, every run of the same planner on the same map in `results/curvature/` \
+         (`{CURVATURE}`), \"differs\" where the settings that shape the timed run are not the \
+         same (`simplify` runs outside it). A planner stopped at its first solution is named \
+         `<id>-first` in both.\n"
+    );
+    let _ = writeln!(md, "| benchmark | settings here | in results/curvature/ |");
+    let _ = writeln!(md, "| --- | --- | --- |");
+    for m in measured {
+        let Some((map, label)) = m.id.split_once('/') else {
+            continue;
+        };
+        if !PLANNER_GROUPS.contains(&map) {
+            continue;
+        }
+        let id = label.trim_end_matches("-first");
+        let here = bench
+            .get(map)
+            .and_then(|t| t.get(id))
+            .and_then(|t| t.as_table().cloned())
+            .unwrap_or_default();
+        let there: Vec<String> = runs
+            .iter()
+            .filter(|p| {
+                p.get("id").and_then(|v| v.as_str()) == Some(id)
+                    && p.get("scenarios")
+                        .and_then(|v| v.as_array())
+                        .is_some_and(|s| {
+                            s.iter().any(|f| f.as_str() == Some(&format!("{map}.toml")))
+                        })
+            })
+            .map(|p| {
+                let name = p.get("label").and_then(|v| v.as_str()).unwrap_or(id);
+                let same = params_text(p) == params_text(&here);
+                let mark = if same { "" } else { " (differs)" };
+                format!("`{name}`: {}{mark}", params_text(p))
+            })
+            .collect();
+        let there = if there.is_empty() {
+            "–".to_string()
+        } else {
+            there.join("; ")
+        };
+        let _ = writeln!(md, "| `{}` | {} | {there} |", m.id, params_text(&here));
+    }
+    md.push('\n');
+    Ok(())
+}
+
+/// The scaling charts, written into `out` and shown in the report.
+fn scaling_charts(by_id: &BTreeMap<&str, f64>, out: &Path, md: &mut String) -> anyhow::Result<()> {
+    for (family, file, caption, x_desc) in [
+        (
+            "scaling",
+            "scaling-obstacles.svg",
+            "Median time against the number of obstacles (log-log)",
+            "obstacles in the forest (log scale)",
+        ),
+        (
+            "nearest",
+            "scaling-nearest.svg",
+            "Median nearest-vertex query time against the points held (log-log)",
+            "points in the structure (log scale)",
+        ),
+    ] {
+        let lines = super::bench_charts::lines(by_id, family);
+        if lines.is_empty() {
+            continue;
+        }
+        super::bench_charts::draw(&out.join(file), caption, x_desc, &lines)?;
+        let _ = writeln!(md, "![{caption}]({file})\n");
+    }
+    Ok(())
 }
 
 /// The obstacle-scaling benchmarks as a table by obstacle count.

@@ -9,6 +9,7 @@ use std::process::{Command, ExitCode};
 
 use anyhow::{Context, bail};
 
+mod bench_charts;
 mod bench_report;
 mod maps_suite;
 
@@ -158,16 +159,24 @@ const NUMPY: &str = "numpy==2.2.1";
 fn numpy_check(args: &[String]) -> anyhow::Result<()> {
     let root = workspace_root();
     let dirs: Vec<PathBuf> = if args.is_empty() {
-        ["results/paper", "results/paper/table3", "results/curvature", "results/maps"]
-            .iter()
-            .map(|d| root.join(d))
-            .collect()
+        [
+            "results/paper",
+            "results/paper/table3",
+            "results/curvature",
+            "results/maps",
+        ]
+        .iter()
+        .map(|d| root.join(d))
+        .collect()
     } else {
         args.iter().map(PathBuf::from).collect()
     };
     for dir in &dirs {
         if !dir.join("summary.csv").is_file() || !dir.join("trials.csv").is_file() {
-            bail!("{} has no summary.csv and trials.csv to check", dir.display());
+            bail!(
+                "{} has no summary.csv and trials.csv to check",
+                dir.display()
+            );
         }
     }
     let venv = root.join("target/xtask/venv");

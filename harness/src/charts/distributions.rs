@@ -285,14 +285,15 @@ fn mesh<Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
         .map_err(err)
 }
 
-/// Where the `i`-th of `n` dots of a dot plot sits across its column: evenly spread, the same
-/// in every run.
+/// Where the `i`-th of `n` dots of a dot plot sits across its column: the golden-ratio
+/// sequence, spread evenly without following the values' order (sorted values spread by index
+/// would draw a slope that looks like a trend), the same in every run.
 fn dot_offset(i: usize, n: usize) -> f64 {
     if n <= 1 {
-        0.0
-    } else {
-        -0.25 + 0.5 * i as f64 / (n - 1) as f64
+        return 0.0;
     }
+    let golden = (i as f64 * 0.618_033_988_75).fract();
+    (golden - 0.5) * 0.5
 }
 
 fn draw_boxes<Y: Ranged<ValueType = f64>>(

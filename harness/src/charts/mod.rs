@@ -63,7 +63,7 @@ const OTHERS: [RGBColor; 8] = [
 
 /// How far a variant of a registered planner with a non-numeric suffix (`rrt-star-first`) moves
 /// from its base colour: toward black (negative) or white (positive), picked by a hash.
-const SHADES: [f64; 6] = [-0.45, 0.3, -0.25, 0.45, -0.6, 0.15];
+const SHADES: [f64; 6] = [-0.35, 0.35, -0.2, 0.25, 0.45, -0.1];
 
 /// The shade of a variant whose suffix is ` key=value` with a number: monotone in the value's
 /// logarithm (smaller values darker), at least 0.12 from the base colour, so the values of one

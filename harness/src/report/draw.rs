@@ -91,7 +91,6 @@ fn convergence_charts(
     out: &mut Vec<(String, String)>,
 ) -> anyhow::Result<()> {
     let name = &cx.scenarios[si];
-    let references = references(cx, si, dubins);
     for (axis, suffix, x_desc, log) in [
         (Axis::Iterations, "", "iteration", false),
         (
@@ -109,6 +108,8 @@ fn convergence_charts(
         if curves.is_empty() {
             return Ok(());
         }
+        let plotted: Vec<&str> = curves.iter().map(|c| c.label.as_str()).collect();
+        let references = references(cx, si, dubins, &plotted);
         let file = format!("convergence-{name}{suffix}.svg");
         let against = if log { "estimated time" } else { "iterations" };
         let caption = format!("Best path length over {against} on {name}");
@@ -129,8 +130,14 @@ fn convergence_charts(
     Ok(())
 }
 
-/// The lengths a convergence chart is read against on scenario `si`.
-fn references(cx: &Inputs<'_>, si: usize, dubins: bool) -> Vec<charts::Reference> {
+/// The lengths a convergence chart of the `plotted` planners is read against on scenario `si`:
+/// the optimum, PRM*'s median, and the peers' figures for the plotted planners.
+fn references(
+    cx: &Inputs<'_>,
+    si: usize,
+    dubins: bool,
+    plotted: &[&str],
+) -> Vec<charts::Reference> {
     let name = &cx.scenarios[si];
     let mut out = Vec::new();
     let optimum = cx
@@ -161,7 +168,7 @@ fn references(cx: &Inputs<'_>, si: usize, dubins: bool) -> Vec<charts::Reference
         }
     }
     for (psi, pi, figures) in peer_pairs(cx) {
-        if psi != si {
+        if psi != si || !plotted.contains(&cx.planners[pi].as_str()) {
             continue;
         }
         for f in figures {

@@ -464,15 +464,16 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         let _ = writeln!(
             md,
             "Beside the peers (their medians as `docs/peers.md` gives them, measured on another \
-                run of a machine of the \
-             same kind; ratio = peer's time / ours, above 1 when ours is faster). A ratio \
-             compares the time each took to \
-             solve the map, not the same work: the vertices each built are in the table beside \
-             the peers.\n"
+             run of a machine of the same kind; ratio = peer's time / ours, above 1 when ours is \
+             faster). The ratios are not like-for-like: ours is this run's CPU time of `plan`, \
+             theirs what `docs/peers.md` says each peer measured (its note says how), on another \
+             run, and each planner does its own work to solve the map (the vertices each built \
+             are in the table beside the peers).\n"
         );
         let _ = writeln!(
             md,
-            "| scenario | planner | ours (ms) | peer | peer (ms) | ratio | note |"
+            "| scenario | planner | ours (ms) | peer | peer (ms) | ratio (not like-for-like) | \
+             note |"
         );
         let _ = writeln!(md, "| --- | --- | ---: | --- | ---: | ---: | --- |");
         for (si, pi, figures) in pairs {
