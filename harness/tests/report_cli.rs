@@ -137,41 +137,46 @@ fn names_planner(text: &str, label: &str) -> bool {
     })
 }
 
+/// The planner labels a results folder's charts may name: its run's (from `meta.json`), or every
+/// registered planner for a folder without one (`results/bench/`).
+fn labels_of(dir: &Path) -> Vec<String> {
+    let Ok(text) = std::fs::read_to_string(dir.join("meta.json")) else {
+        return harness::registry::PLANNERS
+            .iter()
+            .map(|p| p.id.to_string())
+            .collect();
+    };
+    let meta: serde_json::Value = serde_json::from_str(&text).unwrap();
+    meta["identity"]["planners"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["label"].as_str().unwrap().to_string())
+        .collect()
+}
+
 /// Every chart committed under `results/` draws each planner it names in that planner's colour,
 /// which is a function of the label alone: one colour per label in every SVG of every folder.
 #[test]
 fn committed_charts_colour_every_planner_by_its_label() {
     let results = Path::new(env!("CARGO_MANIFEST_DIR")).join("../results");
     let mut checked = 0;
-    for meta in walk(&results)
+    for svg in walk(&results)
         .into_iter()
-        .filter(|p| p.ends_with("meta.json"))
+        .filter(|p| p.extension().is_some_and(|e| e == "svg"))
     {
-        let dir = meta.parent().unwrap();
-        let meta: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&meta).unwrap()).unwrap();
-        let labels: Vec<String> = meta["identity"]["planners"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|p| p["label"].as_str().unwrap().to_string())
-            .collect();
-        for svg in std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()) {
-            if svg.extension().is_none_or(|e| e != "svg") {
-                continue;
-            }
-            let text = std::fs::read_to_string(&svg).unwrap();
-            let doc = roxmltree::Document::parse(&text).unwrap();
-            let shown = texts(&doc);
-            for label in &labels {
-                if shown.iter().any(|t| names_planner(t, label)) {
-                    assert!(
-                        uses_colour(&doc, &hex(planner_colour(label))),
-                        "{}: names {label} but draws nothing in its colour",
-                        svg.display()
-                    );
-                    checked += 1;
-                }
+        let labels = labels_of(svg.parent().unwrap());
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let shown = texts(&doc);
+        for label in &labels {
+            if shown.iter().any(|t| names_planner(t, label)) {
+                assert!(
+                    uses_colour(&doc, &hex(planner_colour(label))),
+                    "{}: names {label} but draws nothing in its colour",
+                    svg.display()
+                );
+                checked += 1;
             }
         }
     }
@@ -243,6 +248,12 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     assert_eq!(comparisons.lines().count(), 1 + 2 * pairs * non_rate);
 
     let report = std::fs::read_to_string(out.join("README.md")).unwrap();
+    // The report opens with its answer, the paper's verdict first, resting on a named measure.
+    let headings: Vec<&str> = report.lines().filter(|l| l.starts_with("## ")).collect();
+    assert_eq!(headings[0], "## Answer", "{headings:?}");
+    let answer = report.split("## What was run").next().unwrap();
+    assert!(answer.contains("**Verdict.**") && answer.contains("rests on path nodes"));
+    assert!(answer.contains("- **paper-code**: ") && answer.contains("- **paper-figure**: "));
     for heading in [
         "## The paper's Table III and ours",
         "## Does the paper's claim hold?",

@@ -14,8 +14,8 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::{
-    Area, CROSSING, FONT, Mark, PAPER_COLOUR, Scale, err, log_axis, planner_colour, side_legend,
-    tick, value_range, with_legend,
+    Area, CROSSING, FONT, Mark, PAPER_COLOUR, Scale, err, log_axis, planner_colour, scaled_tick,
+    side_legend, value_range, with_legend,
 };
 
 /// Below this many values a distribution is drawn as its dots, not as a box.
@@ -97,7 +97,13 @@ fn table3_panel(area: &Area<'_>, panel: &Table3Panel) -> anyhow::Result<()> {
         .y_desc("count")
         .x_labels(trials.max(1))
         .x_label_formatter(&|x| format!("{}", x.round() as i64))
-        .y_label_formatter(&|y| tick(*y))
+        .y_label_formatter(&|y| {
+            let counts = Scale {
+                log: false,
+                counts: true,
+            };
+            scaled_tick(*y, counts)
+        })
         .disable_x_mesh()
         .draw()
         .map_err(err)?;
@@ -231,13 +237,13 @@ pub fn box_plot(
                 log_axis(lo.max(f64::MIN_POSITIVE), hi),
             )
             .map_err(err)?;
-        mesh(&mut chart, &labels, y_desc)?;
+        mesh(&mut chart, &labels, y_desc, scale)?;
         draw_boxes(&mut chart, series)?;
     } else {
         let mut chart = box_builder(&plot, &caption)
             .build_cartesian_2d(-0.5..n as f64 - 0.5, lo..hi)
             .map_err(err)?;
-        mesh(&mut chart, &labels, y_desc)?;
+        mesh(&mut chart, &labels, y_desc, scale)?;
         draw_boxes(&mut chart, series)?;
     }
     side_legend(&side, &entries)?;
@@ -261,6 +267,7 @@ fn mesh<Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
     chart: &mut Chart<'_, '_, Y>,
     labels: &[String],
     y_desc: &str,
+    scale: Scale,
 ) -> anyhow::Result<()> {
     let labels = labels.to_vec();
     chart
@@ -279,7 +286,7 @@ fn mesh<Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
                 String::new()
             }
         })
-        .y_label_formatter(&|y| tick(*y))
+        .y_label_formatter(&|y| scaled_tick(*y, scale))
         .disable_x_mesh()
         .draw()
         .map_err(err)
@@ -396,7 +403,11 @@ pub fn rates(file: &Path, caption: &str, series: &[RateSeries]) -> anyhow::Resul
     let mut chart = box_builder(&plot, caption)
         .build_cartesian_2d(-0.5..n as f64 - 0.5, 0.0..105.0)
         .map_err(err)?;
-    mesh(&mut chart, &labels, "share of trials (%)")?;
+    let percent = Scale {
+        log: false,
+        counts: false,
+    };
+    mesh(&mut chart, &labels, "share of trials (%)", percent)?;
     for (k, s) in series.iter().enumerate() {
         let colour = planner_colour(&s.label);
         let x = k as f64;

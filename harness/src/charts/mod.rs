@@ -160,6 +160,17 @@ const FONT: &str = "sans-serif";
 pub struct Scale {
     /// Logarithmic.
     pub log: bool,
+    /// The values are counts: ticks between integers stay unlabelled.
+    pub counts: bool,
+}
+
+/// A tick label on a `scale` axis: [`tick`], or nothing at a count axis's fractional ticks.
+fn scaled_tick(v: f64, scale: Scale) -> String {
+    if scale.counts && (v - v.round()).abs() > 1e-9 {
+        String::new()
+    } else {
+        tick(v)
+    }
 }
 
 /// A logarithmic axis over `lo..hi` labelled at 1, 2 and 5 times each power of ten (only the

@@ -123,7 +123,8 @@ fn convergence_charts(
         out.push((
             file,
             format!(
-                "How the anytime planners' best path shortens over {against} on {name}: median                  and quartiles over trials, with reference lengths"
+                "How the anytime planners' best path shortens over {against} on {name}: median \
+                 and quartiles over trials, with reference lengths"
             ),
         ));
     }
@@ -428,6 +429,16 @@ fn effort_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> 
     Ok(())
 }
 
+/// Metrics whose values are counts.
+const COUNTS: [&str; 6] = [
+    "reported_nodes",
+    "path_nodes",
+    "samples",
+    "vertices",
+    "edges",
+    "collision_checks",
+];
+
 /// The axis of `metric` for every chart of the report: logarithmic when its values over every
 /// drawn scenario span more than [`charts::needs_log`] allows.
 fn scale_of(cx: &Inputs<'_>, metric: &Metric) -> Scale {
@@ -443,6 +454,7 @@ fn scale_of(cx: &Inputs<'_>, metric: &Metric) -> Scale {
         });
     Scale {
         log: charts::needs_log(all),
+        counts: COUNTS.contains(&metric.name),
     }
 }
 
