@@ -90,18 +90,23 @@ fn map_chart<'a, 'b>(
         .y_desc("y (world units)")
         .x_label_formatter(&|v| tick(*v))
         .y_label_formatter(&|v| tick(*v))
-        .light_line_style(WHITE.mix(0.0))
+        // No grid lines on a map: on a grid map they would read as walls.
+        .disable_mesh()
         .draw()
         .map_err(err)?;
-    chart
-        .draw_series(
-            problem
-                .obstacles
-                .iter()
-                .flat_map(outlines)
-                .map(|o| Polygon::new(o, OBSTACLE_FILL.mix(0.55).filled())),
-        )
-        .map_err(err)?;
+    // Filled and outlined, so a wall one cell thick on a 512-cell map still shows as a line.
+    let fill = OBSTACLE_FILL.mix(0.55).filled();
+    let edge = OBSTACLE_FILL.stroke_width(1);
+    for outline in problem.obstacles.iter().flat_map(outlines) {
+        let mut closed = outline.clone();
+        closed.extend(outline.first().copied());
+        chart
+            .draw_series([
+                Polygon::new(outline, fill).into_dyn(),
+                PathElement::new(closed, edge).into_dyn(),
+            ])
+            .map_err(err)?;
+    }
     let (s, g) = (problem.start.position, problem.goal.position);
     let tolerance: Vec<(f64, f64)> = (0..=64)
         .map(|i| {
@@ -337,13 +342,9 @@ pub fn paths_overlay(
     let size = (w * columns as u32, h * rows as u32 + 36);
     let (root, plot, side) = with_legend(file, size, &entries)?;
     let (title, body) = plot.split_vertically(36);
-    let trials = planners.iter().map(|p| p.paths.len()).max().unwrap_or(0);
     title
         .titled(
-            &format!(
-                "Paths of the first {} on {name}, one panel per planner",
-                plural(trials, "trial", "trials")
-            ),
+            &format!("Paths of the first recorded trials on {name}, one panel per planner"),
             (FONT, 20),
         )
         .map_err(err)?;
@@ -357,9 +358,9 @@ pub fn paths_overlay(
 fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> anyhow::Result<()> {
     let rejected = planner.paths.iter().filter(|p| !p.valid).count();
     let caption = format!(
-        "{}: {}, {rejected} rejected",
+        "{}: {} solved, {rejected} rejected",
         planner.label,
-        plural(planner.paths.len(), "path", "paths")
+        planner.paths.len()
     );
     let mut chart = map_chart(panel, problem, &caption)?;
     let colour = planner_colour(&planner.label);

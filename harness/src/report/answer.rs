@@ -71,8 +71,8 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
     out
 }
 
-/// `label on 3 of 20 maps (a, b, c, ...)` for each label, most maps first.
-fn tally(scenarios: Vec<(&str, &str)>, total: usize) -> String {
+/// `label on 3 of the 20 maps it ran on (a, b, c, ...)` for each label, most maps first.
+fn tally(scenarios: Vec<(&str, &str)>, ran_on: &BTreeMap<&str, usize>) -> String {
     let mut by: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
     for (label, scenario) in scenarios {
         by.entry(label).or_default().push(scenario);
@@ -84,8 +84,9 @@ fn tally(scenarios: Vec<(&str, &str)>, total: usize) -> String {
             let examples: Vec<&str> = list.iter().take(3).copied().collect();
             let more = if list.len() > 3 { ", ..." } else { "" };
             format!(
-                "{label} on {} of {total} ({}{more})",
+                "{label} on {} of the {} maps it ran on ({}{more})",
                 list.len(),
+                ran_on.get(label).copied().unwrap_or(0),
                 examples.join(", ")
             )
         })
@@ -128,7 +129,12 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             lines.push(format!("- **{}**: {}.", s.scenario, parts.join("; ")));
         }
     } else {
-        let total = standings.len();
+        let mut ran_on: BTreeMap<&str, usize> = BTreeMap::new();
+        for si in 0..cx.scenarios.len() {
+            for (_, label) in cx.planners_on(si) {
+                *ran_on.entry(label).or_default() += 1;
+            }
+        }
         let fastest = standings
             .iter()
             .filter_map(|s| Some((s.fastest?.0, s.scenario)));
@@ -137,11 +143,11 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             .filter_map(|s| Some((s.shortest?.0, s.scenario)));
         lines.push(format!(
             "- **Fastest**: {}.",
-            tally(fastest.collect(), total)
+            tally(fastest.collect(), &ran_on)
         ));
         lines.push(format!(
             "- **Shortest valid paths**: {}.",
-            tally(shortest.collect(), total)
+            tally(shortest.collect(), &ran_on)
         ));
         let failing: Vec<(&str, &str)> = standings
             .iter()
@@ -152,7 +158,7 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             if failing.is_empty() {
                 "none".to_string()
             } else {
-                tally(failing, total)
+                tally(failing, &ran_on)
             }
         ));
     }

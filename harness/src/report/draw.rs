@@ -235,17 +235,20 @@ fn drawn_paths(
     label: &str,
     first: &[[f64; 2]],
 ) -> charts::PlannerPaths {
-    let valid = |trial: u64| {
+    let record = |trial: u64| {
         cx.records
             .iter()
-            .any(|r| r.scenario == scenario && r.planner == label && r.trial == trial && r.valid)
+            .find(|r| r.scenario == scenario && r.planner == label && r.trial == trial)
     };
     let mut paths = Vec::new();
+    // A failed trial's partial path is no answer: only solved trials are drawn.
     let mut push = |trial: u64, points: &[[f64; 2]]| {
-        if !points.is_empty() {
+        if let Some(r) = record(trial).filter(|r| r.status == TrialStatus::Solved)
+            && !points.is_empty()
+        {
             paths.push(charts::DrawnPath {
                 points: points.iter().map(|&p| p.into()).collect(),
-                valid: valid(trial),
+                valid: r.valid,
             });
         }
     };
