@@ -34,6 +34,18 @@ pub struct Reference {
     pub label: String,
     /// Its length.
     pub value: f64,
+    /// The planner it is a figure of, whose colour it takes; greys for the others.
+    pub planner: Option<String>,
+}
+
+impl Reference {
+    /// Its line's colour: its planner's, or the `k`-th grey.
+    fn colour(&self, k: usize) -> RGBColor {
+        match &self.planner {
+            Some(label) => planner_colour(label),
+            None => reference_colour(k),
+        }
+    }
 }
 
 /// `convergence-<name>.svg` (and `-time`): each anytime planner's median best cost (solid) and
@@ -53,7 +65,7 @@ pub fn convergence(
         entries.push((format!("{} quartiles", s.label), Mark::Dashed(colour, 1)));
     }
     for (k, r) in references.iter().enumerate() {
-        entries.push((r.label.clone(), Mark::Dashed(reference_colour(k), 2)));
+        entries.push((r.label.clone(), Mark::Dashed(r.colour(k), 2)));
     }
     let (root, plot, side) = with_legend(file, (860, 480), &entries)?;
     let values = || {
@@ -144,7 +156,7 @@ fn draw_convergence<X: Ranged<ValueType = f64> + ValueFormatter<f64>>(
         .filter(|x| *x > 0.0)
         .fold(last, f64::min);
     for (k, r) in references.iter().enumerate() {
-        let style = reference_colour(k).stroke_width(2);
+        let style = r.colour(k).stroke_width(2);
         chart
             .draw_series(DashedLineSeries::new(
                 [(first, r.value), (last, r.value)],

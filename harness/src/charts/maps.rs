@@ -17,9 +17,10 @@ use super::{
     side_legend, tick, with_legend,
 };
 
-/// DCCPPA's construction: local steps and jumps.
-const STEP_COLOUR: RGBColor = RGBColor(0x21, 0x71, 0xb5);
-const JUMP_COLOUR: RGBColor = RGBColor(0xe6, 0x55, 0x0d);
+/// DCCPPA's construction: local steps and jumps, in greys (no planner's colour), its points in
+/// the planner's own colour.
+const STEP_COLOUR: RGBColor = RGBColor(0x22, 0x22, 0x22);
+const JUMP_COLOUR: RGBColor = RGBColor(0x80, 0x80, 0x80);
 
 /// Pixel size of a map panel `width` wide, keeping the bounds' aspect ratio (plus room for
 /// caption and axes).
@@ -68,15 +69,16 @@ fn outlines(obstacle: &Obstacle) -> Vec<Vec<(f64, f64)>> {
     }
 }
 
-/// A chart of the map on `area`: bounds as axes, obstacles, start, goal and its tolerance.
+/// A chart of the map on `area`: bounds as axes, obstacles, start, goal and its tolerance, under
+/// its caption (text and colour: a planner's panel is captioned in the planner's colour).
 fn map_chart<'a, 'b>(
     area: &'b Area<'a>,
     problem: &Problem,
-    caption: &str,
+    caption: (&str, RGBColor),
 ) -> anyhow::Result<ChartContext<'b, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>> {
     let b = &problem.bounds;
     let mut chart = ChartBuilder::on(area)
-        .caption(caption, (FONT, 18))
+        .caption(caption.0, (FONT, 18).into_font().color(&caption.1))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(48)
@@ -165,7 +167,7 @@ fn map_legend(problem: &Problem) -> Vec<(String, Mark)> {
 pub fn scenario_map(file: &Path, name: &str, problem: &Problem) -> anyhow::Result<()> {
     let entries = map_legend(problem);
     let (root, plot, side) = with_legend(file, map_size(&problem.bounds, 620), &entries)?;
-    map_chart(&plot, problem, &format!("Scenario {name}"))?;
+    map_chart(&plot, problem, (&format!("Scenario {name}"), BLACK))?;
     side_legend(&side, &entries)?;
     root.present().map_err(err)
 }
@@ -203,7 +205,10 @@ pub fn dccppa_construction(
             "edge through an obstacle".to_string(),
             Mark::Line(CROSSING, 6),
         ),
-        ("path point".to_string(), Mark::Dot(BLACK)),
+        (
+            "path point (the planner's colour)".to_string(),
+            Mark::Dot(STEP_COLOUR),
+        ),
     ]);
     let (w, h) = map_size(&problem.bounds, 560);
     let count = panels.len().max(1);
@@ -257,7 +262,7 @@ fn construction_panel(
         plural(jumps, "jump", "jumps"),
         crossing.len()
     );
-    let mut chart = map_chart(panel, problem, &caption)?;
+    let mut chart = map_chart(panel, problem, (&caption, planner_colour(label)))?;
     let xy = |(a, b): (DVec2, DVec2)| [(a.x, a.y), (b.x, b.y)];
     for e in &graph.edges {
         let style = match e.kind {
@@ -284,12 +289,13 @@ fn construction_panel(
             .draw_series(LineSeries::new(xy(c), CROSSING.mix(0.6).stroke_width(6)))
             .map_err(err)?;
     }
+    let colour = planner_colour(label);
     chart
         .draw_series(
             graph
                 .vertices
                 .iter()
-                .map(|p| Circle::new((p.x, p.y), 1, BLACK.filled())),
+                .map(|p| Circle::new((p.x, p.y), 2, colour.filled())),
         )
         .map_err(err)?;
     Ok(())
@@ -362,7 +368,7 @@ fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> a
         planner.label,
         planner.paths.len()
     );
-    let mut chart = map_chart(panel, problem, &caption)?;
+    let mut chart = map_chart(panel, problem, (&caption, planner_colour(&planner.label)))?;
     let colour = planner_colour(&planner.label);
     // One path is drawn solid; many translucent, so agreement shows as depth of colour.
     let alpha = if planner.paths.len() > 1 { 0.3 } else { 1.0 };

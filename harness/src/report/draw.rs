@@ -155,6 +155,7 @@ fn references(
         out.push(charts::Reference {
             label: label.to_string(),
             value,
+            planner: None,
         });
     }
     for (pi, label) in cx.planners_on(si) {
@@ -165,6 +166,7 @@ fn references(
             out.push(charts::Reference {
                 label: format!("{label} median"),
                 value,
+                planner: Some(label.to_string()),
             });
         }
     }
@@ -177,6 +179,7 @@ fn references(
                 out.push(charts::Reference {
                     label: format!("{} ({})", f.peer, cx.planners[pi]),
                     value,
+                    planner: None,
                 });
             }
         }
