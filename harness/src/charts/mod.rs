@@ -65,17 +65,47 @@ const OTHERS: [RGBColor; 8] = [
 /// from its base colour: toward black (negative) or white (positive), picked by a hash.
 const SHADES: [f64; 6] = [-0.35, 0.35, -0.2, 0.25, 0.45, -0.1];
 
-/// The shade of a variant whose suffix is ` key=value` with a number: monotone in the value's
-/// logarithm (smaller values darker), at least 0.12 from the base colour, so the values of one
-/// sweep get distinct shades in their order.
-fn numeric_shade(rest: &str) -> Option<f64> {
+/// The colour of a variant of `base` whose suffix is ` key=value` with a number: its place among
+/// values (monotone in the value's logarithm) turns the hue up to 45° either way and darkens the
+/// smaller values, so the values of one sweep get distinct colours of the base's family, in order.
+fn numeric_variant(base: RGBColor, rest: &str) -> Option<RGBColor> {
     let value: f64 = rest.rsplit_once('=')?.1.parse().ok()?;
-    let t = if value > 0.0 {
-        (value.log2() / 2.0).tanh() * 0.5
+    let place = if value > 0.0 {
+        ((value.log2() / 3.0).tanh() + 1.0) / 2.0
     } else {
-        -0.5
+        0.0
     };
-    Some(if t >= 0.0 { 0.12 + t } else { t - 0.12 })
+    let turned = rotate_hue(base, (place - 0.5) * 90.0);
+    Some(shade(turned, -0.35 * (1.0 - place)))
+}
+
+/// `c` with its hue turned by `degrees`, saturation and value kept (HSV).
+fn rotate_hue(c: RGBColor, degrees: f64) -> RGBColor {
+    let [r, g, b] = [c.0, c.1, c.2].map(|v| f64::from(v) / 255.0);
+    let (max, min) = (r.max(g).max(b), r.min(g).min(b));
+    let d = max - min;
+    if d == 0.0 {
+        return c;
+    }
+    let h = if max == r {
+        ((g - b) / d).rem_euclid(6.0)
+    } else if max == g {
+        (b - r) / d + 2.0
+    } else {
+        (r - g) / d + 4.0
+    };
+    let h = (h + degrees / 60.0).rem_euclid(6.0);
+    let x = d * (1.0 - ((h % 2.0) - 1.0).abs());
+    let (r, g, b) = match h as u32 {
+        0 => (d, x, 0.0),
+        1 => (x, d, 0.0),
+        2 => (0.0, d, x),
+        3 => (0.0, x, d),
+        4 => (x, 0.0, d),
+        _ => (d, 0.0, x),
+    };
+    let channel = |v: f64| ((v + min) * 255.0).round() as u8;
+    RGBColor(channel(r), channel(g), channel(b))
 }
 
 /// The least contrast against white a drawn colour keeps (WCAG's 3:1 for graphics).
@@ -130,9 +160,8 @@ pub fn planner_colour(label: &str) -> RGBColor {
         Some((id, c)) if label == *id => *c,
         Some((id, c)) => {
             let rest = &label[id.len()..];
-            let t = numeric_shade(rest)
-                .unwrap_or_else(|| SHADES[label_hash(rest) as usize % SHADES.len()]);
-            shade(*c, t)
+            numeric_variant(*c, rest)
+                .unwrap_or_else(|| shade(*c, SHADES[label_hash(rest) as usize % SHADES.len()]))
         }
         None => OTHERS[label_hash(label) as usize % OTHERS.len()],
     };
