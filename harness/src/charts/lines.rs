@@ -61,8 +61,20 @@ pub fn convergence(
     let mut entries = Vec::new();
     for s in series {
         let colour = planner_colour(&s.label);
-        entries.push((format!("{} median", s.label), Mark::Line(colour, 2)));
-        entries.push((format!("{} quartiles", s.label), Mark::Dashed(colour, 1)));
+        // A quantile that leans on unsolved trials everywhere has no line: say so.
+        let drawn = |k: usize| s.quartiles[k].iter().any(|v| v.is_finite());
+        let median = if drawn(1) {
+            format!("{} median", s.label)
+        } else {
+            format!("{} median: never (half its trials unsolved)", s.label)
+        };
+        let quartiles = if drawn(0) || drawn(2) {
+            format!("{} quartiles", s.label)
+        } else {
+            format!("{} quartiles: never", s.label)
+        };
+        entries.push((median, Mark::Line(colour, 2)));
+        entries.push((quartiles, Mark::Dashed(colour, 1)));
     }
     for (k, r) in references.iter().enumerate() {
         entries.push((r.label.clone(), Mark::Dashed(r.colour(k), 2)));
