@@ -14,6 +14,7 @@
 //! - [`dubins_cli`]: the `harness dubins` command; [`gen_cli`]: the `harness gen` command.
 
 pub mod charts;
+pub mod cli;
 pub mod dubins_cli;
 pub mod experiment;
 pub mod figures;

@@ -6,7 +6,11 @@
 //! all come from serde and the type's `Default`, never from a second hand-written list. The
 //! parameters every planner shares (`simplify`, `simplify_attempts`) are handled here, so no
 //! planner carries them: [`Built`] keeps the shortcutting apart from the planner, so the harness
-//! times planning alone and a caller of [`Built`]'s own `plan` gets both.
+//! times planning alone and a caller of [`Built`]'s own `plan` gets both. A program built on
+//! the harness adds its own planners with [`register`] before the command line runs; they are
+//! found after the built-in ones.
+
+use std::sync::RwLock;
 
 use dccppa::{Dccppa, DccppaCode, DccppaDubins};
 use planner_core::shortcut::shortcut;
@@ -173,15 +177,7 @@ const fn spec<P: PlannerConfig>(
     steering: SteeringKind,
     summary: &'static str,
 ) -> PlannerSpec {
-    PlannerSpec {
-        id,
-        kind,
-        steering,
-        summary,
-        defaults: defaults_of::<P>,
-        build: build_as::<P>,
-        supports: P::supports,
-    }
+    PlannerSpec::of::<P>(id, kind, steering, summary)
 }
 
 /// Every registered planner, in display order.
@@ -287,17 +283,76 @@ pub const PLANNERS: &[PlannerSpec] = &[
     ),
 ];
 
-/// The planner with this id.
-pub fn find(id: &str) -> Option<&'static PlannerSpec> {
-    PLANNERS.iter().find(|p| p.id == id)
+/// Planners a program built on the harness adds to [`PLANNERS`] ([`register`]), leaked so every
+/// lookup can hand out `&'static` specs like the built-in ones.
+static REGISTERED: RwLock<Vec<&'static PlannerSpec>> = RwLock::new(Vec::new());
+
+/// Why a planner could not be registered: its id is taken.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DuplicateId(pub String);
+
+impl std::fmt::Display for DuplicateId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "a planner with id `{}` is already registered", self.0)
+    }
 }
 
-/// The registered ids, comma-separated, for error messages.
+impl std::error::Error for DuplicateId {}
+
+/// Adds `spec` to the planners every command knows (`run`, `replay`, `planners`, experiment
+/// files): the way in for a user's own planner. Call it before the command line runs.
+pub fn register(spec: PlannerSpec) -> Result<(), DuplicateId> {
+    let mut registered = REGISTERED.write().unwrap_or_else(|e| e.into_inner());
+    if find_in(&registered, spec.id).is_some() {
+        return Err(DuplicateId(spec.id.to_string()));
+    }
+    registered.push(Box::leak(Box::new(spec)));
+    Ok(())
+}
+
+fn find_in(registered: &[&'static PlannerSpec], id: &str) -> Option<&'static PlannerSpec> {
+    PLANNERS
+        .iter()
+        .find(|p| p.id == id)
+        .or_else(|| registered.iter().copied().find(|p| p.id == id))
+}
+
+/// Every planner: the built-in ones, then the registered ones in registration order.
+pub fn all() -> Vec<&'static PlannerSpec> {
+    let registered = REGISTERED.read().unwrap_or_else(|e| e.into_inner());
+    PLANNERS.iter().chain(registered.iter().copied()).collect()
+}
+
+/// The planner with this id, built in or registered.
+pub fn find(id: &str) -> Option<&'static PlannerSpec> {
+    find_in(&REGISTERED.read().unwrap_or_else(|e| e.into_inner()), id)
+}
+
+/// The known ids, comma-separated, for error messages.
 pub fn known_ids() -> String {
-    PLANNERS.iter().map(|p| p.id).collect::<Vec<_>>().join(", ")
+    all().iter().map(|p| p.id).collect::<Vec<_>>().join(", ")
 }
 
 impl PlannerSpec {
+    /// The spec of planner type `P`, whose value is its parameters (`Default` their defaults,
+    /// serde their names): what [`register`] takes for a user's own planner.
+    pub const fn of<P: PlannerConfig>(
+        id: &'static str,
+        kind: Kind,
+        steering: SteeringKind,
+        summary: &'static str,
+    ) -> Self {
+        Self {
+            id,
+            kind,
+            steering,
+            summary,
+            defaults: defaults_of::<P>,
+            build: build_as::<P>,
+            supports: P::supports,
+        }
+    }
+
     /// Every parameter with its default value.
     pub fn defaults(&self) -> toml::Table {
         (self.defaults)()
@@ -565,5 +620,20 @@ mod tests {
         assert_eq!(edit_distance("kitten", "sitting"), 3);
         assert_eq!(edit_distance("", "abc"), 3);
         assert_eq!(edit_distance("step", "step"), 0);
+    }
+
+    #[test]
+    fn registered_planners_are_found_after_the_built_in_ones_and_ids_stay_unique() {
+        let own = PlannerSpec::of::<Rrt>("test-own-rrt", Kind::Standard, SteeringKind::Point, "");
+        register(own).unwrap();
+        assert_eq!(find("test-own-rrt").map(|p| p.id), Some("test-own-rrt"));
+        assert_eq!(all().last().map(|p| p.id), Some("test-own-rrt"));
+        assert!(known_ids().ends_with("test-own-rrt"));
+        let clash = PlannerSpec::of::<Rrt>("rrt", Kind::Standard, SteeringKind::Point, "");
+        assert_eq!(register(clash), Err(DuplicateId("rrt".to_string())));
+        let again = PlannerSpec::of::<Rrt>("test-own-rrt", Kind::Standard, SteeringKind::Point, "");
+        assert!(register(again).is_err());
+        // The built-in planner keeps its id: `find` never returns a registered one in its place.
+        assert_eq!(find("rrt").map(|p| p.kind), Some(Kind::Fair));
     }
 }
