@@ -57,6 +57,19 @@ enum Command {
     },
     /// List the planner ids this harness can run, with every parameter's default.
     Planners,
+    /// Write DIR's results in another tool's format: `harness export ompl DIR --out FILE.log`
+    /// writes OMPL benchmark logs, one per scenario (FILE itself for one scenario, else
+    /// FILE's stem followed by `-<scenario>.log`), for `ompl_benchmark_statistics.py`.
+    Export {
+        /// The format (`ompl`).
+        #[arg(value_parser = ["ompl"])]
+        format: String,
+        /// Results directory.
+        dir: PathBuf,
+        /// Output file.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Write one map of a family (forest, passage, bugtrap, maze, rooms) as a scenario file:
     /// `harness gen FAMILY [--OPTION VALUE]... --seed S [--out FILE] [--svg FILE]`;
     /// `harness gen --help` lists every family's options.
@@ -235,6 +248,12 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             })
         }
         Command::Planners => list_planners(&mut out),
+        Command::Export { dir, out: file, .. } => {
+            for written in crate::ompl_export::export(&dir, &file)? {
+                writeln!(out, "wrote {}", written.display())?;
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Gen { args } => generate(&args, &mut out),
     }
 }

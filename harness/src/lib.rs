@@ -21,6 +21,7 @@ pub mod figures;
 pub mod gen_cli;
 pub mod input_check;
 pub mod merge;
+pub mod ompl_export;
 pub mod peers;
 pub mod record;
 pub mod registry;

@@ -41,6 +41,11 @@ Commands:
         Recompute every row of DIR/summary.csv (n, mean, median, quartiles, extremes) from
         DIR/trials.csv with numpy, in a virtual environment under target/xtask/venv (made with
         python3 -m venv and pip on first use); default: every results folder with a summary.
+  ompl-check [DIR...]
+        Export DIR's results as OMPL benchmark logs (`harness export ompl`), read them with
+        OMPL's own parser (the `ompl` wheel's _benchmark_statistics.py, installed from PyPI into
+        target/xtask/venv) and check its database holds every trial with our numbers; default:
+        results/paper and results/curvature.
   help  Print this help.
 ";
 
@@ -51,6 +56,7 @@ fn main() -> ExitCode {
         Some("bench-report") => bench_report::run(&workspace_root(), &args[1..]),
         Some("movingai-check") => movingai_check(&args[1..]),
         Some("numpy-check") => numpy_check(&args[1..]),
+        Some("ompl-check") => ompl_check(&args[1..]),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;
@@ -156,6 +162,81 @@ fn movingai_check(args: &[String]) -> anyhow::Result<()> {
 /// The numpy release the summary check pins.
 const NUMPY: &str = "numpy==2.2.1";
 
+/// The OMPL release whose benchmark-log parser the export is checked with.
+const OMPL: &str = "ompl==2.0.1";
+
+/// The project's Python: a virtual environment under target/xtask/venv with `packages`.
+fn venv_python(root: &Path, packages: &[&str]) -> anyhow::Result<PathBuf> {
+    let venv = root.join("target/xtask/venv");
+    let python = venv.join("bin/python");
+    if !python.is_file() {
+        let mut make = Command::new("python3");
+        make.args(["-m", "venv"]).arg(&venv);
+        run(&mut make, "python3 -m venv")?;
+    }
+    let mut install = Command::new(&python);
+    install
+        .args(["-m", "pip", "install", "--quiet"])
+        .args(packages);
+    run(&mut install, &format!("pip install {}", packages.join(" ")))?;
+    Ok(python)
+}
+
+fn ompl_check(args: &[String]) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let dirs: Vec<PathBuf> = if args.is_empty() {
+        ["results/paper", "results/curvature"]
+            .iter()
+            .map(|d| root.join(d))
+            .collect()
+    } else {
+        args.iter().map(PathBuf::from).collect()
+    };
+    let python = venv_python(&root, &[OMPL])?;
+    let site = Command::new(&python)
+        .args([
+            "-c",
+            "import sysconfig; print(sysconfig.get_paths()['purelib'])",
+        ])
+        .output()
+        .context("cannot ask the venv's python for its site-packages")?;
+    let parser = PathBuf::from(String::from_utf8_lossy(&site.stdout).trim())
+        .join("ompl/_benchmark_statistics.py");
+    if !parser.is_file() {
+        bail!("{} is missing: the ompl wheel changed", parser.display());
+    }
+    let scratch = root.join("target/xtask/ompl-check");
+    for (k, dir) in dirs.iter().enumerate() {
+        let out = scratch.join(format!("{k}"));
+        let _ = std::fs::remove_dir_all(&out);
+        std::fs::create_dir_all(&out)?;
+        let log = out.join("run.log");
+        harness(
+            &root,
+            &[
+                "export",
+                "ompl",
+                &dir.to_string_lossy(),
+                "--out",
+                &log.to_string_lossy(),
+            ],
+        )?;
+        let mut logs: Vec<PathBuf> = std::fs::read_dir(&out)?
+            .map(|e| e.map(|e| e.path()))
+            .collect::<Result<_, _>>()?;
+        logs.sort();
+        let mut check = Command::new(&python);
+        check
+            .arg(root.join("xtask/ompl_check.py"))
+            .arg(&parser)
+            .arg(out.join("runs.db"))
+            .arg(dir)
+            .args(&logs);
+        run(&mut check, "the OMPL parser check")?;
+    }
+    Ok(())
+}
+
 fn numpy_check(args: &[String]) -> anyhow::Result<()> {
     let root = workspace_root();
     let dirs: Vec<PathBuf> = if args.is_empty() {
@@ -179,16 +260,7 @@ fn numpy_check(args: &[String]) -> anyhow::Result<()> {
             );
         }
     }
-    let venv = root.join("target/xtask/venv");
-    let python = venv.join("bin/python");
-    if !python.is_file() {
-        let mut make = Command::new("python3");
-        make.args(["-m", "venv"]).arg(&venv);
-        run(&mut make, "python3 -m venv")?;
-    }
-    let mut install = Command::new(&python);
-    install.args(["-m", "pip", "install", "--quiet", NUMPY]);
-    run(&mut install, "pip install numpy")?;
+    let python = venv_python(&root, &[NUMPY])?;
     let mut check = Command::new(&python);
     check.arg(root.join("xtask/numpy_check.py")).args(&dirs);
     run(&mut check, "the numpy check of summary.csv")
