@@ -81,18 +81,8 @@ fn numeric_variant(base: RGBColor, rest: &str) -> Option<RGBColor> {
 
 /// `c` with its hue turned by `degrees`, saturation and value kept (HSV).
 fn rotate_hue(c: RGBColor, degrees: f64) -> RGBColor {
-    let [r, g, b] = [c.0, c.1, c.2].map(|v| f64::from(v) / 255.0);
-    let (max, min) = (r.max(g).max(b), r.min(g).min(b));
-    let d = max - min;
-    if d == 0.0 {
+    let Some((h, d, min)) = hsv(c) else {
         return c;
-    }
-    let h = if max == r {
-        ((g - b) / d).rem_euclid(6.0)
-    } else if max == g {
-        (b - r) / d + 2.0
-    } else {
-        (r - g) / d + 4.0
     };
     let h = (h + degrees / 60.0).rem_euclid(6.0);
     let x = d * (1.0 - ((h % 2.0) - 1.0).abs());
@@ -106,6 +96,25 @@ fn rotate_hue(c: RGBColor, degrees: f64) -> RGBColor {
     };
     let channel = |v: f64| ((v + min) * 255.0).round() as u8;
     RGBColor(channel(r), channel(g), channel(b))
+}
+
+/// A colour's hue in sextants (0 to 6), its chroma and its smallest channel, channels in 0..1;
+/// `None` for a grey, which has no hue.
+fn hsv(c: RGBColor) -> Option<(f64, f64, f64)> {
+    let [r, g, b] = [c.0, c.1, c.2].map(|v| f64::from(v) / 255.0);
+    let (max, min) = (r.max(g).max(b), r.min(g).min(b));
+    let d = max - min;
+    if d == 0.0 {
+        return None;
+    }
+    let h = if max == r {
+        ((g - b) / d).rem_euclid(6.0)
+    } else if max == g {
+        (b - r) / d + 2.0
+    } else {
+        (r - g) / d + 4.0
+    };
+    Some((h, d, min))
 }
 
 /// The least contrast against white a drawn colour keeps (WCAG's 3:1 for graphics).
@@ -420,17 +429,7 @@ mod tests {
 
     /// The HSV hue of a colour, degrees.
     fn hue(c: RGBColor) -> f64 {
-        let (r, g, b) = (f64::from(c.0), f64::from(c.1), f64::from(c.2));
-        let (max, min) = (r.max(g).max(b), r.min(g).min(b));
-        let d = max - min;
-        let h = if max == r {
-            ((g - b) / d).rem_euclid(6.0)
-        } else if max == g {
-            (b - r) / d + 2.0
-        } else {
-            (r - g) / d + 4.0
-        };
-        h * 60.0
+        hsv(c).expect("a coloured planner").0 * 60.0
     }
 
     #[test]
