@@ -346,12 +346,15 @@ impl Experiment {
             if planners.iter().any(|p| &p.id == id) {
                 anyhow::bail!("planner {id:?} is named twice");
             }
+            let built = spec.build(&spec.defaults()).map_err(|e| {
+                anyhow::anyhow!("--planner {id}: {e}; give its parameters in an experiment file")
+            })?;
             planners.push(PlannerEntry {
                 id: id.clone(),
                 label: id.clone(),
                 kind: spec.kind,
                 steering: spec.steering,
-                params: spec.defaults(),
+                params: built.params,
                 scenarios: Vec::new(),
                 sweep: None,
             });
@@ -768,7 +771,14 @@ fn planner_entry(
             ),
         ));
     };
-    let keys: Vec<String> = params.keys().cloned().collect();
+    if spec.id == registry::EXTERNAL.id && !params.contains_key(WORKING_DIR) {
+        params.insert(WORKING_DIR.to_string(), experiment_dir(source).into());
+    }
+    let keys: Vec<String> = params
+        .keys()
+        .filter(|k| !spec.list_params.contains(&k.as_str()))
+        .cloned()
+        .collect();
     let product = sweep::combinations(&params, &keys).map_err(|message| {
         let key = message.split(':').next().unwrap_or_default().to_string();
         let span = spans.get(&key).cloned().unwrap_or_else(|| table.span());
@@ -794,13 +804,31 @@ fn planner_entry(
             label: sweep::variant_label(&base, combination),
             id: id.clone(),
             kind: spec.kind,
-            steering: spec.steering,
+            steering: built.steering.unwrap_or(spec.steering),
             params: built.params,
             scenarios: scenarios.clone(),
             sweep: sweep::sweep_of(&base, combination),
         });
     }
     Ok(variants)
+}
+
+/// The external planner's parameter naming the directory its command runs in.
+const WORKING_DIR: &str = "working_dir";
+
+/// The experiment file's directory, absolute, as an external planner's default `working_dir`:
+/// its `command` is relative to the experiment file.
+fn experiment_dir(source: &SourceFile) -> String {
+    let dir = source.path().parent().unwrap_or(Path::new("."));
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    std::path::absolute(dir)
+        .unwrap_or_else(|_| dir.to_path_buf())
+        .display()
+        .to_string()
 }
 
 /// A planner's `scenarios`: a non-empty list of entries of the experiment's own `scenarios`, as

@@ -34,13 +34,16 @@ const STATUS_ENUM: [&str; 10] = [
 
 /// The OMPL status of one of our trials: solved is an exact solution; running out of budget or
 /// time is OMPL's timeout (its planners stop on time); a proof that no path exists is
-/// infeasible, a panic a crash, an unsupported problem an abort.
+/// infeasible, a panic a crash, an unsupported problem an abort; an external planner's own
+/// reason is an unknown status, any other fault of its process a crash.
 fn status_of(r: &TrialRecord) -> usize {
     let name = match (&r.status, &r.failure) {
         (TrialStatus::Solved, _) => "Exact solution",
         (_, Some(Failure::NoPath)) => "Infeasible",
         (_, Some(Failure::Panic(_))) => "Crash",
         (_, Some(Failure::Unsupported(_))) => "Abort",
+        (_, Some(Failure::External(why))) if why.starts_with("reported: ") => "Unknown status",
+        (_, Some(Failure::External(_))) => "Crash",
         _ => "Timeout",
     };
     STATUS_ENUM
@@ -333,6 +336,11 @@ mod tests {
         assert_eq!(status(Failure::NoPath), "Infeasible");
         assert_eq!(status(Failure::Panic("x".into())), "Crash");
         assert_eq!(status(Failure::Unsupported("x".into())), "Abort");
+        assert_eq!(status(Failure::External("exited".into())), "Crash");
+        assert_eq!(
+            status(Failure::External("reported: no".into())),
+            "Unknown status"
+        );
         let mut solved = failed(Failure::Budget);
         (solved.status, solved.failure) = (TrialStatus::Solved, None);
         assert_eq!(STATUS_ENUM[status_of(&solved)], "Exact solution");

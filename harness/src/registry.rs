@@ -10,9 +10,11 @@
 //! the harness adds its own planners with [`register`] before the command line runs; they are
 //! found after the built-in ones.
 
+use std::path::PathBuf;
 use std::sync::RwLock;
 
 use dccppa::{Dccppa, DccppaCode, DccppaDubins};
+use external::{External, ExternalParams};
 use planner_core::shortcut::shortcut;
 use planner_core::{
     ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status,
@@ -81,9 +83,20 @@ pub struct PlannerSpec {
     pub steering: SteeringKind,
     /// What it is, in one line.
     pub summary: &'static str,
+    /// Parameters whose value is a list by nature (an external planner's `command`), which an
+    /// experiment file never reads as a sweep over values.
+    pub list_params: &'static [&'static str],
     defaults: fn() -> toml::Table,
-    build: fn(&toml::Table) -> Result<Built, ParamProblem>,
+    build: fn(&toml::Table, &BuildContext) -> Result<Built, ParamProblem>,
     supports: fn(&Problem) -> Result<(), &'static str>,
+}
+
+/// What a run tells a planner as it builds it, besides its parameters.
+#[derive(Clone, Debug, Default)]
+pub struct BuildContext {
+    /// Where an external planner's commands append their stderr (a run's
+    /// `DIR/external-<label>.log`); none: the harness's own stderr.
+    pub log_file: Option<PathBuf>,
 }
 
 /// A planner ready to run, with the full parameter set it runs with. As a [`Planner`] it plans
@@ -95,6 +108,9 @@ pub struct Built {
     pub params: toml::Table,
     /// Shortcut attempts after a solve (`simplify = true`), or `None`.
     pub simplify_attempts: Option<u64>,
+    /// How this planner joins poses when its parameters say so (an external planner's
+    /// `steering`), in place of its spec's.
+    pub steering: Option<SteeringKind>,
 }
 
 impl Planner for Built {
@@ -283,6 +299,21 @@ pub const PLANNERS: &[PlannerSpec] = &[
     ),
 ];
 
+/// The planner that asks a command over a pipe ([`external`]). It is not in [`PLANNERS`], whose
+/// planners all run with their defaults, because it needs a `command`; [`find`] and [`all`]
+/// know it.
+pub const EXTERNAL: PlannerSpec = PlannerSpec {
+    id: "external",
+    kind: Kind::Standard,
+    steering: SteeringKind::Point,
+    summary: "a planner in any language: a command that answers JSON requests over a pipe \
+        (docs/external-planners.md)",
+    list_params: &["command"],
+    defaults: external_defaults,
+    build: build_external,
+    supports: |_| Ok(()),
+};
+
 /// Planners a program built on the harness adds to [`PLANNERS`] ([`register`]), leaked so every
 /// lookup can hand out `&'static` specs like the built-in ones.
 static REGISTERED: RwLock<Vec<&'static PlannerSpec>> = RwLock::new(Vec::new());
@@ -313,14 +344,19 @@ pub fn register(spec: PlannerSpec) -> Result<(), DuplicateId> {
 fn find_in(registered: &[&'static PlannerSpec], id: &str) -> Option<&'static PlannerSpec> {
     PLANNERS
         .iter()
+        .chain([&EXTERNAL])
         .find(|p| p.id == id)
         .or_else(|| registered.iter().copied().find(|p| p.id == id))
 }
 
-/// Every planner: the built-in ones, then the registered ones in registration order.
+/// Every planner: the built-in ones, `external`, then the registered ones in registration order.
 pub fn all() -> Vec<&'static PlannerSpec> {
     let registered = REGISTERED.read().unwrap_or_else(|e| e.into_inner());
-    PLANNERS.iter().chain(registered.iter().copied()).collect()
+    PLANNERS
+        .iter()
+        .chain([&EXTERNAL])
+        .chain(registered.iter().copied())
+        .collect()
 }
 
 /// The planner with this id, built in or registered.
@@ -347,8 +383,9 @@ impl PlannerSpec {
             kind,
             steering,
             summary,
-            defaults: defaults_of::<P>,
-            build: build_as::<P>,
+            list_params: &[],
+            defaults: with_shared_defaults::<P>,
+            build: |params, _| build_as::<P>(params),
             supports: P::supports,
         }
     }
@@ -365,7 +402,16 @@ impl PlannerSpec {
 
     /// The planner with `params` (a subset of its parameters) over its defaults.
     pub fn build(&self, params: &toml::Table) -> Result<Built, ParamProblem> {
-        (self.build)(params)
+        self.build_in(params, &BuildContext::default())
+    }
+
+    /// [`Self::build`] for a run that says where the planner's logs go.
+    pub fn build_in(
+        &self,
+        params: &toml::Table,
+        context: &BuildContext,
+    ) -> Result<Built, ParamProblem> {
+        (self.build)(params, context)
     }
 }
 
@@ -375,17 +421,23 @@ const SIMPLIFY: &str = "simplify";
 const SIMPLIFY_ATTEMPTS: &str = "simplify_attempts";
 const DEFAULT_SIMPLIFY_ATTEMPTS: i64 = 200;
 
-fn defaults_of<P: PlannerConfig>() -> toml::Table {
+fn with_shared_defaults<P: Default + Serialize>() -> toml::Table {
     let mut table = own_defaults::<P>();
-    table.insert(SIMPLIFY.into(), toml::Value::Boolean(false));
-    table.insert(
-        SIMPLIFY_ATTEMPTS.into(),
-        toml::Value::Integer(DEFAULT_SIMPLIFY_ATTEMPTS),
-    );
+    table.extend(shared_defaults());
     table
 }
 
-fn own_defaults<P: PlannerConfig>() -> toml::Table {
+fn shared_defaults() -> toml::Table {
+    toml::Table::from_iter([
+        (SIMPLIFY.to_string(), toml::Value::Boolean(false)),
+        (
+            SIMPLIFY_ATTEMPTS.to_string(),
+            toml::Value::Integer(DEFAULT_SIMPLIFY_ATTEMPTS),
+        ),
+    ])
+}
+
+fn own_defaults<P: Default + Serialize>() -> toml::Table {
     toml::Table::try_from(P::default()).expect("planner parameters serialize to a TOML table")
 }
 
@@ -414,26 +466,74 @@ fn simplify_of(params: &toml::Table) -> Result<Option<u64>, ParamProblem> {
 }
 
 fn build_as<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProblem> {
+    with_shared(params, |own| {
+        let (planner, params) = checked::<P>(own, P::check)?;
+        Ok(Built {
+            planner: Box::new(planner),
+            params,
+            simplify_attempts: None,
+            steering: None,
+        })
+    })
+}
+
+fn external_defaults() -> toml::Table {
+    with_shared_defaults::<ExternalParams>()
+}
+
+/// The external planner of `params`, its commands' stderr going where `context` says.
+fn build_external(params: &toml::Table, context: &BuildContext) -> Result<Built, ParamProblem> {
+    with_shared(params, |own| {
+        let (external, params) = checked::<ExternalParams>(own, ExternalParams::check)?;
+        let steering = match external.steering {
+            external::Steering::Point => SteeringKind::Point,
+            external::Steering::Dubins => SteeringKind::Dubins,
+        };
+        let planner = External::new(external, context.log_file.clone()).map_err(|e| {
+            ParamProblem::Invalid {
+                param: e.param.to_string(),
+                message: e.message,
+            }
+        })?;
+        Ok(Built {
+            planner: Box::new(planner),
+            params,
+            simplify_attempts: None,
+            steering: Some(steering),
+        })
+    })
+}
+
+/// Builds with the planner's own parameters by `build_own` and adds the shared ones: the
+/// `simplify` keys, checked here and recorded with their defaults.
+fn with_shared(
+    params: &toml::Table,
+    build_own: impl FnOnce(&toml::Table) -> Result<Built, ParamProblem>,
+) -> Result<Built, ParamProblem> {
     let simplify = simplify_of(params)?;
-    let mut shared = toml::Table::new();
+    let mut shared = shared_defaults();
     for key in [SIMPLIFY, SIMPLIFY_ATTEMPTS] {
-        shared.insert(key.into(), defaults_of::<P>()[key].clone());
         if let Some(value) = params.get(key) {
             shared.insert(key.into(), value.clone());
         }
     }
-    let params: toml::Table = params
+    let own: toml::Table = params
         .iter()
         .filter(|(k, _)| *k != SIMPLIFY && *k != SIMPLIFY_ATTEMPTS)
         .map(|(k, v)| (k.clone(), v.clone()))
         .collect();
-    let mut built = build_own::<P>(&params)?;
+    let mut built = build_own(&own)?;
     built.params.extend(shared);
     built.simplify_attempts = simplify;
     Ok(built)
 }
 
-fn build_own<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProblem> {
+/// Parameters of type `P` from `params` over `P`'s defaults, checked by `check`, with the full
+/// set as recorded; an unknown or ill-typed key is named.
+fn checked<P: Default + Serialize + serde::de::DeserializeOwned>(
+    params: &toml::Table,
+    check: impl FnOnce(&P) -> Result<(), planner_core::ParamError>,
+) -> Result<(P, toml::Table), ParamProblem> {
     let defaults = own_defaults::<P>();
     let mut known: Vec<String> = defaults.keys().cloned().collect();
     known.extend([SIMPLIFY.to_string(), SIMPLIFY_ATTEMPTS.to_string()]);
@@ -466,17 +566,13 @@ fn build_own<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProbl
             param: String::new(),
             message: e.message().to_string(),
         })?;
-    planner.check().map_err(|e| ParamProblem::Invalid {
+    check(&planner).map_err(|e| ParamProblem::Invalid {
         param: e.param.to_string(),
         message: e.message,
     })?;
     let params =
         toml::Table::try_from(&planner).expect("planner parameters serialize to a TOML table");
-    Ok(Built {
-        planner: Box::new(planner),
-        params,
-        simplify_attempts: None,
-    })
+    Ok((planner, params))
 }
 
 /// The known name closest to `name` by edit distance, if it is within a third of its length.

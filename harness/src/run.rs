@@ -444,6 +444,13 @@ fn clear_results(dir: &Path) -> anyhow::Result<()> {
     {
         remove_if_present(&dir.join(name))?;
     }
+    for entry in fs::read_dir(dir)? {
+        let path = entry?.path();
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+        if name.is_some_and(|n| n.starts_with("external-") && n.ends_with(".log")) {
+            remove_if_present(&path)?;
+        }
+    }
     match fs::remove_dir_all(dir.join(SCENARIOS_DIR)) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
             Err(e).with_context(|| format!("cannot remove {}", dir.join(SCENARIOS_DIR).display()))
@@ -637,7 +644,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let done: HashSet<Key> = finished.iter().map(|(k, _)| *k).collect();
     let todo: Vec<Key> = keys.iter().copied().filter(|k| !done.contains(k)).collect();
     let resumed = keys.len() - todo.len();
-    let planners = build_planners(experiment)?;
+    let planners = build_planners(experiment, dir)?;
     let bar = progress_bar(keys.len() as u64, resumed as u64, options.quiet);
     let started = Instant::now();
     let work = Work {
@@ -726,18 +733,38 @@ fn load_journal(journal_path: &Path) -> anyhow::Result<Vec<(Key, TrialResult)>> 
     Ok(finished)
 }
 
-/// Every planner of the experiment, built with its recorded parameters.
-fn build_planners(experiment: &Experiment) -> anyhow::Result<Vec<registry::Built>> {
+/// Every planner of the experiment, built with its recorded parameters, an external planner's
+/// stderr going to its log in `dir` ([`external_log`]).
+fn build_planners(experiment: &Experiment, dir: &Path) -> anyhow::Result<Vec<registry::Built>> {
     experiment
         .planners
         .iter()
         .map(|p| {
             let spec =
                 registry::find(&p.id).with_context(|| format!("unknown planner {:?}", p.id))?;
-            spec.build(&p.params)
+            let context = registry::BuildContext {
+                log_file: Some(dir.join(external_log(&p.label))),
+            };
+            spec.build_in(&p.params, &context)
                 .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
         })
         .collect()
+}
+
+/// The file an external planner's stderr is appended to: `external-<label>.log`, with every
+/// character other than letters, digits, `.`, `-` and `_` written as `_`.
+pub fn external_log(label: &str) -> String {
+    let safe: String = label
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("external-{safe}.log")
 }
 
 /// Writes `trials.csv`, `paths.csv` (or removes a stale one) and `convergence.csv` from the

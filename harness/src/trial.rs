@@ -114,6 +114,8 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
         }
     }
     let micros = |d: Duration| d.as_nanos() as f64 / 1000.0;
+    // A planner in another process reports that process's CPU time; this thread only waited.
+    let cpu = outcome.process_cpu.or(cpu);
     measure(input, input.seed, &outcome, cpu.map(micros), micros(wall))
 }
 
@@ -136,6 +138,8 @@ fn plan_isolated(
     let options = PlanOptions {
         deadline: input.time_limit.map(|limit| Instant::now() + limit),
         record_graph,
+        trial: input.trial,
+        seed: input.seed,
     };
     IN_TRIAL.with(|f| f.set(true));
     let cpu_start = thread_cpu_now();

@@ -11,6 +11,7 @@ use anyhow::{Context, bail};
 
 mod bench_charts;
 mod bench_report;
+mod external_check;
 mod maps_suite;
 
 const HELP: &str = "\
@@ -46,6 +47,11 @@ Commands:
         OMPL's own parser (the `ompl` wheel's _benchmark_statistics.py, installed from PyPI into
         target/xtask/venv) and check its database holds every trial with our numbers; default:
         results/paper and results/curvature.
+  external-check
+        Run the Python example planner (examples/external/rrt.py, needs python3) through the
+        harness over the pipe, beside the harness's RRT, and report it; check every path it
+        calls solved passes the judge, it solves nothing on walled-goal and >= 90 % elsewhere,
+        and a rerun on one thread gives the same rows.
   help  Print this help.
 ";
 
@@ -57,6 +63,7 @@ fn main() -> ExitCode {
         Some("movingai-check") => movingai_check(&args[1..]),
         Some("numpy-check") => numpy_check(&args[1..]),
         Some("ompl-check") => ompl_check(&args[1..]),
+        Some("external-check") if args.len() == 1 => external_check::run(&workspace_root()),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;

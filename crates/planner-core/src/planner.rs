@@ -9,7 +9,7 @@
 
 use std::fmt;
 use std::str::FromStr;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use glam::DVec2;
 use rand_chacha::ChaCha8Rng;
@@ -130,6 +130,11 @@ pub struct PlanOptions {
     pub deadline: Option<Instant>,
     /// Fill [`Outcome::graph`] with the explored vertices and edges (costs memory).
     pub record_graph: bool,
+    /// The trial's index in its experiment, for planners that pass it on (an external process).
+    pub trial: u64,
+    /// The seed the trial's generator was made from, for planners that pass it on; in-process
+    /// planners draw from the generator instead.
+    pub seed: u64,
 }
 
 /// Whether a planner found a path.
@@ -159,11 +164,14 @@ pub enum Failure {
     Panic(String),
     /// The problem lacks what the planner needs (a Dubins planner without a turning radius).
     Unsupported(String),
+    /// A planner in another process failed to answer, or answered with its own reason: the
+    /// message says which.
+    External(String),
 }
 
 impl fmt::Display for Failure {
     /// The `failure` column of `trials.csv`: `budget`, `no_sample`, `disconnected`, `timeout`,
-    /// `no_path`, `panic: <message>` or `unsupported: <message>`.
+    /// `no_path`, `panic: <message>`, `unsupported: <message>` or `external: <message>`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Budget => f.write_str("budget"),
@@ -173,6 +181,7 @@ impl fmt::Display for Failure {
             Self::NoPath => f.write_str("no_path"),
             Self::Panic(message) => write!(f, "panic: {message}"),
             Self::Unsupported(message) => write!(f, "unsupported: {message}"),
+            Self::External(message) => write!(f, "external: {message}"),
         }
     }
 }
@@ -181,7 +190,7 @@ impl fmt::Display for Failure {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error(
     "unknown failure reason {0:?}; expected budget, no_sample, disconnected, timeout, no_path, \
-        panic: ... or unsupported: ..."
+        panic: ..., unsupported: ... or external: ..."
 )]
 pub struct UnknownFailure(pub String);
 
@@ -201,6 +210,8 @@ impl FromStr for Failure {
                     Self::Panic(message.to_string())
                 } else if let Some(message) = text.strip_prefix("unsupported: ") {
                     Self::Unsupported(message.to_string())
+                } else if let Some(message) = text.strip_prefix("external: ") {
+                    Self::External(message.to_string())
                 } else {
                     return Err(UnknownFailure(text.to_string()));
                 }
@@ -293,6 +304,9 @@ pub struct Outcome {
     /// The path after shortcutting, when the planner was asked to simplify it
     /// ([`crate::shortcut`]); `path` and `curves` stay as the planner found them.
     pub simplified: Option<Route>,
+    /// For a planner that plans in another process: that process's CPU time for this plan,
+    /// which the harness reports as the trial's CPU time in place of the calling thread's.
+    pub process_cpu: Option<Duration>,
 }
 
 /// A path as poses and the curves joining them (none: straight segments), as in [`Outcome`].
@@ -331,6 +345,7 @@ impl Outcome {
             curves,
             cost_trace: Vec::new(),
             simplified: None,
+            process_cpu: None,
         }
     }
 
@@ -428,6 +443,7 @@ mod tests {
             Failure::Timeout,
             Failure::Panic("at step 7: budget".into()),
             Failure::Unsupported("the scenario has no `turning_radius`".into()),
+            Failure::External("exited with status 1 before replying".into()),
         ] {
             assert_eq!(reason.to_string().parse::<Failure>(), Ok(reason));
         }
@@ -441,7 +457,7 @@ mod tests {
         assert_eq!(budget.exhausted(3), Some(Failure::Budget));
         let past = PlanOptions {
             deadline: Some(Instant::now()),
-            record_graph: false,
+            ..PlanOptions::default()
         };
         let mut late = Budget::new(u64::MAX, &past);
         let first = (0..1000).find_map(|used| late.exhausted(used));

@@ -31,11 +31,19 @@ const SHAPING: [&str; 13] = [
     "simplify",
 ];
 
-/// `step 0.1, threshold 0.5, max_iterations 100000`: the shaping parameters of `entry`.
+/// `step 0.1, threshold 0.5, max_iterations 100000`: the shaping parameters of `entry`, its own
+/// or, for an external planner, those it passes through to its command (`params`).
 pub(super) fn key_params(entry: &PlannerEntry) -> String {
+    let passed = entry.params.get("params").and_then(toml::Value::as_table);
     let shown: Vec<String> = SHAPING
         .iter()
-        .filter_map(|&name| Some(format!("{name} {}", value(entry.params.get(name)?))))
+        .filter_map(|&name| {
+            let found = entry
+                .params
+                .get(name)
+                .or_else(|| passed.and_then(|t| t.get(name)))?;
+            Some(format!("{name} {}", value(found)))
+        })
         .collect();
     if shown.is_empty() {
         "–".to_string()

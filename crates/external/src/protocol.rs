@@ -1,0 +1,367 @@
+//! The pipe protocol: one JSON line per request on the command's stdin, one JSON line per reply
+//! on its stdout (`docs/external-planners.md` is the reference).
+//!
+//! Design choice: requests are written by hand into one string from the planners' [`Problem`]
+//! (no intermediate tree of values), and replies are read into typed structs with unknown keys
+//! refused, so a misspelt counter (`colision_checks`) is a fault naming the key rather than a
+//! silent zero.
+
+use std::fmt::Write;
+
+use geometry::{Curve, DVec2, Obstacle, Pose, State, dubins};
+use planner_core::{Counters, Failure, Outcome, PlanOptions, Problem};
+use serde::Deserialize;
+
+/// How the harness joins the poses of a reply.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Steering {
+    /// Straight segments between consecutive points.
+    Point,
+    /// The shortest Dubins curve of the scenario's turning radius between consecutive poses,
+    /// each of which must carry a heading.
+    Dubins,
+}
+
+/// The request line (without its line end) for one trial.
+pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms: u64) -> String {
+    let mut line = String::with_capacity(512);
+    let _ = write!(
+        line,
+        r#"{{"type":"plan","trial":{},"seed":{},"time_limit_ms":{limit_ms},"params":{params},"#,
+        options.trial, options.seed
+    );
+    let bounds = problem.world.bounds();
+    line.push_str(r#""problem":{"bounds":{"min":"#);
+    point(&mut line, bounds.min);
+    line.push_str(r#","max":"#);
+    point(&mut line, bounds.max);
+    line.push_str(r#"},"start":"#);
+    pose(&mut line, problem.start);
+    line.push_str(r#","goal":"#);
+    pose(&mut line, problem.goal);
+    let _ = write!(
+        line,
+        r#","goal_tolerance":{}"#,
+        number(problem.goal_tolerance)
+    );
+    match problem.turning_radius {
+        Some(r) => _ = write!(line, r#","turning_radius":{}"#, number(r)),
+        None => line.push_str(r#","turning_radius":null"#),
+    }
+    line.push_str(r#","obstacles":["#);
+    for (i, obstacle) in problem.world.obstacles().iter().enumerate() {
+        if i > 0 {
+            line.push(',');
+        }
+        write_obstacle(&mut line, obstacle);
+    }
+    line.push_str("]}}");
+    line
+}
+
+/// A finite number as JSON writes it (Rust's shortest round-trip form).
+fn number(v: f64) -> String {
+    format!("{v:?}")
+}
+
+fn point(line: &mut String, p: DVec2) {
+    let _ = write!(line, "[{},{}]", number(p.x), number(p.y));
+}
+
+fn pose(line: &mut String, pose: Pose) {
+    match pose.heading {
+        Some(h) => {
+            let p = pose.position;
+            let _ = write!(line, "[{},{},{}]", number(p.x), number(p.y), number(h));
+        }
+        None => point(line, pose.position),
+    }
+}
+
+fn write_obstacle(line: &mut String, obstacle: &Obstacle) {
+    match obstacle {
+        Obstacle::Circle(c) => {
+            line.push_str(r#"{"type":"circle","center":"#);
+            point(line, c.center);
+            let _ = write!(line, r#","radius":{}}}"#, number(c.radius));
+        }
+        Obstacle::Rect(r) => {
+            line.push_str(r#"{"type":"rect","min":"#);
+            point(line, r.min);
+            line.push_str(r#","max":"#);
+            point(line, r.max);
+            line.push('}');
+        }
+        Obstacle::Polygon(p) => {
+            line.push_str(r#"{"type":"polygon","points":["#);
+            for (i, &q) in p.points().iter().enumerate() {
+                if i > 0 {
+                    line.push(',');
+                }
+                point(line, q);
+            }
+            line.push_str("]}");
+        }
+        Obstacle::Grid(g) => {
+            line.push_str(r#"{"type":"grid","origin":"#);
+            point(line, g.origin());
+            let (w, h) = (g.width(), g.height());
+            let _ = write!(
+                line,
+                r#","cell":{},"width":{w},"height":{h},"rows":["#,
+                number(g.cell())
+            );
+            for row in 0..h as i64 {
+                line.push_str(if row > 0 { ",\"" } else { "\"" });
+                line.extend(
+                    (0..w as i64).map(|col| if g.is_blocked(col, row) { '@' } else { '.' }),
+                );
+                line.push('"');
+            }
+            line.push_str("]}");
+        }
+    }
+}
+
+/// A reply as the command writes it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Reply {
+    status: ReplyStatus,
+    failure: Option<String>,
+    #[serde(default)]
+    path: Vec<Vec<f64>>,
+    #[serde(default)]
+    samples: u64,
+    #[serde(default)]
+    vertices: u64,
+    #[serde(default)]
+    edges: u64,
+    #[serde(default)]
+    collision_checks: u64,
+    #[serde(default)]
+    iterations: u64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum ReplyStatus {
+    Solved,
+    Failed,
+}
+
+/// The outcome a reply line states, or why the line is not a reply.
+pub fn outcome(line: &str, problem: &Problem, steering: Steering) -> Result<Outcome, String> {
+    let reply: Reply = serde_json::from_str(line).map_err(|e| {
+        let shown: String = line.trim_end().chars().take(80).collect();
+        format!("wrote something that is not a reply ({e}): {shown:?}")
+    })?;
+    let counters = Counters {
+        samples: reply.samples,
+        vertices: reply.vertices,
+        edges: reply.edges,
+        collision_checks: reply.collision_checks,
+        iterations: reply.iterations,
+    };
+    let path = poses(&reply.path)?;
+    match reply.status {
+        ReplyStatus::Failed => {
+            let why = reply
+                .failure
+                .unwrap_or_else(|| "no reason given".to_string());
+            let mut out = Outcome::failed(reported(why), counters);
+            out.reported_nodes = path.len() as u64;
+            out.path = path;
+            Ok(out)
+        }
+        ReplyStatus::Solved => match steering {
+            Steering::Point => Ok(Outcome::solved(path, Vec::new(), counters)),
+            Steering::Dubins => {
+                let curves = dubins_curves(&path, problem)?;
+                Ok(Outcome::solved(path, curves, counters))
+            }
+        },
+    }
+}
+
+/// A reply's failure reason: one of the harness's own plain reasons (`budget`, `no_sample`,
+/// `disconnected`, `timeout`, `no_path`) as that reason, so reports count it with the built-in
+/// planners', and any other text as the planner's own (`external: reported: <why>`).
+fn reported(why: String) -> Failure {
+    match why.parse::<Failure>() {
+        Ok(
+            own @ (Failure::Budget
+            | Failure::NoSample
+            | Failure::Disconnected
+            | Failure::Timeout
+            | Failure::NoPath),
+        ) => own,
+        _ => Failure::External(format!("reported: {why}")),
+    }
+}
+
+fn poses(points: &[Vec<f64>]) -> Result<Vec<Pose>, String> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| match p[..] {
+            [x, y] => Ok(Pose::point(DVec2::new(x, y))),
+            [x, y, heading] => Ok(Pose::with_heading(DVec2::new(x, y), heading)),
+            _ => Err(format!(
+                "path[{i}] has {} numbers; a point is [x, y] or [x, y, heading]",
+                p.len()
+            )),
+        })
+        .collect()
+}
+
+/// The shortest Dubins curves joining consecutive poses, as a Dubins planner's path is joined.
+fn dubins_curves(path: &[Pose], problem: &Problem) -> Result<Vec<Curve>, String> {
+    let radius = problem
+        .turning_radius
+        .ok_or("has steering = \"dubins\" but the scenario has no turning_radius")?;
+    if let Some(i) = path.iter().position(|p| p.heading.is_none()) {
+        return Err(format!(
+            "path[{i}] has no heading; steering = \"dubins\" needs [x, y, heading] poses"
+        ));
+    }
+    Ok(path
+        .windows(2)
+        .map(|w| dubins::shortest(State::of(w[0]), State::of(w[1]), radius))
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use geometry::{Aabb, Grid};
+
+    fn problem(obstacles: Vec<Obstacle>) -> Problem {
+        Problem::new(&scenario_problem(obstacles))
+    }
+
+    fn scenario_problem(obstacles: Vec<Obstacle>) -> scenario::Problem {
+        scenario::Problem {
+            bounds: Aabb::new(DVec2::ZERO, DVec2::new(10.0, 5.0)),
+            obstacles,
+            start: Pose::point(DVec2::new(0.5, 0.5)),
+            goal: Pose::with_heading(DVec2::new(9.5, 4.5), 1.5),
+            goal_tolerance: 0.25,
+            turning_radius: None,
+        }
+    }
+
+    #[test]
+    fn a_request_states_the_problem_as_the_protocol_documents_it() {
+        let grid = Grid::new(
+            DVec2::new(1.0, 1.0),
+            0.5,
+            3,
+            2,
+            vec![true, false, false, false, false, true],
+        )
+        .unwrap();
+        let triangle = geometry::Polygon::new(vec![
+            DVec2::new(6.0, 1.0),
+            DVec2::new(7.0, 1.0),
+            DVec2::new(6.5, 2.0),
+        ])
+        .unwrap();
+        let p = problem(vec![
+            Obstacle::circle(DVec2::new(3.0, 2.0), 1.0),
+            Obstacle::rect(DVec2::new(4.0, 0.0), DVec2::new(5.0, 1.5)),
+            Obstacle::Polygon(triangle),
+            Obstacle::Grid(grid),
+        ]);
+        let options = PlanOptions {
+            trial: 3,
+            seed: 123,
+            ..PlanOptions::default()
+        };
+        let line = request(&p, &options, r#"{"step":0.5}"#, 1000);
+        assert_eq!(
+            line,
+            concat!(
+                r#"{"type":"plan","trial":3,"seed":123,"time_limit_ms":1000,"#,
+                r#""params":{"step":0.5},"problem":{"bounds":{"min":[0.0,0.0],"#,
+                r#""max":[10.0,5.0]},"start":[0.5,0.5],"goal":[9.5,4.5,1.5],"#,
+                r#""goal_tolerance":0.25,"turning_radius":null,"obstacles":["#,
+                r#"{"type":"circle","center":[3.0,2.0],"radius":1.0},"#,
+                r#"{"type":"rect","min":[4.0,0.0],"max":[5.0,1.5]},"#,
+                r#"{"type":"polygon","points":[[6.0,1.0],[7.0,1.0],[6.5,2.0]]},"#,
+                r#"{"type":"grid","origin":[1.0,1.0],"cell":0.5,"width":3,"height":2,"#,
+                r#""rows":["@..","..@"]}]}}"#
+            )
+        );
+        let parsed: serde_json::Value = serde_json::from_str(&line).unwrap();
+        assert_eq!(parsed["problem"]["obstacles"][3]["rows"][1], "..@");
+    }
+
+    #[test]
+    fn replies_become_outcomes_and_malformed_ones_name_their_fault() {
+        let p = problem(Vec::new());
+        let solved = outcome(
+            r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"samples":7,"iterations":3}"#,
+            &p,
+            Steering::Point,
+        )
+        .unwrap();
+        assert_eq!(solved.status, planner_core::Status::Solved);
+        assert_eq!((solved.path.len(), solved.reported_nodes), (2, 2));
+        assert_eq!(
+            (solved.counters.samples, solved.counters.iterations),
+            (7, 3)
+        );
+        let failed = |why: &str| {
+            let line = format!(r#"{{"status":"failed","failure":{why:?}}}"#);
+            outcome(&line, &p, Steering::Point).unwrap().status
+        };
+        let as_failed = planner_core::Status::Failed;
+        assert_eq!(failed("budget"), as_failed(Failure::Budget));
+        assert_eq!(failed("no_path"), as_failed(Failure::NoPath));
+        let own = |why: &str| as_failed(Failure::External(format!("reported: {why}")));
+        assert_eq!(failed("tree full"), own("tree full"));
+        assert_eq!(failed("panic: x"), own("panic: x"));
+        let typo = outcome(
+            r#"{"status":"solved","colision_checks":1}"#,
+            &p,
+            Steering::Point,
+        );
+        assert!(
+            typo.unwrap_err()
+                .contains("unknown field `colision_checks`")
+        );
+        let short = outcome(r#"{"status":"solved","path":[[1.0]]}"#, &p, Steering::Point);
+        assert!(short.unwrap_err().starts_with("path[0] has 1 numbers"));
+        let garbage = outcome("hello\n", &p, Steering::Point).unwrap_err();
+        assert!(
+            garbage.starts_with("wrote something that is not a reply"),
+            "{garbage}"
+        );
+        let headless = outcome(
+            r#"{"status":"solved","path":[[1,1],[2,2]]}"#,
+            &p,
+            Steering::Dubins,
+        );
+        assert!(headless.unwrap_err().contains("no turning_radius"));
+    }
+
+    #[test]
+    fn dubins_replies_are_joined_by_the_shortest_curves_of_the_radius() {
+        let mut spec = scenario_problem(Vec::new());
+        spec.turning_radius = Some(1.0);
+        let p = Problem::new(&spec);
+        let line = r#"{"status":"solved","path":[[0,0,0],[4,0,0],[4,4,3.141592653589793]]}"#;
+        let out = outcome(line, &p, Steering::Dubins).unwrap();
+        assert_eq!(out.curves.len(), 2);
+        // A straight run along the heading is a straight curve of exactly its length.
+        assert!((out.curves[0].length() - 4.0).abs() < 1e-12);
+        let missing = outcome(
+            r#"{"status":"solved","path":[[0,0,0],[4,0]]}"#,
+            &p,
+            Steering::Dubins,
+        );
+        assert!(missing.unwrap_err().starts_with("path[1] has no heading"));
+    }
+}

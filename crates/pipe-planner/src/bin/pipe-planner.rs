@@ -1,0 +1,74 @@
+//! A planner over the pipe protocol (`docs/external-planners.md`) for testing the harness: it
+//! answers every request with the straight line from start to goal, deterministically, unless
+//! told to misbehave on one trial.
+//!
+//! Usage: `pipe-planner [BEHAVIOUR TRIAL]`, where BEHAVIOUR is one of
+//! - `exit`: exit with status 3 on that trial instead of replying;
+//! - `hang`: never reply on that trial;
+//! - `garbage`: write a line that is not JSON on that trial;
+//! - `unknown-key`: reply with a misspelt counter on that trial;
+//! - `refuse`: reply `failed` with the reason "refused" on that trial;
+//! - `busy`: spin for TRIAL milliseconds on every trial before replying;
+//! - `quit`: exit at once, before reading anything, when the process starts.
+//!
+//! Every trial also writes `trial N` to stderr. The counts in a reply are functions of the trial
+//! and seed alone (`samples` = seed mod 1000, `iterations` = trial), so reruns agree exactly.
+
+use std::io::{BufRead, Write};
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let behaviour = args.first().map_or("", String::as_str);
+    let at: u64 = args.get(1).and_then(|t| t.parse().ok()).unwrap_or(u64::MAX);
+    if behaviour == "quit" {
+        std::process::exit(4);
+    }
+    let stdin = std::io::stdin();
+    let mut stdout = std::io::stdout().lock();
+    for line in stdin.lock().lines() {
+        let request: Value = serde_json::from_str(&line.expect("stdin is readable"))
+            .expect("the harness writes JSON");
+        let trial = request["trial"].as_u64().expect("a trial index");
+        let seed = request["seed"].as_u64().expect("a seed");
+        // One write per line: the processes of a run share one log.
+        let _ = std::io::stderr().write_all(format!("trial {trial}\n").as_bytes());
+        if behaviour == "busy" {
+            spin(Duration::from_millis(at));
+        }
+        let reply = match behaviour {
+            "exit" if trial == at => std::process::exit(3),
+            "hang" if trial == at => loop {
+                std::thread::sleep(Duration::from_secs(60));
+            },
+            "garbage" if trial == at => "this is not a reply".to_string(),
+            "unknown-key" if trial == at => r#"{"status":"solved","colision_checks":1}"#.into(),
+            "refuse" if trial == at => r#"{"status":"failed","failure":"refused"}"#.into(),
+            _ => straight(&request["problem"], trial, seed),
+        };
+        writeln!(stdout, "{reply}").expect("stdout is writable");
+        stdout.flush().expect("stdout is writable");
+    }
+}
+
+/// The straight line from start to goal as a solved reply.
+fn straight(problem: &Value, trial: u64, seed: u64) -> String {
+    serde_json::json!({
+        "status": "solved",
+        "path": [problem["start"], problem["goal"]],
+        "samples": seed % 1000,
+        "iterations": trial,
+        "collision_checks": 1,
+    })
+    .to_string()
+}
+
+fn spin(cpu: Duration) {
+    let start = Instant::now();
+    let mut x = 0u64;
+    while start.elapsed() < cpu {
+        x = std::hint::black_box(x.wrapping_mul(31).wrapping_add(7));
+    }
+}

@@ -1,0 +1,114 @@
+//! `cargo xtask external-check`: the Python example planner (`examples/external/rrt.py`) run by
+//! the harness over the pipe, beside the harness's own RRT, and reported.
+//!
+//! It checks what a user of an external planner relies on: the command is started and answered
+//! for every trial; every path it calls solved passes the judge; on a map with no path
+//! (walled-goal) it solves nothing; it solves nearly every trial of the two open maps; and a rerun
+//! on one thread gives the same rows, timing aside (the example seeds its generator from each
+//! request's seed). It needs `python3` (standard library only).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use anyhow::{Context, bail, ensure};
+
+use crate::harness;
+
+const EXPERIMENT: &str = "examples/external/experiment.toml";
+const LABEL: &str = "python-rrt";
+
+pub fn run(root: &Path) -> anyhow::Result<()> {
+    let scratch = root.join("target/xtask/external-check");
+    let _ = std::fs::remove_dir_all(&scratch);
+    let (two, one) = (scratch.join("threads-2"), scratch.join("threads-1"));
+    for (dir, threads) in [(&two, "2"), (&one, "1")] {
+        let dir = dir.to_string_lossy();
+        let args = ["run", "--quiet", "--experiment", EXPERIMENT, "--out", &dir];
+        harness(root, &[&args[..], &["--threads", threads]].concat())?;
+    }
+    harness(root, &["report", &two.to_string_lossy()])?;
+    let rows = read_rows(&two.join("trials.csv"))?;
+    check_rows(&rows)?;
+    ensure!(
+        without_timing(&rows) == without_timing(&read_rows(&one.join("trials.csv"))?),
+        "the rerun on one thread differs from the run on two (timing aside)"
+    );
+    let log =
+        std::fs::read_to_string(two.join(format!("external-{LABEL}.log"))).unwrap_or_default();
+    ensure!(log.is_empty(), "the Python planner wrote to stderr:\n{log}");
+    println!(
+        "external-check: {} trials of {LABEL} over the pipe, reported in {}",
+        rows.iter().filter(|r| r["planner"] == LABEL).count(),
+        two.display()
+    );
+    Ok(())
+}
+
+type Row = BTreeMap<String, String>;
+
+fn read_rows(file: &Path) -> anyhow::Result<Vec<Row>> {
+    let mut reader =
+        csv::Reader::from_path(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let headers = reader.headers()?.clone();
+    reader
+        .records()
+        .map(|r| {
+            let r = r?;
+            Ok(headers
+                .iter()
+                .zip(r.iter())
+                .map(|(h, v)| (h.to_string(), v.to_string()))
+                .collect())
+        })
+        .collect()
+}
+
+fn check_rows(rows: &[Row]) -> anyhow::Result<()> {
+    for scenario in ["forest-12", "paper-figure", "walled-goal"] {
+        let ours: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r["planner"] == LABEL && r["scenario"] == scenario)
+            .collect();
+        ensure!(!ours.is_empty(), "{LABEL} has no trials on {scenario}");
+        let solved: Vec<&&Row> = ours.iter().filter(|r| r["status"] == "solved").collect();
+        if let Some(bad) = solved.iter().find(|r| r["valid"] != "true") {
+            bail!(
+                "{LABEL} trial {} on {scenario}: the judge rejects its path",
+                bad["trial"]
+            );
+        }
+        if let Some(odd) = ours.iter().find(|r| {
+            r["status"] == "failed" && !["budget", "timeout"].contains(&r["failure"].as_str())
+        }) {
+            bail!(
+                "{LABEL} trial {} on {scenario} failed: {}",
+                odd["trial"],
+                odd["failure"]
+            );
+        }
+        let share = solved.len() as f64 / ours.len() as f64;
+        let expected = if scenario == "walled-goal" { 0.0 } else { 0.9 };
+        ensure!(
+            if expected == 0.0 {
+                share == 0.0
+            } else {
+                share >= expected
+            },
+            "{LABEL} solved {} of {} trials on {scenario}",
+            solved.len(),
+            ours.len()
+        );
+    }
+    Ok(())
+}
+
+fn without_timing(rows: &[Row]) -> Vec<Row> {
+    rows.iter()
+        .map(|r| {
+            let mut r = r.clone();
+            r.remove("cpu_us");
+            r.remove("wall_us");
+            r
+        })
+        .collect()
+}
