@@ -70,6 +70,24 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Read another tool's results as a results directory: `harness import ompl FILE.log...
+    /// --scenario FILE... --out DIR` reads OMPL benchmark logs, each experiment the scenario
+    /// of that name among the --scenario files, planners labelled `ompl:<name>`.
+    Import {
+        /// The format (`ompl`).
+        #[arg(value_parser = ["ompl"])]
+        format: String,
+        /// The logs.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// The scenario file of an experiment in the logs (repeatable): its `name` is the
+        /// experiment's.
+        #[arg(long, required = true)]
+        scenario: Vec<PathBuf>,
+        /// Output directory (empty, or not yet there).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Write one map of a family (forest, passage, bugtrap, maze, rooms) as a scenario file:
     /// `harness gen FAMILY [--OPTION VALUE]... --seed S [--out FILE] [--svg FILE]`;
     /// `harness gen --help` lists every family's options.
@@ -232,8 +250,9 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Merge { dirs, out: target } => {
             let report = crate::merge::merge(&dirs, &target, std::env::args().collect())?;
             eprintln!(
-                "merged {} shards, {} trials -> {}",
+                "merged {} {}, {} trials -> {}",
                 report.shards,
+                if report.combined { "runs" } else { "shards" },
                 report.trials,
                 target.join(crate::run::TRIALS_FILE).display()
             );
@@ -252,6 +271,24 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             for written in crate::ompl_export::export(&dir, &file)? {
                 writeln!(out, "wrote {}", written.display())?;
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Import {
+            files,
+            scenario,
+            out: dir,
+            ..
+        } => {
+            let command = std::env::args().collect();
+            let report = crate::ompl_import::import(&files, &scenario, &dir, command)?;
+            writeln!(
+                out,
+                "imported {} runs of {} planners on {} scenarios into {}",
+                report.trials,
+                report.planners,
+                report.experiments,
+                dir.display()
+            )?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Gen { args } => generate(&args, &mut out),

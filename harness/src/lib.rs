@@ -10,6 +10,8 @@
 //! - [`merge`]: shard directories into one result.
 //! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
 //!   Markdown report of a results directory; [`peers`]: the peers' figures it quotes.
+//! - [`ompl_export`], [`ompl_log`], [`ompl_import`]: OMPL's benchmark logs written from our
+//!   results, read, and imported as results.
 //! - [`input_check`]: the `harness validate` command over scenario and experiment files.
 //! - [`dubins_cli`]: the `harness dubins` command; [`gen_cli`]: the `harness gen` command.
 
@@ -22,6 +24,8 @@ pub mod gen_cli;
 pub mod input_check;
 pub mod merge;
 pub mod ompl_export;
+pub mod ompl_import;
+pub mod ompl_log;
 pub mod peers;
 pub mod record;
 pub mod registry;

@@ -1,10 +1,14 @@
-//! `harness merge DIR... --out DIR`: shard directories into one result, as if run whole.
+//! `harness merge DIR... --out DIR`: shard directories into one result, as if run whole; or
+//! whole runs (ours, or imported from OMPL) side by side in one result.
 //!
 //! Design choice: merging trusts nothing it can check. Every shard must come from the same
 //! experiment (identities equal but for the shard), every shard of `1..=N` must be present once,
 //! and every (scenario, planner, trial) row must appear exactly once; anything else is an error
 //! that names the missing or doubled shards and trials. Rows are then sorted exactly as a whole
 //! run sorts them, so the merged `trials.csv` equals a single run's (timing columns aside).
+//! Whole runs (no shard) are combined instead: their planners side by side, each on its own
+//! run's scenarios; a scenario of one name must be the same file in every run, and a planner
+//! label may appear in one run only.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -27,6 +31,8 @@ pub struct MergeReport {
     pub shards: usize,
     /// Trial rows written.
     pub trials: usize,
+    /// Whether whole runs were set side by side rather than shards merged.
+    pub combined: bool,
 }
 
 fn list(items: &[u64]) -> String {
@@ -71,15 +77,23 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
             figures,
         });
     }
-    let identity = common_identity(&loaded)?;
-    check_every_shard_once(&loaded, &identity)?;
+    let combining = loaded.len() > 1 && loaded.iter().all(|s| s.meta.identity.shard.is_none());
+    let identity = if combining {
+        combined_identity(&loaded)?
+    } else {
+        let identity = common_identity(&loaded)?;
+        check_every_shard_once(&loaded, &identity)?;
+        identity
+    };
     let order = Order::of(&identity);
     let merged = Merged::collect(&loaded, &order)?;
-    merged.check_complete(&identity)?;
+    if !combining {
+        merged.check_complete(&identity)?;
+    }
     refuse_other_results(out, &identity)?;
     let trials = merged.rows.len();
     merged.write(out, &identity)?;
-    copy_scenario_copies(&loaded[0].dir, out, &identity)?;
+    copy_every_scenario(&loaded, out)?;
     let first = &loaded[0].meta;
     let meta = Meta {
         identity,
@@ -87,17 +101,22 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         threads: loaded.iter().map(|s| s.meta.threads).max().unwrap_or(1),
         harness_version: env!("CARGO_PKG_VERSION").to_string(),
         git_commit: first.git_commit.clone(),
-        scenario_files: first.scenario_files.clone(),
+        scenario_files: union(loaded.iter().map(|s| &s.meta.scenario_files)),
         report: first.report.clone(),
         trials_total: trials as u64,
         complete: true,
         trials_seconds: loaded.iter().map(|s| s.meta.trials_seconds).sum(),
         peak_rss_kib: loaded.iter().filter_map(|s| s.meta.peak_rss_kib).max(),
+        imported: loaded
+            .iter()
+            .flat_map(|s| s.meta.imported.iter().cloned())
+            .collect(),
     };
     write_meta(out, &meta)?;
     Ok(MergeReport {
         shards: loaded.len(),
         trials,
+        combined: combining,
     })
 }
 
@@ -119,6 +138,95 @@ fn common_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
         }
     }
     Ok(identity)
+}
+
+/// The items of every list, each once, in order of first appearance.
+fn union<'a, T: PartialEq + Clone + 'a>(lists: impl Iterator<Item = &'a Vec<T>>) -> Vec<T> {
+    let mut all: Vec<T> = Vec::new();
+    for item in lists.flatten() {
+        if !all.contains(item) {
+            all.push(item.clone());
+        }
+    }
+    all
+}
+
+/// The identity of whole runs set side by side: every scenario once (one name, one file), every
+/// planner of every run (labels unique), each on the scenarios of its own run.
+fn combined_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
+    let first = &loaded[0].meta.identity;
+    let mut identity = Identity {
+        name: loaded
+            .iter()
+            .map(|s| s.meta.identity.name.as_str())
+            .collect::<Vec<_>>()
+            .join("+"),
+        trials: loaded
+            .iter()
+            .map(|s| s.meta.identity.trials)
+            .max()
+            .unwrap_or(0),
+        paths: loaded.iter().all(|s| s.meta.identity.paths),
+        scenarios: Vec::new(),
+        planners: Vec::new(),
+        ..first.clone()
+    };
+    for shard in loaded {
+        let id = &shard.meta.identity;
+        if id.beta != first.beta {
+            bail!(
+                "{} weighs κ in J by β = {}, {} by β = {}: their objective J differ",
+                shard.dir.display(),
+                id.beta,
+                loaded[0].dir.display(),
+                first.beta
+            );
+        }
+        if id.time_limit_ms != first.time_limit_ms {
+            identity.time_limit_ms = None;
+        }
+        for scenario in &id.scenarios {
+            match identity.scenarios.iter().find(|s| s.name == scenario.name) {
+                Some(known) if known.digest != scenario.digest => bail!(
+                    "scenario {:?} of {} is not the file of the same name in another input \
+                        (their digests differ)",
+                    scenario.name,
+                    shard.dir.display()
+                ),
+                Some(_) => {}
+                None => identity.scenarios.push(scenario.clone()),
+            }
+        }
+        let names: Vec<String> = id.scenarios.iter().map(|s| s.name.clone()).collect();
+        for planner in &id.planners {
+            if identity.planners.iter().any(|p| p.label == planner.label) {
+                bail!(
+                    "planner {:?} of {} is in another input too; give one of them another \
+                        `label`",
+                    planner.label,
+                    shard.dir.display()
+                );
+            }
+            let mut entry = planner.clone();
+            if entry.scenarios.is_empty() {
+                entry.scenarios = names.clone();
+            }
+            identity.planners.push(entry);
+        }
+    }
+    Ok(identity)
+}
+
+/// Copies each scenario from the first input that holds it.
+fn copy_every_scenario(loaded: &[ShardResults], out: &Path) -> anyhow::Result<()> {
+    let mut copied: Vec<String> = Vec::new();
+    for shard in loaded {
+        let mut own = shard.meta.identity.clone();
+        own.scenarios.retain(|s| !copied.contains(&s.name));
+        copy_scenario_copies(&shard.dir, out, &own)?;
+        copied.extend(own.scenarios.into_iter().map(|s| s.name));
+    }
+    Ok(())
 }
 
 /// Every shard `1..=N` of one split is present exactly once.

@@ -64,6 +64,10 @@ fn real(v: Option<f64>) -> String {
         .map_or("nan".to_string(), |x| x.to_string())
 }
 
+fn count(v: Option<u64>) -> String {
+    v.map_or("nan".to_string(), |n| n.to_string())
+}
+
 fn boolean(b: bool) -> String {
     u8::from(b).to_string()
 }
@@ -128,12 +132,12 @@ const PROPERTIES: [Property; 15] = [
     Property {
         name: "collision checks",
         kind: "INTEGER",
-        value: |r| r.collision_checks.to_string(),
+        value: |r| count(r.collision_checks),
     },
     Property {
         name: "samples",
         kind: "INTEGER",
-        value: |r| r.samples.to_string(),
+        value: |r| count(r.samples),
     },
     Property {
         name: "length ratio",
@@ -309,11 +313,11 @@ mod tests {
             reported_nodes: 0,
             path_nodes: 1,
             path_length: Some(0.0),
-            samples: 10,
+            samples: Some(10),
             vertices: 1,
             edges: 0,
-            collision_checks: 7,
-            iterations: 10,
+            collision_checks: Some(7),
+            iterations: Some(10),
             valid: false,
             min_clearance: Some(1.0),
             max_turn_deg: None,

@@ -41,16 +41,16 @@ pub struct TrialRecord {
     pub path_nodes: u64,
     /// Path length; empty without a path.
     pub path_length: Option<f64>,
-    /// Samples drawn.
-    pub samples: u64,
+    /// Samples drawn; empty when the planner did not say (a run imported from OMPL).
+    pub samples: Option<u64>,
     /// Vertices of the planner's structure.
     pub vertices: u64,
     /// Edges stored.
     pub edges: u64,
-    /// Collision queries.
-    pub collision_checks: u64,
-    /// Main-loop iterations.
-    pub iterations: u64,
+    /// Collision queries; empty when the planner did not say.
+    pub collision_checks: Option<u64>,
+    /// Main-loop iterations; empty when the planner did not say.
+    pub iterations: Option<u64>,
     /// The independent validator's verdict on the path.
     pub valid: bool,
     /// Smallest distance from the path to an obstacle.
@@ -230,11 +230,11 @@ mod tests {
             reported_nodes: 0,
             path_nodes: 0,
             path_length: None,
-            samples: 10,
+            samples: Some(10),
             vertices: 1,
             edges: 0,
-            collision_checks: 7,
-            iterations: 10,
+            collision_checks: Some(7),
+            iterations: Some(10),
             valid: false,
             min_clearance: Some(f64::INFINITY),
             max_turn_deg: Some(0.1),

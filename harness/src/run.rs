@@ -184,6 +184,10 @@ pub struct Meta {
     /// The process's peak resident memory when the run finished, KiB (Linux only).
     #[serde(default)]
     pub peak_rss_kib: Option<u64>,
+    /// For rows imported from another tool: each file read, with the tool and version that
+    /// wrote it (`forest-12.log (OMPL 2.0.1)`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub imported: Vec<String>,
 }
 
 impl Meta {
@@ -211,6 +215,7 @@ impl Meta {
             complete: false,
             trials_seconds: 0.0,
             peak_rss_kib: None,
+            imported: Vec::new(),
         }
     }
 }

@@ -54,6 +54,13 @@ macro_rules! metric {
             value: |r| r.$name,
         }
     };
+    ($name:ident as count?, $over:expr) => {
+        Metric {
+            name: stringify!($name),
+            over: $over,
+            value: |r| r.$name.map(|n| n as f64),
+        }
+    };
 }
 
 /// Every summarized metric, in output order.
@@ -76,11 +83,11 @@ pub const METRICS: [Metric; 21] = [
     metric!(reported_nodes, Over::All),
     metric!(path_nodes, Over::Valid),
     metric!(path_length?, Over::Valid),
-    metric!(samples, Over::All),
+    metric!(samples as count?, Over::All),
     metric!(vertices, Over::All),
     metric!(edges, Over::All),
-    metric!(collision_checks, Over::All),
-    metric!(iterations, Over::All),
+    metric!(collision_checks as count?, Over::All),
+    metric!(iterations as count?, Over::All),
     metric!(min_clearance?, Over::Valid),
     metric!(max_turn_deg?, Over::Valid),
     metric!(max_curvature?, Over::Valid),

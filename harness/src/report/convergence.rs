@@ -128,10 +128,13 @@ pub(super) fn convergence_of(
     // The iteration a trial has reached at grid point x.
     let reached = |r: &TrialRecord, x: f64| match axis {
         Axis::Iterations => x,
-        Axis::Time => match r.cpu_us {
-            Some(cpu) if cpu > 0.0 => (x / cpu).min(1.0) * r.iterations as f64,
-            _ => r.iterations as f64,
-        },
+        Axis::Time => {
+            let iterations = r.iterations.unwrap_or(0) as f64;
+            match r.cpu_us {
+                Some(cpu) if cpu > 0.0 => (x / cpu).min(1.0) * iterations,
+                _ => iterations,
+            }
+        }
     };
     let grid = grid(axis, &trials)?;
     let mut quartiles: [Vec<f64>; 3] = Default::default();
@@ -158,7 +161,7 @@ fn grid(axis: Axis, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
     let n = CONVERGENCE_GRID;
     match axis {
         Axis::Iterations => {
-            let last = trials.iter().map(|r| r.iterations).max()?;
+            let last = trials.iter().filter_map(|r| r.iterations).max()?;
             Some((0..=n).map(|g| (last * g / n) as f64).collect())
         }
         Axis::Time => {

@@ -187,6 +187,15 @@ fn references(
     out
 }
 
+/// Whether planner `label`'s rows were imported from another tool (`harness import`).
+fn imported(cx: &Inputs<'_>, label: &str) -> bool {
+    cx.meta
+        .identity
+        .planners
+        .iter()
+        .any(|p| p.label == label && p.id == crate::ompl_import::IMPORTED_ID)
+}
+
 /// The map, DCCPPA's construction and the recorded trials' paths of every planner on scenario
 /// `si`, from what the run recorded.
 pub(super) fn map_charts(
@@ -204,7 +213,10 @@ pub(super) fn map_charts(
     let mut paths = Vec::new();
     for (_, label) in cx.planners_on(si) {
         let Some(first) = cx.first_trial(name, label) else {
-            warnings.push(format!("no recorded trial 0 of {label} on {name}"));
+            // Runs imported from another tool have no paths to draw; our own always do.
+            if !imported(cx, label) {
+                warnings.push(format!("no recorded trial 0 of {label} on {name}"));
+            }
             continue;
         };
         paths.push(drawn_paths(cx, name, label, &first.drawn));

@@ -267,18 +267,29 @@ fn provenance(meta: &Meta) -> String {
     let ran = meta.git_commit.as_deref().unwrap_or("unknown");
     let reported = crate::run::git_commit();
     let reported = reported.as_deref().unwrap_or("unknown");
-    if ran == reported {
-        format!(
-            "Trials and report produced by harness {} at commit `{ran}`",
-            meta.harness_version
-        )
+    let imported = if meta.imported.is_empty() {
+        String::new()
     } else {
         format!(
-            "Trials run by harness {} at commit `{ran}` (`meta.json`); this report written at \
-             commit `{reported}`",
-            meta.harness_version
+            "Rows of `{}` planners imported by `harness import` from {} (their wall-clock `time` \
+             as `wall_us`; no CPU time, samples or collision checks). ",
+            crate::ompl_import::IMPORTED_ID,
+            meta.imported.join(", ")
         )
-    }
+    };
+    imported
+        + &if ran == reported {
+            format!(
+                "Trials and report produced by harness {} at commit `{ran}`",
+                meta.harness_version
+            )
+        } else {
+            format!(
+                "Trials run by harness {} at commit `{ran}` (`meta.json`); this report written \
+                 at commit `{reported}`",
+                meta.harness_version
+            )
+        }
 }
 
 /// Whether a chart draws CPU time, which changes from run to run (it goes in the timing section).
