@@ -6,7 +6,8 @@ PARSER is ompl/_benchmark_statistics.py from the `ompl` wheel (the code behind
 ompl_benchmark_statistics.py), loaded by path so the bindings are not needed. Its
 readBenchmarkLog builds the SQLite database DB from the logs; the check then requires one row of
 `runs` per trial of RESULTS_DIR/trials.csv, with our CPU time in seconds, our path length for a
-solved trial, our judge's verdict and our collision checks.
+solved trial, our judge's verdict and our collision checks, and one row of `progress` per row of
+RESULTS_DIR/convergence.csv, with its best cost, iteration and elapsed time.
 """
 
 import csv
@@ -43,6 +44,44 @@ def compare(run, trial):
     return problems
 
 
+def compare_progress(conn, results):
+    """The progress table against convergence.csv, improvement by improvement."""
+    try:
+        with open(f"{results}/convergence.csv", newline="") as f:
+            traces = list(csv.DictReader(f))
+    except FileNotFoundError:
+        traces = []
+    runs = conn.execute(
+        "SELECT r.id, e.name, p.name FROM runs r JOIN experiments e ON r.experimentid = e.id"
+        " JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id"
+    ).fetchall()
+    trial_of, seen = {}, {}
+    for run_id, experiment, planner in runs:
+        trial_of[run_id] = (experiment, planner, seen.get((experiment, planner), 0))
+        seen[(experiment, planner)] = seen.get((experiment, planner), 0) + 1
+    logged = {}
+    for run_id, cost, iteration, time in conn.execute(
+        "SELECT runid, best_cost, iterations, time FROM progress ORDER BY runid, rowid"
+    ) if traces else []:
+        logged.setdefault(trial_of[run_id], []).append((cost, iteration, time))
+    ours = {}
+    for t in traces:
+        key = (ompl_name(t["scenario"]), ompl_name(t["planner"]), int(t["trial"]))
+        ours.setdefault(key, []).append(t)
+    problems = []
+    if sum(map(len, logged.values())) != len(traces):
+        problems.append(f"{sum(map(len, logged.values()))} progress rows, {len(traces)} in "
+                        "convergence.csv")
+    for key, rows in ours.items():
+        for (cost, iteration, time), t in zip(logged.get(key, []), rows):
+            if not close(cost, t["cost"]) or int(iteration) != int(t["iteration"]):
+                problems.append(f"{key}: progress {cost}, {iteration} against {t['cost']}, "
+                                f"{t['iteration']}")
+            if t.get("elapsed_us") and not close(time, float(t["elapsed_us"]) / 1e6):
+                problems.append(f"{key}: progress time {time} against {t['elapsed_us']} µs")
+    return problems
+
+
 def main():
     parser_file, db, results, logs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
     spec = importlib.util.spec_from_file_location("benchmark_statistics", parser_file)
@@ -74,11 +113,14 @@ def main():
     for key, group in expected.items():
         for run, trial in zip(runs.get(key, []), group):
             problems += compare(run, trial)
+    problems += compare_progress(conn, results)
     for p in problems[:20]:
         print(p)
     if problems:
         sys.exit(1)
-    print(f"{results}: OMPL's parser read {len(rows)} runs, each matching its trial")
+    progress = conn.execute("SELECT COUNT(*) FROM progress").fetchone()[0]
+    print(f"{results}: OMPL's parser read {len(rows)} runs, each matching its trial, and "
+          f"{progress} progress rows, each matching its improvement")
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use planner_core::Failure;
 
-use crate::record::{TrialRecord, TrialStatus};
+use crate::record::{TraceRow, TrialRecord, TrialStatus};
 use crate::run::{Results, load_results};
 
 /// OMPL's `ompl::base::PlannerStatus` values, in its order: the parser stores them in its
@@ -251,15 +251,47 @@ pub fn log_of(results: &Results, scenario: &str) -> String {
         }
         let runs = rows(&p.label);
         let _ = writeln!(log, "{} runs", runs.len());
-        for r in runs {
+        for r in &runs {
             for prop in &PROPERTIES {
                 let _ = write!(log, "{}; ", (prop.value)(r));
             }
             log.push('\n');
         }
+        write_progress(&mut log, results, scenario, &p.label, &runs);
         let _ = writeln!(log, ".");
     }
     log
+}
+
+/// The progress properties of an anytime planner (one that recorded improvements of its best
+/// cost): per run, a sample `best cost,iterations,time,` at each improvement, each followed by
+/// `;` (time in seconds from the start of planning; `nan` where not recorded).
+fn write_progress(
+    log: &mut String,
+    results: &Results,
+    scenario: &str,
+    label: &str,
+    runs: &[&TrialRecord],
+) {
+    let traces: Vec<&TraceRow> = results
+        .traces
+        .iter()
+        .filter(|t| t.scenario == scenario && t.planner == label)
+        .collect();
+    if traces.is_empty() {
+        return;
+    }
+    let _ = writeln!(log, "3 progress properties for each run");
+    let _ = writeln!(log, "best cost REAL\niterations INTEGER\ntime REAL");
+    let _ = writeln!(log, "{} runs", runs.len());
+    for run in runs {
+        for t in traces.iter().filter(|t| t.trial == run.trial) {
+            // Rounded to the nanosecond, as recorded.
+            let seconds = real(t.elapsed_us.map(|us| (us * 1e3).round() / 1e9));
+            let _ = write!(log, "{},{},{seconds},;", real(Some(t.cost)), t.iteration);
+        }
+        log.push('\n');
+    }
 }
 
 fn hostname() -> String {

@@ -258,8 +258,8 @@ fn record_of(
 }
 
 /// The run's improvements of its best cost, from OMPL's progress samples (`best cost` and
-/// `iterations`, taken at OMPL's sampling times): a row each time a finite best cost first
-/// appears or falls.
+/// `iterations`, with `time` as `elapsed_us`, taken at OMPL's sampling times): a row each time a
+/// finite best cost first appears or falls.
 fn progress_of(planner: &LoggedPlanner, run: usize, scenario: &str, label: &str) -> Vec<TraceRow> {
     let column = |name: &str| {
         planner
@@ -270,6 +270,7 @@ fn progress_of(planner: &LoggedPlanner, run: usize, scenario: &str, label: &str)
     let (Some(cost), Some(iteration)) = (column("best cost"), column("iterations")) else {
         return Vec::new();
     };
+    let time = column("time");
     let mut best = f64::INFINITY;
     let mut rows = Vec::new();
     for sample in planner.progress.get(run).into_iter().flatten() {
@@ -285,6 +286,7 @@ fn progress_of(planner: &LoggedPlanner, run: usize, scenario: &str, label: &str)
                 trial: run as u64,
                 iteration: i.max(0.0) as u64,
                 cost: c,
+                elapsed_us: time.and_then(read).map(|s| (s * 1e9).round() / 1e3),
             });
         }
     }

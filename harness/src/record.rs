@@ -112,10 +112,14 @@ pub struct TraceRow {
     pub iteration: u64,
     /// The best cost (path length) from then on.
     pub cost: f64,
+    /// Wall-clock microseconds from the start of planning (machine-dependent); empty in files
+    /// written before it was recorded.
+    #[serde(default)]
+    pub elapsed_us: Option<f64>,
 }
 
 /// The columns that depend on the machine, not on the experiment.
-pub const TIMING_COLUMNS: [&str; 2] = ["cpu_us", "wall_us"];
+pub const TIMING_COLUMNS: [&str; 3] = ["cpu_us", "wall_us", "elapsed_us"];
 
 /// Writes rows as CSV with a header (an empty table still gets its header).
 pub fn write_csv<T: Serialize>(
@@ -164,7 +168,14 @@ pub const TRIAL_HEADER: [&str; 25] = [
 ];
 
 /// The `convergence.csv` header.
-pub const TRACE_HEADER: [&str; 5] = ["scenario", "planner", "trial", "iteration", "cost"];
+pub const TRACE_HEADER: [&str; 6] = [
+    "scenario",
+    "planner",
+    "trial",
+    "iteration",
+    "cost",
+    "elapsed_us",
+];
 
 /// The `paths.csv` header.
 pub const PATH_HEADER: [&str; 7] = ["scenario", "planner", "trial", "index", "x", "y", "heading"];

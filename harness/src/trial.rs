@@ -226,12 +226,13 @@ fn measure(
     let trace = outcome
         .cost_trace
         .iter()
-        .map(|&(iteration, cost)| TraceRow {
+        .map(|improvement| TraceRow {
             scenario: input.scenario.to_string(),
             planner: input.planner_label.to_string(),
             trial: input.trial,
-            iteration,
-            cost,
+            iteration: improvement.iteration,
+            cost: improvement.cost,
+            elapsed_us: Some(improvement.elapsed.as_nanos() as f64 / 1000.0),
         })
         .collect();
     TrialResult {

@@ -258,9 +258,16 @@ fn same_seed_same_outcome() {
             problem.goal.heading = Some(-2.0);
             problem.turning_radius = Some(RADIUS);
         }
+        // Everything but the improvements' wall-clock times, which are the machine's.
+        let untimed = |mut outcome: planner_core::Outcome| {
+            for improvement in &mut outcome.cost_trace {
+                improvement.elapsed = std::time::Duration::ZERO;
+            }
+            outcome
+        };
         let a = planner.plan(&Problem::new(&problem), &mut trial_rng(42), &options);
         let b = planner.plan(&Problem::new(&problem), &mut trial_rng(42), &options);
-        assert_eq!(a, b, "{}", spec.id);
+        assert_eq!(untimed(a), untimed(b), "{}", spec.id);
     }
 }
 

@@ -412,9 +412,7 @@ max_iterations = 400
     assert!(
         md.contains("![How the anytime planners' best path shortens over iterations on forest-12")
     );
-    assert!(md.contains(
-        "![How the anytime planners' best path shortens over estimated time on forest-12"
-    ));
+    assert!(md.contains("![How the anytime planners' best path shortens over time on forest-12"));
     let svg = std::fs::read_to_string(out.join("convergence-forest-12.svg")).unwrap();
     let doc = roxmltree::Document::parse(&svg).unwrap();
     let shown = texts(&doc);

@@ -20,8 +20,8 @@ pub mod steer;
 pub use geometry::{sampling, seed};
 
 pub use planner::{
-    Budget, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Route, Status, UnknownFailure,
+    Budget, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Improvement, Outcome, ParamError,
+    PlanOptions, Planner, PlannerConfig, Route, Status, UnknownFailure,
 };
 pub use problem::Problem;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};

@@ -298,15 +298,26 @@ pub struct Outcome {
     /// How consecutive path poses are joined: `curves[i]` drives from `path[i]` to `path[i + 1]`.
     /// Empty for straight segments (a polyline), which is what planners without steering return.
     pub curves: Vec<Curve>,
-    /// For planners that improve a solution: `(iteration, cost)` at every improvement of the best
-    /// solution's cost (its length). Empty for planners that stop at their first solution.
-    pub cost_trace: Vec<(u64, f64)>,
+    /// For planners that improve a solution: every improvement of the best solution's cost (its
+    /// length). Empty for planners that stop at their first solution.
+    pub cost_trace: Vec<Improvement>,
     /// The path after shortcutting, when the planner was asked to simplify it
     /// ([`crate::shortcut`]); `path` and `curves` stay as the planner found them.
     pub simplified: Option<Route>,
     /// For a planner that plans in another process: that process's CPU time for this plan,
     /// which the harness reports as the trial's CPU time in place of the calling thread's.
     pub process_cpu: Option<Duration>,
+}
+
+/// One improvement of an anytime planner's best solution.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Improvement {
+    /// The planner's iteration when it happened.
+    pub iteration: u64,
+    /// The best cost (path length) from then on.
+    pub cost: f64,
+    /// Wall-clock time from the start of `plan` (machine-dependent, unlike the other two).
+    pub elapsed: Duration,
 }
 
 /// A path as poses and the curves joining them (none: straight segments), as in [`Outcome`].
@@ -373,7 +384,7 @@ impl Outcome {
     }
 
     /// The same outcome with the best cost's improvements.
-    pub fn with_cost_trace(self, cost_trace: Vec<(u64, f64)>) -> Self {
+    pub fn with_cost_trace(self, cost_trace: Vec<Improvement>) -> Self {
         Self { cost_trace, ..self }
     }
 

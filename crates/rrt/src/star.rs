@@ -27,12 +27,13 @@
 
 use std::f64::consts::PI;
 use std::marker::PhantomData;
+use std::time::Instant;
 
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Problem, State, Steering, SteeringCurve, World,
+    Budget, ChaCha8Rng, Counters, Curve, Failure, Improvement, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, Problem, State, Steering, SteeringCurve, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -412,7 +413,8 @@ impl<S: Steering> Planner for RrtStar<S> {
             near: Vec::new(),
             candidates: Vec::new(),
         };
-        let mut trace: Vec<(u64, f64)> = Vec::new();
+        let started = Instant::now();
+        let mut trace: Vec<Improvement> = Vec::new();
         let mut best_cost = f64::INFINITY;
 
         let ended = loop {
@@ -420,7 +422,11 @@ impl<S: Steering> Planner for RrtStar<S> {
                 && cost < best_cost
             {
                 best_cost = cost;
-                trace.push((counters.iterations, cost));
+                trace.push(Improvement {
+                    iteration: counters.iterations,
+                    cost,
+                    elapsed: started.elapsed(),
+                });
             }
             if best_cost.is_finite()
                 && (self.stop_at_first || g.at_goal.iter().any(|(v, _)| *v == 0))

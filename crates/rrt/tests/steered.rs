@@ -142,7 +142,16 @@ fn rrt_star_improves_and_records_it() {
                 Ok(()),
                 "{name} seed {seed}"
             );
-            let trace = &out.cost_trace;
+            let trace: Vec<(u64, f64)> = out
+                .cost_trace
+                .iter()
+                .map(|i| (i.iteration, i.cost))
+                .collect();
+            assert!(
+                out.cost_trace
+                    .windows(2)
+                    .all(|w| w[1].elapsed >= w[0].elapsed)
+            );
             assert!(
                 trace.len() >= 2,
                 "{name} seed {seed}: it improved at least once: {trace:?}"
@@ -161,7 +170,12 @@ fn rrt_star_improves_and_records_it() {
                 "{name} seed {seed}"
             );
             // The first solution is where the full run's trace starts.
-            assert_eq!(first.cost_trace, trace[..1]);
+            let first_trace: Vec<(u64, f64)> = first
+                .cost_trace
+                .iter()
+                .map(|i| (i.iteration, i.cost))
+                .collect();
+            assert_eq!(first_trace, trace[..1]);
             assert_eq!(first.counters.iterations, trace[0].0);
         }
     }

@@ -87,9 +87,9 @@ pub(super) fn quantile_with_unsolved(sorted: &[f64], q: f64) -> f64 {
 pub(super) enum Axis {
     /// The planner's iterations, on a linear grid.
     Iterations,
-    /// Estimated CPU time, on a logarithmic grid: a trial's iteration `i` is taken to happen at
-    /// `i / iterations × cpu_us` (even cost per iteration), since `convergence.csv` records
-    /// iterations, not times, to stay the same on every machine.
+    /// Time, on a logarithmic grid: the wall-clock time of each improvement where
+    /// `convergence.csv` records it (`elapsed_us`), else estimated from CPU time: a trial's
+    /// iteration `i` taken to happen at `i / iterations × cpu_us` (even cost per iteration).
     Time,
 }
 
@@ -104,44 +104,45 @@ pub(super) fn convergence_of(
     axis: Axis,
 ) -> Option<charts::Convergence> {
     let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
-    let mut per_trial: BTreeMap<u64, Vec<(u64, f64)>> = BTreeMap::new();
-    for r in cx
-        .traces
-        .iter()
-        .filter(|r| &r.scenario == scenario && &r.planner == label)
-    {
-        per_trial
-            .entry(r.trial)
-            .or_default()
-            .push((r.iteration, r.cost));
+    let timed = axis == Axis::Time && recorded_times(cx, si);
+    // Each trial's improvements at their place on the axis: iteration, or recorded time.
+    let mut per_trial: BTreeMap<u64, Vec<(f64, f64)>> = BTreeMap::new();
+    for r in traces_of(cx, si, pi) {
+        let at = match (timed, r.elapsed_us) {
+            (true, Some(us)) => us,
+            _ => r.iteration as f64,
+        };
+        per_trial.entry(r.trial).or_default().push((at, r.cost));
     }
     if !per_trial.values().any(|t| t.len() > 1) {
         return None;
     }
     let trials = rows_of(cx, scenario, label);
-    let best_by = |trial: u64, iteration: f64| {
+    let best_by = |trial: u64, at: f64| {
         per_trial
             .get(&trial)
-            .and_then(|t| t.iter().take_while(|(i, _)| *i as f64 <= iteration).last())
+            .and_then(|t| t.iter().take_while(|(i, _)| *i <= at).last())
             .map_or(f64::INFINITY, |&(_, cost)| cost)
     };
-    // The iteration a trial has reached at grid point x.
+    // Where a trial has reached at grid point x: x itself, or for an estimated time the
+    // iteration reached by then.
     let reached = |r: &TrialRecord, x: f64| match axis {
         Axis::Iterations => x,
+        Axis::Time if timed => x,
         Axis::Time => {
             let iterations = r.iterations.unwrap_or(0) as f64;
             match r.cpu_us {
-                Some(cpu) if cpu > 0.0 => (x / cpu).min(1.0) * iterations,
+                Some(cpu) if cpu > 0.0 => ((x / cpu).min(1.0) * iterations).floor(),
                 _ => iterations,
             }
         }
     };
-    let grid = grid(axis, &trials)?;
+    let grid = grid(axis, timed, &trials)?;
     let mut quartiles: [Vec<f64>; 3] = Default::default();
     for &x in &grid {
         let mut costs: Vec<f64> = trials
             .iter()
-            .map(|r| best_by(r.trial, reached(r, x).floor()))
+            .map(|r| best_by(r.trial, reached(r, x)))
             .collect();
         costs.sort_by(f64::total_cmp);
         for (line, q) in quartiles.iter_mut().zip([0.25, 0.5, 0.75]) {
@@ -155,9 +156,31 @@ pub(super) fn convergence_of(
     })
 }
 
+fn traces_of<'a>(
+    cx: &'a Inputs<'_>,
+    si: usize,
+    pi: usize,
+) -> impl Iterator<Item = &'a crate::record::TraceRow> {
+    let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
+    cx.traces
+        .iter()
+        .filter(move |r| &r.scenario == scenario && &r.planner == label)
+}
+
+/// Whether every improvement on scenario `si` carries its recorded time (`elapsed_us`: runs
+/// since it was recorded, and OMPL's progress samples), so one time axis serves every planner.
+pub(super) fn recorded_times(cx: &Inputs<'_>, si: usize) -> bool {
+    let scenario = &cx.scenarios[si];
+    cx.traces
+        .iter()
+        .filter(|r| &r.scenario == scenario)
+        .all(|r| r.elapsed_us.is_some())
+}
+
 /// The grid of a curve: [`CONVERGENCE_GRID`] + 1 iterations from 0 to the last, or as many
-/// times spread evenly on a log scale from the shortest to the longest trial's CPU time.
-fn grid(axis: Axis, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
+/// times spread evenly on a log scale from the shortest to the longest trial's time (its wall
+/// time when improvements carry recorded times, else its CPU time).
+fn grid(axis: Axis, timed: bool, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
     let n = CONVERGENCE_GRID;
     match axis {
         Axis::Iterations => {
@@ -165,7 +188,8 @@ fn grid(axis: Axis, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
             Some((0..=n).map(|g| (last * g / n) as f64).collect())
         }
         Axis::Time => {
-            let times = || trials.iter().filter_map(|r| r.cpu_us).filter(|t| *t > 0.0);
+            let time = |r: &&TrialRecord| if timed { Some(r.wall_us) } else { r.cpu_us };
+            let times = || trials.iter().filter_map(time).filter(|t| *t > 0.0);
             let (lo, hi) = (times().reduce(f64::min)?, times().reduce(f64::max)?);
             // A tenth of the shortest trial: early improvements show.
             let lo = lo / 10.0;

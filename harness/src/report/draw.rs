@@ -82,7 +82,8 @@ pub(super) fn draw_scenario_charts(
     Ok(out)
 }
 
-/// The convergence charts of scenario `si`, against iterations and against estimated time, with
+/// The convergence charts of scenario `si`, against iterations and against time (recorded, or
+/// estimated for files without it), with
 /// the optimum, PRM*'s median and the peers' figures as reference lines.
 fn convergence_charts(
     cx: &Inputs<'_>,
@@ -91,14 +92,21 @@ fn convergence_charts(
     out: &mut Vec<(String, String)>,
 ) -> anyhow::Result<()> {
     let name = &cx.scenarios[si];
+    let timed = super::convergence::recorded_times(cx, si);
+    let (time_desc, time_words) = if timed {
+        (
+            "time since planning began (µs, log scale; recorded at each improvement)",
+            "time",
+        )
+    } else {
+        (
+            "estimated CPU time (µs, log scale; even cost per iteration assumed)",
+            "estimated time",
+        )
+    };
     for (axis, suffix, x_desc, log) in [
         (Axis::Iterations, "", "iteration", false),
-        (
-            Axis::Time,
-            "-time",
-            "estimated CPU time (µs, log scale; even cost per iteration assumed)",
-            true,
-        ),
+        (Axis::Time, "-time", time_desc, true),
     ] {
         let curves: Vec<charts::Convergence> = cx
             .planners_on(si)
@@ -111,7 +119,7 @@ fn convergence_charts(
         let plotted: Vec<&str> = curves.iter().map(|c| c.label.as_str()).collect();
         let references = references(cx, si, dubins, &plotted);
         let file = format!("convergence-{name}{suffix}.svg");
-        let against = if log { "estimated time" } else { "iterations" };
+        let against = if log { time_words } else { "iterations" };
         let caption = format!("Best path length over {against} on {name}");
         charts::convergence(
             &cx.dir.join(&file),
