@@ -401,8 +401,8 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
     );
     assert_same_results(&whole, &merged);
     assert_eq!(
-        std::fs::read(whole.join("convergence.csv")).unwrap(),
-        std::fs::read(merged.join("convergence.csv")).unwrap(),
+        without_timing(&whole.join("convergence.csv")),
+        without_timing(&merged.join("convergence.csv")),
         "convergence.csv differs"
     );
     assert_traces_end_at_the_paths(&whole);
