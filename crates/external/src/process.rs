@@ -170,8 +170,8 @@ const USER_HZ: u64 = 100;
 
 /// CPU time of process `pid`: the sum of its threads' run times in nanoseconds from
 /// `/proc/<pid>/task/*/schedstat`, or, where the kernel keeps no such account, its user and
-/// system time in clock ticks from `/proc/<pid>/stat`.
-fn cpu_time(pid: u32) -> Option<Duration> {
+/// system time in clock ticks from `/proc/<pid>/stat`. (Public for the overhead benchmark.)
+pub fn cpu_time(pid: u32) -> Option<Duration> {
     let tasks = std::fs::read_dir(format!("/proc/{pid}/task")).ok()?;
     let mut nanos = 0u64;
     for task in tasks.flatten() {

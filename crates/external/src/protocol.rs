@@ -40,14 +40,12 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
     pose(&mut line, problem.start);
     line.push_str(r#","goal":"#);
     pose(&mut line, problem.goal);
-    let _ = write!(
-        line,
-        r#","goal_tolerance":{}"#,
-        number(problem.goal_tolerance)
-    );
+    line.push_str(r#","goal_tolerance":"#);
+    number(&mut line, problem.goal_tolerance);
+    line.push_str(r#","turning_radius":"#);
     match problem.turning_radius {
-        Some(r) => _ = write!(line, r#","turning_radius":{}"#, number(r)),
-        None => line.push_str(r#","turning_radius":null"#),
+        Some(r) => number(&mut line, r),
+        None => line.push_str("null"),
     }
     line.push_str(r#","obstacles":["#);
     for (i, obstacle) in problem.world.obstacles().iter().enumerate() {
@@ -60,22 +58,26 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
     line
 }
 
-/// A finite number as JSON writes it (Rust's shortest round-trip form).
-fn number(v: f64) -> String {
-    format!("{v:?}")
+/// A finite number as JSON writes it (Rust's shortest round-trip form), written in place.
+fn number(line: &mut String, v: f64) {
+    let _ = write!(line, "{v:?}");
 }
 
 fn point(line: &mut String, p: DVec2) {
-    let _ = write!(line, "[{},{}]", number(p.x), number(p.y));
+    line.push('[');
+    number(line, p.x);
+    line.push(',');
+    number(line, p.y);
+    line.push(']');
 }
 
 fn pose(line: &mut String, pose: Pose) {
-    match pose.heading {
-        Some(h) => {
-            let p = pose.position;
-            let _ = write!(line, "[{},{},{}]", number(p.x), number(p.y), number(h));
-        }
-        None => point(line, pose.position),
+    point(line, pose.position);
+    if let Some(h) = pose.heading {
+        line.pop();
+        line.push(',');
+        number(line, h);
+        line.push(']');
     }
 }
 
@@ -84,7 +86,9 @@ fn write_obstacle(line: &mut String, obstacle: &Obstacle) {
         Obstacle::Circle(c) => {
             line.push_str(r#"{"type":"circle","center":"#);
             point(line, c.center);
-            let _ = write!(line, r#","radius":{}}}"#, number(c.radius));
+            line.push_str(r#","radius":"#);
+            number(line, c.radius);
+            line.push('}');
         }
         Obstacle::Rect(r) => {
             line.push_str(r#"{"type":"rect","min":"#);
@@ -107,11 +111,9 @@ fn write_obstacle(line: &mut String, obstacle: &Obstacle) {
             line.push_str(r#"{"type":"grid","origin":"#);
             point(line, g.origin());
             let (w, h) = (g.width(), g.height());
-            let _ = write!(
-                line,
-                r#","cell":{},"width":{w},"height":{h},"rows":["#,
-                number(g.cell())
-            );
+            line.push_str(r#","cell":"#);
+            number(line, g.cell());
+            let _ = write!(line, r#","width":{w},"height":{h},"rows":["#);
             for row in 0..h as i64 {
                 line.push_str(if row > 0 { ",\"" } else { "\"" });
                 line.extend(
@@ -131,7 +133,7 @@ struct Reply {
     status: ReplyStatus,
     failure: Option<String>,
     #[serde(default)]
-    path: Vec<Vec<f64>>,
+    path: Vec<WirePoint>,
     #[serde(default)]
     samples: u64,
     #[serde(default)]
@@ -142,6 +144,45 @@ struct Reply {
     collision_checks: u64,
     #[serde(default)]
     iterations: u64,
+}
+
+/// A path point as a reply writes it, `[x, y]` or `[x, y, heading]`, read straight from the
+/// sequence (no allocation per point).
+#[derive(Debug)]
+struct WirePoint(Pose);
+
+impl<'de> Deserialize<'de> for WirePoint {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Numbers;
+        impl<'de> serde::de::Visitor<'de> for Numbers {
+            type Value = WirePoint;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a point [x, y] or [x, y, heading]")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<WirePoint, A::Error> {
+                use serde::de::Error;
+                let x: f64 = seq
+                    .next_element()?
+                    .ok_or_else(|| A::Error::invalid_length(0, &self))?;
+                let y: f64 = seq
+                    .next_element()?
+                    .ok_or_else(|| A::Error::invalid_length(1, &self))?;
+                let heading: Option<f64> = seq.next_element()?;
+                if seq.next_element::<f64>()?.is_some() {
+                    return Err(A::Error::invalid_length(4, &self));
+                }
+                let position = DVec2::new(x, y);
+                Ok(WirePoint(match heading {
+                    Some(h) => Pose::with_heading(position, h),
+                    None => Pose::point(position),
+                }))
+            }
+        }
+        deserializer.deserialize_seq(Numbers)
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -164,7 +205,7 @@ pub fn outcome(line: &str, problem: &Problem, steering: Steering) -> Result<Outc
         collision_checks: reply.collision_checks,
         iterations: reply.iterations,
     };
-    let path = poses(&reply.path)?;
+    let path: Vec<Pose> = reply.path.into_iter().map(|p| p.0).collect();
     match reply.status {
         ReplyStatus::Failed => {
             let why = reply
@@ -199,21 +240,6 @@ fn reported(why: String) -> Failure {
         ) => own,
         _ => Failure::External(format!("reported: {why}")),
     }
-}
-
-fn poses(points: &[Vec<f64>]) -> Result<Vec<Pose>, String> {
-    points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| match p[..] {
-            [x, y] => Ok(Pose::point(DVec2::new(x, y))),
-            [x, y, heading] => Ok(Pose::with_heading(DVec2::new(x, y), heading)),
-            _ => Err(format!(
-                "path[{i}] has {} numbers; a point is [x, y] or [x, y, heading]",
-                p.len()
-            )),
-        })
-        .collect()
 }
 
 /// The shortest Dubins curves joining consecutive poses, as a Dubins planner's path is joined.
@@ -333,7 +359,17 @@ mod tests {
                 .contains("unknown field `colision_checks`")
         );
         let short = outcome(r#"{"status":"solved","path":[[1.0]]}"#, &p, Steering::Point);
-        assert!(short.unwrap_err().starts_with("path[0] has 1 numbers"));
+        let short = short.unwrap_err();
+        assert!(
+            short.contains("expected a point [x, y] or [x, y, heading]"),
+            "{short}"
+        );
+        let long = outcome(
+            r#"{"status":"solved","path":[[1,2,3,4]]}"#,
+            &p,
+            Steering::Point,
+        );
+        assert!(long.unwrap_err().contains("invalid length 4"));
         let garbage = outcome("hello\n", &p, Steering::Point).unwrap_err();
         assert!(
             garbage.starts_with("wrote something that is not a reply"),
