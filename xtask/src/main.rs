@@ -13,6 +13,7 @@ mod bench_charts;
 mod bench_report;
 mod external_check;
 mod maps_suite;
+mod slurm_check;
 
 const HELP: &str = "\
 cargo xtask <command> [options]
@@ -52,6 +53,11 @@ Commands:
         harness over the pipe, beside the harness's RRT, and report it; check every path it
         calls solved passes the judge, it solves nothing on walled-goal and >= 90 % elsewhere,
         and a rerun on one thread gives the same rows.
+  slurm-check
+        The README's SLURM array job through a real SLURM: install slurm-wlm and munge when
+        missing (root), start munged, slurmctld and slurmd for a one-node cluster of this
+        machine, sbatch the README's job script, wait with squeue, run the README's merge,
+        check it equals the experiment run whole, stop the daemons it started.
   help  Print this help.
 ";
 
@@ -64,6 +70,7 @@ fn main() -> ExitCode {
         Some("numpy-check") => numpy_check(&args[1..]),
         Some("ompl-check") => ompl_check(&args[1..]),
         Some("external-check") if args.len() == 1 => external_check::run(&workspace_root()),
+        Some("slurm-check") if args.len() == 1 => slurm_check::run(&workspace_root()),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;
@@ -121,14 +128,14 @@ pub(crate) fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
 }
 
 /// `cargo` (the one running this xtask) in the workspace root.
-fn cargo(root: &Path) -> Command {
+pub(crate) fn cargo(root: &Path) -> Command {
     let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     command.current_dir(root);
     command
 }
 
 /// Runs `command`, an error naming `what` unless it succeeds.
-fn run(command: &mut Command, what: &str) -> anyhow::Result<()> {
+pub(crate) fn run(command: &mut Command, what: &str) -> anyhow::Result<()> {
     let status = command
         .status()
         .with_context(|| format!("cannot start {what}"))?;
