@@ -59,6 +59,17 @@ pub fn bootstrap_mean_ci(values: &[f64], resamples: usize, rng: &mut ChaCha8Rng)
     (quantile(&means, 0.025), quantile(&means, 0.975))
 }
 
+/// Past this many values the interval of a mean is the normal one ([`normal_mean_ci`]) instead
+/// of a bootstrap: the bootstrap's cost grows with n (resamples × n draws), while at this n the
+/// sample mean is normal to well within the bootstrap's own Monte Carlo error.
+pub const BOOTSTRAP_MAX_N: usize = 10_000;
+
+/// The normal 95 % interval of a mean, `mean ± z · sd / √n`, from its sufficient statistics.
+pub fn normal_mean_ci(mean: f64, sd: f64, n: usize) -> (f64, f64) {
+    let half = Z_95 * sd / (n as f64).sqrt();
+    (mean - half, mean + half)
+}
+
 /// The generator for the bootstrap of one (scenario, planner, metric), derived from the run's
 /// master seed so that every interval of a report is reproducible and independent of the others.
 pub fn bootstrap_rng(master: u64, scenario: usize, planner: usize, metric: usize) -> ChaCha8Rng {
@@ -383,6 +394,14 @@ mod tests {
         let (lo, hi) = wilson(1, 1);
         assert!(close(lo, 0.20654931437723745, 1e-12));
         assert_eq!(hi, 1.0);
+    }
+
+    #[test]
+    fn the_normal_interval_is_the_textbook_one() {
+        // mean 10, sd 2, n 400: 10 ± 1.959964 · 2 / 20.
+        let (lo, hi) = normal_mean_ci(10.0, 2.0, 400);
+        assert!((lo - (10.0 - 0.195_996_398_454_005_4)).abs() < 1e-12);
+        assert!((hi - (10.0 + 0.195_996_398_454_005_4)).abs() < 1e-12);
     }
 
     #[test]

@@ -14,7 +14,8 @@ use serde::Serialize;
 
 use crate::record::{TrialRecord, TrialStatus};
 use crate::stats::{
-    BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd, quantile, wilson,
+    BOOTSTRAP_MAX_N, BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd,
+    normal_mean_ci, quantile, wilson,
 };
 
 /// Which trials a metric is computed over.
@@ -167,12 +168,27 @@ pub struct SummaryRow {
     pub ci_low: Option<f64>,
     /// Upper end.
     pub ci_high: Option<f64>,
+    /// How the interval was computed: `wilson` (rates), `bootstrap` (means of up to
+    /// [`BOOTSTRAP_MAX_N`] values) or `normal` (means of more).
+    pub ci_method: &'static str,
 }
 
 /// The header of `summary.csv`.
-pub const SUMMARY_HEADER: [&str; 13] = [
-    "scenario", "planner", "metric", "n", "mean", "sd", "median", "q1", "q3", "min", "max",
-    "ci_low", "ci_high",
+pub const SUMMARY_HEADER: [&str; 14] = [
+    "scenario",
+    "planner",
+    "metric",
+    "n",
+    "mean",
+    "sd",
+    "median",
+    "q1",
+    "q3",
+    "min",
+    "max",
+    "ci_low",
+    "ci_high",
+    "ci_method",
 ];
 
 /// Records grouped by (scenario, planner), in the given orders.
@@ -220,16 +236,19 @@ pub fn summarize(
             } else {
                 (f64::NAN, f64::NAN)
             };
-            let (ci_low, ci_high) = match metric.over {
-                Over::Rate => wilson(
-                    v.iter().filter(|&&x| x == 1.0).count() as u64,
-                    v.len() as u64,
-                ),
-                _ => bootstrap_mean_ci(
-                    &v,
-                    BOOTSTRAP_RESAMPLES,
-                    &mut bootstrap_rng(master_seed, si, pi, mi),
-                ),
+            let ((ci_low, ci_high), ci_method) = match metric.over {
+                Over::Rate => {
+                    let successes = v.iter().filter(|&&x| x == 1.0).count() as u64;
+                    (wilson(successes, v.len() as u64), "wilson")
+                }
+                _ if v.len() > BOOTSTRAP_MAX_N => (normal_mean_ci(mean, sd, v.len()), "normal"),
+                _ => {
+                    let mut rng = bootstrap_rng(master_seed, si, pi, mi);
+                    (
+                        bootstrap_mean_ci(&v, BOOTSTRAP_RESAMPLES, &mut rng),
+                        "bootstrap",
+                    )
+                }
             };
             let some = |x: f64| (present && !x.is_nan()).then_some(x);
             SummaryRow {
@@ -246,6 +265,7 @@ pub fn summarize(
                 max: v.last().copied(),
                 ci_low: some(ci_low),
                 ci_high: some(ci_high),
+                ci_method,
             }
         })
         .collect()
@@ -341,4 +361,53 @@ pub fn compare(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `n` solved trials of one planner whose CPU times are 0, 1, 2, ... µs.
+    fn trials(n: u64) -> Vec<TrialRecord> {
+        let row = "s,p,0,1,solved,,2,2,1.0,1,1,0,1,1,true,0.5,0,0,0,1.0,0.0,1.0,,,";
+        let template: TrialRecord =
+            crate::record::parse_csv_lines(row, &crate::record::TRIAL_HEADER)
+                .expect("a valid row")
+                .remove(0);
+        (0..n)
+            .map(|i| TrialRecord {
+                trial: i,
+                cpu_us: Some(i as f64),
+                ..template.clone()
+            })
+            .collect()
+    }
+
+    fn cpu_row(n: u64) -> SummaryRow {
+        let names = ["s".to_string()];
+        let planners = ["p".to_string()];
+        summarize(&trials(n), &names, &planners, 7)
+            .into_iter()
+            .find(|r| r.metric == "cpu_us")
+            .expect("a cpu_us row")
+    }
+
+    #[test]
+    fn means_past_the_bootstrap_limit_get_the_normal_interval() {
+        assert_eq!(cpu_row(50).ci_method, "bootstrap");
+        let n = BOOTSTRAP_MAX_N as u64 + 1;
+        let large = cpu_row(n);
+        assert_eq!(large.ci_method, "normal");
+        // 0..n has mean (n − 1)/2 and sd √(n(n + 1)/12): the interval by hand.
+        let (nf, mean) = (n as f64, (n as f64 - 1.0) / 2.0);
+        let half = crate::stats::Z_95 * (nf * (nf + 1.0) / 12.0).sqrt() / nf.sqrt();
+        assert!((large.ci_low.unwrap() - (mean - half)).abs() < 1e-9);
+        assert!((large.ci_high.unwrap() - (mean + half)).abs() < 1e-9);
+        let rate = summarize(&trials(5), &["s".into()], &["p".into()], 7);
+        assert!(
+            rate.iter()
+                .filter(|r| r.metric.ends_with("_rate"))
+                .all(|r| r.ci_method == "wilson")
+        );
+    }
 }

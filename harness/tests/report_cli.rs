@@ -202,10 +202,9 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     let metrics = harness::summary::METRICS.len();
     assert_eq!(summary.lines().count(), 1 + 2 * PLANNERS.len() * metrics);
-    assert!(
-        summary
-            .starts_with("scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high\n")
-    );
+    assert!(summary.starts_with(
+        "scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high,ci_method\n"
+    ));
     // Every planner solves the original code's map: its success rate row is 12 of 12.
     assert!(
         summary.contains("paper-code,prm,success_rate,12,1.0,0.0,1.0,1.0,1.0,1.0,1.0,"),

@@ -208,9 +208,10 @@ pub(super) fn code_counts_table(
     }
     let _ = writeln!(
         md,
-        "Over all {} trials the means [95 % bootstrap interval; † from fewer than \
-         {BOOTSTRAP_MIN_N} values, unreliable] are: {}.\n",
+        "Over all {} trials the means [95 % interval, bootstrap up to {} values and normal \
+         past; † from fewer than {BOOTSTRAP_MIN_N} values, unreliable] are: {}.\n",
         cx.meta.identity.trials,
+        crate::stats::BOOTSTRAP_MAX_N,
         over_all.trim_end_matches(", ")
     );
 }

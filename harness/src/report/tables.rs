@@ -11,6 +11,7 @@ use std::fmt::Write as _;
 use super::format::{BOOTSTRAP_MIN_N, mean_ci, num, rate};
 use super::{Inputs, summary_row};
 use crate::experiment::PlannerEntry;
+use crate::stats::BOOTSTRAP_MAX_N;
 use crate::summary::{invalid_values, metric};
 
 /// Parameters that shape a planner's figures (step, goal bias, threshold, budgets, neighbours,
@@ -117,9 +118,9 @@ pub(super) fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
         "Two tables per scenario. *Effort*, over every trial: the share solved and the share \
          with a valid path (Wilson 95 % intervals), the solved paths the validator rejects, and \
          the medians of samples drawn, collision checks and CPU time (machine-dependent), with \
-         the planner's own reported count (mean [95 % bootstrap interval]). *Quality*, over \
-         valid paths only (a path through an obstacle is no answer, and would look short): \
-         means [95 % bootstrap interval] of path nodes, length, length over the optimum, \
+         the planner's own reported count (mean [95 % interval: bootstrap, or normal past \
+         {BOOTSTRAP_MAX_N} values]). *Quality*, over valid paths only (a path through an \
+         obstacle is no answer, and would look short): means [95 % interval] of path nodes, length, length over the optimum, \
          clearance and largest turn, and beside them the rejected paths' median length, shown \
          on their own. Every metric, with sd, median, quartiles and extremes, is in \
          `summary.csv`. † marks a bootstrap interval from fewer than {BOOTSTRAP_MIN_N} values: \
