@@ -122,7 +122,8 @@ pub(super) fn summary_tables(cx: &Inputs<'_>, md: &mut String) {
          {BOOTSTRAP_MAX_N} values]). *Quality*, over valid paths only (a path through an \
          obstacle is no answer, and would look short): means [95 % interval] of path nodes, \
          length, length over the optimum, clearance and largest turn, and beside them the \
-         rejected paths' median length, shown on their own. Every metric, with sd, median, quartiles and extremes, is in \
+         rejected paths' median length, shown on their own. Every metric, with sd, median, \
+         quartiles and extremes, is in \
          `summary.csv`. † marks a bootstrap interval from fewer than {BOOTSTRAP_MIN_N} values: \
          it cannot reach past the few values drawn and understates the uncertainty.\n"
     );
