@@ -12,6 +12,7 @@
 //!   Markdown report of a results directory; [`peers`]: the peers' figures it quotes.
 //! - [`ompl_export`], [`ompl_log`], [`ompl_import`]: OMPL's benchmark logs written from our
 //!   results, read, and imported as results.
+//! - [`progress`]: progress bars with time estimates on a terminal.
 //! - [`input_check`]: the `harness validate` command over scenario and experiment files.
 //! - [`dubins_cli`]: the `harness dubins` command; [`gen_cli`]: the `harness gen` command.
 
@@ -27,6 +28,7 @@ pub mod ompl_export;
 pub mod ompl_import;
 pub mod ompl_log;
 pub mod peers;
+pub mod progress;
 pub mod record;
 pub mod registry;
 pub mod report;

@@ -63,10 +63,13 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     if inputs.is_empty() {
         bail!("name at least one shard directory");
     }
+    let bar = crate::progress::steps(inputs.len() as u64 + 1);
     let mut loaded = Vec::new();
     for dir in inputs {
+        bar.set_message(format!("reading {}", dir.display()));
         let results =
             load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
+        bar.inc(1);
         let figures = read_figures(dir)?.unwrap_or_default();
         loaded.push(ShardResults {
             dir: dir.clone(),
@@ -92,7 +95,9 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     }
     refuse_other_results(out, &identity)?;
     let trials = merged.rows.len();
+    bar.set_message(format!("writing {}", out.display()));
     merged.write(out, &identity)?;
+    bar.finish_and_clear();
     copy_every_scenario(&loaded, out)?;
     let first = &loaded[0].meta;
     let meta = Meta {

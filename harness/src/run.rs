@@ -19,14 +19,14 @@
 
 use std::collections::HashSet;
 use std::fs::{self, File, OpenOptions};
-use std::io::{BufRead, BufReader, BufWriter, IsTerminal, Write};
+use std::io::{BufRead, BufReader, BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use indicatif::ProgressBar;
 use planner_core::seed::trial_seed;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -650,7 +650,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let todo: Vec<Key> = keys.iter().copied().filter(|k| !done.contains(k)).collect();
     let resumed = keys.len() - todo.len();
     let planners = build_planners(experiment, dir)?;
-    let bar = progress_bar(keys.len() as u64, resumed as u64, options.quiet);
+    let bar = crate::progress::trials(keys.len() as u64, resumed as u64, options.quiet);
     let started = Instant::now();
     let work = Work {
         experiment,
@@ -878,20 +878,6 @@ fn record_figures(
             .filter_map(|&key| later_trial(&work.input(key)))
             .collect(),
     }))
-}
-
-fn progress_bar(total: u64, done: u64, quiet: bool) -> ProgressBar {
-    if quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} trials  {per_sec}  ETA {eta}")
-            .expect("a valid template")
-            .progress_chars("=> "),
-    );
-    bar.set_position(done);
-    bar
 }
 
 /// Runs `todo` on a pool of `threads`, journaling each batch of results as it arrives.

@@ -106,12 +106,16 @@ impl Inputs<'_> {
 
 /// Builds `summary.csv`, `comparisons.csv`, the charts and `README.md` in `dir`.
 pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
+    let bar = crate::progress::steps(4);
+    bar.set_message(format!("reading {}", dir.join("trials.csv").display()));
     let Results {
         meta,
         records,
         traces,
         ..
     } = load_results(dir)?;
+    bar.inc(1);
+    bar.set_message("summary.csv and comparisons.csv");
     let figures = read_figures(dir)?;
     let scenarios: Vec<String> = meta
         .identity
@@ -150,15 +154,20 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
     };
     let mut warnings = Vec::new();
     let mut charts_of: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
+    bar.inc(1);
+    bar.inc_length(cx.in_full.iter().filter(|&&f| f).count() as u64);
     for (si, name) in cx.scenarios.iter().enumerate() {
         if !cx.in_full[si] {
             continue;
         }
+        bar.set_message(format!("charts of {name}"));
         let drawn = draw_scenario_charts(&cx, si, &mut warnings)
             .with_context(|| format!("drawing the charts of scenario {name}"))?;
         files.extend(drawn.iter().map(|(f, _)| f.clone()));
         charts_of.insert(name.clone(), drawn);
+        bar.inc(1);
     }
+    bar.set_message("sweeps and README.md");
     let sweeps = crate::sweep_report::section(dir, &meta.identity, &records)?;
     files.extend(sweeps.files.iter().cloned());
     let text = markdown(&cx, &charts_of, &sweeps, &warnings);
@@ -167,6 +176,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         Ok(w.write_all(text.as_bytes())?)
     })?;
     files.push("README.md".to_string());
+    bar.finish_and_clear();
     Ok(ReportOutput { files, warnings })
 }
 
