@@ -413,6 +413,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         );
     } else {
         harness_section(root, &scratch, &mut md)?;
+        super::bench_scale::section(root, &scratch, &mut md)?;
         let _ = std::fs::remove_dir_all(&scratch);
     }
     settings(root, &measured, &mut md)?;

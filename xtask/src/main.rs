@@ -11,6 +11,7 @@ use anyhow::{Context, bail};
 
 mod bench_charts;
 mod bench_report;
+mod bench_scale;
 mod external_check;
 mod maps_suite;
 mod slurm_check;
@@ -34,7 +35,8 @@ Commands:
   bench-report [--skip-harness]
         Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
         first) and from harness runs it times itself (100 000 trials; the 1- and 2-thread
-        speed-up), each median beside its target and the peers' figure.
+        speed-up; run, merge and report at 10^5 to 4·10^6 trials under GNU time), each
+        median beside its target and the peers' figure.
   movingai-check [DIR]
         Check that the octile grid A* (crates/reference) reproduces the published optimum of
         every problem of every Moving AI .scen file in DIR (default ../shared/data/movingai,
