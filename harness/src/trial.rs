@@ -2,10 +2,11 @@
 //!
 //! Design choice: the generator is created inside the trial from the trial's seed
 //! (`trial_seed(master, trial)` in an experiment), so a trial's result depends on nothing but its
-//! inputs: not on the thread, the order, or what
-//! ran before. Timing wraps the `plan` call alone; shortcutting (`simplify = true`, continuing
-//! the planner's generator), validation and metrics come after, outside it. A panic in a planner
-//! or in shortcutting is caught and becomes a failed row, so one bad trial cannot end a run.
+//! inputs: not on the thread, the order, or what ran before. Timing wraps the `plan` call alone
+//! (CPU time of this thread, or of the planner's own process when it reports one: an external
+//! command); shortcutting (`simplify = true`, continuing the planner's generator), validation
+//! and metrics come after, outside it. A panic in a planner or in shortcutting is caught and
+//! becomes a failed row, so one bad trial cannot end a run.
 
 use std::cell::Cell;
 use std::panic::{self, AssertUnwindSafe};

@@ -30,7 +30,8 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     let rows = read_rows(&two.join("trials.csv"))?;
     check_rows(&rows)?;
     ensure!(
-        without_timing(&rows) == without_timing(&read_rows(&one.join("trials.csv"))?),
+        crate::without_timing(&two.join("trials.csv"))?
+            == crate::without_timing(&one.join("trials.csv"))?,
         "the rerun on one thread differs from the run on two (timing aside)"
     );
     let log =
@@ -100,15 +101,4 @@ fn check_rows(rows: &[Row]) -> anyhow::Result<()> {
         );
     }
     Ok(())
-}
-
-fn without_timing(rows: &[Row]) -> Vec<Row> {
-    rows.iter()
-        .map(|r| {
-            let mut r = r.clone();
-            r.remove("cpu_us");
-            r.remove("wall_us");
-            r
-        })
-        .collect()
 }

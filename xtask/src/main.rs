@@ -387,3 +387,24 @@ fn curvature_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     println!("Its meta.json records the command, seed, parameters and commit.");
     Ok(())
 }
+
+/// The columns of a results table that depend on the machine (as `harness::record` has them).
+const TIMING_COLUMNS: [&str; 3] = ["cpu_us", "wall_us", "elapsed_us"];
+
+/// A results table (`trials.csv`, `convergence.csv`) without its timing columns, as text.
+pub(crate) fn without_timing(file: &Path) -> anyhow::Result<String> {
+    let mut reader =
+        csv::Reader::from_path(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let headers = reader.headers()?.clone();
+    let keep: Vec<usize> = (0..headers.len())
+        .filter(|&i| !TIMING_COLUMNS.contains(&&headers[i]))
+        .collect();
+    let mut text = String::new();
+    for row in std::iter::once(Ok(headers)).chain(reader.records()) {
+        let row = row?;
+        let kept: Vec<&str> = keep.iter().map(|&i| &row[i]).collect();
+        text += &kept.join(",");
+        text.push('\n');
+    }
+    Ok(text)
+}

@@ -66,9 +66,9 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         .current_dir(&scratch);
     crate::run(&mut single, "the same experiment run whole")?;
     let big = scratch.join("results/big");
-    let merged = without_timing(&big.join("trials.csv"))?;
+    let merged = crate::without_timing(&big.join("trials.csv"))?;
     ensure!(
-        merged == without_timing(&whole.join("trials.csv"))?,
+        merged == crate::without_timing(&whole.join("trials.csv"))?,
         "the merged shards' trials.csv differs from the whole run's (timing aside)"
     );
     let figures = |dir: &Path| std::fs::read(dir.join("figures.json"));
@@ -385,22 +385,4 @@ fn check_tasks_completed(conf: &Path, job: &str) -> anyhow::Result<()> {
         "job {job}'s tasks exited {codes:?}"
     );
     Ok(())
-}
-
-/// A `trials.csv` without its timing columns, as text.
-fn without_timing(file: &Path) -> anyhow::Result<String> {
-    let mut reader =
-        csv::Reader::from_path(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let headers = reader.headers()?.clone();
-    let keep: Vec<usize> = (0..headers.len())
-        .filter(|&i| !["cpu_us", "wall_us"].contains(&&headers[i]))
-        .collect();
-    let mut text = String::new();
-    for row in std::iter::once(Ok(headers)).chain(reader.records()) {
-        let row = row?;
-        let kept: Vec<&str> = keep.iter().map(|&i| &row[i]).collect();
-        text += &kept.join(",");
-        text.push('\n');
-    }
-    Ok(text)
 }
