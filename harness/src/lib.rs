@@ -27,6 +27,7 @@ pub mod merge;
 pub mod ompl_export;
 pub mod ompl_import;
 pub mod ompl_log;
+pub mod ordered;
 pub mod peers;
 pub mod progress;
 pub mod record;
