@@ -8,8 +8,13 @@
 //! would split the run into far-apart ranges and make the window half the run.
 
 use std::collections::BTreeMap;
+use std::fs::{File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
+
+use serde::{Deserialize, Serialize};
 
 /// Chunks `0..count` handed out in order, never more than `ahead` past the next one written.
 pub struct OrderedChunks {
@@ -96,6 +101,89 @@ impl<T> Reorder<T> {
     }
 }
 
+/// How far a run's partial tables were written: the trials written, in the experiment's order,
+/// and the byte length of each partial file (trials, paths, convergence) after them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// Trials written.
+    pub written: u64,
+    /// Bytes of each partial file when they were.
+    pub lengths: [u64; 3],
+}
+
+/// Checkpoints, one JSON line each, rewritten to the last one when they grow past
+/// [`JOURNAL_LINES`] lines, so the journal stays small however long the run.
+pub struct Journal {
+    path: PathBuf,
+    file: File,
+    lines: usize,
+}
+
+/// Lines a journal holds before it is compacted to its last.
+pub const JOURNAL_LINES: usize = 1000;
+
+impl Journal {
+    /// Opens (or creates) the journal at `path` for appending.
+    pub fn open(path: &Path) -> std::io::Result<Self> {
+        let lines = std::fs::read_to_string(path).map_or(0, |t| t.lines().count());
+        let file = OpenOptions::new().create(true).append(true).open(path)?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            file,
+            lines,
+        })
+    }
+
+    /// Records `checkpoint`; the partial files must be flushed up to it first.
+    pub fn record(&mut self, checkpoint: &Checkpoint) -> std::io::Result<()> {
+        let mut line = serde_json::to_string(checkpoint).expect("checkpoints serialize");
+        line.push('\n');
+        if self.lines >= JOURNAL_LINES {
+            let tmp = self.path.with_extension("jsonl.compact");
+            std::fs::write(&tmp, &line)?;
+            std::fs::rename(&tmp, &self.path)?;
+            self.file = OpenOptions::new().append(true).open(&self.path)?;
+            self.lines = 1;
+            return Ok(());
+        }
+        self.file.write_all(line.as_bytes())?;
+        self.lines += 1;
+        Ok(())
+    }
+}
+
+/// The last complete checkpoint in the journal at `path` (a line torn by a kill is ignored), or
+/// `None` when there is none.
+pub fn last_checkpoint(path: &Path) -> std::io::Result<Option<Checkpoint>> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(e),
+    };
+    Ok(text
+        .split_inclusive('\n')
+        .filter(|l| l.ends_with('\n'))
+        .filter_map(|l| serde_json::from_str(l).ok())
+        .last())
+}
+
+/// Cuts each partial file back to its length at `checkpoint`, dropping what was written after
+/// it; a file shorter than that is an error (it lost rows the checkpoint counts).
+pub fn truncate_to(files: &[PathBuf; 3], checkpoint: &Checkpoint) -> std::io::Result<()> {
+    for (file, &length) in files.iter().zip(&checkpoint.lengths) {
+        let handle = OpenOptions::new().write(true).open(file)?;
+        let actual = handle.metadata()?.len();
+        if actual < length {
+            return Err(std::io::Error::other(format!(
+                "{} has {actual} bytes, fewer than the {length} its checkpoint recorded",
+                file.display()
+            )));
+        }
+        handle.set_len(length)?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -142,6 +230,71 @@ mod tests {
             assert_eq!(reorder.next(), 200);
         });
         assert!(max_ahead.load(Ordering::Relaxed) < 4);
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("ordered-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn the_last_whole_checkpoint_survives_a_torn_line_and_compaction() {
+        let dir = scratch("journal");
+        let path = dir.join("journal.jsonl");
+        let at = |written: u64| Checkpoint {
+            written,
+            lengths: [written * 10, written * 3, 0],
+        };
+        assert_eq!(last_checkpoint(&path).unwrap(), None);
+        let mut journal = Journal::open(&path).unwrap();
+        for written in 1..=(JOURNAL_LINES as u64 + 5) {
+            journal.record(&at(written)).unwrap();
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            text.lines().count() <= 6,
+            "compacted: {} lines",
+            text.lines().count()
+        );
+        assert_eq!(
+            last_checkpoint(&path).unwrap(),
+            Some(at(JOURNAL_LINES as u64 + 5))
+        );
+        // A kill in the middle of a line leaves the checkpoint before it.
+        std::fs::write(&path, format!("{text}{{\"written\":99")).unwrap();
+        assert_eq!(
+            last_checkpoint(&path).unwrap(),
+            Some(at(JOURNAL_LINES as u64 + 5))
+        );
+    }
+
+    #[test]
+    fn partial_files_are_cut_back_to_their_checkpoint() {
+        let dir = scratch("truncate");
+        let files = ["a", "b", "c"].map(|n| dir.join(n));
+        for (file, text) in files.iter().zip(["0123456789", "abc", ""]) {
+            std::fs::write(file, text).unwrap();
+        }
+        truncate_to(
+            &files,
+            &Checkpoint {
+                written: 2,
+                lengths: [4, 3, 0],
+            },
+        )
+        .unwrap();
+        assert_eq!(std::fs::read_to_string(&files[0]).unwrap(), "0123");
+        assert_eq!(std::fs::read_to_string(&files[1]).unwrap(), "abc");
+        let short = truncate_to(
+            &files,
+            &Checkpoint {
+                written: 3,
+                lengths: [9, 3, 0],
+            },
+        );
+        assert!(short.unwrap_err().to_string().contains("fewer than the 9"));
     }
 
     #[test]
