@@ -162,9 +162,9 @@ pub fn last_checkpoint(path: &Path) -> std::io::Result<Option<Checkpoint>> {
     };
     Ok(text
         .split_inclusive('\n')
+        .rev()
         .filter(|l| l.ends_with('\n'))
-        .filter_map(|l| serde_json::from_str(l).ok())
-        .last())
+        .find_map(|l| serde_json::from_str(l).ok()))
 }
 
 /// Cuts each partial file back to its length at `checkpoint`, dropping what was written after
