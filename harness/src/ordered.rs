@@ -1,19 +1,24 @@
-//! Pieces of a streaming run (work in progress, not yet used by `run`): trials handed out in
-//! the experiment's order, finished trials put back into that order, and checkpoints of the
-//! tables written so far.
+//! The pieces of a streaming run: trials handed out in the experiment's order, finished trials
+//! put back into that order, the tables written as they come under partial names, and
+//! checkpoints of how far they were written.
 //!
-//! Design choice: workers take chunks of trials from one counter, in order, and may run at most
-//! a fixed number of chunks ahead of the next chunk due to be written, so the results waiting to
-//! be written are bounded by that window, whatever the number of trials; rayon's work stealing
-//! would split the run into far-apart ranges and make the window half the run.
+//! Design choices:
+//! - Workers take chunks of trials from one counter, in order, and may run at most a fixed
+//!   number of chunks ahead of the next chunk due to be written, so the results waiting to be
+//!   written are bounded by that window, whatever the number of trials; rayon's work stealing
+//!   would split the run into far-apart ranges and make the window half the run.
+//! - A checkpoint is recorded only after the partial tables are flushed up to it, so after a
+//!   kill every table is at least as long as the last checkpoint says, and resuming cuts them
+//!   back to it: what was written after it is written again, identically.
 
 use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
-use std::io::Write;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
+use anyhow::Context;
 use serde::{Deserialize, Serialize};
 
 /// Chunks `0..count` handed out in order, never more than `ahead` past the next one written.
@@ -169,19 +174,112 @@ pub fn last_checkpoint(path: &Path) -> std::io::Result<Option<Checkpoint>> {
 
 /// Cuts each partial file back to its length at `checkpoint`, dropping what was written after
 /// it; a file shorter than that is an error (it lost rows the checkpoint counts).
-pub fn truncate_to(files: &[PathBuf; 3], checkpoint: &Checkpoint) -> std::io::Result<()> {
+pub fn truncate_to(files: &[PathBuf; 3], checkpoint: &Checkpoint) -> anyhow::Result<()> {
     for (file, &length) in files.iter().zip(&checkpoint.lengths) {
-        let handle = OpenOptions::new().write(true).open(file)?;
+        let handle = OpenOptions::new()
+            .write(true)
+            .open(file)
+            .with_context(|| format!("cannot open {}", file.display()))?;
         let actual = handle.metadata()?.len();
-        if actual < length {
-            return Err(std::io::Error::other(format!(
-                "{} has {actual} bytes, fewer than the {length} its checkpoint recorded",
-                file.display()
-            )));
-        }
-        handle.set_len(length)?;
+        anyhow::ensure!(
+            actual >= length,
+            "{} has {actual} bytes, fewer than the {length} its checkpoint recorded",
+            file.display()
+        );
+        handle
+            .set_len(length)
+            .with_context(|| format!("cannot cut {} back", file.display()))?;
     }
     Ok(())
+}
+
+/// The suffix of a table being written: `trials.csv.partial` becomes `trials.csv` when the run
+/// completes.
+pub const PARTIAL_SUFFIX: &str = ".partial";
+
+/// A run's three tables (trials, paths, convergence) being appended to, with their lengths.
+pub struct PartialTables {
+    names: [PathBuf; 3],
+    files: [BufWriter<File>; 3],
+    lengths: [u64; 3],
+}
+
+impl PartialTables {
+    /// Creates the tables afresh, each starting with its header line (a table given an empty
+    /// header stays empty).
+    pub fn create(names: [PathBuf; 3], headers: [&str; 3]) -> anyhow::Result<Self> {
+        let mut tables = Self::open(names, |path| File::create(path))?;
+        tables.append(headers)?;
+        Ok(tables)
+    }
+
+    /// Opens the tables of an interrupted run cut back to `checkpoint`.
+    pub fn reopen(names: [PathBuf; 3], checkpoint: &Checkpoint) -> anyhow::Result<Self> {
+        truncate_to(&names, checkpoint)?;
+        let mut tables = Self::open(names, |path| OpenOptions::new().append(true).open(path))?;
+        tables.lengths = checkpoint.lengths;
+        Ok(tables)
+    }
+
+    fn open(
+        names: [PathBuf; 3],
+        open: impl Fn(&Path) -> std::io::Result<File>,
+    ) -> anyhow::Result<Self> {
+        let open_one = |name: &PathBuf| {
+            open(name)
+                .map(|file| BufWriter::with_capacity(1 << 16, file))
+                .with_context(|| format!("cannot open {}", name.display()))
+        };
+        let files = [
+            open_one(&names[0])?,
+            open_one(&names[1])?,
+            open_one(&names[2])?,
+        ];
+        Ok(Self {
+            names,
+            files,
+            lengths: [0; 3],
+        })
+    }
+
+    /// Appends CSV text to each table.
+    pub fn append(&mut self, texts: [&str; 3]) -> anyhow::Result<()> {
+        for (i, text) in texts.iter().enumerate() {
+            self.files[i]
+                .write_all(text.as_bytes())
+                .with_context(|| format!("writing {}", self.names[i].display()))?;
+            self.lengths[i] += text.len() as u64;
+        }
+        Ok(())
+    }
+
+    /// Flushes every table and returns the checkpoint of `written` trials.
+    pub fn checkpoint(&mut self, written: u64) -> anyhow::Result<Checkpoint> {
+        for (file, name) in self.files.iter_mut().zip(&self.names) {
+            file.flush()
+                .with_context(|| format!("writing {}", name.display()))?;
+        }
+        Ok(Checkpoint {
+            written,
+            lengths: self.lengths,
+        })
+    }
+
+    /// Whether table `table` holds more than `header` bytes.
+    pub fn has_rows(&self, table: usize, header: &str) -> bool {
+        self.lengths[table] > header.len() as u64
+    }
+
+    /// Flushes the tables to the disk and closes them.
+    pub fn finish(self) -> anyhow::Result<()> {
+        for (file, name) in self.files.into_iter().zip(&self.names) {
+            file.into_inner()
+                .map_err(|e| e.into_error())
+                .and_then(|f| f.sync_all())
+                .with_context(|| format!("writing {}", name.display()))?;
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -2,26 +2,25 @@
 //! directory that survives interruption.
 //!
 //! Design choices:
-//! - Trials run on a rayon pool in any order; workers send finished trials, with their journal
-//!   lines already encoded, in small batches through a channel to this thread, which appends them
-//!   to `journal.jsonl` and keeps them. At the end the rows are sorted by
-//!   (scenario, planner, trial) in the experiment's order and written, so the files do not depend
-//!   on the thread count or the schedule.
-//! - Every final file is written to a temporary name and renamed into place: a crash never
-//!   leaves a truncated `trials.csv`. Beside it go `paths.csv` (with `--paths`) and
-//!   `convergence.csv` (when an anytime planner recorded its best cost), ordered the same way.
-//! - The journal holds one JSON line per finished trial, whose payload is the trial's CSV text.
-//!   JSON makes a line torn by a kill unparseable (so it is dropped, and that trial rerun), and
-//!   CSV keeps every number exactly as `trials.csv` writes it (JSON has no infinity).
+//! - The tables stream: worker threads take chunks of trials in the experiment's order
+//!   (scenario, planner, trial) and encode their rows; this thread puts finished chunks back in
+//!   that order and appends them to `trials.csv.partial` (and `paths.csv.partial` with
+//!   `--paths`, `convergence.csv.partial` for anytime planners' best costs). Memory holds only
+//!   the chunks finished ahead of the next one due ([`crate::ordered`]), whatever the number of
+//!   trials, and the files do not depend on the thread count or the schedule.
+//! - Every 50 ms the tables are flushed and a checkpoint (trials written, each table's length)
+//!   is appended to `journal.jsonl`, which is compacted to its last line now and then, so it
+//!   stays small. `--resume` cuts the tables back to the last checkpoint and runs on from there.
+//! - The partial tables are renamed into place when every trial is written, and every other
+//!   file is written to a temporary name and renamed: a crash never leaves a truncated
+//!   `trials.csv`.
 //! - `meta.json` carries the experiment's identity (names, seed, trials, β, time limit, paths flag,
 //!   shard, scenario digests, every planner parameter), which decides whether a directory may be
 //!   resumed, must be replaced (`--force`), or is refused.
 
-use std::collections::HashSet;
 use std::fs::{self, File, OpenOptions};
-use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
@@ -36,12 +35,15 @@ use crate::figures::{
     DRAWN_TRIALS, FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, later_trial,
     write_figures,
 };
+use crate::ordered::{
+    Checkpoint, Journal, OrderedChunks, PARTIAL_SUFFIX, PartialTables, Reorder, last_checkpoint,
+};
 use crate::record::{
     PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, TrialStatus,
-    csv_lines, parse_csv_lines, read_csv, write_csv,
+    csv_lines, read_csv, write_csv,
 };
 use crate::registry;
-use crate::trial::{TrialInput, TrialResult, run_trial};
+use crate::trial::{TrialInput, run_trial};
 use reference::visibility::RoadmapCache;
 
 /// Names of the files a run owns in its directory.
@@ -197,7 +199,7 @@ impl Meta {
         options: &RunOptions,
         identity: Identity,
         threads: usize,
-        trials: usize,
+        trials: u64,
     ) -> Self {
         Self {
             identity,
@@ -211,7 +213,7 @@ impl Meta {
                 .map(|s| s.path.clone())
                 .collect(),
             report: experiment.report.clone(),
-            trials_total: trials as u64,
+            trials_total: trials,
             complete: false,
             trials_seconds: 0.0,
             peak_rss_kib: None,
@@ -288,24 +290,56 @@ impl Identity {
 }
 
 /// The (scenario, planner, trial) coordinates of a trial, as indices into the experiment.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Key {
     scenario: usize,
     planner: usize,
     trial: u64,
 }
 
-/// One journal line.
-#[derive(Serialize, Deserialize)]
-struct JournalLine {
-    key: Key,
-    /// The trial's `trials.csv` row, as CSV text.
-    row: String,
-    /// Its `paths.csv` rows, as CSV text.
-    path: String,
-    /// Its `convergence.csv` rows, as CSV text.
-    #[serde(default)]
-    trace: String,
+/// The trials of a run (or shard) in the experiment's order, by position: each (scenario,
+/// planner) pair that runs, in order, with its trials, so no list of every trial is held.
+struct TrialOrder {
+    pairs: Vec<(usize, usize)>,
+    per_pair: u64,
+    first_trial: u64,
+    trial_step: u64,
+}
+
+impl TrialOrder {
+    fn of(identity: &Identity) -> Self {
+        let pairs = (0..identity.scenarios.len())
+            .flat_map(|s| {
+                (0..identity.planners.len())
+                    .filter(move |&p| identity.runs(s, p))
+                    .map(move |p| (s, p))
+            })
+            .collect();
+        let (first_trial, trial_step) = identity.shard.map_or((0, 1), |s| (s.index - 1, s.count));
+        Self {
+            pairs,
+            per_pair: identity
+                .trials
+                .saturating_sub(first_trial)
+                .div_ceil(trial_step),
+            first_trial,
+            trial_step,
+        }
+    }
+
+    fn len(&self) -> u64 {
+        self.pairs.len() as u64 * self.per_pair
+    }
+
+    /// The trial at position `index` (below [`Self::len`]).
+    fn key(&self, index: u64) -> Key {
+        let (scenario, planner) = self.pairs[(index / self.per_pair) as usize];
+        Key {
+            scenario,
+            planner,
+            trial: self.first_trial + index % self.per_pair * self.trial_step,
+        }
+    }
 }
 
 /// Writes `bytes` to `dir/name` through a temporary file and a rename.
@@ -393,38 +427,6 @@ pub fn git_commit() -> Option<String> {
     })
 }
 
-/// Reads the journal's complete lines, truncating a torn last line so appends start clean.
-fn read_journal(path: &Path) -> anyhow::Result<Vec<JournalLine>> {
-    let file = match File::open(path) {
-        Ok(f) => f,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
-    };
-    let mut reader = BufReader::new(file);
-    let mut lines = Vec::new();
-    let mut good_bytes = 0u64;
-    let mut buffer = String::new();
-    loop {
-        buffer.clear();
-        let n = reader.read_line(&mut buffer)?;
-        if n == 0 || !buffer.ends_with('\n') {
-            break;
-        }
-        match serde_json::from_str::<JournalLine>(&buffer) {
-            Ok(line) => {
-                lines.push(line);
-                good_bytes += n as u64;
-            }
-            Err(_) => break,
-        }
-    }
-    let file = OpenOptions::new().write(true).open(path)?;
-    if file.metadata()?.len() != good_bytes {
-        file.set_len(good_bytes)?;
-    }
-    Ok(lines)
-}
-
 fn remove_if_present(path: &Path) -> anyhow::Result<()> {
     match fs::remove_file(path) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
@@ -448,6 +450,9 @@ fn clear_results(dir: &Path) -> anyhow::Result<()> {
     .chain(DERIVED_FILES)
     {
         remove_if_present(&dir.join(name))?;
+    }
+    for partial in partial_names(dir) {
+        remove_if_present(&partial)?;
     }
     for entry in fs::read_dir(dir)? {
         let path = entry?.path();
@@ -625,32 +630,36 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let threads = options
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let keys = trial_keys(experiment, options);
-    let mut meta = Meta::unfinished(experiment, options, identity, threads, keys.len());
+    let order = TrialOrder::of(&identity);
+    let total = order.len();
+    let mut meta = Meta::unfinished(experiment, options, identity, threads, total);
     if start == Start::AlreadyComplete {
         return Ok(RunReport {
-            total: keys.len(),
-            resumed: keys.len(),
+            total: total as usize,
+            resumed: total as usize,
             ran: 0,
             elapsed: Duration::ZERO,
         });
     }
 
+    let choice = FigureChoice::of(experiment);
+    let mut chosen = Chosen::default();
     let journal_path = dir.join(JOURNAL_FILE);
-    let mut finished = if start == Start::Continue {
-        load_journal(&journal_path)?
-    } else {
-        remove_if_present(&journal_path)?;
-        Vec::new()
+    let resumable = match start {
+        Start::Continue => reopen_tables(dir, &order, &choice, &mut chosen)?,
+        _ => None,
     };
+    let (mut tables, resumed) = match resumable {
+        Some(resumed) => resumed,
+        None => (start_tables(dir, &journal_path, options.paths)?, 0),
+    };
+    let mut journal = Journal::open(&journal_path)
+        .with_context(|| format!("cannot open {}", journal_path.display()))?;
     write_meta(dir, &meta)?;
     copy_scenarios(dir, &experiment.scenarios)?;
 
-    let done: HashSet<Key> = finished.iter().map(|(k, _)| *k).collect();
-    let todo: Vec<Key> = keys.iter().copied().filter(|k| !done.contains(k)).collect();
-    let resumed = keys.len() - todo.len();
     let planners = build_planners(experiment, dir)?;
-    let bar = crate::progress::trials(keys.len() as u64, resumed as u64, options.quiet);
+    let bar = crate::progress::trials(total, resumed, options.quiet);
     let started = Instant::now();
     let work = Work {
         experiment,
@@ -658,84 +667,187 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         keep_paths: options.paths,
         roadmaps: RoadmapCache::default(),
     };
-    let fresh = run_parallel(&work, &todo, threads, &journal_path, &bar)?;
+    let stream = Stream {
+        work: &work,
+        order: &order,
+        choice: &choice,
+        threads,
+    };
+    let written = stream.run(resumed, &mut tables, &mut journal, &bar, &mut chosen)?;
     let elapsed = started.elapsed();
     bar.finish_and_clear();
-    let ran = fresh.len();
-    finished.extend(fresh);
-    finished.sort_by_key(|(k, _)| *k);
     anyhow::ensure!(
-        finished.len() == keys.len(),
-        "internal error: {} of {} trials finished",
-        finished.len(),
-        keys.len()
+        written == total,
+        "internal error: {written} of {total} trials written"
     );
 
-    write_tables(dir, &finished, options.paths)?;
-    write_figures(dir, &record_figures(&work, &finished, threads)?)?;
+    let keep = [
+        true,
+        options.paths,
+        tables.has_rows(2, &header_line(&TRACE_HEADER)),
+    ];
+    let end = tables.checkpoint(total)?;
+    tables.finish()?;
+    record(&mut journal, &journal_path, &end)?;
+    write_figures(dir, &record_figures(&work, &chosen, threads)?)?;
+    move_tables_into_place(dir, keep)?;
     meta.complete = true;
     meta.trials_seconds = elapsed.as_secs_f64();
     meta.peak_rss_kib = peak_rss_kib();
     write_meta(dir, &meta)?;
     remove_if_present(&journal_path)?;
     Ok(RunReport {
-        total: keys.len(),
-        resumed,
-        ran,
+        total: total as usize,
+        resumed: resumed as usize,
+        ran: (total - resumed) as usize,
         elapsed,
     })
 }
 
-/// Every trial of the experiment this run (or shard) holds, in the experiment's order.
-fn trial_keys(experiment: &Experiment, options: &RunOptions) -> Vec<Key> {
-    (0..experiment.scenarios.len())
-        .flat_map(|scenario| {
-            (0..experiment.planners.len()).flat_map(move |planner| {
-                (0..experiment.trials).map(move |trial| Key {
-                    scenario,
-                    planner,
-                    trial,
-                })
-            })
-        })
-        .filter(|k| {
-            experiment.planners[k.planner].runs_on(&experiment.scenarios[k.scenario].scenario.name)
-        })
-        .filter(|k| options.shard.is_none_or(|s| s.holds(k.trial)))
-        .collect()
+/// How often the tables are flushed and a checkpoint journaled.
+const CHECKPOINT_EVERY: Duration = Duration::from_millis(50);
+
+/// The names of the tables a run writes, in the order of [`PartialTables`].
+const TABLES: [&str; 3] = [TRIALS_FILE, PATHS_FILE, CONVERGENCE_FILE];
+
+/// The partial files the tables are written to until the run completes.
+fn partial_names(dir: &Path) -> [PathBuf; 3] {
+    TABLES.map(|name| dir.join(format!("{name}{PARTIAL_SUFFIX}")))
 }
 
-/// The trials an interrupted run finished, from its journal (a trial journaled twice once).
-fn load_journal(journal_path: &Path) -> anyhow::Result<Vec<(Key, TrialResult)>> {
-    let mut finished = Vec::new();
-    for line in read_journal(journal_path)? {
-        let record: TrialRecord = parse_csv_lines(&line.row, &TRIAL_HEADER)
-            .ok()
-            .and_then(|mut rows| rows.pop())
-            .with_context(|| {
-                format!(
-                    "{} has a malformed row; start over with --force",
-                    journal_path.display()
-                )
-            })?;
-        let path: Vec<PathRow> = parse_csv_lines(&line.path, &PATH_HEADER)
-            .with_context(|| format!("{} has malformed path rows", journal_path.display()))?;
-        let trace: Vec<TraceRow> =
-            parse_csv_lines(&line.trace, &TRACE_HEADER).with_context(|| {
-                format!("{} has malformed convergence rows", journal_path.display())
-            })?;
-        finished.push((
-            line.key,
-            TrialResult {
-                record,
-                path,
-                trace,
-            },
-        ));
+/// A CSV header line.
+fn header_line(header: &[&str]) -> String {
+    let mut line = header.join(",");
+    line.push('\n');
+    line
+}
+
+/// Starts the tables of a run from nothing, with a journal holding their first checkpoint.
+fn start_tables(dir: &Path, journal_path: &Path, paths: bool) -> anyhow::Result<PartialTables> {
+    remove_if_present(journal_path)?;
+    let paths_header = if paths {
+        header_line(&PATH_HEADER)
+    } else {
+        String::new()
+    };
+    let headers = [
+        header_line(&TRIAL_HEADER),
+        paths_header,
+        header_line(&TRACE_HEADER),
+    ];
+    let mut tables =
+        PartialTables::create(partial_names(dir), headers.each_ref().map(String::as_str))?;
+    let mut journal = Journal::open(journal_path)
+        .with_context(|| format!("cannot open {}", journal_path.display()))?;
+    record(&mut journal, journal_path, &tables.checkpoint(0)?)?;
+    Ok(tables)
+}
+
+/// Journals `checkpoint`.
+fn record(journal: &mut Journal, path: &Path, checkpoint: &Checkpoint) -> anyhow::Result<()> {
+    journal
+        .record(checkpoint)
+        .with_context(|| format!("writing {}", path.display()))
+}
+
+/// The tables of an interrupted run cut back to its last checkpoint, with the trials they
+/// hold, and the trials the figures draw among them noted in `chosen`; `None`, with a warning,
+/// when they cannot be continued and the trials start over.
+fn reopen_tables(
+    dir: &Path,
+    order: &TrialOrder,
+    choice: &FigureChoice,
+    chosen: &mut Chosen,
+) -> anyhow::Result<Option<(PartialTables, u64)>> {
+    let journal_path = dir.join(JOURNAL_FILE);
+    let reopened = last_checkpoint(&journal_path)
+        .with_context(|| format!("cannot read {}", journal_path.display()))?
+        .context("it holds no checkpoint")
+        .and_then(|checkpoint| {
+            let tables = PartialTables::reopen(partial_names(dir), &checkpoint)?;
+            note_written_trials(
+                &partial_names(dir)[0],
+                order,
+                checkpoint.written,
+                choice,
+                chosen,
+            )?;
+            Ok((tables, checkpoint.written))
+        });
+    match reopened {
+        Ok(reopened) => Ok(Some(reopened)),
+        Err(e) => {
+            eprintln!(
+                "warning: cannot continue the interrupted run in {} ({e:#}); running its trials \
+                    again",
+                dir.display()
+            );
+            *chosen = Chosen::default();
+            Ok(None)
+        }
     }
-    let mut seen = HashSet::new();
-    finished.retain(|(k, _)| seen.insert(*k));
-    Ok(finished)
+}
+
+/// Reads the `written` rows of a partial trials table, checking that they are the run's first
+/// trials in order, and notes those the figures draw.
+fn note_written_trials(
+    path: &Path,
+    order: &TrialOrder,
+    written: u64,
+    choice: &FigureChoice,
+    chosen: &mut Chosen,
+) -> anyhow::Result<()> {
+    let mut reader =
+        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut row = csv::StringRecord::new();
+    let mut index = 0;
+    while reader
+        .read_record(&mut row)
+        .with_context(|| format!("{}: row {} is malformed", path.display(), index + 2))?
+    {
+        anyhow::ensure!(
+            index < written,
+            "{} has more rows than its checkpoint",
+            path.display()
+        );
+        let key = order.key(index);
+        let trial = key.trial.to_string();
+        anyhow::ensure!(
+            (&row[0], &row[1], &row[2]) == choice.names(key, &trial),
+            "{}: row {} is not the run's trial {index}",
+            path.display(),
+            index + 2
+        );
+        if choice.draws(key) {
+            chosen.note(key, &row[4] == "solved");
+        }
+        index += 1;
+    }
+    anyhow::ensure!(
+        index == written,
+        "{} holds {index} trials, not the {written} of its checkpoint",
+        path.display()
+    );
+    Ok(())
+}
+
+/// Renames the finished partial tables into place; a table not `kept` (paths not asked for, no
+/// convergence rows) is removed, with any older file of its name, as are the report's files.
+fn move_tables_into_place(dir: &Path, kept: [bool; 3]) -> anyhow::Result<()> {
+    for ((partial, name), keep) in partial_names(dir).iter().zip(TABLES).zip(kept) {
+        let target = dir.join(name);
+        if keep {
+            fs::rename(partial, &target)
+                .with_context(|| format!("cannot move {} into place", target.display()))?;
+        } else {
+            remove_if_present(partial)?;
+            remove_if_present(&target)?;
+        }
+    }
+    for name in DERIVED_FILES {
+        remove_if_present(&dir.join(name))?;
+    }
+    Ok(())
 }
 
 /// Every planner of the experiment, built with its recorded parameters, an external planner's
@@ -772,35 +884,6 @@ pub fn external_log(label: &str) -> String {
     format!("external-{safe}.log")
 }
 
-/// Writes `trials.csv`, `paths.csv` (or removes a stale one) and `convergence.csv` from the
-/// finished trials in order, and removes the report's files of an earlier run.
-fn write_tables(dir: &Path, finished: &[(Key, TrialResult)], paths: bool) -> anyhow::Result<()> {
-    let records: Vec<TrialRecord> = finished.iter().map(|(_, r)| r.record.clone()).collect();
-    write_atomically(dir, TRIALS_FILE, |out| {
-        Ok(write_csv(&records, &TRIAL_HEADER, out)?)
-    })?;
-    if paths {
-        let rows: Vec<PathRow> = finished
-            .iter()
-            .flat_map(|(_, r)| r.path.iter().cloned())
-            .collect();
-        write_atomically(dir, PATHS_FILE, |out| {
-            Ok(write_csv(&rows, &PATH_HEADER, out)?)
-        })?;
-    } else {
-        remove_if_present(&dir.join(PATHS_FILE))?;
-    }
-    let traces: Vec<TraceRow> = finished
-        .iter()
-        .flat_map(|(_, r)| r.trace.iter().cloned())
-        .collect();
-    write_traces(dir, &traces)?;
-    for name in DERIVED_FILES {
-        remove_if_present(&dir.join(name))?;
-    }
-    Ok(())
-}
-
 /// What every trial of a run shares: the experiment, its built planners, whether paths are kept.
 struct Work<'a> {
     experiment: &'a Experiment,
@@ -832,134 +915,204 @@ impl Work<'_> {
     }
 }
 
-/// Trial 0 of every pair among `finished` whose scenario the report draws
-/// ([`crate::sweep::in_full`]), and its solved trials below [`DRAWN_TRIALS`], replayed for the
-/// report's figures on `threads` threads (replaying costs what the trials did).
-fn record_figures(
-    work: &Work<'_>,
-    finished: &[(Key, TrialResult)],
-    threads: usize,
-) -> anyhow::Result<Figures> {
-    let names: Vec<String> = work
-        .experiment
-        .scenarios
-        .iter()
-        .map(|s| s.scenario.name.clone())
-        .collect();
-    let drawn = crate::sweep::in_full(&names);
-    let chosen = |later: bool| -> Vec<Key> {
-        finished
+/// Which trials the report's figures replay: trial 0 of every pair whose scenario the report
+/// draws ([`crate::sweep::in_full`]), and its solved trials below [`DRAWN_TRIALS`].
+struct FigureChoice {
+    drawn: Vec<bool>,
+    scenarios: Vec<String>,
+    planners: Vec<String>,
+}
+
+impl FigureChoice {
+    fn of(experiment: &Experiment) -> Self {
+        let scenarios: Vec<String> = experiment
+            .scenarios
             .iter()
-            .filter(|(k, r)| {
-                drawn[k.scenario]
-                    && if later {
-                        k.trial > 0
-                            && k.trial < DRAWN_TRIALS
-                            && r.record.status == TrialStatus::Solved
-                    } else {
-                        k.trial == 0
-                    }
-            })
-            .map(|(k, _)| *k)
-            .collect()
-    };
-    let (firsts, laters) = (chosen(false), chosen(true));
+            .map(|s| s.scenario.name.clone())
+            .collect();
+        Self {
+            drawn: crate::sweep::in_full(&scenarios),
+            scenarios,
+            planners: experiment
+                .planners
+                .iter()
+                .map(|p| p.label.clone())
+                .collect(),
+        }
+    }
+
+    /// Whether the figures may replay trial `key` (if it is trial 0 or solved).
+    fn draws(&self, key: Key) -> bool {
+        self.drawn[key.scenario] && key.trial < DRAWN_TRIALS
+    }
+
+    /// The scenario, planner and trial columns of trial `key`'s row.
+    fn names<'a>(&'a self, key: Key, trial: &'a str) -> (&'a str, &'a str, &'a str) {
+        (
+            &self.scenarios[key.scenario],
+            &self.planners[key.planner],
+            trial,
+        )
+    }
+}
+
+/// The trials chosen for the figures so far.
+#[derive(Default)]
+struct Chosen {
+    firsts: Vec<Key>,
+    laters: Vec<Key>,
+}
+
+impl Chosen {
+    fn note(&mut self, key: Key, solved: bool) {
+        if key.trial == 0 {
+            self.firsts.push(key);
+        } else if solved {
+            self.laters.push(key);
+        }
+    }
+}
+
+/// The chosen trials replayed for the report's figures on `threads` threads (replaying costs
+/// what the trials did).
+fn record_figures(work: &Work<'_>, chosen: &Chosen, threads: usize) -> anyhow::Result<Figures> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .context("cannot start the figure threads")?;
     Ok(pool.install(|| Figures {
-        first_trials: firsts
+        first_trials: chosen
+            .firsts
             .par_iter()
             .filter_map(|&key| first_trial(&work.input(key)))
             .collect(),
-        later_trials: laters
+        later_trials: chosen
+            .laters
             .par_iter()
             .filter_map(|&key| later_trial(&work.input(key)))
             .collect(),
     }))
 }
 
-/// Runs `todo` on a pool of `threads`, journaling each batch of results as it arrives.
-fn run_parallel(
-    work: &Work<'_>,
-    todo: &[Key],
+/// The trials of one chunk, encoded as the tables' CSV text.
+struct ChunkRows {
+    chunk: usize,
+    trials: u64,
+    texts: [String; 3],
+    drawn: Vec<(Key, bool)>,
+}
+
+/// A run's trials on worker threads, written in order as they finish.
+struct Stream<'a> {
+    work: &'a Work<'a>,
+    order: &'a TrialOrder,
+    choice: &'a FigureChoice,
     threads: usize,
-    journal_path: &Path,
-    bar: &ProgressBar,
-) -> anyhow::Result<Vec<(Key, TrialResult)>> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .context("cannot start the worker threads")?;
-    let journal_file = OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(journal_path)
-        .with_context(|| format!("cannot open {}", journal_path.display()))?;
-    let mut journal = BufWriter::with_capacity(1 << 16, journal_file);
-    let cancel = AtomicBool::new(false);
-    // Workers encode their own journal lines, so the writing thread only copies bytes and the
-    // run scales with the worker count.
-    let (sender, receiver) = mpsc::sync_channel::<Vec<(Key, TrialResult, String)>>(256);
+}
 
-    std::thread::scope(|scope| {
-        let cancel = &cancel;
-        scope.spawn(move || {
-            pool.install(|| {
-                // Trials travel in small batches, so the channel and the writer wake up once per
-                // batch rather than once per trial; batches stay small enough to keep both cores
-                // busy on short experiments.
-                let batch = (todo.len() / (threads * 64)).clamp(1, 64);
-                todo.par_chunks(batch)
-                    .for_each_with(sender, |sender, keys| {
-                        if cancel.load(Ordering::Relaxed) {
-                            return;
+impl Stream<'_> {
+    /// Runs the trials from position `first` on, appending them to `tables` in order with a
+    /// checkpoint every [`CHECKPOINT_EVERY`]; returns the trials the tables then hold.
+    fn run(
+        &self,
+        first: u64,
+        tables: &mut PartialTables,
+        journal: &mut Journal,
+        bar: &ProgressBar,
+        chosen: &mut Chosen,
+    ) -> anyhow::Result<u64> {
+        let remaining = self.order.len() - first;
+        // Chunks small enough to keep every worker busy on short runs, large enough that the
+        // channel and the writer wake once per chunk rather than once per trial.
+        let size = (remaining / (self.threads as u64 * 64)).clamp(1, 64);
+        let chunks = OrderedChunks::new(remaining.div_ceil(size) as usize, self.threads * 32);
+        let (sender, receiver) = mpsc::channel::<ChunkRows>();
+        std::thread::scope(|scope| {
+            for _ in 0..self.threads {
+                let (sender, chunks) = (sender.clone(), &chunks);
+                scope.spawn(move || {
+                    while let Some(chunk) = chunks.take() {
+                        let from = first + chunk as u64 * size;
+                        let to = (from + size).min(self.order.len());
+                        if sender.send(self.run_chunk(chunk, from..to)).is_err() {
+                            chunks.cancel();
                         }
-                        let done: Vec<(Key, TrialResult, String)> = keys
-                            .iter()
-                            .map(|&key| {
-                                let result = run_trial(&work.input(key));
-                                let line = serde_json::to_string(&JournalLine {
-                                    key,
-                                    row: csv_lines(std::slice::from_ref(&result.record)),
-                                    path: csv_lines(&result.path),
-                                    trace: csv_lines(&result.trace),
-                                })
-                                .expect("journal lines serialize");
-                                (key, result, line)
-                            })
-                            .collect();
-                        if sender.send(done).is_err() {
-                            cancel.store(true, Ordering::Relaxed);
-                        }
-                    });
-            });
-        });
-
-        let mut results = Vec::with_capacity(todo.len());
-        let mut last_flush = Instant::now();
-        let outcome = (|| -> anyhow::Result<()> {
-            for (key, result, line) in receiver.iter().flatten() {
-                journal.write_all(line.as_bytes())?;
-                journal.write_all(b"\n")?;
-                if last_flush.elapsed() > Duration::from_millis(50) {
-                    journal.flush()?;
-                    last_flush = Instant::now();
-                }
-                bar.inc(1);
-                results.push((key, result));
+                    }
+                });
             }
-            journal.flush()?;
-            Ok(())
-        })();
-        if outcome.is_err() {
-            cancel.store(true, Ordering::Relaxed);
+            drop(sender);
+            let written = Writer {
+                tables,
+                journal,
+                bar,
+                chosen,
+                chunks: &chunks,
+            }
+            .write(receiver, first);
+            if written.is_err() {
+                chunks.cancel();
+            }
+            written
+        })
+    }
+
+    fn run_chunk(&self, chunk: usize, positions: std::ops::Range<u64>) -> ChunkRows {
+        let (mut records, mut path, mut trace) = (Vec::new(), Vec::new(), Vec::new());
+        let mut drawn = Vec::new();
+        for index in positions.clone() {
+            let key = self.order.key(index);
+            let result = run_trial(&self.work.input(key));
+            if self.choice.draws(key) {
+                drawn.push((key, result.record.status == TrialStatus::Solved));
+            }
+            records.push(result.record);
+            path.extend(result.path);
+            trace.extend(result.trace);
         }
-        outcome
-            .with_context(|| format!("writing {}", journal_path.display()))
-            .map(|()| results)
-    })
+        ChunkRows {
+            chunk,
+            trials: positions.end - positions.start,
+            texts: [csv_lines(&records), csv_lines(&path), csv_lines(&trace)],
+            drawn,
+        }
+    }
+}
+
+/// The thread that puts finished chunks in order and appends them to the tables.
+struct Writer<'a> {
+    tables: &'a mut PartialTables,
+    journal: &'a mut Journal,
+    bar: &'a ProgressBar,
+    chosen: &'a mut Chosen,
+    chunks: &'a OrderedChunks,
+}
+
+impl Writer<'_> {
+    /// Writes every chunk `receiver` brings, returning the trials written (from `written`).
+    fn write(self, receiver: mpsc::Receiver<ChunkRows>, mut written: u64) -> anyhow::Result<u64> {
+        let mut reorder = Reorder::new(0);
+        let mut last_checkpoint = Instant::now();
+        for rows in receiver {
+            for due in reorder.push(rows.chunk, rows) {
+                self.tables
+                    .append(due.texts.each_ref().map(String::as_str))?;
+                written += due.trials;
+                self.bar.inc(due.trials);
+                for (key, solved) in due.drawn {
+                    self.chosen.note(key, solved);
+                }
+            }
+            self.chunks.set_written(reorder.next());
+            if last_checkpoint.elapsed() >= CHECKPOINT_EVERY {
+                let checkpoint = self.tables.checkpoint(written)?;
+                self.journal
+                    .record(&checkpoint)
+                    .context("writing the run's journal")?;
+                last_checkpoint = Instant::now();
+            }
+        }
+        Ok(written)
+    }
 }
 
 /// Writes `convergence.csv` when there are rows, and removes a stale one when there are none.
@@ -1026,28 +1179,5 @@ mod tests {
         for bad in ["0/3", "4/3", "3", "a/b", "1/0"] {
             assert!(bad.parse::<Shard>().is_err(), "{bad}");
         }
-    }
-
-    #[test]
-    fn torn_journal_lines_are_dropped_and_truncated() {
-        let dir = std::env::temp_dir().join(format!("journal-test-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        let path = dir.join(JOURNAL_FILE);
-        let good = serde_json::to_string(&JournalLine {
-            key: Key {
-                scenario: 0,
-                planner: 1,
-                trial: 2,
-            },
-            row: "a,b\n".into(),
-            path: String::new(),
-            trace: String::new(),
-        })
-        .unwrap();
-        fs::write(&path, format!("{good}\n{}", &good[..good.len() / 2])).unwrap();
-        let lines = read_journal(&path).unwrap();
-        assert_eq!(lines.len(), 1);
-        assert_eq!(fs::read_to_string(&path).unwrap(), format!("{good}\n"));
-        fs::remove_dir_all(dir).unwrap();
     }
 }

@@ -9,7 +9,7 @@ use std::process::Stdio;
 use std::time::{Duration, Instant};
 
 use common::{
-    check, flag_run, harness, journal_lines, scenario, scratch, wait_while_running, without_timing,
+    check, flag_run, harness, rows_written, scenario, scratch, wait_while_running, without_timing,
     without_timing_of,
 };
 
@@ -154,7 +154,9 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
     let leftovers: Vec<String> = std::fs::read_dir(&cut)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".tmp") || n == ".lock" || n == "journal.jsonl")
+        .filter(|n| {
+            n.ends_with(".tmp") || n.ends_with(".partial") || n == ".lock" || n == "journal.jsonl"
+        })
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
 }
@@ -173,14 +175,34 @@ fn an_output_path_that_cannot_be_a_directory_is_a_clear_error() {
     assert!(!stderr.contains("panicked"));
 }
 
-/// A full disk while the final table is written: the run fails with a clear error, the previous
+/// A full disk while a run writes its last files: the run fails with a clear error, the previous
 /// table of the same experiment is left as it was, no temporary file remains, and `--resume`
-/// finishes the run from its journal once there is room again. The full disk is `/dev/full`,
-/// put where the table's temporary file will be created once the run is under way.
+/// finishes the run from its journal, without running a trial again, once there is room. The
+/// full disk is `/dev/full`, put where the figures' temporary file will be created once the run
+/// is under way. Then a disk full from the first write of the tables: the run fails and the
+/// directory keeps its complete results.
 #[test]
 fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
     let dir = scratch("full");
     let run = |out: &Path| flag_run("paper-code", "rrt-code", 1500, 4, out);
+    // The same run, saying on stderr how many trials it ran.
+    let told = |out: &Path| {
+        let mut c = harness();
+        c.args([
+            "run",
+            "--planner",
+            "rrt-code",
+            "--trials",
+            "1500",
+            "--seed",
+            "4",
+        ])
+        .arg("--scenario")
+        .arg(scenario("paper-code"))
+        .arg("--out")
+        .arg(out);
+        c
+    };
     let out = dir.join("out");
     assert!(run(&out).status().unwrap().success());
     let before = std::fs::read(out.join("trials.csv")).unwrap();
@@ -191,30 +213,46 @@ fn a_full_disk_keeps_the_previous_results_and_resume_recovers() {
         .spawn()
         .unwrap();
     wait_while_running(&mut child, "the disk could fill", || {
-        journal_lines(&out) >= 50
+        rows_written(&out) >= 50
     });
-    std::os::unix::fs::symlink("/dev/full", out.join(".trials.csv.tmp")).unwrap();
+    std::os::unix::fs::symlink("/dev/full", out.join(".figures.json.tmp")).unwrap();
     let failed = child.wait_with_output().unwrap();
-    assert_eq!(failed.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&failed.stderr);
-    assert!(
-        stderr.contains("trials.csv") && stderr.contains("No space left"),
-        "{stderr}"
-    );
-    assert!(!stderr.contains("panicked"));
+    assert_full_disk_error(&failed, "figures.json");
     assert_eq!(
         std::fs::read(out.join("trials.csv")).unwrap(),
         before,
         "the previous table is intact"
     );
     assert!(
-        !out.join(".trials.csv.tmp").exists(),
+        !out.join(".figures.json.tmp").exists(),
         "no temporary file is left"
     );
 
-    assert!(run(&out).arg("--resume").status().unwrap().success());
+    let resumed = check(told(&out).arg("--resume").output().unwrap());
+    let said = String::from_utf8_lossy(&resumed.stderr);
+    assert!(said.contains("(0 run now, 1500 resumed)"), "{said}");
     assert_eq!(
         without_timing(&out.join("trials.csv")),
         without_timing_of(&before)
     );
+
+    let finished = std::fs::read(out.join("trials.csv")).unwrap();
+    let partial = out.join("trials.csv.partial");
+    std::os::unix::fs::symlink("/dev/full", &partial).unwrap();
+    assert_full_disk_error(&run(&out).output().unwrap(), "trials.csv.partial");
+    std::fs::remove_file(&partial).unwrap();
+    assert_eq!(std::fs::read(out.join("trials.csv")).unwrap(), finished);
+    let again = check(told(&out).arg("--resume").output().unwrap());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("(0 run now"));
+}
+
+/// Asserts the run failed on a full disk, naming `file`, without a panic.
+fn assert_full_disk_error(failed: &std::process::Output, file: &str) {
+    assert_eq!(failed.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert!(
+        stderr.contains(file) && stderr.contains("No space left"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"));
 }

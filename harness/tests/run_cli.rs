@@ -7,7 +7,7 @@ use std::process::{Output, Stdio};
 mod common;
 
 use common::{
-    check, flag_run, harness, journal_lines, scenario, scratch, wait_while_running, without_timing,
+    check, flag_run, harness, rows_written, scenario, scratch, wait_while_running, without_timing,
 };
 
 /// An experiment over two scenarios and four planners, written into `dir`.
@@ -124,7 +124,7 @@ fn a_killed_run_resumed_matches_an_uninterrupted_one() {
         .spawn()
         .unwrap();
     wait_while_running(&mut child, "it could be interrupted", || {
-        journal_lines(&cut) >= 100
+        rows_written(&cut) >= 100
     });
     child.kill().unwrap(); // SIGKILL: no chance to clean up
     child.wait().unwrap();

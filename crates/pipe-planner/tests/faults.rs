@@ -280,7 +280,9 @@ fn rows_do_not_depend_on_threads_shards_or_resume() {
         .spawn()
         .unwrap();
     let started = Instant::now();
-    while std::fs::read_to_string(cut.join("journal.jsonl")).map_or(0, |t| t.lines().count()) < 30 {
+    while std::fs::read_to_string(cut.join("trials.csv.partial")).map_or(0, |t| t.lines().count())
+        < 30
+    {
         assert!(
             child.try_wait().unwrap().is_none(),
             "the run ended before it was cut"

@@ -56,9 +56,9 @@ pub fn check(out: Output) -> Output {
     out
 }
 
-/// Lines in `dir`'s journal so far.
-pub fn journal_lines(dir: &Path) -> usize {
-    std::fs::read_to_string(dir.join("journal.jsonl")).map_or(0, |t| t.lines().count())
+/// Rows of `trials.csv` a run in progress in `dir` has written so far (with its header line).
+pub fn rows_written(dir: &Path) -> usize {
+    std::fs::read_to_string(dir.join("trials.csv.partial")).map_or(0, |t| t.lines().count())
 }
 
 /// Waits until `ready()` while `child` is still running; fails if it ends first or after a minute.
