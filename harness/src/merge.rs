@@ -1,27 +1,35 @@
 //! `harness merge DIR... --out DIR`: shard directories into one result, as if run whole; or
 //! whole runs (ours, or imported from OMPL) side by side in one result.
 //!
-//! Design choice: merging trusts nothing it can check. Every shard must come from the same
-//! experiment (identities equal but for the shard), every shard of `1..=N` must be present once,
-//! and every (scenario, planner, trial) row must appear exactly once; anything else is an error
-//! that names the missing or doubled shards and trials. Rows are then sorted exactly as a whole
-//! run sorts them, so the merged `trials.csv` equals a single run's (timing columns aside).
-//! Whole runs (no shard) are combined instead: their planners side by side, each on its own
-//! run's scenarios; a scenario of one name must be the same file in every run, and a planner
-//! label may appear in one run only.
+//! Design choices:
+//! - Merging trusts nothing it can check. Every shard must come from the same experiment
+//!   (identities equal but for the shard), every shard of `1..=N` must be present once, and the
+//!   merged rows must be exactly the experiment's trials, each once; anything else is an error
+//!   that names the missing or doubled shards and trials. The merged `trials.csv` equals a single
+//!   run's (timing columns aside).
+//! - Shards stream: each holds its rows in the whole run's order, so the tables are merged k ways
+//!   by (scenario, planner, trial), holding one row per shard, never a shard whole.
+//! - Whole runs (no shard) are combined instead: their planners side by side, each on its own
+//!   run's scenarios; a scenario of one name must be the same file in every run, and a planner
+//!   label may appear in one run only. Their rows are read whole and put in the combined order
+//!   (a run's scenarios need not come in that order); such runs are comparisons of a few
+//!   thousand trials, not a cluster's output.
 
-use std::collections::BTreeMap;
+use std::cmp::Reverse;
+use std::collections::{BTreeMap, BinaryHeap};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
 
-use crate::figures::{
-    Figures, FirstTrial, LaterTrial, copy_scenario_copies, read_figures, write_figures,
+use crate::figures::{Figures, copy_scenario_copies, read_figures, write_figures};
+use crate::record::{
+    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, read_csv,
 };
-use crate::record::{PATH_HEADER, PathRow, TRIAL_HEADER, TraceRow, TrialRecord, write_csv};
 use crate::run::{
-    Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_results, write_atomically, write_meta,
-    write_traces,
+    CONVERGENCE_FILE, Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, TrialOrder,
+    load_complete_meta, remove_if_present, write_atomically, write_meta,
 };
 
 /// What a merge wrote.
@@ -45,17 +53,14 @@ fn list(items: &[u64]) -> String {
     format!("{}{more}", shown.join(", "))
 }
 
-/// One shard directory, read.
-struct ShardResults {
+/// One input directory: its description and figures (its tables are read as they merge).
+struct Input {
     dir: PathBuf,
     meta: Meta,
-    records: Vec<TrialRecord>,
-    paths: Option<Vec<PathRow>>,
-    traces: Vec<TraceRow>,
     figures: Figures,
 }
 
-/// A row's place in a whole run: (scenario, planner, trial) in the experiment's order.
+/// A row's place in the merged result: (scenario, planner, trial) in its order.
 type Place = (usize, usize, u64);
 
 /// Merges the shard directories `inputs` into `out`.
@@ -63,20 +68,14 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     if inputs.is_empty() {
         bail!("name at least one shard directory");
     }
-    let bar = crate::progress::steps(inputs.len() as u64 + 1);
     let mut loaded = Vec::new();
     for dir in inputs {
-        bar.set_message(format!("reading {}", dir.display()));
-        let results =
-            load_results(dir).with_context(|| format!("reading shard {}", dir.display()))?;
-        bar.inc(1);
+        let meta =
+            load_complete_meta(dir).with_context(|| format!("reading shard {}", dir.display()))?;
         let figures = read_figures(dir)?.unwrap_or_default();
-        loaded.push(ShardResults {
+        loaded.push(Input {
             dir: dir.clone(),
-            meta: results.meta,
-            records: results.records,
-            paths: results.paths,
-            traces: results.traces,
+            meta,
             figures,
         });
     }
@@ -88,27 +87,40 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         check_every_shard_once(&loaded, &identity)?;
         identity
     };
-    let order = Order::of(&identity);
-    let merged = Merged::collect(&loaded, &order)?;
-    if !combining {
-        merged.check_complete(&identity)?;
-    }
     refuse_other_results(out, &identity)?;
-    let trials = merged.rows.len();
-    bar.set_message(format!("writing {}", out.display()));
-    merged.write(out, &identity)?;
-    bar.finish_and_clear();
+    let tables = Tables {
+        loaded: &loaded,
+        order: Order::of(&identity),
+        combining,
+    };
+    let bar = crate::progress::steps(4);
+    bar.set_message(format!("merging {TRIALS_FILE}"));
+    let trials = tables.merge_trials(out, &identity)?;
+    bar.inc(1);
+    bar.set_message(format!("merging {PATHS_FILE}"));
+    if identity.paths {
+        tables.merge::<PathRow>(out, PATHS_FILE, &PATH_HEADER)?;
+    }
+    bar.inc(1);
+    bar.set_message(format!("merging {CONVERGENCE_FILE}"));
+    if tables.merge::<TraceRow>(out, CONVERGENCE_FILE, &TRACE_HEADER)? == 0 {
+        remove_if_present(&out.join(CONVERGENCE_FILE))?;
+    }
+    bar.inc(1);
+    bar.set_message("figures and scenarios");
+    write_figures(out, &tables.figures()?)?;
     copy_every_scenario(&loaded, out)?;
+    bar.finish_and_clear();
     let first = &loaded[0].meta;
     let meta = Meta {
-        identity,
+        identity: identity.clone(),
         command,
         threads: loaded.iter().map(|s| s.meta.threads).max().unwrap_or(1),
         harness_version: env!("CARGO_PKG_VERSION").to_string(),
         git_commit: first.git_commit.clone(),
         scenario_files: union(loaded.iter().map(|s| &s.meta.scenario_files)),
         report: first.report.clone(),
-        trials_total: trials as u64,
+        trials_total: trials,
         complete: true,
         trials_seconds: loaded.iter().map(|s| s.meta.trials_seconds).sum(),
         peak_rss_kib: loaded.iter().filter_map(|s| s.meta.peak_rss_kib).max(),
@@ -120,13 +132,13 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     write_meta(out, &meta)?;
     Ok(MergeReport {
         shards: loaded.len(),
-        trials,
+        trials: trials as usize,
         combined: combining,
     })
 }
 
 /// The experiment every shard comes from (its identity without the shard).
-fn common_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
+fn common_identity(loaded: &[Input]) -> anyhow::Result<Identity> {
     let whole = |m: &Meta| Identity {
         shard: None,
         ..m.identity.clone()
@@ -158,7 +170,7 @@ fn union<'a, T: PartialEq + Clone + 'a>(lists: impl Iterator<Item = &'a Vec<T>>)
 
 /// The identity of whole runs set side by side: every scenario once (one name, one file), every
 /// planner of every run (labels unique), each on the scenarios of its own run.
-fn combined_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
+fn combined_identity(loaded: &[Input]) -> anyhow::Result<Identity> {
     let first = &loaded[0].meta.identity;
     let mut identity = Identity {
         name: loaded
@@ -223,7 +235,7 @@ fn combined_identity(loaded: &[ShardResults]) -> anyhow::Result<Identity> {
 }
 
 /// Copies each scenario from the first input that holds it.
-fn copy_every_scenario(loaded: &[ShardResults], out: &Path) -> anyhow::Result<()> {
+fn copy_every_scenario(loaded: &[Input], out: &Path) -> anyhow::Result<()> {
     let mut copied: Vec<String> = Vec::new();
     for shard in loaded {
         let mut own = shard.meta.identity.clone();
@@ -235,10 +247,10 @@ fn copy_every_scenario(loaded: &[ShardResults], out: &Path) -> anyhow::Result<()
 }
 
 /// Every shard `1..=N` of one split is present exactly once.
-fn check_every_shard_once(loaded: &[ShardResults], identity: &Identity) -> anyhow::Result<()> {
+fn check_every_shard_once(loaded: &[Input], identity: &Identity) -> anyhow::Result<()> {
     let mut by_shard: BTreeMap<u64, &Path> = BTreeMap::new();
     let count = loaded[0].meta.identity.shard.map(|s| s.count);
-    for ShardResults { dir, meta, .. } in loaded {
+    for Input { dir, meta, .. } in loaded {
         let Some(shard) = meta.identity.shard else {
             bail!(
                 "{} is a whole run, not a shard: there is nothing to merge it with",
@@ -302,6 +314,11 @@ impl<'a> Order<'a> {
         }
     }
 
+    fn place_of<T: Placed>(&self, row: &T) -> anyhow::Result<Place> {
+        let (scenario, planner, trial) = row.names();
+        self.place(scenario, planner, trial)
+    }
+
     fn place(&self, scenario: &str, planner: &str, trial: u64) -> anyhow::Result<Place> {
         Ok((
             *self
@@ -317,103 +334,249 @@ impl<'a> Order<'a> {
     }
 }
 
-/// Every shard's rows, each at its place in a whole run.
-struct Merged {
-    rows: BTreeMap<Place, TrialRecord>,
-    paths: Vec<((Place, u64), PathRow)>,
-    traces: Vec<(Place, TraceRow)>,
-    figures: Vec<(Place, FirstTrial)>,
-    later: Vec<(Place, LaterTrial)>,
+/// A table row, placed by its scenario, planner and trial.
+trait Placed: Serialize + DeserializeOwned + 'static {
+    fn names(&self) -> (&str, &str, u64);
 }
 
-impl Merged {
-    /// Places every row; a trial in two shards is an error naming it.
-    fn collect(loaded: &[ShardResults], order: &Order<'_>) -> anyhow::Result<Self> {
-        let mut merged = Self {
-            rows: BTreeMap::new(),
-            paths: Vec::new(),
-            traces: Vec::new(),
-            figures: Vec::new(),
-            later: Vec::new(),
+impl Placed for TrialRecord {
+    fn names(&self) -> (&str, &str, u64) {
+        (&self.scenario, &self.planner, self.trial)
+    }
+}
+
+impl Placed for PathRow {
+    fn names(&self) -> (&str, &str, u64) {
+        (&self.scenario, &self.planner, self.trial)
+    }
+}
+
+impl Placed for TraceRow {
+    fn names(&self) -> (&str, &str, u64) {
+        (&self.scenario, &self.planner, self.trial)
+    }
+}
+
+/// One input's rows of a table in the merged order, each with its place.
+type Rows<'a, T> = Box<dyn Iterator<Item = anyhow::Result<(Place, T)>> + 'a>;
+
+/// The inputs' tables, merged into one directory.
+struct Tables<'a> {
+    loaded: &'a [Input],
+    order: Order<'a>,
+    combining: bool,
+}
+
+impl Tables<'_> {
+    /// Merges `trials.csv`, checking that its rows are the experiment's trials, each once (for
+    /// shards: all of them); returns how many.
+    fn merge_trials(&self, out: &Path, identity: &Identity) -> anyhow::Result<u64> {
+        let mut check = TrialCheck {
+            order: (!self.combining).then(|| TrialOrder::of(identity)),
+            next: 0,
+            last: None,
+            missing: std::collections::BTreeSet::new(),
         };
-        let mut doubled = Vec::new();
-        for shard in loaded {
-            for r in &shard.records {
-                if merged
-                    .rows
-                    .insert(order.place(&r.scenario, &r.planner, r.trial)?, r.clone())
-                    .is_some()
-                {
-                    doubled.push(r.trial);
-                }
-            }
-            for p in shard.paths.iter().flatten() {
-                let place = order.place(&p.scenario, &p.planner, p.trial)?;
-                merged.paths.push(((place, p.index), p.clone()));
-            }
-            for r in &shard.traces {
-                merged
-                    .traces
-                    .push((order.place(&r.scenario, &r.planner, r.trial)?, r.clone()));
-            }
-            for f in &shard.figures.first_trials {
-                merged
-                    .figures
-                    .push((order.place(&f.scenario, &f.planner, 0)?, f.clone()));
-            }
-            for f in &shard.figures.later_trials {
-                merged
-                    .later
-                    .push((order.place(&f.scenario, &f.planner, f.trial)?, f.clone()));
-            }
-        }
-        if !doubled.is_empty() {
-            doubled.sort_unstable();
-            doubled.dedup();
-            bail!("trials {} appear in more than one shard", list(&doubled));
-        }
-        Ok(merged)
+        self.merge_checked::<TrialRecord>(out, TRIALS_FILE, &TRIAL_HEADER, Some(&mut check))
     }
 
-    /// Every trial of the experiment is present.
-    fn check_complete(&self, identity: &Identity) -> anyhow::Result<()> {
-        let expected = identity.pairs() * identity.trials as usize;
-        if self.rows.len() != expected {
-            let present: std::collections::BTreeSet<u64> = self.rows.keys().map(|k| k.2).collect();
-            let absent: Vec<u64> = (0..identity.trials)
-                .filter(|t| !present.contains(t))
-                .collect();
-            bail!(
-                "the shards hold {} of {expected} trial rows; missing trials {}",
-                self.rows.len(),
-                list(&absent)
-            );
+    /// Merges the table `name` into `out` (an optional table absent from every input is not
+    /// written); returns the rows written.
+    fn merge<T: Placed>(&self, out: &Path, name: &str, header: &[&str]) -> anyhow::Result<u64> {
+        self.merge_checked::<T>(out, name, header, None)
+    }
+
+    fn merge_checked<T: Placed>(
+        &self,
+        out: &Path,
+        name: &str,
+        header: &[&str],
+        mut check: Option<&mut TrialCheck>,
+    ) -> anyhow::Result<u64> {
+        let optional = name == CONVERGENCE_FILE;
+        let mut sources = Vec::with_capacity(self.loaded.len());
+        for input in self.loaded {
+            sources.push(self.rows::<T>(input.dir.join(name), optional)?);
+        }
+        let mut heads = KWay::start(sources)?;
+        if optional && heads.is_empty() {
+            return Ok(0);
+        }
+        let mut written = 0;
+        write_atomically(out, name, |w| {
+            let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(w);
+            writer.write_record(header)?;
+            while let Some((place, row)) = heads.pop()? {
+                if let Some(check) = check.as_deref_mut() {
+                    check.row(place, row.names())?;
+                }
+                writer.serialize(&row)?;
+                written += 1;
+            }
+            if let Some(check) = check {
+                check.end(written)?;
+            }
+            writer.flush()?;
+            Ok(())
+        })?;
+        Ok(written)
+    }
+
+    /// The rows of one input's table `file`, in the merged order: a shard's streamed (and
+    /// checked to be in order), a whole run's read and sorted.
+    fn rows<T: Placed>(&self, file: PathBuf, optional: bool) -> anyhow::Result<Rows<'_, T>> {
+        if optional && !file.is_file() {
+            return Ok(Box::new(std::iter::empty()));
+        }
+        if self.combining {
+            let mut rows = Vec::new();
+            for row in read_csv::<T>(&file)? {
+                rows.push((self.order.place_of(&row)?, row));
+            }
+            // Stable: a trial's path points and improvements keep their order.
+            rows.sort_by_key(|(place, _)| *place);
+            return Ok(Box::new(rows.into_iter().map(Ok)));
+        }
+        let reader = csv::Reader::from_path(&file)
+            .with_context(|| format!("cannot read {}", file.display()))?;
+        let mut last = None;
+        Ok(Box::new(reader.into_deserialize::<T>().enumerate().map(
+            move |(i, row)| {
+                let at = || format!("{}: row {}", file.display(), i + 2);
+                let row: T = row.with_context(|| format!("{} is malformed", at()))?;
+                let place = self.order.place_of(&row).with_context(at)?;
+                if last.is_some_and(|last| place < last) {
+                    bail!("{} is out of the run's order (was the file edited?)", at());
+                }
+                last = Some(place);
+                Ok((place, row))
+            },
+        )))
+    }
+
+    /// Every input's figures, in the merged order.
+    fn figures(&self) -> anyhow::Result<Figures> {
+        let (mut firsts, mut laters) = (Vec::new(), Vec::new());
+        for input in self.loaded {
+            for f in &input.figures.first_trials {
+                firsts.push((self.order.place(&f.scenario, &f.planner, 0)?, f.clone()));
+            }
+            for f in &input.figures.later_trials {
+                laters.push((
+                    self.order.place(&f.scenario, &f.planner, f.trial)?,
+                    f.clone(),
+                ));
+            }
+        }
+        firsts.sort_by_key(|(place, _)| *place);
+        laters.sort_by_key(|(place, _)| *place);
+        Ok(Figures {
+            first_trials: firsts.into_iter().map(|(_, f)| f).collect(),
+            later_trials: laters.into_iter().map(|(_, f)| f).collect(),
+        })
+    }
+}
+
+/// A k-way merge: the next row of every input, smallest place first (ties: the earlier input,
+/// and within an input the order of its rows).
+struct KWay<'a, T> {
+    sources: Vec<Rows<'a, T>>,
+    heads: BinaryHeap<Reverse<(Place, usize)>>,
+    pending: Vec<Option<T>>,
+}
+
+impl<'a, T> KWay<'a, T> {
+    fn start(sources: Vec<Rows<'a, T>>) -> anyhow::Result<Self> {
+        let mut kway = Self {
+            pending: sources.iter().map(|_| None).collect(),
+            heads: BinaryHeap::with_capacity(sources.len()),
+            sources,
+        };
+        for input in 0..kway.sources.len() {
+            kway.advance(input)?;
+        }
+        Ok(kway)
+    }
+
+    fn is_empty(&self) -> bool {
+        self.heads.is_empty()
+    }
+
+    fn advance(&mut self, input: usize) -> anyhow::Result<()> {
+        if let Some(next) = self.sources[input].next() {
+            let (place, row) = next?;
+            self.pending[input] = Some(row);
+            self.heads.push(Reverse((place, input)));
         }
         Ok(())
     }
 
-    /// Writes the tables and figures in a whole run's order.
-    fn write(mut self, out: &Path, identity: &Identity) -> anyhow::Result<()> {
-        let records: Vec<TrialRecord> = self.rows.into_values().collect();
-        write_atomically(out, TRIALS_FILE, |w| {
-            Ok(write_csv(&records, &TRIAL_HEADER, w)?)
-        })?;
-        if identity.paths {
-            self.paths.sort_by_key(|(k, _)| *k);
-            let rows: Vec<PathRow> = self.paths.into_iter().map(|(_, r)| r).collect();
-            write_atomically(out, PATHS_FILE, |w| Ok(write_csv(&rows, &PATH_HEADER, w)?))?;
-        }
-        // A stable sort keeps each trial's improvements in the order the planner recorded them.
-        self.traces.sort_by_key(|(k, _)| *k);
-        let traces: Vec<TraceRow> = self.traces.into_iter().map(|(_, r)| r).collect();
-        write_traces(out, &traces)?;
-        self.figures.sort_by_key(|(k, _)| *k);
-        self.later.sort_by_key(|(k, _)| *k);
-        let figures = Figures {
-            first_trials: self.figures.into_iter().map(|(_, f)| f).collect(),
-            later_trials: self.later.into_iter().map(|(_, f)| f).collect(),
+    fn pop(&mut self) -> anyhow::Result<Option<(Place, T)>> {
+        let Some(Reverse((place, input))) = self.heads.pop() else {
+            return Ok(None);
         };
-        write_figures(out, &figures)
+        let row = self.pending[input].take().expect("a head has its row");
+        self.advance(input)?;
+        Ok(Some((place, row)))
+    }
+}
+
+/// Checks merged trial rows as they are written: strictly in order (no trial twice) and, for
+/// shards, exactly the experiment's trials, naming those missing.
+struct TrialCheck {
+    order: Option<TrialOrder>,
+    next: u64,
+    last: Option<Place>,
+    missing: std::collections::BTreeSet<u64>,
+}
+
+impl TrialCheck {
+    fn row(&mut self, place: Place, names: (&str, &str, u64)) -> anyhow::Result<()> {
+        let (scenario, planner, trial) = names;
+        if self.last == Some(place) {
+            bail!(
+                "trial {} of {} on {} appears in more than one shard",
+                trial,
+                planner,
+                scenario
+            );
+        }
+        self.last = Some(place);
+        let Some(trials) = &self.order else {
+            return Ok(());
+        };
+        while self.next < trials.len() && trials.place(self.next) < place {
+            self.missing.insert(trials.place(self.next).2);
+            self.next += 1;
+        }
+        if self.next < trials.len() && trials.place(self.next) == place {
+            self.next += 1;
+            return Ok(());
+        }
+        bail!(
+            "trial {} of {} on {} is not one of the experiment's trials",
+            trial,
+            planner,
+            scenario
+        )
+    }
+
+    fn end(&mut self, written: u64) -> anyhow::Result<()> {
+        let Some(trials) = &self.order else {
+            return Ok(());
+        };
+        for index in self.next..trials.len() {
+            self.missing.insert(trials.place(index).2);
+        }
+        if !self.missing.is_empty() {
+            let missing: Vec<u64> = self.missing.iter().copied().collect();
+            bail!(
+                "the shards hold {written} of {} trial rows; missing trials {}",
+                trials.len(),
+                list(&missing)
+            );
+        }
+        Ok(())
     }
 }
 

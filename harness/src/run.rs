@@ -299,7 +299,7 @@ struct Key {
 
 /// The trials of a run (or shard) in the experiment's order, by position: each (scenario,
 /// planner) pair that runs, in order, with its trials, so no list of every trial is held.
-struct TrialOrder {
+pub(crate) struct TrialOrder {
     pairs: Vec<(usize, usize)>,
     per_pair: u64,
     first_trial: u64,
@@ -307,7 +307,7 @@ struct TrialOrder {
 }
 
 impl TrialOrder {
-    fn of(identity: &Identity) -> Self {
+    pub(crate) fn of(identity: &Identity) -> Self {
         let pairs = (0..identity.scenarios.len())
             .flat_map(|s| {
                 (0..identity.planners.len())
@@ -327,8 +327,14 @@ impl TrialOrder {
         }
     }
 
-    fn len(&self) -> u64 {
+    pub(crate) fn len(&self) -> u64 {
         self.pairs.len() as u64 * self.per_pair
+    }
+
+    /// The (scenario, planner, trial) indices of the trial at position `index`.
+    pub(crate) fn place(&self, index: u64) -> (usize, usize, u64) {
+        let key = self.key(index);
+        (key.scenario, key.planner, key.trial)
     }
 
     /// The trial at position `index` (below [`Self::len`]).
@@ -427,7 +433,7 @@ pub fn git_commit() -> Option<String> {
     })
 }
 
-fn remove_if_present(path: &Path) -> anyhow::Result<()> {
+pub(crate) fn remove_if_present(path: &Path) -> anyhow::Result<()> {
     match fs::remove_file(path) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
             Err(e).with_context(|| format!("cannot remove {}", path.display()))
@@ -1138,8 +1144,8 @@ pub struct Results {
     pub traces: Vec<TraceRow>,
 }
 
-/// Loads the rows of a complete results directory.
-pub fn load_results(dir: &Path) -> anyhow::Result<Results> {
+/// Reads `meta.json` of a results directory whose run is complete.
+pub fn load_complete_meta(dir: &Path) -> anyhow::Result<Meta> {
     let meta = load_meta(dir)?;
     if !meta.complete {
         bail!(
@@ -1147,6 +1153,12 @@ pub fn load_results(dir: &Path) -> anyhow::Result<Results> {
             dir.display()
         );
     }
+    Ok(meta)
+}
+
+/// Loads the rows of a complete results directory.
+pub fn load_results(dir: &Path) -> anyhow::Result<Results> {
+    let meta = load_complete_meta(dir)?;
     let records = read_csv(&dir.join(TRIALS_FILE))?;
     let paths = if meta.identity.paths {
         Some(read_csv(&dir.join(PATHS_FILE))?)

@@ -196,6 +196,66 @@ fn merged_shards_match_the_whole_run_and_gaps_are_named() {
     assert!(String::from_utf8_lossy(&doubled.stderr).contains("shard 1/3 is given twice"));
 }
 
+/// A shard whose table lost a row, or had two rows swapped, is refused with the trial named;
+/// the merge writes no table.
+#[test]
+fn a_shard_with_a_row_lost_or_moved_is_refused_naming_it() {
+    let dir = scratch("shard-rows");
+    let experiment = small_experiment(&dir, 6);
+    for k in 1..=2 {
+        run_into(
+            &experiment,
+            &dir.join(format!("shard{k}")),
+            &["--shard", &format!("{k}/2")],
+        );
+    }
+    let table = dir.join("shard2/trials.csv");
+    let original = std::fs::read_to_string(&table).unwrap();
+    let lines: Vec<&str> = original.lines().collect();
+    // Shard 2/2 holds trials 1, 3, 5 of each pair; its fourth line is trial 5 of the first pair.
+    assert!(
+        lines[3].starts_with("paper-code,dccppa-code,5,"),
+        "{}",
+        lines[3]
+    );
+    let merge = |out: &str| {
+        harness()
+            .arg("merge")
+            .arg(dir.join("shard1"))
+            .arg(dir.join("shard2"))
+            .arg("--out")
+            .arg(dir.join(out))
+            .output()
+            .unwrap()
+    };
+    let refused = |out: &str, expected: &str| {
+        let result = merge(out);
+        assert_eq!(result.status.code(), Some(1));
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(stderr.contains(expected), "{stderr}");
+        assert!(!dir.join(out).join("trials.csv").exists(), "{out}");
+    };
+
+    let mut lost = lines.clone();
+    lost.remove(3);
+    std::fs::write(&table, lost.join("\n") + "\n").unwrap();
+    refused(
+        "lost",
+        "the shards hold 47 of 48 trial rows; missing trials 5",
+    );
+
+    let mut swapped = lines.clone();
+    swapped.swap(2, 3);
+    std::fs::write(&table, swapped.join("\n") + "\n").unwrap();
+    refused(
+        "swapped",
+        "shard2/trials.csv: row 4 is out of the run's order",
+    );
+
+    std::fs::write(&table, original).unwrap();
+    check(merge("restored"));
+}
+
 #[test]
 fn replay_reproduces_a_row_and_its_path() {
     let dir = scratch("replay");
