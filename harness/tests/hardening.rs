@@ -1,6 +1,7 @@
 //! Hardening: the experiment loader never panics on mutated files, per-trial time limits end
-//! trials with `timeout`, and a run killed at many moments and resumed each time ends with the
-//! same files as an uninterrupted run and no temporary file left.
+//! trials with `timeout`, and a run killed at many moments (of a thousand trials, of a million)
+//! and resumed each time ends with the same files as an uninterrupted run and no temporary file
+//! left.
 
 mod common;
 
@@ -159,6 +160,52 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
         })
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+/// A million trials, killed at four moments (each after a seeded share of the table is written)
+/// and resumed each time: the tables are streamed, so every resume continues from the last
+/// checkpoint, and the files end identical to an uninterrupted run's.
+#[test]
+fn a_million_trials_killed_four_times_and_resumed_match_an_uninterrupted_run() {
+    let dir = scratch("million");
+    let run = |out: &Path| {
+        let mut c = flag_run("paper-code", "dccppa-code", 1_000_000, 12, out);
+        c.args(["--threads", "2"]);
+        c
+    };
+    let whole = dir.join("whole");
+    check(run(&whole).output().unwrap());
+    let full_size = std::fs::metadata(whole.join("trials.csv")).unwrap().len() as f64;
+
+    let cut = dir.join("cut");
+    let partial = cut.join("trials.csv.partial");
+    let mut rng = trial_rng(1_000_000);
+    let mut share = 0.0;
+    for attempt in 0..4 {
+        share += uniform(&mut rng, 0.05, 0.2);
+        let mut command = run(&cut);
+        if attempt > 0 {
+            command.arg("--resume");
+        }
+        let mut child = command.spawn().unwrap();
+        let written = || std::fs::metadata(&partial).map_or(0, |m| m.len()) as f64;
+        wait_while_running(&mut child, "it could be killed", || {
+            written() >= share * full_size
+        });
+        child.kill().unwrap();
+        child.wait().unwrap();
+        assert!(!cut.join("trials.csv").exists(), "killed at {share:.2}");
+    }
+    check(run(&cut).arg("--resume").output().unwrap());
+    assert!(
+        without_timing(&whole.join("trials.csv")) == without_timing(&cut.join("trials.csv")),
+        "trials.csv differs"
+    );
+    assert_eq!(
+        std::fs::read(whole.join("figures.json")).unwrap(),
+        std::fs::read(cut.join("figures.json")).unwrap()
+    );
+    assert!(!partial.exists() && !cut.join("journal.jsonl").exists());
 }
 
 #[test]
