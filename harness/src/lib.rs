@@ -6,8 +6,10 @@
 //! - [`trial`]: one seeded, timed, validated trial.
 //! - [`record`]: the `trials.csv` and `paths.csv` rows.
 //! - [`figures`]: what the report draws of trial 0, recorded at run time.
-//! - [`run`]: parallel, resumable, shardable experiment runs.
-//! - [`merge`]: shard directories into one result.
+//! - [`run`]: parallel, resumable, shardable experiment runs, their tables streamed to disk
+//!   ([`ordered`]: the trials' order, partial tables, checkpoints).
+//! - [`merge`]: shard directories into one result, k-way.
+//! - [`trial_table`]: `trials.csv` read as a stream into its (scenario, planner) pairs.
 //! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
 //!   Markdown report of a results directory; [`peers`]: the peers' figures it quotes.
 //! - [`ompl_export`], [`ompl_log`], [`ompl_import`]: OMPL's benchmark logs written from our
@@ -40,3 +42,4 @@ pub mod summary;
 pub mod sweep;
 pub mod sweep_report;
 pub mod trial;
+pub mod trial_table;

@@ -1144,6 +1144,16 @@ pub struct Results {
     pub traces: Vec<TraceRow>,
 }
 
+/// The rows of `convergence.csv` in `dir`, none when it has none.
+pub fn read_traces(dir: &Path) -> anyhow::Result<Vec<TraceRow>> {
+    let file = dir.join(CONVERGENCE_FILE);
+    if file.is_file() {
+        read_csv(&file)
+    } else {
+        Ok(Vec::new())
+    }
+}
+
 /// Reads `meta.json` of a results directory whose run is complete.
 pub fn load_complete_meta(dir: &Path) -> anyhow::Result<Meta> {
     let meta = load_meta(dir)?;
@@ -1165,12 +1175,7 @@ pub fn load_results(dir: &Path) -> anyhow::Result<Results> {
     } else {
         None
     };
-    let traces_file = dir.join(CONVERGENCE_FILE);
-    let traces = if traces_file.is_file() {
-        read_csv(&traces_file)?
-    } else {
-        Vec::new()
-    };
+    let traces = read_traces(dir)?;
     Ok(Results {
         meta,
         records,

@@ -17,6 +17,7 @@ use crate::stats::{
     BOOTSTRAP_MAX_N, BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd,
     normal_mean_ci, quantile, wilson,
 };
+use crate::trial_table::TrialTable;
 
 /// Which trials a metric is computed over.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -120,8 +121,8 @@ fn counts(over: Over, r: &TrialRecord) -> bool {
 }
 
 /// The values of `metric` over the trials it is defined on.
-pub fn values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
-    rows.iter()
+pub fn values<'a>(metric: &Metric, rows: impl IntoIterator<Item = &'a TrialRecord>) -> Vec<f64> {
+    rows.into_iter()
         .filter(|r| counts(metric.over, r))
         .filter_map(|r| (metric.value)(r))
         .collect()
@@ -129,11 +130,14 @@ pub fn values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
 
 /// The values of a path metric over the solved-but-invalid paths, which [`values`] leaves out;
 /// empty for other metrics.
-pub fn invalid_values(metric: &Metric, rows: &[&TrialRecord]) -> Vec<f64> {
+pub fn invalid_values<'a>(
+    metric: &Metric,
+    rows: impl IntoIterator<Item = &'a TrialRecord>,
+) -> Vec<f64> {
     if metric.over != Over::Valid {
         return Vec::new();
     }
-    rows.iter()
+    rows.into_iter()
         .filter(|r| is_invalid_path(r))
         .filter_map(|r| (metric.value)(r))
         .collect()
@@ -191,39 +195,20 @@ pub const SUMMARY_HEADER: [&str; 14] = [
     "ci_method",
 ];
 
-/// Records grouped by (scenario, planner), in the given orders.
-pub fn groups<'a>(
-    records: &'a [TrialRecord],
-    scenarios: &[String],
-    planners: &[String],
-) -> Vec<(usize, usize, Vec<&'a TrialRecord>)> {
-    let mut out = Vec::new();
-    for (si, s) in scenarios.iter().enumerate() {
-        for (pi, p) in planners.iter().enumerate() {
-            let rows: Vec<&TrialRecord> = records
-                .iter()
-                .filter(|r| &r.scenario == s && &r.planner == p)
-                .collect();
-            out.push((si, pi, rows));
-        }
-    }
-    out
-}
-
 /// Summary statistics of every metric for every (scenario, planner) with trials (a planner that
 /// does not run on a scenario gets no rows there); bootstrap generators are derived from
 /// `master_seed`.
 pub fn summarize(
-    records: &[TrialRecord],
+    table: &TrialTable,
     scenarios: &[String],
     planners: &[String],
     master_seed: u64,
 ) -> Vec<SummaryRow> {
-    let groups = groups(records, scenarios, planners);
-    let jobs: Vec<(usize, usize, &Vec<&TrialRecord>, usize)> = groups
-        .iter()
+    let jobs: Vec<(usize, usize, &[TrialRecord], usize)> = (0..scenarios.len())
+        .flat_map(|si| (0..planners.len()).map(move |pi| (si, pi)))
+        .map(|(si, pi)| (si, pi, table.pair(si, pi)))
         .filter(|(_, _, rows)| !rows.is_empty())
-        .flat_map(|(si, pi, rows)| (0..METRICS.len()).map(move |mi| (*si, *pi, rows, mi)))
+        .flat_map(|(si, pi, rows)| (0..METRICS.len()).map(move |mi| (si, pi, rows, mi)))
         .collect();
     jobs.par_iter()
         .map(|&(si, pi, rows, mi)| {
@@ -319,11 +304,10 @@ pub const COMPARISON_HEADER: [&str; 12] = [
 /// Every pair of planners on every non-rate metric of every scenario (pairs with an empty side
 /// are left out).
 pub fn compare(
-    records: &[TrialRecord],
+    table: &TrialTable,
     scenarios: &[String],
     planners: &[String],
 ) -> Vec<ComparisonRow> {
-    let groups = groups(records, scenarios, planners);
     let mut jobs = Vec::new();
     for (si, scenario) in scenarios.iter().enumerate() {
         for metric in METRICS.iter().filter(|m| m.over != Over::Rate) {
@@ -334,11 +318,10 @@ pub fn compare(
             }
         }
     }
-    let rows_of = |si: usize, pi: usize| &groups[si * planners.len() + pi].2;
     jobs.par_iter()
         .filter_map(|&(si, scenario, metric, a, b)| {
-            let mut va = values(metric, rows_of(si, a));
-            let mut vb = values(metric, rows_of(si, b));
+            let mut va = values(metric, table.pair(si, a));
+            let mut vb = values(metric, table.pair(si, b));
             if va.is_empty() || vb.is_empty() {
                 return None;
             }
@@ -386,7 +369,8 @@ mod tests {
     fn cpu_row(n: u64) -> SummaryRow {
         let names = ["s".to_string()];
         let planners = ["p".to_string()];
-        summarize(&trials(n), &names, &planners, 7)
+        let table = TrialTable::of(trials(n), &names, &planners);
+        summarize(&table, &names, &planners, 7)
             .into_iter()
             .find(|r| r.metric == "cpu_us")
             .expect("a cpu_us row")
@@ -403,7 +387,9 @@ mod tests {
         let half = crate::stats::Z_95 * (nf * (nf + 1.0) / 12.0).sqrt() / nf.sqrt();
         assert!((large.ci_low.unwrap() - (mean - half)).abs() < 1e-9);
         assert!((large.ci_high.unwrap() - (mean + half)).abs() < 1e-9);
-        let rate = summarize(&trials(5), &["s".into()], &["p".into()], 7);
+        let (names, planners) = (["s".to_string()], ["p".to_string()]);
+        let table = TrialTable::of(trials(5), &names, &planners);
+        let rate = summarize(&table, &names, &planners, 7);
         assert!(
             rate.iter()
                 .filter(|r| r.metric.ends_with("_rate"))

@@ -18,6 +18,7 @@ use crate::charts::{self, SweepLine, SweepPoint};
 use crate::record::{TrialRecord, TrialStatus};
 use crate::run::Identity;
 use crate::stats::{median_ci, quantile, wilson};
+use crate::trial_table::TrialTable;
 
 /// What is drawn against a swept value.
 struct Quantity {
@@ -135,7 +136,7 @@ impl Ord for Value {
 
 /// The axes of a run: each family key that takes several values (lines: planners), then each
 /// planner key (lines: base planners).
-fn axes<'a>(identity: &Identity, records: &'a [TrialRecord]) -> Vec<Axis<'a>> {
+fn axes<'a>(identity: &Identity, records: &'a TrialTable) -> Vec<Axis<'a>> {
     let scenario_value: Vec<Option<&crate::sweep::Sweep>> = identity
         .scenarios
         .iter()
@@ -159,7 +160,7 @@ fn axes<'a>(identity: &Identity, records: &'a [TrialRecord]) -> Vec<Axis<'a>> {
     for ((family, key), members) in crate::sweep::axes(&scenario_value) {
         let value_of: BTreeMap<usize, f64> = members.into_iter().collect();
         let mut lines: BTreeMap<usize, Points<'_>> = BTreeMap::new();
-        for r in records {
+        for r in records.iter() {
             let (Some(&si), Some(&pi)) = (
                 scenario_index.get(r.scenario.as_str()),
                 planner_index.get(r.planner.as_str()),
@@ -188,7 +189,7 @@ fn axes<'a>(identity: &Identity, records: &'a [TrialRecord]) -> Vec<Axis<'a>> {
     for ((base, key), members) in crate::sweep::axes(&planner_value) {
         let mut points: Points<'_> = BTreeMap::new();
         let value_of: BTreeMap<usize, f64> = members.iter().copied().collect();
-        for r in records {
+        for r in records.iter() {
             if let Some(x) = planner_index
                 .get(r.planner.as_str())
                 .and_then(|pi| value_of.get(pi))
@@ -225,7 +226,7 @@ pub struct SweepSection {
 pub fn section(
     dir: &Path,
     identity: &Identity,
-    records: &[TrialRecord],
+    records: &TrialTable,
 ) -> anyhow::Result<SweepSection> {
     let axes = axes(identity, records);
     let (results, timing) = series_tables(identity, records);
@@ -316,7 +317,7 @@ fn trends(axis: &Axis<'_>, timing: bool, md: &mut String) -> std::fmt::Result {
 /// Series of scenarios that are not a swept family (the problems of one Moving AI map, the maps
 /// of a family with nothing swept): each planner's trials pooled per series, as one table for
 /// the results part and one for timing.
-pub fn series_tables(identity: &Identity, records: &[TrialRecord]) -> (String, String) {
+pub fn series_tables(identity: &Identity, records: &TrialTable) -> (String, String) {
     let mut series: Vec<(&str, Vec<&str>)> = Vec::new();
     for s in identity.scenarios.iter().filter(|s| s.sweep.is_none()) {
         let key = crate::sweep::series_of(&s.name);

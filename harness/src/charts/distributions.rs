@@ -312,7 +312,13 @@ fn draw_boxes<Y: Ranged<ValueType = f64>>(
         let colour = planner_colour(&s.label);
         let mut shapes: Vec<DynElement<'static, SVGBackend<'_>, (f64, f64)>> = Vec::new();
         if s.values.len() >= DOT_PLOT_BELOW {
-            box_shapes(&mut shapes, x, colour, &BoxStats::of(&s.values));
+            let stats = BoxStats::of(&s.values);
+            box_shapes(&mut shapes, x, colour, &stats);
+            let outliers = stats.outliers.iter().map(|&v| (x, v));
+            shapes.extend(
+                on_distinct_pixels(chart, outliers)
+                    .map(|at| Circle::new(at, 2, colour.stroke_width(1)).into_dyn()),
+            );
         } else if !s.values.is_empty() {
             let median = crate::stats::quantile(&s.values, 0.5);
             shapes.push(
@@ -328,13 +334,25 @@ fn draw_boxes<Y: Ranged<ValueType = f64>>(
             }));
         }
         let n = s.rejected.len();
-        shapes.extend(s.rejected.iter().enumerate().map(|(i, &v)| {
-            let at = x + 0.38 + 0.06 * dot_offset(i, n);
-            Cross::new((at, v), 3, CROSSING.mix(0.6).stroke_width(1)).into_dyn()
-        }));
+        let rejected =
+            (s.rejected.iter().enumerate()).map(|(i, &v)| (x + 0.38 + 0.06 * dot_offset(i, n), v));
+        shapes.extend(
+            on_distinct_pixels(chart, rejected)
+                .map(|at| Cross::new(at, 3, CROSSING.mix(0.6).stroke_width(1)).into_dyn()),
+        );
         chart.draw_series(shapes).map_err(err)?;
     }
     Ok(())
+}
+
+/// The points that land on pixels no earlier point did: a mark drawn twice at one pixel is the
+/// same mark, so a million trials' outliers draw what a few thousand do, in a file of that size.
+fn on_distinct_pixels<'a, Y: Ranged<ValueType = f64>>(
+    chart: &'a Chart<'_, '_, Y>,
+    points: impl Iterator<Item = (f64, f64)> + 'a,
+) -> impl Iterator<Item = (f64, f64)> + 'a {
+    let mut drawn = std::collections::HashSet::new();
+    points.filter(move |at| drawn.insert(chart.backend_coord(at)))
 }
 
 fn box_shapes(
@@ -361,11 +379,6 @@ fn box_shapes(
         PathElement::new([(x - 0.12, b.high), (x + 0.12, b.high)], line).into_dyn(),
         PathElement::new([(x - 0.12, b.low), (x + 0.12, b.low)], line).into_dyn(),
     ]);
-    shapes.extend(
-        b.outliers
-            .iter()
-            .map(|&v| Circle::new((x, v), 2, colour.stroke_width(1)).into_dyn()),
-    );
 }
 
 /// An estimate with its 95 % interval.

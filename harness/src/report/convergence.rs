@@ -137,7 +137,7 @@ pub(super) fn convergence_of(
             }
         }
     };
-    let grid = grid(axis, timed, &trials)?;
+    let grid = grid(axis, timed, trials)?;
     let mut quartiles: [Vec<f64>; 3] = Default::default();
     for &x in &grid {
         let mut costs: Vec<f64> = trials
@@ -180,7 +180,7 @@ pub(super) fn recorded_times(cx: &Inputs<'_>, si: usize) -> bool {
 /// The grid of a curve: [`CONVERGENCE_GRID`] + 1 iterations from 0 to the last, or as many
 /// times spread evenly on a log scale from the shortest to the longest trial's time (its wall
 /// time when improvements carry recorded times, else its CPU time).
-fn grid(axis: Axis, timed: bool, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
+fn grid(axis: Axis, timed: bool, trials: &[TrialRecord]) -> Option<Vec<f64>> {
     let n = CONVERGENCE_GRID;
     match axis {
         Axis::Iterations => {
@@ -188,7 +188,7 @@ fn grid(axis: Axis, timed: bool, trials: &[&TrialRecord]) -> Option<Vec<f64>> {
             Some((0..=n).map(|g| (last * g / n) as f64).collect())
         }
         Axis::Time => {
-            let time = |r: &&TrialRecord| if timed { Some(r.wall_us) } else { r.cpu_us };
+            let time = |r: &TrialRecord| if timed { Some(r.wall_us) } else { r.cpu_us };
             let times = || trials.iter().filter_map(time).filter(|t| *t > 0.0);
             let (lo, hi) = (times().reduce(f64::min)?, times().reduce(f64::max)?);
             // A tenth of the shortest trial: early improvements show.

@@ -149,10 +149,8 @@ fn references(
 ) -> Vec<charts::Reference> {
     let name = &cx.scenarios[si];
     let mut out = Vec::new();
-    let optimum = cx
-        .records
-        .iter()
-        .find(|r| &r.scenario == name)
+    let optimum = (0..cx.planners.len())
+        .find_map(|pi| cx.trials.pair(si, pi).first())
         .and_then(|r| r.optimal_length);
     if let Some(value) = optimum {
         let label = if dubins {
@@ -258,11 +256,8 @@ fn drawn_paths(
     label: &str,
     first: &[[f64; 2]],
 ) -> charts::PlannerPaths {
-    let record = |trial: u64| {
-        cx.records
-            .iter()
-            .find(|r| r.scenario == scenario && r.planner == label && r.trial == trial)
-    };
+    let rows = rows_of(cx, scenario, label);
+    let record = |trial: u64| rows.iter().find(|r| r.trial == trial);
     let mut paths = Vec::new();
     // A failed trial's partial path is no answer: only solved trials are drawn.
     let mut push = |trial: u64, points: &[[f64; 2]]| {
@@ -406,7 +401,7 @@ fn rates_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> a
 fn effort_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
     let name = &cx.scenarios[si];
     let quartiles = |m: &Metric, label: &str| {
-        let mut v = values(m, &rows_of(cx, name, label));
+        let mut v = values(m, rows_of(cx, name, label));
         v.retain(|x| x.is_finite());
         v.sort_by(f64::total_cmp);
         (!v.is_empty()).then(|| charts::Quartiles {
@@ -476,7 +471,7 @@ fn scale_of(cx: &Inputs<'_>, metric: &Metric) -> Scale {
         .flat_map(|(si, name)| {
             cx.planners_on(si)
                 .into_iter()
-                .flat_map(move |(_, label)| values(metric, &rows_of(cx, name, label)))
+                .flat_map(move |(_, label)| values(metric, rows_of(cx, name, label)))
         });
     Scale {
         log: charts::needs_log(all),
@@ -506,8 +501,8 @@ pub(super) fn box_plots(
                 };
                 charts::BoxSeries {
                     label: label.to_string(),
-                    values: finite_sorted(values(metric, &rows)),
-                    rejected: finite_sorted(invalid_values(metric, &rows)),
+                    values: finite_sorted(values(metric, rows)),
+                    rejected: finite_sorted(invalid_values(metric, rows)),
                 }
             })
             .collect();

@@ -19,10 +19,11 @@ use anyhow::Context;
 use crate::charts;
 use crate::figures::{Figures, FirstTrial, read_figures};
 use crate::record::{TraceRow, TrialRecord, write_csv};
-use crate::run::{Meta, Results, load_results, write_atomically};
+use crate::run::{Meta, TRIALS_FILE, load_complete_meta, read_traces, write_atomically};
 use crate::summary::{
     COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, summarize,
 };
+use crate::trial_table::TrialTable;
 
 use answer::answer;
 use claim::claim;
@@ -54,7 +55,7 @@ pub struct ReportOutput {
 struct Inputs<'a> {
     dir: &'a Path,
     meta: &'a Meta,
-    records: &'a [TrialRecord],
+    trials: &'a TrialTable,
     traces: &'a [TraceRow],
     figures: Option<&'a Figures>,
     scenarios: Vec<String>,
@@ -108,12 +109,9 @@ impl Inputs<'_> {
 pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
     let bar = crate::progress::steps(4);
     bar.set_message(format!("reading {}", dir.join("trials.csv").display()));
-    let Results {
-        meta,
-        records,
-        traces,
-        ..
-    } = load_results(dir)?;
+    let meta = load_complete_meta(dir)?;
+    let trials = TrialTable::read(&dir.join(TRIALS_FILE), &meta.identity)?;
+    let traces = read_traces(dir)?;
     bar.inc(1);
     bar.set_message("summary.csv and comparisons.csv");
     let figures = read_figures(dir)?;
@@ -130,8 +128,8 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         .map(|p| p.label.clone())
         .collect();
     let scenario_names = scenarios.clone();
-    let summary = summarize(&records, &scenarios, &planners, meta.identity.seed);
-    let comparisons = compare(&records, &scenarios, &planners);
+    let summary = summarize(&trials, &scenarios, &planners, meta.identity.seed);
+    let comparisons = compare(&trials, &scenarios, &planners);
     let mut files = vec!["summary.csv".to_string(), "comparisons.csv".to_string()];
     write_atomically(dir, "summary.csv", |w| {
         Ok(write_csv(&summary, &SUMMARY_HEADER, w)?)
@@ -143,7 +141,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
     let cx = Inputs {
         dir,
         meta: &meta,
-        records: &records,
+        trials: &trials,
         traces: &traces,
         figures: figures.as_ref(),
         scenarios,
@@ -168,7 +166,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         bar.inc(1);
     }
     bar.set_message("sweeps and README.md");
-    let sweeps = crate::sweep_report::section(dir, &meta.identity, &records)?;
+    let sweeps = crate::sweep_report::section(dir, &meta.identity, &trials)?;
     files.extend(sweeps.files.iter().cloned());
     let text = markdown(&cx, &charts_of, &sweeps, &warnings);
     write_atomically(dir, "README.md", |w| {
@@ -180,12 +178,14 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
     Ok(ReportOutput { files, warnings })
 }
 
-/// The rows of `planner` on `scenario`.
-fn rows_of<'a>(cx: &Inputs<'a>, scenario: &str, planner: &str) -> Vec<&'a TrialRecord> {
-    cx.records
-        .iter()
-        .filter(|r| r.scenario == scenario && r.planner == planner)
-        .collect()
+/// The rows of `planner` on `scenario` (none for names the run does not have).
+fn rows_of<'a>(cx: &Inputs<'a>, scenario: &str, planner: &str) -> &'a [TrialRecord] {
+    let si = cx.scenarios.iter().position(|s| s == scenario);
+    let pi = cx.planners.iter().position(|p| p == planner);
+    match (si, pi) {
+        (Some(si), Some(pi)) => cx.trials.pair(si, pi),
+        _ => &[],
+    }
 }
 
 fn summary_row<'a>(
@@ -212,7 +212,7 @@ fn id_of<'a>(cx: &'a Inputs<'_>, id: &str) -> Option<&'a str> {
 /// when runs set side by side (`harness merge` of whole runs) ran different counts.
 fn trials_per_pair(cx: &Inputs<'_>) -> String {
     let mut counts: BTreeMap<(&str, &str), u64> = BTreeMap::new();
-    for r in cx.records {
+    for r in cx.trials.iter() {
         *counts.entry((&r.scenario, &r.planner)).or_default() += 1;
     }
     let (lo, hi) = (counts.values().min(), counts.values().max());
@@ -226,7 +226,7 @@ fn trials_per_pair(cx: &Inputs<'_>) -> String {
 /// The title, what the numbers are computed from, and the files of the directory.
 fn preamble(cx: &Inputs<'_>, md: &mut String) {
     let id = &cx.meta.identity;
-    let total = cx.records.len();
+    let total = cx.trials.len();
     // The trial count is in the title: one experiment's 10-trial and 1000-trial runs (the
     // paper's Table III and its statistical run) are different reports.
     let per_pair = trials_per_pair(cx);

@@ -155,9 +155,9 @@ pub(super) fn code_counts_table(
         .map(|&label| {
             let v = (0..shown)
                 .map(|t| {
-                    cx.records
+                    super::rows_of(cx, scenario, label)
                         .iter()
-                        .find(|r| r.scenario == scenario && r.planner == label && r.trial == t)
+                        .find(|r| r.trial == t)
                         .map_or(f64::NAN, |r| r.reported_nodes as f64)
                 })
                 .collect();
@@ -238,10 +238,9 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
         for t in 0..shown {
             let mut line = format!("| {t} |");
             for label in &fair {
-                let cell = cx
-                    .records
+                let cell = super::rows_of(cx, scenario, label)
                     .iter()
-                    .find(|r| &r.scenario == scenario && r.planner == *label && r.trial == t)
+                    .find(|r| r.trial == t)
                     .map_or("–".to_string(), |r| {
                         let mark = if r.valid { "" } else { "×" };
                         if r.status == TrialStatus::Solved {

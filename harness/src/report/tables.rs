@@ -194,7 +194,7 @@ fn quality_table(cx: &Inputs<'_>, si: usize, md: &mut String) {
     let length = metric("path_length").expect("path_length is summarized");
     for (_, planner) in cx.planners_on(si) {
         let get = |m: &str| summary_row(cx, scenario, planner, m);
-        let mut rejected = invalid_values(length, &super::rows_of(cx, scenario, planner));
+        let mut rejected = invalid_values(length, super::rows_of(cx, scenario, planner));
         rejected.sort_by(f64::total_cmp);
         let rejected = if rejected.is_empty() {
             "–".to_string()
