@@ -136,7 +136,7 @@ fn time_text(ns: f64) -> String {
     }
 }
 
-fn command_output(program: &str, args: &[&str]) -> Option<String> {
+pub(crate) fn command_output(program: &str, args: &[&str]) -> Option<String> {
     let out = std::process::Command::new(program)
         .args(args)
         .output()
@@ -146,7 +146,7 @@ fn command_output(program: &str, args: &[&str]) -> Option<String> {
         .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
 }
 
-fn cpu_model() -> String {
+pub(crate) fn cpu_model() -> String {
     std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|t| {
@@ -413,8 +413,13 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
         );
     } else {
         harness_section(root, &scratch, &mut md)?;
-        super::bench_scale::section(root, &scratch, &mut md)?;
         let _ = std::fs::remove_dir_all(&scratch);
+        super::bench_scale::run(root)?;
+        let _ = writeln!(
+            md,
+            "Run, merge and report at 10^5 to 4·10^6 trials, with peak memory: \
+             [`scale.md`](scale.md).\n"
+        );
     }
     settings(root, &measured, &mut md)?;
     every_benchmark(&measured, &mut md);

@@ -35,8 +35,10 @@ Commands:
   bench-report [--skip-harness]
         Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
         first) and from harness runs it times itself (100 000 trials; the 1- and 2-thread
-        speed-up; run, merge and report at 10^5 to 4·10^6 trials under GNU time), each
-        median beside its target and the peers' figure.
+        speed-up), each median beside its target and the peers' figure; then bench-scale.
+  bench-scale
+        Write results/bench/scale.md: harness run, merge and report at 10^5 to 4·10^6 trials,
+        each process's wall time and peak memory under GNU time, beside the targets.
   movingai-check [DIR]
         Check that the octile grid A* (crates/reference) reproduces the published optimum of
         every problem of every Moving AI .scen file in DIR (default ../shared/data/movingai,
@@ -68,6 +70,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("bench-trials") => bench_trials(&args[1..]),
         Some("bench-report") => bench_report::run(&workspace_root(), &args[1..]),
+        Some("bench-scale") if args.len() == 1 => bench_scale::run(&workspace_root()),
         Some("movingai-check") => movingai_check(&args[1..]),
         Some("numpy-check") => numpy_check(&args[1..]),
         Some("ompl-check") => ompl_check(&args[1..]),
