@@ -1037,6 +1037,7 @@ impl Stream<'_> {
             for _ in 0..self.threads {
                 let (sender, chunks) = (sender.clone(), &chunks);
                 scope.spawn(move || {
+                    let _stop_all_if_this_panics = CancelOnPanic(chunks);
                     while let Some(chunk) = chunks.take() {
                         let from = first + chunk as u64 * size;
                         let to = (from + size).min(self.order.len());
@@ -1080,6 +1081,18 @@ impl Stream<'_> {
             trials: positions.end - positions.start,
             texts: [csv_lines(&records), csv_lines(&path), csv_lines(&trace)],
             drawn,
+        }
+    }
+}
+
+/// Cancels the run's chunks when the worker holding it panics, so the other workers stop
+/// instead of waiting for its chunk forever (the panic then ends the run).
+struct CancelOnPanic<'a>(&'a OrderedChunks);
+
+impl Drop for CancelOnPanic<'_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            self.0.cancel();
         }
     }
 }
