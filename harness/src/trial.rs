@@ -141,6 +141,7 @@ fn plan_isolated(
         record_graph,
         trial: input.trial,
         seed: input.seed,
+        trace: None,
     };
     IN_TRIAL.with(|f| f.set(true));
     let cpu_start = thread_cpu_now();

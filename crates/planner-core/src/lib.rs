@@ -5,6 +5,8 @@
 //! - [`problem`]: the [`Problem`] a planner solves, with its collision [`World`].
 //! - [`steer`]: how planners connect poses: straight or Dubins.
 //! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
+//! - [`trace`]: a planner's decisions as events ([`Probe`] counts and records them), for the
+//!   step-through view.
 //! - [`sampling`] and [`seed`]: random draws in a documented order, and the per-trial seeding
 //!   rule (re-exported from `geometry`, where the scenario generators use them too).
 //!
@@ -16,6 +18,7 @@ pub mod planner;
 pub mod problem;
 pub mod shortcut;
 pub mod steer;
+pub mod trace;
 
 pub use geometry::{sampling, seed};
 
@@ -25,6 +28,7 @@ pub use planner::{
 };
 pub use problem::Problem;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};
+pub use trace::{Event, Probe, Trace};
 
 pub use collision::{PointGrid, World};
 pub use geometry::{Aabb, Curve, DVec2, Obstacle, Oriented, Pose, Segment, State};

@@ -135,6 +135,9 @@ pub struct PlanOptions {
     /// The seed the trial's generator was made from, for planners that pass it on; in-process
     /// planners draw from the generator instead.
     pub seed: u64,
+    /// Record the planner's decisions here ([`crate::trace`]); `None`, the default, records
+    /// nothing.
+    pub trace: Option<crate::trace::Trace>,
 }
 
 /// Whether a planner found a path.

@@ -13,8 +13,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    ChaCha8Rng, Counters, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Problem,
+    ChaCha8Rng, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -68,8 +68,8 @@ impl Planner for RrtCode {
         let world = &problem.world;
         let goal = problem.goal.position;
         let mut deadline = Deadline::new(options);
-        let mut counters = Counters::default();
-        let mut tree = Tree::new(problem.start.position);
+        let mut probe = Probe::new(world, options);
+        let mut tree = Tree::new(problem.start.position, &probe);
         let mut timed_out = false;
 
         for _ in 0..self.iterations {
@@ -77,22 +77,25 @@ impl Planner for RrtCode {
                 timed_out = true;
                 break;
             }
-            counters.iterations += 1;
-            counters.samples += 1;
+            probe.counters.iterations += 1;
             let sample = if chance(rng, self.goal_bias) {
                 goal
             } else {
                 uniform_point(rng, world.bounds())
             };
+            probe.sample(sample);
             let nearest = linear_nearest(&tree.points, sample);
             let new = steer(tree.points[nearest as usize], sample, self.step);
-            counters.collision_checks += 1;
-            if world.obstacles().iter().any(|o| o.contains(new)) {
+            // The code's own test: inside an obstacle, so a vertex may sit on its boundary.
+            let free = !world.obstacles().iter().any(|o| o.contains(new));
+            probe.own_point_check(new, free);
+            if !free {
                 continue;
             }
-            tree.add(new, nearest);
+            tree.add(new, nearest, &probe);
         }
 
+        let mut counters = probe.counters;
         counters.vertices = tree.len() as u64;
         counters.edges = tree.len() as u64 - 1;
         let reached = tree
@@ -104,6 +107,9 @@ impl Planner for RrtCode {
             (Some(end), false) => Ok((tree.path_to(end as u32), Vec::new())),
             (None, false) => Err(Failure::Budget),
         };
+        if let Ok((path, curves)) = &route {
+            probe.found(path, curves);
+        }
         let edges = counters.edges;
         Outcome::of(route, counters)
             .reporting(edges)

@@ -14,8 +14,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    PointGrid, Problem,
+    Budget, ChaCha8Rng, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, PointGrid, Probe,
+    Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -57,8 +57,8 @@ impl Planner for Rrt {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut counters = Counters::default();
-        let mut tree = Tree::new(start);
+        let mut probe = Probe::new(world, options);
+        let mut tree = Tree::new(start, &probe);
         let mut grid = PointGrid::with_capacity(world.bounds(), crate::tree::INITIAL_CAPACITY);
         grid.insert(start);
 
@@ -66,41 +66,42 @@ impl Planner for Rrt {
             Ok(0)
         } else {
             loop {
-                if let Some(reason) = budget.exhausted(counters.iterations) {
+                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                     break Err(reason);
                 }
-                counters.iterations += 1;
-                counters.samples += 1;
+                probe.counters.iterations += 1;
                 let sample = if chance(rng, self.goal_bias) {
                     goal
                 } else {
                     uniform_point(rng, world.bounds())
                 };
+                probe.sample(sample);
                 let (nearest, _) = grid.nearest(sample).expect("the tree has its root");
                 let from = tree.points[nearest as usize];
                 let new = steer(from, sample, self.step);
-                counters.collision_checks += 1;
-                if !world.segment_free(from, new) {
+                if !probe.segment_free(from, new) {
                     continue;
                 }
-                let v = tree.add(new, nearest);
+                let v = tree.add(new, nearest, &probe);
                 grid.insert(new);
                 let to_goal = (goal - new).length();
                 if to_goal <= problem.goal_tolerance {
                     break Ok(v);
                 }
-                if to_goal <= self.step {
-                    counters.collision_checks += 1;
-                    if world.segment_free(new, goal) {
-                        break Ok(tree.add(goal, v));
-                    }
+                if to_goal <= self.step && probe.segment_free(new, goal) {
+                    break Ok(tree.add(goal, v, &probe));
                 }
             }
         };
 
+        let mut counters = probe.counters;
         counters.vertices = tree.len() as u64;
         counters.edges = tree.len() as u64 - 1;
         let graph = options.record_graph.then(|| tree.graph());
-        Outcome::of(result.map(|end| (tree.path_to(end), Vec::new())), counters).with_graph(graph)
+        let route = result.map(|end| (tree.path_to(end), Vec::new()));
+        if let Ok((path, curves)) = &route {
+            probe.found(path, curves);
+        }
+        Outcome::of(route, counters).with_graph(graph)
     }
 }

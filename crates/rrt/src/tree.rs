@@ -1,7 +1,7 @@
 //! The tree both RRT variants grow: vertex positions and parent links, and the path back to the
 //! root.
 
-use planner_core::{DVec2, Edge, EdgeKind, Graph, Pose};
+use planner_core::{DVec2, Edge, EdgeKind, Graph, Pose, Probe};
 
 /// Vertices with parent indices; vertex 0 is the root.
 #[derive(Debug, Default)]
@@ -23,7 +23,9 @@ pub(crate) fn with_root<T>(first: T, capacity: usize) -> Vec<T> {
 }
 
 impl Tree {
-    pub(crate) fn new(root: DVec2) -> Self {
+    /// A tree of its root, recorded as vertex 0 in `probe`'s trace.
+    pub(crate) fn new(root: DVec2, probe: &Probe) -> Self {
+        probe.vertex(0, root);
         Self {
             points: with_root(root, INITIAL_CAPACITY),
             parents: with_root(0, INITIAL_CAPACITY),
@@ -34,10 +36,14 @@ impl Tree {
         self.points.len()
     }
 
-    pub(crate) fn add(&mut self, p: DVec2, parent: u32) -> u32 {
+    /// Adds vertex `p` below `parent`, recording the vertex and its edge in `probe`'s trace.
+    pub(crate) fn add(&mut self, p: DVec2, parent: u32, probe: &Probe) -> u32 {
         self.points.push(p);
         self.parents.push(parent);
-        self.points.len() as u32 - 1
+        let v = self.points.len() as u32 - 1;
+        probe.vertex(v, p);
+        probe.edge(parent, v, EdgeKind::Connection);
+        v
     }
 
     /// The path from the root to vertex `end`.

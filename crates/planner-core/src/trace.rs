@@ -1,0 +1,396 @@
+//! Planner traces: what a planner did, decision by decision, for the step-through view.
+//!
+//! Design choices:
+//! - A trace is asked for by setting [`PlanOptions::trace`]; a planner reports through a
+//!   [`Probe`], which counts every sample and collision check in its [`Counters`] and, only when
+//!   a trace was asked for, records the matching [`Event`]. Counts and events therefore agree by
+//!   construction, and with tracing off an event site costs one predictable branch.
+//! - Events carry plain coordinates (`[x, y]`) and the planner's own vertex indices, so the view
+//!   can replay them without knowing the planner; a collision check that fails carries the first
+//!   point of the checked shape found in collision (searched only while tracing).
+
+use std::sync::{Arc, Mutex};
+
+use collision::World;
+use geometry::{Curve, DVec2, Pose};
+use serde::Serialize;
+
+use crate::planner::{Counters, EdgeKind, PlanOptions};
+
+/// A point as the trace writes it.
+pub type Xy = [f64; 2];
+
+fn xy(p: DVec2) -> Xy {
+    [p.x, p.y]
+}
+
+/// A shape a collision check tested.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "shape", rename_all = "snake_case")]
+pub enum Checked {
+    /// A point.
+    Point {
+        /// Where.
+        at: Xy,
+    },
+    /// A straight segment.
+    Segment {
+        /// One end.
+        from: Xy,
+        /// The other end.
+        to: Xy,
+    },
+    /// A curve (a Dubins path), as points along it.
+    Curve {
+        /// Points along the curve, ends included.
+        points: Vec<Xy>,
+    },
+}
+
+/// One decision of a planner.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "event", rename_all = "snake_case")]
+pub enum Event {
+    /// A random configuration drawn (counted in `samples`).
+    Sample {
+        /// Where.
+        at: Xy,
+    },
+    /// A collision query (counted in `collision_checks`) and its verdict.
+    Check {
+        /// What was tested.
+        #[serde(flatten)]
+        shape: Checked,
+        /// Whether it was free.
+        free: bool,
+        /// For a failed check, the first point found in collision.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        hit: Option<Xy>,
+    },
+    /// A vertex added to the planner's structure, by its own index.
+    Vertex {
+        /// The planner's index of the vertex.
+        id: u32,
+        /// Where.
+        at: Xy,
+    },
+    /// An edge added between two vertices.
+    Edge {
+        /// From this vertex.
+        from: u32,
+        /// To this one.
+        to: u32,
+        /// What kind of move it is.
+        kind: EdgeKind,
+    },
+    /// A vertex given a new parent (RRT*'s rewiring): the edge from `old` is replaced by one
+    /// from `new`.
+    Rewire {
+        /// The rewired vertex.
+        vertex: u32,
+        /// Its parent before.
+        old: u32,
+        /// Its parent after.
+        new: u32,
+    },
+    /// DCCPPA's local step: the point it moved to and the κ it saw there.
+    LocalStep {
+        /// The point reached.
+        at: Xy,
+        /// κ at the point.
+        kappa: f64,
+        /// The threshold κ is compared against.
+        threshold: f64,
+    },
+    /// A candidate point of DCCPPA's global search, accepted or refused, and why.
+    Candidate {
+        /// The candidate.
+        at: Xy,
+        /// κ at the candidate.
+        kappa: f64,
+        /// Whether it was taken.
+        accepted: bool,
+        /// Why (`kappa above threshold`, `blocked`, `farther from the goal`, `best`, ...).
+        why: String,
+    },
+    /// DCCPPA's jump to a point of the global search.
+    Jump {
+        /// From here.
+        from: Xy,
+        /// To here.
+        to: Xy,
+    },
+    /// A step back along the path built so far.
+    Backtrack {
+        /// The point returned to.
+        to: Xy,
+    },
+    /// A path found, or a better one (its length `cost`).
+    Path {
+        /// Its points.
+        points: Vec<Xy>,
+        /// Its length.
+        cost: f64,
+    },
+}
+
+/// Where a planner's events go: shared, so the caller keeps a handle while the planner writes.
+#[derive(Clone, Debug, Default)]
+pub struct Trace(Arc<Mutex<Vec<Event>>>);
+
+impl PartialEq for Trace {
+    /// Two traces are equal when they are the same sink.
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl Trace {
+    /// A new, empty trace.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Appends `event`.
+    pub fn push(&self, event: Event) {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(event);
+    }
+
+    /// The events so far, leaving the trace empty.
+    pub fn take(&self) -> Vec<Event> {
+        std::mem::take(&mut *self.0.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+}
+
+/// What a planner reports through while it plans: its counters, and the trace when one was
+/// asked for.
+pub struct Probe<'a> {
+    /// The counters, for the planner to read and to fill in what it counts itself (iterations,
+    /// vertices, edges).
+    pub counters: Counters,
+    world: &'a World,
+    trace: Option<&'a Trace>,
+}
+
+impl<'a> Probe<'a> {
+    /// A probe over `world`, tracing when `options` asks for it.
+    pub fn new(world: &'a World, options: &'a PlanOptions) -> Self {
+        Self {
+            counters: Counters::default(),
+            world,
+            trace: options.trace.as_ref(),
+        }
+    }
+
+    /// Whether events are being recorded.
+    #[inline]
+    pub fn tracing(&self) -> bool {
+        self.trace.is_some()
+    }
+
+    /// Records the event `make` builds, when tracing (it is not built otherwise).
+    #[inline]
+    pub fn emit(&self, make: impl FnOnce() -> Event) {
+        if let Some(trace) = self.trace {
+            trace.push(make());
+        }
+    }
+
+    /// Counts a sample drawn at `at`.
+    #[inline]
+    pub fn sample(&mut self, at: DVec2) {
+        self.counters.samples += 1;
+        self.emit(|| Event::Sample { at: xy(at) });
+    }
+
+    /// Counts and performs the check that the point `p` is free.
+    #[inline]
+    pub fn point_free(&mut self, p: DVec2) -> bool {
+        self.counters.collision_checks += 1;
+        let free = self.world.point_free(p);
+        self.emit(|| Event::Check {
+            shape: Checked::Point { at: xy(p) },
+            free,
+            hit: (!free).then(|| xy(p)),
+        });
+        free
+    }
+
+    /// Counts and performs the check that the segment `a`–`b` is free.
+    #[inline]
+    pub fn segment_free(&mut self, a: DVec2, b: DVec2) -> bool {
+        self.counters.collision_checks += 1;
+        let free = self.world.segment_free(a, b);
+        self.emit(|| Event::Check {
+            shape: Checked::Segment {
+                from: xy(a),
+                to: xy(b),
+            },
+            free,
+            hit: (!free).then(|| xy(first_hit(self.world, a, b))),
+        });
+        free
+    }
+
+    /// Counts and performs the check that `curve` is free.
+    #[inline]
+    pub fn curve_free(&mut self, curve: &Curve) -> bool {
+        self.counters.collision_checks += 1;
+        let free = self.world.curve_free(curve);
+        self.emit(|| {
+            let points = curve_points(curve);
+            let hit = (!free).then(|| first_hit_along(self.world, &points));
+            Event::Check {
+                shape: Checked::Curve {
+                    points: points.into_iter().map(xy).collect(),
+                },
+                free,
+                hit: hit.map(xy),
+            }
+        });
+        free
+    }
+
+    /// Records a vertex added.
+    #[inline]
+    pub fn vertex(&self, id: u32, at: DVec2) {
+        self.emit(|| Event::Vertex { id, at: xy(at) });
+    }
+
+    /// Records an edge added.
+    #[inline]
+    pub fn edge(&self, from: u32, to: u32, kind: EdgeKind) {
+        self.emit(|| Event::Edge { from, to, kind });
+    }
+
+    /// Counts a check of the point `at` that the planner made with its own predicate (a
+    /// publication's code, say), and records its verdict `free`.
+    #[inline]
+    pub fn own_point_check(&mut self, at: DVec2, free: bool) {
+        self.counters.collision_checks += 1;
+        self.emit(|| Event::Check {
+            shape: Checked::Point { at: xy(at) },
+            free,
+            hit: (!free).then(|| xy(at)),
+        });
+    }
+
+    /// Records a path found or improved: `path` joined by `curves` (none: straight segments).
+    pub fn found(&self, path: &[Pose], curves: &[Curve]) {
+        self.emit(|| {
+            let route = crate::planner::Route {
+                path: path.to_vec(),
+                curves: curves.to_vec(),
+            };
+            let points = if curves.is_empty() {
+                path.iter().map(|p| xy(p.position)).collect()
+            } else {
+                curves
+                    .iter()
+                    .flat_map(|c| curve_points(c).into_iter().map(xy))
+                    .collect()
+            };
+            Event::Path {
+                points,
+                cost: route.length(),
+            }
+        });
+    }
+}
+
+/// Points along `curve` for drawing: 16 per turning radius of arc (a straight piece is cut into
+/// 16 when the curve has no usable radius).
+pub fn curve_points(curve: &Curve) -> Vec<DVec2> {
+    let radius = curve.radius();
+    let spacing = if radius.is_finite() && radius > 0.0 {
+        radius / 16.0
+    } else {
+        curve.length().max(f64::MIN_POSITIVE) / 16.0
+    };
+    let mut poses: Vec<Pose> = Vec::new();
+    curve.sample(spacing, &mut poses);
+    poses.into_iter().map(|p| p.position).collect()
+}
+
+/// The first point of segment `a`–`b` (whose check failed) in collision, to within a
+/// millionth of its length: bisection on the free prefix.
+pub fn first_hit(world: &World, a: DVec2, b: DVec2) -> DVec2 {
+    if !world.point_free(a) {
+        return a;
+    }
+    let (mut free, mut blocked) = (0.0, 1.0);
+    while blocked - free > 1e-6 {
+        let mid = 0.5 * (free + blocked);
+        if world.segment_free(a, a.lerp(b, mid)) {
+            free = mid;
+        } else {
+            blocked = mid;
+        }
+    }
+    a.lerp(b, blocked)
+}
+
+/// The first point in collision along the polyline `points` (the last point when none is
+/// found: the exact curve test can be stricter than its sampled polyline).
+fn first_hit_along(world: &World, points: &[DVec2]) -> DVec2 {
+    points
+        .windows(2)
+        .find(|w| !world.segment_free(w[0], w[1]))
+        .map_or(points[points.len() - 1], |w| first_hit(world, w[0], w[1]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use geometry::{Aabb, Obstacle};
+
+    fn world() -> World {
+        World::new(
+            Aabb::new(DVec2::ZERO, DVec2::new(10.0, 10.0)),
+            vec![Obstacle::circle(DVec2::new(5.0, 5.0), 1.0)],
+        )
+    }
+
+    #[test]
+    fn a_blocked_segment_is_hit_where_it_meets_the_circle() {
+        let hit = first_hit(&world(), DVec2::new(0.0, 5.0), DVec2::new(10.0, 5.0));
+        assert!((hit - DVec2::new(4.0, 5.0)).length() < 1e-5, "{hit}");
+    }
+
+    #[test]
+    fn a_probe_counts_alike_with_and_without_a_trace_and_records_only_with_one() {
+        let world = world();
+        let trace = Trace::new();
+        let traced = PlanOptions {
+            trace: Some(trace.clone()),
+            ..PlanOptions::default()
+        };
+        let untraced = PlanOptions::default();
+        let mut counts = Vec::new();
+        for options in [&traced, &untraced] {
+            let mut probe = Probe::new(&world, options);
+            probe.sample(DVec2::new(1.0, 1.0));
+            assert!(probe.segment_free(DVec2::new(0.0, 0.0), DVec2::new(1.0, 1.0)));
+            assert!(!probe.segment_free(DVec2::new(0.0, 5.0), DVec2::new(10.0, 5.0)));
+            assert!(!probe.point_free(DVec2::new(5.0, 5.0)));
+            counts.push(probe.counters);
+        }
+        assert_eq!(counts[0], counts[1]);
+        assert_eq!((counts[0].samples, counts[0].collision_checks), (1, 3));
+        let events = trace.take();
+        assert_eq!(events.len(), 4);
+        assert!(matches!(
+            events[2],
+            Event::Check {
+                free: false,
+                hit: Some(_),
+                ..
+            }
+        ));
+        let json = serde_json::to_string(&events[1]).unwrap();
+        assert_eq!(
+            json,
+            r#"{"event":"check","shape":"segment","from":[0.0,0.0],"to":[1.0,1.0],"free":true}"#
+        );
+    }
+}

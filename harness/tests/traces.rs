@@ -1,0 +1,108 @@
+//! Planner traces against the planners' own counters: for every planner that traces, on the
+//! shipped maps and several seeds, the events tally exactly to the counts of its outcome (one
+//! `sample` per sample, one `check` per collision check, one `vertex` per vertex and one `edge`
+//! per edge of its final structure, rewires replacing edges), its last `path` event is the path
+//! it returned, and tracing changes nothing it returns.
+
+use std::path::Path;
+
+use harness::registry;
+use planner_core::seed::trial_rng;
+use planner_core::{Event, Outcome, PlanOptions, Problem, Status, Trace};
+use scenario::Scenario;
+
+/// The planners that report their decisions (issue 24 instruments the rest).
+const TRACED: [&str; 2] = ["rrt", "rrt-code"];
+
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml")))
+        .unwrap()
+}
+
+/// What the events of one plan add up to.
+#[derive(Debug, Default, PartialEq, Eq)]
+struct Tally {
+    samples: u64,
+    collision_checks: u64,
+    vertices: u64,
+    edges: u64,
+}
+
+fn tally(events: &[Event]) -> Tally {
+    let mut t = Tally::default();
+    for event in events {
+        match event {
+            Event::Sample { .. } => t.samples += 1,
+            Event::Check { .. } => t.collision_checks += 1,
+            Event::Vertex { .. } => t.vertices += 1,
+            Event::Edge { .. } => t.edges += 1,
+            _ => {}
+        }
+    }
+    t
+}
+
+fn counted(outcome: &Outcome) -> Tally {
+    let c = &outcome.counters;
+    Tally {
+        samples: c.samples,
+        collision_checks: c.collision_checks,
+        vertices: c.vertices,
+        edges: c.edges,
+    }
+}
+
+#[test]
+fn every_traced_planners_events_tally_to_its_counters() {
+    for name in ["paper-code", "paper-figure", "forest-12", "walled-goal"] {
+        let problem = scenario(name).problem;
+        for id in TRACED {
+            let planner = registry::find(id)
+                .unwrap()
+                .build(&toml::Table::new())
+                .unwrap();
+            for seed in 0..4 {
+                let trace = Trace::new();
+                let traced_options = PlanOptions {
+                    trace: Some(trace.clone()),
+                    ..PlanOptions::default()
+                };
+                let plan = |options: &PlanOptions| {
+                    let outcome = planner.planner.plan(
+                        &Problem::new(&problem),
+                        &mut trial_rng(seed),
+                        options,
+                    );
+                    Outcome {
+                        cost_trace: Vec::new(),
+                        ..outcome
+                    }
+                };
+                let traced = plan(&traced_options);
+                let events = trace.take();
+                let at = format!("{id} on {name}, seed {seed}");
+                assert_eq!(tally(&events), counted(&traced), "{at}");
+                assert_eq!(
+                    traced,
+                    plan(&PlanOptions::default()),
+                    "{at}: tracing changed it"
+                );
+                let last_path = events.iter().rev().find_map(|e| match e {
+                    Event::Path { points, .. } => Some(points.clone()),
+                    _ => None,
+                });
+                match traced.status {
+                    Status::Solved => {
+                        let returned: Vec<[f64; 2]> = traced
+                            .path
+                            .iter()
+                            .map(|p| [p.position.x, p.position.y])
+                            .collect();
+                        assert_eq!(last_path, Some(returned), "{at}");
+                    }
+                    Status::Failed(_) => assert_eq!(last_path, None, "{at}"),
+                }
+            }
+        }
+    }
+}
