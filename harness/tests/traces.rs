@@ -8,11 +8,11 @@ use std::path::Path;
 
 use harness::registry;
 use planner_core::seed::trial_rng;
-use planner_core::{Event, Outcome, PlanOptions, Problem, Status, Trace};
+use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
 /// The planners that report their decisions (issue 24 instruments the rest).
-const TRACED: [&str; 2] = ["rrt", "rrt-code"];
+const TRACED: [&str; 5] = ["rrt", "rrt-code", "dccppa", "dccppa-code", "dccppa-dubins"];
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml")))
@@ -36,6 +36,11 @@ fn tally(events: &[Event]) -> Tally {
             Event::Check { .. } => t.collision_checks += 1,
             Event::Vertex { .. } => t.vertices += 1,
             Event::Edge { .. } => t.edges += 1,
+            // A walk's backtrack drops its last vertex and the edge to it.
+            Event::Backtrack { .. } => {
+                t.vertices -= 1;
+                t.edges -= 1;
+            }
             _ => {}
         }
     }
@@ -54,13 +59,21 @@ fn counted(outcome: &Outcome) -> Tally {
 
 #[test]
 fn every_traced_planners_events_tally_to_its_counters() {
-    for name in ["paper-code", "paper-figure", "forest-12", "walled-goal"] {
+    let maps = [
+        "paper-code",
+        "paper-figure",
+        "forest-12",
+        "walled-goal",
+        "forest-12-dubins",
+    ];
+    for name in maps {
         let problem = scenario(name).problem;
         for id in TRACED {
-            let planner = registry::find(id)
-                .unwrap()
-                .build(&toml::Table::new())
-                .unwrap();
+            let spec = registry::find(id).unwrap();
+            if spec.supports(&Problem::new(&problem)).is_err() {
+                continue;
+            }
+            let planner = spec.build(&toml::Table::new()).unwrap();
             for seed in 0..4 {
                 let trace = Trace::new();
                 let traced_options = PlanOptions {
@@ -88,19 +101,33 @@ fn every_traced_planners_events_tally_to_its_counters() {
                     "{at}: tracing changed it"
                 );
                 let last_path = events.iter().rev().find_map(|e| match e {
-                    Event::Path { points, .. } => Some(points.clone()),
+                    Event::Path { points, cost } => Some((points.clone(), *cost)),
                     _ => None,
                 });
                 match traced.status {
                     Status::Solved => {
+                        let (points, cost) = last_path.expect(&at);
                         let returned: Vec<[f64; 2]> = traced
                             .path
                             .iter()
                             .map(|p| [p.position.x, p.position.y])
                             .collect();
-                        assert_eq!(last_path, Some(returned), "{at}");
+                        let route = Route {
+                            path: traced.path.clone(),
+                            curves: traced.curves.clone(),
+                        };
+                        assert_eq!(cost, route.length(), "{at}");
+                        if traced.curves.is_empty() {
+                            assert!(points == returned, "{at}: the path event is not the path");
+                        } else {
+                            // Drawn along the curves, which end where the path's poses are.
+                            let near =
+                                |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9;
+                            assert!(near(points[0], returned[0]), "{at}");
+                            assert!(near(points[points.len() - 1], returned[returned.len() - 1]));
+                        }
                     }
-                    Status::Failed(_) => assert_eq!(last_path, None, "{at}"),
+                    Status::Failed(_) => assert!(last_path.is_none(), "{at}"),
                 }
             }
         }

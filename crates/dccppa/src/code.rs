@@ -17,12 +17,12 @@
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Pose, Problem,
+    Budget, ChaCha8Rng, EdgeKind, Event, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{step_toward, walk_outcome};
+use crate::{step_toward, walk_edge, walk_outcome};
 
 /// Parameters of `dccppa-code`; the defaults are the original script's constants.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -63,10 +63,11 @@ impl Planner for DccppaCode {
         let kappa = KappaField::new(problem.world.obstacles());
         let goal = problem.goal.position;
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(&problem.world, options);
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
         path.push(Pose::point(current));
+        probe.vertex(0, current);
         let mut jumps = Vec::with_capacity(128);
 
         let failure = loop {
@@ -75,28 +76,57 @@ impl Planner for DccppaCode {
             if d <= problem.goal_tolerance {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(counters.iterations) {
+            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                 break Some(reason);
             }
-            counters.iterations += 1;
-            if kappa.at(current) > self.threshold {
+            probe.counters.iterations += 1;
+            let here = kappa.at(current);
+            if here > self.threshold {
+                // The script's global search: any point of the map whose κ is low, unchecked.
                 let found = (0..self.attempts).find_map(|_| {
-                    counters.samples += 1;
                     let p = uniform_point(rng, problem.world.bounds());
-                    (kappa.at(p) <= self.threshold).then_some(p)
+                    probe.sample(p);
+                    let k = kappa.at(p);
+                    let accepted = k <= self.threshold;
+                    probe.emit(|| Event::Candidate {
+                        at: [p.x, p.y],
+                        kappa: k,
+                        accepted,
+                        why: if accepted {
+                            "kappa within threshold"
+                        } else {
+                            "kappa above threshold"
+                        }
+                        .to_string(),
+                    });
+                    accepted.then_some(p)
                 });
                 let Some(p) = found else {
                     break Some(Failure::NoSample);
                 };
+                probe.emit(|| Event::Jump {
+                    from: [current.x, current.y],
+                    to: [p.x, p.y],
+                });
                 jumps.push(true);
                 current = p;
+                path.push(Pose::point(current));
+                walk_edge(&probe, path.len(), current, EdgeKind::Jump);
             } else {
+                let next = step_toward(current, goal, to_goal, d, self.step);
+                probe.emit(|| Event::LocalStep {
+                    from: [current.x, current.y],
+                    to: [next.x, next.y],
+                    kappa: here,
+                    threshold: self.threshold,
+                });
                 jumps.push(false);
-                current = step_toward(current, goal, to_goal, d, self.step);
+                current = next;
+                path.push(Pose::point(current));
+                walk_edge(&probe, path.len(), current, EdgeKind::LocalStep);
             }
-            path.push(Pose::point(current));
         };
 
-        walk_outcome(path, Vec::new(), &jumps, failure, counters, options)
+        walk_outcome(path, Vec::new(), &jumps, failure, &probe, options)
     }
 }

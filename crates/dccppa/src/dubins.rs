@@ -28,13 +28,14 @@
 
 use crate::kappa::KappaField;
 use planner_core::steer::steering_for;
+use planner_core::trace::xy;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, DVec2, Dubins, Failure, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Problem, State, Steering, World,
+    Budget, ChaCha8Rng, Curve, DVec2, Dubins, EdgeKind, Event, Failure, Outcome, ParamError,
+    PlanOptions, Planner, PlannerConfig, Probe, Problem, State, Steering, World,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{Dccppa, walk_outcome};
+use crate::{Dccppa, walk_edge, walk_outcome};
 
 /// Parameters of `dccppa-dubins`: exactly `dccppa`'s, with the same defaults.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -63,9 +64,10 @@ impl Planner for DccppaDubins {
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal.position || kappa.at(p) <= params.threshold;
         let mut budget = Budget::new(params.max_iterations, options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let mut states = Vec::with_capacity(128);
         states.push(State::of(problem.start));
+        probe.vertex(0, problem.start.position);
         let mut curves: Vec<Curve> = Vec::with_capacity(128);
         let mut jumps = Vec::with_capacity(128);
         let mut backed_up = false;
@@ -77,10 +79,10 @@ impl Planner for DccppaDubins {
             if remaining == 0.0 {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(counters.iterations) {
+            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                 break Some(reason);
             }
-            counters.iterations += 1;
+            probe.counters.iterations += 1;
 
             let (step, step_end) = if remaining <= params.step {
                 (to_goal, goal)
@@ -88,14 +90,20 @@ impl Planner for DccppaDubins {
                 let step = to_goal.truncated(params.step);
                 (step, step.end())
             };
-            if !backed_up && acceptable(step_end.position) {
-                counters.collision_checks += 1;
-                if world.curve_free(&step) {
-                    states.push(step_end);
-                    curves.push(step);
-                    jumps.push(false);
-                    continue;
-                }
+            if !backed_up {
+                probe.emit(|| Event::LocalStep {
+                    from: xy(current.position),
+                    to: xy(step_end.position),
+                    kappa: kappa.at(step_end.position),
+                    threshold: params.threshold,
+                });
+            }
+            if !backed_up && acceptable(step_end.position) && probe.curve_free(&step) {
+                states.push(step_end);
+                curves.push(step);
+                jumps.push(false);
+                walk_edge(&probe, states.len(), step_end.position, EdgeKind::LocalStep);
+                continue;
             }
 
             let found = match self.jump(
@@ -103,23 +111,30 @@ impl Planner for DccppaDubins {
                 world,
                 rng,
                 (current, goal),
-                &acceptable,
-                &mut counters,
+                (&acceptable, &kappa),
+                &mut probe,
             ) {
                 Ok(found) => found,
                 Err(reason) => break 'search Some(reason),
             };
             match found {
                 Some((next, jump)) => {
+                    probe.emit(|| Event::Jump {
+                        from: xy(current.position),
+                        to: xy(next.position),
+                    });
                     states.push(next);
                     curves.push(jump);
                     jumps.push(true);
+                    walk_edge(&probe, states.len(), next.position, EdgeKind::Jump);
                     backed_up = false;
                 }
                 None if states.len() > 1 => {
                     states.pop();
                     curves.pop();
                     jumps.pop();
+                    let back = states.last().expect("the start stays").position;
+                    probe.emit(|| Event::Backtrack { to: xy(back) });
                     backed_up = true;
                 }
                 None => backed_up = false,
@@ -127,7 +142,7 @@ impl Planner for DccppaDubins {
         };
 
         let path = states.iter().map(|s| s.pose()).collect();
-        walk_outcome(path, curves, &jumps, failure, counters, options)
+        walk_outcome(path, curves, &jumps, failure, &probe, options)
     }
 }
 
@@ -140,28 +155,40 @@ impl DccppaDubins {
         world: &World,
         rng: &mut ChaCha8Rng,
         (current, goal): (State, State),
-        acceptable: &impl Fn(DVec2) -> bool,
-        counters: &mut Counters,
+        (acceptable, kappa): (&impl Fn(DVec2) -> bool, &KappaField),
+        probe: &mut Probe,
     ) -> Result<Option<(State, Curve)>, Failure> {
         let params = &self.0;
         let toward_goal = goal.position - current.position;
         let d = toward_goal.length();
         let direction = geometry::trig::atan2(toward_goal.y, toward_goal.x);
         for attempt in 0..params.attempts {
-            if counters.samples >= params.max_samples {
+            if probe.counters.samples >= params.max_samples {
                 return Err(Failure::Budget);
             }
-            counters.samples += 1;
             let position = params.jump_candidate(rng, current.position, direction, d, attempt);
-            if !world.bounds().contains(position) || !acceptable(position) {
+            probe.sample(position);
+            let verdict = |accepted: bool, why: &str| Event::Candidate {
+                at: xy(position),
+                kappa: kappa.at(position),
+                accepted,
+                why: why.to_string(),
+            };
+            if !world.bounds().contains(position) {
+                probe.emit(|| verdict(false, "outside the bounds"));
+                continue;
+            }
+            if !acceptable(position) {
+                probe.emit(|| verdict(false, "kappa above threshold"));
                 continue;
             }
             let candidate = facing_goal(position, goal);
             let jump = steering.connect(current, candidate);
-            counters.collision_checks += 1;
-            if world.curve_free(&jump) {
+            if probe.curve_free(&jump) {
+                probe.emit(|| verdict(true, "free"));
                 return Ok(Some((candidate, jump)));
             }
+            probe.emit(|| verdict(false, "blocked"));
         }
         Ok(None)
     }

@@ -34,12 +34,12 @@ use std::f64::consts::PI;
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, DVec2, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Pose, Problem,
+    Budget, ChaCha8Rng, DVec2, EdgeKind, Event, Failure, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{step_toward, walk_outcome};
+use crate::{step_toward, walk_edge, walk_outcome};
 
 /// Parameters of `dccppa`; threshold, step and attempts default to the original code's values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -118,11 +118,18 @@ impl Planner for Dccppa {
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal || kappa.at(p) <= self.threshold;
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
         path.push(Pose::point(current));
+        probe.vertex(0, current);
         let mut jumps = Vec::with_capacity(128);
+        let candidate_event = |at: DVec2, accepted: bool, why: &str| Event::Candidate {
+            at: [at.x, at.y],
+            kappa: kappa.at(at),
+            accepted,
+            why: why.to_string(),
+        };
 
         let failure = 'search: loop {
             let to_goal = goal - current;
@@ -130,55 +137,75 @@ impl Planner for Dccppa {
             if d <= problem.goal_tolerance {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(counters.iterations) {
+            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                 break Some(reason);
             }
-            counters.iterations += 1;
+            probe.counters.iterations += 1;
 
             let step_end = step_toward(current, goal, to_goal, d, self.step);
-            if acceptable(step_end) {
-                counters.collision_checks += 1;
-                if world.segment_free(current, step_end) {
-                    jumps.push(false);
-                    current = step_end;
-                    path.push(Pose::point(current));
-                    continue;
-                }
+            probe.emit(|| Event::LocalStep {
+                from: [current.x, current.y],
+                to: [step_end.x, step_end.y],
+                kappa: kappa.at(step_end),
+                threshold: self.threshold,
+            });
+            if acceptable(step_end) && probe.segment_free(current, step_end) {
+                jumps.push(false);
+                current = step_end;
+                path.push(Pose::point(current));
+                walk_edge(&probe, path.len(), current, EdgeKind::LocalStep);
+                continue;
             }
 
             let heading = geometry::trig::atan2(to_goal.y, to_goal.x);
             let mut found = None;
             for attempt in 0..self.attempts {
-                if counters.samples >= self.max_samples {
+                if probe.counters.samples >= self.max_samples {
                     break 'search Some(Failure::Budget);
                 }
-                counters.samples += 1;
                 let candidate = self.jump_candidate(rng, current, heading, d, attempt);
-                if !world.bounds().contains(candidate) || !acceptable(candidate) {
+                probe.sample(candidate);
+                if !world.bounds().contains(candidate) {
+                    probe.emit(|| candidate_event(candidate, false, "outside the bounds"));
                     continue;
                 }
-                counters.collision_checks += 1;
-                if world.segment_free(current, candidate) {
+                if !acceptable(candidate) {
+                    probe.emit(|| candidate_event(candidate, false, "kappa above threshold"));
+                    continue;
+                }
+                let free = probe.segment_free(current, candidate);
+                probe.emit(|| {
+                    candidate_event(candidate, free, if free { "free" } else { "blocked" })
+                });
+                if free {
                     found = Some(candidate);
                     break;
                 }
             }
             match found {
                 Some(next) => {
+                    probe.emit(|| Event::Jump {
+                        from: [current.x, current.y],
+                        to: [next.x, next.y],
+                    });
                     jumps.push(true);
                     current = next;
                     path.push(Pose::point(current));
+                    walk_edge(&probe, path.len(), current, EdgeKind::Jump);
                 }
                 None if path.len() > 1 => {
                     path.pop();
                     jumps.pop();
                     current = path.last().expect("the start stays").position;
+                    probe.emit(|| Event::Backtrack {
+                        to: [current.x, current.y],
+                    });
                 }
                 None => {}
             }
         };
 
-        walk_outcome(path, Vec::new(), &jumps, failure, counters, options)
+        walk_outcome(path, Vec::new(), &jumps, failure, &probe, options)
     }
 }
 

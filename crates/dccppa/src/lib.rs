@@ -23,7 +23,7 @@ pub use fair::Dccppa;
 pub use kappa::KappaField;
 
 use planner_core::{
-    Counters, Curve, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, PlanOptions, Pose, Status,
+    Curve, DVec2, Edge, EdgeKind, Failure, Graph, Outcome, PlanOptions, Pose, Probe, Status,
 };
 
 /// One local step: from `p` toward `goal` by `min(step, |goal − p|)`, landing exactly on the goal
@@ -43,6 +43,14 @@ fn step_toward(p: DVec2, goal: DVec2, to_goal: DVec2, d: f64, step: f64) -> DVec
     }
 }
 
+/// Records the walk's newest point `at`, the last of its `len` points, and the move to it (its
+/// `kind`).
+fn walk_edge(probe: &Probe, len: usize, at: DVec2, kind: EdgeKind) {
+    let v = len as u32 - 1;
+    probe.vertex(v, at);
+    probe.edge(v - 1, v, kind);
+}
+
 /// The outcome of a walk from the start: `path` with `jumps[i]` telling whether the move from
 /// point `i` to point `i + 1` was a jump (along `curves[i]`, or straight when `curves` is empty);
 /// solved unless `failure` says otherwise. Every variant reports the path's points, start
@@ -52,9 +60,13 @@ fn walk_outcome(
     curves: Vec<Curve>,
     jumps: &[bool],
     failure: Option<Failure>,
-    mut counters: Counters,
+    probe: &Probe,
     options: &PlanOptions,
 ) -> Outcome {
+    let mut counters = probe.counters;
+    if failure.is_none() {
+        probe.found(&path, &curves);
+    }
     counters.vertices = path.len() as u64;
     counters.edges = path.len() as u64 - 1;
     let graph = options.record_graph.then(|| path_graph(&path, jumps));

@@ -20,7 +20,8 @@ use crate::planner::{Counters, EdgeKind, PlanOptions};
 /// A point as the trace writes it.
 pub type Xy = [f64; 2];
 
-fn xy(p: DVec2) -> Xy {
+/// `p` as the trace writes it.
+pub fn xy(p: DVec2) -> Xy {
     [p.x, p.y]
 }
 
@@ -93,13 +94,17 @@ pub enum Event {
         /// Its parent after.
         new: u32,
     },
-    /// DCCPPA's local step: the point it moved to and the κ it saw there.
+    /// DCCPPA's local step toward the goal, tried: the κ it compared with its threshold (at
+    /// `to` for `dccppa`; at `from` for the paper's code, which steps whenever κ where it stands
+    /// is low). The events after it say whether it was taken (an `edge` of kind `local_step`).
     LocalStep {
-        /// The point reached.
-        at: Xy,
-        /// κ at the point.
+        /// Where the step starts.
+        from: Xy,
+        /// Where it ends.
+        to: Xy,
+        /// The κ compared with the threshold.
         kappa: f64,
-        /// The threshold κ is compared against.
+        /// The threshold.
         threshold: f64,
     },
     /// A candidate point of DCCPPA's global search, accepted or refused, and why.
@@ -120,7 +125,8 @@ pub enum Event {
         /// To here.
         to: Xy,
     },
-    /// A step back along the path built so far.
+    /// A step back along the walk built so far: its last vertex and the edge to it are
+    /// dropped.
     Backtrack {
         /// The point returned to.
         to: Xy,
@@ -285,10 +291,12 @@ impl<'a> Probe<'a> {
             let points = if curves.is_empty() {
                 path.iter().map(|p| xy(p.position)).collect()
             } else {
-                curves
-                    .iter()
-                    .flat_map(|c| curve_points(c).into_iter().map(xy))
-                    .collect()
+                // Each curve starts where the one before it ends: that point once.
+                let mut points = vec![xy(path[0].position)];
+                for curve in curves {
+                    points.extend(curve_points(curve).into_iter().skip(1).map(xy));
+                }
+                points
             };
             Event::Path {
                 points,
