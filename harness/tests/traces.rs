@@ -12,7 +12,17 @@ use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
 /// The planners that report their decisions (issue 24 instruments the rest).
-const TRACED: [&str; 5] = ["rrt", "rrt-code", "dccppa", "dccppa-code", "dccppa-dubins"];
+const TRACED: [&str; 9] = [
+    "rrt",
+    "rrt-code",
+    "dccppa",
+    "dccppa-code",
+    "dccppa-dubins",
+    "prm",
+    "prm-code",
+    "prm-star",
+    "prm-dubins",
+];
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml")))

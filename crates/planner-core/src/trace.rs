@@ -16,6 +16,7 @@ use geometry::{Curve, DVec2, Pose};
 use serde::Serialize;
 
 use crate::planner::{Counters, EdgeKind, PlanOptions};
+use crate::steer::SteeringCurve;
 
 /// A point as the trace writes it.
 pub type Xy = [f64; 2];
@@ -238,21 +239,25 @@ impl<'a> Probe<'a> {
         free
     }
 
-    /// Counts and performs the check that `curve` is free.
+    /// Counts and performs the check that `curve` (any steering's) is free, by its own exact
+    /// test.
     #[inline]
-    pub fn curve_free(&mut self, curve: &Curve) -> bool {
+    pub fn curve_free<C: SteeringCurve>(&mut self, curve: &C) -> bool {
         self.counters.collision_checks += 1;
-        let free = self.world.curve_free(curve);
+        let free = curve.is_free(self.world);
         self.emit(|| {
-            let points = curve_points(curve);
-            let hit = (!free).then(|| first_hit_along(self.world, &points));
-            Event::Check {
-                shape: Checked::Curve {
+            let points = curve_points(&curve.to_curve());
+            let hit = (!free).then(|| xy(first_hit_along(self.world, &points)));
+            let shape = match points[..] {
+                [from, to] => Checked::Segment {
+                    from: xy(from),
+                    to: xy(to),
+                },
+                _ => Checked::Curve {
                     points: points.into_iter().map(xy).collect(),
                 },
-                free,
-                hit: hit.map(xy),
-            }
+            };
+            Event::Check { shape, free, hit }
         });
         free
     }
@@ -306,15 +311,13 @@ impl<'a> Probe<'a> {
     }
 }
 
-/// Points along `curve` for drawing: 16 per turning radius of arc (a straight piece is cut into
-/// 16 when the curve has no usable radius).
+/// Points along `curve` for drawing: its two ends when it is straight, else 16 per turning
+/// radius of arc.
 pub fn curve_points(curve: &Curve) -> Vec<DVec2> {
-    let radius = curve.radius();
-    let spacing = if radius.is_finite() && radius > 0.0 {
-        radius / 16.0
-    } else {
-        curve.length().max(f64::MIN_POSITIVE) / 16.0
-    };
+    if curve.max_curvature() == 0.0 {
+        return vec![curve.start().position, curve.end().position];
+    }
+    let spacing = curve.radius() / 16.0;
     let mut poses: Vec<Pose> = Vec::new();
     curve.sample(spacing, &mut poses);
     poses.into_iter().map(|p| p.position).collect()

@@ -14,8 +14,8 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError,
-    PlanOptions, Planner, PlannerConfig, Pose, Problem,
+    ChaCha8Rng, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -51,19 +51,24 @@ impl Planner for PrmCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let mut deadline = Deadline::new(options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let mut points = vec![problem.start.position, problem.goal.position];
         for _ in 0..self.samples {
             if deadline.passed() {
-                return Outcome::failed(Failure::Timeout, counters);
+                return Outcome::failed(Failure::Timeout, probe.counters);
             }
-            counters.samples += 1;
-            counters.iterations += 1;
-            counters.collision_checks += 1;
+            probe.counters.iterations += 1;
             let p = uniform_point(rng, world.bounds());
-            if !world.obstacles().iter().any(|o| o.contains(p)) {
+            probe.sample(p);
+            // The script's own test: inside an obstacle, so a sample may sit on its boundary.
+            let free = !world.obstacles().iter().any(|o| o.contains(p));
+            probe.own_point_check(p, free);
+            if free {
                 points.push(p);
             }
+        }
+        for (v, &p) in points.iter().enumerate() {
+            probe.vertex(v as u32, p);
         }
 
         // The roadmap in compressed rows: the neighbours of v are
@@ -83,20 +88,32 @@ impl Planner for PrmCode {
             );
         }
         starts.push(targets.len());
+        let mut counters = probe.counters;
         counters.vertices = points.len() as u64;
         counters.edges = targets.len() as u64;
         let neighbours = |v: usize| &targets[starts[v]..starts[v + 1]];
+        if probe.tracing() {
+            // The script's double loop: every directed pair within the radius, self-loops too.
+            for v in 0..points.len() {
+                for &n in neighbours(v) {
+                    probe.edge(v as u32, n, EdgeKind::Connection);
+                }
+            }
+        }
 
         let route = match shortest_path(&points, neighbours, 0, 1) {
             Some(route) => Ok((
                 route
                     .iter()
                     .map(|&v| Pose::point(points[v as usize]))
-                    .collect(),
+                    .collect::<Vec<Pose>>(),
                 Vec::new(),
             )),
             None => Err(Failure::Disconnected),
         };
+        if let Ok((path, curves)) = &route {
+            probe.found(path, curves);
+        }
         let graph = options.record_graph.then(|| Graph {
             edges: (0..points.len())
                 .flat_map(|v| {

@@ -15,8 +15,8 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, DVec2, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, PointGrid, Pose, Problem, World,
+    Aabb, Budget, ChaCha8Rng, DVec2, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, PointGrid, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -71,8 +71,7 @@ impl Components {
 }
 
 /// The roadmap under construction.
-pub(crate) struct Roadmap<'a> {
-    pub(crate) world: &'a World,
+pub(crate) struct Roadmap {
     pub(crate) grid: PointGrid,
     pub(crate) adjacency: Vec<Vec<u32>>,
     pub(crate) components: Components,
@@ -80,20 +79,33 @@ pub(crate) struct Roadmap<'a> {
     pub(crate) k: usize,
 }
 
-impl Roadmap<'_> {
-    /// Adds `p` and its collision-free edges to its nearest vertices.
-    pub(crate) fn insert(&mut self, p: DVec2, counters: &mut Counters) -> u32 {
+impl Roadmap {
+    /// An empty roadmap over `bounds` joining each vertex to its `k` nearest.
+    pub(crate) fn new(bounds: &Aabb, k: usize) -> Self {
+        Self {
+            grid: PointGrid::new(bounds),
+            adjacency: Vec::new(),
+            components: Components(Vec::new()),
+            neighbours: Vec::new(),
+            k,
+        }
+    }
+
+    /// Adds `p` and its collision-free edges to its nearest vertices, counting and recording
+    /// them in `probe`.
+    pub(crate) fn insert(&mut self, p: DVec2, probe: &mut Probe) -> u32 {
         self.grid.k_nearest(p, self.k, &mut self.neighbours);
         let v = self.grid.insert(p);
+        probe.vertex(v, p);
         self.adjacency.push(Vec::new());
         self.components.add();
         for &(_, u) in &self.neighbours {
-            counters.collision_checks += 1;
-            if self.world.segment_free(self.grid.points()[u as usize], p) {
+            if probe.segment_free(self.grid.points()[u as usize], p) {
                 self.adjacency[v as usize].push(u);
                 self.adjacency[u as usize].push(v);
                 self.components.union(u, v);
-                counters.edges += 1;
+                probe.counters.edges += 1;
+                probe.edge(u, v, EdgeKind::Connection);
             }
         }
         v
@@ -104,47 +116,44 @@ impl Planner for Prm {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         if (start - goal).length() <= problem.goal_tolerance {
+            probe.vertex(0, start);
+            probe.found(&[problem.start], &[]);
+            let mut counters = probe.counters;
             counters.vertices = 1;
             return Outcome::solved(vec![problem.start], Vec::new(), counters);
         }
         let mut budget = Budget::new(self.max_samples, options);
-        let mut roadmap = Roadmap {
-            world,
-            grid: PointGrid::new(world.bounds()),
-            adjacency: Vec::new(),
-            components: Components(Vec::new()),
-            neighbours: Vec::new(),
-            k: self.neighbors as usize,
-        };
-        roadmap.insert(start, &mut counters);
-        roadmap.insert(goal, &mut counters);
+        let mut roadmap = Roadmap::new(world.bounds(), self.neighbors as usize);
+        roadmap.insert(start, &mut probe);
+        roadmap.insert(goal, &mut probe);
 
         let result = loop {
             if roadmap.components.find(0) == roadmap.components.find(1) {
                 break Ok(());
             }
-            if let Some(reason) = budget.exhausted(counters.samples) {
+            if let Some(reason) = budget.exhausted(probe.counters.samples) {
                 break Err(reason);
             }
-            counters.iterations += 1;
-            counters.samples += 1;
+            probe.counters.iterations += 1;
             let p = uniform_point(rng, world.bounds());
-            counters.collision_checks += 1;
-            if world.point_free(p) {
-                roadmap.insert(p, &mut counters);
+            probe.sample(p);
+            if probe.point_free(p) {
+                roadmap.insert(p, &mut probe);
             }
         };
 
         let points = roadmap.grid.points();
+        let mut counters = probe.counters;
         counters.vertices = points.len() as u64;
         let route = result.map(|()| {
-            let path = shortest_path(points, |v| &roadmap.adjacency[v], 0, 1)
+            let path: Vec<Pose> = shortest_path(points, |v| &roadmap.adjacency[v], 0, 1)
                 .expect("start and goal share a component")
                 .iter()
                 .map(|&v| Pose::point(points[v as usize]))
                 .collect();
+            probe.found(&path, &[]);
             (path, Vec::new())
         });
         let graph = options

@@ -13,12 +13,12 @@ use std::f64::consts::E;
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, PointGrid, Pose, Problem,
+    Budget, ChaCha8Rng, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
+    Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::fair::{Components, Roadmap, roadmap_graph};
+use crate::fair::{Roadmap, roadmap_graph};
 use crate::shortest_path;
 
 /// Parameters of `prm-star`.
@@ -51,32 +51,25 @@ impl Planner for PrmStar {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let mut budget = Budget::new(self.max_samples, options);
-        let mut roadmap = Roadmap {
-            world,
-            grid: PointGrid::new(world.bounds()),
-            adjacency: Vec::new(),
-            components: Components(Vec::new()),
-            neighbours: Vec::new(),
-            k: 1,
-        };
+        let mut roadmap = Roadmap::new(world.bounds(), 1);
         let k_of = |n: usize| (self.k_factor * E * 1.5 * (n.max(2) as f64).ln()).ceil() as usize;
-        roadmap.insert(start, &mut counters);
+        roadmap.insert(start, &mut probe);
         roadmap.k = k_of(2);
-        roadmap.insert(goal, &mut counters);
-        while budget.exhausted(counters.samples).is_none() {
-            counters.iterations += 1;
-            counters.samples += 1;
+        roadmap.insert(goal, &mut probe);
+        while budget.exhausted(probe.counters.samples).is_none() {
+            probe.counters.iterations += 1;
             let p = uniform_point(rng, world.bounds());
-            counters.collision_checks += 1;
-            if world.point_free(p) {
+            probe.sample(p);
+            if probe.point_free(p) {
                 roadmap.k = k_of(roadmap.grid.len() + 1);
-                roadmap.insert(p, &mut counters);
+                roadmap.insert(p, &mut probe);
             }
         }
 
         let points = roadmap.grid.points();
+        let mut counters = probe.counters;
         counters.vertices = points.len() as u64;
         let at_goal = (start - goal).length() <= problem.goal_tolerance;
         let found = if at_goal {
@@ -95,6 +88,7 @@ impl Planner for PrmStar {
         let route = if path.is_empty() {
             Err(Failure::Budget)
         } else {
+            probe.found(&path, &[]);
             Ok((path, Vec::new()))
         };
         Outcome::of(route, counters).with_graph(graph)

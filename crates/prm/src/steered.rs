@@ -13,8 +13,8 @@ use std::marker::PhantomData;
 
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, PointGrid, Pose, Problem, State, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Curve, Edge, EdgeKind, Graph, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, PointGrid, Pose, Probe, Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -64,9 +64,12 @@ struct Roadmap<S: Steering> {
 }
 
 impl<S: Steering> Roadmap<S> {
-    fn insert(&mut self, problem: &Problem, s: State, k: usize, counters: &mut Counters) -> u32 {
+    /// Adds `s` and its collision-free edges both ways to its `k` nearest vertices, counting and
+    /// recording them in `probe`.
+    fn insert(&mut self, s: State, k: usize, probe: &mut Probe) -> u32 {
         self.grid.k_nearest(s.position, k, &mut self.neighbours);
         let v = self.grid.insert(s.position);
+        probe.vertex(v, s.position);
         self.states.push(s);
         self.out.push(Vec::new());
         self.edges_into.push(0);
@@ -74,11 +77,11 @@ impl<S: Steering> Roadmap<S> {
             let from_u = self.steering.connect(self.states[u as usize], s);
             let to_u = self.steering.connect(s, self.states[u as usize]);
             for (a, b, curve) in [(u, v, from_u), (v, u, to_u)] {
-                counters.collision_checks += 1;
-                if curve.is_free(&problem.world) {
+                if probe.curve_free(&curve) {
                     self.out[a as usize].push((b, curve));
                     self.edges_into[b as usize] += 1;
-                    counters.edges += 1;
+                    probe.counters.edges += 1;
+                    probe.edge(a, b, EdgeKind::Connection);
                 }
             }
         }
@@ -110,7 +113,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let mut budget = Budget::new(self.max_samples, options);
         let mut roadmap = Roadmap {
             steering: steering.clone(),
@@ -121,8 +124,8 @@ impl<S: Steering> Planner for SteeredPrm<S> {
             neighbours: Vec::new(),
         };
         let k = self.neighbors as usize;
-        roadmap.insert(problem, start, k, &mut counters);
-        roadmap.insert(problem, goal, k, &mut counters);
+        roadmap.insert(start, k, &mut probe);
+        roadmap.insert(goal, k, &mut probe);
 
         let result = if at_goal(&steering, problem, start) {
             Ok(vec![0])
@@ -134,19 +137,19 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                 {
                     break Ok(found);
                 }
-                if let Some(reason) = budget.exhausted(counters.samples) {
+                if let Some(reason) = budget.exhausted(probe.counters.samples) {
                     break Err(reason);
                 }
-                counters.iterations += 1;
-                counters.samples += 1;
+                probe.counters.iterations += 1;
                 let s = random_state::<S>(rng, problem);
-                counters.collision_checks += 1;
-                if world.point_free(s.position) {
-                    roadmap.insert(problem, s, k, &mut counters);
+                probe.sample(s.position);
+                if probe.point_free(s.position) {
+                    roadmap.insert(s, k, &mut probe);
                 }
             }
         };
 
+        let mut counters = probe.counters;
         counters.vertices = roadmap.states.len() as u64;
         let route = result.map(|vertices| {
             let path: Vec<Pose> = vertices
@@ -162,7 +165,8 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                         .map(|(_, c)| c.to_curve())
                         .expect("the path follows stored edges")
                 })
-                .collect();
+                .collect::<Vec<Curve>>();
+            probe.found(&path, &curves);
             (path, curves)
         });
         let graph = options.record_graph.then(|| Graph {
