@@ -12,9 +12,14 @@ use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
 /// The planners that report their decisions (issue 24 instruments the rest).
-const TRACED: [&str; 9] = [
+const TRACED: [&str; 14] = [
     "rrt",
     "rrt-code",
+    "rrt-connect",
+    "rrt-star",
+    "rrt-dubins",
+    "rrt-connect-dubins",
+    "rrt-star-dubins",
     "dccppa",
     "dccppa-code",
     "dccppa-dubins",

@@ -22,8 +22,8 @@ use std::marker::PhantomData;
 
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Pose, Problem, State, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Curve, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
+    Probe, Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -71,44 +71,44 @@ impl<S: Steering> Planner for RrtConnect<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
+        // Traces number the start tree's vertices 2v and the goal tree's 2v + 1.
         let mut trees = [
-            SteeredTree::new(start, steering.clone(), world.bounds()),
-            SteeredTree::new(goal.flipped(), steering.clone(), world.bounds()),
+            SteeredTree::new(start, steering.clone(), world.bounds()).numbered(0, 2),
+            SteeredTree::new(goal.flipped(), steering.clone(), world.bounds()).numbered(1, 2),
         ];
+        trees.iter().for_each(|tree| tree.record_root(&probe));
         let mut grow = 0;
         let result = if at_goal(&steering, problem, start) {
             Ok(None)
         } else {
             'search: loop {
-                if let Some(reason) = budget.exhausted(counters.iterations) {
+                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                     break Err(reason);
                 }
-                counters.iterations += 1;
-                counters.samples += 1;
+                probe.counters.iterations += 1;
                 let sample = random_state::<S>(rng, problem);
-                counters.collision_checks += 1;
-                if let Some((new, _)) = trees[grow].extend(world, sample, self.step) {
+                probe.sample(sample.position);
+                if let Some((new, _)) = trees[grow].extend(&mut probe, sample, self.step) {
                     // The same place facing the other way is the other tree's frame.
                     let target = trees[grow].state(new).flipped();
                     let other = 1 - grow;
                     let (mut from, mut rest) = trees[other].curve_from_nearest(target);
                     loop {
-                        if let Some(reason) = budget.exhausted(counters.iterations) {
+                        if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                             break 'search Err(reason);
                         }
-                        counters.iterations += 1;
-                        counters.collision_checks += 1;
+                        probe.counters.iterations += 1;
                         let (piece, tail) = if rest.length() <= self.step {
                             (rest, None)
                         } else {
                             let (piece, tail) = rest.split(self.step);
                             (piece, Some(tail))
                         };
-                        if !piece.is_free(world) {
+                        if !probe.curve_free(&piece) {
                             break;
                         }
-                        let v = trees[other].add(piece, from);
+                        let v = trees[other].add_recorded(piece, from, &probe);
                         let Some(tail) = tail else {
                             let (v_start, v_goal) = if grow == 0 { (new, v) } else { (v, new) };
                             break 'search Ok(Some((v_start, v_goal)));
@@ -120,6 +120,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
             }
         };
 
+        let mut counters = probe.counters;
         counters.vertices = (trees[0].len() + trees[1].len()) as u64;
         counters.edges = counters.vertices - 2;
         let graph = options.record_graph.then(|| graph_of(&trees));
@@ -127,6 +128,9 @@ impl<S: Steering> Planner for RrtConnect<S> {
             None => (vec![pose_of::<S>(start)], Vec::new()),
             Some((v_start, v_goal)) => joined(&trees, v_start, v_goal),
         });
+        if let Ok((path, curves)) = &route {
+            probe.found(path, curves);
+        }
         Outcome::of(route, counters).with_graph(graph)
     }
 }

@@ -32,8 +32,8 @@ use std::time::Instant;
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Curve, Failure, Improvement, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Problem, State, Steering, SteeringCurve, World,
+    Budget, ChaCha8Rng, Curve, Failure, Improvement, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Probe, Problem, State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -211,9 +211,8 @@ fn best_solution<C: SteeringCurve>(
 
 /// The tree as RRT* grows it: its vertices with their costs-to-come, the goal's connections, and
 /// the scratch lists one iteration reuses.
-struct Growth<'a, S: Steering> {
+struct Growth<S: Steering> {
     steering: S,
-    world: &'a World,
     tree: SteeredTree<S>,
     costs: Costs,
     /// Vertices that reach the goal, with the curve that does it (none: within tolerance).
@@ -222,7 +221,7 @@ struct Growth<'a, S: Steering> {
     candidates: Vec<(f64, u32)>,
 }
 
-impl<S: Steering> Growth<'_, S> {
+impl<S: Steering> Growth<S> {
     /// Adds the state at the end of `piece` (a free curve from `nearest`, found for `sample` at
     /// `clearance`) with the cheapest free parent among its neighbours within `radius`: cheapest
     /// cost-to-come first, the first free one wins; lengths come from distances, and a curve is
@@ -234,7 +233,7 @@ impl<S: Steering> Growth<'_, S> {
         piece: S::Curve,
         new: &S::Prepared,
         radius: f64,
-        counters: &mut Counters,
+        probe: &mut Probe,
     ) -> (u32, u32, f64) {
         self.near.clear();
         self.tree.within_beside_nearest(
@@ -264,15 +263,14 @@ impl<S: Steering> Growth<'_, S> {
                 chosen = Some((cost, u, piece));
                 break;
             }
-            counters.collision_checks += 1;
             let c = self.steering.prepared_connect(self.tree.prepared(u), new);
-            if c.is_free(self.world) {
+            if probe.curve_free(&c) {
                 chosen = Some((cost, u, c));
                 break;
             }
         }
         let (cost, parent, into) = chosen.expect("the nearest vertex's piece is free");
-        let v = self.tree.add(into, parent);
+        let v = self.tree.add_recorded(into, parent, probe);
         self.costs.push(parent, cost);
         (v, parent, cost)
     }
@@ -285,7 +283,7 @@ impl<S: Steering> Growth<'_, S> {
         (v, parent, cost): (u32, u32, f64),
         new: &S::Prepared,
         radius: f64,
-        counters: &mut Counters,
+        probe: &mut Probe,
     ) {
         for &u in &self.near {
             if u == parent {
@@ -294,11 +292,10 @@ impl<S: Steering> Growth<'_, S> {
             let length = self.steering.prepared_distance(new, self.tree.prepared(u));
             let through = cost + length;
             if length <= radius && through < self.costs.cost[u as usize] {
-                counters.collision_checks += 1;
                 let c = self.steering.prepared_connect(new, self.tree.prepared(u));
-                if c.is_free(self.world) {
+                if probe.curve_free(&c) {
                     let old = self.tree.parent(u);
-                    self.tree.reparent(u, v, c);
+                    self.tree.reparent(u, v, c, probe);
                     self.costs.reparent(u, old, v, through);
                 }
             }
@@ -315,7 +312,7 @@ impl<S: Steering> Growth<'_, S> {
         sample: State,
         step: f64,
         rewire_radius: &RewireRadius,
-        counters: &mut Counters,
+        probe: &mut Probe,
     ) -> Option<((u32, u32, f64), S::Prepared)> {
         let (nearest, curve, clearance) = self.tree.curve_from_nearest_with_clearance(sample);
         let piece = if curve.length() <= step {
@@ -323,20 +320,14 @@ impl<S: Steering> Growth<'_, S> {
         } else {
             curve.truncated(step)
         };
-        counters.collision_checks += 1;
-        if !piece.is_free(self.world) {
+        if !probe.curve_free(&piece) {
             return None;
         }
         let new = self.steering.end(&piece);
         let radius = rewire_radius.at(self.tree.len() as f64 + 1.0);
-        let added = self.add_with_cheapest_parent(
-            (sample, nearest, clearance),
-            piece,
-            &new,
-            radius,
-            counters,
-        );
-        self.rewire(added, &new, radius, counters);
+        let added =
+            self.add_with_cheapest_parent((sample, nearest, clearance), piece, &new, radius, probe);
+        self.rewire(added, &new, radius, probe);
         Some((added, new))
     }
 
@@ -354,12 +345,11 @@ impl<S: Steering> Growth<'_, S> {
         new: &S::Prepared,
         goal: &S::Prepared,
         step: f64,
-        counters: &mut Counters,
+        probe: &mut Probe,
     ) {
         if self.steering.prepared_distance(new, goal) <= step {
             let to_goal = self.steering.prepared_connect(new, goal);
-            counters.collision_checks += 1;
-            if to_goal.is_free(self.world) {
+            if probe.curve_free(&to_goal) {
                 self.at_goal.push((v, Some(to_goal)));
             }
         }
@@ -393,8 +383,9 @@ impl<S: Steering> Planner for RrtStar<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let tree = SteeredTree::new(start, steering.clone(), world.bounds());
+        tree.record_root(&probe);
         let size = world.bounds().size();
         let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
         let rewire_radius = RewireRadius::new(self.step, gamma);
@@ -408,7 +399,6 @@ impl<S: Steering> Planner for RrtStar<S> {
                 Vec::new()
             },
             steering: steering.clone(),
-            world,
             tree,
             near: Vec::new(),
             candidates: Vec::new(),
@@ -423,28 +413,32 @@ impl<S: Steering> Planner for RrtStar<S> {
             {
                 best_cost = cost;
                 trace.push(Improvement {
-                    iteration: counters.iterations,
+                    iteration: probe.counters.iterations,
                     cost,
                     elapsed: started.elapsed(),
                 });
+                if probe.tracing()
+                    && let Ok((path, curves)) = g.route(goal, None)
+                {
+                    probe.found(&path, &curves);
+                }
             }
             if best_cost.is_finite()
                 && (self.stop_at_first || g.at_goal.iter().any(|(v, _)| *v == 0))
             {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(counters.iterations) {
+            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                 break Some(reason);
             }
-            counters.iterations += 1;
-            counters.samples += 1;
+            probe.counters.iterations += 1;
             let sample = if chance(rng, self.goal_bias) {
                 goal
             } else {
                 random_state::<S>(rng, problem)
             };
-            let Some((added, new_prepared)) =
-                g.grow(sample, self.step, &rewire_radius, &mut counters)
+            probe.sample(sample.position);
+            let Some((added, new_prepared)) = g.grow(sample, self.step, &rewire_radius, &mut probe)
             else {
                 continue;
             };
@@ -457,11 +451,12 @@ impl<S: Steering> Planner for RrtStar<S> {
                     &new_prepared,
                     &goal_prepared,
                     self.step,
-                    &mut counters,
+                    &mut probe,
                 );
             }
         };
 
+        let mut counters = probe.counters;
         counters.vertices = g.tree.len() as u64;
         counters.edges = g.tree.len() as u64 - 1;
         let graph = options

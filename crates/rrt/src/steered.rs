@@ -15,8 +15,8 @@
 
 use crate::tree::{INITIAL_CAPACITY, with_root};
 use planner_core::{
-    Aabb, Curve, DVec2, Edge, EdgeKind, Graph, PointGrid, Pose, State, Steering, SteeringCurve,
-    World,
+    Aabb, Curve, DVec2, Edge, EdgeKind, Event, Graph, PointGrid, Pose, Probe, State, Steering,
+    SteeringCurve,
 };
 
 /// A tree of states; vertex 0 is the root.
@@ -29,6 +29,9 @@ pub(crate) struct SteeredTree<S: Steering> {
     /// carry curves ([`Steering::NEEDS_HEADINGS`]): a polyline needs none.
     curves: Vec<S::Curve>,
     grid: PointGrid,
+    /// How a trace numbers vertex `v`: `offset + stride · v` (RRT-Connect interleaves its two
+    /// trees' vertices).
+    trace_ids: (u32, u32),
 }
 
 impl<S: Steering> SteeredTree<S> {
@@ -47,7 +50,38 @@ impl<S: Steering> SteeredTree<S> {
             steering,
             parents: with_root(0, INITIAL_CAPACITY),
             grid,
+            trace_ids: (0, 1),
         }
+    }
+
+    /// The same tree numbering its vertices `offset + stride · v` in traces.
+    pub(crate) fn numbered(self, offset: u32, stride: u32) -> Self {
+        Self {
+            trace_ids: (offset, stride),
+            ..self
+        }
+    }
+
+    /// Vertex `v`'s number in traces.
+    pub(crate) fn trace_id(&self, v: u32) -> u32 {
+        self.trace_ids.0 + self.trace_ids.1 * v
+    }
+
+    /// Records the root in `probe`'s trace.
+    pub(crate) fn record_root(&self, probe: &Probe) {
+        probe.vertex(self.trace_id(0), self.state(0).position);
+    }
+
+    /// [`Self::add`], recording the vertex and the edge from its parent in `probe`'s trace.
+    pub(crate) fn add_recorded(&mut self, curve: S::Curve, parent: u32, probe: &Probe) -> u32 {
+        let v = self.add(curve, parent);
+        probe.vertex(self.trace_id(v), self.state(v).position);
+        probe.edge(
+            self.trace_id(parent),
+            self.trace_id(v),
+            EdgeKind::Connection,
+        );
+        v
     }
 
     pub(crate) fn len(&self) -> usize {
@@ -141,10 +175,10 @@ impl<S: Steering> SteeredTree<S> {
 
     /// Grows toward `target` by at most `step` along the steering curve from the nearest vertex,
     /// if that piece is free: `Some((vertex, reached))`, where `reached` says the new vertex is
-    /// `target` itself (to rounding). One collision check.
+    /// `target` itself (to rounding). One collision check, counted and recorded in `probe`.
     pub(crate) fn extend(
         &mut self,
-        world: &World,
+        probe: &mut Probe,
         target: State,
         step: f64,
     ) -> Option<(u32, bool)> {
@@ -155,9 +189,9 @@ impl<S: Steering> SteeredTree<S> {
         } else {
             curve.truncated(step)
         };
-        piece
-            .is_free(world)
-            .then(|| (self.add(piece, near), reached))
+        probe
+            .curve_free(&piece)
+            .then(|| (self.add_recorded(piece, near, probe), reached))
     }
 
     /// The vertices from the root to `v`.
@@ -205,8 +239,14 @@ impl<S: Steering> SteeredTree<S> {
         }
     }
 
-    /// Makes `parent` the parent of `v`, reached by `curve` (which must end at `v`'s state).
-    pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: S::Curve) {
+    /// Makes `parent` the parent of `v`, reached by `curve` (which must end at `v`'s state),
+    /// recording the rewire in `probe`'s trace.
+    pub(crate) fn reparent(&mut self, v: u32, parent: u32, curve: S::Curve, probe: &Probe) {
+        probe.emit(|| Event::Rewire {
+            vertex: self.trace_id(v),
+            old: self.trace_id(self.parents[v as usize]),
+            new: self.trace_id(parent),
+        });
         self.parents[v as usize] = parent;
         if S::NEEDS_HEADINGS {
             self.curves[v as usize] = curve;

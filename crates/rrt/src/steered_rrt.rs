@@ -12,8 +12,8 @@ use std::marker::PhantomData;
 use planner_core::sampling::chance;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Problem, State, Steering, SteeringCurve,
+    Budget, ChaCha8Rng, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Probe, Problem,
+    State, Steering, SteeringCurve,
 };
 use serde::{Deserialize, Serialize};
 
@@ -65,26 +65,26 @@ impl<S: Steering> Planner for SteeredRrt<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut counters = Counters::default();
+        let mut probe = Probe::new(world, options);
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
+        tree.record_root(&probe);
         let reaches_goal = |s: State| at_goal(&steering, problem, s);
 
         let result = if reaches_goal(start) {
             Ok(0)
         } else {
             loop {
-                if let Some(reason) = budget.exhausted(counters.iterations) {
+                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
                     break Err(reason);
                 }
-                counters.iterations += 1;
-                counters.samples += 1;
+                probe.counters.iterations += 1;
                 let sample = if chance(rng, self.goal_bias) {
                     goal
                 } else {
                     random_state::<S>(rng, problem)
                 };
-                counters.collision_checks += 1;
-                let Some((v, _)) = tree.extend(world, sample, self.step) else {
+                probe.sample(sample.position);
+                let Some((v, _)) = tree.extend(&mut probe, sample, self.step) else {
                     continue;
                 };
                 let new = tree.state(v);
@@ -92,15 +92,13 @@ impl<S: Steering> Planner for SteeredRrt<S> {
                     break Ok(v);
                 }
                 let to_goal = steering.connect(new, goal);
-                if to_goal.length() <= self.step {
-                    counters.collision_checks += 1;
-                    if to_goal.is_free(world) {
-                        break Ok(tree.add(to_goal, v));
-                    }
+                if to_goal.length() <= self.step && probe.curve_free(&to_goal) {
+                    break Ok(tree.add_recorded(to_goal, v, &probe));
                 }
             }
         };
 
+        let mut counters = probe.counters;
         counters.vertices = tree.len() as u64;
         counters.edges = tree.len() as u64 - 1;
         let graph = options
@@ -110,6 +108,9 @@ impl<S: Steering> Planner for SteeredRrt<S> {
             0 => (vec![pose_of::<S>(start)], Vec::new()),
             end => forward_path(&tree, end),
         });
+        if let Ok((path, curves)) = &route {
+            probe.found(path, curves);
+        }
         Outcome::of(route, counters).with_graph(graph)
     }
 }
