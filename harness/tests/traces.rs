@@ -11,7 +11,7 @@ use planner_core::seed::trial_rng;
 use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
-/// The planners that report their decisions (issue 24 instruments the rest).
+/// The planners that report their decisions.
 const TRACED: [&str; 14] = [
     "rrt",
     "rrt-code",
@@ -28,6 +28,21 @@ const TRACED: [&str; 14] = [
     "prm-star",
     "prm-dubins",
 ];
+
+/// The registered planners that do not trace yet: the reference planners (whose searches run
+/// inside the `reference` crate) and external ones (whose process would have to send events).
+const NOT_TRACED_YET: [&str; 3] = ["grid-astar", "visibility", "external"];
+
+#[test]
+fn every_registered_planner_is_traced_or_listed_as_not_yet() {
+    for spec in registry::all() {
+        assert!(
+            TRACED.contains(&spec.id) != NOT_TRACED_YET.contains(&spec.id),
+            "{} must be in exactly one of TRACED and NOT_TRACED_YET",
+            spec.id
+        );
+    }
+}
 
 fn scenario(name: &str) -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../scenarios/{name}.toml")))
