@@ -6,14 +6,14 @@
 //! those planners in it (`examples/own-planner`); the `harness` binary is that program with none.
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use crate::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry, section_problem};
-use crate::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
+use crate::record::{PATH_HEADER, TRIAL_HEADER, TrialStatus, write_csv};
 use crate::registry;
 use crate::run::{RunOptions, Shard};
-use crate::trial::{TrialInput, run_trial};
+use crate::trial::{TracedTrial, TrialInput, run_traced_trial, run_trial};
 use anyhow::Context;
 use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
 use reference::visibility::RoadmapCache;
@@ -141,6 +141,10 @@ struct ReplayArgs {
     /// β of the objective J.
     #[arg(long, default_value_t = DEFAULT_BETA)]
     beta: f64,
+    /// Also write a page that plays the trial back, decision by decision (open FILE#end for its
+    /// last step).
+    #[arg(long, value_name = "FILE")]
+    html: Option<PathBuf>,
 }
 
 #[derive(clap::Args)]
@@ -336,7 +340,7 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
     let built = spec
         .build(&param_table(&args.params)?)
         .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
-    let result = run_trial(&TrialInput {
+    let input = TrialInput {
         scenario: &entry.scenario.name,
         spec: &entry.scenario.problem,
         problem: &entry.problem,
@@ -349,7 +353,15 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
         time_limit: None,
         keep_path: true,
         optimal_length: entry.optimal_length(&RoadmapCache::default()),
-    });
+    };
+    let result = match &args.html {
+        None => run_trial(&input),
+        Some(file) => {
+            let traced = run_traced_trial(&input);
+            write_replay_view(file, &input, &built, &traced)?;
+            traced.result
+        }
+    };
     write_csv(
         std::slice::from_ref(&result.record),
         &TRIAL_HEADER,
@@ -358,6 +370,47 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
     writeln!(out)?;
     write_csv(&result.path, &PATH_HEADER, &mut *out)?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// The step-through page of a traced trial ([`crate::replay_view`]).
+fn write_replay_view(
+    file: &Path,
+    input: &TrialInput<'_>,
+    built: &registry::Built,
+    traced: &TracedTrial,
+) -> anyhow::Result<()> {
+    let outcome = &traced.outcome;
+    let solved = traced.result.record.status == TrialStatus::Solved;
+    let verdict = if solved {
+        judge::validate_route(input.spec, &outcome.path, &outcome.curves)
+            .err()
+            .map(|v| (v.to_string(), v.place()))
+    } else {
+        None
+    };
+    let kappa_threshold = input
+        .planner_label
+        .starts_with("dccppa")
+        .then(|| {
+            built
+                .params
+                .get("threshold")
+                .and_then(toml::Value::as_float)
+        })
+        .flatten();
+    crate::replay_view::write_html(
+        file,
+        &crate::replay_view::TrialView {
+            scenario: input.scenario,
+            planner: input.planner_label,
+            problem: input.problem,
+            record: &traced.result.record,
+            events: &traced.events,
+            path: (&outcome.path, &outcome.curves),
+            verdict,
+            kappa_threshold,
+        },
+    )
 }
 
 /// `--param NAME=VALUE` arguments as a parameter table; a value that is not TOML is a string.

@@ -15,6 +15,7 @@
 //! - [`ompl_export`], [`ompl_log`], [`ompl_import`]: OMPL's benchmark logs written from our
 //!   results, read, and imported as results.
 //! - [`progress`]: progress bars with time estimates on a terminal.
+//! - [`replay_view`]: one trial played back, decision by decision, as a self-contained page.
 //! - [`input_check`]: the `harness validate` command over scenario and experiment files.
 //! - [`dubins_cli`]: the `harness dubins` command; [`gen_cli`]: the `harness gen` command.
 
@@ -34,6 +35,7 @@ pub mod peers;
 pub mod progress;
 pub mod record;
 pub mod registry;
+pub mod replay_view;
 pub mod report;
 pub mod run;
 pub mod scen_entries;

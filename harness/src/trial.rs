@@ -93,9 +93,38 @@ fn thread_cpu_now() -> Option<Duration> {
 
 /// Runs one trial.
 pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
+    run_recorded_trial(input, None).0
+}
+
+/// A trial run with its planner's decisions recorded: the row, the planner's outcome and the
+/// events ([`planner_core::trace`]).
+pub struct TracedTrial {
+    /// What [`run_trial`] returns: the same row.
+    pub result: TrialResult,
+    /// The planner's outcome, its path as planned.
+    pub outcome: Outcome,
+    /// Its decisions, in order.
+    pub events: Vec<planner_core::Event>,
+}
+
+/// [`run_trial`] with the planner's decisions recorded.
+pub fn run_traced_trial(input: &TrialInput<'_>) -> TracedTrial {
+    let trace = planner_core::Trace::new();
+    let (result, outcome) = run_recorded_trial(input, Some(trace.clone()));
+    TracedTrial {
+        result,
+        outcome,
+        events: trace.take(),
+    }
+}
+
+fn run_recorded_trial(
+    input: &TrialInput<'_>,
+    trace: Option<planner_core::Trace>,
+) -> (TrialResult, Outcome) {
     // Shortcutting draws from the generator where planning left it.
     let mut rng = trial_rng(input.seed);
-    let (planned, cpu, wall) = plan_isolated(input, &mut rng, false);
+    let (planned, cpu, wall) = plan_isolated(input, &mut rng, false, trace);
     let mut outcome = planned
         .unwrap_or_else(|message| Outcome::failed(Failure::Panic(message), Default::default()));
     if input.simplify_attempts.is_some() {
@@ -117,13 +146,14 @@ pub fn run_trial(input: &TrialInput<'_>) -> TrialResult {
     let micros = |d: Duration| d.as_nanos() as f64 / 1000.0;
     // A planner in another process reports that process's CPU time; this thread only waited.
     let cpu = outcome.process_cpu.or(cpu);
-    measure(input, input.seed, &outcome, cpu.map(micros), micros(wall))
+    let result = measure(input, input.seed, &outcome, cpu.map(micros), micros(wall));
+    (result, outcome)
 }
 
 /// Plans the trial again, untimed, with the explored graph recorded: the outcome of the trial's
 /// row (planners are deterministic given the seed), or `None` when the planner panicked.
 pub fn replay_trial(input: &TrialInput<'_>) -> Option<Outcome> {
-    plan_isolated(input, &mut trial_rng(input.seed), true)
+    plan_isolated(input, &mut trial_rng(input.seed), true, None)
         .0
         .ok()
 }
@@ -134,6 +164,7 @@ fn plan_isolated(
     input: &TrialInput<'_>,
     rng: &mut ChaCha8Rng,
     record_graph: bool,
+    trace: Option<planner_core::Trace>,
 ) -> (Result<Outcome, String>, Option<Duration>, Duration) {
     quiet_trial_panics();
     let options = PlanOptions {
@@ -141,7 +172,7 @@ fn plan_isolated(
         record_graph,
         trial: input.trial,
         seed: input.seed,
-        trace: None,
+        trace,
     };
     IN_TRIAL.with(|f| f.set(true));
     let cpu_start = thread_cpu_now();

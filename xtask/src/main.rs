@@ -15,6 +15,7 @@ mod bench_scale;
 mod external_check;
 mod maps_suite;
 mod slurm_check;
+mod view_check;
 
 const HELP: &str = "\
 cargo xtask <command> [options]
@@ -62,6 +63,11 @@ Commands:
         missing (root), start munged, slurmctld and slurmd for a one-node cluster of this
         machine, sbatch the README's job script, wait with squeue, run the README's merge,
         check it equals the experiment run whole, stop the daemons it started.
+  view-check
+        Every tracing planner's step-through page (harness replay --html) in a real headless
+        Chromium (installed with apt when missing, as root): it loads without a script error
+        and its last step shows the trial's trials.csv counts; screenshots of one planner per
+        family into results/views/.
   help  Print this help.
 ";
 
@@ -76,6 +82,7 @@ fn main() -> ExitCode {
         Some("ompl-check") => ompl_check(&args[1..]),
         Some("external-check") if args.len() == 1 => external_check::run(&workspace_root()),
         Some("slurm-check") if args.len() == 1 => slurm_check::run(&workspace_root()),
+        Some("view-check") if args.len() == 1 => view_check::run(&workspace_root()),
         None | Some("help" | "--help" | "-h") => {
             print!("{HELP}");
             return ExitCode::SUCCESS;
@@ -130,6 +137,43 @@ pub(crate) fn harness(root: &Path, args: &[&str]) -> anyhow::Result<()> {
     let mut command = cargo(root);
     command.args(["run", "--quiet", "--release", "--package", "harness", "--"]);
     run(command.args(args), &format!("harness {}", args.join(" ")))
+}
+
+/// Whether `program` is on the `PATH`.
+pub(crate) fn found(program: &str) -> bool {
+    Command::new("sh")
+        .args(["-c", &format!("command -v {program}")])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// Whether this process runs as root.
+pub(crate) fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
+}
+
+/// Installs Debian's `packages` with apt when any of `programs` is missing (root required then).
+pub(crate) fn apt_install_missing(programs: &[&str], packages: &[&str]) -> anyhow::Result<()> {
+    if programs.iter().all(|p| found(p)) {
+        return Ok(());
+    }
+    let names = packages.join(" ");
+    anyhow::ensure!(
+        is_root(),
+        "{names} missing, and installing them needs root: run as root, or install {names}"
+    );
+    let mut update = Command::new("apt-get");
+    update.args(["update", "-q"]);
+    run(&mut update, "apt-get update")?;
+    let mut install = Command::new("apt-get");
+    install
+        .args(["install", "-y", "-q"])
+        .args(packages)
+        .env("DEBIAN_FRONTEND", "noninteractive");
+    run(&mut install, &format!("apt-get install {names}"))
 }
 
 /// `cargo` (the one running this xtask) in the workspace root.

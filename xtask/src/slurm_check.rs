@@ -126,20 +126,6 @@ fn whole_run_args(script: &str) -> anyhow::Result<Vec<String>> {
     Ok(args)
 }
 
-fn found(program: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {program}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
-fn is_root() -> bool {
-    Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
-}
-
 /// Installs SLURM and munge with apt when any of their programs is missing.
 fn install_when_missing() -> anyhow::Result<()> {
     let programs = [
@@ -151,22 +137,7 @@ fn install_when_missing() -> anyhow::Result<()> {
         "munged",
         "munge",
     ];
-    if programs.iter().all(|p| found(p)) {
-        return Ok(());
-    }
-    ensure!(
-        is_root(),
-        "SLURM or munge is missing and installing them needs root: run as root, or install \
-            slurm-wlm and munge"
-    );
-    let mut update = Command::new("apt-get");
-    update.args(["update", "-q"]);
-    crate::run(&mut update, "apt-get update")?;
-    let mut install = Command::new("apt-get");
-    install
-        .args(["install", "-y", "-q", "slurm-wlm", "munge"])
-        .env("DEBIAN_FRONTEND", "noninteractive");
-    crate::run(&mut install, "apt-get install slurm-wlm munge")
+    crate::apt_install_missing(&programs, &["slurm-wlm", "munge"])
 }
 
 fn build_harness(root: &Path) -> anyhow::Result<PathBuf> {
@@ -246,7 +217,10 @@ fn start_munge(daemons: &mut Daemons) -> anyhow::Result<()> {
     if munge_answers() {
         return Ok(());
     }
-    ensure!(is_root(), "no munged answers and starting one needs root");
+    ensure!(
+        crate::is_root(),
+        "no munged answers and starting one needs root"
+    );
     std::fs::create_dir_all("/run/munge")?;
     let mut own = Command::new("chown");
     own.args(["munge:munge", "/run/munge"]);

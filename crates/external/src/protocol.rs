@@ -31,20 +31,35 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
         r#"{{"type":"plan","trial":{},"seed":{},"time_limit_ms":{limit_ms},"params":{params},"#,
         options.trial, options.seed
     );
+    line.push_str(r#""problem":"#);
+    write_problem(&mut line, problem);
+    line.push('}');
+    line
+}
+
+/// The problem as the request's `problem` object writes it (bounds, start, goal, tolerance,
+/// turning radius, obstacles): also the map of the step-through view.
+pub fn problem_json(problem: &Problem) -> String {
+    let mut text = String::with_capacity(256);
+    write_problem(&mut text, problem);
+    text
+}
+
+fn write_problem(line: &mut String, problem: &Problem) {
     let bounds = problem.world.bounds();
-    line.push_str(r#""problem":{"bounds":{"min":"#);
-    point(&mut line, bounds.min);
+    line.push_str(r#"{"bounds":{"min":"#);
+    point(line, bounds.min);
     line.push_str(r#","max":"#);
-    point(&mut line, bounds.max);
+    point(line, bounds.max);
     line.push_str(r#"},"start":"#);
-    pose(&mut line, problem.start);
+    pose(line, problem.start);
     line.push_str(r#","goal":"#);
-    pose(&mut line, problem.goal);
+    pose(line, problem.goal);
     line.push_str(r#","goal_tolerance":"#);
-    number(&mut line, problem.goal_tolerance);
+    number(line, problem.goal_tolerance);
     line.push_str(r#","turning_radius":"#);
     match problem.turning_radius {
-        Some(r) => number(&mut line, r),
+        Some(r) => number(line, r),
         None => line.push_str("null"),
     }
     line.push_str(r#","obstacles":["#);
@@ -52,10 +67,9 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
         if i > 0 {
             line.push(',');
         }
-        write_obstacle(&mut line, obstacle);
+        write_obstacle(line, obstacle);
     }
-    line.push_str("]}}");
-    line
+    line.push_str("]}");
 }
 
 /// A finite number as JSON writes it (Rust's shortest round-trip form), written in place.

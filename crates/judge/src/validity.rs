@@ -95,6 +95,20 @@ pub enum Violation {
     },
 }
 
+impl Violation {
+    /// The index of the segment (from its first point) or curve the violation names, if any.
+    pub fn place(&self) -> Option<usize> {
+        match *self {
+            Self::NotFinite { index } | Self::OutOfBounds { index } => Some(index),
+            Self::Collision { segment, .. } => Some(segment),
+            Self::CurveBroken { curve, .. }
+            | Self::TooSharp { curve, .. }
+            | Self::CurveOutOfBounds { curve } => Some(curve),
+            _ => None,
+        }
+    }
+}
+
 impl fmt::Display for Violation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

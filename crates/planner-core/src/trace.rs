@@ -199,7 +199,7 @@ impl<'a> Probe<'a> {
     #[inline]
     pub fn emit(&self, make: impl FnOnce() -> Event) {
         if let Some(trace) = self.trace {
-            trace.push(make());
+            record_cold(trace, make);
         }
     }
 
@@ -309,6 +309,14 @@ impl<'a> Probe<'a> {
             }
         });
     }
+}
+
+/// Builds and records an event out of the planner's loop, so that with tracing off the loop's
+/// code is what it was without events (one test and a jump it never takes).
+#[cold]
+#[inline(never)]
+fn record_cold(trace: &Trace, make: impl FnOnce() -> Event) {
+    trace.push(make());
 }
 
 /// Points along `curve` for drawing: its two ends when it is straight, else 16 per turning

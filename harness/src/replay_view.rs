@@ -1,0 +1,153 @@
+//! `harness replay ... --html FILE`: one trial played back decision by decision, in one
+//! self-contained HTML page (inline script and style, nothing fetched, opens from `file://`).
+//!
+//! Design choice: the page is a fixed template (`replay_view.html`, compiled in) and one JSON
+//! document of the trial: the map in the external protocol's problem format, the planner's
+//! events ([`planner_core::trace`]), the row's counts, the path and the judge's verdict, and for
+//! DCCPPA its κ field on a grid. Rust only serialises; everything shown is computed by the page
+//! from that document, so what the page counts can be checked against the row.
+
+use std::path::Path;
+
+use anyhow::Context;
+use planner_core::trace::curve_points;
+use planner_core::{Curve, Event, Pose, Problem};
+use serde_json::{Value, json};
+
+use crate::record::TrialRecord;
+
+/// The page template; `TITLE` and `TRIAL_JSON` are filled in.
+const TEMPLATE: &str = include_str!("replay_view.html");
+
+/// Cells per side of the κ grid drawn for DCCPPA.
+const KAPPA_CELLS: usize = 120;
+
+/// Everything the page shows of one trial.
+pub struct TrialView<'a> {
+    /// Scenario name.
+    pub scenario: &'a str,
+    /// Planner label.
+    pub planner: &'a str,
+    /// The problem as planned.
+    pub problem: &'a Problem,
+    /// The trial's row.
+    pub record: &'a TrialRecord,
+    /// The planner's events, in order.
+    pub events: &'a [Event],
+    /// The returned path and the curves joining it (none: straight).
+    pub path: (&'a [Pose], &'a [Curve]),
+    /// The judge's reason for rejecting the path, with the index of the segment or curve it
+    /// names, if it does.
+    pub verdict: Option<(String, Option<usize>)>,
+    /// For DCCPPA, its κ threshold: the page then shades κ and draws its contour.
+    pub kappa_threshold: Option<f64>,
+}
+
+/// Writes the page of `view` to `file`.
+pub fn write_html(file: &Path, view: &TrialView<'_>) -> anyhow::Result<()> {
+    let document = trial_json(view)?;
+    // Inside a script element, "</" would end it: JSON may write "/" as "\/".
+    let embedded = document.replace("</", "<\\/");
+    let title = format!(
+        "{} on {}, trial {}",
+        view.planner, view.scenario, view.record.trial
+    );
+    let page = TEMPLATE
+        .replacen("TITLE", &html_escape(&title), 1)
+        .replacen("TRIAL_JSON", &embedded, 1);
+    std::fs::write(file, page).with_context(|| format!("cannot write {}", file.display()))
+}
+
+/// The trial as the page reads it.
+fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
+    let problem: Value = serde_json::from_str(&external::protocol::problem_json(view.problem))?;
+    let r = view.record;
+    let (poses, curves) = view.path;
+    let drawn: Vec<[f64; 2]> = if curves.is_empty() {
+        poses.iter().map(|p| [p.position.x, p.position.y]).collect()
+    } else {
+        let mut points = vec![[poses[0].position.x, poses[0].position.y]];
+        for curve in curves {
+            points.extend(curve_points(curve).iter().skip(1).map(|p| [p.x, p.y]));
+        }
+        points
+    };
+    let document = json!({
+        "scenario": view.scenario,
+        "planner": view.planner,
+        "trial": r.trial,
+        "seed": r.seed,
+        "problem": problem,
+        "row": {
+            "status": r.status,
+            "failure": r.failure.as_ref().map(ToString::to_string),
+            "samples": r.samples,
+            "vertices": r.vertices,
+            "edges": r.edges,
+            "collision_checks": r.collision_checks,
+            "path_nodes": r.path_nodes,
+            "valid": r.valid,
+        },
+        "events": rounded(serde_json::to_value(view.events)?),
+        "path": rounded(serde_json::to_value(drawn)?),
+        "path_poses": rounded(serde_json::to_value(
+            poses.iter().map(|p| [p.position.x, p.position.y]).collect::<Vec<_>>()
+        )?),
+        "verdict": view.verdict.as_ref().map(|(message, segment)| json!({
+            "message": message,
+            "segment": segment,
+        })),
+        "kappa": view.kappa_threshold.map(|t| kappa_grid(view.problem, t)),
+    });
+    Ok(serde_json::to_string(&document)?)
+}
+
+/// κ at the centres of a [`KAPPA_CELLS`]-square grid over the bounds, row by row from the
+/// bottom, to 4 decimals.
+fn kappa_grid(problem: &Problem, threshold: f64) -> Value {
+    let field = dccppa::KappaField::new(problem.world.obstacles());
+    let bounds = problem.world.bounds();
+    let size = bounds.max - bounds.min;
+    let n = KAPPA_CELLS;
+    let values: Vec<f64> = (0..n * n)
+        .map(|k| {
+            let (i, j) = (k % n, k / n);
+            let at = bounds.min
+                + planner_core::DVec2::new(
+                    (i as f64 + 0.5) * size.x / n as f64,
+                    (j as f64 + 0.5) * size.y / n as f64,
+                );
+            // κ is infinite on an obstacle's boundary; the page shades anything past 2× the
+            // threshold alike.
+            round_to(field.at(at).min(1e6), 1e4)
+        })
+        .collect();
+    json!({ "threshold": threshold, "nx": n, "ny": n, "values": values })
+}
+
+/// Every number of `value` to 5 decimals: the view draws them, and a trial of 10⁴ events then
+/// stays well under 2 MB.
+fn rounded(value: Value) -> Value {
+    match value {
+        Value::Number(n) if n.is_f64() => json!(round_to(n.as_f64().unwrap_or(0.0), 1e5)),
+        Value::Array(items) => Value::Array(items.into_iter().map(rounded).collect()),
+        Value::Object(map) => {
+            Value::Object(map.into_iter().map(|(k, v)| (k, rounded(v))).collect())
+        }
+        other => other,
+    }
+}
+
+fn round_to(x: f64, scale: f64) -> f64 {
+    if x.is_finite() {
+        (x * scale).round() / scale
+    } else {
+        x
+    }
+}
+
+fn html_escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}

@@ -1,0 +1,198 @@
+//! `cargo xtask view-check`: every tracing planner's step-through page (`harness replay
+//! --html`) opened in a real headless Chromium, stepped to its end (`#end`): it must load
+//! without a script error and show exactly the counts of the trial's `trials.csv` row; one
+//! screenshot per planner family goes to `results/views/`.
+//!
+//! Design choice: the browser is Debian's `chromium`, driven only by its command line
+//! (`--dump-dom` prints the page after its scripts ran, `--screenshot` draws it), so the check
+//! needs no driver crate; it is installed with apt when missing (root), never skipped.
+
+use std::path::Path;
+use std::process::Command;
+
+use anyhow::{Context, bail, ensure};
+
+/// Registered planners that do not record their decisions yet, so have no page to check.
+const NOT_TRACED: [&str; 3] = ["grid-astar", "visibility", "external"];
+
+/// The planner of each family whose page is photographed, and the file it goes to.
+const SCREENSHOTS: [(&str, &str); 4] = [
+    ("dccppa", "dccppa.png"),
+    ("rrt-star", "rrt-star.png"),
+    ("prm", "prm.png"),
+    ("rrt-dubins", "rrt-dubins.png"),
+];
+
+pub fn run(root: &Path) -> anyhow::Result<()> {
+    crate::apt_install_missing(&["chromium"], &["chromium"])?;
+    let mut build = crate::cargo(root);
+    build.args(["build", "--quiet", "--release", "--package", "harness"]);
+    crate::run(&mut build, "cargo build --release -p harness")?;
+    let harness = root.join("target/release/harness");
+    let dir = root.join("target/xtask/view-check");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir)?;
+    let shots = root.join("results/views");
+    std::fs::create_dir_all(&shots)?;
+    let mut checked = Vec::new();
+    for (id, steering) in planners(&harness)? {
+        if NOT_TRACED.contains(&id.as_str()) {
+            continue;
+        }
+        let scenario = match (steering.as_str(), id.ends_with("-code")) {
+            ("dubins", _) => "forest-12-dubins",
+            (_, true) => "paper-code",
+            _ => "forest-12",
+        };
+        let page = dir.join(format!("{id}.html"));
+        let row = replay(&harness, root, &id, scenario, &page)?;
+        let dom = dump_dom(&dir, &page)?;
+        check_page(&dom, &row).with_context(|| format!("the page of {id} on {scenario}"))?;
+        if let Some((_, file)) = SCREENSHOTS.iter().find(|(p, _)| *p == id) {
+            screenshot(&dir, &page, &shots.join(file))?;
+        }
+        println!("view-check: {id} on {scenario}: loads, counts equal its row");
+        checked.push(id);
+    }
+    ensure!(
+        checked.len() >= 10,
+        "only {} planners checked",
+        checked.len()
+    );
+    println!(
+        "view-check: {} planners' pages checked in headless Chromium; not traced yet: {}",
+        checked.len(),
+        NOT_TRACED.join(", ")
+    );
+    Ok(())
+}
+
+/// Every registered planner's id and steering, from `harness planners`.
+fn planners(harness: &Path) -> anyhow::Result<Vec<(String, String)>> {
+    let out = Command::new(harness)
+        .arg("planners")
+        .output()
+        .context("cannot run harness planners")?;
+    ensure!(out.status.success(), "harness planners failed");
+    let text = String::from_utf8_lossy(&out.stdout);
+    // Each planner's block starts with a line "ID (KIND, STEERING)".
+    Ok(text
+        .lines()
+        .filter(|l| !l.starts_with(' ') && !l.is_empty())
+        .filter_map(|l| {
+            let (id, rest) = l.split_once(" (")?;
+            let steering = rest.trim_end_matches(')').split(", ").nth(1)?;
+            Some((id.to_string(), steering.to_string()))
+        })
+        .collect())
+}
+
+/// The trial's counts as `harness replay` prints its row, writing its page to `page`.
+fn replay(
+    harness: &Path,
+    root: &Path,
+    id: &str,
+    scenario: &str,
+    page: &Path,
+) -> anyhow::Result<Vec<(String, String)>> {
+    let out = Command::new(harness)
+        .args(["replay", "--planner", id, "--seed", "1", "--scenario"])
+        .arg(root.join(format!("scenarios/{scenario}.toml")))
+        .arg("--html")
+        .arg(page)
+        .output()
+        .with_context(|| format!("cannot replay {id}"))?;
+    ensure!(
+        out.status.success(),
+        "harness replay of {id} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut lines = text.lines();
+    let (header, row) = (lines.next().unwrap_or(""), lines.next().unwrap_or(""));
+    Ok(header
+        .split(',')
+        .map(str::to_string)
+        .zip(row.split(',').map(str::to_string))
+        .collect())
+}
+
+fn chromium(dir: &Path) -> Command {
+    let mut c = Command::new("chromium");
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--hide-scrollbars",
+    ])
+    .arg(format!("--user-data-dir={}", dir.join("profile").display()));
+    c
+}
+
+fn url(page: &Path) -> String {
+    format!("file://{}#end", page.display())
+}
+
+/// The page as the browser holds it after its scripts ran.
+fn dump_dom(dir: &Path, page: &Path) -> anyhow::Result<String> {
+    let out = chromium(dir)
+        .arg("--dump-dom")
+        .arg(url(page))
+        .output()
+        .context("cannot start chromium")?;
+    ensure!(
+        out.status.success(),
+        "chromium --dump-dom failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// The page ran without a script error, reached its last step, and shows the row's counts.
+fn check_page(dom: &str, row: &[(String, String)]) -> anyhow::Result<()> {
+    if dom.contains("data-errors=\"yes\"") {
+        let errors = text_of(dom, "errors").unwrap_or_default();
+        bail!("script errors: {errors}");
+    }
+    ensure!(
+        dom.contains("data-agree=\"yes\""),
+        "its last step does not show the row's counts"
+    );
+    for name in ["samples", "vertices", "edges", "collision_checks"] {
+        let shown = text_of(dom, &format!("count-{name}"))
+            .with_context(|| format!("no count-{name} cell"))?;
+        let expected = row
+            .iter()
+            .find(|(column, _)| column == name)
+            .map(|(_, v)| v.as_str())
+            .with_context(|| format!("the row has no {name}"))?;
+        ensure!(
+            shown == expected,
+            "{name}: the page shows {shown}, the row says {expected}"
+        );
+    }
+    Ok(())
+}
+
+/// The text inside the element with id `id`.
+fn text_of(dom: &str, id: &str) -> Option<String> {
+    let at = dom.find(&format!("id=\"{id}\""))?;
+    let start = at + dom[at..].find('>')? + 1;
+    let end = start + dom[start..].find('<')?;
+    Some(dom[start..end].trim().to_string())
+}
+
+fn screenshot(dir: &Path, page: &Path, file: &Path) -> anyhow::Result<()> {
+    let out = chromium(dir)
+        .arg(format!("--screenshot={}", file.display()))
+        .arg("--window-size=1180,820")
+        .arg(url(page))
+        .output()
+        .context("cannot start chromium")?;
+    ensure!(
+        out.status.success() && file.is_file(),
+        "chromium --screenshot failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Ok(())
+}
