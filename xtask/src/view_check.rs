@@ -15,12 +15,12 @@ use anyhow::{Context, bail, ensure};
 /// Registered planners that do not record their decisions yet, so have no page to check.
 const NOT_TRACED: [&str; 3] = ["grid-astar", "visibility", "external"];
 
-/// The planner of each family whose page is photographed, and the file it goes to.
-const SCREENSHOTS: [(&str, &str); 4] = [
-    ("dccppa", "dccppa.png"),
-    ("rrt-star", "rrt-star.png"),
-    ("prm", "prm.png"),
-    ("rrt-dubins", "rrt-dubins.png"),
+/// One planner of each family photographed at its last step: planner, scenario, file.
+const SCREENSHOTS: [(&str, &str, &str); 4] = [
+    ("dccppa", "paper-figure", "dccppa.png"),
+    ("rrt-star", "forest-12", "rrt-star.png"),
+    ("prm", "forest-12", "prm.png"),
+    ("rrt-dubins", "forest-12-dubins", "rrt-dubins.png"),
 ];
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
@@ -44,15 +44,12 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
             (_, true) => "paper-code",
             _ => "forest-12",
         };
-        let page = dir.join(format!("{id}.html"));
-        let row = replay(&harness, root, &id, scenario, &page)?;
-        let dom = dump_dom(&dir, &page)?;
-        check_page(&dom, &row).with_context(|| format!("the page of {id} on {scenario}"))?;
-        if let Some((_, file)) = SCREENSHOTS.iter().find(|(p, _)| *p == id) {
-            screenshot(&dir, &page, &shots.join(file))?;
-        }
-        println!("view-check: {id} on {scenario}: loads, counts equal its row");
+        check(&harness, root, &dir, &id, scenario)?;
         checked.push(id);
+    }
+    for (id, scenario, file) in SCREENSHOTS {
+        let page = check(&harness, root, &dir, id, scenario)?;
+        screenshot(&dir, &page, &shots.join(file))?;
     }
     ensure!(
         checked.len() >= 10,
@@ -65,6 +62,22 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         NOT_TRACED.join(", ")
     );
     Ok(())
+}
+
+/// Replays `id` on `scenario` into a page and checks it in the browser; returns the page.
+fn check(
+    harness: &Path,
+    root: &Path,
+    dir: &Path,
+    id: &str,
+    scenario: &str,
+) -> anyhow::Result<std::path::PathBuf> {
+    let page = dir.join(format!("{id}-{scenario}.html"));
+    let row = replay(harness, root, id, scenario, &page)?;
+    let dom = dump_dom(dir, &page)?;
+    check_page(&dom, &row).with_context(|| format!("the page of {id} on {scenario}"))?;
+    println!("view-check: {id} on {scenario}: loads, counts equal its row");
+    Ok(page)
 }
 
 /// Every registered planner's id and steering, from `harness planners`.
