@@ -111,7 +111,7 @@ impl Planner for DccppaCode {
                 jumps.push(true);
                 current = p;
                 path.push(Pose::point(current));
-                walk_edge(&probe, path.len(), current, EdgeKind::Jump);
+                walk_edge(&probe, path.len(), current, EdgeKind::Jump, None);
             } else {
                 let next = step_toward(current, goal, to_goal, d, self.step);
                 probe.emit(|| Event::LocalStep {
@@ -123,7 +123,7 @@ impl Planner for DccppaCode {
                 jumps.push(false);
                 current = next;
                 path.push(Pose::point(current));
-                walk_edge(&probe, path.len(), current, EdgeKind::LocalStep);
+                walk_edge(&probe, path.len(), current, EdgeKind::LocalStep, None);
             }
         };
 

@@ -102,7 +102,14 @@ impl Planner for DccppaDubins {
                 states.push(step_end);
                 curves.push(step);
                 jumps.push(false);
-                walk_edge(&probe, states.len(), step_end.position, EdgeKind::LocalStep);
+                let curve = curves.last();
+                walk_edge(
+                    &probe,
+                    states.len(),
+                    step_end.position,
+                    EdgeKind::LocalStep,
+                    curve,
+                );
                 continue;
             }
 
@@ -126,7 +133,8 @@ impl Planner for DccppaDubins {
                     states.push(next);
                     curves.push(jump);
                     jumps.push(true);
-                    walk_edge(&probe, states.len(), next.position, EdgeKind::Jump);
+                    let curve = curves.last();
+                    walk_edge(&probe, states.len(), next.position, EdgeKind::Jump, curve);
                     backed_up = false;
                 }
                 None if states.len() > 1 => {

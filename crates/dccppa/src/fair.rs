@@ -153,7 +153,7 @@ impl Planner for Dccppa {
                 jumps.push(false);
                 current = step_end;
                 path.push(Pose::point(current));
-                walk_edge(&probe, path.len(), current, EdgeKind::LocalStep);
+                walk_edge(&probe, path.len(), current, EdgeKind::LocalStep, None);
                 continue;
             }
 
@@ -191,7 +191,7 @@ impl Planner for Dccppa {
                     jumps.push(true);
                     current = next;
                     path.push(Pose::point(current));
-                    walk_edge(&probe, path.len(), current, EdgeKind::Jump);
+                    walk_edge(&probe, path.len(), current, EdgeKind::Jump, None);
                 }
                 None if path.len() > 1 => {
                     path.pop();

@@ -44,11 +44,14 @@ fn step_toward(p: DVec2, goal: DVec2, to_goal: DVec2, d: f64, step: f64) -> DVec
 }
 
 /// Records the walk's newest point `at`, the last of its `len` points, and the move to it (its
-/// `kind`).
-fn walk_edge(probe: &Probe, len: usize, at: DVec2, kind: EdgeKind) {
+/// `kind`), along `curve` when it is curved.
+fn walk_edge(probe: &Probe, len: usize, at: DVec2, kind: EdgeKind, curve: Option<&Curve>) {
     let v = len as u32 - 1;
     probe.vertex(v, at);
-    probe.edge(v - 1, v, kind);
+    match curve {
+        Some(curve) => probe.curved_edge(v - 1, v, kind, || curve.clone()),
+        None => probe.edge(v - 1, v, kind),
+    }
 }
 
 /// The outcome of a walk from the start: `path` with `jumps[i]` telling whether the move from

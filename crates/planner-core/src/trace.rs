@@ -84,6 +84,9 @@ pub enum Event {
         to: u32,
         /// What kind of move it is.
         kind: EdgeKind,
+        /// For a curved edge (a Dubins curve), points along it; absent for a straight one.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        curve: Option<Vec<Xy>>,
     },
     /// A vertex given a new parent (RRT*'s rewiring): the edge from `old` is replaced by one
     /// from `new`.
@@ -94,6 +97,9 @@ pub enum Event {
         old: u32,
         /// Its parent after.
         new: u32,
+        /// For a curved edge, points along the new one.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        curve: Option<Vec<Xy>>,
     },
     /// DCCPPA's local step toward the goal, tried: the κ it compared with its threshold (at
     /// `to` for `dccppa`; at `from` for the paper's code, which steps whenever κ where it stands
@@ -268,10 +274,26 @@ impl<'a> Probe<'a> {
         self.emit(|| Event::Vertex { id, at: xy(at) });
     }
 
-    /// Records an edge added.
+    /// Records a straight edge added.
     #[inline]
     pub fn edge(&self, from: u32, to: u32, kind: EdgeKind) {
-        self.emit(|| Event::Edge { from, to, kind });
+        self.emit(|| Event::Edge {
+            from,
+            to,
+            kind,
+            curve: None,
+        });
+    }
+
+    /// Records an edge added along `curve` (drawn as the curve).
+    #[inline]
+    pub fn curved_edge(&self, from: u32, to: u32, kind: EdgeKind, curve: impl FnOnce() -> Curve) {
+        self.emit(|| Event::Edge {
+            from,
+            to,
+            kind,
+            curve: Some(curve_points(&curve()).into_iter().map(xy).collect()),
+        });
     }
 
     /// Counts a check of the point `at` that the planner made with its own predicate (a

@@ -78,10 +78,10 @@ impl<S: Steering> Roadmap<S> {
             let to_u = self.steering.connect(s, self.states[u as usize]);
             for (a, b, curve) in [(u, v, from_u), (v, u, to_u)] {
                 if probe.curve_free(&curve) {
+                    probe.curved_edge(a, b, EdgeKind::Connection, || curve.to_curve());
                     self.out[a as usize].push((b, curve));
                     self.edges_into[b as usize] += 1;
                     probe.counters.edges += 1;
-                    probe.edge(a, b, EdgeKind::Connection);
                 }
             }
         }

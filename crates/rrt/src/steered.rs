@@ -76,11 +76,12 @@ impl<S: Steering> SteeredTree<S> {
     pub(crate) fn add_recorded(&mut self, curve: S::Curve, parent: u32, probe: &Probe) -> u32 {
         let v = self.add(curve, parent);
         probe.vertex(self.trace_id(v), self.state(v).position);
-        probe.edge(
-            self.trace_id(parent),
-            self.trace_id(v),
-            EdgeKind::Connection,
-        );
+        let (from, to) = (self.trace_id(parent), self.trace_id(v));
+        if S::NEEDS_HEADINGS {
+            probe.curved_edge(from, to, EdgeKind::Connection, || curve.to_curve());
+        } else {
+            probe.edge(from, to, EdgeKind::Connection);
+        }
         v
     }
 
@@ -246,6 +247,10 @@ impl<S: Steering> SteeredTree<S> {
             vertex: self.trace_id(v),
             old: self.trace_id(self.parents[v as usize]),
             new: self.trace_id(parent),
+            curve: S::NEEDS_HEADINGS.then(|| {
+                let points = planner_core::trace::curve_points(&curve.to_curve());
+                points.into_iter().map(planner_core::trace::xy).collect()
+            }),
         });
         self.parents[v as usize] = parent;
         if S::NEEDS_HEADINGS {
