@@ -49,7 +49,7 @@ fn walk_edge(probe: &Probe, len: usize, at: DVec2, kind: EdgeKind, curve: Option
     let v = len as u32 - 1;
     probe.vertex(v, at);
     match curve {
-        Some(curve) => probe.curved_edge(v - 1, v, kind, || curve.clone()),
+        Some(curve) => probe.curved_edge(v - 1, v, kind, || *curve),
         None => probe.edge(v - 1, v, kind),
     }
 }
