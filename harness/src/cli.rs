@@ -358,6 +358,11 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
         None => run_trial(&input),
         Some(file) => {
             let traced = run_traced_trial(&input);
+            anyhow::ensure!(
+                !traced.events.is_empty(),
+                "{planner} recorded no decisions to play back, so --html has nothing to show \
+                    (the reference planners and external planners do not trace yet)"
+            );
             write_replay_view(file, &input, &built, &traced)?;
             traced.result
         }
