@@ -363,7 +363,7 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
                 "{planner} recorded no decisions to play back, so --html has nothing to show \
                     (the reference planners and external planners do not trace yet)"
             );
-            write_replay_view(file, &input, &built, &traced)?;
+            write_replay_view(file, &input, &traced)?;
             traced.result
         }
     };
@@ -381,7 +381,6 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
 fn write_replay_view(
     file: &Path,
     input: &TrialInput<'_>,
-    built: &registry::Built,
     traced: &TracedTrial,
 ) -> anyhow::Result<()> {
     let outcome = &traced.outcome;
@@ -393,16 +392,6 @@ fn write_replay_view(
     } else {
         None
     };
-    let kappa_threshold = input
-        .planner_label
-        .starts_with("dccppa")
-        .then(|| {
-            built
-                .params
-                .get("threshold")
-                .and_then(toml::Value::as_float)
-        })
-        .flatten();
     crate::replay_view::write_html(
         file,
         &crate::replay_view::TrialView {
@@ -413,7 +402,6 @@ fn write_replay_view(
             events: &traced.events,
             path: (&outcome.path, &outcome.curves),
             verdict,
-            kappa_threshold,
         },
     )
 }

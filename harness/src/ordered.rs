@@ -129,9 +129,13 @@ pub const JOURNAL_LINES: usize = 1000;
 
 impl Journal {
     /// Opens (or creates) the journal at `path` for appending.
-    pub fn open(path: &Path) -> std::io::Result<Self> {
+    pub fn open(path: &Path) -> anyhow::Result<Self> {
         let lines = std::fs::read_to_string(path).map_or(0, |t| t.lines().count());
-        let file = OpenOptions::new().create(true).append(true).open(path)?;
+        let file = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .with_context(|| format!("cannot open {}", path.display()))?;
         Ok(Self {
             path: path.to_path_buf(),
             file,
@@ -140,7 +144,12 @@ impl Journal {
     }
 
     /// Records `checkpoint`; the partial files must be flushed up to it first.
-    pub fn record(&mut self, checkpoint: &Checkpoint) -> std::io::Result<()> {
+    pub fn record(&mut self, checkpoint: &Checkpoint) -> anyhow::Result<()> {
+        self.append(checkpoint)
+            .with_context(|| format!("writing {}", self.path.display()))
+    }
+
+    fn append(&mut self, checkpoint: &Checkpoint) -> std::io::Result<()> {
         let mut line = serde_json::to_string(checkpoint).expect("checkpoints serialize");
         line.push('\n');
         if self.lines >= JOURNAL_LINES {

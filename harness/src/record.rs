@@ -197,8 +197,10 @@ pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
         .expect("CSV of UTF-8 fields")
 }
 
-/// Parses header-less CSV text whose columns are `header`.
-pub fn parse_csv_lines<T: serde::de::DeserializeOwned>(
+/// Parses header-less CSV text whose columns are `header` (the inverse of [`csv_lines`], for
+/// tests).
+#[cfg(test)]
+pub(crate) fn parse_csv_lines<T: serde::de::DeserializeOwned>(
     text: &str,
     header: &[&str],
 ) -> csv::Result<Vec<T>> {

@@ -3,9 +3,10 @@
 //!
 //! Design choice: the page is a fixed template (`replay_view.html`, compiled in) and one JSON
 //! document of the trial: the map in the external protocol's problem format, the planner's
-//! events ([`planner_core::trace`]), the row's counts, the path and the judge's verdict, and for
-//! DCCPPA its κ field on a grid. Rust only serialises; everything shown is computed by the page
-//! from that document, so what the page counts can be checked against the row.
+//! events ([`planner_core::trace`]), the row's counts, the path and the judge's verdict, and, when
+//! the trace holds DCCPPA's local steps, its κ field on a grid at the threshold they name. Rust
+//! only serialises; everything shown is computed by the page from that document, so what the
+//! page counts can be checked against the row.
 
 use std::path::Path;
 
@@ -39,8 +40,15 @@ pub struct TrialView<'a> {
     /// The judge's reason for rejecting the path, with the index of the segment or curve it
     /// names, if it does.
     pub verdict: Option<(String, Option<usize>)>,
-    /// For DCCPPA, its κ threshold: the page then shades κ and draws its contour.
-    pub kappa_threshold: Option<f64>,
+}
+
+/// The κ threshold a DCCPPA trace compared its local steps with (the page then shades κ and
+/// draws its contour); `None` for other planners' traces.
+fn kappa_threshold(events: &[Event]) -> Option<f64> {
+    events.iter().find_map(|e| match e {
+        Event::LocalStep { threshold, .. } => Some(*threshold),
+        _ => None,
+    })
 }
 
 /// Writes the page of `view` to `file`.
@@ -97,7 +105,7 @@ fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
             "message": message,
             "segment": segment,
         })),
-        "kappa": view.kappa_threshold.map(|t| kappa_grid(view.problem, t)),
+        "kappa": kappa_threshold(view.events).map(|t| kappa_grid(view.problem, t)),
     });
     Ok(serde_json::to_string(&document)?)
 }

@@ -36,7 +36,7 @@ use crate::figures::{
     write_figures,
 };
 use crate::ordered::{
-    Checkpoint, Journal, OrderedChunks, PARTIAL_SUFFIX, PartialTables, Reorder, last_checkpoint,
+    Journal, OrderedChunks, PARTIAL_SUFFIX, PartialTables, Reorder, last_checkpoint,
 };
 use crate::record::{
     PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, TrialStatus,
@@ -657,10 +657,16 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     };
     let (mut tables, resumed) = match resumable {
         Some(resumed) => resumed,
-        None => (start_tables(dir, &journal_path, options.paths)?, 0),
+        None => {
+            remove_if_present(&journal_path)?;
+            (start_tables(dir, options.paths)?, 0)
+        }
     };
-    let mut journal = Journal::open(&journal_path)
-        .with_context(|| format!("cannot open {}", journal_path.display()))?;
+    // A fresh start's first checkpoint, so the run is resumable at once (a resume repeats its
+    // last one); the tables are flushed before the journal exists.
+    let first = tables.checkpoint(resumed)?;
+    let mut journal = Journal::open(&journal_path)?;
+    journal.record(&first)?;
     write_meta(dir, &meta)?;
     copy_scenarios(dir, &experiment.scenarios)?;
 
@@ -694,7 +700,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     ];
     let end = tables.checkpoint(total)?;
     tables.finish()?;
-    record(&mut journal, &journal_path, &end)?;
+    journal.record(&end)?;
     write_figures(dir, &record_figures(&work, &chosen, threads)?)?;
     move_tables_into_place(dir, keep)?;
     meta.complete = true;
@@ -728,9 +734,9 @@ fn header_line(header: &[&str]) -> String {
     line
 }
 
-/// Starts the tables of a run from nothing, with a journal holding their first checkpoint.
-fn start_tables(dir: &Path, journal_path: &Path, paths: bool) -> anyhow::Result<PartialTables> {
-    remove_if_present(journal_path)?;
+/// Starts the tables of a run from nothing, each with its header (the paths table empty
+/// without `paths`).
+fn start_tables(dir: &Path, paths: bool) -> anyhow::Result<PartialTables> {
     let paths_header = if paths {
         header_line(&PATH_HEADER)
     } else {
@@ -741,19 +747,7 @@ fn start_tables(dir: &Path, journal_path: &Path, paths: bool) -> anyhow::Result<
         paths_header,
         header_line(&TRACE_HEADER),
     ];
-    let mut tables =
-        PartialTables::create(partial_names(dir), headers.each_ref().map(String::as_str))?;
-    let mut journal = Journal::open(journal_path)
-        .with_context(|| format!("cannot open {}", journal_path.display()))?;
-    record(&mut journal, journal_path, &tables.checkpoint(0)?)?;
-    Ok(tables)
-}
-
-/// Journals `checkpoint`.
-fn record(journal: &mut Journal, path: &Path, checkpoint: &Checkpoint) -> anyhow::Result<()> {
-    journal
-        .record(checkpoint)
-        .with_context(|| format!("writing {}", path.display()))
+    PartialTables::create(partial_names(dir), headers.each_ref().map(String::as_str))
 }
 
 /// The tables of an interrupted run cut back to its last checkpoint, with the trials they
@@ -1124,9 +1118,7 @@ impl Writer<'_> {
             self.chunks.set_written(reorder.next());
             if last_checkpoint.elapsed() >= CHECKPOINT_EVERY {
                 let checkpoint = self.tables.checkpoint(written)?;
-                self.journal
-                    .record(&checkpoint)
-                    .context("writing the run's journal")?;
+                self.journal.record(&checkpoint)?;
                 last_checkpoint = Instant::now();
             }
         }

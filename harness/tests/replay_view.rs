@@ -4,7 +4,28 @@
 
 mod common;
 
+use std::path::Path;
+use std::process::Output;
+
 use common::{check, harness, scenario, scratch};
+
+/// `harness replay --html PAGE` of `planner` on shipped scenario `name` with `seed`.
+fn replay_html(planner: &str, seed: u32, name: &str, page: &Path) -> Output {
+    harness()
+        .args([
+            "replay",
+            "--planner",
+            planner,
+            "--seed",
+            &seed.to_string(),
+            "--scenario",
+        ])
+        .arg(scenario(name))
+        .arg("--html")
+        .arg(page)
+        .output()
+        .unwrap()
+}
 
 /// The trial document embedded in a page.
 fn document(page: &str) -> serde_json::Value {
@@ -18,15 +39,7 @@ fn document(page: &str) -> serde_json::Value {
 fn a_page_stands_alone_with_the_rows_counts_and_every_event() {
     let dir = scratch("replay-view");
     let page_file = dir.join("dccppa.html");
-    let out = check(
-        harness()
-            .args(["replay", "--planner", "dccppa", "--seed", "3", "--scenario"])
-            .arg(scenario("paper-figure"))
-            .arg("--html")
-            .arg(&page_file)
-            .output()
-            .unwrap(),
-    );
+    let out = check(replay_html("dccppa", 3, "paper-figure", &page_file));
     let printed = String::from_utf8_lossy(&out.stdout);
     let mut lines = printed.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();

@@ -331,19 +331,8 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
 /// 100 000 `dccppa-code` trials on 2 threads, end to end: the median wall time of three runs and
 /// the largest peak memory, MB.
 fn end_to_end(root: &Path, scratch: &Path) -> anyhow::Result<(f64, Option<f64>)> {
-    let dccppa = [
-        "run",
-        "--scenario",
-        "scenarios/paper-code.toml",
-        "--planner",
-        "dccppa-code",
-        "--trials",
-        "100000",
-        "--seed",
-        "1",
-        "--threads",
-        "2",
-    ];
+    let mut dccppa = super::bench_scale::DCCPPA_CODE_RUN.to_vec();
+    dccppa.extend(["--trials", "100000"]);
     let mut walls = Vec::new();
     let mut rss = Vec::new();
     for _ in 0..3 {

@@ -52,24 +52,23 @@ fn measure(root: &Path, args: &[&str]) -> anyhow::Result<Measured> {
     })
 }
 
+/// The harness's measured run: `dccppa-code` on `paper-code`, seed 1, 2 threads (the trial count
+/// follows); the bench report's end-to-end figure is the same run at 10^5 trials.
+pub(crate) const DCCPPA_CODE_RUN: [&str; 9] = [
+    "run",
+    "--scenario",
+    "scenarios/paper-code.toml",
+    "--planner",
+    "dccppa-code",
+    "--seed",
+    "1",
+    "--threads",
+    "2",
+];
+
 fn run_args<'a>(trials: &'a str, out: &'a str, shard: Option<&'a str>) -> Vec<&'a str> {
-    let mut args = vec![
-        "run",
-        "--scenario",
-        "scenarios/paper-code.toml",
-        "--planner",
-        "dccppa-code",
-        "--trials",
-        trials,
-        "--seed",
-        "1",
-        "--threads",
-        "2",
-        "--quiet",
-        "--force",
-        "--out",
-        out,
-    ];
+    let mut args = DCCPPA_CODE_RUN.to_vec();
+    args.extend(["--trials", trials, "--quiet", "--force", "--out", out]);
     if let Some(shard) = shard {
         args.extend(["--shard", shard]);
     }
