@@ -50,20 +50,35 @@ def plan(req):
     start, goal, tol = prob["start"][:2], prob["goal"][:2], prob["goal_tolerance"]
     stop = time.monotonic() + req["time_limit_ms"] / 1000.0
     count = {"samples": 0, "collision_checks": 0, "iterations": 0}
+    events = [] if req.get("trace") else None  # the decisions, when the harness asks for them
+    nodes, parent = [start], [None]
+
+    def note(event):
+        if events is not None:
+            events.append(event)
+
+    def reply(status, **rest):
+        traced = {} if events is None else {"events": events}
+        return {"status": status, "vertices": len(nodes), "edges": len(nodes) - 1,
+                **count, **rest, **traced}
+
     if any(ob["type"] == "grid" for ob in prob["obstacles"]):
-        return {"status": "failed", "failure": "this example does not read grid maps", **count}
+        return reply("failed", failure="this example does not read grid maps")
 
     def free(a, b):
         count["collision_checks"] += 1
-        return all(lo[i] <= p[i] <= hi[i] for p in (a, b) for i in (0, 1)) and \
+        ok = all(lo[i] <= p[i] <= hi[i] for p in (a, b) for i in (0, 1)) and \
             not any(blocked(ob, a, b) for ob in prob["obstacles"])
+        note({"event": "check", "shape": "segment", "from": a, "to": b, "free": ok})
+        return ok
 
-    nodes, parent = [start], [None]
+    note({"event": "vertex", "id": 0, "at": start})
     for it in range(par.get("max_iterations", 5000)):
         if time.monotonic() > stop:
-            return {"status": "failed", "failure": "timeout", **count}
+            return reply("failed", failure="timeout")
         count["iterations"], count["samples"] = it + 1, count["samples"] + 1
         s = goal if rng.random() < bias else [rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1])]
+        note({"event": "sample", "at": s})
         near = min(range(len(nodes)), key=lambda i: (nodes[i][0] - s[0]) ** 2 + (nodes[i][1] - s[1]) ** 2)
         n = nodes[near]
         d = math.hypot(s[0] - n[0], s[1] - n[1])
@@ -72,14 +87,18 @@ def plan(req):
             continue
         nodes.append(new)
         parent.append(near)
+        note({"event": "vertex", "id": len(nodes) - 1, "at": new})
+        note({"event": "edge", "from": near, "to": len(nodes) - 1, "kind": "connection"})
         if math.hypot(new[0] - goal[0], new[1] - goal[1]) <= tol:
             path, i = [], len(nodes) - 1
             while i is not None:
                 path.append(nodes[i])
                 i = parent[i]
-            return {"status": "solved", "path": path[::-1], "vertices": len(nodes),
-                    "edges": len(nodes) - 1, **count}
-    return {"status": "failed", "failure": "budget", **count}
+            path.reverse()
+            cost = sum(math.dist(a, b) for a, b in zip(path, path[1:]))
+            note({"event": "path", "points": path, "cost": cost})
+            return reply("solved", path=path)
+    return reply("failed", failure="budget")
 
 
 for line in sys.stdin:

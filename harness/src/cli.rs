@@ -358,11 +358,18 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
         None => run_trial(&input),
         Some(file) => {
             let traced = run_traced_trial(&input);
-            anyhow::ensure!(
-                !traced.events.is_empty(),
-                "{planner} recorded no decisions to play back, so --html has nothing to show \
-                    (the reference planners and external planners do not trace yet)"
-            );
+            if traced.events.is_empty() {
+                let why = match &traced.result.record.failure {
+                    Some(failure) => format!("its trial failed: {failure}"),
+                    None => "a planner records them through `PlanOptions::trace`; an external \
+                        one sends them as `events` when a request says `\"trace\": true`"
+                        .to_string(),
+                };
+                anyhow::bail!(
+                    "{planner} recorded no decisions to play back, so --html has nothing to \
+                        show ({why})"
+                );
+            }
             write_replay_view(file, &input, &traced)?;
             traced.result
         }

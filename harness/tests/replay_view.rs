@@ -98,30 +98,3 @@ fn a_rejected_path_is_named_on_its_page() {
     assert_eq!(doc["verdict"]["message"], "segment 2 touches obstacle 2");
     assert_eq!(doc["verdict"]["segment"], 2);
 }
-
-#[test]
-fn a_planner_that_records_nothing_is_refused_clearly() {
-    let dir = scratch("replay-view-untraced");
-    let page_file = dir.join("visibility.html");
-    let out = harness()
-        .args([
-            "replay",
-            "--planner",
-            "visibility",
-            "--seed",
-            "1",
-            "--scenario",
-        ])
-        .arg(scenario("forest-12"))
-        .arg("--html")
-        .arg(&page_file)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        stderr.contains("visibility recorded no decisions"),
-        "{stderr}"
-    );
-    assert!(!page_file.exists());
-}

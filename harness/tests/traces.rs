@@ -12,7 +12,7 @@ use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
 /// The planners that report their decisions.
-const TRACED: [&str; 14] = [
+const TRACED: [&str; 16] = [
     "rrt",
     "rrt-code",
     "rrt-connect",
@@ -27,18 +27,20 @@ const TRACED: [&str; 14] = [
     "prm-code",
     "prm-star",
     "prm-dubins",
+    "visibility",
+    "grid-astar",
 ];
 
-/// The registered planners that do not trace yet: the reference planners (whose searches run
-/// inside the `reference` crate) and external ones (whose process would have to send events).
-const NOT_TRACED_YET: [&str; 3] = ["grid-astar", "visibility", "external"];
+/// The registered planner whose events come from its command, not from the harness: tested in
+/// `crates/pipe-planner/tests/replay_view.rs`.
+const EXTERNAL: &str = "external";
 
 #[test]
-fn every_registered_planner_is_traced_or_listed_as_not_yet() {
+fn every_registered_planner_is_traced_here_or_external() {
     for spec in registry::all() {
         assert!(
-            TRACED.contains(&spec.id) != NOT_TRACED_YET.contains(&spec.id),
-            "{} must be in exactly one of TRACED and NOT_TRACED_YET",
+            TRACED.contains(&spec.id) != (spec.id == EXTERNAL),
+            "{} must be in TRACED",
             spec.id
         );
     }
@@ -95,6 +97,7 @@ fn every_traced_planners_events_tally_to_its_counters() {
         "forest-12",
         "walled-goal",
         "forest-12-dubins",
+        "grid-rooms",
     ];
     for name in maps {
         let problem = scenario(name).problem;

@@ -1,30 +1,40 @@
-//! `cargo xtask view-check`: every tracing planner's step-through page (`harness replay
+//! `cargo xtask view-check`: every registered planner's step-through page (`harness replay
 //! --html`) opened in a real headless Chromium, stepped to its end (`#end`): it must load
 //! without a script error and show exactly the counts of the trial's `trials.csv` row; one
 //! screenshot per planner family goes to `results/views/`.
 //!
 //! Design choice: the browser is Debian's `chromium`, driven only by its command line
 //! (`--dump-dom` prints the page after its scripts ran, `--screenshot` draws it), so the check
-//! needs no driver crate; it is installed with apt when missing (root), never skipped.
+//! needs no driver crate; it (and `python3`, for the external example) is installed with apt
+//! when missing (root), never skipped.
 
 use std::path::Path;
 use std::process::Command;
 
 use anyhow::{Context, bail, ensure};
 
-/// Registered planners that do not record their decisions yet, so have no page to check.
-const NOT_TRACED: [&str; 3] = ["grid-astar", "visibility", "external"];
+/// The external planner's page is that of the Python example (`examples/external/rrt.py`),
+/// which sends its decisions when asked.
+const EXTERNAL_EXAMPLE: [&str; 4] = [
+    "--param",
+    r#"command=["python3", "examples/external/rrt.py"]"#,
+    "--param",
+    "params={step = 5.0}",
+];
 
 /// One planner of each family photographed at its last step: planner, scenario, file.
-const SCREENSHOTS: [(&str, &str, &str); 4] = [
+const SCREENSHOTS: [(&str, &str, &str); 7] = [
     ("dccppa", "paper-figure", "dccppa.png"),
     ("rrt-star", "forest-12", "rrt-star.png"),
     ("prm", "forest-12", "prm.png"),
     ("rrt-dubins", "forest-12-dubins", "rrt-dubins.png"),
+    ("visibility", "forest-12", "visibility.png"),
+    ("grid-astar", "grid-rooms", "grid-astar.png"),
+    ("external", "forest-12", "external.png"),
 ];
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
-    crate::apt_install_missing(&["chromium"], &["chromium"])?;
+    crate::apt_install_missing(&["chromium", "python3"], &["chromium", "python3"])?;
     let mut build = crate::cargo(root);
     build.args(["build", "--quiet", "--release", "--package", "harness"]);
     crate::run(&mut build, "cargo build --release -p harness")?;
@@ -36,12 +46,10 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(&shots)?;
     let mut checked = Vec::new();
     for (id, steering) in planners(&harness)? {
-        if NOT_TRACED.contains(&id.as_str()) {
-            continue;
-        }
-        let scenario = match (steering.as_str(), id.ends_with("-code")) {
+        let scenario = match (steering.as_str(), id.as_str()) {
             ("dubins", _) => "forest-12-dubins",
-            (_, true) => "paper-code",
+            (_, "grid-astar") => "grid-rooms",
+            (_, code) if code.ends_with("-code") => "paper-code",
             _ => "forest-12",
         };
         check(&harness, root, &dir, &id, scenario)?;
@@ -52,14 +60,13 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         screenshot(&dir, &page, &shots.join(file))?;
     }
     ensure!(
-        checked.len() >= 10,
+        checked.len() >= 17,
         "only {} planners checked",
         checked.len()
     );
     println!(
-        "view-check: {} planners' pages checked in headless Chromium; not traced yet: {}",
-        checked.len(),
-        NOT_TRACED.join(", ")
+        "view-check: {} planners' pages checked in headless Chromium",
+        checked.len()
     );
     Ok(())
 }
@@ -108,9 +115,16 @@ fn replay(
     scenario: &str,
     page: &Path,
 ) -> anyhow::Result<Vec<(String, String)>> {
+    let params: &[&str] = if id == "external" {
+        &EXTERNAL_EXAMPLE
+    } else {
+        &[]
+    };
     let out = Command::new(harness)
+        .current_dir(root)
         .args(["replay", "--planner", id, "--seed", "1", "--scenario"])
         .arg(root.join(format!("scenarios/{scenario}.toml")))
+        .args(params)
         .arg("--html")
         .arg(page)
         .output()

@@ -154,9 +154,12 @@ impl Planner for External {
             .zip(process.cpu_time())
             .map(|(before, after)| after.saturating_sub(before));
         match protocol::outcome(&line, problem, self.params.steering) {
-            Ok(mut outcome) => {
+            Ok((mut outcome, events)) => {
                 self.put_back(process);
                 outcome.process_cpu = cpu;
+                if let Some(trace) = &options.trace {
+                    events.into_iter().for_each(|e| trace.push(e));
+                }
                 outcome
             }
             // Whatever it wrote, the process is out of step with the protocol: start afresh.

@@ -9,7 +9,8 @@
 use std::fmt::Write;
 
 use geometry::{Curve, DVec2, Obstacle, Pose, State, dubins};
-use planner_core::{Counters, Failure, Outcome, PlanOptions, Problem};
+use planner_core::trace::check_events;
+use planner_core::{Counters, Event, Failure, Outcome, PlanOptions, Problem};
 use serde::Deserialize;
 
 /// How the harness joins the poses of a reply.
@@ -23,7 +24,8 @@ pub enum Steering {
     Dubins,
 }
 
-/// The request line (without its line end) for one trial.
+/// The request line (without its line end) for one trial; it asks for the planner's events
+/// (`"trace":true`) when `options` carries a trace.
 pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms: u64) -> String {
     let mut line = String::with_capacity(512);
     let _ = write!(
@@ -31,6 +33,9 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
         r#"{{"type":"plan","trial":{},"seed":{},"time_limit_ms":{limit_ms},"params":{params},"#,
         options.trial, options.seed
     );
+    if options.trace.is_some() {
+        line.push_str(r#""trace":true,"#);
+    }
     line.push_str(r#""problem":"#);
     write_problem(&mut line, problem);
     line.push('}');
@@ -158,6 +163,9 @@ struct Reply {
     collision_checks: u64,
     #[serde(default)]
     iterations: u64,
+    /// The planner's decisions, when the request asked for them.
+    #[serde(default)]
+    events: Vec<Event>,
 }
 
 /// A path point as a reply writes it, `[x, y]` or `[x, y, heading]`, read straight from the
@@ -206,12 +214,18 @@ enum ReplyStatus {
     Failed,
 }
 
-/// The outcome a reply line states, or why the line is not a reply.
-pub fn outcome(line: &str, problem: &Problem, steering: Steering) -> Result<Outcome, String> {
+/// The outcome a reply line states and the events it sent, or why the line is not a reply.
+pub fn outcome(
+    line: &str,
+    problem: &Problem,
+    steering: Steering,
+) -> Result<(Outcome, Vec<Event>), String> {
     let reply: Reply = serde_json::from_str(line).map_err(|e| {
         let shown: String = line.trim_end().chars().take(80).collect();
         format!("wrote something that is not a reply ({e}): {shown:?}")
     })?;
+    check_events(&reply.events).map_err(|why| format!("sent events that do not replay: {why}"))?;
+    let events = reply.events;
     let counters = Counters {
         samples: reply.samples,
         vertices: reply.vertices,
@@ -228,15 +242,15 @@ pub fn outcome(line: &str, problem: &Problem, steering: Steering) -> Result<Outc
             let mut out = Outcome::failed(reported(why), counters);
             out.reported_nodes = path.len() as u64;
             out.path = path;
-            Ok(out)
+            Ok((out, events))
         }
-        ReplyStatus::Solved => match steering {
-            Steering::Point => Ok(Outcome::solved(path, Vec::new(), counters)),
-            Steering::Dubins => {
-                let curves = dubins_curves(&path, problem)?;
-                Ok(Outcome::solved(path, curves, counters))
-            }
-        },
+        ReplyStatus::Solved => {
+            let curves = match steering {
+                Steering::Point => Vec::new(),
+                Steering::Dubins => dubins_curves(&path, problem)?,
+            };
+            Ok((Outcome::solved(path, curves, counters), events))
+        }
     }
 }
 
@@ -346,7 +360,8 @@ mod tests {
             &p,
             Steering::Point,
         )
-        .unwrap();
+        .unwrap()
+        .0;
         assert_eq!(solved.status, planner_core::Status::Solved);
         assert_eq!((solved.path.len(), solved.reported_nodes), (2, 2));
         assert_eq!(
@@ -355,7 +370,7 @@ mod tests {
         );
         let failed = |why: &str| {
             let line = format!(r#"{{"status":"failed","failure":{why:?}}}"#);
-            outcome(&line, &p, Steering::Point).unwrap().status
+            outcome(&line, &p, Steering::Point).unwrap().0.status
         };
         let as_failed = planner_core::Status::Failed;
         assert_eq!(failed("budget"), as_failed(Failure::Budget));
@@ -398,12 +413,47 @@ mod tests {
     }
 
     #[test]
+    fn a_replys_events_are_read_as_the_planners_own_and_checked() {
+        let p = problem(Vec::new());
+        let line = r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"events":[
+            {"event":"sample","at":[9.5,4.5]},
+            {"event":"vertex","id":0,"at":[0.5,0.5]},
+            {"event":"check","shape":"segment","from":[0.5,0.5],"to":[9.5,4.5],"free":true},
+            {"event":"vertex","id":1,"at":[9.5,4.5]},
+            {"event":"edge","from":0,"to":1,"kind":"connection"},
+            {"event":"path","points":[[0.5,0.5],[9.5,4.5]],"cost":9.85}]}"#;
+        let (_, events) = outcome(line, &p, Steering::Point).unwrap();
+        assert_eq!(events.len(), 6);
+        assert_eq!(
+            events[2],
+            Event::Check {
+                shape: planner_core::trace::Checked::Segment {
+                    from: [0.5, 0.5],
+                    to: [9.5, 4.5]
+                },
+                free: true,
+                hit: None
+            }
+        );
+        let early_edge = r#"{"status":"failed","events":[{"event":"vertex","id":0,"at":[0,0]},
+            {"event":"edge","from":0,"to":1,"kind":"connection"}]}"#;
+        let why = outcome(early_edge, &p, Steering::Point).unwrap_err();
+        assert_eq!(
+            why,
+            "sent events that do not replay: event 1: names vertex 1, which no vertex event added"
+        );
+        let unknown = r#"{"status":"failed","events":[{"event":"teleport","at":[0,0]}]}"#;
+        let why = outcome(unknown, &p, Steering::Point).unwrap_err();
+        assert!(why.contains("unknown variant `teleport`"), "{why}");
+    }
+
+    #[test]
     fn dubins_replies_are_joined_by_the_shortest_curves_of_the_radius() {
         let mut spec = scenario_problem(Vec::new());
         spec.turning_radius = Some(1.0);
         let p = Problem::new(&spec);
         let line = r#"{"status":"solved","path":[[0,0,0],[4,0,0],[4,4,3.141592653589793]]}"#;
-        let out = outcome(line, &p, Steering::Dubins).unwrap();
+        let (out, _) = outcome(line, &p, Steering::Dubins).unwrap();
         assert_eq!(out.curves.len(), 2);
         // A straight run along the heading is a straight curve of exactly its length.
         assert!((out.curves[0].length() - 4.0).abs() < 1e-12);

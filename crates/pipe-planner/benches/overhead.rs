@@ -58,7 +58,7 @@ fn overhead(c: &mut Criterion) {
         b.iter(|| {
             let request = protocol::request(&problem, &options, params, 1000);
             let before = external::process::cpu_time(pid);
-            let outcome = protocol::outcome(black_box(&reply), &problem, Steering::Point)
+            let (outcome, _) = protocol::outcome(black_box(&reply), &problem, Steering::Point)
                 .expect("the reply parses");
             let after = external::process::cpu_time(pid);
             let valid = validate_route(&spec, &outcome.path, &outcome.curves).is_ok();

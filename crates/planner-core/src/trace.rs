@@ -9,11 +9,14 @@
 //!   can replay them without knowing the planner; a collision check that fails carries the first
 //!   point of the checked shape found in collision (searched only while tracing).
 
+use std::f64::consts::PI;
 use std::sync::{Arc, Mutex};
 
 use collision::World;
+
+use geometry::curve::Placed;
 use geometry::{Curve, DVec2, Pose};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::planner::{Counters, EdgeKind, PlanOptions};
 use crate::steer::SteeringCurve;
@@ -27,7 +30,7 @@ pub fn xy(p: DVec2) -> Xy {
 }
 
 /// A shape a collision check tested.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "snake_case")]
 pub enum Checked {
     /// A point.
@@ -50,7 +53,7 @@ pub enum Checked {
 }
 
 /// One decision of a planner.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
 pub enum Event {
     /// A random configuration drawn (counted in `samples`).
@@ -147,6 +150,43 @@ pub enum Event {
     },
 }
 
+/// Whether `events` can be played back: every edge and rewire between vertices already added,
+/// every curve and path with points; else the first event that cannot, by index, and why.
+/// Events from outside (an external planner's, read from JSON, so finite) are checked so.
+pub fn check_events(events: &[Event]) -> Result<(), String> {
+    let mut vertices = std::collections::HashSet::new();
+    for (i, event) in events.iter().enumerate() {
+        let known = |v: &u32| vertices.contains(v);
+        let unknown = match event {
+            Event::Edge { from, to, .. } => [from, to].into_iter().find(|v| !known(v)),
+            Event::Rewire {
+                vertex, old, new, ..
+            } => [vertex, old, new].into_iter().find(|v| !known(v)),
+            _ => None,
+        };
+        if let Some(v) = unknown {
+            return Err(format!(
+                "event {i}: names vertex {v}, which no vertex event added"
+            ));
+        }
+        let empty = match event {
+            Event::Check {
+                shape: Checked::Curve { points },
+                ..
+            }
+            | Event::Path { points, .. } => points.is_empty(),
+            _ => false,
+        };
+        if empty {
+            return Err(format!("event {i}: has no points"));
+        }
+        if let Event::Vertex { id, .. } = event {
+            vertices.insert(*id);
+        }
+    }
+    Ok(())
+}
+
 /// Where a planner's events go: shared, so the caller keeps a handle while the planner writes.
 #[derive(Clone, Debug, Default)]
 pub struct Trace(Arc<Mutex<Vec<Event>>>);
@@ -234,14 +274,7 @@ impl<'a> Probe<'a> {
     pub fn segment_free(&mut self, a: DVec2, b: DVec2) -> bool {
         self.counters.collision_checks += 1;
         let free = self.world.segment_free(a, b);
-        self.emit(|| Event::Check {
-            shape: Checked::Segment {
-                from: xy(a),
-                to: xy(b),
-            },
-            free,
-            hit: (!free).then(|| xy(first_hit(self.world, a, b))),
-        });
+        self.record_segment_check(a, b, free);
         free
     }
 
@@ -251,21 +284,29 @@ impl<'a> Probe<'a> {
     pub fn curve_free<C: SteeringCurve>(&mut self, curve: &C) -> bool {
         self.counters.collision_checks += 1;
         let free = curve.is_free(self.world);
-        self.emit(|| {
-            let points = curve_points(&curve.to_curve());
-            let hit = (!free).then(|| xy(first_hit_along(self.world, &points)));
-            let shape = match points[..] {
-                [from, to] => Checked::Segment {
-                    from: xy(from),
-                    to: xy(to),
-                },
-                _ => Checked::Curve {
-                    points: points.into_iter().map(xy).collect(),
-                },
-            };
-            Event::Check { shape, free, hit }
-        });
+        self.emit(|| curve_check(self.world, &curve.to_curve(), free));
         free
+    }
+
+    /// Records the verdict `free` of a check of the segment `a`–`b` that the planner made and
+    /// counted itself.
+    #[inline]
+    pub fn record_segment_check(&self, a: DVec2, b: DVec2, free: bool) {
+        self.emit(|| Event::Check {
+            shape: Checked::Segment {
+                from: xy(a),
+                to: xy(b),
+            },
+            free,
+            hit: (!free).then(|| xy(first_hit(self.world, a, b))),
+        });
+    }
+
+    /// Records the verdict `free` of a check of `curve` that the planner made and counted
+    /// itself.
+    #[inline]
+    pub fn record_curve_check(&self, curve: &Curve, free: bool) {
+        self.emit(|| curve_check(self.world, curve, free));
     }
 
     /// Records a vertex added.
@@ -341,16 +382,42 @@ fn record_cold(trace: &Trace, make: impl FnOnce() -> Event) {
     trace.push(make());
 }
 
-/// Points along `curve` for drawing: its two ends when it is straight, else 16 per turning
-/// radius of arc.
+/// The event of a check of `curve` with the verdict `free`: a segment when the curve is
+/// straight, else points along it.
+fn curve_check(world: &World, curve: &Curve, free: bool) -> Event {
+    let points = curve_points(curve);
+    let hit = (!free).then(|| xy(first_hit_along(world, &points)));
+    let shape = match points[..] {
+        [from, to] => Checked::Segment {
+            from: xy(from),
+            to: xy(to),
+        },
+        _ => Checked::Curve {
+            points: points.into_iter().map(xy).collect(),
+        },
+    };
+    Event::Check { shape, free, hit }
+}
+
+/// Points along `curve` for drawing: its start, the end of each straight piece, and points
+/// along each arc no more than π/16 of a turn apart (so a curve has at most about 70 points,
+/// however long its straight runs).
 pub fn curve_points(curve: &Curve) -> Vec<DVec2> {
-    if curve.max_curvature() == 0.0 {
-        return vec![curve.start().position, curve.end().position];
+    let mut points = vec![curve.start().position];
+    for piece in curve.placed() {
+        match piece {
+            Placed::Segment(_, to) => points.push(to),
+            Placed::Arc(arc) => {
+                let steps = (arc.sweep.abs() / (PI / 16.0)).ceil().max(1.0);
+                let step = arc.sweep / steps;
+                points.extend(
+                    (1..=steps as usize)
+                        .map(|k| arc.point_at_angle(arc.start_angle + step * k as f64)),
+                );
+            }
+        }
     }
-    let spacing = curve.radius() / 16.0;
-    let mut poses: Vec<Pose> = Vec::new();
-    curve.sample(spacing, &mut poses);
-    poses.into_iter().map(|p| p.position).collect()
+    points
 }
 
 /// The first point of segment `a`–`b` (whose check failed) in collision, to within a

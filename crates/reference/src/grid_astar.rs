@@ -95,13 +95,25 @@ pub fn shortest_path(map: &impl Cells, start: (i64, i64), goal: (i64, i64)) -> O
     }
 }
 
-/// [`shortest_path`] that asks `stop` with the number of cells expanded so far before each
-/// expansion, and ends with [`Search::Stopped`] when it answers yes.
+/// The cell a search is about to expand.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Expanding {
+    /// Cells expanded before this one.
+    pub expanded: u64,
+    /// The cell.
+    pub cell: (i64, i64),
+    /// The cell it was reached from (`None` for the start).
+    pub parent: Option<(i64, i64)>,
+}
+
+/// [`shortest_path`] that asks `stop` before each expansion, with the cell about to be
+/// expanded, and ends with [`Search::Stopped`] when it answers yes (the cell is then not
+/// expanded).
 pub fn search(
     map: &impl Cells,
     start: (i64, i64),
     goal: (i64, i64),
-    mut stop: impl FnMut(u64) -> bool,
+    mut stop: impl FnMut(Expanding) -> bool,
 ) -> Search {
     if !map.passable(start.0, start.1) || !map.passable(goal.0, goal.1) {
         return Search::NoPath;
@@ -126,12 +138,18 @@ pub fn search(
         if closed[cell] {
             continue;
         }
-        if stop(expanded) {
+        let here = cell_of(cell);
+        let from = (parent[cell] != usize::MAX).then(|| cell_of(parent[cell]));
+        let expanding = Expanding {
+            expanded,
+            cell: here,
+            parent: from,
+        };
+        if stop(expanding) {
             return Search::Stopped;
         }
         expanded += 1;
         closed[cell] = true;
-        let here = cell_of(cell);
         if here == goal {
             return Search::Found(GridPath {
                 length: cost(moves[cell]),

@@ -2,8 +2,10 @@
 //!
 //! `grid-astar` ([`GridAstar`]) solves a scenario whose one obstacle is a grid: octile A* from the
 //! start's cell to the goal's cell ([`crate::grid_astar`]), the path running from the start
-//! through the centres of the cells between to the goal. On a Moving AI problem, whose start and
-//! goal sit at their cells' centres, its length is the published optimum. Every segment of the
+//! through the centres of the cells between to the goal; its `vertices` are the cells it
+//! expanded and its `edges` the moves that first reached them (the search tree). On a Moving AI
+//! problem, whose start and goal sit at their cells' centres, its length is the published
+//! optimum. Every segment of the
 //! path lies in the free cells it joins (a diagonal move passes a corner whose four cells are all
 //! free, since corners are never cut), so the judge accepts it.
 //!
@@ -14,13 +16,15 @@
 
 use geometry::curve::{Motion, Piece};
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, Deadline, Failure, Obstacle, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Pose, Problem, State,
+    ChaCha8Rng, Counters, Curve, DVec2, Deadline, EdgeKind, Failure, Obstacle, Outcome, ParamError,
+    PlanOptions, Planner, PlannerConfig, Pose, Probe, Problem, State,
 };
 use serde::{Deserialize, Serialize};
 
 use crate::grid_astar::{Search, search};
-use crate::visibility::{DEFAULT_MARGIN, Leg, Query, RoadmapCache, ShortestPath};
+use crate::visibility::{
+    DEFAULT_MARGIN, Effort, Leg, Look, Query, Roadmap, RoadmapCache, ShortestPath, Watch,
+};
 
 /// `grid-astar`: no parameters.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -60,7 +64,7 @@ impl PlannerConfig for GridAstar {
 
 impl Planner for GridAstar {
     fn plan(&self, problem: &Problem, _rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let mut counters = Counters::default();
+        let counters = Counters::default();
         let Some(grid) = only_grid(problem) else {
             let why = "grid-astar needs a scenario whose one obstacle is a grid";
             return Outcome::failed(Failure::Unsupported(why.into()), counters);
@@ -71,13 +75,23 @@ impl Planner for GridAstar {
             return Outcome::failed(Failure::Unsupported(why.into()), counters);
         };
         let mut deadline = Deadline::new(options);
-        let mut expanded = 0;
-        let found = search(grid, from, to, |n| {
-            expanded = n;
-            deadline.passed()
+        let mut probe = Probe::new(&problem.world, options);
+        let id = |(col, row): (i64, i64)| (row * grid.width() as i64 + col) as u32;
+        let centre = |(col, row): (i64, i64)| grid.cell_box(col, row).center();
+        let found = search(grid, from, to, |next| {
+            if deadline.passed() {
+                return true;
+            }
+            probe.counters.vertices += 1;
+            probe.vertex(id(next.cell), centre(next.cell));
+            if let Some(parent) = next.parent {
+                probe.counters.edges += 1;
+                probe.edge(id(parent), id(next.cell), EdgeKind::Connection);
+            }
+            false
         });
-        counters.iterations = expanded;
-        counters.vertices = expanded;
+        let mut counters = probe.counters;
+        counters.iterations = counters.vertices;
         let cells = match found {
             Search::Found(path) => path.cells,
             Search::NoPath => return Outcome::failed(Failure::NoPath, counters),
@@ -85,13 +99,13 @@ impl Planner for GridAstar {
         };
         let mut path = vec![Pose::point(start)];
         let inner = cells.len().saturating_sub(1);
-        for &(col, row) in cells.iter().take(inner).skip(1) {
-            path.push(Pose::point(grid.cell_box(col, row).center()));
+        for &cell in cells.iter().take(inner).skip(1) {
+            path.push(Pose::point(centre(cell)));
         }
         if cells.len() > 1 || start != goal {
             path.push(Pose::point(goal));
         }
-        counters.edges = path.len().saturating_sub(1) as u64;
+        probe.found(&path, &[]);
         Outcome::solved(path, Vec::new(), counters)
     }
 }
@@ -154,19 +168,80 @@ impl Planner for Visibility {
         };
         counters.vertices = roadmap.node_count() as u64;
         counters.edges = roadmap.edge_count() as u64;
+        let probe = Probe::new(&problem.world, options);
+        if probe.tracing() {
+            trace_roadmap(&probe, &roadmap);
+        }
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let found = roadmap.query(&problem.world, start, goal, problem.goal_tolerance, |_| {
-            deadline.passed()
-        });
-        match found {
+        let watch = TracedQuery {
+            deadline,
+            probe: &probe,
+        };
+        match roadmap.query(&problem.world, start, goal, problem.goal_tolerance, watch) {
             Query::Found(path) => {
-                counters.iterations = path.expanded;
-                counters.collision_checks = path.checks;
+                let effort = Effort {
+                    expanded: path.expanded,
+                    checks: path.checks,
+                };
+                let counters = with(counters, effort);
                 let (poses, curves) = route_of(&path);
+                probe.found(&poses, &curves);
                 Outcome::solved(poses, curves, counters)
             }
-            Query::NoPath => Outcome::failed(Failure::NoPath, counters),
-            Query::Stopped => Outcome::failed(Failure::Timeout, counters),
+            Query::NoPath(effort) => Outcome::failed(Failure::NoPath, with(counters, effort)),
+            Query::Stopped(effort) => Outcome::failed(Failure::Timeout, with(counters, effort)),
+        }
+    }
+}
+
+/// `counters` with a query's `effort`: its expansions as iterations, its tests as collision
+/// checks.
+fn with(counters: Counters, effort: Effort) -> Counters {
+    Counters {
+        iterations: effort.expanded,
+        collision_checks: effort.checks,
+        ..counters
+    }
+}
+
+/// Records the obstacle graph a query searches: its nodes, and its directed edges (arcs as
+/// curves).
+fn trace_roadmap(probe: &Probe, roadmap: &Roadmap) {
+    for (id, at) in roadmap.node_positions().enumerate() {
+        probe.vertex(id as u32, at);
+    }
+    for (from, to, arc) in roadmap.directed_edges() {
+        match arc {
+            None => probe.edge(from as u32, to as u32, EdgeKind::Connection),
+            Some(arc) => probe.curved_edge(from as u32, to as u32, EdgeKind::Connection, || {
+                arc_curve(arc.start(), arc.center, arc.radius, arc.sweep)
+            }),
+        }
+    }
+}
+
+/// A query's watch: stops at the deadline, and records each collision test while tracing.
+struct TracedQuery<'a> {
+    deadline: Deadline,
+    probe: &'a Probe<'a>,
+}
+
+impl Watch for TracedQuery<'_> {
+    fn stop(&mut self, _expanded: u64) -> bool {
+        self.deadline.passed()
+    }
+
+    fn looking(&self) -> bool {
+        self.probe.tracing()
+    }
+
+    fn look(&mut self, look: Look) {
+        match look {
+            Look::Segment { from, to, free } => self.probe.record_segment_check(from, to, free),
+            Look::Arc { arc, free } => {
+                let curve = arc_curve(arc.start(), arc.center, arc.radius, arc.sweep);
+                self.probe.record_curve_check(&curve, free);
+            }
         }
     }
 }
@@ -187,25 +262,29 @@ fn route_of(path: &ShortestPath) -> (Vec<Pose>, Vec<Curve>) {
                 center,
                 radius,
                 sweep,
-            } => {
-                let d = ends[0] - center;
-                let quarter = std::f64::consts::FRAC_PI_2.copysign(sweep);
-                let start = State {
-                    position: ends[0],
-                    heading: d.y.atan2(d.x) + quarter,
-                };
-                let motion = if sweep > 0.0 {
-                    Motion::Left
-                } else {
-                    Motion::Right
-                };
-                let piece = Piece {
-                    motion,
-                    length: radius * sweep.abs(),
-                };
-                Curve::new(start, radius, &[piece])
-            }
+            } => arc_curve(ends[0], center, radius, sweep),
         })
         .collect();
     (poses, curves)
+}
+
+/// The arc from `from` round `center` at `radius`, turning by `sweep` radians (positive
+/// counter-clockwise), as a curve.
+fn arc_curve(from: DVec2, center: DVec2, radius: f64, sweep: f64) -> Curve {
+    let d = from - center;
+    let quarter = std::f64::consts::FRAC_PI_2.copysign(sweep);
+    let start = State {
+        position: from,
+        heading: d.y.atan2(d.x) + quarter,
+    };
+    let motion = if sweep > 0.0 {
+        Motion::Left
+    } else {
+        Motion::Right
+    };
+    let piece = Piece {
+        motion,
+        length: radius * sweep.abs(),
+    };
+    Curve::new(start, radius, &[piece])
 }

@@ -78,10 +78,19 @@ pub struct ShortestPath {
 pub enum Query {
     /// The shortest path.
     Found(ShortestPath),
-    /// No path reaches the goal region.
-    NoPath,
-    /// `stop` asked the search to end first.
-    Stopped,
+    /// No path reaches the goal region: the work done to find that out.
+    NoPath(Effort),
+    /// `stop` asked the search to end first: the work done until then.
+    Stopped(Effort),
+}
+
+/// What a query that found no path did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Effort {
+    /// Nodes A* expanded.
+    pub expanded: u64,
+    /// Line-of-sight and arc tests made.
+    pub checks: u64,
 }
 
 /// One graph node: a moved-off corner, a tangent point, or a query's start or goal tangent.
@@ -117,6 +126,47 @@ impl Node {
 }
 
 /// How far (as a sine) a line may lean into a corner's cone and still count as tangent.
+/// A collision test a query made: what it tested and the verdict.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Look {
+    /// A line-of-sight test of a segment.
+    Segment {
+        /// One end.
+        from: DVec2,
+        /// The other end.
+        to: DVec2,
+        /// Whether it was free.
+        free: bool,
+    },
+    /// A test of an arc round a (grown) disk.
+    Arc {
+        /// The arc.
+        arc: Arc,
+        /// Whether it was free.
+        free: bool,
+    },
+}
+
+/// What watches a query: asked whether to stop before each expansion and, when it is
+/// [`looking`](Watch::looking), told every collision test the query makes. A closure
+/// `FnMut(u64) -> bool` is a watch that only stops.
+pub trait Watch {
+    /// Whether to end the query, with the nodes expanded so far.
+    fn stop(&mut self, expanded: u64) -> bool;
+    /// Whether to report tests to [`look`](Watch::look).
+    fn looking(&self) -> bool {
+        false
+    }
+    /// A test the query made.
+    fn look(&mut self, _look: Look) {}
+}
+
+impl<F: FnMut(u64) -> bool> Watch for F {
+    fn stop(&mut self, expanded: u64) -> bool {
+        self(expanded)
+    }
+}
+
 const TANGENT_SLACK: f64 = 1e-9;
 
 /// A directed edge: its head, its length and, for an arc, its sweep.
@@ -150,6 +200,8 @@ struct Builder<'a, S: FnMut() -> bool> {
     checks: u64,
     stop: S,
     stopped: bool,
+    /// The tests made, when they are being recorded.
+    looks: Option<Vec<Look>>,
 }
 
 impl<S: FnMut() -> bool> Builder<'_, S> {
@@ -165,7 +217,15 @@ impl<S: FnMut() -> bool> Builder<'_, S> {
         if self.checks.is_multiple_of(STOP_EVERY) && (self.stop)() {
             self.stopped = true;
         }
-        !self.stopped && self.world.segment_free(a, b)
+        let free = !self.stopped && self.world.segment_free(a, b);
+        if let Some(looks) = &mut self.looks {
+            looks.push(Look::Segment {
+                from: a,
+                to: b,
+                free,
+            });
+        }
+        free
     }
 
     fn join(&mut self, a: usize, b: usize) {
@@ -255,7 +315,11 @@ impl<S: FnMut() -> bool> Builder<'_, S> {
                     sweep,
                 };
                 self.checks += 1;
-                if !self.world.arc_free(&arc) {
+                let free = self.world.arc_free(&arc);
+                if let Some(looks) = &mut self.looks {
+                    looks.push(Look::Arc { arc, free });
+                }
+                if !free {
                     continue;
                 }
                 let cost = radius * sweep;
@@ -293,6 +357,7 @@ impl Roadmap {
             checks: 0,
             stop,
             stopped: false,
+            looks: None,
         };
         for node in world.obstacles().iter().flat_map(|o| corners(o, margin)) {
             if world.point_free(node.at) {
@@ -358,25 +423,56 @@ impl Roadmap {
         self.checks
     }
 
+    /// Where each node of the obstacle graph is, by index.
+    pub fn node_positions(&self) -> impl Iterator<Item = DVec2> + '_ {
+        self.nodes.iter().map(|n| n.at)
+    }
+
+    /// The obstacle graph's directed edges: from, to and, for one round a disk, its arc.
+    pub fn directed_edges(&self) -> impl Iterator<Item = (usize, usize, Option<Arc>)> + '_ {
+        self.out.iter().enumerate().flat_map(move |(from, edges)| {
+            edges.iter().map(move |e| {
+                let arc = e
+                    .sweep
+                    .zip(self.nodes[from].circle)
+                    .map(|(sweep, (k, angle))| {
+                        let (center, radius) = self.circles[k];
+                        Arc {
+                            center,
+                            radius,
+                            start_angle: angle,
+                            sweep,
+                        }
+                    });
+                (from, e.to, arc)
+            })
+        })
+    }
+
     /// The shortest path in `world` (the world the roadmap was built from) from `start` to
-    /// within `tolerance` of `goal`. `stop` is polled with the nodes expanded so far.
+    /// within `tolerance` of `goal`. `watch` is asked whether to stop with the nodes expanded so
+    /// far, and told the collision tests made when it is looking.
     pub fn query(
         &self,
         world: &World,
         start: DVec2,
         goal: DVec2,
         tolerance: f64,
-        mut stop: impl FnMut(u64) -> bool,
+        mut watch: impl Watch,
     ) -> Query {
         if !world.point_free(start) {
-            return Query::NoPath;
+            return Query::NoPath(Effort::default());
         }
         let Overlay {
             nodes,
             out,
             start,
             mut checks,
-        } = self.overlay(world, start, goal);
+            looks,
+        } = self.overlay(world, start, goal, watch.looking());
+        for look in looks {
+            watch.look(look);
+        }
         let edges_of = |v: usize| -> &[Edge] {
             if v < self.nodes.len() {
                 &self.out[v]
@@ -420,13 +516,22 @@ impl Roadmap {
                 (path.expanded, path.checks) = (expanded, checks);
                 return Query::Found(path);
             }
-            if stop(expanded) {
-                return Query::Stopped;
+            if watch.stop(expanded) {
+                return Query::Stopped(Effort { expanded, checks });
             }
             expanded += 1;
             let here = at(v);
             checks += 1;
-            if let Some(last) = end_point(world, here, goal, tolerance) {
+            let last = end_point(here, goal, tolerance);
+            let free = last == here || world.segment_free(here, last);
+            if watch.looking() {
+                watch.look(Look::Segment {
+                    from: here,
+                    to: last,
+                    free,
+                });
+            }
+            if free {
                 let through = cost[v] + (last - here).length();
                 if through < cost[target] {
                     cost[target] = through;
@@ -450,7 +555,7 @@ impl Roadmap {
                 }
             }
         }
-        Query::NoPath
+        Query::NoPath(Effort { expanded, checks })
     }
 
     /// The path through `nodes`, then to `last`.
@@ -492,7 +597,7 @@ impl Roadmap {
 
     /// The query's own nodes and edges: the start with its straight edges to corners and disks,
     /// the goal's tangent points on disks, and arcs joining them to the disks' other nodes.
-    fn overlay(&self, world: &World, start: DVec2, goal: DVec2) -> Overlay {
+    fn overlay(&self, world: &World, start: DVec2, goal: DVec2, looking: bool) -> Overlay {
         let base = self.nodes.len();
         let mut b = Builder {
             world,
@@ -501,6 +606,7 @@ impl Roadmap {
             checks: 0,
             stop: || false,
             stopped: false,
+            looks: looking.then(Vec::new),
         };
         let s = b.add(Node::point(start));
         for &c in &self.corners {
@@ -527,6 +633,7 @@ impl Roadmap {
             out,
             start: s,
             checks: b.checks,
+            looks: b.looks.unwrap_or_default(),
         }
     }
 }
@@ -537,26 +644,26 @@ struct Overlay {
     out: HashMap<usize, Vec<Edge>>,
     start: usize,
     checks: u64,
+    looks: Vec<Look>,
 }
 
-/// Where a path at `p` may end: `p` itself inside the goal region, or the point at the
-/// tolerance from the goal on the way to it when that leg is free.
-fn end_point(world: &World, p: DVec2, goal: DVec2, tolerance: f64) -> Option<DVec2> {
+/// Where a path at `p` may end: `p` itself inside the goal region, or else the point at the
+/// tolerance from the goal on the way to it, if the leg there is free.
+fn end_point(p: DVec2, goal: DVec2, tolerance: f64) -> DVec2 {
     let d = p - goal;
     let length = d.length();
     if length <= tolerance {
-        return Some(p);
+        return p;
     }
     // Rounding may put the point a hair beyond the tolerance; pull it in until it is inside.
     let mut shrink = 1e-12;
-    let last = loop {
+    loop {
         let q = goal + d * (tolerance * (1.0 - shrink) / length);
         if (q - goal).length() <= tolerance || shrink >= 1.0 {
-            break q;
+            return q;
         }
         shrink *= 16.0;
-    };
-    world.segment_free(p, last).then_some(last)
+    }
 }
 
 /// The points where the lines through `p` touch the circle (c, r); none when `p` is inside it.
@@ -745,6 +852,6 @@ pub fn optimal_length(
     let roadmap = cache.get(world, DEFAULT_MARGIN, || false)?;
     match roadmap.query(world, start, goal, tolerance, |_| false) {
         Query::Found(path) => Some(path.length),
-        Query::NoPath | Query::Stopped => None,
+        Query::NoPath(_) | Query::Stopped(_) => None,
     }
 }

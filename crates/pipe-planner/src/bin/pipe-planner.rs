@@ -9,10 +9,15 @@
 //! - `unknown-key`: reply with a misspelt counter on that trial;
 //! - `refuse`: reply `failed` with the reason "refused" on that trial;
 //! - `busy`: spin for TRIAL milliseconds on every trial before replying;
-//! - `quit`: exit at once, before reading anything, when the process starts.
+//! - `quit`: exit at once, before reading anything, when the process starts;
+//! - `silent`: never send events, even when asked for them;
+//! - `bad-events`: when asked for events on that trial, send an edge between vertices never
+//!   added.
 //!
 //! Every trial also writes `trial N` to stderr. The counts in a reply are functions of the trial
 //! and seed alone (`samples` = seed mod 1000, `iterations` = trial), so reruns agree exactly.
+//! Asked for its events (`"trace": true`), it sends one `sample` per sample (at the goal), its
+//! one collision check (the straight line, free) and its path, so they tally to its counts.
 
 use std::io::{BufRead, Write};
 use std::time::{Duration, Instant};
@@ -46,23 +51,48 @@ fn main() {
             "garbage" if trial == at => "this is not a reply".to_string(),
             "unknown-key" if trial == at => r#"{"status":"solved","colision_checks":1}"#.into(),
             "refuse" if trial == at => r#"{"status":"failed","failure":"refused"}"#.into(),
-            _ => straight(&request["problem"], trial, seed),
+            _ => {
+                let traced = request["trace"] == true && behaviour != "silent";
+                let broken = behaviour == "bad-events" && trial == at;
+                straight(&request["problem"], trial, seed, traced, broken)
+            }
         };
         writeln!(stdout, "{reply}").expect("stdout is writable");
         stdout.flush().expect("stdout is writable");
     }
 }
 
-/// The straight line from start to goal as a solved reply.
-fn straight(problem: &Value, trial: u64, seed: u64) -> String {
-    serde_json::json!({
+/// The straight line from start to goal as a solved reply, with its events when `traced`
+/// (broken ones when `broken`).
+fn straight(problem: &Value, trial: u64, seed: u64, traced: bool, broken: bool) -> String {
+    let (start, goal) = (&problem["start"], &problem["goal"]);
+    let mut reply = serde_json::json!({
         "status": "solved",
-        "path": [problem["start"], problem["goal"]],
+        "path": [start, goal],
         "samples": seed % 1000,
         "iterations": trial,
         "collision_checks": 1,
-    })
-    .to_string()
+    });
+    if traced {
+        let ends = [&start[0], &start[1], &goal[0], &goal[1]];
+        let [x0, y0, x1, y1] = ends.map(|v| v.as_f64().expect("coordinates are numbers"));
+        let mut events: Vec<Value> = (0..seed % 1000)
+            .map(|_| serde_json::json!({"event": "sample", "at": [x1, y1]}))
+            .collect();
+        events.push(serde_json::json!({"event": "check", "shape": "segment",
+            "from": [x0, y0], "to": [x1, y1], "free": true}));
+        if broken {
+            events.push(serde_json::json!({"event": "edge", "from": 0, "to": 7,
+                "kind": "connection"}));
+        }
+        let cost = (x1 - x0).hypot(y1 - y0);
+        events.push(
+            serde_json::json!({"event": "path", "points": [[x0, y0], [x1, y1]],
+            "cost": cost}),
+        );
+        reply["events"] = Value::Array(events);
+    }
+    reply.to_string()
 }
 
 fn spin(cpu: Duration) {

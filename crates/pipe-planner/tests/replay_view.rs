@@ -1,0 +1,102 @@
+//! An external planner's step-through page: its command is asked for its events
+//! (`"trace": true`) and the page carries them; a command that sends none is refused clearly,
+//! and one whose events do not replay fails its trial naming the event.
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `harness replay --html PAGE` of the pipe planner run with `args`, trial 0 with seed 123 on
+/// forest-12.
+fn replay_html(args: &[&str], page: &Path) -> Output {
+    let mut command = vec![env!("CARGO_BIN_EXE_pipe-planner")];
+    command.extend(args);
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/forest-12.toml");
+    std::process::Command::new(env!("CARGO_BIN_EXE_pipe-harness"))
+        .args([
+            "replay",
+            "--planner",
+            "external",
+            "--seed",
+            "123",
+            "--param",
+        ])
+        .arg(format!("command={command:?}"))
+        .arg("--scenario")
+        .arg(scenario)
+        .arg("--html")
+        .arg(page)
+        .output()
+        .unwrap()
+}
+
+/// The trial document embedded in a page.
+fn document(page: &str) -> serde_json::Value {
+    let open = r#"<script type="application/json" id="trial">"#;
+    let start = page.find(open).expect("the trial's script element") + open.len();
+    let end = start + page[start..].find("</script>").expect("its end");
+    serde_json::from_str(&page[start..end]).expect("the trial document is JSON")
+}
+
+#[test]
+fn an_external_planners_events_reach_its_page_and_tally_to_its_row() {
+    let dir = scratch("replay-external");
+    let page = dir.join("external.html");
+    let out = replay_html(&[], &page);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = document(&std::fs::read_to_string(&page).unwrap());
+    // The pipe planner's counts: samples = seed mod 1000, one collision check.
+    assert_eq!(
+        (
+            doc["row"]["samples"].as_u64(),
+            doc["row"]["collision_checks"].as_u64()
+        ),
+        (Some(123), Some(1))
+    );
+    let events = doc["events"].as_array().unwrap();
+    let kind = |name: &str| events.iter().filter(|e| e["event"] == name).count();
+    assert_eq!((kind("sample"), kind("check"), kind("path")), (123, 1, 1));
+    assert_eq!(events.len(), 125);
+}
+
+#[test]
+fn a_command_that_sends_no_events_is_refused_clearly() {
+    let dir = scratch("replay-external-silent");
+    let page = dir.join("silent.html");
+    let out = replay_html(&["silent", "0"], &page);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("external recorded no decisions to play back")
+            && stderr.contains(r#"sends them as `events` when a request says `"trace": true`"#),
+        "{stderr}"
+    );
+    assert!(!page.exists());
+}
+
+#[test]
+fn events_that_do_not_replay_fail_the_trial_naming_the_event() {
+    let dir = scratch("replay-external-broken");
+    let page = dir.join("broken.html");
+    let out = replay_html(&["bad-events", "0"], &page);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(
+            "its trial failed: external: sent events that do not replay: event 124: names \
+             vertex 0, which no vertex event added"
+        ),
+        "{stderr}"
+    );
+    assert!(!page.exists());
+}
