@@ -6,14 +6,14 @@
 //! those planners in it (`examples/own-planner`); the `harness` binary is that program with none.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use crate::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry, section_problem};
-use crate::record::{PATH_HEADER, TRIAL_HEADER, TrialStatus, write_csv};
+use crate::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
 use crate::registry;
 use crate::run::{RunOptions, Shard};
-use crate::trial::{TracedTrial, TrialInput, run_traced_trial, run_trial};
+use crate::trial::{TrialInput, run_traced_trial, run_trial};
 use anyhow::Context;
 use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
 use reference::visibility::RoadmapCache;
@@ -173,6 +173,10 @@ struct RunArgs {
     /// Also write paths.csv.
     #[arg(long)]
     paths: bool,
+    /// Write no step-through pages (`views/`: trial 0 of every pair the report draws, replayed
+    /// with its decisions traced).
+    #[arg(long)]
+    no_views: bool,
     /// Run only shard K of N: trials with i % N == K - 1.
     #[arg(long, value_name = "K/N")]
     shard: Option<Shard>,
@@ -370,7 +374,9 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
                         show ({why})"
                 );
             }
-            write_replay_view(file, &input, &traced)?;
+            let page = crate::replay_view::trial_page(&input, &traced)?;
+            std::fs::write(file, page)
+                .with_context(|| format!("cannot write {}", file.display()))?;
             traced.result
         }
     };
@@ -382,35 +388,6 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
     writeln!(out)?;
     write_csv(&result.path, &PATH_HEADER, &mut *out)?;
     Ok(ExitCode::SUCCESS)
-}
-
-/// The step-through page of a traced trial ([`crate::replay_view`]).
-fn write_replay_view(
-    file: &Path,
-    input: &TrialInput<'_>,
-    traced: &TracedTrial,
-) -> anyhow::Result<()> {
-    let outcome = &traced.outcome;
-    let solved = traced.result.record.status == TrialStatus::Solved;
-    let verdict = if solved {
-        judge::validate_route(input.spec, &outcome.path, &outcome.curves)
-            .err()
-            .map(|v| (v.to_string(), v.place()))
-    } else {
-        None
-    };
-    crate::replay_view::write_html(
-        file,
-        &crate::replay_view::TrialView {
-            scenario: input.scenario,
-            planner: input.planner_label,
-            problem: input.problem,
-            record: &traced.result.record,
-            events: &traced.events,
-            path: (&outcome.path, &outcome.curves),
-            verdict,
-        },
-    )
 }
 
 /// `--param NAME=VALUE` arguments as a parameter table; a value that is not TOML is a string.
@@ -504,6 +481,7 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         shard: args.shard,
         resume: args.resume,
         force: args.force,
+        views: !args.no_views,
         quiet: args.quiet,
         command: std::env::args().collect(),
     };

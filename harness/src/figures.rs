@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 use crate::experiment::ScenarioEntry;
 use crate::run::{Identity, write_atomically};
 use crate::trial::{TrialInput, drawn_poses, replay_trial};
+use crate::views::View;
 
 /// The trial-0 figures of a run.
 pub const FIGURES_FILE: &str = "figures.json";
@@ -81,6 +82,10 @@ pub struct Figures {
     /// The solved trials 1 to [`DRAWN_TRIALS`] − 1 this run (or shard) holds and could replay.
     #[serde(default)]
     pub later_trials: Vec<LaterTrial>,
+    /// The step-through pages of the first trials ([`crate::views`]); none when the run wrote
+    /// none.
+    #[serde(default)]
+    pub views: Vec<View>,
 }
 
 /// The most edges a recorded construction holds: a walk that ran its budget out (10^5 steps and

@@ -45,3 +45,4 @@ pub mod sweep;
 pub mod sweep_report;
 pub mod trial;
 pub mod trial_table;
+pub mod views;

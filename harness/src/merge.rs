@@ -60,6 +60,32 @@ struct Input {
     figures: Figures,
 }
 
+/// Copies the step-through pages every input lists into `out/views/` (emptied first); a page
+/// listed but missing, or two inputs' pages of one name, is an error.
+fn copy_views(loaded: &[Input], out: &Path) -> anyhow::Result<()> {
+    crate::views::clear(out)?;
+    let mut copied = std::collections::HashSet::new();
+    for input in loaded {
+        for file in input.figures.views.iter().filter_map(|v| v.file.as_ref()) {
+            let (from, to) = (input.dir.join(file), out.join(file));
+            if !copied.insert(file.clone()) {
+                bail!("two inputs have a page {file}; merge them into separate directories");
+            }
+            if let Some(parent) = to.parent() {
+                std::fs::create_dir_all(parent)
+                    .with_context(|| format!("cannot create {}", parent.display()))?;
+            }
+            std::fs::copy(&from, &to).with_context(|| {
+                format!(
+                    "{} lists {file}, which cannot be copied",
+                    input.dir.display()
+                )
+            })?;
+        }
+    }
+    Ok(())
+}
+
 /// A row's place in the merged result: (scenario, planner, trial) in its order.
 type Place = (usize, usize, u64);
 
@@ -109,6 +135,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
     bar.inc(1);
     bar.set_message("figures and scenarios");
     write_figures(out, &tables.figures()?)?;
+    copy_views(&loaded, out)?;
     copy_every_scenario(&loaded, out)?;
     bar.finish_and_clear();
     let first = &loaded[0].meta;
@@ -456,8 +483,11 @@ impl Tables<'_> {
 
     /// Every input's figures, in the merged order.
     fn figures(&self) -> anyhow::Result<Figures> {
-        let (mut firsts, mut laters) = (Vec::new(), Vec::new());
+        let (mut firsts, mut laters, mut views) = (Vec::new(), Vec::new(), Vec::new());
         for input in self.loaded {
+            for v in &input.figures.views {
+                views.push((self.order.place(&v.scenario, &v.planner, 0)?, v.clone()));
+            }
             for f in &input.figures.first_trials {
                 firsts.push((self.order.place(&f.scenario, &f.planner, 0)?, f.clone()));
             }
@@ -470,9 +500,11 @@ impl Tables<'_> {
         }
         firsts.sort_by_key(|(place, _)| *place);
         laters.sort_by_key(|(place, _)| *place);
+        views.sort_by_key(|(place, _)| *place);
         Ok(Figures {
             first_trials: firsts.into_iter().map(|(_, f)| f).collect(),
             later_trials: laters.into_iter().map(|(_, f)| f).collect(),
+            views: views.into_iter().map(|(_, v)| v).collect(),
         })
     }
 }

@@ -8,14 +8,12 @@
 //! only serialises; everything shown is computed by the page from that document, so what the
 //! page counts can be checked against the row.
 
-use std::path::Path;
-
-use anyhow::Context;
 use planner_core::trace::curve_points;
 use planner_core::{Curve, Event, Pose, Problem};
 use serde_json::{Value, json};
 
-use crate::record::TrialRecord;
+use crate::record::{TrialRecord, TrialStatus};
+use crate::trial::{TracedTrial, TrialInput};
 
 /// The page template; `TITLE` and `TRIAL_JSON` are filled in.
 const TEMPLATE: &str = include_str!("replay_view.html");
@@ -51,8 +49,30 @@ fn kappa_threshold(events: &[Event]) -> Option<f64> {
     })
 }
 
-/// Writes the page of `view` to `file`.
-pub fn write_html(file: &Path, view: &TrialView<'_>) -> anyhow::Result<()> {
+/// The page of a traced trial: its row, its path and the judge's verdict on it, its events.
+pub fn trial_page(input: &TrialInput<'_>, traced: &TracedTrial) -> anyhow::Result<String> {
+    let outcome = &traced.outcome;
+    let solved = traced.result.record.status == TrialStatus::Solved;
+    let verdict = if solved {
+        judge::validate_route(input.spec, &outcome.path, &outcome.curves)
+            .err()
+            .map(|v| (v.to_string(), v.place()))
+    } else {
+        None
+    };
+    page(&TrialView {
+        scenario: input.scenario,
+        planner: input.planner_label,
+        problem: input.problem,
+        record: &traced.result.record,
+        events: &traced.events,
+        path: (&outcome.path, &outcome.curves),
+        verdict,
+    })
+}
+
+/// The page of `view`.
+pub fn page(view: &TrialView<'_>) -> anyhow::Result<String> {
     let document = trial_json(view)?;
     // Inside a script element, "</" would end it: JSON may write "/" as "\/".
     let embedded = document.replace("</", "<\\/");
@@ -60,10 +80,9 @@ pub fn write_html(file: &Path, view: &TrialView<'_>) -> anyhow::Result<()> {
         "{} on {}, trial {}",
         view.planner, view.scenario, view.record.trial
     );
-    let page = TEMPLATE
+    Ok(TEMPLATE
         .replacen("TITLE", &html_escape(&title), 1)
-        .replacen("TRIAL_JSON", &embedded, 1);
-    std::fs::write(file, page).with_context(|| format!("cannot write {}", file.display()))
+        .replacen("TRIAL_JSON", &embedded, 1))
 }
 
 /// The trial as the page reads it.

@@ -112,6 +112,8 @@ pub struct RunOptions {
     pub resume: bool,
     /// Replace another experiment's results.
     pub force: bool,
+    /// Write the step-through pages of trial 0 of the pairs the report draws (`views/`).
+    pub views: bool,
     /// No progress bar.
     pub quiet: bool,
     /// The command line, for `meta.json`.
@@ -701,7 +703,8 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let end = tables.checkpoint(total)?;
     tables.finish()?;
     journal.record(&end)?;
-    write_figures(dir, &record_figures(&work, &chosen, threads)?)?;
+    let figures = record_figures(&work, &chosen, threads, (dir, options.views))?;
+    write_figures(dir, &figures)?;
     move_tables_into_place(dir, keep)?;
     meta.complete = true;
     meta.trials_seconds = elapsed.as_secs_f64();
@@ -871,17 +874,7 @@ fn build_planners(experiment: &Experiment, dir: &Path) -> anyhow::Result<Vec<reg
 /// The file an external planner's stderr is appended to: `external-<label>.log`, with every
 /// character other than letters, digits, `.`, `-` and `_` written as `_`.
 pub fn external_log(label: &str) -> String {
-    let safe: String = label
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_') {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    format!("external-{safe}.log")
+    format!("external-{}.log", crate::views::file_safe(label))
 }
 
 /// What every trial of a run shares: the experiment, its built planners, whether paths are kept.
@@ -974,23 +967,39 @@ impl Chosen {
 }
 
 /// The chosen trials replayed for the report's figures on `threads` threads (replaying costs
-/// what the trials did).
-fn record_figures(work: &Work<'_>, chosen: &Chosen, threads: usize) -> anyhow::Result<Figures> {
+/// what the trials did), with the step-through pages of the first ones written into `dir`'s
+/// `views/` when `views` says so (the folder is emptied either way).
+fn record_figures(
+    work: &Work<'_>,
+    chosen: &Chosen,
+    threads: usize,
+    (dir, views): (&Path, bool),
+) -> anyhow::Result<Figures> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .context("cannot start the figure threads")?;
+    crate::views::clear(dir)?;
+    let inputs = |keys: &[Key]| keys.iter().map(|&key| work.input(key)).collect::<Vec<_>>();
+    let (firsts, laters) = (inputs(&chosen.firsts), inputs(&chosen.laters));
+    let views = match views {
+        false => Vec::new(),
+        true => {
+            let names =
+                crate::views::file_names(firsts.iter().map(|i| (i.scenario, i.planner_label)));
+            pool.install(|| {
+                firsts
+                    .par_iter()
+                    .zip(&names)
+                    .map(|(input, name)| crate::views::write_view(dir, name, input))
+                    .collect::<anyhow::Result<Vec<_>>>()
+            })?
+        }
+    };
     Ok(pool.install(|| Figures {
-        first_trials: chosen
-            .firsts
-            .par_iter()
-            .filter_map(|&key| first_trial(&work.input(key)))
-            .collect(),
-        later_trials: chosen
-            .laters
-            .par_iter()
-            .filter_map(|&key| later_trial(&work.input(key)))
-            .collect(),
+        first_trials: firsts.par_iter().filter_map(first_trial).collect(),
+        later_trials: laters.par_iter().filter_map(later_trial).collect(),
+        views,
     }))
 }
 

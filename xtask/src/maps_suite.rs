@@ -34,7 +34,18 @@ pub fn run(trials: Option<&str>, out: &str, movingai: Option<&str>) -> anyhow::R
         None => "scenarios/maps.toml".to_string(),
         Some(dir) => derived_experiment(&root, Path::new(dir))?,
     };
-    let mut args = vec!["run", "--experiment", &experiment, "--out", out, "--force"];
+    // No step-through pages: the report draws about 20 series × 11 planners, many on Moving AI
+    // maps whose traces (visibility graphs, RRT* on 512² grids) run to megabytes each; the
+    // smaller suites keep theirs, and `harness replay --html` writes any trial's.
+    let mut args = vec![
+        "run",
+        "--experiment",
+        &experiment,
+        "--out",
+        out,
+        "--force",
+        "--no-views",
+    ];
     if let Some(n) = trials {
         args.extend(["--trials", n]);
     }

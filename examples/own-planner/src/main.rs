@@ -5,15 +5,15 @@
 //! segments are free, failing with `budget` after `attempts` draws. Registered with the harness,
 //! it gets the whole command line: `cargo run -p own-planner -- planners` lists it beside every
 //! built-in planner, and `run`, `replay`, `report` and experiment files take `one-waypoint` like
-//! any other id.
+//! any other id. It reports through a [`Probe`], so its decisions play in the step-through view.
 
 use std::process::ExitCode;
 
 use harness::registry::{Kind, PlannerSpec, SteeringKind, register};
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Counters, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
-    Problem,
+    Budget, ChaCha8Rng, DVec2, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
+    Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -41,28 +41,32 @@ impl PlannerConfig for OneWaypoint {
 impl Planner for OneWaypoint {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let world = &problem.world;
-        let mut counters = Counters {
-            vertices: 2,
-            ..Counters::default()
+        // The probe counts samples and collision checks and, when the step-through view asks
+        // (`harness replay --html`, the run's `views/`), records each as an event.
+        let mut probe = Probe::new(&problem.world, options);
+        probe.counters.vertices = 2;
+        probe.vertex(0, start);
+        probe.vertex(1, goal);
+        let solved = |probe: Probe, via: &[DVec2]| {
+            let path: Vec<Pose> = via.iter().map(|&p| Pose::point(p)).collect();
+            probe.found(&path, &[]);
+            Outcome::solved(path, Vec::new(), probe.counters)
         };
-        let path = |via: &[_]| via.iter().map(|&p| Pose::point(p)).collect();
-        counters.collision_checks += 1;
-        if world.segment_free(start, goal) {
-            return Outcome::solved(path(&[start, goal]), Vec::new(), counters);
+        if probe.segment_free(start, goal) {
+            return solved(probe, &[start, goal]);
         }
         let mut budget = Budget::new(self.attempts, options);
         loop {
-            if let Some(failure) = budget.exhausted(counters.samples) {
-                return Outcome::failed(failure, counters);
+            if let Some(failure) = budget.exhausted(probe.counters.samples) {
+                return Outcome::failed(failure, probe.counters);
             }
-            let waypoint = uniform_point(rng, world.bounds());
-            counters.samples += 1;
-            counters.iterations += 1;
-            counters.collision_checks += 2;
-            if world.segment_free(start, waypoint) && world.segment_free(waypoint, goal) {
-                counters.vertices = 3;
-                return Outcome::solved(path(&[start, waypoint, goal]), Vec::new(), counters);
+            let waypoint = uniform_point(rng, problem.world.bounds());
+            probe.sample(waypoint);
+            probe.counters.iterations += 1;
+            if probe.segment_free(start, waypoint) && probe.segment_free(waypoint, goal) {
+                probe.counters.vertices = 3;
+                probe.vertex(2, waypoint);
+                return solved(probe, &[start, waypoint, goal]);
             }
         }
     }

@@ -109,4 +109,11 @@ fn runs_replays_and_reports_its_planner() {
     own_planner(&["report", out.to_str().unwrap()]);
     let report = std::fs::read_to_string(out.join("README.md")).unwrap();
     assert!(report.contains("| one-waypoint | `one-waypoint` | standard | point | attempts 1000"));
+    // It records its decisions through a probe, so trial 0 has a step-through page: the start
+    // is its first vertex, and its sample events number the row's samples.
+    let page = std::fs::read_to_string(out.join("views/paper-figure--one-waypoint.html")).unwrap();
+    assert!(page.contains(r#"{"at":[1.0,1.0],"event":"vertex","id":0}"#));
+    let samples = page.matches(r#""event":"sample""#).count();
+    assert_eq!(samples.to_string(), own[0][at("samples")]);
+    assert!(report.contains("[one-waypoint](views/paper-figure--one-waypoint.html)"));
 }

@@ -357,8 +357,20 @@ fn markdown(
          in the timing section.\n",
         charts::DOT_PLOT_BELOW
     );
+    let has_views = cx.figures.is_some_and(|f| !f.views.is_empty());
+    if !has_views {
+        let _ = writeln!(
+            md,
+            "No step-through views were written for this run (`harness run --no-views`, or a \
+             harness from before they existed); `harness replay ... --html FILE` writes any \
+             trial's.\n"
+        );
+    }
     for (scenario, list) in charts_of {
         let _ = writeln!(md, "### {scenario}\n");
+        if has_views {
+            let _ = writeln!(md, "{}\n", views_line(cx, scenario));
+        }
         for (file, caption) in list.iter().filter(|(f, _)| !machine_dependent(f)) {
             let _ = writeln!(md, "![{caption}]({file})\n");
         }
@@ -373,6 +385,40 @@ fn markdown(
     timing(cx, charts_of, &mut md);
     md.push_str(&sweeps.timing);
     md
+}
+
+/// The links to the step-through pages of `scenario`'s trial 0, planner by planner, and the
+/// planners without one and why.
+fn views_line(cx: &Inputs<'_>, scenario: &str) -> String {
+    let views = cx.figures.map_or(&[][..], |f| &f.views[..]);
+    let (mut linked, mut missing) = (Vec::new(), Vec::new());
+    for view in views.iter().filter(|v| v.scenario == scenario) {
+        let (planner, events) = (&view.planner, view.events);
+        match &view.file {
+            Some(file) => linked.push(format!("[{planner}]({file}) ({events} events)")),
+            None if events == 0 => missing.push(format!("{planner} (it records no decisions)")),
+            None => missing.push(format!(
+                "{planner} ({events} events, over the {} a page holds)",
+                crate::views::MAX_VIEW_EVENTS
+            )),
+        }
+    }
+    let mut line = format!(
+        "Step-through views of trial 0 (open in a browser; `#end` shows the last step): {}.",
+        if linked.is_empty() {
+            "none".to_string()
+        } else {
+            linked.join(", ")
+        }
+    );
+    if !missing.is_empty() {
+        let _ = write!(
+            line,
+            " No page for {}; `harness replay ... --html FILE` writes one on request.",
+            missing.join(", ")
+        );
+    }
+    line
 }
 
 fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> String {

@@ -1,0 +1,130 @@
+//! The step-through pages a run writes for its report: trial 0 of every (scenario, planner) pair
+//! the report draws, replayed with its decisions traced, one page each in `views/`
+//! ([`crate::replay_view`]).
+//!
+//! Design choices: the pages are written by the run, which holds the built planners (an external
+//! command is asked again, for its events), beside `figures.json`, which lists them ([`View`]),
+//! so `harness report` only links what is there. A trace of more than [`MAX_VIEW_EVENTS`] events
+//! gets no page (tens of megabytes a browser plays slowly); `harness replay --html` writes it
+//! when asked. The folder is the run's: it is emptied whenever the run writes its figures.
+
+use std::collections::HashSet;
+use std::io::Write;
+use std::path::Path;
+
+use anyhow::Context;
+use serde::{Deserialize, Serialize};
+
+use crate::run::write_atomically;
+use crate::trial::{TrialInput, run_traced_trial};
+
+/// The folder of a results directory holding the pages.
+pub const VIEWS_DIR: &str = "views";
+
+/// The most events a page is written for: about 15-20 MB of page.
+pub const MAX_VIEW_EVENTS: u64 = 100_000;
+
+/// The page of one pair's trial 0, as `figures.json` lists it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct View {
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner label.
+    pub planner: String,
+    /// The events its planner recorded.
+    pub events: u64,
+    /// The page, relative to the results directory; `None` when none was written (no events,
+    /// or more than [`MAX_VIEW_EVENTS`]).
+    pub file: Option<String>,
+}
+
+/// One file name per pair, `<scenario>--<planner>.html` with anything but letters, digits, `.`,
+/// `-` and `_` written `_`, and a number added where two pairs would share a name.
+pub fn file_names<'a>(pairs: impl Iterator<Item = (&'a str, &'a str)>) -> Vec<String> {
+    let mut taken = HashSet::new();
+    pairs
+        .map(|(scenario, planner)| {
+            let stem = format!("{}--{}", file_safe(scenario), file_safe(planner));
+            let mut name = format!("{stem}.html");
+            let mut n = 2;
+            while !taken.insert(name.clone()) {
+                name = format!("{stem}-{n}.html");
+                n += 1;
+            }
+            name
+        })
+        .collect()
+}
+
+/// `text` with every character other than letters, digits, `.`, `-` and `_` written `_`.
+pub fn file_safe(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// Empties `dir/views/`, ready for this run's pages.
+pub fn clear(dir: &Path) -> anyhow::Result<()> {
+    let views = dir.join(VIEWS_DIR);
+    match std::fs::remove_dir_all(&views) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(e).with_context(|| format!("cannot remove {}", views.display())),
+    }
+}
+
+/// Replays `input` traced and writes its page to `dir/views/name`, unless it recorded no events
+/// or more than [`MAX_VIEW_EVENTS`].
+pub fn write_view(dir: &Path, name: &str, input: &TrialInput<'_>) -> anyhow::Result<View> {
+    let traced = run_traced_trial(input);
+    let events = traced.events.len() as u64;
+    let file = if events == 0 || events > MAX_VIEW_EVENTS {
+        None
+    } else {
+        let page = crate::replay_view::trial_page(input, &traced)?;
+        let views = dir.join(VIEWS_DIR);
+        std::fs::create_dir_all(&views)
+            .with_context(|| format!("cannot create {}", views.display()))?;
+        write_atomically(&views, name, |out| Ok(out.write_all(page.as_bytes())?))?;
+        Some(format!("{VIEWS_DIR}/{name}"))
+    };
+    Ok(View {
+        scenario: input.scenario.to_string(),
+        planner: input.planner_label.to_string(),
+        events,
+        file,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_file_safe_and_never_shared() {
+        let names = file_names(
+            [
+                ("forest-12", "dccppa threshold=0.5"),
+                ("forest-12", "dccppa threshold_0.5"),
+                ("forest-12", "dccppa threshold/0.5"),
+                ("a b", "rrt"),
+            ]
+            .into_iter(),
+        );
+        assert_eq!(
+            names,
+            [
+                "forest-12--dccppa_threshold_0.5.html",
+                "forest-12--dccppa_threshold_0.5-2.html",
+                "forest-12--dccppa_threshold_0.5-3.html",
+                "a_b--rrt.html",
+            ]
+        );
+    }
+}
