@@ -643,6 +643,7 @@ mod tests {
             goal: planner_core::Pose::point(planner_core::DVec2::splat(9.0)),
             goal_tolerance: 0.1,
             turning_radius: None,
+            timing: None,
         };
         let problem = Problem::new(&spec);
         for p in PLANNERS {

@@ -54,7 +54,7 @@ pub fn trial_page(input: &TrialInput<'_>, traced: &TracedTrial) -> anyhow::Resul
     let outcome = &traced.outcome;
     let solved = traced.result.record.status == TrialStatus::Solved;
     let verdict = if solved {
-        judge::validate_route(input.spec, &outcome.path, &outcome.curves)
+        judge::validate_untimed(input.spec, &outcome.path, &outcome.curves)
             .err()
             .map(|v| (v.to_string(), v.place()))
     } else {

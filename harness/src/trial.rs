@@ -13,7 +13,7 @@ use std::panic::{self, AssertUnwindSafe};
 use std::sync::Once;
 use std::time::{Duration, Instant};
 
-use judge::{PathMetrics, validate_route};
+use judge::{PathMetrics, validate_untimed};
 use planner_core::seed::trial_rng;
 use planner_core::{ChaCha8Rng, Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
 
@@ -192,6 +192,19 @@ fn plan_isolated(
     )
 }
 
+/// The path's clearance: `fixed`, the metrics' distance to the obstacles where they are drawn,
+/// or on a problem whose obstacles move, the least distance over time of the path driven at top
+/// speed from t = 0 (none for a curved path there, which is not judged in time).
+fn clearance(problem: &scenario::Problem, outcome: &Outcome, fixed: f64) -> Option<f64> {
+    match &problem.timing {
+        Some(timing) if problem.has_motion() => outcome.curves.is_empty().then(|| {
+            let times = judge::times_at_speed(&outcome.path, timing.speed);
+            judge::clearance_over_time(problem, &outcome.path, &times)
+        }),
+        _ => Some(fixed),
+    }
+}
+
 fn measure(
     input: &TrialInput<'_>,
     seed: u64,
@@ -225,8 +238,8 @@ fn measure(
         edges: c.edges,
         collision_checks: Some(c.collision_checks),
         iterations: Some(c.iterations),
-        valid: validate_route(input.spec, &outcome.path, &outcome.curves).is_ok(),
-        min_clearance: metrics.map(|m| m.min_clearance),
+        valid: validate_untimed(input.spec, &outcome.path, &outcome.curves).is_ok(),
+        min_clearance: metrics.and_then(|m| clearance(input.spec, outcome, m.min_clearance)),
         max_turn_deg: metrics.map(|m| m.max_turn_deg),
         max_curvature: metrics.map(|m| m.max_curvature),
         paper_kappa_max: metrics.map(|m| m.paper_kappa_max),

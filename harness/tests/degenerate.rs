@@ -26,6 +26,7 @@ fn problem(
         goal: Pose::point(goal),
         goal_tolerance: tolerance,
         turning_radius: None,
+        timing: None,
     }
 }
 

@@ -58,6 +58,7 @@ fn problem(blocked: bool) -> Problem {
         goal: planner_core::Pose::point(planner_core::DVec2::splat(9.0)),
         goal_tolerance: 0.1,
         turning_radius: None,
+        timing: None,
     })
 }
 

@@ -303,6 +303,7 @@ mod tests {
             goal: Pose::with_heading(DVec2::new(9.5, 4.5), 1.5),
             goal_tolerance: 0.25,
             turning_radius: None,
+            timing: None,
         }
     }
 

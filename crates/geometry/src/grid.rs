@@ -60,6 +60,14 @@ pub enum GridError {
 }
 
 impl Grid {
+    /// The same cells with the origin moved by `offset` (the cells are shared, not copied).
+    pub fn translated(&self, offset: DVec2) -> Self {
+        Self {
+            origin: self.origin + offset,
+            ..self.clone()
+        }
+    }
+
     /// A grid from its cells, row-major from the bottom row, `true` where blocked.
     pub fn new(
         origin: DVec2,

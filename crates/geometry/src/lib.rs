@@ -7,6 +7,7 @@
 //! - [`dubins`]: shortest paths of bounded curvature (all six Dubins words).
 //! - [`shape`]: obstacle shapes (circle, rectangle, simple polygon, grid) as closed sets.
 //! - [`grid`]: occupancy grids, whose blocked cells are closed squares.
+//! - [`motion`]: how moving obstacles translate over time.
 //! - [`trig`]: sine, cosine and arctangent, fast and the same bits on every platform.
 //! - [`sampling`]: random draws in a documented order.
 //! - [`seed`]: per-trial seeds and generators (the seeding rule of `docs/formats.md`).
@@ -19,6 +20,7 @@ pub mod arc;
 pub mod curve;
 pub mod dubins;
 pub mod grid;
+pub mod motion;
 pub mod primitives;
 pub mod sampling;
 pub mod seed;
@@ -27,6 +29,7 @@ pub mod trig;
 
 pub use curve::{Curve, Oriented, Segment, State};
 pub use grid::{Grid, GridError};
+pub use motion::Trajectory;
 pub use primitives::{Aabb, Pose};
 pub use shape::{Circle, Obstacle, Polygon, PolygonError};
 

@@ -97,6 +97,14 @@ impl Polygon {
         Ok(Self { points, bbox })
     }
 
+    /// The same polygon moved by `offset`.
+    pub fn translated(&self, offset: DVec2) -> Self {
+        Self {
+            points: self.points.iter().map(|&p| p + offset).collect(),
+            bbox: Aabb::new(self.bbox.min + offset, self.bbox.max + offset),
+        }
+    }
+
     /// The vertices in the order given.
     pub fn points(&self) -> &[DVec2] {
         &self.points
@@ -156,6 +164,27 @@ impl Obstacle {
     /// A rectangle obstacle from its lower-left and upper-right corners.
     pub fn rect(min: DVec2, max: DVec2) -> Self {
         Self::Rect(Aabb::new(min, max))
+    }
+
+    /// The same obstacle moved by `offset`.
+    pub fn translated(&self, offset: DVec2) -> Self {
+        match self {
+            Self::Circle(c) => Self::circle(c.center + offset, c.radius),
+            Self::Rect(r) => Self::rect(r.min + offset, r.max + offset),
+            Self::Polygon(p) => Self::Polygon(p.translated(offset)),
+            Self::Grid(g) => Self::Grid(g.translated(offset)),
+        }
+    }
+
+    /// The point a moving obstacle's waypoints give the positions of: a circle's centre, a
+    /// rectangle's centre, a polygon's first vertex, a grid's origin.
+    pub fn reference_point(&self) -> DVec2 {
+        match self {
+            Self::Circle(c) => c.center,
+            Self::Rect(r) => 0.5 * (r.min + r.max),
+            Self::Polygon(p) => p.points[0],
+            Self::Grid(g) => g.origin(),
+        }
     }
 
     /// An axis-aligned box around the obstacle: the smallest for a disk, box or polygon, the

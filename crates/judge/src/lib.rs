@@ -4,6 +4,7 @@
 //! - [`validity`]: the path validator ([`validate_path`], [`validate_route`]).
 //! - [`metrics`]: path metrics ([`PathMetrics`]).
 //! - [`predicates`]: the judge's own collision predicates and distances.
+//! - [`spacetime`]: timed paths among moving obstacles ([`validate_timed`]).
 //!
 //! Design choice: the judge depends on `geometry` and `scenario` only. It cannot reach the
 //! planners' collision world or their predicates, so it decides every collision with plain
@@ -34,7 +35,9 @@
 
 pub mod metrics;
 pub mod predicates;
+pub mod spacetime;
 pub mod validity;
 
 pub use metrics::PathMetrics;
+pub use spacetime::{clearance_over_time, times_at_speed, validate_timed, validate_untimed};
 pub use validity::{Violation, validate_path, validate_route};

@@ -93,6 +93,46 @@ pub enum Violation {
         /// Angle between the final heading and the goal's, radians.
         angle: f64,
     },
+    /// A timed path has a different number of times than points.
+    TimeCount {
+        /// Number of times.
+        times: usize,
+        /// Number of points.
+        points: usize,
+    },
+    /// Time `index` is not finite.
+    TimeNotFinite {
+        /// Index of the offending time.
+        index: usize,
+    },
+    /// A timed path's first time is not 0.
+    StartsLate {
+        /// Its first time.
+        time: f64,
+    },
+    /// Segment `segment` ends before it starts.
+    TimeReversed {
+        /// Index of the segment's first point.
+        segment: usize,
+    },
+    /// Segment `segment` is driven faster than the top speed.
+    TooFast {
+        /// Index of the segment's first point.
+        segment: usize,
+        /// Its speed, world units per unit of time.
+        speed: f64,
+    },
+    /// Segment `segment` touches moving obstacle `obstacle`, first at time `time`.
+    MovingCollision {
+        /// Index of the segment's first point.
+        segment: usize,
+        /// Index of the obstacle in the scenario.
+        obstacle: usize,
+        /// When the robot first touches it (to a millionth of the stretch's duration).
+        time: f64,
+    },
+    /// A path of curves on a problem whose obstacles move: not judged in time.
+    CurvedAmongMoving,
 }
 
 impl Violation {
@@ -100,7 +140,11 @@ impl Violation {
     pub fn place(&self) -> Option<usize> {
         match *self {
             Self::NotFinite { index } | Self::OutOfBounds { index } => Some(index),
-            Self::Collision { segment, .. } => Some(segment),
+            Self::Collision { segment, .. }
+            | Self::MovingCollision { segment, .. }
+            | Self::TimeReversed { segment }
+            | Self::TooFast { segment, .. } => Some(segment),
+            Self::TimeNotFinite { index } => Some(index),
             Self::CurveBroken { curve, .. }
             | Self::TooSharp { curve, .. }
             | Self::CurveOutOfBounds { curve } => Some(curve),
@@ -140,6 +184,27 @@ impl fmt::Display for Violation {
             Self::GoalHeadingMissed { angle } => {
                 write!(f, "the path arrives {angle} rad off the goal's heading")
             }
+            Self::TimeCount { times, points } => write!(f, "{times} times for {points} points"),
+            Self::CurvedAmongMoving => {
+                f.write_str("a curved path is not judged among moving obstacles")
+            }
+            Self::TimeNotFinite { index } => write!(f, "time {index} is not finite"),
+            Self::StartsLate { time } => write!(f, "the path starts at t = {time}, not 0"),
+            Self::TimeReversed { segment } => write!(f, "segment {segment} goes back in time"),
+            Self::TooFast { segment, speed } => {
+                write!(
+                    f,
+                    "segment {segment} is driven at {speed}, above the top speed"
+                )
+            }
+            Self::MovingCollision {
+                segment,
+                obstacle,
+                time,
+            } => write!(
+                f,
+                "segment {segment} touches moving obstacle {obstacle} at t = {time:.4}"
+            ),
         }
     }
 }
@@ -235,7 +300,7 @@ pub fn validate_path(problem: &Problem, path: &[Pose]) -> Result<(), Violation> 
 
 /// The checks of every path's points: present, finite, from the start, to the goal, inside the
 /// bounds. Returns the first point.
-fn check_ends<'a>(problem: &Problem, path: &'a [Pose]) -> Result<&'a Pose, Violation> {
+pub(crate) fn check_ends<'a>(problem: &Problem, path: &'a [Pose]) -> Result<&'a Pose, Violation> {
     let (Some(first), Some(last)) = (path.first(), path.last()) else {
         return Err(Violation::Empty);
     };
@@ -278,6 +343,7 @@ mod tests {
             goal: Pose::point(DVec2::new(9.0, 9.0)),
             goal_tolerance: 0.1,
             turning_radius: None,
+            timing: None,
         }
     }
 

@@ -114,13 +114,14 @@ fn a_well_behaved_command_is_judged_like_any_planner_and_logs_its_stderr() {
     }
     let log = std::fs::read_to_string(out.join("external-straight.log")).unwrap();
     // Each trial is asked once per scenario, and asked again for the report's figures, which
-    // replay trials 0-9.
+    // replay trials 0-9; trial 0 once more, traced, for its step-through page.
     for trial in 0..6 {
         let said = log
             .lines()
             .filter(|l| *l == format!("trial {trial}"))
             .count();
-        assert_eq!(said, 4, "trial {trial} in the log:\n{log}");
+        let expected = if trial == 0 { 6 } else { 4 };
+        assert_eq!(said, expected, "trial {trial} in the log:\n{log}");
     }
 }
 

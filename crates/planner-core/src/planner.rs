@@ -498,6 +498,7 @@ mod tests {
             goal: Pose::point(DVec2::ONE),
             goal_tolerance: 0.1,
             turning_radius: None,
+            timing: None,
         });
         let out = planners[0].plan(
             &problem,

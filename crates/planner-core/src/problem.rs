@@ -29,8 +29,13 @@ pub struct Problem {
 impl Problem {
     /// The planners' view of `spec`: the same poses and tolerances, and its world.
     pub fn new(spec: &scenario::Problem) -> Self {
+        // Obstacles that move are where they are at t = 0 (a planner that knows nothing of time
+        // sees the map as it starts).
+        let obstacles = (0..spec.obstacles.len())
+            .map(|i| spec.obstacle_at(i, 0.0))
+            .collect();
         Self {
-            world: World::new(spec.bounds, spec.obstacles.clone()),
+            world: World::new(spec.bounds, obstacles),
             start: spec.start,
             goal: spec.goal,
             goal_tolerance: spec.goal_tolerance,

@@ -12,7 +12,7 @@ use glam::DVec2;
 use serde::Deserialize;
 use toml::Spanned;
 
-use geometry::{Aabb, Grid, Obstacle, Polygon, Pose};
+use geometry::{Aabb, Grid, Obstacle, Polygon, Pose, Trajectory};
 
 use crate::movingai::GridMap;
 use crate::source::{Diagnostic, LoadError, Real, SourceFile};
@@ -35,6 +35,43 @@ pub struct Problem {
     /// The vehicle's minimum turning radius (positive), for curvature-constrained planners; they
     /// also need the start and goal headings. Point-robot planners ignore both.
     pub turning_radius: Option<f64>,
+    /// Time: the robot's top speed and the obstacles that move; `None` for an untimed, static
+    /// problem.
+    pub timing: Option<Timing>,
+}
+
+/// Time in a problem: the robot's top speed, and how the moving obstacles move.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Timing {
+    /// The robot's top speed, world units per unit of time (positive).
+    pub speed: f64,
+    /// The moving obstacles, in file order: the index of each in `obstacles` and its motion
+    /// (its offset from where `obstacles` draws it).
+    pub motions: Vec<(usize, Trajectory)>,
+}
+
+impl Problem {
+    /// Obstacle `i` where it is at time `t` (where it is drawn, when it does not move).
+    pub fn obstacle_at(&self, i: usize, t: f64) -> Obstacle {
+        match self.motion_of(i) {
+            Some(motion) => self.obstacles[i].translated(motion.offset(t)),
+            None => self.obstacles[i].clone(),
+        }
+    }
+
+    /// How obstacle `i` moves, when it does.
+    pub fn motion_of(&self, i: usize) -> Option<&Trajectory> {
+        let timing = self.timing.as_ref()?;
+        timing
+            .motions
+            .iter()
+            .find_map(|(j, motion)| (*j == i).then_some(motion))
+    }
+
+    /// Whether any obstacle moves.
+    pub fn has_motion(&self) -> bool {
+        self.timing.as_ref().is_some_and(|t| !t.motions.is_empty())
+    }
 }
 
 /// A named, described problem, as read from a scenario file.
@@ -62,6 +99,7 @@ struct RawScenario {
     goal: Spanned<Vec<Spanned<Real>>>,
     goal_tolerance: Spanned<Real>,
     turning_radius: Option<Spanned<Real>>,
+    speed: Option<Spanned<Real>>,
     #[serde(default)]
     obstacles: Vec<Spanned<RawObstacle>>,
 }
@@ -93,9 +131,19 @@ struct RawObstacle {
     cells: Option<Spanned<Vec<Spanned<String>>>>,
     movingai: Option<Spanned<String>>,
     ros: Option<Spanned<String>>,
+    velocity: Option<RawPoint>,
+    waypoints: Option<RawWaypoints>,
 }
 
+/// `[[t, x, y], ...]`, each number and list with its position.
+type RawWaypoints = Spanned<Vec<Spanned<Vec<Spanned<Real>>>>>;
+
 const OBSTACLE_KINDS: &str = "\"circle\", \"rect\", \"polygon\" or \"grid\"";
+
+/// The keys of the kinds that may move (`velocity` or `waypoints`).
+const CIRCLE_KEYS: [&str; 4] = ["center", "radius", "velocity", "waypoints"];
+const RECT_KEYS: [&str; 4] = ["min", "max", "velocity", "waypoints"];
+const POLYGON_KEYS: [&str; 3] = ["points", "velocity", "waypoints"];
 
 /// The keys a grid obstacle takes: where its cells come from (exactly one of the last three),
 /// and for inline and Moving AI cells their placement.
@@ -184,6 +232,31 @@ impl Checker<'_> {
             .turning_radius
             .as_ref()
             .map(|r| self.positive(r, "turning_radius"));
+        let speed = raw.speed.as_ref().map(|s| self.positive(s, "speed"));
+        let motions: Vec<(usize, Trajectory)> = raw
+            .obstacles
+            .iter()
+            .zip(&obstacles)
+            .enumerate()
+            .filter_map(|(i, (o, shape))| {
+                let field = format!("obstacles[{i}]");
+                let motion = self.motion(o.get_ref(), &field, shape.as_ref()?)?;
+                self.motion_allowed(o.get_ref(), &field, &raw, speed.is_some());
+                Some((i, motion))
+            })
+            .collect();
+        // Where each obstacle is at t = 0, for the start and goal checks.
+        let at_zero: Vec<Option<Obstacle>> = obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                let offset = motions
+                    .iter()
+                    .find_map(|(j, m)| (*j == i).then(|| m.offset(0.0)));
+                o.as_ref()
+                    .map(|o| o.translated(offset.unwrap_or(DVec2::ZERO)))
+            })
+            .collect();
 
         // Start and goal are checked against every obstacle that did parse, so their problems
         // are reported even when another field is broken.
@@ -197,14 +270,19 @@ impl Checker<'_> {
                     field,
                     format!("({}, {}) lies outside the bounds", p.x, p.y),
                 );
-            } else if let Some(i) = obstacles
+            } else if let Some(i) = at_zero
                 .iter()
                 .position(|o| o.as_ref().is_some_and(|o| o.contains(p)))
             {
+                let when = if motions.iter().any(|(j, _)| *j == i) {
+                    " at t = 0"
+                } else {
+                    ""
+                };
                 self.report(
                     raw_pose,
                     field,
-                    format!("({}, {}) lies inside or on obstacles[{i}]", p.x, p.y),
+                    format!("({}, {}) lies inside or on obstacles[{i}]{when}", p.x, p.y),
                 );
             }
         }
@@ -227,8 +305,108 @@ impl Checker<'_> {
                     Some(checked) => Some(checked?),
                     None => None,
                 },
+                timing: match speed {
+                    Some(speed) => Some(Timing {
+                        speed: speed?,
+                        motions,
+                    }),
+                    None => None,
+                },
             },
         })
+    }
+
+    /// How obstacle `field` (already parsed as `shape`) moves, if it does: `velocity` or
+    /// `waypoints` (`[t, x, y]` positions of its reference point at strictly increasing times
+    /// t ≥ 0), stored as offsets from where `shape` is drawn.
+    fn motion(&mut self, o: &RawObstacle, field: &str, shape: &Obstacle) -> Option<Trajectory> {
+        match (&o.velocity, &o.waypoints) {
+            (None, None) => None,
+            (Some(_), Some(w)) => {
+                let why = "give `velocity` or `waypoints`, not both".to_string();
+                self.report(w, &format!("{field}.waypoints"), why);
+                None
+            }
+            (Some(v), None) => Some(Trajectory::Velocity(
+                self.point(v, &format!("{field}.velocity"))?,
+            )),
+            (None, Some(w)) => {
+                let reference = shape.reference_point();
+                let knots = self.waypoints(w, &format!("{field}.waypoints"))?;
+                let offsets = knots.into_iter().map(|(t, p)| (t, p - reference));
+                Some(Trajectory::Knots(offsets.collect()))
+            }
+        }
+    }
+
+    /// `[[t, x, y], ...]`: at least one, every number finite, t ≥ 0 and strictly increasing.
+    fn waypoints(&mut self, raw: &RawWaypoints, field: &str) -> Option<Vec<(f64, DVec2)>> {
+        if raw.get_ref().is_empty() {
+            self.report(raw, field, "needs at least one [t, x, y]".into());
+            return None;
+        }
+        let mut knots: Vec<(f64, DVec2)> = Vec::new();
+        let mut fine = true;
+        for (k, w) in raw.get_ref().iter().enumerate() {
+            let at = format!("{field}[{k}]");
+            if w.get_ref().len() != 3 {
+                let why = format!("must be [t, x, y], got {} numbers", w.get_ref().len());
+                self.report(w, &at, why);
+                fine = false;
+                continue;
+            }
+            let numbers: Vec<Option<f64>> = (0..3)
+                .map(|i| self.finite(&w.get_ref()[i], &format!("{at}[{i}]")))
+                .collect();
+            let [Some(t), Some(x), Some(y)] = numbers[..] else {
+                fine = false;
+                continue;
+            };
+            match knots.last() {
+                _ if t < 0.0 => {
+                    self.report(w, &format!("{at}[0]"), format!("time must be ≥ 0, got {t}"));
+                    fine = false;
+                }
+                Some(&(before, _)) if t <= before => {
+                    let why = format!("times must increase: {t} follows {before}");
+                    self.report(w, &format!("{at}[0]"), why);
+                    fine = false;
+                }
+                _ => knots.push((t, DVec2::new(x, y))),
+            }
+        }
+        fine.then_some(knots)
+    }
+
+    /// A moving obstacle needs the robot's `speed`, and a point robot (no `turning_radius`).
+    fn motion_allowed(&mut self, o: &RawObstacle, field: &str, raw: &RawScenario, speed: bool) {
+        let (key, span) = match (&o.velocity, &o.waypoints) {
+            (Some(v), _) => ("velocity", v.span()),
+            (None, Some(w)) => ("waypoints", w.span()),
+            (None, None) => return,
+        };
+        let refuse = |checker: &mut Self, why: &str| {
+            let d = checker.source.diagnostic_at(
+                span.clone(),
+                format!("{field}.{key}"),
+                why.to_string(),
+            );
+            checker.diagnostics.push(d);
+        };
+        if !speed {
+            refuse(
+                self,
+                "a moving obstacle needs the robot's top `speed` (world units per unit of time) \
+                 at the top of the file",
+            );
+        }
+        if raw.turning_radius.is_some() {
+            refuse(
+                self,
+                "moving obstacles are judged for a point robot only: remove `turning_radius` or \
+                 the motion",
+            );
+        }
     }
 
     fn name(&mut self, name: &Spanned<String>) -> Option<String> {
@@ -318,9 +496,9 @@ impl Checker<'_> {
         let o = raw.get_ref();
         let kind = o.kind.get_ref().as_str();
         let (needed, allowed): (&[&str], _) = match kind {
-            "circle" => (&["center", "radius"], ["center", "radius"].as_slice()),
-            "rect" => (&["min", "max"], ["min", "max"].as_slice()),
-            "polygon" => (&["points"], ["points"].as_slice()),
+            "circle" => (&["center", "radius"], CIRCLE_KEYS.as_slice()),
+            "rect" => (&["min", "max"], RECT_KEYS.as_slice()),
+            "polygon" => (&["points"], POLYGON_KEYS.as_slice()),
             "grid" => (&[], GRID_KEYS.as_slice()),
             other => {
                 self.report(
@@ -516,6 +694,8 @@ impl Checker<'_> {
             ("cells", o.cells.as_ref().map(|v| v.span())),
             ("movingai", o.movingai.as_ref().map(|v| v.span())),
             ("ros", o.ros.as_ref().map(|v| v.span())),
+            ("velocity", o.velocity.as_ref().map(|v| v.span())),
+            ("waypoints", o.waypoints.as_ref().map(|v| v.span())),
         ];
         let mut complete = true;
         for (key, span) in present {
@@ -730,6 +910,112 @@ radius = 0.5
             m[2].contains("field `goal`: (9, 9) lies inside or on obstacles[1]"),
             "{}",
             m[2]
+        );
+    }
+
+    #[test]
+    fn moving_obstacles_load_as_offsets_from_where_they_are_drawn() {
+        let text = format!(
+            "speed = 2.0\n{BASE}
+[[obstacles]]
+type = \"circle\"
+center = [5, 5]
+radius = 1
+velocity = [0.5, -1]
+[[obstacles]]
+type = \"rect\"
+min = [2, 6]
+max = [4, 8]
+waypoints = [[1, 3, 7], [3, 5, 7]]
+[[obstacles]]
+type = \"circle\"
+center = [8, 2]
+radius = 0.5
+"
+        );
+        let p = load(&text).unwrap().problem;
+        let timing = p.timing.as_ref().unwrap();
+        assert_eq!(timing.speed, 2.0);
+        assert_eq!(timing.motions.len(), 2);
+        assert!(p.has_motion());
+        // The rect's reference point is its centre (3, 7): the offsets are 0 and (2, 0).
+        assert_eq!(
+            p.obstacle_at(1, 2.0),
+            Obstacle::rect(DVec2::new(3.0, 6.0), DVec2::new(5.0, 8.0))
+        );
+        assert_eq!(
+            p.obstacle_at(0, 2.0),
+            Obstacle::circle(DVec2::new(6.0, 3.0), 1.0)
+        );
+        assert_eq!(p.obstacle_at(2, 7.0), p.obstacles[2]);
+        let still = load(&format!("speed = 1\n{BASE}")).unwrap().problem;
+        assert!(!still.has_motion() && still.timing.is_some());
+    }
+
+    #[test]
+    fn bad_motion_is_named_with_its_line_and_field() {
+        let disk = "[[obstacles]]\ntype = \"circle\"\ncenter = [5, 5]\nradius = 1";
+        let moving = |motion: &str, top: &str| messages(&format!("{top}{BASE}{disk}\n{motion}\n"));
+        let m = moving("velocity = [1, 0]", "");
+        assert!(
+            m[0].contains(
+                ":10:12: field `obstacles[0].velocity`: a moving obstacle needs the \
+                robot's top `speed`"
+            ),
+            "{m:?}"
+        );
+        let m = moving(
+            "waypoints = [[0, 5, 5], [2, 6, 5], [2, 7, 5]]",
+            "speed = 1\n",
+        );
+        assert!(
+            m[0].contains("field `obstacles[0].waypoints[2][0]`: times must increase: 2 follows 2"),
+            "{m:?}"
+        );
+        let m = moving("waypoints = [[-1, 5, 5]]", "speed = 1\n");
+        assert!(
+            m[0].contains("`obstacles[0].waypoints[0][0]`: time must be ≥ 0, got -1"),
+            "{m:?}"
+        );
+        let m = moving("waypoints = [[0, nan, 5]]", "speed = 1\n");
+        assert!(
+            m[0].contains("`obstacles[0].waypoints[0][1]`: must be a finite number"),
+            "{m:?}"
+        );
+        let m = moving("waypoints = [[0, 5]]", "speed = 1\n");
+        assert!(
+            m[0].contains("`obstacles[0].waypoints[0]`: must be [t, x, y], got 2"),
+            "{m:?}"
+        );
+        let m = moving("velocity = [inf, 0]", "speed = 1\n");
+        assert!(
+            m[0].contains("`obstacles[0].velocity[0]`: must be a finite number"),
+            "{m:?}"
+        );
+        let m = moving("velocity = [1, 0]\nwaypoints = [[0, 5, 5]]", "speed = 1\n");
+        assert!(
+            m[0].contains("give `velocity` or `waypoints`, not both"),
+            "{m:?}"
+        );
+        let m = moving("velocity = [1, 0]", "speed = 1\nturning_radius = 1\n");
+        assert!(m[0].contains("judged for a point robot only"), "{m:?}");
+        let m = moving("velocity = [1, 0]", "speed = 0\n");
+        assert!(
+            m[0].contains("field `speed`: must be positive, got 0"),
+            "{m:?}"
+        );
+        // The start is checked where the obstacle is at t = 0.
+        let m = moving("waypoints = [[0, 1, 1], [5, 5, 5]]", "speed = 1\n");
+        assert!(
+            m[0].contains("field `start`: (1, 1) lies inside or on obstacles[0] at t = 0"),
+            "{m:?}"
+        );
+        let grid = messages(&format!(
+            "speed = 1\n{BASE}[[obstacles]]\ntype = \"grid\"\ncells = [\"..\"]\nvelocity = [1, 0]\n"
+        ));
+        assert!(
+            grid[0].contains("a grid obstacle has no `velocity`"),
+            "{grid:?}"
         );
     }
 

@@ -78,6 +78,7 @@ pub fn random_problem(rng: &mut ChaCha8Rng, spec: &MapSpec) -> Problem {
         goal: Pose::point(goal),
         goal_tolerance: spec.goal_tolerance,
         turning_radius: None,
+        timing: None,
     }
 }
 
@@ -112,6 +113,7 @@ pub fn forest_problem(rng: &mut ChaCha8Rng, count: usize) -> Problem {
         goal: Pose::point(goal),
         goal_tolerance: 0.5,
         turning_radius: None,
+        timing: None,
     }
 }
 

@@ -37,5 +37,5 @@ pub mod movingai;
 pub mod ros;
 pub mod source;
 
-pub use file::{Problem, Scenario};
+pub use file::{Problem, Scenario, Timing};
 pub use source::{Diagnostic, LoadError, LoadErrorKind, Location, SourceFile};

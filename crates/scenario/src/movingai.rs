@@ -355,6 +355,7 @@ pub fn scen_scenario(
             goal: geometry::Pose::point(goal),
             goal_tolerance,
             turning_radius: None,
+            timing: None,
         },
         files: vec![PathBuf::from(map_file)],
     };

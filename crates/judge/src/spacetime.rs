@@ -1,0 +1,212 @@
+//! The space-time judge: whether a timed path keeps clear of every obstacle at every instant,
+//! moving ones included, and its smallest clearance over time.
+//!
+//! Design choice: an obstacle translates and never turns ([`geometry::motion`]), and the robot
+//! moves at constant velocity between its poses. Between consecutive breakpoints (the path's
+//! times and the obstacle's knots) both velocities are constant, so the robot's position
+//! *relative to the obstacle*, `p(t) − offset(t)`, runs along a straight segment, and the robot
+//! meets the obstacle at some instant of the interval exactly when that relative segment meets the
+//! obstacle where it is drawn. That is the static closed-set question [`segment_meets`] already
+//! decides exactly (for a disk it is the quadratic `|p(t) − c(t)|² ≤ r²` minimised over the
+//! interval; for a rectangle or polygon its edge and inside tests), and [`segment_distance`] of
+//! the same segment is the smallest distance over the interval. The path is judged from its first
+//! pose, at t = 0, to its last: the robot is not in the world after it arrives.
+
+use geometry::{Curve, DVec2, Obstacle, Pose, Trajectory};
+use scenario::Problem;
+
+use crate::predicates::{segment_distance, segment_meets};
+use crate::validity::{Violation, check_ends, validate_route};
+
+/// Relative slack of the speed test, for rounding in times computed from lengths.
+const SPEED_SLACK: f64 = 1e-9;
+
+/// The times of `path` driven at `speed` from t = 0: each pose reached after the length so far
+/// over the speed.
+pub fn times_at_speed(path: &[Pose], speed: f64) -> Vec<f64> {
+    let mut t = 0.0;
+    let mut times = Vec::with_capacity(path.len());
+    for (i, pose) in path.iter().enumerate() {
+        if i > 0 {
+            t += (pose.position - path[i - 1].position).length() / speed;
+        }
+        times.push(t);
+    }
+    times
+}
+
+/// One stretch of a leg against one obstacle: the robot's segment relative to the obstacle
+/// (from, to) over the times (t0, t1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Relative {
+    /// Where the robot is relative to the obstacle's drawn place at `t0`.
+    pub from: DVec2,
+    /// And at `t1`.
+    pub to: DVec2,
+    /// Start of the stretch.
+    pub t0: f64,
+    /// End of the stretch.
+    pub t1: f64,
+}
+
+/// The leg from `a` at `t0` to `b` at `t1` relative to an obstacle moving by `motion` (`None`:
+/// fixed), cut at the obstacle's knots, in time order.
+pub fn relative_stretches(
+    (a, t0): (DVec2, f64),
+    (b, t1): (DVec2, f64),
+    motion: Option<&Trajectory>,
+) -> Vec<Relative> {
+    let Some(motion) = motion else {
+        return vec![Relative {
+            from: a,
+            to: b,
+            t0,
+            t1,
+        }];
+    };
+    let robot = |t: f64| {
+        if t1 > t0 {
+            a.lerp(b, (t - t0) / (t1 - t0))
+        } else {
+            a
+        }
+    };
+    let mut cuts = vec![t0];
+    cuts.extend(motion.breaks_within(t0, t1));
+    cuts.push(t1);
+    cuts.windows(2)
+        .map(|w| Relative {
+            from: robot(w[0]) - motion.offset(w[0]),
+            to: robot(w[1]) - motion.offset(w[1]),
+            t0: w[0],
+            t1: w[1],
+        })
+        .collect()
+}
+
+/// The first time in `stretch` at which the robot touches `shape` (which the stretch is known
+/// to meet), to within a millionth of its duration: bisection on the free prefix.
+fn first_contact(shape: &Obstacle, stretch: &Relative) -> f64 {
+    let at = |s: f64| stretch.from.lerp(stretch.to, s);
+    if segment_meets(shape, stretch.from, stretch.from) {
+        return stretch.t0;
+    }
+    let (mut free, mut met) = (0.0, 1.0);
+    while met - free > 1e-6 {
+        let mid = 0.5 * (free + met);
+        if segment_meets(shape, stretch.from, at(mid)) {
+            met = mid;
+        } else {
+            free = mid;
+        }
+    }
+    stretch.t0 + met * (stretch.t1 - stretch.t0)
+}
+
+/// Checks a timed path: `times[i]` is when the robot is at `path[i]`. Valid when it starts at
+/// the start at t = 0, ends within the goal tolerance, stays in the bounds, its times never
+/// decrease, no leg is faster than the problem's top speed, and at no instant does the robot
+/// touch an obstacle where that obstacle then is. Returns the first violation found.
+pub fn validate_timed(problem: &Problem, path: &[Pose], times: &[f64]) -> Result<(), Violation> {
+    check_ends(problem, path)?;
+    check_times(problem, path, times)?;
+    let legs = legs(path, times);
+    for (segment, (a, b)) in legs.enumerate() {
+        for (obstacle, shape) in problem.obstacles.iter().enumerate() {
+            let motion = problem.motion_of(obstacle);
+            for stretch in relative_stretches(a, b, motion) {
+                if !segment_meets(shape, stretch.from, stretch.to) {
+                    continue;
+                }
+                return Err(match motion {
+                    None => Violation::Collision { segment, obstacle },
+                    Some(_) => Violation::MovingCollision {
+                        segment,
+                        obstacle,
+                        time: first_contact(shape, &stretch),
+                    },
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The smallest distance from the robot to any obstacle over the whole timed path (zero when
+/// they meet), or infinity with no obstacles.
+pub fn clearance_over_time(problem: &Problem, path: &[Pose], times: &[f64]) -> f64 {
+    let mut least = f64::INFINITY;
+    for (a, b) in legs(path, times) {
+        for (obstacle, shape) in problem.obstacles.iter().enumerate() {
+            for stretch in relative_stretches(a, b, problem.motion_of(obstacle)) {
+                least = least.min(segment_distance(shape, stretch.from, stretch.to));
+            }
+        }
+    }
+    least
+}
+
+/// The path's legs as ((from, t0), (to, t1)); a one-pose path is the pose held for no time.
+fn legs<'a>(
+    path: &'a [Pose],
+    times: &'a [f64],
+) -> impl Iterator<Item = ((DVec2, f64), (DVec2, f64))> + 'a {
+    let single = (path.len() == 1).then(|| {
+        let at = (path[0].position, times[0]);
+        (at, at)
+    });
+    path.windows(2)
+        .zip(times.windows(2))
+        .map(|(p, t)| ((p[0].position, t[0]), (p[1].position, t[1])))
+        .chain(single)
+}
+
+/// The verdict on a path as a run records it: on a problem whose obstacles move, the path driven
+/// at top speed from t = 0 ([`times_at_speed`]) judged in space and time (a curved path there is
+/// refused: curves are judged among fixed obstacles only); otherwise [`validate_route`].
+pub fn validate_untimed(
+    problem: &Problem,
+    path: &[Pose],
+    curves: &[Curve],
+) -> Result<(), Violation> {
+    match &problem.timing {
+        Some(timing) if problem.has_motion() => {
+            if !curves.is_empty() {
+                return Err(Violation::CurvedAmongMoving);
+            }
+            validate_timed(problem, path, &times_at_speed(path, timing.speed))
+        }
+        _ => validate_route(problem, path, curves),
+    }
+}
+
+/// One time per pose, finite, from 0, never decreasing, no leg faster than the top speed.
+fn check_times(problem: &Problem, path: &[Pose], times: &[f64]) -> Result<(), Violation> {
+    if times.len() != path.len() {
+        return Err(Violation::TimeCount {
+            times: times.len(),
+            points: path.len(),
+        });
+    }
+    if let Some(index) = times.iter().position(|t| !t.is_finite()) {
+        return Err(Violation::TimeNotFinite { index });
+    }
+    if times[0] != 0.0 {
+        return Err(Violation::StartsLate { time: times[0] });
+    }
+    let speed = problem.timing.as_ref().map_or(f64::INFINITY, |t| t.speed);
+    for (segment, (p, t)) in path.windows(2).zip(times.windows(2)).enumerate() {
+        let dt = t[1] - t[0];
+        if dt < 0.0 {
+            return Err(Violation::TimeReversed { segment });
+        }
+        let run = (p[1].position - p[0].position).length();
+        if run > speed * dt * (1.0 + SPEED_SLACK) {
+            return Err(Violation::TooFast {
+                segment,
+                speed: run / dt,
+            });
+        }
+    }
+    Ok(())
+}
