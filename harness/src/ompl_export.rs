@@ -361,6 +361,8 @@ mod tests {
             path_length_simplified: None,
             optimal_length: Some(9.5),
             length_ratio: Some(0.0),
+            arrival_time: None,
+            arrival_ratio: None,
         }
     }
 

@@ -254,6 +254,8 @@ fn record_of(
         path_length_simplified: path(number(planner, run, "simplified solution length")?),
         optimal_length: optimum,
         length_ratio: length.zip(optimum.filter(|&o| o > 0.0)).map(|(l, o)| l / o),
+        arrival_time: None,
+        arrival_ratio: None,
     })
 }
 

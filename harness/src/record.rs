@@ -78,6 +78,14 @@ pub struct TrialRecord {
     /// `path_length / optimal_length`, when both exist and the optimum is positive.
     #[serde(default)]
     pub length_ratio: Option<f64>,
+    /// When the robot reaches its path's end, in the scenario's units of time: the path's own
+    /// last time, or its length over the top `speed`; empty without a `speed` or a path.
+    #[serde(default)]
+    pub arrival_time: Option<f64>,
+    /// `arrival_time` over its lower bound, the straight-line distance from the start to the
+    /// goal region over the top speed, when that bound is positive.
+    #[serde(default)]
+    pub arrival_ratio: Option<f64>,
 }
 
 /// One row of `paths.csv`: one point of one trial's path.
@@ -97,6 +105,10 @@ pub struct PathRow {
     pub y: f64,
     /// Heading in radians, when the path has one.
     pub heading: Option<f64>,
+    /// When the robot is there: the path's own time, or its length so far over the top speed;
+    /// empty without a `speed`. Absent in files written before it existed.
+    #[serde(default)]
+    pub time: Option<f64>,
 }
 
 /// One row of `convergence.csv`: an anytime planner's best path cost improving during one trial.
@@ -139,7 +151,7 @@ pub fn write_csv<T: Serialize>(
 }
 
 /// The `trials.csv` header.
-pub const TRIAL_HEADER: [&str; 25] = [
+pub const TRIAL_HEADER: [&str; 27] = [
     "scenario",
     "planner",
     "trial",
@@ -165,6 +177,8 @@ pub const TRIAL_HEADER: [&str; 25] = [
     "path_length_simplified",
     "optimal_length",
     "length_ratio",
+    "arrival_time",
+    "arrival_ratio",
 ];
 
 /// The `convergence.csv` header.
@@ -178,7 +192,9 @@ pub const TRACE_HEADER: [&str; 6] = [
 ];
 
 /// The `paths.csv` header.
-pub const PATH_HEADER: [&str; 7] = ["scenario", "planner", "trial", "index", "x", "y", "heading"];
+pub const PATH_HEADER: [&str; 8] = [
+    "scenario", "planner", "trial", "index", "x", "y", "heading", "time",
+];
 
 /// Rows as CSV text without a header, one line per row.
 pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
@@ -259,6 +275,8 @@ mod tests {
             path_length_simplified: None,
             optimal_length: Some(9.5),
             length_ratio: None,
+            arrival_time: None,
+            arrival_ratio: None,
         }
     }
 
@@ -271,7 +289,7 @@ mod tests {
         assert_eq!(
             text.lines().nth(1).unwrap(),
             "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, \
-                b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,"
+                b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,"
         );
         let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

@@ -22,7 +22,7 @@ use planner_core::{
 };
 use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
 use reference::{GridAstar, Visibility};
-use rrt::{Rrt, RrtCode, RrtConnect, RrtStar, SteeredRrt};
+use rrt::{Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
 use serde::{Deserialize, Serialize};
 
 /// What a planner is there for.
@@ -246,6 +246,13 @@ pub const PLANNERS: &[PlannerSpec] = &[
         SteeringKind::Point,
         "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget \
             ends",
+    ),
+    spec::<RrtSpaceTime>(
+        "rrt-st",
+        Kind::Standard,
+        SteeringKind::Point,
+        "RRT over space and time among moving obstacles: timed legs no faster than the \
+            scenario's speed, waiting allowed",
     ),
     spec::<PrmStar>(
         "prm-star",

@@ -54,7 +54,7 @@ pub fn trial_page(input: &TrialInput<'_>, traced: &TracedTrial) -> anyhow::Resul
     let outcome = &traced.outcome;
     let solved = traced.result.record.status == TrialStatus::Solved;
     let verdict = if solved {
-        judge::validate_untimed(input.spec, &outcome.path, &outcome.curves)
+        crate::trial::verdict(input.spec, outcome)
             .err()
             .map(|v| (v.to_string(), v.place()))
     } else {

@@ -192,17 +192,76 @@ fn plan_isolated(
     )
 }
 
-/// The path's clearance: `fixed`, the metrics' distance to the obstacles where they are drawn,
-/// or on a problem whose obstacles move, the least distance over time of the path driven at top
-/// speed from t = 0 (none for a curved path there, which is not judged in time).
-fn clearance(problem: &scenario::Problem, outcome: &Outcome, fixed: f64) -> Option<f64> {
-    match &problem.timing {
-        Some(timing) if problem.has_motion() => outcome.curves.is_empty().then(|| {
-            let times = judge::times_at_speed(&outcome.path, timing.speed);
-            judge::clearance_over_time(problem, &outcome.path, &times)
-        }),
-        _ => Some(fixed),
+/// The judge's verdict on the outcome's path: in space and time when the planner gave times,
+/// else as [`validate_untimed`] decides.
+pub fn verdict(problem: &scenario::Problem, outcome: &Outcome) -> Result<(), judge::Violation> {
+    if outcome.times.is_empty() {
+        validate_untimed(problem, &outcome.path, &outcome.curves)
+    } else if !outcome.curves.is_empty() {
+        Err(judge::Violation::CurvedAmongMoving)
+    } else {
+        judge::validate_timed(problem, &outcome.path, &outcome.times)
     }
+}
+
+/// The time at each pose of the outcome's path: its own, or at top speed from t = 0; `None`
+/// for an untimed path on a problem without a speed.
+fn pose_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>> {
+    if !outcome.times.is_empty() {
+        return Some(outcome.times.clone());
+    }
+    let speed = problem.timing.as_ref()?.speed;
+    Some(judge::times_at_speed(&outcome.path, speed))
+}
+
+/// When the robot reaches the path's end (its last time), if the path has times.
+fn arrival_time(problem: &scenario::Problem, outcome: &Outcome) -> Option<f64> {
+    if outcome.path.is_empty() {
+        return None;
+    }
+    if outcome.times.is_empty() && !outcome.curves.is_empty() {
+        let speed = problem.timing.as_ref()?.speed;
+        let length: f64 = outcome.curves.iter().map(planner_core::Curve::length).sum();
+        return Some(length / speed);
+    }
+    pose_times(problem, outcome)?.last().copied()
+}
+
+/// The least time any path could arrive in: the straight-line distance from the start to the
+/// goal region over the top speed.
+fn arrival_bound(problem: &scenario::Problem) -> Option<f64> {
+    let speed = problem.timing.as_ref()?.speed;
+    let distance = (problem.goal.position - problem.start.position).length();
+    Some((distance - problem.goal_tolerance).max(0.0) / speed)
+}
+
+/// The time at each drawn point of the path: the poses' own when the drawn points are the
+/// poses, else the length along the drawn points over the top speed.
+fn drawn_times(
+    problem: &scenario::Problem,
+    outcome: &Outcome,
+    drawn: &[planner_core::Pose],
+) -> Option<Vec<f64>> {
+    if !outcome.times.is_empty() && drawn.len() == outcome.times.len() {
+        return Some(outcome.times.clone());
+    }
+    let speed = problem.timing.as_ref()?.speed;
+    Some(judge::times_at_speed(drawn, speed))
+}
+
+/// The path's clearance: `fixed`, the metrics' distance to the obstacles where they are drawn,
+/// or for a timed path or on a problem whose obstacles move, the least distance over time (none
+/// for a curved path there, which is not judged in time).
+fn clearance(problem: &scenario::Problem, outcome: &Outcome, fixed: f64) -> Option<f64> {
+    let timed = problem.has_motion() || !outcome.times.is_empty();
+    if !timed {
+        return Some(fixed);
+    }
+    let times = pose_times(problem, outcome)?;
+    outcome
+        .curves
+        .is_empty()
+        .then(|| judge::clearance_over_time(problem, &outcome.path, &times))
 }
 
 fn measure(
@@ -223,6 +282,7 @@ fn measure(
         Status::Failed(reason) => (TrialStatus::Failed, Some(reason.clone())),
     };
     let c = &outcome.counters;
+    let arrival_time = arrival_time(input.spec, outcome);
     let record = TrialRecord {
         scenario: input.scenario.to_string(),
         planner: input.planner_label.to_string(),
@@ -238,7 +298,7 @@ fn measure(
         edges: c.edges,
         collision_checks: Some(c.collision_checks),
         iterations: Some(c.iterations),
-        valid: validate_untimed(input.spec, &outcome.path, &outcome.curves).is_ok(),
+        valid: verdict(input.spec, outcome).is_ok(),
         min_clearance: metrics.and_then(|m| clearance(input.spec, outcome, m.min_clearance)),
         max_turn_deg: metrics.map(|m| m.max_turn_deg),
         max_curvature: metrics.map(|m| m.max_curvature),
@@ -251,9 +311,15 @@ fn measure(
         length_ratio: metrics
             .zip(input.optimal_length.filter(|&o| o > 0.0))
             .map(|(m, optimum)| m.length / optimum),
+        arrival_time,
+        arrival_ratio: arrival_time
+            .zip(arrival_bound(input.spec).filter(|&b| b > 0.0))
+            .map(|(t, bound)| t / bound),
     };
     let path = if input.keep_path {
-        drawn_poses(outcome)
+        let drawn = drawn_poses(outcome);
+        let times = drawn_times(input.spec, outcome, &drawn);
+        drawn
             .iter()
             .enumerate()
             .map(|(i, pose)| PathRow {
@@ -264,6 +330,7 @@ fn measure(
                 x: pose.position.x,
                 y: pose.position.y,
                 heading: pose.heading,
+                time: times.as_ref().map(|t| t[i]),
             })
             .collect()
     } else {

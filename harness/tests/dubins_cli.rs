@@ -115,7 +115,13 @@ fn a_dubins_run_writes_valid_rows_and_headed_paths() {
         .lines()
         .skip(1)
         .filter(|l| l.split(',').nth(2) == Some("0"))
-        .map(|l| l.split(',').skip(4).map(|v| v.parse().unwrap()).collect())
+        .map(|l| {
+            l.split(',')
+                .skip(4)
+                .take(3)
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
         .collect();
     // Points at most ρ/8 apart along curves at least as long as the 127-unit straight line.
     assert!(trial0.len() > 8 * 127, "{} points", trial0.len());

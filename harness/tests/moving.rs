@@ -8,13 +8,25 @@ use harness::trial::{TrialInput, run_trial};
 use planner_core::{ChaCha8Rng, Counters, Outcome, PlanOptions, Planner, Problem};
 use scenario::{Scenario, SourceFile};
 
-/// A planner that returns the straight line from start to goal, whatever is in the way.
-struct StraightLine;
+/// A planner that returns the straight line from start to goal, whatever is in the way; with
+/// `wait`, timed: it waits at the start that long, then drives at speed 1.
+struct StraightLine {
+    wait: Option<f64>,
+}
 
 impl Planner for StraightLine {
     fn plan(&self, problem: &Problem, _: &mut ChaCha8Rng, _: &PlanOptions) -> Outcome {
-        let path = vec![problem.start, problem.goal];
-        Outcome::solved(path, Vec::new(), Counters::default())
+        let Some(wait) = self.wait else {
+            let path = vec![problem.start, problem.goal];
+            return Outcome::solved(path, Vec::new(), Counters::default());
+        };
+        let path = vec![problem.start, problem.start, problem.goal];
+        let run = (problem.goal.position - problem.start.position).length();
+        Outcome::solved(path, Vec::new(), Counters::default()).with_times(vec![
+            0.0,
+            wait,
+            wait + run,
+        ])
     }
 }
 
@@ -27,24 +39,28 @@ fn crossing(c0: f64, velocity: &str) -> Scenario {
     Scenario::from_source(&SourceFile::new("crossing.toml", &text)).unwrap()
 }
 
-/// The straight line's (valid, min_clearance) on `scenario`.
-fn judged(scenario: &Scenario) -> (bool, Option<f64>) {
+/// The trial of the straight line (waiting first `wait`, when given) on `scenario`.
+fn trial(scenario: &Scenario, wait: Option<f64>) -> harness::trial::TrialResult {
     let problem = Problem::new(&scenario.problem);
-    let record = run_trial(&TrialInput {
+    run_trial(&TrialInput {
         scenario: &scenario.name,
         spec: &scenario.problem,
         problem: &problem,
         planner_label: "straight",
-        planner: &StraightLine,
+        planner: &StraightLine { wait },
         simplify_attempts: None,
         trial: 0,
         seed: 1,
         beta: 1.0,
         time_limit: None,
-        keep_path: false,
+        keep_path: true,
         optimal_length: None,
     })
-    .record;
+}
+
+/// The straight line's (valid, min_clearance) on `scenario`.
+fn judged(scenario: &Scenario) -> (bool, Option<f64>) {
+    let record = trial(scenario, None).record;
     (record.valid, record.min_clearance)
 }
 
@@ -75,4 +91,63 @@ fn an_obstacle_that_does_not_move_is_judged_as_a_fixed_one() {
         assert_eq!(moving, judged(&fixed));
         assert_eq!(moving, (valid, Some(clearance)));
     }
+}
+
+#[test]
+fn a_timed_path_that_waits_for_the_obstacle_to_pass_is_valid_and_arrives_later() {
+    // Driven at once, the line meets the disk (c0 = 1) at t = 4; waiting 4 first, the robot is
+    // at (t − 3, 5) and the disk at (5, 1 + t): least distance √8 at t = 6, clearance √8 − 1.
+    let scenario = crossing(1.0, "[0, 1]");
+    let at_once = trial(&scenario, None).record;
+    assert!(!at_once.valid);
+    assert_eq!(at_once.arrival_time, Some(8.0));
+    let result = trial(&scenario, Some(4.0));
+    let r = &result.record;
+    assert!(r.valid);
+    assert!((r.min_clearance.unwrap() - (8f64.sqrt() - 1.0)).abs() < 1e-12);
+    assert_eq!(r.arrival_time, Some(12.0));
+    // The bound: 8 to the goal less its 0.1 tolerance, at speed 1.
+    assert!((r.arrival_ratio.unwrap() - 12.0 / 7.9).abs() < 1e-12);
+    let times: Vec<Option<f64>> = result.path.iter().map(|p| p.time).collect();
+    assert_eq!(times, [Some(0.0), Some(4.0), Some(12.0)]);
+    // Waiting 4 but driving faster than the top speed of 1 is refused.
+    let mut slow = crossing(1.0, "[0, 1]");
+    slow.problem.timing.as_mut().unwrap().speed = 0.5;
+    assert!(!trial(&slow, Some(4.0)).record.valid);
+}
+
+#[test]
+fn rrt_st_solves_the_crossing_with_paths_valid_in_time() {
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/moving-crossing.toml");
+    let scenario = Scenario::load(&file).unwrap();
+    let problem = Problem::new(&scenario.problem);
+    let built = harness::registry::find("rrt-st")
+        .unwrap()
+        .build(&toml::Table::new())
+        .unwrap();
+    let mut solved = 0;
+    for seed in 0..20 {
+        let record = run_trial(&TrialInput {
+            scenario: &scenario.name,
+            spec: &scenario.problem,
+            problem: &problem,
+            planner_label: "rrt-st",
+            planner: built.planner.as_ref(),
+            simplify_attempts: None,
+            trial: seed,
+            seed,
+            beta: 1.0,
+            time_limit: None,
+            keep_path: false,
+            optimal_length: None,
+        })
+        .record;
+        if record.status == harness::record::TrialStatus::Solved {
+            solved += 1;
+            assert!(record.valid, "seed {seed}");
+            assert!(record.arrival_ratio.unwrap() >= 1.0, "seed {seed}");
+        }
+    }
+    assert!(solved >= 16, "{solved} of 20 solved");
 }

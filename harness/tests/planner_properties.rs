@@ -24,7 +24,7 @@ use judge::validate_path;
 use judge::validate_route;
 use planner_core::sampling::uniform;
 use planner_core::seed::trial_rng;
-use planner_core::{Aabb, DVec2, Failure, PlanOptions, Planner, Pose, Problem, Status};
+use planner_core::{Aabb, DVec2, Failure, PlanOptions, Planner, Problem, Status};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 use scenario::Scenario;
@@ -70,16 +70,32 @@ fn random_map(seed: u64, obstacles: usize) -> scenario::Problem {
     random_problem(&mut trial_rng(seed), &spec)
 }
 
-/// The map as `spec`'s planner needs it: unchanged, or with headings drawn from the map's seed
-/// and the vehicle's turning radius.
-fn map_for(spec: &PlannerSpec, seed: u64, obstacles: usize) -> scenario::Problem {
-    let mut problem = random_map(seed, obstacles);
-    if spec.supports(&Problem::new(&problem)).is_err() {
-        let mut rng = trial_rng(seed ^ 0xD0B1);
-        problem.start = Pose::with_heading(problem.start.position, uniform(&mut rng, 0.0, TAU));
-        problem.goal = Pose::with_heading(problem.goal.position, uniform(&mut rng, 0.0, TAU));
-        problem.turning_radius = Some(RADIUS);
+/// `problem` as `spec`'s planner needs it: unchanged; or with the robot's top speed, for a
+/// planner that plans in time; or with the `headings` and the vehicle's turning radius.
+fn fit(spec: &PlannerSpec, problem: &scenario::Problem, headings: (f64, f64)) -> scenario::Problem {
+    let mut fitted = problem.clone();
+    if spec.supports(&Problem::new(&fitted)).is_ok() {
+        return fitted;
     }
+    fitted.timing = Some(scenario::Timing {
+        speed: 1.0,
+        motions: Vec::new(),
+    });
+    if spec.supports(&Problem::new(&fitted)).is_ok() {
+        return fitted;
+    }
+    fitted.timing = None;
+    fitted.start.heading = Some(headings.0);
+    fitted.goal.heading = Some(headings.1);
+    fitted.turning_radius = Some(RADIUS);
+    fitted
+}
+
+/// The map as `spec`'s planner needs it ([`fit`]), headings drawn from the map's seed.
+fn map_for(spec: &PlannerSpec, seed: u64, obstacles: usize) -> scenario::Problem {
+    let mut rng = trial_rng(seed ^ 0xD0B1);
+    let headings = (uniform(&mut rng, 0.0, TAU), uniform(&mut rng, 0.0, TAU));
+    let problem = fit(spec, &random_map(seed, obstacles), headings);
     assert_eq!(
         spec.supports(&Problem::new(&problem)),
         Ok(()),
@@ -109,7 +125,7 @@ proptest! {
             let out = planner.plan(&planning, &mut trial_rng(plan_seed), &PlanOptions::default());
             if out.status == Status::Solved {
                 prop_assert_eq!(
-                    validate_route(&problem, &out.path, &out.curves),
+                    harness::trial::verdict(&problem, &out),
                     Ok(()),
                     "{} on map {}",
                     spec.id,
@@ -120,7 +136,7 @@ proptest! {
                     prop_assert!(curve.max_curvature() <= 1.0 / RADIUS + 1e-9, "{}", spec.id);
                 }
             } else {
-                let rejected = validate_route(&problem, &out.path, &out.curves).is_err();
+                let rejected = harness::trial::verdict(&problem, &out).is_err();
                 prop_assert!(out.path.is_empty() || rejected);
             }
         }
@@ -164,12 +180,7 @@ fn walled_goal() -> Scenario {
 fn fair_planners_run_to_their_budget_when_the_goal_is_walled_off() {
     let scenario = walled_goal();
     for (spec, planner) in quick_fair_planners() {
-        let mut problem = scenario.problem.clone();
-        if spec.supports(&Problem::new(&problem)).is_err() {
-            problem.start.heading = Some(0.0);
-            problem.goal.heading = Some(0.0);
-            problem.turning_radius = Some(RADIUS);
-        }
+        let problem = fit(spec, &scenario.problem, (0.0, 0.0));
         for seed in 0..3 {
             let out = planner.plan(
                 &Problem::new(&problem),
@@ -252,12 +263,7 @@ fn same_seed_same_outcome() {
             record_graph: true,
             ..PlanOptions::default()
         };
-        let mut problem = scenario.problem.clone();
-        if spec.supports(&Problem::new(&problem)).is_err() {
-            problem.start.heading = Some(1.0);
-            problem.goal.heading = Some(-2.0);
-            problem.turning_radius = Some(RADIUS);
-        }
+        let problem = fit(spec, &scenario.problem, (1.0, -2.0));
         // Everything but the improvements' wall-clock times, which are the machine's.
         let untimed = |mut outcome: planner_core::Outcome| {
             for improvement in &mut outcome.cost_trace {

@@ -12,7 +12,7 @@ use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
 /// The planners that report their decisions.
-const TRACED: [&str; 16] = [
+const TRACED: [&str; 17] = [
     "rrt",
     "rrt-code",
     "rrt-connect",
@@ -29,6 +29,7 @@ const TRACED: [&str; 16] = [
     "prm-dubins",
     "visibility",
     "grid-astar",
+    "rrt-st",
 ];
 
 /// The registered planner whose events come from its command, not from the harness: tested in
@@ -98,6 +99,7 @@ fn every_traced_planners_events_tally_to_its_counters() {
         "walled-goal",
         "forest-12-dubins",
         "grid-rooms",
+        "moving-crossing",
     ];
     for name in maps {
         let problem = scenario(name).problem;

@@ -49,6 +49,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         let scenario = match (steering.as_str(), id.as_str()) {
             ("dubins", _) => "forest-12-dubins",
             (_, "grid-astar") => "grid-rooms",
+            (_, "rrt-st") => "moving-crossing",
             (_, code) if code.ends_with("-code") => "paper-code",
             _ => "forest-12",
         };
@@ -60,7 +61,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         screenshot(&dir, &page, &shots.join(file))?;
     }
     ensure!(
-        checked.len() >= 17,
+        checked.len() >= 18,
         "only {} planners checked",
         checked.len()
     );

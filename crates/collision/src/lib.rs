@@ -7,6 +7,7 @@
 //! - [`world`]: the bounds and obstacles with a broad phase ([`World`]).
 //! - [`nearest`]: an incremental nearest-neighbour grid for tree and roadmap planners
 //!   ([`PointGrid`]).
+//! - [`timed`]: the same checks in time, among obstacles that move ([`TimedWorld`]).
 //!
 //! Design choice: nothing that judges a path depends on this crate. The `judge` decides the same
 //! questions with plain predicates of its own, so a bug here is committed by a planner and caught
@@ -15,8 +16,10 @@
 mod grid;
 pub mod nearest;
 pub mod predicates;
+pub mod timed;
 pub mod world;
 
 pub use nearest::PointGrid;
 pub use predicates::Intersects;
+pub use timed::TimedWorld;
 pub use world::World;

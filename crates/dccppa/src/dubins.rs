@@ -231,6 +231,8 @@ mod tests {
             goal,
             goal_tolerance: 0.1,
             turning_radius: Some(radius),
+            speed: None,
+            moving: None,
         }
     }
 

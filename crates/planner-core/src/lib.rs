@@ -30,6 +30,6 @@ pub use problem::Problem;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};
 pub use trace::{Event, Probe, Trace};
 
-pub use collision::{PointGrid, World};
+pub use collision::{PointGrid, TimedWorld, World};
 pub use geometry::{Aabb, Curve, DVec2, Obstacle, Oriented, Pose, Segment, State};
 pub use rand_chacha::ChaCha8Rng;

@@ -310,6 +310,9 @@ pub struct Outcome {
     /// For a planner that plans in another process: that process's CPU time for this plan,
     /// which the harness reports as the trial's CPU time in place of the calling thread's.
     pub process_cpu: Option<Duration>,
+    /// For a planner that plans in time: when the robot is at each pose of `path`, from 0.
+    /// Empty for an untimed path, which the judge drives at the problem's top speed from t = 0.
+    pub times: Vec<f64>,
 }
 
 /// One improvement of an anytime planner's best solution.
@@ -360,6 +363,7 @@ impl Outcome {
             cost_trace: Vec::new(),
             simplified: None,
             process_cpu: None,
+            times: Vec::new(),
         }
     }
 
@@ -384,6 +388,11 @@ impl Outcome {
     /// The same outcome with the explored graph (when recorded).
     pub fn with_graph(self, graph: Option<Graph>) -> Self {
         Self { graph, ..self }
+    }
+
+    /// The same outcome with the time at each pose of its path.
+    pub fn with_times(self, times: Vec<f64>) -> Self {
+        Self { times, ..self }
     }
 
     /// The same outcome with the best cost's improvements.

@@ -6,7 +6,7 @@
 //! scenario by the harness and shared by every trial, so no trial pays for it and no judge sees
 //! it.
 
-use collision::World;
+use collision::{TimedWorld, World};
 use geometry::Pose;
 
 /// What a planner is asked to solve: the world, the start and goal poses, the goal tolerance and,
@@ -24,6 +24,11 @@ pub struct Problem {
     /// The vehicle's minimum turning radius (positive), for curvature-constrained planners; they
     /// also need the start and goal headings. Point-robot planners ignore both.
     pub turning_radius: Option<f64>,
+    /// The robot's top speed (world units per unit of time), when the scenario gives one.
+    pub speed: Option<f64>,
+    /// The map in time, when obstacles move, for planners that plan in time or replan; `world`
+    /// holds the obstacles where they are at t = 0.
+    pub moving: Option<TimedWorld>,
 }
 
 impl Problem {
@@ -40,6 +45,12 @@ impl Problem {
             goal: spec.goal,
             goal_tolerance: spec.goal_tolerance,
             turning_radius: spec.turning_radius,
+            speed: spec.timing.as_ref().map(|t| t.speed),
+            moving: spec
+                .timing
+                .as_ref()
+                .filter(|_| spec.has_motion())
+                .map(|t| TimedWorld::new(spec.bounds, &spec.obstacles, &t.motions)),
         }
     }
 }

@@ -149,6 +149,8 @@ mod tests {
             goal: Pose::point(DVec2::new(1.0, 0.0)),
             goal_tolerance: 0.1,
             turning_radius: None,
+            speed: None,
+            moving: None,
         };
         let planner = PrmCode {
             samples: 1,

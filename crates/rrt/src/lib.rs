@@ -7,6 +7,7 @@
 //! - [`RrtConnect`] (`rrt-connect`, `rrt-connect-dubins`): two trees that grow toward each other.
 //! - [`RrtStar`] (`rrt-star`, `rrt-star-dubins`): RRT* with rewiring, improving its solution
 //!   until its budget ends.
+//! - [`RrtSpaceTime`] (`rrt-st`): RRT over (x, y, t) among moving obstacles.
 //!
 //! `rrt-code` and `rrt` grow a tree from the start: draw a sample (the goal itself with
 //! probability `goal_bias`, else uniform over the bounds, x then y), find the nearest vertex,
@@ -19,6 +20,7 @@
 mod code;
 mod connect;
 mod fair;
+mod spacetime;
 mod star;
 mod steered;
 mod steered_rrt;
@@ -27,6 +29,7 @@ mod tree;
 pub use code::RrtCode;
 pub use connect::RrtConnect;
 pub use fair::Rrt;
+pub use spacetime::RrtSpaceTime;
 pub use star::RrtStar;
 pub use steered_rrt::SteeredRrt;
 
