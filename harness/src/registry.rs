@@ -426,6 +426,11 @@ impl PlannerSpec {
 /// found path ([`planner_core::shortcut`]) with `simplify_attempts` random attempts.
 const SIMPLIFY: &str = "simplify";
 const SIMPLIFY_ATTEMPTS: &str = "simplify_attempts";
+/// Replanning among moving obstacles every so many units of time
+/// ([`planner_core::Replanning`]); off, and not recorded, unless given.
+const REPLAN_EVERY: &str = "replan_every";
+/// The most rounds a replanning planner plans before it gives up with `budget`.
+const REPLAN_ROUNDS: u32 = 1000;
 const DEFAULT_SIMPLIFY_ATTEMPTS: i64 = 200;
 
 fn with_shared_defaults<P: Default + Serialize>() -> toml::Table {
@@ -470,6 +475,24 @@ fn simplify_of(params: &toml::Table) -> Result<Option<u64>, ParamProblem> {
         }
     };
     Ok(on.then_some(attempts))
+}
+
+/// `replan_every` from `params`, checked: a positive number of time units when given.
+fn replan_of(params: &toml::Table) -> Result<Option<f64>, ParamProblem> {
+    let every = match params.get(REPLAN_EVERY) {
+        None => return Ok(None),
+        Some(toml::Value::Float(x)) => *x,
+        Some(toml::Value::Integer(n)) => *n as f64,
+        Some(_) => f64::NAN,
+    };
+    if every.is_finite() && every > 0.0 {
+        Ok(Some(every))
+    } else {
+        Err(ParamProblem::Invalid {
+            param: REPLAN_EVERY.to_string(),
+            message: "must be a positive number of time units".to_string(),
+        })
+    }
 }
 
 fn build_as<P: PlannerConfig>(params: &toml::Table) -> Result<Built, ParamProblem> {
@@ -518,20 +541,28 @@ fn with_shared(
     build_own: impl FnOnce(&toml::Table) -> Result<Built, ParamProblem>,
 ) -> Result<Built, ParamProblem> {
     let simplify = simplify_of(params)?;
+    let replan = replan_of(params)?;
     let mut shared = shared_defaults();
-    for key in [SIMPLIFY, SIMPLIFY_ATTEMPTS] {
+    for key in [SIMPLIFY, SIMPLIFY_ATTEMPTS, REPLAN_EVERY] {
         if let Some(value) = params.get(key) {
             shared.insert(key.into(), value.clone());
         }
     }
     let own: toml::Table = params
         .iter()
-        .filter(|(k, _)| *k != SIMPLIFY && *k != SIMPLIFY_ATTEMPTS)
+        .filter(|(k, _)| ![SIMPLIFY, SIMPLIFY_ATTEMPTS, REPLAN_EVERY].contains(&k.as_str()))
         .map(|(k, v)| (k.clone(), v.clone()))
         .collect();
     let mut built = build_own(&own)?;
     built.params.extend(shared);
     built.simplify_attempts = simplify;
+    if let Some(every) = replan {
+        built.planner = Box::new(planner_core::Replanning {
+            inner: built.planner,
+            every,
+            max_rounds: REPLAN_ROUNDS,
+        });
+    }
     Ok(built)
 }
 
@@ -543,7 +574,11 @@ fn checked<P: Default + Serialize + serde::de::DeserializeOwned>(
 ) -> Result<(P, toml::Table), ParamProblem> {
     let defaults = own_defaults::<P>();
     let mut known: Vec<String> = defaults.keys().cloned().collect();
-    known.extend([SIMPLIFY.to_string(), SIMPLIFY_ATTEMPTS.to_string()]);
+    known.extend([
+        SIMPLIFY.to_string(),
+        SIMPLIFY_ATTEMPTS.to_string(),
+        REPLAN_EVERY.to_string(),
+    ]);
     known.sort();
     for key in params.keys() {
         if !defaults.contains_key(key) {
@@ -650,7 +685,10 @@ mod tests {
             goal: planner_core::Pose::point(planner_core::DVec2::splat(9.0)),
             goal_tolerance: 0.1,
             turning_radius: None,
-            timing: None,
+            timing: Some(scenario::Timing {
+                speed: 1.0,
+                motions: Vec::new(),
+            }),
         };
         let problem = Problem::new(&spec);
         for p in PLANNERS {
@@ -681,7 +719,7 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "unknown parameter `stpe`; did you mean `step`? (parameters: goal_bias, \
-                max_iterations, simplify, simplify_attempts, step)"
+                max_iterations, replan_every, simplify, simplify_attempts, step)"
         );
         let e = find("rrt")
             .unwrap()

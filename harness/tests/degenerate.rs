@@ -8,7 +8,6 @@ mod common;
 use common::with_budgets;
 use harness::registry::{Kind, PLANNERS};
 use judge::validate_path;
-use judge::validate_route;
 use planner_core::seed::trial_rng;
 use planner_core::{Aabb, DVec2, Failure, Obstacle, Outcome, PlanOptions, Pose, Problem, Status};
 
@@ -27,6 +26,14 @@ fn problem(
         goal_tolerance: tolerance,
         turning_radius: None,
         timing: None,
+    }
+}
+
+/// A top speed of 1 and nothing moving: what a planner in time needs of a static map.
+fn timed() -> scenario::Timing {
+    scenario::Timing {
+        speed: 1.0,
+        motions: Vec::new(),
     }
 }
 
@@ -55,6 +62,10 @@ fn every_planner(p: &scenario::Problem) -> Vec<(&'static str, Outcome)> {
             let planner = with_budgets(spec, params).planner;
             let mut p = p.clone();
             if spec.supports(&Problem::new(&p)).is_err() {
+                p.timing = Some(timed());
+            }
+            if spec.supports(&Problem::new(&p)).is_err() {
+                p.timing = None;
                 p.start.heading = Some(0.0);
                 p.goal.heading = Some(0.0);
                 p.turning_radius = Some(p.bounds.size().max_element() / 40.0);
@@ -65,12 +76,7 @@ fn every_planner(p: &scenario::Problem) -> Vec<(&'static str, Outcome)> {
                 &PlanOptions::default(),
             );
             if out.status == Status::Solved && spec.kind != Kind::AsCoded {
-                assert_eq!(
-                    validate_route(&p, &out.path, &out.curves),
-                    Ok(()),
-                    "{}",
-                    spec.id
-                );
+                assert_eq!(harness::trial::verdict(&p, &out), Ok(()), "{}", spec.id);
             }
             (spec.id, out)
         })
@@ -83,7 +89,9 @@ fn applies(spec: &harness::registry::PlannerSpec, p: &scenario::Problem) -> bool
     car.start.heading = Some(0.0);
     car.goal.heading = Some(0.0);
     car.turning_radius = Some(1.0);
-    let takes = [p, &car]
+    let mut timed_map = p.clone();
+    timed_map.timing = Some(timed());
+    let takes = [p, &car, &timed_map]
         .iter()
         .any(|q| spec.supports(&Problem::new(q)).is_ok());
     assert!(takes || spec.kind == Kind::Reference, "{} refuses", spec.id);

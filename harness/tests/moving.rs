@@ -151,3 +151,52 @@ fn rrt_st_solves_the_crossing_with_paths_valid_in_time() {
     }
     assert!(solved >= 16, "{solved} of 20 solved");
 }
+
+/// `replan_every`: any planner, replanned on the map frozen over the next rounds, drives its
+/// plans in time. Unlike `rrt-st`'s, its paths are not valid by construction (an obstacle can
+/// sweep over a robot that found no plan and waits), so validity is counted: most trials give
+/// a valid timed path.
+#[test]
+fn replanning_planners_solve_the_crossing_with_valid_timed_paths() {
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/moving-crossing.toml");
+    let scenario = Scenario::load(&file).unwrap();
+    let problem = Problem::new(&scenario.problem);
+    for id in ["rrt", "dccppa", "prm"] {
+        let params: toml::Table = toml::from_str("replan_every = 0.5").unwrap();
+        let built = harness::registry::find(id).unwrap().build(&params).unwrap();
+        assert_eq!(built.params["replan_every"].as_float(), Some(0.5));
+        let mut valid = 0;
+        for seed in 0..10 {
+            let result = run_trial(&TrialInput {
+                scenario: &scenario.name,
+                spec: &scenario.problem,
+                problem: &problem,
+                planner_label: id,
+                planner: built.planner.as_ref(),
+                simplify_attempts: None,
+                trial: seed,
+                seed,
+                beta: 1.0,
+                time_limit: None,
+                keep_path: true,
+                optimal_length: None,
+            });
+            let r = &result.record;
+            if r.status == harness::record::TrialStatus::Solved {
+                valid += usize::from(r.valid);
+                assert_eq!(result.path[0].time, Some(0.0));
+                assert!(result.path.windows(2).all(|w| w[0].time <= w[1].time));
+            }
+        }
+        eprintln!("{id} replanned every 0.5: {valid} of 10 valid");
+        assert!(valid >= 7, "{id}: {valid} of 10 valid");
+    }
+    let bad: toml::Table = toml::from_str("replan_every = -1").unwrap();
+    let refused = harness::registry::find("rrt")
+        .unwrap()
+        .build(&bad)
+        .err()
+        .unwrap();
+    assert!(refused.to_string().contains("replan_every"), "{refused}");
+}

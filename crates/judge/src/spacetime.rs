@@ -201,7 +201,9 @@ fn check_times(problem: &Problem, path: &[Pose], times: &[f64]) -> Result<(), Vi
             return Err(Violation::TimeReversed { segment });
         }
         let run = (p[1].position - p[0].position).length();
-        if run > speed * dt * (1.0 + SPEED_SLACK) {
+        // Relative slack for rounding in times, and an absolute one for points a rounding apart.
+        let reach = p[0].position.abs().max_element().max(1.0);
+        if run > speed * dt * (1.0 + SPEED_SLACK) + 1e-12 * reach {
             return Err(Violation::TooFast {
                 segment,
                 speed: run / dt,

@@ -5,6 +5,7 @@
 //! - [`problem`]: the [`Problem`] a planner solves, with its collision [`World`].
 //! - [`steer`]: how planners connect poses: straight or Dubins.
 //! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
+//! - [`replan`]: any planner among moving obstacles, replanned on the map frozen in time.
 //! - [`trace`]: a planner's decisions as events ([`Probe`] counts and records them), for the
 //!   step-through view.
 //! - [`sampling`] and [`seed`]: random draws in a documented order, and the per-trial seeding
@@ -16,6 +17,7 @@
 
 pub mod planner;
 pub mod problem;
+pub mod replan;
 pub mod shortcut;
 pub mod steer;
 pub mod trace;
@@ -27,6 +29,7 @@ pub use planner::{
     PlanOptions, Planner, PlannerConfig, Route, Status, UnknownFailure,
 };
 pub use problem::Problem;
+pub use replan::Replanning;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};
 pub use trace::{Event, Probe, Trace};
 
