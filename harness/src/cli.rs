@@ -88,7 +88,8 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Write one map of a family (forest, passage, bugtrap, maze, rooms) as a scenario file:
+    /// Write one map of a family (forest, passage, bugtrap, maze, rooms; moving: crossing,
+    /// traffic) as a scenario file:
     /// `harness gen FAMILY [--OPTION VALUE]... --seed S [--out FILE] [--svg FILE]`;
     /// `harness gen --help` lists every family's options.
     #[command(disable_help_flag = true)]

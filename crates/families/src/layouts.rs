@@ -1,4 +1,4 @@
-//! The five families' layouts: what each draws from its options and a generator.
+//! The five static families' layouts: what each draws from its options and a generator.
 //!
 //! Every coordinate goes through `rounded` before it is compared with anything, so the checks
 //! here hold for the written file. Walls are rectangles (merged along a line where they meet),
@@ -11,7 +11,13 @@ use geometry::{Aabb, ChaCha8Rng, DVec2, Obstacle, Polygon};
 
 use crate::{Family, Layout, Options, Param, round, rounded};
 
-const fn param(name: &'static str, default: f64, min: f64, max: f64, help: &'static str) -> Param {
+pub(crate) const fn param(
+    name: &'static str,
+    default: f64,
+    min: f64,
+    max: f64,
+    help: &'static str,
+) -> Param {
     Param {
         name,
         default,
@@ -22,7 +28,7 @@ const fn param(name: &'static str, default: f64, min: f64, max: f64, help: &'sta
     }
 }
 
-const fn count(name: &'static str, default: f64, max: f64, help: &'static str) -> Param {
+pub(crate) const fn count(name: &'static str, default: f64, max: f64, help: &'static str) -> Param {
     Param {
         name,
         default,
@@ -33,7 +39,7 @@ const fn count(name: &'static str, default: f64, max: f64, help: &'static str) -
     }
 }
 
-const TOLERANCE: Param = param(
+pub(crate) const TOLERANCE: Param = param(
     "goal_tolerance",
     0.5,
     1e-6,
@@ -130,7 +136,7 @@ pub(crate) const ROOMS: Family = Family {
     layout: rooms,
 };
 
-fn bounds(width: f64, height: f64) -> Aabb {
+pub(crate) fn bounds(width: f64, height: f64) -> Aabb {
     Aabb::new(DVec2::ZERO, rounded(DVec2::new(width, height)))
 }
 
@@ -184,6 +190,8 @@ fn forest(o: &Options, rng: &mut ChaCha8Rng) -> Result<Layout, String> {
         ));
     }
     Ok(Layout {
+        speed: None,
+        motions: Vec::new(),
         bounds: map,
         start,
         goal,
@@ -195,7 +203,7 @@ fn forest(o: &Options, rng: &mut ChaCha8Rng) -> Result<Layout, String> {
 }
 
 /// Start and goal at mid-height, a twentieth of the width in from the left and right edges.
-fn ends(map: &Aabb) -> (DVec2, DVec2) {
+pub(crate) fn ends(map: &Aabb) -> (DVec2, DVec2) {
     let size = map.max - map.min;
     let inset = size.x / 20.0;
     (
@@ -230,6 +238,8 @@ fn passage(o: &Options, rng: &mut ChaCha8Rng) -> Result<Layout, String> {
         ));
     }
     Ok(Layout {
+        speed: None,
+        motions: Vec::new(),
         bounds: map,
         start,
         goal,
@@ -267,6 +277,8 @@ fn bugtrap(o: &Options, rng: &mut ChaCha8Rng) -> Result<Layout, String> {
     .map(|(x, y)| rounded(DVec2::new(x, y)));
     let trap = Polygon::new(outline.to_vec()).map_err(|e| format!("trap outline: {e}"))?;
     Ok(Layout {
+        speed: None,
+        motions: Vec::new(),
         bounds: map,
         start: rounded(DVec2::new(0.08 * size.x, cy)),
         goal: rounded(DVec2::new(0.92 * size.x, cy)),
@@ -318,6 +330,8 @@ fn maze(o: &Options, rng: &mut ChaCha8Rng) -> Result<Layout, String> {
     }
     let centre = |i: usize, j: usize| rounded(DVec2::new(i as f64 + 0.5, j as f64 + 0.5) * cell);
     Ok(Layout {
+        speed: None,
+        motions: Vec::new(),
         bounds: map,
         start: centre(0, 0),
         goal: centre(nx - 1, ny - 1),
@@ -441,6 +455,8 @@ fn rooms(o: &Options, rng: &mut ChaCha8Rng) -> Result<Layout, String> {
     }
     let centre = |i: usize, j: usize| rounded(DVec2::new(i as f64 + 0.5, j as f64 + 0.5) * room);
     Ok(Layout {
+        speed: None,
+        motions: Vec::new(),
         bounds: map,
         start: centre(0, 0),
         goal: centre(nx - 1, ny - 1),

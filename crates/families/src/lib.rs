@@ -13,6 +13,7 @@
 //!   goal. When it does not, the next derived seed is tried, and the file says which one won.
 
 mod layouts;
+mod moving;
 
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -80,6 +81,10 @@ struct Layout {
     start: DVec2,
     goal: DVec2,
     obstacles: Vec<Obstacle>,
+    /// The robot's top speed, for a family whose obstacles move.
+    speed: Option<f64>,
+    /// The moving obstacles' velocities, by index into `obstacles`.
+    motions: Vec<(usize, DVec2)>,
 }
 
 /// Why a map could not be generated.
@@ -135,12 +140,14 @@ pub enum GenError {
 }
 
 /// Every family, in the order the docs list them.
-pub const FAMILIES: [Family; 5] = [
+pub const FAMILIES: [Family; 7] = [
     layouts::FOREST,
     layouts::PASSAGE,
     layouts::BUGTRAP,
     layouts::MAZE,
     layouts::ROOMS,
+    moving::CROSSING,
+    moving::TRAFFIC,
 ];
 
 /// The family named `name`.
@@ -265,6 +272,9 @@ impl Family {
         }
         writeln!(out, "name = {name:?}").unwrap();
         writeln!(out, "description = \"{}: {}\"", self.name, self.about).unwrap();
+        if let Some(speed) = map.speed {
+            writeln!(out, "speed = {speed:?}").unwrap();
+        }
         let (lo, hi) = (map.bounds.min, map.bounds.max);
         writeln!(
             out,
@@ -276,7 +286,7 @@ impl Family {
         writeln!(out, "start = {}", point(map.start)).unwrap();
         writeln!(out, "goal = {}", point(map.goal)).unwrap();
         writeln!(out, "goal_tolerance = {:?}", options.get("goal_tolerance")).unwrap();
-        for obstacle in &map.obstacles {
+        for (i, obstacle) in map.obstacles.iter().enumerate() {
             out.push_str("\n[[obstacles]]\n");
             match obstacle {
                 Obstacle::Circle(c) => {
@@ -292,6 +302,9 @@ impl Family {
                     writeln!(out, "type = \"polygon\"\npoints = [{}]", points.join(", ")).unwrap();
                 }
                 Obstacle::Grid(_) => unreachable!("no family draws grids"),
+            }
+            if let Some((_, v)) = map.motions.iter().find(|(j, _)| *j == i) {
+                writeln!(out, "velocity = {}", point(*v)).unwrap();
             }
         }
         out

@@ -132,3 +132,35 @@ fn bad_options_get_clear_errors() {
         .to_string();
     assert!(crowded.contains("not reached"), "{crowded}");
 }
+
+/// `crossing` with no phase puts each disk on the line when a robot driving it straight at top
+/// speed gets there: that robot is hit (judged in time), and every disk moves at the speed asked.
+/// `traffic` gives every disk the obstacle speed too.
+#[test]
+fn moving_families_move_as_asked() {
+    let crossing = find("crossing").unwrap();
+    let options = crossing
+        .options(&[("phase".into(), 0.0), ("obstacle_speed".into(), 0.8)])
+        .unwrap();
+    let map = crossing.generate(&options, 1, "crossing-1").unwrap();
+    let p = &map.scenario.problem;
+    let timing = p.timing.as_ref().unwrap();
+    assert_eq!((timing.speed, timing.motions.len()), (1.0, 3));
+    for (_, motion) in &timing.motions {
+        assert!((motion.top_speed() - 0.8).abs() < 1e-4);
+    }
+    let straight = [p.start, p.goal];
+    assert!(matches!(
+        judge::validate_untimed(p, &straight, &[]),
+        Err(judge::Violation::MovingCollision { .. })
+    ));
+    let traffic = find("traffic").unwrap();
+    let map = traffic
+        .generate(&traffic.options(&[]).unwrap(), 2, "traffic-2")
+        .unwrap();
+    let timing = map.scenario.problem.timing.unwrap();
+    assert_eq!(timing.motions.len(), 12);
+    for (_, motion) in &timing.motions {
+        assert!((motion.top_speed() - 0.5).abs() < 1e-4);
+    }
+}
