@@ -21,7 +21,7 @@ const HELP: &str = "\
 cargo xtask <command> [options]
 
 Commands:
-  bench-trials [--suite paper|curvature|maps] [--trials N] [--out DIR] [--movingai DIR]
+  bench-trials [--suite paper|curvature|maps|moving] [--trials N] [--out DIR] [--movingai DIR]
         paper (the default): regenerate the paper's experiment (scenarios/paper.toml): its
         10 trials, as in the paper's Table III, into DIR/table3/ (with paths), and a
         statistical run of N trials (default 1000) into DIR/ (default results/paper).
@@ -32,6 +32,10 @@ Commands:
         trap depth; every point-robot planner and the references; N trials, default 20) into
         DIR/ (default results/maps); with --movingai DIR, also selected problems of each
         Moving AI map there (the shared test data; its map files are never committed).
+        moving: run scenarios/moving.toml (crossing and traffic maps swept over the obstacles'
+        speed; static, replanned and space-time planners; N trials, default 10) into DIR/
+        (default results/moving), without step-through pages (they do not play obstacles
+        moving yet).
         Each directory gets its report (README.md, summary.csv, comparisons.csv, SVG charts).
   bench-report [--skip-harness]
         Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
@@ -337,8 +341,8 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
     for (name, value) in options(args, &["suite", "trials", "out", "movingai"])? {
         match name {
             "suite" => {
-                if !["paper", "curvature", "maps"].contains(&value) {
-                    bail!("--suite {value}: expected paper, curvature or maps");
+                if !["paper", "curvature", "maps", "moving"].contains(&value) {
+                    bail!("--suite {value}: expected paper, curvature, maps or moving");
                 }
                 suite = value;
             }
@@ -364,6 +368,9 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
     }
     if suite == "curvature" {
         return curvature_suite(trials, out.unwrap_or("results/curvature"));
+    }
+    if suite == "moving" {
+        return moving_suite(trials, out.unwrap_or("results/moving"));
     }
     let trials = trials.unwrap_or("1000");
     let out = out.unwrap_or("results/paper");
@@ -432,6 +439,33 @@ fn curvature_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     println!("\nResults:\n  {out}/README.md  (the report: beside the peers, statistics, charts)");
     println!("  {out}/trials.csv, summary.csv, comparisons.csv");
     println!("Its meta.json records the command, seed, parameters and commit.");
+    Ok(())
+}
+
+/// The moving-obstacle experiment: one run of `scenarios/moving.toml` and its report, without
+/// step-through pages (the view draws obstacles where they are at t = 0).
+fn moving_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let mut args = vec![
+        "run",
+        "--experiment",
+        "scenarios/moving.toml",
+        "--out",
+        out,
+        "--force",
+        "--no-views",
+    ];
+    if let Some(n) = trials {
+        args.extend(["--trials", n]);
+    }
+    println!(
+        "Moving-obstacle experiment: {} trials -> {out}/",
+        trials.unwrap_or("the file's 10")
+    );
+    harness(&root, &args)?;
+    harness(&root, &["report", out])?;
+    println!("\nResults:\n  {out}/README.md  (the report: valid paths against obstacle speed)");
+    println!("  {out}/trials.csv, summary.csv, comparisons.csv");
     Ok(())
 }
 
