@@ -418,24 +418,12 @@ fn bench_trials(args: &[String]) -> anyhow::Result<()> {
 
 /// The curvature experiment: one run of `scenarios/curvature.toml` and its report.
 fn curvature_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
-    let root = workspace_root();
-    let mut args = vec![
-        "run",
-        "--experiment",
-        "scenarios/curvature.toml",
-        "--out",
+    run_and_report(
+        ("Curvature experiment", "scenarios/curvature.toml", "200"),
+        trials,
         out,
-        "--force",
-    ];
-    if let Some(n) = trials {
-        args.extend(["--trials", n]);
-    }
-    println!(
-        "Curvature experiment: {} trials -> {out}/",
-        trials.unwrap_or("the file's 200")
-    );
-    harness(&root, &args)?;
-    harness(&root, &["report", out])?;
+        &[],
+    )?;
     println!("\nResults:\n  {out}/README.md  (the report: beside the peers, statistics, charts)");
     println!("  {out}/trials.csv, summary.csv, comparisons.csv");
     println!("Its meta.json records the command, seed, parameters and commit.");
@@ -445,28 +433,37 @@ fn curvature_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
 /// The moving-obstacle experiment: one run of `scenarios/moving.toml` and its report, without
 /// step-through pages (the view draws obstacles where they are at t = 0).
 fn moving_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
-    let root = workspace_root();
-    let mut args = vec![
-        "run",
-        "--experiment",
-        "scenarios/moving.toml",
-        "--out",
+    run_and_report(
+        ("Moving-obstacle experiment", "scenarios/moving.toml", "10"),
+        trials,
         out,
-        "--force",
-        "--no-views",
-    ];
+        &["--no-views"],
+    )?;
+    println!("\nResults:\n  {out}/README.md  (the report: valid paths against obstacle speed)");
+    println!("  {out}/trials.csv, summary.csv, comparisons.csv");
+    Ok(())
+}
+
+/// Runs the experiment file into `out` (`--force`, with `extra` flags and the trial count when
+/// given) and reports it; `what` names it, its file and its own trial count.
+fn run_and_report(
+    (what, experiment, file_trials): (&str, &str, &str),
+    trials: Option<&str>,
+    out: &str,
+    extra: &[&str],
+) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let mut args = vec!["run", "--experiment", experiment, "--out", out, "--force"];
+    args.extend(extra);
     if let Some(n) = trials {
         args.extend(["--trials", n]);
     }
     println!(
-        "Moving-obstacle experiment: {} trials -> {out}/",
-        trials.unwrap_or("the file's 10")
+        "{what}: {} trials -> {out}/",
+        trials.map_or(format!("the file's {file_trials}"), str::to_string)
     );
     harness(&root, &args)?;
-    harness(&root, &["report", out])?;
-    println!("\nResults:\n  {out}/README.md  (the report: valid paths against obstacle speed)");
-    println!("  {out}/trials.csv, summary.csv, comparisons.csv");
-    Ok(())
+    harness(&root, &["report", out])
 }
 
 /// The columns of a results table that depend on the machine (as `harness::record` has them).
