@@ -312,6 +312,7 @@ fn numpy_check(args: &[String]) -> anyhow::Result<()> {
             "results/paper/table3",
             "results/curvature",
             "results/maps",
+            "results/moving",
         ]
         .iter()
         .map(|d| root.join(d))
