@@ -475,6 +475,11 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         experiment.trials = args.trials.unwrap_or(experiment.trials);
         experiment.seed = args.seed.unwrap_or(experiment.seed);
     }
+    for entry in &experiment.scenarios {
+        for warning in crate::input_check::goal_warnings(&entry.scenario.problem) {
+            eprintln!("warning: {}: {warning}", entry.path.display());
+        }
+    }
     let options = RunOptions {
         out: args.out.clone(),
         threads: args.threads,

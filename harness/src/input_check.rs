@@ -31,19 +31,35 @@ pub fn check_file(path: &Path) -> Result<Checked, Vec<LoadError>> {
     }
 }
 
+/// What is allowed but likely a mistake in a problem: a moving obstacle that covers the goal
+/// later (the goal must be free at t = 0, so a path can still arrive before).
+pub fn goal_warnings(problem: &scenario::Problem) -> Vec<String> {
+    judge::goal_covered(problem)
+        .into_iter()
+        .map(|(i, t)| {
+            format!("obstacles[{i}] moves over the goal at t = {t:.4}; a path must arrive before")
+        })
+        .collect()
+}
+
 /// Checks every file, writing one line per valid file to `out` and one per problem to `err`.
 /// Returns whether all were valid.
 pub fn run(paths: &[PathBuf], out: &mut impl Write, err: &mut impl Write) -> std::io::Result<bool> {
     let mut all_valid = true;
     for path in paths {
         match check_file(path) {
-            Ok(Checked::Scenario(s)) => writeln!(
-                out,
-                "ok  {}: scenario {:?}, {} obstacles",
-                path.display(),
-                s.name,
-                s.problem.obstacles.len()
-            )?,
+            Ok(Checked::Scenario(s)) => {
+                writeln!(
+                    out,
+                    "ok  {}: scenario {:?}, {} obstacles",
+                    path.display(),
+                    s.name,
+                    s.problem.obstacles.len()
+                )?;
+                for warning in goal_warnings(&s.problem) {
+                    writeln!(err, "warning: {}: {warning}", path.display())?;
+                }
+            }
             Ok(Checked::Experiment(e)) => {
                 let restricted = if e.pairs() < e.scenarios.len() * e.planners.len() {
                     format!(" ({} pairs)", e.pairs())

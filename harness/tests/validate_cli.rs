@@ -123,3 +123,22 @@ fn missing_file_and_usage_errors() {
         "clap reports usage errors with exit 2"
     );
 }
+
+/// A moving obstacle that covers the goal later is allowed (a path may arrive before) but
+/// warned about, with the time it first covers it (hand-computed: t = 3).
+#[test]
+fn a_goal_covered_later_is_a_warning_with_its_time() {
+    let file =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/warned/goal-covered-later.toml");
+    let out = harness(&[&file]);
+    assert_eq!(out.status.code(), Some(0));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        stderr.trim_end(),
+        format!(
+            "warning: {}: obstacles[0] moves over the goal at t = 3.0000; a path must arrive \
+             before",
+            file.display()
+        )
+    );
+}

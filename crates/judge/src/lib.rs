@@ -39,5 +39,7 @@ pub mod spacetime;
 pub mod validity;
 
 pub use metrics::PathMetrics;
-pub use spacetime::{clearance_over_time, times_at_speed, validate_timed, validate_untimed};
+pub use spacetime::{
+    clearance_over_time, goal_covered, times_at_speed, validate_timed, validate_untimed,
+};
 pub use validity::{Violation, validate_path, validate_route};

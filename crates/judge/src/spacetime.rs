@@ -180,6 +180,36 @@ pub fn validate_untimed(
     }
 }
 
+/// When the goal first lies inside or on a moving obstacle, if it ever does, for each moving
+/// obstacle that covers it: (obstacle index, first time, to a millionth of a stretch). A
+/// constant velocity is followed until the obstacle is past the goal for good.
+pub fn goal_covered(problem: &Problem) -> Vec<(usize, f64)> {
+    let Some(timing) = &problem.timing else {
+        return Vec::new();
+    };
+    let goal = problem.goal.position;
+    timing
+        .motions
+        .iter()
+        .filter_map(|(i, motion)| {
+            let shape = &problem.obstacles[*i];
+            let end = match motion {
+                Trajectory::Velocity(v) if *v == DVec2::ZERO => 0.0,
+                Trajectory::Velocity(v) => {
+                    let b = shape.bbox();
+                    let reach = (goal - b.min).length().max((goal - b.max).length());
+                    2.0 * reach / v.length() + 1.0
+                }
+                Trajectory::Knots(knots) => knots.last().map_or(0.0, |k| k.0),
+            };
+            relative_stretches((goal, 0.0), (goal, end), Some(motion))
+                .iter()
+                .find(|s| segment_meets(shape, s.from, s.to))
+                .map(|s| (*i, first_contact(shape, s)))
+        })
+        .collect()
+}
+
 /// One time per pose, finite, from 0, never decreasing, no leg faster than the top speed.
 fn check_times(problem: &Problem, path: &[Pose], times: &[f64]) -> Result<(), Violation> {
     if times.len() != path.len() {
