@@ -71,6 +71,16 @@ pub fn trial_page(input: &TrialInput<'_>, traced: &TracedTrial) -> anyhow::Resul
     })
 }
 
+/// Where a page holds its trial document: the inside of this script element.
+const DOCUMENT_OPEN: &str = r#"<script type="application/json" id="trial">"#;
+
+/// The trial document a page written by [`page`] embeds, for tools and tests that read it back.
+pub fn embedded_document(page: &str) -> Option<Value> {
+    let start = page.find(DOCUMENT_OPEN)? + DOCUMENT_OPEN.len();
+    let end = start + page[start..].find("</script>")?;
+    serde_json::from_str(&page[start..end]).ok()
+}
+
 /// The page of `view`.
 pub fn page(view: &TrialView<'_>) -> anyhow::Result<String> {
     let document = trial_json(view)?;

@@ -40,10 +40,7 @@ fn first_rows(dir: &Path) -> BTreeMap<(String, String), BTreeMap<String, String>
 
 /// The trial document embedded in a page.
 fn document(page: &str) -> serde_json::Value {
-    let open = r#"<script type="application/json" id="trial">"#;
-    let start = page.find(open).expect("the trial's script element") + open.len();
-    let end = start + page[start..].find("</script>").expect("its end");
-    serde_json::from_str(&page[start..end]).expect("the trial document is JSON")
+    harness::replay_view::embedded_document(page).expect("the page embeds its trial as JSON")
 }
 
 fn report(dir: &Path) -> String {

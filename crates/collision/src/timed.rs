@@ -105,7 +105,7 @@ fn relative_free(
         robot - motion.offset(t)
     };
     let mut from = (t0, at(t0));
-    for t in motion.breaks_within(t0, t1).into_iter().chain([t1]) {
+    for t in motion.breaks_within(t0, t1).chain([t1]) {
         let to = at(t);
         if shape.intersects_segment(from.1, to) {
             return false;

@@ -1,5 +1,6 @@
 //! Map families: seeded generators of scenario files (forests of disks, walls with passages, a
-//! bug trap, perfect mazes, rooms joined by doors), for sweeps over density, gap width and the
+//! bug trap, perfect mazes, rooms joined by doors, and disks that move: crossing the robot's
+//! line or drifting), for sweeps over density, gap width and the
 //! like, and for `harness gen`.
 //!
 //! Design choices:
@@ -49,7 +50,7 @@ pub struct Param {
 /// A map family.
 #[derive(Clone, Copy, Debug)]
 pub struct Family {
-    /// Its name: `forest`, `passage`, `bugtrap`, `maze`, `rooms`.
+    /// Its name: `forest`, `passage`, `bugtrap`, `maze`, `rooms`, `crossing`, `traffic`.
     pub name: &'static str,
     /// One sentence on what it draws.
     pub about: &'static str,

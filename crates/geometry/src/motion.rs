@@ -36,16 +36,17 @@ impl Trajectory {
         }
     }
 
-    /// The times strictly between `t0` and `t1` at which the velocity changes, in order.
-    pub fn breaks_within(&self, t0: f64, t1: f64) -> Vec<f64> {
-        match self {
-            Self::Velocity(_) => Vec::new(),
-            Self::Knots(knots) => knots
-                .iter()
-                .map(|&(t, _)| t)
-                .filter(|&t| t > t0 && t < t1)
-                .collect(),
-        }
+    /// The times strictly between `t0` and `t1` at which the velocity changes, in order
+    /// (without allocating: collision checks in time call it for every leg).
+    pub fn breaks_within(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
+        let knots: &[(f64, DVec2)] = match self {
+            Self::Velocity(_) => &[],
+            Self::Knots(knots) => knots,
+        };
+        knots
+            .iter()
+            .map(|&(t, _)| t)
+            .filter(move |&t| t > t0 && t < t1)
     }
 
     /// The fastest it moves, world units per unit of time.
@@ -76,12 +77,13 @@ mod tests {
         assert_eq!(path.offset(3.0), DVec2::new(4.0, 0.0));
         assert_eq!(path.offset(3.5), DVec2::new(4.0, 1.0));
         assert_eq!(path.offset(9.0), DVec2::new(4.0, 2.0));
-        assert_eq!(path.breaks_within(1.0, 3.5), vec![3.0]);
-        assert_eq!(path.breaks_within(0.0, 5.0), vec![1.0, 3.0, 4.0]);
+        let breaks = |t0, t1| path.breaks_within(t0, t1).collect::<Vec<_>>();
+        assert_eq!(breaks(1.0, 3.5), [3.0]);
+        assert_eq!(breaks(0.0, 5.0), [1.0, 3.0, 4.0]);
         assert_eq!(path.top_speed(), 2.0);
         let drift = Trajectory::Velocity(DVec2::new(3.0, -4.0));
         assert_eq!(drift.offset(2.0), DVec2::new(6.0, -8.0));
-        assert!(drift.breaks_within(0.0, 10.0).is_empty());
+        assert_eq!(drift.breaks_within(0.0, 10.0).count(), 0);
         assert_eq!(drift.top_speed(), 5.0);
     }
 }

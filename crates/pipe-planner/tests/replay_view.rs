@@ -38,10 +38,7 @@ fn replay_html(args: &[&str], page: &Path) -> Output {
 
 /// The trial document embedded in a page.
 fn document(page: &str) -> serde_json::Value {
-    let open = r#"<script type="application/json" id="trial">"#;
-    let start = page.find(open).expect("the trial's script element") + open.len();
-    let end = start + page[start..].find("</script>").expect("its end");
-    serde_json::from_str(&page[start..end]).expect("the trial document is JSON")
+    harness::replay_view::embedded_document(page).expect("the page embeds its trial as JSON")
 }
 
 #[test]

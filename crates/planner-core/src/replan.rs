@@ -199,10 +199,16 @@ impl Planner for Replanning {
             if deadline.passed() {
                 return Outcome::failed(Failure::Timeout, counters);
             }
+            // The map as it stands: static to the planner asked (no time, no copy of the
+            // moving world).
             let frozen = Problem {
                 world: moving.frozen_at(now),
                 start: Pose::point(here),
-                ..problem.clone()
+                goal: problem.goal,
+                goal_tolerance: problem.goal_tolerance,
+                turning_radius: problem.turning_radius,
+                speed: problem.speed,
+                moving: None,
             };
             let round = self.inner.plan(&frozen, rng, options);
             add(&mut counters, &round.counters);
