@@ -15,6 +15,7 @@ import numpy as np
 PATH_METRICS = {
     "path_nodes", "path_length", "min_clearance", "max_turn_deg", "max_curvature",
     "paper_kappa_max", "objective_j", "path_length_simplified", "length_ratio",
+    "arrival_time", "arrival_ratio",
 }
 RATES = {
     "success_rate": lambda r: r["status"] == "solved",

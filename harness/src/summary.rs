@@ -3,9 +3,9 @@
 //!
 //! Design choice: which trials a metric is computed over is part of its definition and is the
 //! same everywhere: counters, the reported count and timing over every trial; path metrics
-//! (`path_nodes` to `objective_j`, `length_ratio`) over valid paths only, since a failed trial
-//! has no path and an invalid one is not an answer (a path through an obstacle is short, and would
-//! make its planner look best); the rates over every trial, with Wilson intervals instead of
+//! (`path_nodes` to `objective_j`, `length_ratio`, `arrival_time`, `arrival_ratio`) over valid
+//! paths only, since a failed trial has no path and an invalid one is not an answer (a path
+//! through an obstacle is short, and would make its planner look best); the rates over every trial, with Wilson intervals instead of
 //! bootstrap ones. Solved-but-invalid paths are counted on their own (`invalid_rate`), and
 //! [`invalid_values`] gives their path metrics for a report to show apart.
 
@@ -66,7 +66,7 @@ macro_rules! metric {
 }
 
 /// Every summarized metric, in output order.
-pub const METRICS: [Metric; 21] = [
+pub const METRICS: [Metric; 23] = [
     Metric {
         name: "success_rate",
         over: Over::Rate,
@@ -100,6 +100,9 @@ pub const METRICS: [Metric; 21] = [
     metric!(path_length_simplified?, Over::Valid),
     metric!(optimal_length?, Over::All),
     metric!(length_ratio?, Over::Valid),
+    // Appended, so every earlier metric keeps its index and so its bootstrap stream.
+    metric!(arrival_time?, Over::Valid),
+    metric!(arrival_ratio?, Over::Valid),
 ];
 
 /// The metric named `name`.

@@ -1,5 +1,5 @@
 //! The report's sweep section: for each swept quantity, success rate, CPU time and length ratio
-//! against it, a line per planner, each point with its 95 % interval, as charts and a table;
+//! (and on moving maps the arrival ratio) against it, a line per planner, each point with its 95 % interval, as charts and a table;
 //! and its series section: the same figures pooled over each series of scenarios named alike
 //! but for a trailing `-N` that is not a sweep (the problems of one Moving AI map).
 //!
@@ -32,17 +32,21 @@ struct Quantity {
     digits: usize,
     /// Whether it is a timing (machine-dependent, so shown in the report's timing section).
     timing: bool,
+    /// Whether it is shown only when some trial of the run has a value (arrival times exist on
+    /// moving maps only, so a static run's report keeps its three quantities).
+    optional: bool,
     /// The estimate and interval over some trials, `None` when none has a value.
     estimate: fn(&[&TrialRecord]) -> Option<SweepPoint>,
 }
 
-const QUANTITIES: [Quantity; 3] = [
+const QUANTITIES: [Quantity; 4] = [
     Quantity {
         name: "success",
         axis: "valid paths (share of trials)",
         heading: "valid paths [95 % CI]",
         digits: 3,
         timing: false,
+        optional: false,
         estimate: success,
     },
     Quantity {
@@ -51,6 +55,7 @@ const QUANTITIES: [Quantity; 3] = [
         heading: "CPU µs median [95 % CI]",
         digits: 1,
         timing: true,
+        optional: false,
         estimate: cpu,
     },
     Quantity {
@@ -59,9 +64,28 @@ const QUANTITIES: [Quantity; 3] = [
         heading: "length ratio median [95 % CI]",
         digits: 3,
         timing: false,
+        optional: false,
         estimate: length_ratio,
     },
+    Quantity {
+        name: "arrival-ratio",
+        axis: "arrival time / straight-line time, median over valid paths",
+        heading: "arrival ratio median [95 % CI]",
+        digits: 3,
+        timing: false,
+        optional: true,
+        estimate: arrival_ratio,
+    },
 ];
+
+/// The quantities a run's report shows: the optional ones only when some trial has a value.
+fn shown_quantities(records: &TrialTable) -> Vec<&'static Quantity> {
+    let has_arrival = records.iter().any(|r| r.arrival_ratio.is_some());
+    QUANTITIES
+        .iter()
+        .filter(|q| !q.optional || has_arrival)
+        .collect()
+}
 
 fn success(rows: &[&TrialRecord]) -> Option<SweepPoint> {
     let n = rows.len() as u64;
@@ -95,12 +119,19 @@ fn cpu(rows: &[&TrialRecord]) -> Option<SweepPoint> {
 }
 
 fn length_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
-    median_point(
-        rows.iter()
-            .filter(|r| r.status == TrialStatus::Solved && r.valid)
-            .filter_map(|r| r.length_ratio)
-            .collect(),
-    )
+    median_point(valid_values(rows, |r| r.length_ratio))
+}
+
+fn arrival_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
+    median_point(valid_values(rows, |r| r.arrival_ratio))
+}
+
+/// A path quantity over the valid paths among `rows`.
+fn valid_values(rows: &[&TrialRecord], value: fn(&TrialRecord) -> Option<f64>) -> Vec<f64> {
+    rows.iter()
+        .filter(|r| r.status == TrialStatus::Solved && r.valid)
+        .filter_map(|r| value(r))
+        .collect()
 }
 
 /// A line's trials at each swept value.
@@ -229,7 +260,8 @@ pub fn section(
     records: &TrialTable,
 ) -> anyhow::Result<SweepSection> {
     let axes = axes(identity, records);
-    let (results, timing) = series_tables(identity, records);
+    let quantities = shown_quantities(records);
+    let (results, timing) = series_tables(identity, records, &quantities);
     let mut out = SweepSection {
         results,
         timing,
@@ -246,6 +278,14 @@ pub fn section(
          family's value pools every map generated with it; maps share their seeds across \
          values. CPU time against the same quantities is in the timing section.\n\n",
     );
+    if quantities.iter().any(|q| q.optional) {
+        out.results.push_str(
+            "Obstacles move on these maps. Arrival ratio is a valid path's arrival time over its \
+             lower bound, the straight-line distance to the goal region at top speed (median, \
+             interval as for length); the length ratio is over the optimum of the map frozen at \
+             t = 0, which a path through the space the obstacles leave can beat.\n\n",
+        );
+    }
     out.timing.push_str(
         "### CPU time in the sweeps\n\nMedians with a distribution-free 95 % interval.\n\n",
     );
@@ -259,7 +299,7 @@ pub fn section(
             } else {
                 &mut out.results
             };
-            for q in QUANTITIES.iter().filter(|q| q.timing == timing) {
+            for q in quantities.iter().filter(|q| q.timing == timing) {
                 let file = chart(dir, axis, q)?;
                 writeln!(
                     md,
@@ -268,15 +308,20 @@ pub fn section(
                 )?;
                 out.files.push(file);
             }
-            table(axis, timing, md)?;
-            trends(axis, timing, md)?;
+            table(axis, &quantities, timing, md)?;
+            trends(axis, &quantities, timing, md)?;
         }
     }
     Ok(out)
 }
 
 /// One sentence per line: each quantity at the smallest and the largest swept value.
-fn trends(axis: &Axis<'_>, timing: bool, md: &mut String) -> std::fmt::Result {
+fn trends(
+    axis: &Axis<'_>,
+    quantities: &[&Quantity],
+    timing: bool,
+    md: &mut String,
+) -> std::fmt::Result {
     for (label, _, points) in &axis.lines {
         let (Some((first, a)), Some((last, b))) = (points.iter().next(), points.iter().last())
         else {
@@ -285,7 +330,7 @@ fn trends(axis: &Axis<'_>, timing: bool, md: &mut String) -> std::fmt::Result {
         if first == last {
             continue;
         }
-        let changes: Vec<String> = QUANTITIES
+        let changes: Vec<String> = quantities
             .iter()
             .filter(|q| q.timing == timing)
             .filter_map(|q| {
@@ -317,7 +362,11 @@ fn trends(axis: &Axis<'_>, timing: bool, md: &mut String) -> std::fmt::Result {
 /// Series of scenarios that are not a swept family (the problems of one Moving AI map, the maps
 /// of a family with nothing swept): each planner's trials pooled per series, as one table for
 /// the results part and one for timing.
-pub fn series_tables(identity: &Identity, records: &TrialTable) -> (String, String) {
+fn series_tables(
+    identity: &Identity,
+    records: &TrialTable,
+    quantities: &[&Quantity],
+) -> (String, String) {
     let mut series: Vec<(&str, Vec<&str>)> = Vec::new();
     for s in identity.scenarios.iter().filter(|s| s.sweep.is_none()) {
         let key = crate::sweep::series_of(&s.name);
@@ -332,7 +381,11 @@ pub fn series_tables(identity: &Identity, records: &TrialTable) -> (String, Stri
     }
     let mut parts = [String::new(), String::new()];
     for (part, timing) in parts.iter_mut().zip([false, true]) {
-        let shown: Vec<&Quantity> = QUANTITIES.iter().filter(|q| q.timing == timing).collect();
+        let shown: Vec<&Quantity> = quantities
+            .iter()
+            .copied()
+            .filter(|q| q.timing == timing)
+            .collect();
         let headings: Vec<&str> = shown.iter().map(|q| q.heading).collect();
         part.push_str(if timing {
             "### CPU time by series\n\n"
@@ -404,8 +457,17 @@ fn chart(dir: &Path, axis: &Axis<'_>, q: &Quantity) -> anyhow::Result<String> {
 }
 
 /// Each line's estimates (the timing ones or the others) at each swept value, with trial counts.
-fn table(axis: &Axis<'_>, timing: bool, md: &mut String) -> std::fmt::Result {
-    let shown: Vec<&Quantity> = QUANTITIES.iter().filter(|q| q.timing == timing).collect();
+fn table(
+    axis: &Axis<'_>,
+    quantities: &[&Quantity],
+    timing: bool,
+    md: &mut String,
+) -> std::fmt::Result {
+    let shown: Vec<&Quantity> = quantities
+        .iter()
+        .copied()
+        .filter(|q| q.timing == timing)
+        .collect();
     let headings: Vec<&str> = shown.iter().map(|q| q.heading).collect();
     writeln!(
         md,

@@ -118,6 +118,12 @@ fn a_sweep_runs_reports_and_agrees_with_its_trials() {
         line.contains(&format!("| {median:.3} [")),
         "{line} vs median {median}"
     );
+    // Nothing moves: no arrival chart, no arrival column.
+    assert!(
+        !out.join("sweep-arrival-ratio-forest-maps-density.svg")
+            .exists()
+    );
+    assert!(!readme.contains("arrival"), "{readme}");
     // The optimum's own ratio is 1 wherever it solves.
     let visibility = readme
         .lines()
@@ -208,5 +214,115 @@ fn the_problems_of_a_moving_ai_map_are_pooled_as_a_series() {
             valid as f64 / pooled.len() as f64
         );
         assert!(readme.contains(&row), "{row}\n{readme}");
+    }
+}
+
+const MOVING: &str = r#"
+name = "moving-sweep-test"
+seed = 5
+trials = 4
+time_limit_ms = 300
+
+[[families]]
+generator = "crossing"
+obstacle_speed = [0.25, 1.0]
+maps = 2
+
+[[planners]]
+id = "rrt"
+label = "rrt replanned"
+replan_every = 0.5
+
+[[planners]]
+id = "rrt-connect"
+
+[[planners]]
+id = "rrt-st"
+"#;
+
+/// The median of a path quantity over the valid paths among `rows`, as numpy's default.
+fn valid_median(rows: &[&TrialRecord], value: fn(&TrialRecord) -> Option<f64>) -> Option<f64> {
+    let mut v: Vec<f64> = rows
+        .iter()
+        .filter(|r| r.status == TrialStatus::Solved && r.valid)
+        .filter_map(|r| value(r))
+        .collect();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    (n > 0).then(|| (v[(n - 1) / 2] + v[n / 2]) / 2.0)
+}
+
+#[test]
+fn a_moving_sweep_reports_arrival_against_obstacle_speed() {
+    let dir = scratch("sweep-moving");
+    std::fs::write(dir.join("exp.toml"), MOVING).unwrap();
+    let out = dir.join("out");
+    check(
+        harness()
+            .args(["run", "--quiet", "--no-views", "--experiment"])
+            .arg(dir.join("exp.toml"))
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap(),
+    );
+    check(harness().arg("report").arg(&out).output().unwrap());
+    let rows: Vec<TrialRecord> = read_csv(&out.join("trials.csv")).unwrap();
+    let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
+    assert!(
+        out.join("sweep-arrival-ratio-crossing-maps-obstacle_speed.svg")
+            .is_file()
+    );
+    // Each line's arrival-ratio cell (the table's last) at each speed, computed here.
+    let mut cells = 0;
+    for planner in ["rrt replanned", "rrt-connect", "rrt-st"] {
+        for speed in ["0.25", "1"] {
+            let prefix = format!("crossing-obstacle_speed{speed}-");
+            let pooled: Vec<&TrialRecord> = rows
+                .iter()
+                .filter(|r| r.planner == planner && r.scenario.starts_with(&prefix))
+                .collect();
+            let line = readme
+                .lines()
+                .find(|l| l.starts_with(&format!("| {planner} | {speed} | 8 |")))
+                .unwrap_or_else(|| panic!("{planner} at {speed}\n{readme}"));
+            let last = line.trim_end_matches(" |").rsplit(" | ").next().unwrap();
+            match valid_median(&pooled, |r| r.arrival_ratio) {
+                Some(median) => {
+                    assert!(median >= 1.0 - 1e-12, "{planner}: {median}");
+                    assert!(last.starts_with(&format!("{median:.3} [")), "{line}");
+                    cells += 1;
+                }
+                None => assert_eq!(last, "–", "{line}"),
+            }
+        }
+    }
+    assert!(cells >= 4, "rrt-st and the replanned rrt arrive: {cells}");
+    // The answer names, per map, the reliable planner with the lowest median arrival time.
+    for scenario in rows.iter().map(|r| r.scenario.as_str()) {
+        let line = readme
+            .lines()
+            .find(|l| l.starts_with(&format!("- **{scenario}**:")))
+            .unwrap_or_else(|| panic!("{scenario}\n{readme}"));
+        let earliest = ["rrt replanned", "rrt-connect", "rrt-st"]
+            .into_iter()
+            .filter_map(|p| {
+                let own: Vec<&TrialRecord> = rows
+                    .iter()
+                    .filter(|r| r.planner == p && r.scenario == scenario)
+                    .collect();
+                let valid = own.iter().filter(|r| r.valid).count() as f64;
+                (valid >= 0.9 * own.len() as f64)
+                    .then(|| Some((p, valid_median(&own, |r| r.arrival_time)?)))
+                    .flatten()
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        match earliest {
+            Some((p, _)) => assert!(
+                line.contains(&format!("earliest arrival {p} (")),
+                "{p}: {line}"
+            ),
+            None => assert!(!line.contains("earliest"), "{line}"),
+        }
     }
 }

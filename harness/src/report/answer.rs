@@ -1,8 +1,9 @@
 //! The answer paragraph a report opens with: which planner is fastest, which finds the shortest
-//! valid paths and which fails, on which maps; for the paper's experiment, the verdict on its
+//! valid paths, which arrives first where obstacles move, and which fails, on which maps; for the paper's experiment, the verdict on its
 //! claim first.
 //!
-//! Design choice: the criteria are fixed and stated in the paragraph (fastest and shortest among
+//! Design choice: the criteria are fixed and stated in the paragraph (fastest, shortest and
+//! earliest among
 //! the planners with a valid path in at least [`RELIABLE`] of the trials; failing below
 //! [`FAILING`]), reference planners are left out (they are the yardstick), and every name and
 //! number comes from `summary.csv`'s rows, so the paragraph is reproduced with the report.
@@ -25,11 +26,13 @@ const FAILING: f64 = 0.5;
 /// Up to this many scenarios, the paragraph names each; past it, it counts them.
 const NAMED: usize = 4;
 
-/// Per scenario: the fastest, the shortest, and the failing planners with their valid shares.
+/// Per scenario: the fastest, the shortest, the earliest to arrive (on maps whose obstacles
+/// move), and the failing planners with their valid shares.
 struct Standing<'a> {
     scenario: &'a str,
     fastest: Option<(&'a str, f64)>,
     shortest: Option<(&'a str, f64)>,
+    earliest: Option<(&'a str, f64)>,
     failing: Vec<(&'a str, f64)>,
 }
 
@@ -40,6 +43,7 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
         scenario,
         fastest: None,
         shortest: None,
+        earliest: None,
         failing: Vec::new(),
     };
     for (pi, label) in cx.planners_on(si) {
@@ -66,6 +70,11 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
             && better(out.shortest, length)
         {
             out.shortest = Some((label, length));
+        }
+        if let Some(arrival) = median(label, "arrival_time")
+            && better(out.earliest, arrival)
+        {
+            out.earliest = Some((label, arrival));
         }
     }
     out
@@ -115,6 +124,12 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
                     num(length)
                 ));
             }
+            if let Some((p, arrival)) = s.earliest {
+                parts.push(format!(
+                    "earliest arrival {p} (median arrival time {})",
+                    num(arrival)
+                ));
+            }
             if !s.failing.is_empty() {
                 let list: Vec<String> = s
                     .failing
@@ -149,6 +164,16 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             "- **Shortest valid paths**: {}.",
             tally(shortest.collect(), &ran_on)
         ));
+        let earliest: Vec<(&str, &str)> = standings
+            .iter()
+            .filter_map(|s| Some((s.earliest?.0, s.scenario)))
+            .collect();
+        if !earliest.is_empty() {
+            lines.push(format!(
+                "- **Earliest arrival**: {}.",
+                tally(earliest, &ran_on)
+            ));
+        }
         let failing: Vec<(&str, &str)> = standings
             .iter()
             .flat_map(|s| s.failing.iter().map(|(p, _)| (*p, s.scenario)))
@@ -167,9 +192,15 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
         "Fastest is the lowest median CPU time of `plan` (machine-dependent) and shortest the \
          lowest median length of valid paths, both among the planners with a valid path in at \
          least {:.0} % of their trials; failing means a valid path in fewer than {:.0} %. \
-         Reference planners, the yardstick, are left out.\n",
+         Reference planners, the yardstick, are left out.{}\n",
         RELIABLE * 100.0,
-        FAILING * 100.0
+        FAILING * 100.0,
+        if standings.iter().any(|s| s.earliest.is_some()) {
+            " Where obstacles move, earliest is the lowest median arrival time of valid paths \
+             among the same planners."
+        } else {
+            ""
+        }
     );
     for line in lines {
         let _ = writeln!(md, "{line}");
