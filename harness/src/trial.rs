@@ -127,7 +127,8 @@ fn run_recorded_trial(
     let (planned, cpu, wall) = plan_isolated(input, &mut rng, false, trace);
     let mut outcome = planned
         .unwrap_or_else(|message| Outcome::failed(Failure::Panic(message), Default::default()));
-    if input.simplify_attempts.is_some() {
+    // A shortcut is checked against the map at one instant, so none is made where obstacles move.
+    if input.simplify_attempts.is_some() && !input.spec.has_motion() {
         IN_TRIAL.with(|f| f.set(true));
         let shortcut = panic::catch_unwind(AssertUnwindSafe(|| {
             simplify(

@@ -200,3 +200,38 @@ fn replanning_planners_solve_the_crossing_with_valid_timed_paths() {
         .unwrap();
     assert!(refused.to_string().contains("replan_every"), "{refused}");
 }
+
+/// A shortcut would be checked against the map at one instant, so on a moving map `simplify`
+/// makes none; the same planner on the same map held still gets its shortened length.
+#[test]
+fn paths_among_moving_obstacles_are_not_shortcut() {
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/moving-crossing.toml");
+    let moving = Scenario::load(&file).unwrap();
+    let mut frozen = moving.clone();
+    frozen.problem.timing = None;
+    let built = harness::registry::find("rrt")
+        .unwrap()
+        .build(&toml::Table::new())
+        .unwrap();
+    for (scenario, shortcut) in [(&moving, false), (&frozen, true)] {
+        let problem = Problem::new(&scenario.problem);
+        let record = run_trial(&TrialInput {
+            scenario: &scenario.name,
+            spec: &scenario.problem,
+            problem: &problem,
+            planner_label: "rrt",
+            planner: built.planner.as_ref(),
+            simplify_attempts: Some(200),
+            trial: 0,
+            seed: 3,
+            beta: 1.0,
+            time_limit: None,
+            keep_path: false,
+            optimal_length: None,
+        })
+        .record;
+        assert_eq!(record.status, harness::record::TrialStatus::Solved);
+        assert_eq!(record.path_length_simplified.is_some(), shortcut);
+    }
+}
