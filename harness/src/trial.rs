@@ -207,7 +207,7 @@ pub fn verdict(problem: &scenario::Problem, outcome: &Outcome) -> Result<(), jud
 
 /// The time at each pose of the outcome's path: its own, or at top speed from t = 0; `None`
 /// for an untimed path on a problem without a speed.
-fn pose_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>> {
+pub(crate) fn pose_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>> {
     if !outcome.times.is_empty() {
         return Some(outcome.times.clone());
     }

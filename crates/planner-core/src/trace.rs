@@ -78,6 +78,9 @@ pub enum Event {
         id: u32,
         /// Where.
         at: Xy,
+        /// When, for a planner that plans in time (the view moves its clock there).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        t: Option<f64>,
     },
     /// An edge added between two vertices.
     Edge {
@@ -312,7 +315,21 @@ impl<'a> Probe<'a> {
     /// Records a vertex added.
     #[inline]
     pub fn vertex(&self, id: u32, at: DVec2) {
-        self.emit(|| Event::Vertex { id, at: xy(at) });
+        self.emit(|| Event::Vertex {
+            id,
+            at: xy(at),
+            t: None,
+        });
+    }
+
+    /// Records a vertex added at place `at` and time `t`, for a planner in space and time.
+    #[inline]
+    pub fn vertex_in_time(&self, id: u32, at: DVec2, t: f64) {
+        self.emit(|| Event::Vertex {
+            id,
+            at: xy(at),
+            t: Some(t),
+        });
     }
 
     /// Records a straight edge added.

@@ -134,7 +134,7 @@ impl Planner for RrtSpaceTime {
             at: vec![(start, 0.0)],
             parent: vec![0],
         };
-        probe.vertex(0, start);
+        probe.vertex_in_time(0, start, 0.0);
         let result = if (start - goal).length() <= problem.goal_tolerance {
             Ok(0)
         } else {
@@ -171,7 +171,7 @@ impl Planner for RrtSpaceTime {
                 let v = tree.at.len();
                 tree.at.push(new);
                 tree.parent.push(near as u32);
-                probe.vertex(v as u32, new.0);
+                probe.vertex_in_time(v as u32, new.0, new.1);
                 probe.edge(near as u32, v as u32, EdgeKind::Connection);
                 if (new.0 - goal).length() <= problem.goal_tolerance {
                     break Ok(v);
