@@ -1,7 +1,9 @@
 //! `cargo xtask view-check`: every registered planner's step-through page (`harness replay
 //! --html`) opened in a real headless Chromium, stepped to its end (`#end`): it must load
 //! without a script error and show exactly the counts of the trial's `trials.csv` row; one
-//! screenshot per planner family goes to `results/views/`.
+//! screenshot per planner family goes to `results/views/`. On the moving crossing the page's
+//! clock is held to the judge: where it draws the disks and the robot at an instant is checked
+//! against the disks' motion read from the scenario file here.
 //!
 //! Design choice: the browser is Debian's `chromium`, driven only by its command line
 //! (`--dump-dom` prints the page after its scripts ran, `--screenshot` draws it), so the check
@@ -56,6 +58,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         check(&harness, root, &dir, &id, scenario)?;
         checked.push(id);
     }
+    check_in_time(&harness, root, &dir)?;
     for (id, scenario, file) in SCREENSHOTS {
         let page = check(&harness, root, &dir, id, scenario)?;
         screenshot(&dir, &page, &shots.join(file))?;
@@ -86,6 +89,162 @@ fn check(
     check_page(&dom, &row).with_context(|| format!("the page of {id} on {scenario}"))?;
     println!("view-check: {id} on {scenario}: loads, counts equal its row");
     Ok(page)
+}
+
+/// A disk of the moving crossing as its scenario file gives it: centre, radius, velocity.
+type MovingDisk = ([f64; 2], f64, [f64; 2]);
+
+/// The shipped crossing's disks, read from its file (circles with a velocity only).
+fn crossing_disks(root: &Path) -> anyhow::Result<Vec<MovingDisk>> {
+    let file = root.join("scenarios/moving-crossing.toml");
+    let table: toml::Table = toml::from_str(&std::fs::read_to_string(&file)?)?;
+    let pair = |v: &toml::Value| -> Option<[f64; 2]> {
+        let a = v.as_array()?;
+        Some([a.first()?.as_float()?, a.get(1)?.as_float()?])
+    };
+    let obstacles = table["obstacles"].as_array().context("no obstacles")?;
+    obstacles
+        .iter()
+        .map(|o| {
+            Some((
+                pair(o.get("center")?)?,
+                o.get("radius")?.as_float()?,
+                pair(o.get("velocity")?)?,
+            ))
+        })
+        .collect::<Option<Vec<_>>>()
+        .context("moving-crossing.toml: every obstacle is a circle with a velocity")
+}
+
+/// What the page shows at one instant: its clock, the robot, and the disks it draws.
+struct Instant {
+    time: f64,
+    robot: Option<[f64; 2]>,
+    disks: Vec<[f64; 3]>,
+}
+
+/// The page opened at `hash`, as its body's data attributes publish it.
+fn instant(dir: &Path, page: &Path, hash: &str) -> anyhow::Result<Instant> {
+    let dom = dump_dom_at(dir, page, hash)?;
+    let body = &dom[dom.find("<body").context("no body")?..];
+    let body = &body[..body.find('>').context("no body tag end")?];
+    let attribute = |name: &str| -> Option<&str> {
+        let at = body.find(&format!("data-{name}=\""))? + name.len() + 7;
+        Some(&body[at..at + body[at..].find('"')?])
+    };
+    let numbers = |text: &str| -> anyhow::Result<Vec<f64>> {
+        text.split_whitespace()
+            .map(|x| x.parse::<f64>().context("a number"))
+            .collect()
+    };
+    ensure!(
+        !dom.contains("data-errors=\"yes\""),
+        "script errors at {hash}"
+    );
+    let robot = attribute("robot").map(numbers).transpose()?;
+    let disks = attribute("circles")
+        .context("no data-circles")?
+        .split(';')
+        .map(|d| numbers(d).map(|v| [v[0], v[1], v[2]]))
+        .collect::<anyhow::Result<_>>()?;
+    Ok(Instant {
+        time: attribute("time").context("no data-time")?.parse()?,
+        robot: robot.map(|r| [r[0], r[1]]),
+        disks,
+    })
+}
+
+/// The page's disks are where the file's motion has them at the page's time; returns the
+/// robot's least gap to them (negative inside).
+fn gap_at(seen: &Instant, disks: &[MovingDisk]) -> anyhow::Result<f64> {
+    ensure!(
+        seen.disks.len() == disks.len(),
+        "{} disks drawn",
+        seen.disks.len()
+    );
+    for (drawn, (c, r, v)) in seen.disks.iter().zip(disks) {
+        let at = [c[0] + v[0] * seen.time, c[1] + v[1] * seen.time];
+        let off = (drawn[0] - at[0]).hypot(drawn[1] - at[1]);
+        ensure!(
+            off < 1e-4 && (drawn[2] - r).abs() < 1e-9,
+            "at t = {} a disk is drawn at {drawn:?}, its motion has it at {at:?}",
+            seen.time
+        );
+    }
+    let robot = seen.robot.context("no robot drawn")?;
+    Ok(disks
+        .iter()
+        .map(|(c, r, v)| {
+            let at = [c[0] + v[0] * seen.time, c[1] + v[1] * seen.time];
+            (robot[0] - at[0]).hypot(robot[1] - at[1]) - r
+        })
+        .fold(f64::INFINITY, f64::min))
+}
+
+/// The trial document a page embeds.
+fn page_document(page: &Path) -> anyhow::Result<serde_json::Value> {
+    let text = std::fs::read_to_string(page)?;
+    let open = r#"<script type="application/json" id="trial">"#;
+    let start = text.find(open).context("no trial document")? + open.len();
+    let end = start + text[start..].find("</script>").context("no document end")?;
+    Ok(serde_json::from_str(&text[start..end])?)
+}
+
+/// The moving crossing in time: `rrt-connect` (seed 1) plans at t = 0 and is met by a disk, so
+/// at `#end` the page's clock stands at the judge's contact time with its robot on a disk's
+/// boundary; `rrt-st` (seed 1) arrives, and at nine instants up to its arrival the page's robot
+/// is clear of both disks, drawn where they are then.
+fn check_in_time(harness: &Path, root: &Path, dir: &Path) -> anyhow::Result<()> {
+    let disks = crossing_disks(root)?;
+    let page = check(harness, root, dir, "rrt-connect", "moving-crossing")?;
+    let contact = page_document(&page)?["verdict"]["time"]
+        .as_f64()
+        .context("rrt-connect's path is not met in time on the crossing")?;
+    let seen = instant(dir, &page, "#end")?;
+    ensure!(
+        seen.time == contact,
+        "#end shows t = {}, the judge's contact is {contact}",
+        seen.time
+    );
+    let gap = gap_at(&seen, &disks)?;
+    ensure!(
+        gap.abs() < 1e-3,
+        "at the judge's contact the page's robot is {gap} from a disk"
+    );
+    println!(
+        "view-check: rrt-connect on moving-crossing: at the contact t = {contact:.4} the robot is {gap:.1e} from a disk"
+    );
+
+    let page = check(harness, root, dir, "rrt-st", "moving-crossing")?;
+    let document = page_document(&page)?;
+    let times = document["times"].as_array().context("no times")?;
+    let arrival = times
+        .last()
+        .and_then(serde_json::Value::as_f64)
+        .context("no arrival")?;
+    ensure!(
+        instant(dir, &page, "#end")?.time == arrival,
+        "#end is not at the arrival"
+    );
+    let mut least = f64::INFINITY;
+    for j in 0..=8 {
+        let t = arrival * f64::from(j) / 8.0;
+        let seen = instant(dir, &page, &format!("#time={t}"))?;
+        ensure!(
+            (seen.time - t).abs() < 1e-9,
+            "#time={t} shows t = {}",
+            seen.time
+        );
+        least = least.min(gap_at(&seen, &disks)?);
+    }
+    ensure!(
+        least > 0.0,
+        "rrt-st's robot, accepted by the judge, is drawn inside a disk ({least})"
+    );
+    println!(
+        "view-check: rrt-st on moving-crossing: its robot clear of both disks at 9 instants (least gap {least:.3})"
+    );
+    Ok(())
 }
 
 /// Every registered planner's id and steering, from `harness planners`.
@@ -163,9 +322,14 @@ fn url(page: &Path) -> String {
 
 /// The page as the browser holds it after its scripts ran.
 fn dump_dom(dir: &Path, page: &Path) -> anyhow::Result<String> {
+    dump_dom_at(dir, page, "#end")
+}
+
+/// The page opened at `hash`, as the browser holds it after its scripts ran.
+fn dump_dom_at(dir: &Path, page: &Path, hash: &str) -> anyhow::Result<String> {
     let out = chromium(dir)
         .arg("--dump-dom")
-        .arg(url(page))
+        .arg(format!("file://{}{hash}", page.display()))
         .output()
         .context("cannot start chromium")?;
     ensure!(
