@@ -235,3 +235,30 @@ fn paths_among_moving_obstacles_are_not_shortcut() {
         assert_eq!(record.path_length_simplified.is_some(), shortcut);
     }
 }
+
+/// The replanning layer counts its own checks: a straight-line planner that checks nothing,
+/// replanned on the crossing, shows at least one check for every leg its robot drove (each is
+/// tried in time before it is driven), where it used to show none.
+#[test]
+fn the_replanning_layers_checks_are_counted() {
+    let scenario = crossing(1.0, "[0, 1]");
+    let problem = Problem::new(&scenario.problem);
+    let replanned = planner_core::Replanning {
+        inner: Box::new(StraightLine { wait: None }),
+        every: 0.5,
+        max_rounds: 1000,
+    };
+    let outcome = replanned.plan(
+        &problem,
+        &mut planner_core::seed::trial_rng(1),
+        &PlanOptions::default(),
+    );
+    assert_eq!(outcome.status, planner_core::Status::Solved);
+    let legs = outcome.path.len() as u64 - 1;
+    assert!(legs > 16, "{legs} legs: it had to give way");
+    assert!(
+        outcome.counters.collision_checks >= legs,
+        "{} checks for {legs} driven legs",
+        outcome.counters.collision_checks
+    );
+}

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use harness::registry;
 use planner_core::seed::trial_rng;
-use planner_core::{Event, Outcome, PlanOptions, Problem, Route, Status, Trace};
+use planner_core::{Event, Outcome, PlanOptions, Planner, Problem, Route, Status, Trace};
 use scenario::Scenario;
 
 /// The planners that report their decisions.
@@ -110,61 +110,79 @@ fn every_traced_planners_events_tally_to_its_counters() {
             }
             let planner = spec.build(&toml::Table::new()).unwrap();
             for seed in 0..4 {
-                let trace = Trace::new();
-                let traced_options = PlanOptions {
-                    trace: Some(trace.clone()),
-                    ..PlanOptions::default()
-                };
-                let plan = |options: &PlanOptions| {
-                    let outcome = planner.planner.plan(
-                        &Problem::new(&problem),
-                        &mut trial_rng(seed),
-                        options,
-                    );
-                    Outcome {
-                        cost_trace: Vec::new(),
-                        ..outcome
-                    }
-                };
-                let traced = plan(&traced_options);
-                let events = trace.take();
                 let at = format!("{id} on {name}, seed {seed}");
-                assert_eq!(tally(&events), counted(&traced), "{at}");
-                assert_eq!(
-                    traced,
-                    plan(&PlanOptions::default()),
-                    "{at}: tracing changed it"
-                );
-                let last_path = events.iter().rev().find_map(|e| match e {
-                    Event::Path { points, cost } => Some((points.clone(), *cost)),
-                    _ => None,
-                });
-                match traced.status {
-                    Status::Solved => {
-                        let (points, cost) = last_path.expect(&at);
-                        let returned: Vec<[f64; 2]> = traced
-                            .path
-                            .iter()
-                            .map(|p| [p.position.x, p.position.y])
-                            .collect();
-                        let route = Route {
-                            path: traced.path.clone(),
-                            curves: traced.curves.clone(),
-                        };
-                        assert_eq!(cost, route.length(), "{at}");
-                        if traced.curves.is_empty() {
-                            assert!(points == returned, "{at}: the path event is not the path");
-                        } else {
-                            // Drawn along the curves, which end where the path's poses are.
-                            let near =
-                                |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9;
-                            assert!(near(points[0], returned[0]), "{at}");
-                            assert!(near(points[points.len() - 1], returned[returned.len() - 1]));
-                        }
-                    }
-                    Status::Failed(_) => assert!(last_path.is_none(), "{at}"),
-                }
+                assert_traced(planner.planner.as_ref(), &problem, seed, &at);
             }
         }
+    }
+}
+
+/// Replanned planners trace every round's decisions and the layer's own checks, tallying to
+/// their counters, and end with the path the robot drove.
+#[test]
+fn replanned_planners_events_tally_to_their_counters() {
+    let problem = scenario("moving-crossing").problem;
+    let params: toml::Table = toml::from_str("replan_every = 0.5").unwrap();
+    for id in ["rrt", "prm", "dccppa"] {
+        let planner = registry::find(id).unwrap().build(&params).unwrap();
+        for seed in 0..4 {
+            let at = format!("{id} replanned, seed {seed}");
+            assert_traced(planner.planner.as_ref(), &problem, seed, &at);
+        }
+    }
+}
+
+/// One plan's events tally to its counters, tracing changes nothing it returns, and its last
+/// `path` event is the path it returned.
+fn assert_traced(planner: &dyn Planner, problem: &scenario::Problem, seed: u64, at: &str) {
+    let trace = Trace::new();
+    let traced_options = PlanOptions {
+        trace: Some(trace.clone()),
+        ..PlanOptions::default()
+    };
+    let plan = |options: &PlanOptions| {
+        let outcome = planner.plan(&Problem::new(problem), &mut trial_rng(seed), options);
+        Outcome {
+            cost_trace: Vec::new(),
+            ..outcome
+        }
+    };
+    let traced = plan(&traced_options);
+    let events = trace.take();
+    assert_eq!(tally(&events), counted(&traced), "{at}");
+    assert_eq!(
+        traced,
+        plan(&PlanOptions::default()),
+        "{at}: tracing changed it"
+    );
+    let last_path = events.iter().rev().find_map(|e| match e {
+        Event::Path { points, cost } => Some((points.clone(), *cost)),
+        _ => None,
+    });
+    match traced.status {
+        Status::Solved => {
+            let (points, cost) = last_path.expect(at);
+            let returned: Vec<[f64; 2]> = traced
+                .path
+                .iter()
+                .map(|p| [p.position.x, p.position.y])
+                .collect();
+            let route = Route {
+                path: traced.path.clone(),
+                curves: traced.curves.clone(),
+            };
+            assert_eq!(cost, route.length(), "{at}");
+            if traced.curves.is_empty() {
+                assert!(points == returned, "{at}: the path event is not the path");
+            } else {
+                // Drawn along the curves, which end where the path's poses are.
+                let near = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9;
+                assert!(near(points[0], returned[0]), "{at}");
+                assert!(near(points[points.len() - 1], returned[returned.len() - 1]));
+            }
+        }
+        // A replanned planner that fails may have drawn its rounds' plans; others draw none.
+        Status::Failed(_) if at.contains("replanned") => {}
+        Status::Failed(_) => assert!(last_path.is_none(), "{at}"),
     }
 }

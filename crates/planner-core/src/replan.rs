@@ -12,15 +12,59 @@
 //! a new one when it is still free on the map as it now stands and no longer, so a random
 //! planner does not wander from plan to plan. The result is a timed path, and none of this makes
 //! it valid by construction (an obstacle can corner the robot): the judge decides, in space and
-//! time, as for every planner. The counters add up over the rounds. Curved plans are refused:
-//! the robot drives the straight segments between poses.
+//! time, as for every planner. The counters add up over the rounds, and the layer's own
+//! collision checks (each leg tried in time, each kept leg tried on the map as it stands, each
+//! escape tried) count with them and trace as `check` events, so a replanned planner's
+//! `collision_checks` is all the checking its robot needed; its trace ends with the path it
+//! drove. Curved plans are refused: the robot drives the straight segments between poses.
+
+use std::cell::Cell;
 
 use geometry::{DVec2, Pose};
 use rand_chacha::ChaCha8Rng;
 
 use crate::planner::{Counters, Deadline, Failure, Outcome, PlanOptions, Planner, Status};
 use crate::problem::Problem;
-use collision::TimedWorld;
+use crate::trace::{Checked, Event, Trace, xy};
+use collision::{TimedWorld, World};
+
+/// The layer's own collision checks, counted and, while tracing, recorded.
+struct LayerChecks<'a> {
+    moving: &'a TimedWorld,
+    trace: Option<&'a Trace>,
+    count: Cell<u64>,
+}
+
+impl LayerChecks<'_> {
+    /// Whether the robot can drive from `a` to `b` (places and times) without meeting an
+    /// obstacle in time.
+    fn leg_free(&self, a: (DVec2, f64), b: (DVec2, f64)) -> bool {
+        let free = self.moving.leg_free(a, b);
+        self.record(a.0, b.0, free);
+        free
+    }
+
+    /// Whether the segment `a`–`b` is free on `world`, the map as it stands.
+    fn segment_free(&self, world: &World, a: DVec2, b: DVec2) -> bool {
+        let free = world.segment_free(a, b);
+        self.record(a, b, free);
+        free
+    }
+
+    fn record(&self, a: DVec2, b: DVec2, free: bool) {
+        self.count.set(self.count.get() + 1);
+        if let Some(trace) = self.trace {
+            trace.push(Event::Check {
+                shape: Checked::Segment {
+                    from: xy(a),
+                    to: xy(b),
+                },
+                free,
+                hit: None,
+            });
+        }
+    }
+}
 
 /// Rounds in a row whose plan fails before replanning gives up, with that plan's reason.
 pub const MAX_FAILED_ROUNDS: u32 = 20;
@@ -145,11 +189,11 @@ impl Replanning {
         driven: &mut Driven,
         plans: &[Vec<Pose>],
         (speed, goal): (f64, DVec2),
-        moving: &TimedWorld,
+        checks: &LayerChecks<'_>,
     ) -> Vec<Pose> {
         let (here, now) = driven.at();
         let end = now + self.every;
-        let free = |a, b| moving.leg_free(a, b);
+        let free = |a, b| checks.leg_free(a, b);
         for plan in plans {
             let mut trial = driven.clone();
             let rest = trial.drive(plan, speed, self.every, free);
@@ -178,11 +222,40 @@ impl Replanning {
 
 impl Planner for Replanning {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let mut counters = Counters::default();
         let (Some(speed), Some(moving)) = (problem.speed, problem.moving.as_ref()) else {
             // Nothing moves: one plan is the plan.
             return self.inner.plan(problem, rng, options);
         };
+        let checks = LayerChecks {
+            moving,
+            trace: options.trace.as_ref(),
+            count: Cell::new(0),
+        };
+        let mut outcome = self.drive_rounds(problem, speed, &checks, rng, options);
+        outcome.counters.collision_checks += checks.count.get();
+        if let (Some(trace), Status::Solved) = (&options.trace, &outcome.status) {
+            let points = outcome.path.iter().map(|p| xy(p.position)).collect();
+            trace.push(Event::Path {
+                points,
+                cost: length(&outcome.path),
+            });
+        }
+        outcome
+    }
+}
+
+impl Replanning {
+    /// Plans, drives and plans again until the goal, the budget or the deadline.
+    fn drive_rounds(
+        &self,
+        problem: &Problem,
+        speed: f64,
+        checks: &LayerChecks<'_>,
+        rng: &mut ChaCha8Rng,
+        options: &PlanOptions,
+    ) -> Outcome {
+        let mut counters = Counters::default();
+        let moving = checks.moving;
         let mut deadline = Deadline::new(options);
         let mut driven = Driven {
             poses: vec![problem.start],
@@ -216,7 +289,7 @@ impl Planner for Replanning {
             let kept_free = kept.len() > 1
                 && kept
                     .windows(2)
-                    .all(|w| frozen.world.segment_free(w[0].position, w[1].position));
+                    .all(|w| checks.segment_free(&frozen.world, w[0].position, w[1].position));
             let plans = match round.status {
                 Status::Solved if !round.curves.is_empty() => {
                     let why = "replanning drives straight segments; this planner returned curves";
@@ -239,7 +312,7 @@ impl Planner for Replanning {
             if !plans.is_empty() {
                 failed_rounds = 0;
             }
-            kept = self.step(&mut driven, &plans, (speed, problem.goal.position), moving);
+            kept = self.step(&mut driven, &plans, (speed, problem.goal.position), checks);
         }
         Outcome::failed(Failure::Budget, counters)
     }
