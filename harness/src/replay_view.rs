@@ -5,12 +5,12 @@
 //! document of the trial: the map in the external protocol's problem format, the planner's
 //! events ([`planner_core::trace`]), the row's counts, the path and the judge's verdict, and, when
 //! the trace holds DCCPPA's local steps, its κ field on a grid at the threshold they name; where
-//! obstacles move, how each moves (as offsets from where the map draws it, at t = 0) and the
-//! time at each point of the path, so the page can play the trial in time. Rust only
+//! obstacles move (the map then gives the top speed and how each obstacle moves from where it
+//! draws it, at t = 0), the time at each point of the path, so the page can play the trial in
+//! time. Rust only
 //! serialises; everything shown is computed by the page from that document, so what the
 //! page counts can be checked against the row.
 
-use geometry::motion::Trajectory;
 use planner_core::trace::curve_points;
 use planner_core::{Curve, Event, Pose, Problem};
 use serde_json::{Value, json};
@@ -32,8 +32,6 @@ pub struct TrialView<'a> {
     pub planner: &'a str,
     /// The problem as planned.
     pub problem: &'a Problem,
-    /// The problem as its scenario states it: how its obstacles move.
-    pub spec: &'a scenario::Problem,
     /// The trial's row.
     pub record: &'a TrialRecord,
     /// The planner's events, in order.
@@ -71,7 +69,6 @@ pub fn trial_page(input: &TrialInput<'_>, traced: &TracedTrial) -> anyhow::Resul
         scenario: input.scenario,
         planner: input.planner_label,
         problem: input.problem,
-        spec: input.spec,
         record: &traced.result.record,
         events: &traced.events,
         path: (&outcome.path, &outcome.curves),
@@ -148,37 +145,9 @@ fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
             },
         })),
         "kappa": kappa_threshold(view.events).map(|t| kappa_grid(view.problem, t)),
-        "motion": motion_json(view.spec),
         "times": view.times.as_ref().map(|t| rounded(json!(t))),
     });
     Ok(serde_json::to_string(&document)?)
-}
-
-/// The robot's top speed and each obstacle's motion, in the order the map lists them (`null`
-/// for one that stays put), as offsets from where it is at t = 0, which is where the map draws
-/// it; `null` on a map where nothing moves.
-fn motion_json(spec: &scenario::Problem) -> Value {
-    let Some(timing) = spec.timing.as_ref().filter(|_| spec.has_motion()) else {
-        return Value::Null;
-    };
-    let motions: Vec<Value> = (0..spec.obstacles.len())
-        .map(|i| match spec.motion_of(i) {
-            None => Value::Null,
-            Some(Trajectory::Velocity(v)) => json!({ "velocity": [v.x, v.y] }),
-            Some(motion @ Trajectory::Knots(knots)) => {
-                let at_start = motion.offset(0.0);
-                let knots: Vec<[f64; 3]> = knots
-                    .iter()
-                    .map(|&(t, offset)| {
-                        let d = offset - at_start;
-                        [t, d.x, d.y]
-                    })
-                    .collect();
-                json!({ "knots": knots })
-            }
-        })
-        .collect();
-    rounded(json!({ "speed": timing.speed, "obstacles": motions }))
 }
 
 /// κ at the centres of a [`KAPPA_CELLS`]-square grid over the bounds, row by row from the

@@ -109,10 +109,16 @@ fn a_page_on_a_moving_map_carries_motion_and_times() {
     let page_file = dir.join("rrt-connect.html");
     check(replay_html("rrt-connect", 1, "moving-crossing", &page_file));
     let doc = document(&std::fs::read_to_string(&page_file).unwrap());
-    assert_eq!(doc["motion"]["speed"], 1.0);
-    let motions = doc["motion"]["obstacles"].as_array().unwrap();
-    assert_eq!(motions[0]["velocity"], serde_json::json!([0.0, 1.0]));
-    assert_eq!(motions[1]["velocity"], serde_json::json!([0.0, -1.0]));
+    assert_eq!(doc["problem"]["speed"], 1.0);
+    let obstacles = doc["problem"]["obstacles"].as_array().unwrap();
+    assert_eq!(
+        obstacles[0]["motion"]["velocity"],
+        serde_json::json!([0.0, 1.0])
+    );
+    assert_eq!(
+        obstacles[1]["motion"]["velocity"],
+        serde_json::json!([0.0, -1.0])
+    );
     // Each leg takes its length at speed 1 (to the page's 5 decimals).
     let xy = |v: &serde_json::Value| (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
     let path: Vec<(f64, f64)> = doc["path"].as_array().unwrap().iter().map(xy).collect();
@@ -174,7 +180,7 @@ fn waypoint_motion_is_given_from_where_the_map_draws_the_obstacle() {
         serde_json::json!([5.0, 2.0])
     );
     assert_eq!(
-        doc["motion"]["obstacles"][0]["knots"],
+        doc["problem"]["obstacles"][0]["motion"]["knots"],
         serde_json::json!([[1.0, 0.0, 0.0], [3.0, 0.0, 4.0]])
     );
     // rrt-st places its vertices in time, from t = 0.
@@ -194,5 +200,7 @@ fn a_page_on_a_static_map_carries_no_time() {
     let page_file = dir.join("rrt.html");
     check(replay_html("rrt", 1, "forest-12", &page_file));
     let doc = document(&std::fs::read_to_string(&page_file).unwrap());
-    assert!(doc["motion"].is_null() && doc["times"].is_null());
+    assert!(doc["problem"].get("speed").is_none() && doc["times"].is_null());
+    let obstacles = doc["problem"]["obstacles"].as_array().unwrap();
+    assert!(obstacles.iter().all(|o| o.get("motion").is_none()));
 }

@@ -46,6 +46,11 @@ impl TimedWorld {
         }
     }
 
+    /// How obstacle `i` moves (`None`: it does not), as an offset from where it is drawn.
+    pub fn motion(&self, i: usize) -> Option<&Trajectory> {
+        self.motions.get(i)?.as_ref()
+    }
+
     /// The obstacles that move, each with its motion.
     fn moving(&self) -> impl Iterator<Item = (&Obstacle, &Trajectory)> {
         self.obstacles

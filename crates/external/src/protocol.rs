@@ -8,7 +8,7 @@
 
 use std::fmt::Write;
 
-use geometry::{Curve, DVec2, Obstacle, Pose, State, dubins};
+use geometry::{Curve, DVec2, Obstacle, Pose, State, Trajectory, dubins};
 use planner_core::trace::check_events;
 use planner_core::{Counters, Event, Failure, Outcome, PlanOptions, Problem};
 use serde::Deserialize;
@@ -43,7 +43,8 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
 }
 
 /// The problem as the request's `problem` object writes it (bounds, start, goal, tolerance,
-/// turning radius, obstacles): also the map of the step-through view.
+/// turning radius, obstacles; where obstacles move, the top speed and each moving obstacle's
+/// motion): also the map of the step-through view.
 pub fn problem_json(problem: &Problem) -> String {
     let mut text = String::with_capacity(256);
     write_problem(&mut text, problem);
@@ -67,14 +68,50 @@ fn write_problem(line: &mut String, problem: &Problem) {
         Some(r) => number(line, r),
         None => line.push_str("null"),
     }
+    let moving = problem.moving.as_ref();
+    if let (Some(speed), Some(_)) = (problem.speed, moving) {
+        line.push_str(r#","speed":"#);
+        number(line, speed);
+    }
     line.push_str(r#","obstacles":["#);
     for (i, obstacle) in problem.world.obstacles().iter().enumerate() {
         if i > 0 {
             line.push(',');
         }
         write_obstacle(line, obstacle);
+        if let Some(motion) = moving.and_then(|m| m.motion(i)) {
+            // Inside the obstacle's object: drop its closing brace, add the motion.
+            line.pop();
+            line.push_str(r#","motion":"#);
+            write_motion(line, &motion.from_start());
+            line.push('}');
+        }
     }
     line.push_str("]}");
+}
+
+/// An obstacle's motion as offsets from where the request draws it (at t = 0).
+fn write_motion(line: &mut String, motion: &Trajectory) {
+    match motion {
+        Trajectory::Velocity(v) => {
+            line.push_str(r#"{"velocity":"#);
+            point(line, *v);
+        }
+        Trajectory::Knots(knots) => {
+            line.push_str(r#"{"knots":["#);
+            for (k, &(t, d)) in knots.iter().enumerate() {
+                line.push_str(if k > 0 { ",[" } else { "[" });
+                number(line, t);
+                line.push(',');
+                number(line, d.x);
+                line.push(',');
+                number(line, d.y);
+                line.push(']');
+            }
+            line.push(']');
+        }
+    }
+    line.push('}');
 }
 
 /// A finite number as JSON writes it (Rust's shortest round-trip form), written in place.
@@ -153,6 +190,10 @@ struct Reply {
     failure: Option<String>,
     #[serde(default)]
     path: Vec<WirePoint>,
+    /// The time at each point of `path`, for a planner that plans in time (else the path is
+    /// driven at top speed from t = 0).
+    #[serde(default)]
+    times: Vec<f64>,
     #[serde(default)]
     samples: u64,
     #[serde(default)]
@@ -249,7 +290,23 @@ pub fn outcome(
                 Steering::Point => Vec::new(),
                 Steering::Dubins => dubins_curves(&path, problem)?,
             };
-            Ok((Outcome::solved(path, curves, counters), events))
+            let solved = Outcome::solved(path, curves, counters);
+            if reply.times.is_empty() {
+                return Ok((solved, events));
+            }
+            if reply.times.len() != solved.path.len() {
+                return Err(format!(
+                    "gave {} times for a path of {} points",
+                    reply.times.len(),
+                    solved.path.len()
+                ));
+            }
+            if steering == Steering::Dubins {
+                return Err(
+                    "gave times with steering = \"dubins\": a timed path is straight".into(),
+                );
+            }
+            Ok((solved.with_times(reply.times), events))
         }
     }
 }
@@ -351,6 +408,56 @@ mod tests {
         );
         let parsed: serde_json::Value = serde_json::from_str(&line).unwrap();
         assert_eq!(parsed["problem"]["obstacles"][3]["rows"][1], "..@");
+    }
+
+    #[test]
+    fn a_moving_map_is_requested_with_its_speed_and_motions_from_t_0() {
+        let mut spec = scenario_problem(vec![
+            Obstacle::circle(DVec2::new(3.0, 2.0), 1.0),
+            Obstacle::circle(DVec2::new(6.0, 1.0), 0.5),
+            Obstacle::rect(DVec2::new(8.0, 0.0), DVec2::new(9.0, 1.0)),
+        ]);
+        // The second disk holds its first waypoint, (6, 2), until t = 1: the request draws it
+        // there and gives its knots from there.
+        spec.timing = Some(scenario::Timing {
+            speed: 1.5,
+            motions: vec![
+                (0, Trajectory::Velocity(DVec2::new(0.0, 0.5))),
+                (
+                    1,
+                    Trajectory::Knots(vec![
+                        (1.0, DVec2::new(0.0, 1.0)),
+                        (3.0, DVec2::new(2.0, 1.0)),
+                    ]),
+                ),
+            ],
+        });
+        let line = request(&Problem::new(&spec), &PlanOptions::default(), "{}", 10);
+        let problem_part = &line[line.find(r#""goal_tolerance""#).unwrap()..];
+        assert_eq!(
+            problem_part,
+            concat!(
+                r#""goal_tolerance":0.25,"turning_radius":null,"speed":1.5,"obstacles":["#,
+                r#"{"type":"circle","center":[3.0,2.0],"radius":1.0,"#,
+                r#""motion":{"velocity":[0.0,0.5]}},"#,
+                r#"{"type":"circle","center":[6.0,2.0],"radius":0.5,"#,
+                r#""motion":{"knots":[[1.0,0.0,0.0],[3.0,2.0,0.0]]}},"#,
+                r#"{"type":"rect","min":[8.0,0.0],"max":[9.0,1.0]}]}}"#
+            )
+        );
+        assert!(serde_json::from_str::<serde_json::Value>(&line).is_ok());
+    }
+
+    #[test]
+    fn a_timed_reply_keeps_its_times_and_a_miscounted_one_is_refused() {
+        let p = problem(Vec::new());
+        let reply =
+            r#"{"status":"solved","path":[[0.5,0.5],[0.5,0.5],[9.5,4.5]],"times":[0,2,12]}"#;
+        let timed = outcome(reply, &p, Steering::Point).unwrap().0;
+        assert_eq!(timed.times, [0.0, 2.0, 12.0]);
+        let short = r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"times":[0]}"#;
+        let why = outcome(short, &p, Steering::Point).unwrap_err();
+        assert_eq!(why, "gave 1 times for a path of 2 points");
     }
 
     #[test]

@@ -49,6 +49,18 @@ impl Trajectory {
             .filter(move |&t| t > t0 && t < t1)
     }
 
+    /// The same motion as offsets from where the obstacle is at t = 0 (a map that draws its
+    /// obstacles at t = 0 moves them by this).
+    pub fn from_start(&self) -> Trajectory {
+        match self {
+            Self::Velocity(v) => Self::Velocity(*v),
+            Self::Knots(knots) => {
+                let at_start = self.offset(0.0);
+                Self::Knots(knots.iter().map(|&(t, d)| (t, d - at_start)).collect())
+            }
+        }
+    }
+
     /// The fastest it moves, world units per unit of time.
     pub fn top_speed(&self) -> f64 {
         match self {
@@ -85,5 +97,15 @@ mod tests {
         assert_eq!(drift.offset(2.0), DVec2::new(6.0, -8.0));
         assert_eq!(drift.breaks_within(0.0, 10.0).count(), 0);
         assert_eq!(drift.top_speed(), 5.0);
+        assert_eq!(drift.from_start(), drift);
+        // Held at its first knot before it, the obstacle is there at t = 0.
+        let later = Trajectory::Knots(vec![
+            (1.0, DVec2::new(0.0, 1.0)),
+            (3.0, DVec2::new(0.0, 5.0)),
+        ]);
+        assert_eq!(
+            later.from_start(),
+            Trajectory::Knots(vec![(1.0, DVec2::ZERO), (3.0, DVec2::new(0.0, 4.0))])
+        );
     }
 }

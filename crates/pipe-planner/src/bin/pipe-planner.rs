@@ -12,7 +12,9 @@
 //! - `quit`: exit at once, before reading anything, when the process starts;
 //! - `silent`: never send events, even when asked for them;
 //! - `bad-events`: when asked for events on that trial, send an edge between vertices never
-//!   added.
+//!   added;
+//! - `wait`: on every trial, wait TRIAL units of time at the start (a number, here), then drive
+//!   the straight line at the request's top speed, and reply with the times.
 //!
 //! Every trial also writes `trial N` to stderr. The counts in a reply are functions of the trial
 //! and seed alone (`samples` = seed mod 1000, `iterations` = trial), so reruns agree exactly.
@@ -51,6 +53,10 @@ fn main() {
             "garbage" if trial == at => "this is not a reply".to_string(),
             "unknown-key" if trial == at => r#"{"status":"solved","colision_checks":1}"#.into(),
             "refuse" if trial == at => r#"{"status":"failed","failure":"refused"}"#.into(),
+            "wait" => {
+                let wait = args.get(1).and_then(|w| w.parse().ok()).unwrap_or(0.0);
+                waited(&request["problem"], wait)
+            }
             _ => {
                 let traced = request["trace"] == true && behaviour != "silent";
                 let broken = behaviour == "bad-events" && trial == at;
@@ -95,10 +101,46 @@ fn straight(problem: &Value, trial: u64, seed: u64, traced: bool, broken: bool) 
     reply.to_string()
 }
 
+/// The straight line driven after a wait at the start, as a timed reply.
+fn waited(problem: &Value, wait: f64) -> String {
+    let (start, goal) = (&problem["start"], &problem["goal"]);
+    let speed = problem["speed"].as_f64().unwrap_or(1.0);
+    let coordinate = |v: &Value, i: usize| v[i].as_f64().expect("coordinates are numbers");
+    let run = (coordinate(goal, 0) - coordinate(start, 0))
+        .hypot(coordinate(goal, 1) - coordinate(start, 1));
+    serde_json::json!({
+        "status": "solved",
+        "path": [start, start, goal],
+        "times": [0.0, wait, wait + run / speed],
+        "collision_checks": 0,
+    })
+    .to_string()
+}
+
+/// Spins until this thread has run for `cpu` (its own CPU time, so a loaded machine that
+/// gives it less of the processor makes it spin longer, not use less).
 fn spin(cpu: Duration) {
     let start = Instant::now();
+    let ran_from = thread_cpu();
     let mut x = 0u64;
-    while start.elapsed() < cpu {
-        x = std::hint::black_box(x.wrapping_mul(31).wrapping_add(7));
+    loop {
+        let ran = match (ran_from, thread_cpu()) {
+            (Some(a), Some(b)) => b.saturating_sub(a),
+            _ => start.elapsed(),
+        };
+        if ran >= cpu {
+            break;
+        }
+        for _ in 0..1000 {
+            x = std::hint::black_box(x.wrapping_mul(31).wrapping_add(7));
+        }
     }
+}
+
+/// This thread's time on the processor so far (Linux's schedstat; `None` elsewhere, where
+/// `spin` counts wall time).
+fn thread_cpu() -> Option<Duration> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let nanos: u64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(Duration::from_nanos(nanos))
 }
