@@ -199,7 +199,7 @@ pub fn verdict(problem: &scenario::Problem, outcome: &Outcome) -> Result<(), jud
     if outcome.times.is_empty() {
         validate_untimed(problem, &outcome.path, &outcome.curves)
     } else if !outcome.curves.is_empty() {
-        Err(judge::Violation::CurvedAmongMoving)
+        Err(judge::Violation::TimedCurves)
     } else {
         judge::validate_timed(problem, &outcome.path, &outcome.times)
     }

@@ -5,6 +5,7 @@
 //! - [`metrics`]: path metrics ([`PathMetrics`]).
 //! - [`predicates`]: the judge's own collision predicates and distances.
 //! - [`spacetime`]: timed paths among moving obstacles ([`validate_timed`]).
+//! - [`curves_in_time`]: a car's curves among moving obstacles ([`validate_curves_in_time`]).
 //!
 //! Design choice: the judge depends on `geometry` and `scenario` only. It cannot reach the
 //! planners' collision world or their predicates, so it decides every collision with plain
@@ -33,11 +34,13 @@
 //! assert!(judge::validate_path(&problem, &detour).is_ok());
 //! ```
 
+pub mod curves_in_time;
 pub mod metrics;
 pub mod predicates;
 pub mod spacetime;
 pub mod validity;
 
+pub use curves_in_time::{curve_clearance_over_time, validate_curves_in_time};
 pub use metrics::PathMetrics;
 pub use spacetime::{
     clearance_over_time, goal_covered, times_at_speed, validate_timed, validate_untimed,

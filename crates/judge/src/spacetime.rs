@@ -15,6 +15,7 @@
 use geometry::{Curve, DVec2, Obstacle, Pose, Trajectory};
 use scenario::Problem;
 
+use crate::curves_in_time::validate_curves_in_time;
 use crate::predicates::{segment_distance, segment_meets};
 use crate::validity::{Violation, check_ends, validate_route};
 
@@ -86,7 +87,7 @@ pub fn relative_stretches(
 
 /// The first time in `stretch` at which the robot touches `shape` (which the stretch is known
 /// to meet), to within a millionth of its duration: bisection on the free prefix.
-fn first_contact(shape: &Obstacle, stretch: &Relative) -> f64 {
+pub(crate) fn first_contact(shape: &Obstacle, stretch: &Relative) -> f64 {
     let at = |s: f64| stretch.from.lerp(stretch.to, s);
     if segment_meets(shape, stretch.from, stretch.from) {
         return stretch.t0;
@@ -162,18 +163,18 @@ fn legs<'a>(
 }
 
 /// The verdict on a path as a run records it: on a problem whose obstacles move, the path driven
-/// at top speed from t = 0 ([`times_at_speed`]) judged in space and time (a curved path there is
-/// refused: curves are judged among fixed obstacles only); otherwise [`validate_route`].
+/// at top speed from t = 0 judged in space and time (straight: [`times_at_speed`] and
+/// [`validate_timed`]; curved: [`validate_curves_in_time`]); otherwise [`validate_route`].
 pub fn validate_untimed(
     problem: &Problem,
     path: &[Pose],
     curves: &[Curve],
 ) -> Result<(), Violation> {
     match &problem.timing {
+        Some(_) if problem.has_motion() && !curves.is_empty() => {
+            validate_curves_in_time(problem, path, curves)
+        }
         Some(timing) if problem.has_motion() => {
-            if !curves.is_empty() {
-                return Err(Violation::CurvedAmongMoving);
-            }
             validate_timed(problem, path, &times_at_speed(path, timing.speed))
         }
         _ => validate_route(problem, path, curves),

@@ -131,8 +131,9 @@ pub enum Violation {
         /// When the robot first touches it (to a millionth of the stretch's duration).
         time: f64,
     },
-    /// A path of curves on a problem whose obstacles move: not judged in time.
-    CurvedAmongMoving,
+    /// A path of curves that gives its own times: curves are judged driven at top speed from
+    /// t = 0 only.
+    TimedCurves,
 }
 
 impl Violation {
@@ -185,9 +186,9 @@ impl fmt::Display for Violation {
                 write!(f, "the path arrives {angle} rad off the goal's heading")
             }
             Self::TimeCount { times, points } => write!(f, "{times} times for {points} points"),
-            Self::CurvedAmongMoving => {
-                f.write_str("a curved path is not judged among moving obstacles")
-            }
+            Self::TimedCurves => f.write_str(
+                "a curved path with its own times is not judged (curves are driven at top speed)",
+            ),
             Self::TimeNotFinite { index } => write!(f, "time {index} is not finite"),
             Self::StartsLate { time } => write!(f, "the path starts at t = {time}, not 0"),
             Self::TimeReversed { segment } => write!(f, "segment {segment} goes back in time"),
@@ -257,9 +258,15 @@ pub fn validate_route(problem: &Problem, path: &[Pose], curves: &[Curve]) -> Res
             if !inside {
                 return Err(Violation::CurveOutOfBounds { curve: i });
             }
-            if let Some(obstacle) = problem.obstacles.iter().position(|o| match piece {
-                Placed::Segment(a, b) => segment_meets(o, a, b),
-                Placed::Arc(arc) => arc_meets(o, &arc),
+            // An obstacle that moves is not where it is drawn when the car passes: the curves
+            // are judged against it in time ([`crate::validate_curves_in_time`]).
+            let fixed = |i: &usize| problem.motion_of(*i).is_none();
+            if let Some(obstacle) = (0..problem.obstacles.len()).filter(fixed).find(|&i| {
+                let o = &problem.obstacles[i];
+                match piece {
+                    Placed::Segment(a, b) => segment_meets(o, a, b),
+                    Placed::Arc(arc) => arc_meets(o, &arc),
+                }
             }) {
                 return Err(Violation::Collision {
                     segment: i,

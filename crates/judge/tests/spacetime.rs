@@ -2,9 +2,12 @@
 //! across the robot's leg just before, at and just after the robot passes), an exact tangency,
 //! and 10^5 random legs per obstacle kind decided by sampling in time where sampling is
 //! conclusive (a sample inside the obstacle proves a collision; a sampled clearance above what
-//! the relative motion can close between samples proves none).
+//! the relative motion can close between samples proves none). The same for a car's arcs: a
+//! hand-computed crossing of an arc, 10^5 random arcs per obstacle kind against sampling, and
+//! obstacles held still against the exact static arc test.
 
-use geometry::{Aabb, DVec2, Obstacle, Polygon, Pose, Trajectory};
+use geometry::curve::{Motion, Piece, Placed};
+use geometry::{Aabb, Curve, DVec2, Obstacle, Polygon, Pose, State, Trajectory};
 use judge::predicates::{point_meets, segment_distance};
 use judge::spacetime::relative_stretches;
 use judge::{Violation, clearance_over_time, validate_timed};
@@ -232,6 +235,204 @@ fn random_legs_agree_with_sampling_in_time_for_every_obstacle_kind() {
         assert!(
             met > 10_000 && met < 90_000,
             "kind {kind}: {met} of 10^5 meet"
+        );
+    }
+}
+
+/// A car (turning radius `radius`) driving one arc at speed 1 from `start`, turning left when
+/// `sweep` > 0, among `obstacle` moving by `motion` (`None`: held still), in a 200 x 200 world.
+fn on_arc(
+    start: State,
+    radius: f64,
+    sweep: f64,
+    obstacle: Obstacle,
+    motion: Option<Trajectory>,
+) -> (Problem, Vec<Pose>, Vec<Curve>) {
+    let turn = if sweep > 0.0 {
+        Motion::Left
+    } else {
+        Motion::Right
+    };
+    let curve = Curve::new(
+        start,
+        radius,
+        &[Piece {
+            motion: turn,
+            length: radius * sweep.abs(),
+        }],
+    );
+    let end = curve.end();
+    let problem = Problem {
+        bounds: Aabb::new(DVec2::splat(-100.0), DVec2::splat(100.0)),
+        obstacles: vec![obstacle],
+        start: start.pose(),
+        goal: end.pose(),
+        goal_tolerance: 0.1,
+        turning_radius: Some(radius),
+        timing: Some(Timing {
+            speed: 1.0,
+            motions: motion.into_iter().map(|m| (0, m)).collect(),
+        }),
+    };
+    (problem, vec![start.pose(), end.pose()], vec![curve])
+}
+
+/// The robot drives the unit circle counter-clockwise from (1, 0) at speed 1, so it is at
+/// (cos t, sin t), on the diagonal at t = π/4. A disk of radius 0.1 slides inward along the
+/// diagonal at speed 1, crossing the unit circle at time τ. With τ = π/4 they meet (first just
+/// before π/4); with τ 0.6 earlier or later the disk is 0.6 from the circle when the robot
+/// passes the diagonal, and they never come within 0.1.
+#[test]
+fn a_disk_crossing_an_arc_before_at_and_after_the_car_is_decided_right() {
+    let start = State {
+        position: DVec2::new(1.0, 0.0),
+        heading: std::f64::consts::FRAC_PI_2,
+    };
+    let quarter = std::f64::consts::FRAC_PI_4;
+    let diagonal = DVec2::splat(std::f64::consts::FRAC_1_SQRT_2);
+    for (tau, meets) in [
+        (quarter - 0.6, false),
+        (quarter, true),
+        (quarter + 0.6, false),
+    ] {
+        // At t = 0 the disk's centre is 1 + τ from the origin along the diagonal.
+        let disk = Obstacle::circle(diagonal * (1.0 + tau), 0.1);
+        let (problem, path, curves) = on_arc(
+            start,
+            1.0,
+            std::f64::consts::FRAC_PI_2,
+            disk,
+            Some(Trajectory::Velocity(-diagonal)),
+        );
+        let verdict = judge::validate_curves_in_time(&problem, &path, &curves);
+        // The exact distance at t: |(cos t, sin t) − (1 + τ − t)·d|, sampled finely.
+        let distance =
+            |t: f64| (DVec2::new(t.cos(), t.sin()) - diagonal * (1.0 + tau - t)).length() - 0.1;
+        let n = 400_000;
+        let sampled = (0..=n)
+            .map(|k| distance(std::f64::consts::FRAC_PI_2 * k as f64 / n as f64))
+            .fold(f64::INFINITY, f64::min);
+        let least = judge::curve_clearance_over_time(&problem, &curves, 1.0);
+        if meets {
+            let Err(Violation::MovingCollision { time, .. }) = verdict else {
+                panic!("τ = {tau}: {verdict:?}")
+            };
+            assert!(time < quarter && distance(time).abs() < 1e-5, "{time}");
+            assert!(sampled < 0.0 && least <= 1e-6);
+        } else {
+            assert_eq!(verdict, Ok(()), "τ = {tau}");
+            // Within the sampling's own error (speed ≤ 2 over a step of π/2 / 4·10⁵).
+            assert!(
+                least <= sampled + 1e-9 && least >= sampled - 1e-5,
+                "{least} vs {sampled}"
+            );
+        }
+    }
+}
+
+/// A random arc near the origin: its start, radius and signed sweep.
+fn random_arc(rng: &mut ChaCha8Rng) -> (State, f64, f64) {
+    let start = State {
+        position: DVec2::new(rng.random_range(-4.0..4.0), rng.random_range(-4.0..4.0)),
+        heading: rng.random_range(-3.2..3.2),
+    };
+    let radius = rng.random_range(0.5..3.0);
+    let sweep = rng.random_range(0.2..6.2) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+    (start, radius, sweep)
+}
+
+/// What sampling a car's arc (at speed 1) at `n` instants says, as [`sampled`] for legs: the
+/// relative place moves at most `1 + the obstacle's top speed`.
+fn sampled_arc(
+    problem: &Problem,
+    curve: &Curve,
+    motion: Option<&Trajectory>,
+    n: usize,
+) -> (Option<bool>, f64) {
+    let shape = &problem.obstacles[0];
+    let duration = curve.length();
+    let step = duration / (n - 1) as f64;
+    let mut least = f64::INFINITY;
+    for k in 0..n {
+        let t = step * k as f64;
+        let offset = motion.map_or(DVec2::ZERO, |m| m.offset(t));
+        let p = curve.state_at(t).position - offset;
+        if point_meets(shape, p) {
+            return (Some(true), 0.0);
+        }
+        least = least.min(segment_distance(shape, p, p));
+    }
+    let fastest = 1.0 + motion.map_or(0.0, Trajectory::top_speed);
+    let conclusive = least > fastest * step / 2.0 + 1e-9;
+    (conclusive.then_some(false), least)
+}
+
+#[test]
+fn random_arcs_agree_with_sampling_in_time_for_every_obstacle_kind() {
+    let mut rng = ChaCha8Rng::seed_from_u64(20261223);
+    for kind in 0..3 {
+        let (mut conclusive, mut met) = (0, 0);
+        while conclusive < 100_000 {
+            let obstacle = shape(kind, &mut rng);
+            let motion = motion(&mut rng);
+            let (start, radius, sweep) = random_arc(&mut rng);
+            let (problem, path, curves) =
+                on_arc(start, radius, sweep, obstacle, Some(motion.clone()));
+            let judged = judge::validate_curves_in_time(&problem, &path, &curves);
+            let (mut truth, mut sampled_least) =
+                sampled_arc(&problem, &curves[0], Some(&motion), 64);
+            if truth.is_none() {
+                (truth, sampled_least) = sampled_arc(&problem, &curves[0], Some(&motion), 4096);
+            }
+            let Some(truth) = truth else { continue };
+            conclusive += 1;
+            met += usize::from(truth);
+            let at = format!(
+                "kind {kind}: {:?} {motion:?} {start:?} {radius} {sweep}",
+                problem.obstacles[0]
+            );
+            assert_eq!(judged.is_err(), truth, "{at}: {judged:?}");
+            if !truth {
+                let least = judge::curve_clearance_over_time(&problem, &curves, 1.0);
+                assert!(
+                    least <= sampled_least + 1e-9,
+                    "{at}: {least} > {sampled_least}"
+                );
+            }
+        }
+        // Both verdicts are well represented (an arc sweeps less of the plane than a leg).
+        assert!(
+            met > 5_000 && met < 95_000,
+            "kind {kind}: {met} of 10^5 meet"
+        );
+    }
+}
+
+/// Held still, an obstacle is decided by the certified search as by the exact static arc test,
+/// and its least distance over time is the static one.
+#[test]
+fn arcs_among_obstacles_held_still_agree_with_the_static_judge() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let still = Trajectory::Velocity(DVec2::ZERO);
+    for case in 0..20_000 {
+        let obstacle = shape(case % 3, &mut rng);
+        let (start, radius, sweep) = random_arc(&mut rng);
+        let (problem, path, curves) = on_arc(start, radius, sweep, obstacle, Some(still.clone()));
+        let Placed::Arc(arc) = curves[0].placed().next().unwrap() else {
+            unreachable!("one turning piece")
+        };
+        let exact = judge::predicates::arc_distance(&problem.obstacles[0], &arc);
+        let judged = judge::validate_curves_in_time(&problem, &path, &curves).is_err();
+        // Within a hair of touching (where the search's resolution in time leaves it a few
+        // 1e-12 of the radius), either verdict is right.
+        if exact > 1e-9 || exact == 0.0 {
+            assert_eq!(judged, exact == 0.0, "case {case}: {exact}");
+        }
+        let least = judge::curve_clearance_over_time(&problem, &curves, 1.0);
+        // Never above the truth, and below it by at most twice the resolution, 2e-7 here.
+        assert!(
+            least <= exact + 1e-12 && least >= exact - 4e-7,
+            "case {case}: {least} vs {exact}"
         );
     }
 }

@@ -241,7 +241,7 @@ impl Checker<'_> {
             .filter_map(|(i, (o, shape))| {
                 let field = format!("obstacles[{i}]");
                 let motion = self.motion(o.get_ref(), &field, shape.as_ref()?)?;
-                self.motion_allowed(o.get_ref(), &field, &raw, speed.is_some());
+                self.motion_allowed(o.get_ref(), &field, speed.is_some());
                 Some((i, motion))
             })
             .collect();
@@ -378,8 +378,8 @@ impl Checker<'_> {
         fine.then_some(knots)
     }
 
-    /// A moving obstacle needs the robot's `speed`, and a point robot (no `turning_radius`).
-    fn motion_allowed(&mut self, o: &RawObstacle, field: &str, raw: &RawScenario, speed: bool) {
+    /// A moving obstacle needs the robot's `speed`.
+    fn motion_allowed(&mut self, o: &RawObstacle, field: &str, speed: bool) {
         let (key, span) = match (&o.velocity, &o.waypoints) {
             (Some(v), _) => ("velocity", v.span()),
             (None, Some(w)) => ("waypoints", w.span()),
@@ -398,13 +398,6 @@ impl Checker<'_> {
                 self,
                 "a moving obstacle needs the robot's top `speed` (world units per unit of time) \
                  at the top of the file",
-            );
-        }
-        if raw.turning_radius.is_some() {
-            refuse(
-                self,
-                "moving obstacles are judged for a point robot only: remove `turning_radius` or \
-                 the motion",
             );
         }
     }
@@ -997,8 +990,9 @@ radius = 0.5
             m[0].contains("give `velocity` or `waypoints`, not both"),
             "{m:?}"
         );
-        let m = moving("velocity = [1, 0]", "speed = 1\nturning_radius = 1\n");
-        assert!(m[0].contains("judged for a point robot only"), "{m:?}");
+        // A car among moving obstacles is judged along its curves in time.
+        let car = format!("speed = 1\nturning_radius = 1\n{BASE}{disk}\nvelocity = [1, 0]\n");
+        assert_eq!(load(&car).unwrap().problem.turning_radius, Some(1.0));
         let m = moving("velocity = [1, 0]", "speed = 0\n");
         assert!(
             m[0].contains("field `speed`: must be positive, got 0"),
