@@ -11,8 +11,7 @@
 //! serialises; everything shown is computed by the page from that document, so what the
 //! page counts can be checked against the row.
 
-use planner_core::trace::curve_points;
-use planner_core::{Curve, Event, Pose, Problem};
+use planner_core::{Event, Pose, Problem};
 use serde_json::{Value, json};
 
 use crate::record::{TrialRecord, TrialStatus};
@@ -36,9 +35,11 @@ pub struct TrialView<'a> {
     pub record: &'a TrialRecord,
     /// The planner's events, in order.
     pub events: &'a [Event],
-    /// The returned path and the curves joining it (none: straight).
-    pub path: (&'a [Pose], &'a [Curve]),
-    /// The time at each point of a straight path as the judge drives it, where time matters.
+    /// The returned path's poses.
+    pub path: &'a [Pose],
+    /// The points it is drawn through (along its curves for a curved path: `paths.csv`'s).
+    pub drawn: Vec<Pose>,
+    /// The time at each drawn point as the judge drives the path, where time matters.
     pub times: Option<Vec<f64>>,
     /// The judge's reason for rejecting the path.
     pub verdict: Option<judge::Violation>,
@@ -60,19 +61,15 @@ pub fn trial_page(input: &TrialInput<'_>, traced: &TracedTrial) -> anyhow::Resul
     let verdict = solved
         .then(|| crate::trial::verdict(input.spec, outcome).err())
         .flatten();
-    let times = outcome
-        .curves
-        .is_empty()
-        .then(|| crate::trial::pose_times(input.spec, outcome))
-        .flatten();
     page(&TrialView {
         scenario: input.scenario,
         planner: input.planner_label,
         problem: input.problem,
         record: &traced.result.record,
         events: &traced.events,
-        path: (&outcome.path, &outcome.curves),
-        times,
+        path: &outcome.path,
+        drawn: crate::trial::drawn_poses(outcome),
+        times: crate::trial::drawn_times(input.spec, outcome),
         verdict,
     })
 }
@@ -105,15 +102,8 @@ pub fn page(view: &TrialView<'_>) -> anyhow::Result<String> {
 fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
     let problem: Value = serde_json::from_str(&external::protocol::problem_json(view.problem))?;
     let r = view.record;
-    let (poses, curves) = view.path;
-    let drawn: Vec<[f64; 2]> = if curves.is_empty() {
+    let xy = |poses: &[Pose]| -> Vec<[f64; 2]> {
         poses.iter().map(|p| [p.position.x, p.position.y]).collect()
-    } else {
-        let mut points = vec![[poses[0].position.x, poses[0].position.y]];
-        for curve in curves {
-            points.extend(curve_points(curve).iter().skip(1).map(|p| [p.x, p.y]));
-        }
-        points
     };
     let document = json!({
         "scenario": view.scenario,
@@ -132,10 +122,8 @@ fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
             "valid": r.valid,
         },
         "events": rounded(serde_json::to_value(view.events)?),
-        "path": rounded(serde_json::to_value(drawn)?),
-        "path_poses": rounded(serde_json::to_value(
-            poses.iter().map(|p| [p.position.x, p.position.y]).collect::<Vec<_>>()
-        )?),
+        "path": rounded(serde_json::to_value(xy(&view.drawn))?),
+        "path_poses": rounded(serde_json::to_value(xy(view.path))?),
         "verdict": view.verdict.as_ref().map(|v| json!({
             "message": v.to_string(),
             "segment": v.place(),

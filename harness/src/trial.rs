@@ -207,7 +207,7 @@ pub fn verdict(problem: &scenario::Problem, outcome: &Outcome) -> Result<(), jud
 
 /// The time at each pose of the outcome's path: its own, or at top speed from t = 0; `None`
 /// for an untimed path on a problem without a speed.
-pub(crate) fn pose_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>> {
+fn pose_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>> {
     if !outcome.times.is_empty() {
         return Some(outcome.times.clone());
     }
@@ -220,12 +220,7 @@ fn arrival_time(problem: &scenario::Problem, outcome: &Outcome) -> Option<f64> {
     if outcome.path.is_empty() {
         return None;
     }
-    if outcome.times.is_empty() && !outcome.curves.is_empty() {
-        let speed = problem.timing.as_ref()?.speed;
-        let length: f64 = outcome.curves.iter().map(planner_core::Curve::length).sum();
-        return Some(length / speed);
-    }
-    pose_times(problem, outcome)?.last().copied()
+    drawn_times(problem, outcome)?.last().copied()
 }
 
 /// The least time any path could arrive in: the straight-line distance from the start to the
@@ -236,33 +231,35 @@ fn arrival_bound(problem: &scenario::Problem) -> Option<f64> {
     Some((distance - problem.goal_tolerance).max(0.0) / speed)
 }
 
-/// The time at each drawn point of the path: the poses' own when the drawn points are the
-/// poses, else the length along the drawn points over the top speed.
-fn drawn_times(
-    problem: &scenario::Problem,
-    outcome: &Outcome,
-    drawn: &[planner_core::Pose],
-) -> Option<Vec<f64>> {
-    if !outcome.times.is_empty() && drawn.len() == outcome.times.len() {
-        return Some(outcome.times.clone());
+/// The time at each drawn point of the path ([`drawn_poses`]) as the judge drives it: a
+/// polyline's own times, or at top speed from t = 0; for a curved path, the length along its
+/// curves over the top speed.
+pub(crate) fn drawn_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>> {
+    if outcome.curves.is_empty() {
+        return pose_times(problem, outcome);
     }
     let speed = problem.timing.as_ref()?.speed;
-    Some(judge::times_at_speed(drawn, speed))
+    let drawn = drawn_along(&outcome.curves);
+    Some(drawn.iter().map(|&(_, along)| along / speed).collect())
 }
 
 /// The path's clearance: `fixed`, the metrics' distance to the obstacles where they are drawn,
-/// or for a timed path or on a problem whose obstacles move, the least distance over time (none
-/// for a curved path there, which is not judged in time).
+/// or for a timed path or on a problem whose obstacles move, the least distance over time (a
+/// curved path driven at top speed; none for one with its own times, which is not judged).
 fn clearance(problem: &scenario::Problem, outcome: &Outcome, fixed: f64) -> Option<f64> {
     let timed = problem.has_motion() || !outcome.times.is_empty();
     if !timed {
         return Some(fixed);
     }
-    let times = pose_times(problem, outcome)?;
+    if outcome.curves.is_empty() {
+        let times = pose_times(problem, outcome)?;
+        return Some(judge::clearance_over_time(problem, &outcome.path, &times));
+    }
+    let speed = problem.timing.as_ref()?.speed;
     outcome
-        .curves
+        .times
         .is_empty()
-        .then(|| judge::clearance_over_time(problem, &outcome.path, &times))
+        .then(|| judge::curve_clearance_over_time(problem, &outcome.curves, speed))
 }
 
 fn measure(
@@ -319,7 +316,7 @@ fn measure(
     };
     let path = if input.keep_path {
         let drawn = drawn_poses(outcome);
-        let times = drawn_times(input.spec, outcome, &drawn);
+        let times = drawn_times(input.spec, outcome);
         drawn
             .iter()
             .enumerate()
@@ -366,15 +363,26 @@ pub fn drawn_poses(outcome: &Outcome) -> Vec<Pose> {
     if outcome.curves.is_empty() {
         return outcome.path.clone();
     }
-    let mut poses = Vec::new();
-    let mut along = Vec::new();
-    for (i, curve) in outcome.curves.iter().enumerate() {
+    drawn_along(&outcome.curves)
+        .into_iter()
+        .map(|(pose, _)| pose)
+        .collect()
+}
+
+/// The drawn points of a curved path ([`drawn_poses`]), each with its length along the curves
+/// from the path's start.
+fn drawn_along(curves: &[planner_core::Curve]) -> Vec<(Pose, f64)> {
+    let mut drawn = Vec::new();
+    let (mut along, mut before) = (Vec::new(), 0.0);
+    for (i, curve) in curves.iter().enumerate() {
         along.clear();
-        curve.sample(curve.radius() / DRAWN_POINTS_PER_RADIUS, &mut along);
+        curve.sample_along(curve.radius() / DRAWN_POINTS_PER_RADIUS, &mut along);
         // Each curve starts where the previous one ended.
-        poses.extend(along.iter().skip(usize::from(i > 0)));
+        let skip = usize::from(i > 0);
+        drawn.extend(along.iter().skip(skip).map(|&(pose, s)| (pose, before + s)));
+        before += curve.length();
     }
-    poses
+    drawn
 }
 
 #[cfg(test)]

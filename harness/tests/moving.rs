@@ -262,3 +262,100 @@ fn the_replanning_layers_checks_are_counted() {
         outcome.counters.collision_checks
     );
 }
+
+/// The car crossing's disks at time t, from the file (hand-made): unit disks centred at
+/// (5, 1 + t) and (7, 9 − t).
+fn car_disks(t: f64) -> [planner_core::DVec2; 2] {
+    [
+        planner_core::DVec2::new(5.0, 1.0 + t),
+        planner_core::DVec2::new(7.0, 9.0 - t),
+    ]
+}
+
+/// `rrt-dubins` plans on the car crossing as it stands at t = 0 and drives its curves at top
+/// speed: each trial's verdict is what 20 001 samples of the driven curves see (a valid path
+/// keeps clear of both disks at every sample; a rejected one is within 1e-3 of a disk at the
+/// judge's time of first contact, and clear of both a little before it), and `paths.csv`'s
+/// last time is the arrival along the curves.
+#[test]
+fn a_cars_curves_among_moving_disks_are_judged_as_sampling_sees_them() {
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../scenarios/moving-crossing-car.toml");
+    let scenario = Scenario::load(&file).unwrap();
+    let problem = Problem::new(&scenario.problem);
+    let built = harness::registry::find("rrt-dubins")
+        .unwrap()
+        .build(&toml::Table::new())
+        .unwrap();
+    let (mut valid, mut hit) = (0, 0);
+    for seed in 0..12 {
+        let outcome = built.planner.plan(
+            &problem,
+            &mut planner_core::seed::trial_rng(seed),
+            &PlanOptions::default(),
+        );
+        if outcome.status != planner_core::Status::Solved {
+            continue;
+        }
+        let length: f64 = outcome.curves.iter().map(planner_core::Curve::length).sum();
+        let place = |t: f64| {
+            let mut s = t;
+            for curve in &outcome.curves {
+                if s <= curve.length() {
+                    return curve.state_at(s).position;
+                }
+                s -= curve.length();
+            }
+            outcome.curves.last().unwrap().end().position
+        };
+        let gap = |t: f64| {
+            car_disks(t)
+                .iter()
+                .map(|c| (place(t) - *c).length() - 1.0)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let sampled = (0..=20_000)
+            .map(|k| gap(length * k as f64 / 20_000.0))
+            .fold(f64::INFINITY, f64::min);
+        let verdict = judge::validate_untimed(&scenario.problem, &outcome.path, &outcome.curves);
+        match verdict {
+            Ok(()) => {
+                valid += 1;
+                assert!(sampled > 0.0, "seed {seed}: valid, but a sample is inside");
+            }
+            Err(judge::Violation::MovingCollision { time, .. }) => {
+                hit += 1;
+                assert!(
+                    gap(time).abs() < 1e-3,
+                    "seed {seed}: gap {} at {time}",
+                    gap(time)
+                );
+                assert!(gap(time - 0.01) > 0.0, "seed {seed}: met before {time}");
+            }
+            Err(other) => panic!("seed {seed}: {other}"),
+        }
+        let result = run_trial(&TrialInput {
+            scenario: &scenario.name,
+            spec: &scenario.problem,
+            problem: &problem,
+            planner_label: "rrt-dubins",
+            planner: built.planner.as_ref(),
+            simplify_attempts: None,
+            trial: 0,
+            seed,
+            beta: 1.0,
+            time_limit: None,
+            keep_path: true,
+            optimal_length: None,
+        });
+        let arrival = result.record.arrival_time.unwrap();
+        assert!((arrival - length).abs() < 1e-9);
+        let last = result.path.last().unwrap().time.unwrap();
+        assert!((last - arrival).abs() < 1e-9, "{last} vs {arrival}");
+        if result.record.valid {
+            let clearance = result.record.min_clearance.unwrap();
+            assert!(clearance <= sampled + 1e-9 && clearance > sampled - 1e-3);
+        }
+    }
+    assert!(valid >= 1 && hit >= 1, "{valid} valid, {hit} hit");
+}

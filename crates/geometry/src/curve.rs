@@ -396,15 +396,29 @@ impl Curve {
     /// Poses along the curve, start and end included, no further apart (along the curve) than
     /// `spacing`: every piece is cut into equal steps, so piece ends are always among them.
     pub fn sample(&self, spacing: f64, out: &mut Vec<Pose>) {
-        out.push(self.start.pose());
+        self.each_sample(spacing, |pose, _| out.push(pose));
+    }
+
+    /// [`Self::sample`] with each pose's length along the curve from its start.
+    pub fn sample_along(&self, spacing: f64, out: &mut Vec<(Pose, f64)>) {
+        self.each_sample(spacing, |pose, along| out.push((pose, along)));
+    }
+
+    fn each_sample(&self, spacing: f64, mut visit: impl FnMut(Pose, f64)) {
+        visit(self.start.pose(), 0.0);
         let mut at = self.start_moving();
+        let mut before = 0.0;
         for piece in self.pieces().iter().filter(|p| p.length > 0.0) {
             let steps = (piece.length / spacing).ceil().max(1.0) as usize;
             for k in 1..=steps {
                 let run = piece.length * k as f64 / steps as f64;
-                out.push(at.advance(piece.motion, run, self.radius).state.pose());
+                visit(
+                    at.advance(piece.motion, run, self.radius).state.pose(),
+                    before + run,
+                );
             }
             at = at.advance(piece.motion, piece.length, self.radius);
+            before += piece.length;
         }
     }
 
