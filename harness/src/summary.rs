@@ -5,9 +5,10 @@
 //! same everywhere: counters, the reported count and timing over every trial; path metrics
 //! (`path_nodes` to `objective_j`, `length_ratio`, `arrival_time`, `arrival_ratio`) over valid
 //! paths only, since a failed trial has no path and an invalid one is not an answer (a path
-//! through an obstacle is short, and would make its planner look best); the rates over every trial, with Wilson intervals instead of
-//! bootstrap ones. Solved-but-invalid paths are counted on their own (`invalid_rate`), and
-//! [`invalid_values`] gives their path metrics for a report to show apart.
+//! through an obstacle is short, and would make its planner look best); the rates over every
+//! trial, with Wilson intervals instead of bootstrap ones. Solved-but-invalid paths are counted
+//! on their own (`invalid_rate`), and [`invalid_values`] gives their path metrics for a report
+//! to show apart.
 
 use rayon::prelude::*;
 use serde::Serialize;

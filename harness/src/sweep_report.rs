@@ -1,7 +1,8 @@
 //! The report's sweep section: for each swept quantity, success rate, CPU time and length ratio
-//! (and on moving maps the arrival ratio) against it, a line per planner, each point with its 95 % interval, as charts and a table;
-//! and its series section: the same figures pooled over each series of scenarios named alike
-//! but for a trailing `-N` that is not a sweep (the problems of one Moving AI map).
+//! (and on moving maps the arrival ratio) against it, a line per planner, each point with its
+//! 95 % interval, as charts and a table; and its series section: the same figures pooled over
+//! each series of scenarios named alike but for a trailing `-N` that is not a sweep (the
+//! problems of one Moving AI map).
 //!
 //! Design choices: a map family's sweep pools, at each swept value, every trial of every map
 //! generated with that value (maps share their seeds across values, so the lines compare like

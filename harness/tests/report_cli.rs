@@ -239,10 +239,12 @@ fn tables_have_every_row_and_reports_are_reproducible() {
 
     let comparisons = std::fs::read_to_string(out.join("comparisons.csv")).unwrap();
     let pairs = PLANNERS.len() * (PLANNERS.len() - 1) / 2;
-    // Without `simplify` no trial has a simplified length, and empty groups are not compared.
+    // Without `simplify` no trial has a simplified length, on static maps none an arrival time,
+    // and empty groups are not compared.
+    let empty = ["path_length_simplified", "arrival_time", "arrival_ratio"];
     let non_rate = harness::summary::METRICS
         .iter()
-        .filter(|m| m.over != harness::summary::Over::Rate && m.name != "path_length_simplified")
+        .filter(|m| m.over != harness::summary::Over::Rate && !empty.contains(&m.name))
         .count();
     assert_eq!(comparisons.lines().count(), 1 + 2 * pairs * non_rate);
 

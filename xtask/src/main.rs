@@ -431,16 +431,18 @@ fn curvature_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The moving-obstacle experiment: one run of `scenarios/moving.toml` and its report, without
-/// step-through pages (the view draws obstacles where they are at t = 0).
+/// The moving-obstacle experiment: one run of `scenarios/moving.toml` and its report, with the
+/// step-through pages that play its trials in time.
 fn moving_suite(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     run_and_report(
         ("Moving-obstacle experiment", "scenarios/moving.toml", "10"),
         trials,
         out,
-        &["--no-views"],
+        &[],
     )?;
-    println!("\nResults:\n  {out}/README.md  (the report: valid paths against obstacle speed)");
+    println!(
+        "\nResults:\n  {out}/README.md  (the report: validity and arrival against obstacle speed)"
+    );
     println!("  {out}/trials.csv, summary.csv, comparisons.csv");
     Ok(())
 }

@@ -212,7 +212,8 @@ fn check_in_time(harness: &Path, root: &Path, dir: &Path) -> anyhow::Result<()> 
         "at the judge's contact the page's robot is {gap} from a disk"
     );
     println!(
-        "view-check: rrt-connect on moving-crossing: at the contact t = {contact:.4} the robot is {gap:.1e} from a disk"
+        "view-check: rrt-connect on moving-crossing: at the contact t = {contact:.4} the robot \
+         is {gap:.1e} from a disk"
     );
 
     let page = check(harness, root, dir, "rrt-st", "moving-crossing")?;
@@ -242,7 +243,8 @@ fn check_in_time(harness: &Path, root: &Path, dir: &Path) -> anyhow::Result<()> 
         "rrt-st's robot, accepted by the judge, is drawn inside a disk ({least})"
     );
     println!(
-        "view-check: rrt-st on moving-crossing: its robot clear of both disks at 9 instants (least gap {least:.3})"
+        "view-check: rrt-st on moving-crossing: its robot clear of both disks at 9 instants \
+         (least gap {least:.3})"
     );
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! The answer paragraph a report opens with: which planner is fastest, which finds the shortest
-//! valid paths, which arrives first where obstacles move, and which fails, on which maps; for the paper's experiment, the verdict on its
-//! claim first.
+//! valid paths, which arrives first where obstacles move, and which fails, on which maps; for
+//! the paper's experiment, the verdict on its claim first.
 //!
 //! Design choice: the criteria are fixed and stated in the paragraph (fastest, shortest and
 //! earliest among
