@@ -183,20 +183,7 @@ fn the_problems_of_a_moving_ai_map_are_pooled_as_a_series() {
          id = \"grid-astar\"\n\n[[planners]]\nid = \"rrt\"\n",
         fixtures.join("rooms.map.scen").to_str().unwrap()
     );
-    std::fs::write(dir.join("exp.toml"), experiment).unwrap();
-    let out = dir.join("out");
-    check(
-        harness()
-            .args(["run", "--quiet", "--experiment"])
-            .arg(dir.join("exp.toml"))
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap(),
-    );
-    check(harness().arg("report").arg(&out).output().unwrap());
-    let rows: Vec<TrialRecord> = read_csv(&out.join("trials.csv")).unwrap();
-    let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
+    let (rows, readme) = run_and_report(&dir, &experiment, &[]);
     let scenarios = rows
         .iter()
         .map(|r| r.scenario.as_str())
@@ -240,6 +227,33 @@ id = "rrt-connect"
 id = "rrt-st"
 "#;
 
+/// `harness run` of `experiment` (written to `dir/exp.toml`, with `flags`) into `dir/out` and
+/// its report: the trials and the report's text.
+fn run_and_report(
+    dir: &std::path::Path,
+    experiment: &str,
+    flags: &[&str],
+) -> (Vec<TrialRecord>, String) {
+    std::fs::write(dir.join("exp.toml"), experiment).unwrap();
+    let out = dir.join("out");
+    check(
+        harness()
+            .args(["run", "--quiet", "--experiment"])
+            .arg(dir.join("exp.toml"))
+            .args(flags)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap(),
+    );
+    check(harness().arg("report").arg(&out).output().unwrap());
+    let rows = read_csv(&out.join("trials.csv")).unwrap();
+    (
+        rows,
+        std::fs::read_to_string(out.join("README.md")).unwrap(),
+    )
+}
+
 /// The median of a path quantity over the valid paths among `rows`, as numpy's default.
 fn valid_median(rows: &[&TrialRecord], value: fn(&TrialRecord) -> Option<f64>) -> Option<f64> {
     let mut v: Vec<f64> = rows
@@ -255,22 +269,9 @@ fn valid_median(rows: &[&TrialRecord], value: fn(&TrialRecord) -> Option<f64>) -
 #[test]
 fn a_moving_sweep_reports_arrival_against_obstacle_speed() {
     let dir = scratch("sweep-moving");
-    std::fs::write(dir.join("exp.toml"), MOVING).unwrap();
-    let out = dir.join("out");
-    check(
-        harness()
-            .args(["run", "--quiet", "--no-views", "--experiment"])
-            .arg(dir.join("exp.toml"))
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap(),
-    );
-    check(harness().arg("report").arg(&out).output().unwrap());
-    let rows: Vec<TrialRecord> = read_csv(&out.join("trials.csv")).unwrap();
-    let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
+    let (rows, readme) = run_and_report(&dir, MOVING, &["--no-views"]);
     assert!(
-        out.join("sweep-arrival-ratio-crossing-maps-obstacle_speed.svg")
+        dir.join("out/sweep-arrival-ratio-crossing-maps-obstacle_speed.svg")
             .is_file()
     );
     // Each line's arrival-ratio cell (the table's last) at each speed, computed here.
