@@ -24,8 +24,9 @@ const EXTERNAL_EXAMPLE: [&str; 4] = [
     "params={step = 5.0}",
 ];
 
-/// One planner of each family photographed at its last step: planner, scenario, file.
-const SCREENSHOTS: [(&str, &str, &str); 7] = [
+/// One planner of each family photographed at its last step, and a static planner met by a
+/// moving disk, at the judge's contact: planner, scenario, file.
+const SCREENSHOTS: [(&str, &str, &str); 8] = [
     ("dccppa", "paper-figure", "dccppa.png"),
     ("rrt-star", "forest-12", "rrt-star.png"),
     ("prm", "forest-12", "prm.png"),
@@ -33,6 +34,7 @@ const SCREENSHOTS: [(&str, &str, &str); 7] = [
     ("visibility", "forest-12", "visibility.png"),
     ("grid-astar", "grid-rooms", "grid-astar.png"),
     ("external", "forest-12", "external.png"),
+    ("rrt-connect", "moving-crossing", "moving.png"),
 ];
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
