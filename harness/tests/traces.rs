@@ -127,14 +127,36 @@ fn replanned_planners_events_tally_to_their_counters() {
         let planner = registry::find(id).unwrap().build(&params).unwrap();
         for seed in 0..4 {
             let at = format!("{id} replanned, seed {seed}");
-            assert_traced(planner.planner.as_ref(), &problem, seed, &at);
+            let (outcome, events) = assert_traced(planner.planner.as_ref(), &problem, seed, &at);
+            // Each round starts where and when the driven path has the robot, the first at the
+            // start at t = 0.
+            let rounds: Vec<([f64; 2], f64)> = events
+                .iter()
+                .filter_map(|e| match e {
+                    Event::Round { at, t } => Some((*at, *t)),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(rounds.first(), Some(&([1.0, 5.0], 0.0)), "{at}");
+            if outcome.status == Status::Solved {
+                for (place, t) in rounds {
+                    let i = outcome.times.iter().position(|&s| s == t).expect(&at);
+                    let p = outcome.path[i].position;
+                    assert_eq!([p.x, p.y], place, "{at}: round at t = {t}");
+                }
+            }
         }
     }
 }
 
 /// One plan's events tally to its counters, tracing changes nothing it returns, and its last
-/// `path` event is the path it returned.
-fn assert_traced(planner: &dyn Planner, problem: &scenario::Problem, seed: u64, at: &str) {
+/// `path` event is the path it returned; returns the plan and its events.
+fn assert_traced(
+    planner: &dyn Planner,
+    problem: &scenario::Problem,
+    seed: u64,
+    at: &str,
+) -> (Outcome, Vec<Event>) {
     let trace = Trace::new();
     let traced_options = PlanOptions {
         trace: Some(trace.clone()),
@@ -185,4 +207,5 @@ fn assert_traced(planner: &dyn Planner, problem: &scenario::Problem, seed: u64, 
         Status::Failed(_) if at.contains("replanned") => {}
         Status::Failed(_) => assert!(last_path.is_none(), "{at}"),
     }
+    (traced, events)
 }

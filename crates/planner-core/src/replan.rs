@@ -15,8 +15,8 @@
 //! time, as for every planner. The counters add up over the rounds, and the layer's own
 //! collision checks (each leg tried in time, each kept leg tried on the map as it stands, each
 //! escape tried) count with them and trace as `check` events, so a replanned planner's
-//! `collision_checks` is all the checking its robot needed; its trace ends with the path it
-//! drove. Curved plans are refused: the robot drives the straight segments between poses.
+//! `collision_checks` is all the checking its robot needed; each round's events follow a
+//! `round` event (where and when it starts), and the trace ends with the path it drove. Curved plans are refused: the robot drives the straight segments between poses.
 
 use std::cell::Cell;
 
@@ -271,6 +271,12 @@ impl Replanning {
             }
             if deadline.passed() {
                 return Outcome::failed(Failure::Timeout, counters);
+            }
+            if let Some(trace) = checks.trace {
+                trace.push(Event::Round {
+                    at: xy(here),
+                    t: now,
+                });
             }
             // The map as it stands: static to the planner asked (no time, no copy of the
             // moving world).

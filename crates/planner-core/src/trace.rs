@@ -144,6 +144,14 @@ pub enum Event {
         /// The point returned to.
         to: Xy,
     },
+    /// Replanning starts a round: the robot is at `at` at time `t`, and the planner is asked
+    /// again on the map as it then stands (its vertices are numbered afresh).
+    Round {
+        /// Where the robot is.
+        at: Xy,
+        /// When.
+        t: f64,
+    },
     /// A path found, or a better one (its length `cost`).
     Path {
         /// Its points.
@@ -183,8 +191,12 @@ pub fn check_events(events: &[Event]) -> Result<(), String> {
         if empty {
             return Err(format!("event {i}: has no points"));
         }
-        if let Event::Vertex { id, .. } = event {
-            vertices.insert(*id);
+        match event {
+            Event::Vertex { id, .. } => {
+                vertices.insert(*id);
+            }
+            Event::Round { .. } => vertices.clear(),
+            _ => {}
         }
     }
     Ok(())
