@@ -16,7 +16,8 @@
 //! collision checks (each leg tried in time, each kept leg tried on the map as it stands, each
 //! escape tried) count with them and trace as `check` events, so a replanned planner's
 //! `collision_checks` is all the checking its robot needed; each round's events follow a
-//! `round` event (where and when it starts), and the trace ends with the path it drove. Curved plans are refused: the robot drives the straight segments between poses.
+//! `round` event (where and when it starts), and the trace ends with the path it drove. Curved
+//! plans are refused: the robot drives the straight segments between poses.
 
 use std::cell::Cell;
 
