@@ -12,15 +12,15 @@
 //! the radius) is a contact, and its start the first contact: touching is a collision, as
 //! everywhere. The least distance over time is the same search as a branch and bound, to
 //! [`CONTACT_SLACK`] of the map's size, and never above the truth. Obstacles that do not move
-//! are judged with the exact static arc tests ([`crate::validate_route`]).
+//! are judged with the exact static arc tests ([`crate::validate_route`]) and distances.
 
 use geometry::arc::Arc;
 use geometry::curve::Placed;
 use geometry::{Curve, DVec2, Obstacle, Pose, Trajectory};
 use scenario::Problem;
 
-use crate::predicates::{segment_distance, segment_meets};
-use crate::spacetime::{first_contact, relative_stretches};
+use crate::predicates::{arc_distance, segment_distance, segment_meets};
+use crate::spacetime::{first_contact, relative_stretches, steady_stretches};
 use crate::validity::{Violation, validate_route};
 
 /// Resolution of the least distance over time on an arc, relative to the map's size.
@@ -88,22 +88,16 @@ impl ArcInTime<'_> {
         w * w * v * v / (8.0 * self.arc.radius)
     }
 
-    /// The stretches between the obstacle's knots, in time order.
-    fn steady_stretches(&self) -> Vec<(f64, f64)> {
-        let mut cuts = vec![self.t0];
-        cuts.extend(self.motion.breaks_within(self.t0, self.t1));
-        cuts.push(self.t1);
-        cuts.windows(2).map(|w| (w[0], w[1])).collect()
-    }
-
     /// The first time the robot touches `shape` on the arc, if it does (to [`TIME_SLACK`] of
     /// the arc's duration).
     fn first_contact(&self, shape: &Obstacle) -> Option<f64> {
         let slack = TIME_SLACK * (self.t1 - self.t0);
-        self.steady_stretches().into_iter().find_map(|(a, b)| {
-            let ends = ((a, self.relative_at(a)), (b, self.relative_at(b)));
-            self.contact_within(shape, ends.0, ends.1, slack)
-        })
+        steady_stretches(self.motion, self.t0, self.t1)
+            .into_iter()
+            .find_map(|(a, b)| {
+                let ends = ((a, self.relative_at(a)), (b, self.relative_at(b)));
+                self.contact_within(shape, ends.0, ends.1, slack)
+            })
     }
 
     /// [`Self::first_contact`] within one steady stretch, from its ends' relative places.
@@ -131,7 +125,7 @@ impl ArcInTime<'_> {
     /// `scale`, lowering `best`: a branch and bound on the same stray bound.
     fn least_distance(&self, shape: &Obstacle, scale: f64, best: &mut f64) {
         let slack = CONTACT_SLACK * scale;
-        for (a, b) in self.steady_stretches() {
+        for (a, b) in steady_stretches(self.motion, self.t0, self.t1) {
             let (qa, qb) = (self.relative_at(a), self.relative_at(b));
             for q in [qa, qb] {
                 *best = best.min(segment_distance(shape, q, q));
@@ -222,22 +216,23 @@ pub fn validate_curves_in_time(
 }
 
 /// The least distance over time from the robot driving `curves` at `speed` from t = 0 to any
-/// obstacle, moving or not (to [`CONTACT_SLACK`] of the map's size on arcs near moving ones);
+/// obstacle: exact to the obstacles that do not move and along straight runs, to
+/// [`CONTACT_SLACK`] of the map's size (and never above the truth) on arcs near moving ones;
 /// infinity with no obstacles.
 pub fn curve_clearance_over_time(problem: &Problem, curves: &[Curve], speed: f64) -> f64 {
     let scale = scale(problem);
-    let still = Trajectory::Velocity(DVec2::ZERO);
     let mut least = f64::INFINITY;
     for (_, piece) in timed_pieces(curves, speed) {
         for (i, shape) in problem.obstacles.iter().enumerate() {
-            let motion = problem.motion_of(i).unwrap_or(&still);
-            match piece.piece {
-                Placed::Segment(a, b) => {
-                    for s in relative_stretches((a, piece.t0), (b, piece.t1), Some(motion)) {
+            let motion = problem.motion_of(i);
+            match (piece.piece, motion) {
+                (Placed::Segment(a, b), _) => {
+                    for s in relative_stretches((a, piece.t0), (b, piece.t1), motion) {
                         least = least.min(segment_distance(shape, s.from, s.to));
                     }
                 }
-                Placed::Arc(arc) => ArcInTime {
+                (Placed::Arc(arc), None) => least = least.min(arc_distance(shape, &arc)),
+                (Placed::Arc(arc), Some(motion)) => ArcInTime {
                     arc,
                     t0: piece.t0,
                     t1: piece.t1,

@@ -72,17 +72,24 @@ pub fn relative_stretches(
             a
         }
     };
+    steady_stretches(motion, t0, t1)
+        .into_iter()
+        .map(|(s0, s1)| Relative {
+            from: robot(s0) - motion.offset(s0),
+            to: robot(s1) - motion.offset(s1),
+            t0: s0,
+            t1: s1,
+        })
+        .collect()
+}
+
+/// The stretches of [t0, t1] between the knots of `motion`, in time order: over each the
+/// obstacle keeps one velocity.
+pub(crate) fn steady_stretches(motion: &Trajectory, t0: f64, t1: f64) -> Vec<(f64, f64)> {
     let mut cuts = vec![t0];
     cuts.extend(motion.breaks_within(t0, t1));
     cuts.push(t1);
-    cuts.windows(2)
-        .map(|w| Relative {
-            from: robot(w[0]) - motion.offset(w[0]),
-            to: robot(w[1]) - motion.offset(w[1]),
-            t0: w[0],
-            t1: w[1],
-        })
-        .collect()
+    cuts.windows(2).map(|w| (w[0], w[1])).collect()
 }
 
 /// The first time in `stretch` at which the robot touches `shape` (which the stretch is known

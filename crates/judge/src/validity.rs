@@ -225,6 +225,11 @@ pub fn validate_route(problem: &Problem, path: &[Pose], curves: &[Curve]) -> Res
         });
     }
     let scale = problem.bounds.size().max_element().max(1.0);
+    // An obstacle that moves is not where it is drawn when the car passes: the curves are
+    // judged against it in time ([`crate::validate_curves_in_time`]).
+    let fixed: Vec<usize> = (0..problem.obstacles.len())
+        .filter(|&i| problem.motion_of(i).is_none())
+        .collect();
     for (i, curve) in curves.iter().enumerate() {
         let miss = [(curve.start(), path[i]), (curve.end(), path[i + 1])]
             .into_iter()
@@ -258,10 +263,7 @@ pub fn validate_route(problem: &Problem, path: &[Pose], curves: &[Curve]) -> Res
             if !inside {
                 return Err(Violation::CurveOutOfBounds { curve: i });
             }
-            // An obstacle that moves is not where it is drawn when the car passes: the curves
-            // are judged against it in time ([`crate::validate_curves_in_time`]).
-            let fixed = |i: &usize| problem.motion_of(*i).is_none();
-            if let Some(obstacle) = (0..problem.obstacles.len()).filter(fixed).find(|&i| {
+            if let Some(obstacle) = fixed.iter().copied().find(|&i| {
                 let o = &problem.obstacles[i];
                 match piece {
                     Placed::Segment(a, b) => segment_meets(o, a, b),
