@@ -7,9 +7,8 @@
 //! the trace holds DCCPPA's local steps, its κ field on a grid at the threshold they name; where
 //! obstacles move (the map then gives the top speed and how each obstacle moves from where it
 //! draws it, at t = 0), the time at each point of the path, so the page can play the trial in
-//! time. Rust only
-//! serialises; everything shown is computed by the page from that document, so what the
-//! page counts can be checked against the row.
+//! time. Rust only serialises; everything shown is computed by the page from that document, so
+//! what the page counts can be checked against the row.
 
 use planner_core::{Event, Pose, Problem};
 use serde_json::{Value, json};

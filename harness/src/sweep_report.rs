@@ -120,19 +120,18 @@ fn cpu(rows: &[&TrialRecord]) -> Option<SweepPoint> {
 }
 
 fn length_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
-    median_point(valid_values(rows, |r| r.length_ratio))
+    summarized_median("length_ratio", rows)
 }
 
 fn arrival_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
-    median_point(valid_values(rows, |r| r.arrival_ratio))
+    summarized_median("arrival_ratio", rows)
 }
 
-/// A path quantity over the valid paths among `rows`.
-fn valid_values(rows: &[&TrialRecord], value: fn(&TrialRecord) -> Option<f64>) -> Vec<f64> {
-    rows.iter()
-        .filter(|r| r.status == TrialStatus::Solved && r.valid)
-        .filter_map(|r| value(r))
-        .collect()
+/// The median of a `summary.csv` metric over the trials it is defined on among `rows` (valid
+/// paths, for a path metric), as `summary.csv` counts them.
+fn summarized_median(name: &str, rows: &[&TrialRecord]) -> Option<SweepPoint> {
+    let metric = crate::summary::metric(name)?;
+    median_point(crate::summary::values(metric, rows.iter().copied()))
 }
 
 /// A line's trials at each swept value.

@@ -3,9 +3,8 @@
 //! the paper's experiment, the verdict on its claim first.
 //!
 //! Design choice: the criteria are fixed and stated in the paragraph (fastest, shortest and
-//! earliest among
-//! the planners with a valid path in at least [`RELIABLE`] of the trials; failing below
-//! [`FAILING`]), reference planners are left out (they are the yardstick), and every name and
+//! earliest among the planners with a valid path in at least [`RELIABLE`] of the trials; failing
+//! below [`FAILING`]), reference planners are left out (they are the yardstick), and every name and
 //! number comes from `summary.csv`'s rows, so the paragraph is reproduced with the report.
 
 use std::collections::BTreeMap;
