@@ -215,12 +215,19 @@ fn pose_times(problem: &scenario::Problem, outcome: &Outcome) -> Option<Vec<f64>
     Some(judge::times_at_speed(&outcome.path, speed))
 }
 
-/// When the robot reaches the path's end (its last time), if the path has times.
+/// When the robot reaches the path's end (its last time), if the path has times: a curved
+/// path's length along its curves over the top speed, which is [`drawn_times`]'s last without
+/// sampling the curves (every trial on a map with a speed asks).
 fn arrival_time(problem: &scenario::Problem, outcome: &Outcome) -> Option<f64> {
     if outcome.path.is_empty() {
         return None;
     }
-    drawn_times(problem, outcome)?.last().copied()
+    if outcome.curves.is_empty() {
+        return pose_times(problem, outcome)?.last().copied();
+    }
+    let speed = problem.timing.as_ref()?.speed;
+    let length: f64 = outcome.curves.iter().map(planner_core::Curve::length).sum();
+    Some(length / speed)
 }
 
 /// The least time any path could arrive in: the straight-line distance from the start to the
