@@ -78,14 +78,8 @@ fn write_problem(line: &mut String, problem: &Problem) {
         if i > 0 {
             line.push(',');
         }
-        write_obstacle(line, obstacle);
-        if let Some(motion) = moving.and_then(|m| m.motion(i)) {
-            // Inside the obstacle's object: drop its closing brace, add the motion.
-            line.pop();
-            line.push_str(r#","motion":"#);
-            write_motion(line, &motion.from_start());
-            line.push('}');
-        }
+        let motion = moving.and_then(|m| m.motion(i)).map(Trajectory::from_start);
+        write_obstacle(line, obstacle, motion.as_ref());
     }
     line.push_str("]}");
 }
@@ -137,21 +131,20 @@ fn pose(line: &mut String, pose: Pose) {
     }
 }
 
-fn write_obstacle(line: &mut String, obstacle: &Obstacle) {
+/// An obstacle's object, with its motion (as offsets from where it is drawn) when it moves.
+fn write_obstacle(line: &mut String, obstacle: &Obstacle, motion: Option<&Trajectory>) {
     match obstacle {
         Obstacle::Circle(c) => {
             line.push_str(r#"{"type":"circle","center":"#);
             point(line, c.center);
             line.push_str(r#","radius":"#);
             number(line, c.radius);
-            line.push('}');
         }
         Obstacle::Rect(r) => {
             line.push_str(r#"{"type":"rect","min":"#);
             point(line, r.min);
             line.push_str(r#","max":"#);
             point(line, r.max);
-            line.push('}');
         }
         Obstacle::Polygon(p) => {
             line.push_str(r#"{"type":"polygon","points":["#);
@@ -161,7 +154,7 @@ fn write_obstacle(line: &mut String, obstacle: &Obstacle) {
                 }
                 point(line, q);
             }
-            line.push_str("]}");
+            line.push(']');
         }
         Obstacle::Grid(g) => {
             line.push_str(r#"{"type":"grid","origin":"#);
@@ -177,9 +170,14 @@ fn write_obstacle(line: &mut String, obstacle: &Obstacle) {
                 );
                 line.push('"');
             }
-            line.push_str("]}");
+            line.push(']');
         }
     }
+    if let Some(motion) = motion {
+        line.push_str(r#","motion":"#);
+        write_motion(line, motion);
+    }
+    line.push('}');
 }
 
 /// A reply as the command writes it.
