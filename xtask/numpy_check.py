@@ -32,6 +32,13 @@ def values(rows, metric):
     return [float(r[metric]) for r in rows if r[metric] != ""]
 
 
+def over(metric):
+    """summary.csv's `over` column for `metric`, from the same definition as values()."""
+    if metric in RATES:
+        return "all_trials_rate"
+    return "valid_paths" if metric in PATH_METRICS else "all_trials"
+
+
 def close(a, b):
     return math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12)
 
@@ -47,6 +54,9 @@ def check(directory):
         for row in csv.DictReader(f):
             v = np.array(values(groups[(row["scenario"], row["planner"])], row["metric"]))
             where = f"{directory}: {row['scenario']} {row['planner']} {row['metric']}"
+            if row["over"] != over(row["metric"]):
+                problems.append(f"{where}: over {row['over']!r} != {over(row['metric'])!r}")
+                continue
             if int(row["n"]) != len(v):
                 problems.append(f"{where}: n {row['n']} != {len(v)}")
                 continue

@@ -117,7 +117,7 @@ const PROPERTIES: [Property; 15] = [
     Property {
         name: "solution segments",
         kind: "INTEGER",
-        value: |r| solved(r, Some(r.path_nodes.saturating_sub(1) as f64)),
+        value: |r| solved(r, r.path_nodes.map(|n| n.saturating_sub(1) as f64)),
     },
     Property {
         name: "correct solution",
@@ -343,8 +343,8 @@ mod tests {
             status: TrialStatus::Failed,
             failure: Some(failure),
             reported_nodes: 0,
-            path_nodes: 1,
-            path_length: Some(0.0),
+            path_nodes: None,
+            path_length: None,
             samples: Some(10),
             vertices: 1,
             edges: 0,

@@ -222,7 +222,7 @@ fn record_of(
     let path = |v: Option<f64>| v.filter(|_| solved);
     let length = path(number(planner, run, "solution length")?);
     let segments = count(planner, run, "solution segments")?.filter(|_| solved);
-    let nodes = segments.map_or(0, |s| s + 1);
+    let nodes = segments.map(|s| s + 1);
     Ok(TrialRecord {
         scenario: log.experiment.clone(),
         planner: label.to_string(),
@@ -234,7 +234,7 @@ fn record_of(
             TrialStatus::Failed
         },
         failure,
-        reported_nodes: nodes,
+        reported_nodes: nodes.unwrap_or(0),
         path_nodes: nodes,
         path_length: length,
         samples: count(planner, run, "samples")?,

@@ -37,8 +37,8 @@ pub struct TrialRecord {
     pub failure: Option<Failure>,
     /// The count the planner's own publication reports.
     pub reported_nodes: u64,
-    /// Points in the returned path.
-    pub path_nodes: u64,
+    /// Points in the returned path; empty without one (a failed trial).
+    pub path_nodes: Option<u64>,
     /// Path length; empty without a path.
     pub path_length: Option<f64>,
     /// Samples drawn; empty when the planner did not say (a run imported from OMPL).
@@ -257,7 +257,7 @@ mod tests {
             status: TrialStatus::Failed,
             failure: Some(Failure::Panic("a, b".into())),
             reported_nodes: 0,
-            path_nodes: 0,
+            path_nodes: None,
             path_length: None,
             samples: Some(10),
             vertices: 1,

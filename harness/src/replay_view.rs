@@ -16,7 +16,7 @@ use serde_json::{Value, json};
 use crate::record::{TrialRecord, TrialStatus};
 use crate::trial::{TracedTrial, TrialInput};
 
-/// The page template; `TITLE` and `TRIAL_JSON` are filled in.
+/// The page template; `TITLE`, `HEADING` and `TRIAL_JSON` are filled in.
 const TEMPLATE: &str = include_str!("replay_view.html");
 
 /// Cells per side of the κ grid drawn for DCCPPA.
@@ -88,13 +88,36 @@ pub fn page(view: &TrialView<'_>) -> anyhow::Result<String> {
     let document = trial_json(view)?;
     // Inside a script element, "</" would end it: JSON may write "/" as "\/".
     let embedded = document.replace("</", "<\\/");
-    let title = format!(
-        "{} on {}, trial {}",
-        view.planner, view.scenario, view.record.trial
+    let r = view.record;
+    let title = format!("{} on {}, trial {}", view.planner, view.scenario, r.trial);
+    // Written here, not by the page's script: the seed is a 64-bit integer, which a JavaScript
+    // number would round past 2^53.
+    let heading = format!(
+        "{title} (seed {}): {}{}",
+        r.seed,
+        status_word(r.status),
+        r.failure
+            .as_ref()
+            .map(|f| format!(" ({f})"))
+            .unwrap_or_default()
     );
     Ok(TEMPLATE
         .replacen("TITLE", &html_escape(&title), 1)
+        .replacen("HEADING", &html_escape(&heading), 1)
         .replacen("TRIAL_JSON", &embedded, 1))
+}
+
+fn status_word(status: TrialStatus) -> &'static str {
+    match status {
+        TrialStatus::Solved => "solved",
+        TrialStatus::Failed => "failed",
+    }
+}
+
+/// A 64-bit integer as the page document holds it: a string, exact at any size (a JavaScript
+/// number holds 53 bits).
+fn exact(n: u64) -> Value {
+    Value::String(n.to_string())
 }
 
 /// The trial as the page reads it.
@@ -107,17 +130,17 @@ fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
     let document = json!({
         "scenario": view.scenario,
         "planner": view.planner,
-        "trial": r.trial,
-        "seed": r.seed,
+        "trial": exact(r.trial),
+        "seed": exact(r.seed),
         "problem": problem,
         "row": {
             "status": r.status,
             "failure": r.failure.as_ref().map(ToString::to_string),
-            "samples": r.samples,
-            "vertices": r.vertices,
-            "edges": r.edges,
-            "collision_checks": r.collision_checks,
-            "path_nodes": r.path_nodes,
+            "samples": r.samples.map(exact),
+            "vertices": exact(r.vertices),
+            "edges": exact(r.edges),
+            "collision_checks": r.collision_checks.map(exact),
+            "path_nodes": r.path_nodes.map(exact),
             "valid": r.valid,
         },
         "events": rounded(serde_json::to_value(view.events)?),

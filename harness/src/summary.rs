@@ -31,6 +31,17 @@ pub enum Over {
     Rate,
 }
 
+impl Over {
+    /// How `summary.csv`'s `over` column names it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::All => "all_trials",
+            Self::Valid => "valid_paths",
+            Self::Rate => "all_trials_rate",
+        }
+    }
+}
+
 /// A metric of `trials.csv` that the report summarizes.
 #[derive(Clone, Copy)]
 pub struct Metric {
@@ -84,7 +95,7 @@ pub const METRICS: [Metric; 23] = [
         value: |r| Some(f64::from(u8::from(is_invalid_path(r)))),
     },
     metric!(reported_nodes, Over::All),
-    metric!(path_nodes, Over::Valid),
+    metric!(path_nodes as count?, Over::Valid),
     metric!(path_length?, Over::Valid),
     metric!(samples as count?, Over::All),
     metric!(vertices, Over::All),
@@ -179,10 +190,13 @@ pub struct SummaryRow {
     /// How the interval was computed: `wilson` (rates), `bootstrap` (means of up to
     /// [`BOOTSTRAP_MAX_N`] values) or `normal` (means of more).
     pub ci_method: &'static str,
+    /// Which trials `n` counts: `all_trials`, `valid_paths`, or `all_trials_rate` (a share of
+    /// every trial).
+    pub over: &'static str,
 }
 
 /// The header of `summary.csv`.
-pub const SUMMARY_HEADER: [&str; 14] = [
+pub const SUMMARY_HEADER: [&str; 15] = [
     "scenario",
     "planner",
     "metric",
@@ -197,6 +211,7 @@ pub const SUMMARY_HEADER: [&str; 14] = [
     "ci_low",
     "ci_high",
     "ci_method",
+    "over",
 ];
 
 /// Summary statistics of every metric for every (scenario, planner) with trials (a planner that
@@ -255,6 +270,7 @@ pub fn summarize(
                 ci_low: some(ci_low),
                 ci_high: some(ci_high),
                 ci_method,
+                over: metric.over.label(),
             }
         })
         .collect()

@@ -276,18 +276,22 @@ fn measure(
     cpu_us: Option<f64>,
     wall_us: f64,
 ) -> TrialResult {
+    let (status, failure) = match &outcome.status {
+        Status::Solved => (TrialStatus::Solved, None),
+        Status::Failed(reason) => (TrialStatus::Failed, Some(reason.clone())),
+    };
+    // A failed trial has no path, whatever poses the planner left behind: every path column is
+    // empty and `paths.csv` has no rows for it.
+    let solved = status == TrialStatus::Solved;
     let metrics = PathMetrics::of_route(
         &outcome.path,
         &outcome.curves,
         &input.spec.obstacles,
         input.beta,
-    );
-    let (status, failure) = match &outcome.status {
-        Status::Solved => (TrialStatus::Solved, None),
-        Status::Failed(reason) => (TrialStatus::Failed, Some(reason.clone())),
-    };
+    )
+    .filter(|_| solved);
     let c = &outcome.counters;
-    let arrival_time = arrival_time(input.spec, outcome);
+    let arrival_time = arrival_time(input.spec, outcome).filter(|_| solved);
     let record = TrialRecord {
         scenario: input.scenario.to_string(),
         planner: input.planner_label.to_string(),
@@ -296,14 +300,14 @@ fn measure(
         status,
         failure,
         reported_nodes: outcome.reported_nodes,
-        path_nodes: outcome.path.len() as u64,
+        path_nodes: solved.then_some(outcome.path.len() as u64),
         path_length: metrics.map(|m| m.length),
         samples: Some(c.samples),
         vertices: c.vertices,
         edges: c.edges,
         collision_checks: Some(c.collision_checks),
         iterations: Some(c.iterations),
-        valid: verdict(input.spec, outcome).is_ok(),
+        valid: solved && verdict(input.spec, outcome).is_ok(),
         min_clearance: metrics.and_then(|m| clearance(input.spec, outcome, m.min_clearance)),
         max_turn_deg: metrics.map(|m| m.max_turn_deg),
         max_curvature: metrics.map(|m| m.max_curvature),
@@ -311,7 +315,11 @@ fn measure(
         objective_j: metrics.map(|m| m.objective_j),
         cpu_us,
         wall_us,
-        path_length_simplified: outcome.simplified.as_ref().map(|r| r.length()),
+        path_length_simplified: outcome
+            .simplified
+            .as_ref()
+            .filter(|_| solved)
+            .map(|r| r.length()),
         optimal_length: input.optimal_length,
         length_ratio: metrics
             .zip(input.optimal_length.filter(|&o| o > 0.0))
@@ -321,7 +329,7 @@ fn measure(
             .zip(arrival_bound(input.spec).filter(|&b| b > 0.0))
             .map(|(t, bound)| t / bound),
     };
-    let path = if input.keep_path {
+    let path = if input.keep_path && solved {
         let drawn = drawn_poses(outcome);
         let times = drawn_times(input.spec, outcome);
         drawn

@@ -10,7 +10,7 @@ use std::process::Output;
 use common::{check, harness, scenario, scratch};
 
 /// `harness replay --html PAGE` of `planner` on shipped scenario `name` with `seed`.
-fn replay_html(planner: &str, seed: u32, name: &str, page: &Path) -> Output {
+fn replay_html(planner: &str, seed: u64, name: &str, page: &Path) -> Output {
     harness()
         .args([
             "replay",
@@ -30,6 +30,36 @@ fn replay_html(planner: &str, seed: u32, name: &str, page: &Path) -> Output {
 /// The trial document embedded in a page.
 fn document(page: &str) -> serde_json::Value {
     harness::replay_view::embedded_document(page).expect("the page embeds its trial as JSON")
+}
+
+/// A seed above 2^53, which a JavaScript number would round (to 15824617304438903000).
+const WIDE_SEED: u64 = 15_824_617_304_438_902_051;
+
+#[test]
+fn a_seed_above_2_53_is_shown_and_kept_exactly() {
+    let dir = scratch("replay-view-seed");
+    let page_file = dir.join("rrt.html");
+    let out = check(replay_html("rrt", WIDE_SEED, "forest-12", &page_file));
+    let printed = String::from_utf8_lossy(&out.stdout);
+    let mut lines = printed.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let seed = row[header.iter().position(|h| *h == "seed").unwrap()];
+    assert_eq!(seed, WIDE_SEED.to_string());
+    let page = std::fs::read_to_string(&page_file).unwrap();
+    // The heading is the page's text as written, not computed by its script from a number.
+    let heading = &page[page.find(r#"<h1 id="title">"#).unwrap()..];
+    let heading = &heading[..heading.find("</h1>").unwrap()];
+    assert!(
+        heading.contains(&format!("(seed {seed})")),
+        "the heading {heading:?} does not show seed {seed}"
+    );
+    let doc = document(&page);
+    assert_eq!(doc["seed"].as_str(), Some(seed));
+    for name in ["trial", "seed"] {
+        assert!(doc[name].is_string(), "{name} is not held exactly");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -52,7 +82,7 @@ fn a_page_stands_alone_with_the_rows_counts_and_every_event() {
     }
     let doc = document(&page);
     for name in ["samples", "vertices", "edges", "collision_checks"] {
-        assert_eq!(doc["row"][name].to_string(), column(name), "{name}");
+        assert_eq!(doc["row"][name].as_str(), Some(column(name)), "{name}");
     }
     let events = doc["events"].as_array().unwrap();
     let samples = events.iter().filter(|e| e["event"] == "sample").count();

@@ -203,7 +203,7 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     let metrics = harness::summary::METRICS.len();
     assert_eq!(summary.lines().count(), 1 + 2 * PLANNERS.len() * metrics);
     assert!(summary.starts_with(
-        "scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high,ci_method\n"
+        "scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high,ci_method,over\n"
     ));
     // Every planner solves the original code's map: its success rate row is 12 of 12.
     assert!(

@@ -537,3 +537,84 @@ fn report_sections_on_the_command_line_are_checked() {
         );
     }
 }
+
+/// A failed trial has no path, whatever poses its planner left behind: DCCPPA out of samples
+/// stops where it stands, and its row once read `path_nodes = 1, path_length = 0.0`.
+#[test]
+fn a_failed_trials_path_columns_are_empty_and_its_metrics_say_whom_they_cover() {
+    let dir = scratch("failed-path-columns");
+    let experiment = dir.join("starved.toml");
+    std::fs::write(
+        &experiment,
+        format!(
+            "name = \"starved\"\nseed = 5\ntrials = 6\nscenarios = [\"{}\"]\n\n\
+             [[planners]]\nid = \"dccppa\"\nmax_samples = 40\n\n[[planners]]\nid = \"rrt\"\n",
+            scenario("paper-figure").display()
+        ),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    run_into(&experiment, &out, &[]);
+    check(harness().arg("report").arg(&out).output().unwrap());
+    let rows = read_rows(&out.join("trials.csv"));
+    let failed: Vec<_> = rows.iter().filter(|r| r["status"] == "failed").collect();
+    assert!(!failed.is_empty(), "no trial ran out of samples");
+    let path_columns = [
+        "path_nodes",
+        "path_length",
+        "min_clearance",
+        "max_turn_deg",
+        "max_curvature",
+        "paper_kappa_max",
+        "objective_j",
+        "path_length_simplified",
+        "length_ratio",
+        "arrival_time",
+        "arrival_ratio",
+    ];
+    for row in &failed {
+        for column in path_columns {
+            assert_eq!(row[column], "", "trial {}: {column}", row["trial"]);
+        }
+        assert_eq!(row["valid"], "false");
+    }
+    let paths = read_rows(&out.join("paths.csv"));
+    for row in &failed {
+        assert!(
+            !paths
+                .iter()
+                .any(|p| p["planner"] == row["planner"] && p["trial"] == row["trial"]),
+            "paths.csv has points of failed trial {}",
+            row["trial"]
+        );
+    }
+    let summary = read_rows(&out.join("summary.csv"));
+    let over = |metric: &str| {
+        summary
+            .iter()
+            .find(|r| r["planner"] == "dccppa" && r["metric"] == metric)
+            .map(|r| (r["over"].clone(), r["n"].clone()))
+            .unwrap()
+    };
+    let valid = rows
+        .iter()
+        .filter(|r| r["planner"] == "dccppa" && r["valid"] == "true")
+        .count();
+    assert_eq!(over("path_length"), ("valid_paths".into(), valid.to_string()));
+    assert_eq!(over("cpu_us"), ("all_trials".into(), "6".into()));
+    assert_eq!(over("success_rate"), ("all_trials_rate".into(), "6".into()));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The rows of a CSV file, each a map from its header's names.
+fn read_rows(file: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    let mut reader = csv::Reader::from_path(file).unwrap();
+    let header = reader.headers().unwrap().clone();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            header.iter().map(String::from).zip(r.iter().map(String::from)).collect()
+        })
+        .collect()
+}

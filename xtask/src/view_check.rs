@@ -61,6 +61,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         checked.push(id);
     }
     check_in_time(&harness, root, &dir)?;
+    check_seeded(&harness, root, &dir, ("rrt", "forest-12"), WIDE_SEED)?;
     for (id, scenario, file) in SCREENSHOTS {
         let page = check(&harness, root, &dir, id, scenario)?;
         screenshot(&dir, &page, &shots.join(file))?;
@@ -85,8 +86,22 @@ fn check(
     id: &str,
     scenario: &str,
 ) -> anyhow::Result<std::path::PathBuf> {
-    let page = dir.join(format!("{id}-{scenario}.html"));
-    let row = replay(harness, root, id, scenario, &page)?;
+    check_seeded(harness, root, dir, (id, scenario), 1)
+}
+
+/// A seed above 2^53, which a JavaScript number would show as 15824617304438903000.
+const WIDE_SEED: u64 = 15_824_617_304_438_902_051;
+
+/// [`check`] of the trial with `seed`.
+fn check_seeded(
+    harness: &Path,
+    root: &Path,
+    dir: &Path,
+    (id, scenario): (&str, &str),
+    seed: u64,
+) -> anyhow::Result<std::path::PathBuf> {
+    let page = dir.join(format!("{id}-{scenario}-{seed}.html"));
+    let row = replay(harness, root, (id, scenario), seed, &page)?;
     let dom = dump_dom(dir, &page)?;
     check_page(&dom, &row).with_context(|| format!("the page of {id} on {scenario}"))?;
     println!("view-check: {id} on {scenario}: loads, counts equal its row");
@@ -275,8 +290,8 @@ fn planners(harness: &Path) -> anyhow::Result<Vec<(String, String)>> {
 fn replay(
     harness: &Path,
     root: &Path,
-    id: &str,
-    scenario: &str,
+    (id, scenario): (&str, &str),
+    seed: u64,
     page: &Path,
 ) -> anyhow::Result<Vec<(String, String)>> {
     let params: &[&str] = if id == "external" {
@@ -286,7 +301,7 @@ fn replay(
     };
     let out = Command::new(harness)
         .current_dir(root)
-        .args(["replay", "--planner", id, "--seed", "1", "--scenario"])
+        .args(["replay", "--planner", id, "--seed", &seed.to_string(), "--scenario"])
         .arg(root.join(format!("scenarios/{scenario}.toml")))
         .args(params)
         .arg("--html")
@@ -354,14 +369,22 @@ fn check_page(dom: &str, row: &[(String, String)]) -> anyhow::Result<()> {
         dom.contains("data-agree=\"yes\""),
         "its last step does not show the row's counts"
     );
+    let cell = |name: &str| {
+        row.iter()
+            .find(|(column, _)| column == name)
+            .map(|(_, v)| v.as_str())
+            .with_context(|| format!("the row has no {name}"))
+    };
+    let heading = text_of(dom, "title").context("no heading")?;
+    ensure!(
+        heading.contains(&format!("(seed {})", cell("seed")?)),
+        "the heading {heading:?} does not show the row's seed {}",
+        cell("seed")?
+    );
     for name in ["samples", "vertices", "edges", "collision_checks"] {
         let shown = text_of(dom, &format!("count-{name}"))
             .with_context(|| format!("no count-{name} cell"))?;
-        let expected = row
-            .iter()
-            .find(|(column, _)| column == name)
-            .map(|(_, v)| v.as_str())
-            .with_context(|| format!("the row has no {name}"))?;
+        let expected = cell(name)?;
         ensure!(
             shown == expected,
             "{name}: the page shows {shown}, the row says {expected}"

@@ -55,10 +55,10 @@ fn an_external_planners_events_reach_its_page_and_tally_to_its_row() {
     // The pipe planner's counts: samples = seed mod 1000, one collision check.
     assert_eq!(
         (
-            doc["row"]["samples"].as_u64(),
-            doc["row"]["collision_checks"].as_u64()
+            doc["row"]["samples"].as_str(),
+            doc["row"]["collision_checks"].as_str()
         ),
-        (Some(123), Some(1))
+        (Some("123"), Some("1"))
     );
     let events = doc["events"].as_array().unwrap();
     let kind = |name: &str| events.iter().filter(|e| e["event"] == name).count();

@@ -243,10 +243,11 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
                     .find(|r| r.trial == t)
                     .map_or("–".to_string(), |r| {
                         let mark = if r.valid { "" } else { "×" };
-                        if r.status == TrialStatus::Solved {
-                            format!("{}{mark}", r.path_nodes)
-                        } else {
-                            "failed".to_string()
+                        match r.path_nodes {
+                            Some(nodes) if r.status == TrialStatus::Solved => {
+                                format!("{nodes}{mark}")
+                            }
+                            _ => "failed".to_string(),
                         }
                     });
                 let _ = write!(line, " {cell} |");
