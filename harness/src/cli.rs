@@ -458,7 +458,7 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         usage_error("--threads must be at least 1");
     }
     if args.time_limit_ms.is_some() {
-        experiment.time_limit_ms = args.time_limit_ms;
+        experiment.set_time_limit(args.time_limit_ms);
     }
     if let Some(sections) = &args.report {
         for (i, name) in sections.iter().enumerate() {

@@ -237,6 +237,21 @@ impl ScenarioEntry {
 }
 
 impl Experiment {
+    /// Sets the per-trial time limit. A planner whose own `time_limit_ms` is only its fallback
+    /// when the experiment sets none (an external planner's, sent in each request) then records
+    /// the limit it is given, so `meta.json` lists what was used.
+    pub fn set_time_limit(&mut self, limit_ms: Option<u64>) {
+        self.time_limit_ms = limit_ms;
+        let Some(ms) = limit_ms.and_then(|ms| i64::try_from(ms).ok()) else {
+            return;
+        };
+        for planner in &mut self.planners {
+            if let Some(value) = planner.params.get_mut(crate::registry::EXPERIMENT_TIME_LIMIT) {
+                *value = toml::Value::Integer(ms);
+            }
+        }
+    }
+
     /// Reads and validates an experiment file and every scenario it names.
     ///
     /// Returns every problem found: the experiment file's own, then each scenario file's.
@@ -286,16 +301,20 @@ impl Experiment {
         }
         errors.extend(scenario_errors);
         match (seed, trials, time_limit_ms) {
-            (Some(seed), Some(trials), Some(time_limit_ms)) if errors.is_empty() => Ok(Self {
-                name,
-                seed,
-                trials,
-                beta,
-                time_limit_ms,
-                scenarios,
-                planners,
-                report,
-            }),
+            (Some(seed), Some(trials), Some(time_limit_ms)) if errors.is_empty() => {
+                let mut experiment = Self {
+                    name,
+                    seed,
+                    trials,
+                    beta,
+                    time_limit_ms: None,
+                    scenarios,
+                    planners,
+                    report,
+                };
+                experiment.set_time_limit(time_limit_ms);
+                Ok(experiment)
+            }
             _ => Err(errors),
         }
     }

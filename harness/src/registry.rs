@@ -422,6 +422,11 @@ impl PlannerSpec {
     }
 }
 
+/// A planner parameter that is only the fallback for the experiment's `time_limit_ms` (an
+/// external planner's, sent in each request when the experiment sets none): where the
+/// experiment sets a limit, the planner is given it and records it in its place.
+pub const EXPERIMENT_TIME_LIMIT: &str = "time_limit_ms";
+
 /// The parameters every planner has, handled here rather than by each planner: shortcutting the
 /// found path ([`planner_core::shortcut`]) with `simplify_attempts` random attempts.
 const SIMPLIFY: &str = "simplify";

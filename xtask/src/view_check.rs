@@ -62,6 +62,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     }
     check_in_time(&harness, root, &dir)?;
     check_seeded(&harness, root, &dir, ("rrt", "forest-12"), WIDE_SEED)?;
+    check_before_the_end(&dir, &check(&harness, root, &dir, "dccppa", "paper-figure")?)?;
     for (id, scenario, file) in SCREENSHOTS {
         let page = check(&harness, root, &dir, id, scenario)?;
         screenshot(&dir, &page, &shots.join(file))?;
@@ -262,6 +263,40 @@ fn check_in_time(harness: &Path, root: &Path, dir: &Path) -> anyhow::Result<()> 
     println!(
         "view-check: rrt-st on moving-crossing: its robot clear of both disks at 9 instants \
          (least gap {least:.3})"
+    );
+    Ok(())
+}
+
+/// Before its last step a page shows no verdict (there is no path yet); at the end, the
+/// judge's. Every obstacle is numbered as the judge names it, and DCCPPA's candidates have a
+/// legend entry.
+fn check_before_the_end(dir: &Path, page: &Path) -> anyhow::Result<()> {
+    let start = dump_dom_at(dir, page, "#step=0")?;
+    let end = dump_dom(dir, page)?;
+    let verdict = |dom: &str| text_of(dom, "verdict").unwrap_or_default();
+    ensure!(
+        !verdict(&start).starts_with("The judge"),
+        "at step 0 the page says {:?}",
+        verdict(&start)
+    );
+    ensure!(
+        verdict(&end).starts_with("The judge"),
+        "at the end the page says {:?}",
+        verdict(&end)
+    );
+    let obstacles = page_document(page)?["problem"]["obstacles"]
+        .as_array()
+        .map_or(0, Vec::len);
+    ensure!(
+        end.contains(&format!("data-numbered=\"{obstacles}\"")),
+        "not all {obstacles} obstacles are numbered"
+    );
+    ensure!(
+        end.contains("global-search candidate"),
+        "DCCPPA's candidates have no legend entry"
+    );
+    println!(
+        "view-check: dccppa's page: no verdict before the end, {obstacles} obstacles numbered"
     );
     Ok(())
 }

@@ -123,6 +123,30 @@ fn a_well_behaved_command_is_judged_like_any_planner_and_logs_its_stderr() {
         let expected = if trial == 0 { 6 } else { 4 };
         assert_eq!(said, expected, "trial {trial} in the log:\n{log}");
     }
+    // The experiment's 300 ms is what each request carried, and what meta.json and the report
+    // record as the planner's time limit (not its fallback of 10 000 when none is set).
+    let sent: Vec<u64> = log
+        .lines()
+        .filter_map(|l| l.strip_prefix("time_limit_ms "))
+        .map(|ms| ms.parse().unwrap())
+        .collect();
+    assert!(!sent.is_empty() && sent.iter().all(|&ms| (1..=300).contains(&ms)), "{sent:?}");
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("meta.json")).unwrap()).unwrap();
+    let recorded = &meta["identity"]["planners"][0]["params"]["time_limit_ms"];
+    assert_eq!(recorded.as_u64(), Some(300), "meta.json: {recorded}");
+    check(
+        Command::new(env!("CARGO_BIN_EXE_pipe-harness"))
+            .arg("report")
+            .arg(&out)
+            .output()
+            .unwrap(),
+    );
+    let report = std::fs::read_to_string(out.join("README.md")).unwrap();
+    assert!(
+        report.contains("time_limit_ms 300") && !report.contains("time_limit_ms 10000"),
+        "the report's parameters do not say 300"
+    );
 }
 
 #[test]

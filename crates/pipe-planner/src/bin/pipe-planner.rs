@@ -16,7 +16,7 @@
 //! - `wait`: on every trial, wait TRIAL units of time at the start (a number, here), then drive
 //!   the straight line at the request's top speed, and reply with the times.
 //!
-//! Every trial also writes `trial N` to stderr. The counts in a reply are functions of the trial
+//! Every trial also writes `trial N` and `time_limit_ms M` (the request's) to stderr. The counts in a reply are functions of the trial
 //! and seed alone (`samples` = seed mod 1000, `iterations` = trial), so reruns agree exactly.
 //! Asked for its events (`"trace": true`), it sends one `sample` per sample (at the goal), its
 //! one collision check (the straight line, free) and its path, so they tally to its counts.
@@ -41,7 +41,9 @@ fn main() {
         let trial = request["trial"].as_u64().expect("a trial index");
         let seed = request["seed"].as_u64().expect("a seed");
         // One write per line: the processes of a run share one log.
-        let _ = std::io::stderr().write_all(format!("trial {trial}\n").as_bytes());
+        let limit = &request["time_limit_ms"];
+        let _ = std::io::stderr()
+            .write_all(format!("trial {trial}\ntime_limit_ms {limit}\n").as_bytes());
         if behaviour == "busy" {
             spin(Duration::from_millis(at));
         }
