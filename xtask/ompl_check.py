@@ -31,7 +31,7 @@ def compare(run, trial):
     where = f"{trial['scenario']} {trial['planner']} trial {trial['trial']}"
     _, _, time, solved, length, correct, checks, states = run
     problems = []
-    if not close(time, float(trial["cpu_us"]) / 1e6):
+    if not close(time, float(trial["cpu_us"] or trial["wall_us"]) / 1e6):
         problems.append(f"{where}: time {time} against cpu_us {trial['cpu_us']}")
     if bool(solved) != (trial["status"] == "solved"):
         problems.append(f"{where}: solved {solved} against status {trial['status']}")

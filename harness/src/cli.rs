@@ -87,6 +87,10 @@ enum Command {
         /// Output directory (empty, or not yet there).
         #[arg(long)]
         out: PathBuf,
+        /// Import a log whose start, goal, bounds or goal threshold differ from its scenario
+        /// file's, with a warning in meta.json and the report.
+        #[arg(long)]
+        force: bool,
     },
     /// Write one map of a family (forest, passage, bugtrap, maze, rooms; moving: crossing,
     /// traffic) as a scenario file:
@@ -286,10 +290,12 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             files,
             scenario,
             out: dir,
+            force,
             ..
         } => {
             let command = std::env::args().collect();
-            let report = crate::ompl_import::import(&files, &scenario, &dir, command)?;
+            let options = crate::ompl_import::ImportOptions { force };
+            let report = crate::ompl_import::import(&files, &scenario, &dir, command, options)?;
             writeln!(
                 out,
                 "imported {} runs of {} planners on {} scenarios into {}",

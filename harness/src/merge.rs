@@ -151,6 +151,13 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         complete: true,
         trials_seconds: loaded.iter().map(|s| s.meta.trials_seconds).sum(),
         peak_rss_kib: loaded.iter().filter_map(|s| s.meta.peak_rss_kib).max(),
+        // The earliest shard's start (RFC 3339 in UTC sorts as time does).
+        started: loaded.iter().filter_map(|s| s.meta.started.clone()).min(),
+        warnings: loaded
+            .iter()
+            .flat_map(|s| s.meta.warnings.iter().cloned())
+            .collect(),
+        unmapped: union(loaded.iter().map(|s| &s.meta.unmapped)),
         imported: loaded
             .iter()
             .flat_map(|s| s.meta.imported.iter().cloned())

@@ -77,7 +77,8 @@ const PROPERTIES: [Property; 15] = [
     Property {
         name: "time",
         kind: "REAL",
-        value: |r| real(r.cpu_us.map(|us| us / 1e6)),
+        // CPU time where we measured it; a run imported from OMPL has only its wall time.
+        value: |r| real(Some(r.cpu_us.unwrap_or(r.wall_us) / 1e6)),
     },
     Property {
         name: "memory",
@@ -203,7 +204,7 @@ pub fn log_of(results: &Results, scenario: &str) -> String {
         .records
         .iter()
         .filter(|r| r.scenario == scenario)
-        .filter_map(|r| r.cpu_us)
+        .map(|r| r.cpu_us.unwrap_or(r.wall_us))
         .sum::<f64>()
         / 1e6;
     let _ = writeln!(log, "harness version {}", meta.harness_version);
@@ -221,7 +222,11 @@ pub fn log_of(results: &Results, scenario: &str) -> String {
         meta.git_commit.as_deref().unwrap_or("unknown")
     );
     let _ = writeln!(log, "Running on {}", hostname());
-    let _ = writeln!(log, "Starting at unknown");
+    let _ = writeln!(
+        log,
+        "Starting at {}",
+        meta.started.as_deref().unwrap_or("unknown")
+    );
     let _ = writeln!(log, "<<<|");
     let _ = writeln!(
         log,
@@ -231,9 +236,13 @@ pub fn log_of(results: &Results, scenario: &str) -> String {
     );
     let _ = writeln!(log, "|>>>");
     let _ = writeln!(log, "{} is the random seed", id.seed);
-    let limit = id.time_limit_ms.map_or(0.0, |ms| ms as f64 / 1000.0);
+    // Without a time limit (each planner then stops at its own budget) and with no memory
+    // limit, the limits are infinite, which OMPL's parser reads as such.
+    let limit = id
+        .time_limit_ms
+        .map_or("inf".to_string(), |ms| (ms as f64 / 1000.0).to_string());
     let _ = writeln!(log, "{limit} seconds per run");
-    let _ = writeln!(log, "0 MB per run");
+    let _ = writeln!(log, "inf MB per run");
     let _ = writeln!(log, "{} runs per planner", id.trials);
     let _ = writeln!(log, "{total} seconds spent to collect the data");
     let _ = writeln!(log, "1 enum types");
@@ -315,6 +324,10 @@ pub fn export(dir: &Path, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         .collect();
     let mut written = Vec::new();
     for scenario in &scenarios {
+        if let Some(folder) = out.parent().filter(|f| !f.as_os_str().is_empty()) {
+            std::fs::create_dir_all(folder)
+                .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", folder.display()))?;
+        }
         let file = if scenarios.len() == 1 {
             out.to_path_buf()
         } else {

@@ -51,12 +51,37 @@ pub fn label_of(name: &str) -> String {
     format!("ompl:{bare}")
 }
 
+/// The run properties a column of ours holds; a log's others are listed in `meta.json`
+/// (`unmapped`), kept in the log only.
+const MAPPED: [&str; 12] = [
+    "time",
+    "status",
+    "solved",
+    "graph states",
+    "graph motions",
+    "solution length",
+    "solution clearance",
+    "solution segments",
+    "correct solution",
+    "simplified solution length",
+    "collision checks",
+    "iterations",
+];
+
+/// How an import treats a log whose problem differs from its scenario file's.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ImportOptions {
+    /// Import it anyway, with a warning in `meta.json` and the report's provenance.
+    pub force: bool,
+}
+
 /// Imports the logs `files`, whose experiments are the scenarios of `scenario_files`, into `out`.
 pub fn import(
     files: &[PathBuf],
     scenario_files: &[PathBuf],
     out: &Path,
     command: Vec<String>,
+    options: ImportOptions,
 ) -> anyhow::Result<ImportReport> {
     let mut logs = Vec::new();
     for file in files {
@@ -73,6 +98,7 @@ pub fn import(
     let mut records = Vec::new();
     let mut traces = Vec::new();
     let roadmaps = RoadmapCache::default();
+    let (mut warnings, mut unmapped) = (Vec::new(), Vec::new());
     for (file, log) in &logs {
         let Some(scenario) = scenarios.iter().find(|s| s.scenario.name == log.experiment) else {
             bail!(
@@ -90,25 +116,92 @@ pub fn import(
                 log.experiment
             );
         }
+        for mismatch in mismatches(&log.setup, &scenario.scenario.problem) {
+            let said = format!(
+                "{}: {mismatch} of {}",
+                file.display(),
+                scenario.path.display()
+            );
+            if !options.force {
+                bail!("{said}; give the scenario OMPL's runs were on, or --force to import anyway");
+            }
+            warnings.push(format!("imported with --force: {said}"));
+        }
         used.push(scenario.clone());
         let optimum = scenario.optimal_length(&roadmaps);
+        let clearance_known = clearance_measured(log);
         for planner in &log.planners {
             let label = unique_label(&planners, &log.experiment, &label_of(&planner.name));
             add_planner(&mut planners, &label, planner, &log.experiment);
+            for (name, _) in &planner.properties {
+                if !MAPPED.contains(&name.as_str()) && !unmapped.contains(name) {
+                    unmapped.push(name.clone());
+                }
+            }
             for run in 0..planner.runs.len() {
-                let record = record_of(log, planner, run, &label, optimum)
+                let mut record = record_of(log, planner, run, &label, optimum)
                     .with_context(|| format!("{}: {} run {run}", file.display(), planner.name))?;
+                if !clearance_known {
+                    record.min_clearance = None;
+                }
                 records.push(record);
                 traces.extend(progress_of(planner, run, &log.experiment, &label));
             }
         }
     }
     let identity = identity_of(&logs, &used, planners);
-    write_results(out, &identity, &records, &traces, &used, &logs, command)?;
+    let notes = Notes { warnings, unmapped };
+    write_results(out, &identity, (&records, &traces), &used, &logs, command, notes)?;
     Ok(ImportReport {
         experiments: logs.len(),
         planners: identity.planners.len(),
         trials: records.len(),
+    })
+}
+
+/// Where the log's problem, as its setup block prints it, is not the scenario's: each as "the
+/// log's start (5, 5) is not the scenario's (1, 1)". OMPL prints six significant digits, so
+/// values agree to 1e-5 of their size.
+fn mismatches(setup: &ompl_log::Setup, problem: &scenario::Problem) -> Vec<String> {
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-5 * a.abs().max(b.abs()).max(1.0);
+    let point = |p: [f64; 2]| format!("({}, {})", p[0], p[1]);
+    let xy = |v: planner_core::DVec2| [v.x, v.y];
+    let mut found = Vec::new();
+    let mut compare = |what: &str, logged: Option<[f64; 2]>, ours: [f64; 2]| {
+        if let Some(l) = logged.filter(|l| !(close(l[0], ours[0]) && close(l[1], ours[1]))) {
+            found.push(format!(
+                "the log's {what} {} is not the scenario's {}",
+                point(l),
+                point(ours)
+            ));
+        }
+    };
+    compare("start", setup.start, xy(problem.start.position));
+    compare("goal", setup.goal, xy(problem.goal.position));
+    compare("bounds' low corner", setup.min, xy(problem.bounds.min));
+    compare("bounds' high corner", setup.max, xy(problem.bounds.max));
+    if let Some(t) = setup
+        .threshold
+        .filter(|&t| !close(t, problem.goal_tolerance))
+    {
+        found.push(format!(
+            "the log's goal threshold {t} is not the scenario's goal_tolerance {}",
+            problem.goal_tolerance
+        ));
+    }
+    found
+}
+
+/// Whether the log's `solution clearance` measures anything: without a clearance function OMPL
+/// writes 0 for every run, which would read as touching an obstacle, so a log whose every
+/// solved run says exactly 0 has none (the column is left empty).
+fn clearance_measured(log: &Log) -> bool {
+    log.planners.iter().any(|p| {
+        (0..p.runs.len()).any(|run| {
+            p.value(run, "solution clearance")
+                .and_then(|v| v.parse::<f64>().ok())
+                .is_some_and(|c| c != 0.0)
+        })
     })
 }
 
@@ -310,7 +403,9 @@ fn identity_of(
             .max()
             .unwrap_or(0),
         beta: DEFAULT_BETA,
-        time_limit_ms: Some((first.time_limit_s * 1000.0).round() as u64).filter(|&ms| ms > 0),
+        time_limit_ms: Some(first.time_limit_s * 1000.0)
+            .filter(|ms| ms.is_finite() && *ms > 0.0)
+            .map(|ms| ms.round() as u64),
         paths: false,
         shard: None,
         scenarios: used
@@ -326,14 +421,22 @@ fn identity_of(
     }
 }
 
+/// What an import says of its logs beside the rows, in `meta.json`.
+struct Notes {
+    /// Mismatches imported with `--force`.
+    warnings: Vec<String>,
+    /// Run properties no column holds.
+    unmapped: Vec<String>,
+}
+
 fn write_results(
     out: &Path,
     identity: &Identity,
-    records: &[TrialRecord],
-    traces: &[TraceRow],
+    (records, traces): (&[TrialRecord], &[TraceRow]),
     scenarios: &[ScenarioEntry],
     logs: &[(PathBuf, Log)],
     command: Vec<String>,
+    notes: Notes,
 ) -> anyhow::Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     if out.join(TRIALS_FILE).exists() {
@@ -359,6 +462,9 @@ fn write_results(
         complete: true,
         trials_seconds: records.iter().map(|r| r.wall_us).sum::<f64>() / 1e6,
         peak_rss_kib: None,
+        started: logs.first().map(|(_, log)| log.started.clone()),
+        warnings: notes.warnings,
+        unmapped: notes.unmapped,
         imported: logs
             .iter()
             .map(|(file, log)| format!("{} ({})", file.display(), log.version))

@@ -13,8 +13,13 @@ use std::path::Path;
 /// One experiment of a log.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Log {
-    /// The library and its version (`OMPL 2.0.1`).
+    /// The library and its version (`OMPL 2.0.1`; `OMPL, version not recorded` for a log
+    /// whose first line names none, as OMPL 1.5.2 writes it).
     pub version: String,
+    /// The date the benchmark started, as the log writes it.
+    pub started: String,
+    /// The problem as the setup block prints it, where it does.
+    pub setup: Setup,
     /// The experiment's name (OMPL's `Benchmark(setup, name)`).
     pub experiment: String,
     /// The random seed, as written.
@@ -25,6 +30,65 @@ pub struct Log {
     pub enums: Vec<(String, Vec<String>)>,
     /// The planners, in order.
     pub planners: Vec<LoggedPlanner>,
+}
+
+/// What the setup block (`SimpleSetup::print`) says of the problem: the first two coordinates
+/// of the state space's bounds, of the start and of the goal, and the goal's threshold; `None`
+/// where it does not say.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Setup {
+    /// The bounds' low corner.
+    pub min: Option<[f64; 2]>,
+    /// The bounds' high corner.
+    pub max: Option<[f64; 2]>,
+    /// The (first) start state.
+    pub start: Option<[f64; 2]>,
+    /// The goal state.
+    pub goal: Option<[f64; 2]>,
+    /// The goal's threshold.
+    pub threshold: Option<f64>,
+}
+
+impl Setup {
+    /// Reads the setup block's text.
+    fn of(text: &str) -> Self {
+        let lines: Vec<&str> = text.lines().map(str::trim).collect();
+        let pair = |words: &str| -> Option<[f64; 2]> {
+            let numbers: Vec<f64> = words
+                .split(|c: char| c.is_whitespace() || c == '[' || c == ']' || c == ',')
+                .filter_map(|w| w.parse().ok())
+                .collect();
+            (numbers.len() >= 2).then(|| [numbers[0], numbers[1]])
+        };
+        let after = |prefix: &str| lines.iter().position(|l| l.starts_with(prefix));
+        // The first state printed after a heading (a compound SE(2) state prints its
+        // RealVectorState first).
+        let state_after = |heading: usize| {
+            lines[heading..]
+                .iter()
+                .find_map(|l| l.strip_prefix("RealVectorState").and_then(pair))
+        };
+        let bounds = after("Real vector state space");
+        let bound = |key: &str| {
+            let from = bounds?;
+            lines[from..]
+                .iter()
+                .find_map(|l| l.strip_prefix(key))
+                .and_then(pair)
+        };
+        let goal = after("Goal state");
+        Self {
+            min: bound("- min:"),
+            max: bound("- max:"),
+            start: after("Start states:").and_then(state_after),
+            goal: goal.and_then(state_after),
+            threshold: goal.and_then(|g| {
+                let line = lines[g];
+                let at = line.find("threshold = ")? + "threshold = ".len();
+                line[at..].split(',').next()?.trim().parse().ok()
+            }),
+        }
+    }
 }
 
 /// One planner of a log, with its runs.
@@ -157,8 +221,9 @@ pub fn parse(file: &Path, text: &str) -> anyhow::Result<Log> {
         next: 0,
     };
     let version = match lines.take_if(|t| t.get(1) == Some(&"version")) {
-        Some(t) => format!("{} {}", t[0], t.last().unwrap_or(&"")),
-        None => "OMPL 0.0.0".to_string(),
+        Some(t) if t.len() > 2 => format!("{} {}", t[0], t[t.len() - 1]),
+        Some(t) => format!("{}, version not recorded", t[0]),
+        None => "OMPL, version not recorded".to_string(),
     };
     let experiment = lines
         .take_if(|t| t.first() == Some(&"Experiment"))
@@ -174,12 +239,16 @@ pub fn parse(file: &Path, text: &str) -> anyhow::Result<Log> {
     lines
         .take_if(|t| t.first() == Some(&"Running"))
         .ok_or_else(|| lines.error("expected `Running on <host>`"))?;
-    lines
+    let started = lines
         .take_if(|t| t.first() == Some(&"Starting"))
-        .ok_or_else(|| lines.error("expected `Starting at <date>`"))?;
-    if lines.block()?.is_none() {
+        .ok_or_else(|| lines.error("expected `Starting at <date>`"))?
+        .get(2..)
+        .map(|date| date.join(" "))
+        .unwrap_or_default();
+    let Some(setup) = lines.block()? else {
         return Err(lines.error("expected the setup block, `<<<|`"));
-    }
+    };
+    let setup = Setup::of(&setup);
     lines.block()?;
     let seed = lines
         .take_if(|t| t.ends_with(&["random", "seed"]))
@@ -213,6 +282,8 @@ pub fn parse(file: &Path, text: &str) -> anyhow::Result<Log> {
         .collect::<anyhow::Result<_>>()?;
     Ok(Log {
         version,
+        started,
+        setup,
         experiment,
         seed,
         time_limit_s,

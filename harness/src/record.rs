@@ -289,7 +289,7 @@ mod tests {
         assert_eq!(
             text.lines().nth(1).unwrap(),
             "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, \
-                b\",0,0,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,"
+                b\",0,,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,"
         );
         let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

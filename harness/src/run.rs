@@ -188,6 +188,18 @@ pub struct Meta {
     /// The process's peak resident memory when the run finished, KiB (Linux only).
     #[serde(default)]
     pub peak_rss_kib: Option<u64>,
+    /// When the run began (its first invocation, for a resumed run), UTC, RFC 3339; for rows
+    /// imported from OMPL, the log's own date as it writes it. Absent in older results.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub started: Option<String>,
+    /// What was accepted against the rules, to be said wherever the results are shown (a log
+    /// imported with `--force` though its problem is not its scenario's).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+    /// For rows imported from another tool: the run properties its files hold that no column
+    /// does (they stay in those files).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unmapped: Vec<String>,
     /// For rows imported from another tool: each file read, with the tool and version that
     /// wrote it (`forest-12.log (OMPL 2.0.1)`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -219,9 +231,17 @@ impl Meta {
             complete: false,
             trials_seconds: 0.0,
             peak_rss_kib: None,
+            started: Some(now_utc()),
+            warnings: Vec::new(),
+            unmapped: Vec::new(),
             imported: Vec::new(),
         }
     }
+}
+
+/// This moment, UTC, to the second, in RFC 3339 (`2026-12-23T19:03:13Z`).
+pub fn now_utc() -> String {
+    humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string()
 }
 
 /// The process's peak resident set size (`VmHWM` in `/proc/self/status`), where the platform
@@ -641,6 +661,10 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let order = TrialOrder::of(&identity);
     let total = order.len();
     let mut meta = Meta::unfinished(experiment, options, identity, threads, total);
+    if start == Start::Continue {
+        // A resumed run began when its first invocation did.
+        meta.started = read_meta(dir)?.and_then(|m| m.started).or(meta.started);
+    }
     if start == Start::AlreadyComplete {
         return Ok(RunReport {
             total: total as usize,

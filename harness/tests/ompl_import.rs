@@ -273,3 +273,183 @@ fn a_log_without_its_scenario_or_cut_short_is_an_error_naming_it() {
         "{stderr}"
     );
 }
+
+/// The fixture's text with `edit` applied to its lines, written to `name` in `dir`.
+fn edited_fixture(dir: &Path, name: &str, edit: impl Fn(&mut Vec<String>)) -> PathBuf {
+    let mut lines: Vec<String> = std::fs::read_to_string(fixture())
+        .unwrap()
+        .lines()
+        .map(str::to_string)
+        .collect();
+    edit(&mut lines);
+    let file = dir.join(name);
+    std::fs::write(&file, lines.join("\n") + "\n").unwrap();
+    file
+}
+
+fn export(dir: &Path, log: &Path) -> std::process::Output {
+    harness()
+        .args(["export", "ompl"])
+        .arg(dir)
+        .arg("--out")
+        .arg(log)
+        .output()
+        .unwrap()
+}
+
+fn meta_of(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("meta.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn export_makes_its_folder_and_writes_the_limits_the_date_and_imported_times() {
+    let dir = scratch("ompl-export-limits");
+    let ours = dir.join("ours");
+    let mut run = common::flag_run("forest-12", "rrt", 4, 9, &ours);
+    check(run.args(["--time-limit-ms", "2000"]).output().unwrap());
+    let log = dir.join("logs/not-yet/f.log");
+    check(export(&ours, &log));
+    let text = std::fs::read_to_string(&log).unwrap();
+    let started = meta_of(&ours)["started"].as_str().unwrap().to_string();
+    assert!(started.starts_with("20") && started.ends_with('Z'), "{started}");
+    for line in [
+        "2 seconds per run".to_string(),
+        "inf MB per run".to_string(),
+        format!("Starting at {started}"),
+    ] {
+        assert!(text.lines().any(|l| l == line), "no line {line:?}");
+    }
+    // Without a time limit each planner stops at its own budget: no limit, not 0 s.
+    let free = dir.join("free");
+    check(common::flag_run("forest-12", "rrt", 2, 9, &free).output().unwrap());
+    check(export(&free, &dir.join("free.log")));
+    let text = std::fs::read_to_string(dir.join("free.log")).unwrap();
+    assert!(text.lines().any(|l| l == "inf seconds per run"));
+
+    // Imported OMPL runs merged with ours export their wall time as `time`, not NULL.
+    let imported = dir.join("ompl");
+    check(import(&[&fixture()], &scenario("forest-12"), &imported));
+    let both = dir.join("both");
+    let mut merge = harness();
+    merge.arg("merge").args([&free, &imported]).arg("--out").arg(&both);
+    check(merge.output().unwrap());
+    check(export(&both, &dir.join("both.log")));
+    let back = dir.join("back");
+    check(import(&[&dir.join("both.log")], &scenario("forest-12"), &back));
+    let before = csv_rows(&both.join("trials.csv"));
+    let after = csv_rows(&back.join("trials.csv"));
+    for (b, a) in before.iter().zip(&after) {
+        let wall: f64 = a["wall_us"].parse().unwrap();
+        let expected: f64 = b[if b["cpu_us"].is_empty() { "wall_us" } else { "cpu_us" }]
+            .parse()
+            .unwrap();
+        assert!((wall - expected).abs() < 1e-3, "{}: {wall} for {expected}", b["planner"]);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_log_naming_no_version_or_measuring_no_clearance_says_so() {
+    let dir = scratch("ompl-unrecorded");
+    // OMPL 1.5.2 (Debian's libompl-dev) writes its first line with no number.
+    let old = edited_fixture(&dir, "old.log", |lines| lines[0] = "OMPL version ".into());
+    let out = dir.join("old");
+    check(import(&[&old], &scenario("forest-12"), &out));
+    let meta = meta_of(&out);
+    assert_eq!(
+        meta["imported"][0].as_str().unwrap(),
+        format!("{} (OMPL, version not recorded)", old.display())
+    );
+    // Without a clearance function OMPL writes 0 for every run: unknown, not touching.
+    let rows = csv_rows(&out.join("trials.csv"));
+    assert!(rows.iter().all(|r| r["min_clearance"].is_empty()));
+    // Its other properties are listed as kept in the log but in no column.
+    let unmapped: Vec<&str> = meta["unmapped"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    for name in ["correct solution strict", "approx goal distance"] {
+        assert!(unmapped.contains(&name), "{name} not listed: {unmapped:?}");
+    }
+    // One run that measured a clearance makes the log's clearances real, zeros included.
+    let measured = edited_fixture(&dir, "measured.log", |lines| {
+        let first_run = lines.iter().position(|l| l == "20 runs").unwrap() + 1;
+        // `solution clearance` is the 15th of the 23 properties.
+        let mut values: Vec<String> = lines[first_run].split("; ").map(String::from).collect();
+        values[14] = "1.5".into();
+        lines[first_run] = values.join("; ");
+    });
+    let out = dir.join("measured");
+    check(import(&[&measured], &scenario("forest-12"), &out));
+    let rows = csv_rows(&out.join("trials.csv"));
+    assert_eq!(rows[0]["min_clearance"], "1.5");
+    assert_eq!(rows[1]["min_clearance"], "0.0");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn imported_planners_are_timed_by_wall_time_and_sampled_progress_is_not_unsolved() {
+    let dir = scratch("ompl-report-times");
+    let out = dir.join("ompl");
+    check(import(&[&fixture()], &scenario("forest-12"), &out));
+    check(harness().arg("report").arg(&out).output().unwrap());
+    let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
+    let timing = &readme[readme.find("## Timing").unwrap()..];
+    let row = timing
+        .lines()
+        .find(|l| l.starts_with("| forest-12 |"))
+        .unwrap();
+    assert!(!row.contains('–'), "{row}");
+    assert_eq!(row.matches("*(wall)*").count(), 4, "{row}");
+    assert!(readme.contains("µs median wall time)"), "no fastest by wall time");
+    let convergence = &readme[readme.find("## How the anytime planners converge").unwrap()..];
+    let table: Vec<&str> = convergence
+        .lines()
+        .filter(|l| l.starts_with("| forest-12 | ompl:"))
+        .collect();
+    assert!(!table.is_empty());
+    for line in table {
+        assert!(!line.contains("unsolved"), "{line}");
+    }
+    assert!(convergence.contains("first sampled at iteration"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_log_of_another_problem_is_refused_naming_both_values_unless_forced() {
+    let dir = scratch("ompl-other-problem");
+    let text = std::fs::read_to_string(scenario("forest-12")).unwrap();
+    let moved = text.replacen("start = [5.0, 5.0]", "start = [6.0, 5.0]", 1);
+    assert_ne!(moved, text, "the scenario's start line changed");
+    let other = dir.join("forest-12.toml");
+    std::fs::write(&other, moved).unwrap();
+    let refused = import(&[&fixture()], &other, &dir.join("a"));
+    assert!(!refused.status.success());
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        stderr.contains("the log's start (5, 5) is not the scenario's (6, 5)"),
+        "{stderr}"
+    );
+    let forced = dir.join("b");
+    let mut c = harness();
+    c.args(["import", "ompl"]).arg(fixture()).arg("--scenario").arg(&other);
+    check(c.arg("--out").arg(&forced).arg("--force").output().unwrap());
+    let warnings = meta_of(&forced)["warnings"].to_string();
+    assert!(warnings.contains("start (5, 5)"), "{warnings}");
+    check(harness().arg("report").arg(&forced).output().unwrap());
+    let readme = std::fs::read_to_string(forced.join("README.md")).unwrap();
+    assert!(readme.contains("**Warning:** imported with --force"), "no warning");
+    // The log's own goal threshold against the scenario's tolerance.
+    let loose = text.replacen("goal_tolerance = 0.5", "goal_tolerance = 1.0", 1);
+    assert_ne!(loose, text);
+    std::fs::write(&other, loose).unwrap();
+    let stderr = String::from_utf8_lossy(&import(&[&fixture()], &other, &dir.join("c")).stderr)
+        .into_owned();
+    assert!(
+        stderr.contains("goal threshold 0.5 is not the scenario's goal_tolerance 1"),
+        "{stderr}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

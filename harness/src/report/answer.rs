@@ -29,7 +29,8 @@ const NAMED: usize = 4;
 /// move), and the failing planners with their valid shares.
 struct Standing<'a> {
     scenario: &'a str,
-    fastest: Option<(&'a str, f64)>,
+    /// The planner, its median time, and whether that is wall time (runs with no CPU time).
+    fastest: Option<(&'a str, f64, bool)>,
     shortest: Option<(&'a str, f64)>,
     earliest: Option<(&'a str, f64)>,
     failing: Vec<(&'a str, f64)>,
@@ -60,10 +61,10 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
             continue;
         }
         let better = |best: Option<(&str, f64)>, x: f64| best.is_none_or(|(_, b)| x < b);
-        if let Some(cpu) = median(label, "cpu_us")
-            && better(out.fastest, cpu)
+        if let Some((time, wall)) = super::median_time(cx, scenario, label)
+            && out.fastest.is_none_or(|(_, best, _)| time < best)
         {
-            out.fastest = Some((label, cpu));
+            out.fastest = Some((label, time, wall));
         }
         if let Some(length) = median(label, "path_length")
             && better(out.shortest, length)
@@ -114,8 +115,9 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
     if standings.len() <= NAMED {
         for s in &standings {
             let mut parts = Vec::new();
-            if let Some((p, cpu)) = s.fastest {
-                parts.push(format!("fastest {p} ({} µs median CPU)", num(cpu)));
+            if let Some((p, time, wall)) = s.fastest {
+                let clock = if wall { "wall time" } else { "CPU" };
+                parts.push(format!("fastest {p} ({} µs median {clock})", num(time)));
             }
             if let Some((p, length)) = s.shortest {
                 parts.push(format!(

@@ -14,10 +14,10 @@ use crate::record::TrialRecord;
 use crate::stats::quantile;
 
 pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
-    let rows: Vec<(usize, charts::Convergence)> = (0..cx.scenarios.len())
+    let rows: Vec<(usize, usize, charts::Convergence)> = (0..cx.scenarios.len())
         .flat_map(|si| {
             cx.planners_on(si).into_iter().filter_map(move |(pi, _)| {
-                convergence_of(cx, si, pi, Axis::Iterations).map(|c| (si, c))
+                convergence_of(cx, si, pi, Axis::Iterations).map(|c| (si, pi, c))
             })
         })
         .collect();
@@ -35,33 +35,54 @@ pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
             `convergence.csv`; a trial \
          not yet solved counts as infinitely long), at a tenth, a quarter, half and all of the \
          planner's iterations. \
+         A planner whose progress is sampled rather than recorded at each improvement (OMPL \
+         samples every 50 ms, its first sample after its first solution) is \"first sampled at\" \
+         where its median trial has no sample yet. \
          The charts below draw the whole curve with its quartiles.\n"
     );
     let _ = writeln!(md, "| scenario | planner | 10 % | 25 % | 50 % | 100 % |");
     let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | ---: |");
-    let at = |c: &charts::Convergence, share: u64| {
+    let at = |si: usize, pi: usize, c: &charts::Convergence, share: u64| {
         let g = (CONVERGENCE_GRID * share / 100) as usize;
         let median = c.quartiles[1][g];
-        let length = if median.is_finite() {
-            num(median)
-        } else {
-            "unsolved".to_string()
-        };
-        format!("{length} (iteration {})", c.x[g])
+        if median.is_finite() {
+            return format!("{} (iteration {})", num(median), c.x[g]);
+        }
+        match first_sampled(cx, si, pi) {
+            Some(first) => format!("first sampled at iteration {first}"),
+            None => format!("unsolved (iteration {})", c.x[g]),
+        }
     };
-    for (si, c) in &rows {
+    for (si, pi, c) in &rows {
+        let (si, pi) = (*si, *pi);
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {} | {} |",
-            cx.scenarios[*si],
+            cx.scenarios[si],
             c.label,
-            at(c, 10),
-            at(c, 25),
-            at(c, 50),
-            at(c, 100)
+            at(si, pi, c, 10),
+            at(si, pi, c, 25),
+            at(si, pi, c, 50),
+            at(si, pi, c, 100)
         );
     }
     md.push('\n');
+}
+
+/// For a planner whose progress is sampled (runs imported from OMPL), not recorded from its
+/// first solution on: the median over its trials of the iteration of each one's first sample.
+/// `None` for every planner of ours, whose first row is its first solution.
+fn first_sampled(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<u64> {
+    if cx.meta.identity.planners[pi].id != crate::ompl_import::IMPORTED_ID {
+        return None;
+    }
+    let mut first: BTreeMap<u64, u64> = BTreeMap::new();
+    for r in traces_of(cx, si, pi) {
+        first.entry(r.trial).or_insert(r.iteration);
+    }
+    let mut firsts: Vec<u64> = first.into_values().collect();
+    firsts.sort_unstable();
+    firsts.get(firsts.len().checked_sub(1)? / 2).copied()
 }
 
 /// Points on the iteration axis of a convergence chart.

@@ -302,7 +302,13 @@ fn provenance(meta: &Meta) -> String {
             meta.imported.join(", ")
         )
     };
+    let warnings: String = meta
+        .warnings
+        .iter()
+        .map(|w| format!("**Warning:** {w}. "))
+        .collect();
     imported
+        + &warnings
         + &if ran == reported {
             format!(
                 "Trials and report produced by harness {} at commit `{ran}`",
@@ -421,6 +427,15 @@ fn views_line(cx: &Inputs<'_>, scenario: &str) -> String {
     line
 }
 
+/// A planner's median time of `plan` on `scenario`, µs: its CPU time, or, for runs that have
+/// none (imported from OMPL, which records wall-clock time), its wall time, `true` then.
+fn median_time(cx: &Inputs<'_>, scenario: &str, planner: &str) -> Option<(f64, bool)> {
+    let median = |metric| summary_row(cx, scenario, planner, metric).and_then(|r| r.median);
+    median("cpu_us")
+        .map(|cpu| (cpu, false))
+        .or_else(|| median("wall_us").map(|wall| (wall, true)))
+}
+
 fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> String {
     summary_row(cx, scenario, planner, metric)
         .and_then(|r| r.median)
@@ -502,10 +517,21 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         md,
         "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({} \
             threads); this section \
-         and the CPU-time charts change from run to run.\n",
-        cx.meta.threads
+         and the CPU-time charts change from run to run.{}\n",
+        cx.meta.threads,
+        if cx.meta.imported.is_empty() {
+            ""
+        } else {
+            " A time marked *(wall)* is the wall-clock time of runs that have no CPU time \
+             (imported from OMPL, which records wall time); for a single-threaded planner the \
+             two differ by what the machine's other work took from it."
+        }
     );
-    let median_cpu = |scenario: &str, planner: &str| median_of(cx, scenario, planner, "cpu_us");
+    let median_cpu = |scenario: &str, planner: &str| match median_time(cx, scenario, planner) {
+        Some((us, false)) => num(us),
+        Some((us, true)) => format!("{} *(wall)*", num(us)),
+        None => "–".into(),
+    };
     if cx.meta.identity.pairs() == cx.scenarios.len() * cx.planners.len() {
         let _ = writeln!(md, "| scenario | {} |", cx.planners.join(" | "));
         let _ = writeln!(md, "| --- |{}", " ---: |".repeat(cx.planners.len()));
