@@ -8,6 +8,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::time::Duration;
 
 use crate::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry, section_problem};
 use crate::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
@@ -197,6 +198,9 @@ struct RunArgs {
     /// Per-trial time limit in milliseconds (overrides the experiment file's).
     #[arg(long, value_name = "MS")]
     time_limit_ms: Option<u64>,
+    /// Compute no scenario's optimum: `optimal_length` and `length_ratio` stay empty.
+    #[arg(long)]
+    no_optimum: bool,
     /// The report's optional sections, comma-separated: paper, peers (overrides the file's).
     #[arg(long, value_delimiter = ',', value_name = "SECTIONS")]
     report: Option<Vec<String>>,
@@ -363,7 +367,13 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
         beta: args.beta,
         time_limit: None,
         keep_path: true,
-        optimal_length: entry.optimal_length(&RoadmapCache::default()),
+        optimal_length: {
+            let limit = Duration::from_millis(crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS);
+            if let Some(warning) = entry.compute_optimum(&RoadmapCache::shared(), limit) {
+                eprintln!("warning: {warning}");
+            }
+            entry.optimal_length(&RoadmapCache::shared())
+        },
     };
     let result = match &args.html {
         None => run_trial(&input),
@@ -465,6 +475,9 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     if args.time_limit_ms.is_some() {
         experiment.set_time_limit(args.time_limit_ms);
+    }
+    if args.no_optimum {
+        experiment.without_optima();
     }
     if let Some(sections) = &args.report {
         for (i, name) in sections.iter().enumerate() {

@@ -12,6 +12,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
+use std::time::{Duration, Instant};
 
 use planner_core::Problem;
 use rayon::prelude::*;
@@ -41,6 +42,8 @@ pub struct Experiment {
     pub beta: f64,
     /// Per-trial time limit in milliseconds, if any.
     pub time_limit_ms: Option<u64>,
+    /// How long each map's optimum may take, ms; past it `optimal_length` is left empty.
+    pub optimum_time_limit_ms: u64,
     /// The scenarios, in file order.
     pub scenarios: Vec<ScenarioEntry>,
     /// The planners, in file order.
@@ -69,9 +72,16 @@ pub struct ScenarioEntry {
     pub problem: Problem,
     /// For a generated map of a `[[families]]` sweep: its family and swept values.
     pub sweep: Option<Sweep>,
+    /// Whether its trials get an `optimal_length` (an entry's `optimum = false`, or
+    /// `--no-optimum`, turns it off).
+    pub optimum_wanted: bool,
     /// The `optimal_length` of its trials, computed when first asked for.
     optimum: OnceLock<Option<f64>>,
 }
+
+/// How long the optimum of one map may take by default, ms ([`Experiment`]'s
+/// `optimum_time_limit_ms`).
+pub const DEFAULT_OPTIMUM_TIME_LIMIT_MS: u64 = 10_000;
 
 /// One planner of an experiment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -109,6 +119,7 @@ struct RawExperiment {
     trials: Spanned<i64>,
     beta: Option<Spanned<Real>>,
     time_limit_ms: Option<Spanned<i64>>,
+    optimum_time_limit_ms: Option<Spanned<i64>>,
     #[serde(default)]
     scenarios: Vec<Spanned<toml::Value>>,
     planners: Spanned<Vec<Spanned<RawPlanner>>>,
@@ -207,8 +218,39 @@ impl ScenarioEntry {
             problem: Problem::new(&scenario.problem),
             scenario,
             sweep: None,
+            optimum_wanted: true,
             optimum: OnceLock::new(),
         }
+    }
+
+    /// Its trials get no `optimal_length`.
+    pub fn without_optimum(mut self) -> Self {
+        self.optimum_wanted = false;
+        self.optimum = OnceLock::from(None);
+        self
+    }
+
+    /// Computes the optimum ([`Self::optimal_length`]) unless known, giving up after `limit`:
+    /// then it stays empty, and the warning naming the map is returned.
+    pub fn compute_optimum(&self, roadmaps: &RoadmapCache, limit: Duration) -> Option<String> {
+        if self.optimum.get().is_some() {
+            return None;
+        }
+        let until = Instant::now() + limit;
+        let p = &self.problem;
+        let ends = (p.start.position, p.goal.position, p.goal_tolerance);
+        let found = visibility::optimal_length_within(roadmaps, &p.world, ends, || {
+            Instant::now() >= until
+        });
+        let _ = self.optimum.set(found.flatten());
+        found.is_none().then(|| {
+            format!(
+                "the optimum of {} took longer than its {} ms (optimum_time_limit_ms), so its \
+                 optimal_length and length_ratio are empty",
+                self.scenario.name,
+                limit.as_millis()
+            )
+        })
     }
 
     /// An entry for a generated map, its optimum already known from the generator's check.
@@ -270,6 +312,11 @@ impl Experiment {
         };
         let seed = whole_number(&source, &raw.seed, "seed", 0, &mut diagnostics);
         let trials = whole_number(&source, &raw.trials, "trials", 1, &mut diagnostics);
+        let optimum_time_limit_ms = match &raw.optimum_time_limit_ms {
+            Some(t) => whole_number(&source, t, "optimum_time_limit_ms", 1, &mut diagnostics)
+                .unwrap_or(DEFAULT_OPTIMUM_TIME_LIMIT_MS),
+            None => DEFAULT_OPTIMUM_TIME_LIMIT_MS,
+        };
         let time_limit_ms = match &raw.time_limit_ms {
             Some(t) => whole_number(&source, t, "time_limit_ms", 1, &mut diagnostics).map(Some),
             None => Some(None),
@@ -308,6 +355,7 @@ impl Experiment {
                     trials,
                     beta,
                     time_limit_ms: None,
+                    optimum_time_limit_ms,
                     scenarios,
                     planners,
                     report,
@@ -390,10 +438,19 @@ impl Experiment {
             trials,
             beta: DEFAULT_BETA,
             time_limit_ms: None,
+            optimum_time_limit_ms: DEFAULT_OPTIMUM_TIME_LIMIT_MS,
             scenarios,
             planners,
             report: Vec::new(),
         })
+    }
+
+    /// No scenario's trials get an `optimal_length` (`--no-optimum`).
+    pub fn without_optima(&mut self) {
+        self.scenarios = std::mem::take(&mut self.scenarios)
+            .into_iter()
+            .map(ScenarioEntry::without_optimum)
+            .collect();
     }
 }
 
@@ -568,6 +625,7 @@ fn scenario_entry<'a>(
     seed: Option<u64>,
 ) -> Result<(&'a str, Result<Vec<ScenarioEntry>, LoadError>), Diagnostic> {
     let problem = |field: String, message: String| source.diagnostic(entry, field, message);
+    let mut wanted = true;
     let scen = match entry.get_ref() {
         toml::Value::String(written) if written.ends_with(".scen") => (
             written.as_str(),
@@ -578,20 +636,33 @@ fn scenario_entry<'a>(
             },
         ),
         toml::Value::String(written) => {
-            let resolved = base.join(written);
-            if !resolved.is_file() {
-                return Err(problem(
-                    field.to_string(),
-                    format!(
-                        "no scenario file at {} (paths are relative to this file)",
-                        resolved.display()
-                    ),
-                ));
-            }
-            return Ok((written, ScenarioEntry::load(&resolved).map(|s| vec![s])));
+            let loaded = scenario_file(base, written).map_err(|m| problem(field.into(), m))?;
+            return Ok((written, loaded));
         }
         toml::Value::Table(table) => {
-            let parsed = scen_entries::parse_table(table, base)
+            let mut rest = table.clone();
+            wanted = match rest.remove("optimum") {
+                None => true,
+                Some(toml::Value::Boolean(b)) => b,
+                Some(other) => {
+                    let message = format!("must be true or false, got {other}");
+                    return Err(problem(format!("{field}.optimum"), message));
+                }
+            };
+            if let Some(written) = table.get("file") {
+                if let Some(key) = rest.keys().find(|k| *k != "file") {
+                    let message = "unknown key: a file entry has `file` and `optimum`".into();
+                    return Err(problem(format!("{field}.{key}"), message));
+                }
+                let written = written
+                    .as_str()
+                    .ok_or_else(|| problem(format!("{field}.file"), "must be a path".into()))?;
+                let loaded = scenario_file(base, written)
+                    .map_err(|m| problem(format!("{field}.file"), m))?
+                    .map(|entries| with_optimum(entries, wanted));
+                return Ok((written, loaded));
+            }
+            let parsed = scen_entries::parse_table(&rest, base)
                 .map_err(|(key, message)| problem(format!("{field}.{key}"), message))?;
             let written = table
                 .get("scen")
@@ -623,8 +694,34 @@ fn scenario_entry<'a>(
         return Ok((written, Ok(Vec::new())));
     };
     scen_entries::load(&scen, seed)
-        .map(|entries| (written, Ok(entries)))
+        .map(|entries| (written, Ok(with_optimum(entries, wanted))))
         .map_err(|message| problem(field.to_string(), message))
+}
+
+/// The scenario file `written`, relative to `base`, loaded; an error message when there is none.
+fn scenario_file(
+    base: &Path,
+    written: &str,
+) -> Result<Result<Vec<ScenarioEntry>, LoadError>, String> {
+    let resolved = base.join(written);
+    if !resolved.is_file() {
+        return Err(format!(
+            "no scenario file at {} (paths are relative to this file)",
+            resolved.display()
+        ));
+    }
+    Ok(ScenarioEntry::load(&resolved).map(|s| vec![s]))
+}
+
+/// `entries`, without their optimum unless `wanted`.
+fn with_optimum(entries: Vec<ScenarioEntry>, wanted: bool) -> Vec<ScenarioEntry> {
+    if wanted {
+        return entries;
+    }
+    entries
+        .into_iter()
+        .map(ScenarioEntry::without_optimum)
+        .collect()
 }
 
 /// Checks and builds the experiment's planners.

@@ -11,6 +11,7 @@
 //! `harness merge` put these runs beside ours on the same map.
 
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use anyhow::{Context, bail};
 use planner_core::Failure;
@@ -97,7 +98,7 @@ pub fn import(
     let mut planners: Vec<PlannerEntry> = Vec::new();
     let mut records = Vec::new();
     let mut traces = Vec::new();
-    let roadmaps = RoadmapCache::default();
+    let roadmaps = RoadmapCache::shared();
     let (mut warnings, mut unmapped) = (Vec::new(), Vec::new());
     for (file, log) in &logs {
         let Some(scenario) = scenarios.iter().find(|s| s.scenario.name == log.experiment) else {
@@ -128,6 +129,8 @@ pub fn import(
             warnings.push(format!("imported with --force: {said}"));
         }
         used.push(scenario.clone());
+        let limit = crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS;
+        warnings.extend(scenario.compute_optimum(&roadmaps, Duration::from_millis(limit)));
         let optimum = scenario.optimal_length(&roadmaps);
         let clearance_known = clearance_measured(log);
         for planner in &log.planners {
@@ -403,6 +406,7 @@ fn identity_of(
             .max()
             .unwrap_or(0),
         beta: DEFAULT_BETA,
+        optimum_time_limit_ms: crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS,
         time_limit_ms: Some(first.time_limit_s * 1000.0)
             .filter(|ms| ms.is_finite() && *ms > 0.0)
             .map(|ms| ms.round() as u64),
@@ -415,6 +419,7 @@ fn identity_of(
                 digest: s.digest(),
                 files: s.files.iter().map(|(f, _)| f.clone()).collect(),
                 sweep: None,
+                optimum: true,
             })
             .collect(),
         planners,

@@ -32,6 +32,16 @@ pub fn trials(total: u64, done: u64, quiet: bool) -> ProgressBar {
     bar
 }
 
+/// A bar over the `total` maps whose optimum a run computes before its trials, each named as
+/// it starts.
+pub fn optima(total: u64, quiet: bool) -> ProgressBar {
+    drawn(
+        total,
+        "{bar:30} {pos}/{len} optima (exact shortest paths)  {msg}  {elapsed} elapsed",
+        quiet,
+    )
+}
+
 /// A bar over `total` steps of a command, each named by the bar's message as it starts.
 pub fn steps(total: u64) -> ProgressBar {
     drawn(

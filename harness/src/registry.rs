@@ -119,6 +119,10 @@ impl Planner for Built {
         simplify(problem, &mut outcome, rng, self.simplify_attempts);
         outcome
     }
+
+    fn prepare(&self, problem: &Problem, options: &PlanOptions) {
+        self.planner.prepare(problem, options);
+    }
 }
 
 /// With `attempts`, shortcuts a solved outcome's path into [`Outcome::simplified`], continuing

@@ -134,6 +134,9 @@ pub struct Identity {
     pub beta: f64,
     /// Per-trial time limit.
     pub time_limit_ms: Option<u64>,
+    /// How long each map's optimum may take (absent in older results: the default then).
+    #[serde(default = "default_optimum_limit")]
+    pub optimum_time_limit_ms: u64,
     /// Whether `paths.csv` is written.
     pub paths: bool,
     /// The shard, if only part of the trials run.
@@ -157,6 +160,22 @@ pub struct ScenarioIdentity {
     /// For a generated map of a `[[families]]` sweep: its family and swept values.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<crate::sweep::Sweep>,
+    /// Whether its trials get an `optimal_length` (written only when they do not).
+    #[serde(default = "yes", skip_serializing_if = "is_yes")]
+    pub optimum: bool,
+}
+
+fn default_optimum_limit() -> u64 {
+    crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_yes(b: &bool) -> bool {
+    *b
 }
 
 /// The contents of `meta.json`.
@@ -274,6 +293,7 @@ impl Identity {
             trials: experiment.trials,
             beta: experiment.beta,
             time_limit_ms: experiment.time_limit_ms,
+            optimum_time_limit_ms: experiment.optimum_time_limit_ms,
             paths: options.paths,
             shard: options.shard,
             scenarios: experiment
@@ -288,6 +308,7 @@ impl Identity {
                         .map(|(relative, _)| relative.clone())
                         .collect(),
                     sweep: s.sweep.clone(),
+                    optimum: s.optimum_wanted,
                 })
                 .collect(),
             planners: experiment.planners.clone(),
@@ -693,6 +714,8 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     let first = tables.checkpoint(resumed)?;
     let mut journal = Journal::open(&journal_path)?;
     journal.record(&first)?;
+    let roadmaps = RoadmapCache::shared();
+    meta.warnings = compute_optima(experiment, &roadmaps, options.quiet);
     write_meta(dir, &meta)?;
     copy_scenarios(dir, &experiment.scenarios)?;
 
@@ -703,7 +726,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         experiment,
         planners: &planners,
         keep_paths: options.paths,
-        roadmaps: RoadmapCache::default(),
+        roadmaps,
     };
     let stream = Stream {
         work: &work,
@@ -893,6 +916,25 @@ fn build_planners(experiment: &Experiment, dir: &Path) -> anyhow::Result<Vec<reg
                 .map_err(|e| anyhow::anyhow!("planner {:?}: {e}", p.label))
         })
         .collect()
+}
+
+/// Every scenario's optimum, before the first trial, each within the experiment's
+/// `optimum_time_limit_ms`, with a progress bar: the warnings, one per map whose optimum took
+/// longer (its `optimal_length` is then empty), also printed on stderr.
+fn compute_optima(experiment: &Experiment, roadmaps: &RoadmapCache, quiet: bool) -> Vec<String> {
+    let limit = Duration::from_millis(experiment.optimum_time_limit_ms);
+    let bar = crate::progress::optima(experiment.scenarios.len() as u64, quiet);
+    let mut warnings = Vec::new();
+    for scenario in &experiment.scenarios {
+        bar.set_message(scenario.scenario.name.clone());
+        if let Some(warning) = scenario.compute_optimum(roadmaps, limit) {
+            bar.suspend(|| eprintln!("warning: {warning}"));
+            warnings.push(warning);
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    warnings
 }
 
 /// The file an external planner's stderr is appended to: `external-<label>.log`, with every

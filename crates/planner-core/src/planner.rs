@@ -28,6 +28,15 @@ pub trait Planner: Send + Sync {
     /// `options.deadline`, if set; running out is a [`Status::Failed`] with its reason, never a
     /// panic or a hang.
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome;
+
+    /// Work that depends on the problem's map alone, done before a trial's `plan` and outside
+    /// its timing (the harness calls it before starting the clock): a reference planner builds
+    /// its obstacle graph here, once per map, so no trial pays for it. It must not change what
+    /// `plan` returns, only how long `plan` takes; it stops soon after `options.deadline`. By
+    /// default there is none.
+    fn prepare(&self, problem: &Problem, options: &PlanOptions) {
+        let _ = (problem, options);
+    }
 }
 
 /// A planner that is its own parameter set, read from experiment files.

@@ -222,6 +222,10 @@ impl Replanning {
 }
 
 impl Planner for Replanning {
+    fn prepare(&self, problem: &Problem, options: &PlanOptions) {
+        self.inner.prepare(problem, options);
+    }
+
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let (Some(speed), Some(moving)) = (problem.speed, problem.moving.as_ref()) else {
             // Nothing moves: one plan is the plan.

@@ -793,10 +793,18 @@ type KeptRoadmap = (Aabb, Vec<Obstacle>, Shared<Roadmap>);
 
 /// Roadmaps built so far, by the map and margin they were built for: a planner or a harness
 /// keeps one so that the trials and problems of one map share its roadmap.
-#[derive(Default)]
-pub struct RoadmapCache(Mutex<Vec<KeptRoadmap>>);
+/// Copies share their roadmaps.
+#[derive(Clone, Default)]
+pub struct RoadmapCache(Shared<Mutex<Vec<KeptRoadmap>>>);
 
 impl RoadmapCache {
+    /// The process's one cache, which the `visibility` planner and the harness's optimum share,
+    /// so a map's roadmap is built once for both.
+    pub fn shared() -> Self {
+        static SHARED: std::sync::OnceLock<RoadmapCache> = std::sync::OnceLock::new();
+        SHARED.get_or_init(Self::default).clone()
+    }
+
     /// The roadmap of `world` at `margin`, built now unless kept; `None` when `stop` ended the
     /// build.
     pub fn get(
@@ -827,13 +835,6 @@ impl RoadmapCache {
     }
 }
 
-impl Clone for RoadmapCache {
-    /// A copy starts with no roadmaps of its own.
-    fn clone(&self) -> Self {
-        Self::default()
-    }
-}
-
 impl std::fmt::Debug for RoadmapCache {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "RoadmapCache({} kept)", self.lock().len())
@@ -849,9 +850,22 @@ pub fn optimal_length(
     goal: DVec2,
     tolerance: f64,
 ) -> Option<f64> {
-    let roadmap = cache.get(world, DEFAULT_MARGIN, || false)?;
-    match roadmap.query(world, start, goal, tolerance, |_| false) {
-        Query::Found(path) => Some(path.length),
-        Query::NoPath(_) | Query::Stopped(_) => None,
+    optimal_length_within(cache, world, (start, goal, tolerance), || false).flatten()
+}
+
+/// [`optimal_length`] of `(start, goal, tolerance)` until `stop` says so: `None` when it
+/// stopped first (building the roadmap or searching it), else the optimum, `None` inside when
+/// no path exists.
+pub fn optimal_length_within(
+    cache: &RoadmapCache,
+    world: &World,
+    (start, goal, tolerance): (DVec2, DVec2, f64),
+    mut stop: impl FnMut() -> bool,
+) -> Option<Option<f64>> {
+    let roadmap = cache.get(world, DEFAULT_MARGIN, &mut stop)?;
+    match roadmap.query(world, start, goal, tolerance, |_: u64| stop()) {
+        Query::Found(path) => Some(Some(path.length)),
+        Query::NoPath(_) => Some(None),
+        Query::Stopped(_) => None,
     }
 }

@@ -397,13 +397,13 @@ fn markdown(
 /// planners without one and why.
 fn views_line(cx: &Inputs<'_>, scenario: &str) -> String {
     let views = cx.figures.map_or(&[][..], |f| &f.views[..]);
-    let (mut linked, mut missing) = (Vec::new(), Vec::new());
+    let (mut linked, mut silent, mut long) = (Vec::new(), Vec::new(), Vec::new());
     for view in views.iter().filter(|v| v.scenario == scenario) {
         let (planner, events) = (&view.planner, view.events);
         match &view.file {
             Some(file) => linked.push(format!("[{planner}]({file}) ({events} events)")),
-            None if events == 0 => missing.push(format!("{planner} (it records no decisions)")),
-            None => missing.push(format!(
+            None if events == 0 => silent.push(planner.as_str()),
+            None => long.push(format!(
                 "{planner} ({events} events, over the {} a page holds)",
                 crate::views::MAX_VIEW_EVENTS
             )),
@@ -417,11 +417,22 @@ fn views_line(cx: &Inputs<'_>, scenario: &str) -> String {
             linked.join(", ")
         }
     );
-    if !missing.is_empty() {
+    if !long.is_empty() {
         let _ = write!(
             line,
             " No page for {}; `harness replay ... --html FILE` writes one on request.",
-            missing.join(", ")
+            long.join(", ")
+        );
+    }
+    if !silent.is_empty() {
+        // Replay cannot make a page of decisions never recorded: say what would record them.
+        let _ = write!(
+            line,
+            " No page for {}: it recorded no decisions. An external planner's command sends them \
+             as `events` in its reply when a request carries `\"trace\": true` \
+             (docs/external-planners.md); a planner in Rust records them through \
+             `PlanOptions::trace`.",
+            silent.join(", ")
         );
     }
     line
