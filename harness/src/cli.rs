@@ -512,16 +512,15 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     };
     let report = crate::run::run(&experiment, &options)?;
     let rate = report.ran as f64 / report.elapsed.as_secs_f64().max(1e-9);
-    if !args.quiet {
-        eprintln!(
-            "{} trials ({} run now, {} resumed) in {:.2} s, {:.0} trials/s -> {}",
-            report.total,
-            report.ran,
-            report.resumed,
-            report.elapsed.as_secs_f64(),
-            rate,
-            args.out.join(crate::run::TRIALS_FILE).display()
-        );
-    }
+    // The closing summary is printed with --quiet too: it hides the progress bar only.
+    eprintln!(
+        "{} trials ({} run now, {} resumed) in {:.2} s, {:.0} trials/s -> {}",
+        report.total,
+        report.ran,
+        report.resumed,
+        report.elapsed.as_secs_f64(),
+        rate,
+        args.out.join(crate::run::TRIALS_FILE).display()
+    );
     Ok(ExitCode::SUCCESS)
 }

@@ -419,12 +419,54 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_panicking_planner_becomes_a_failed_row() {
-        let scenario = scenario::Scenario::load(
+    /// Spends `PREPARE_CPU` of its thread's CPU time preparing, then plans nothing.
+    struct SlowToPrepare;
+    const PREPARE_CPU: Duration = Duration::from_millis(300);
+    impl Planner for SlowToPrepare {
+        fn prepare(&self, _: &Problem, _: &PlanOptions) {
+            let start = thread_cpu_now().unwrap();
+            while thread_cpu_now().unwrap() - start < PREPARE_CPU {
+                std::hint::black_box(0u64);
+            }
+        }
+        fn plan(&self, _: &Problem, _: &mut ChaCha8Rng, _: &PlanOptions) -> Outcome {
+            Outcome::failed(Failure::NoPath, Default::default())
+        }
+    }
+
+    fn paper_code() -> scenario::Scenario {
+        scenario::Scenario::load(
             &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-code.toml"),
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    /// `cpu_us` is `plan`'s alone: the 300 ms of CPU that `prepare` spends are outside it (a
+    /// `plan` that does nothing cannot take them).
+    #[test]
+    fn a_planners_preparation_is_outside_its_trials_timing() {
+        let scenario = paper_code();
+        let input = TrialInput {
+            scenario: "paper-code",
+            spec: &scenario.problem,
+            problem: &Problem::new(&scenario.problem),
+            planner_label: "slow-to-prepare",
+            planner: &SlowToPrepare,
+            simplify_attempts: None,
+            trial: 0,
+            seed: 1,
+            beta: 1.0,
+            time_limit: None,
+            keep_path: false,
+            optimal_length: None,
+        };
+        let cpu = run_trial(&input).record.cpu_us.unwrap();
+        assert!(cpu < PREPARE_CPU.as_secs_f64() * 1e6, "cpu_us {cpu} holds the preparation");
+    }
+
+    #[test]
+    fn a_panicking_planner_becomes_a_failed_row() {
+        let scenario = paper_code();
         let input = TrialInput {
             scenario: "paper-code",
             spec: &scenario.problem,

@@ -618,3 +618,16 @@ fn read_rows(file: &Path) -> Vec<std::collections::HashMap<String, String>> {
         })
         .collect()
 }
+
+/// `--quiet` hides the progress bar, not the closing summary (docs/cli.md).
+#[test]
+fn quiet_keeps_the_closing_summary() {
+    let dir = scratch("quiet-summary");
+    let out = check(flag_run("paper-code", "rrt", 2, 1, &dir).output().unwrap());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("2 trials (2 run now, 0 resumed) in "),
+        "{stderr}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -19,6 +19,8 @@ use std::time::{Duration, Instant};
 enum Answer {
     Line(String),
     End,
+    /// The output ended with the request still unread in the command's input.
+    Untaken,
     WriteFailed(std::io::Error),
     ReadFailed(std::io::Error),
 }
@@ -83,6 +85,9 @@ impl Process {
         Err(Some(match self.answers.recv_timeout(wait) {
             Ok(Answer::Line(line)) => return Ok(line),
             Ok(Answer::End) => self.ended("closed its output before replying"),
+            Ok(Answer::Untaken) => {
+                self.ended("did not take the request (it ended with the request unread)")
+            }
             Ok(Answer::WriteFailed(e)) => self.ended(&format!("did not take the request ({e})")),
             Ok(Answer::ReadFailed(e)) => format!("reply could not be read: {e}"),
             Err(RecvTimeoutError::Timeout) => {
@@ -154,6 +159,7 @@ fn serve(
         }
         let mut line = String::new();
         let answer = match stdout.read_line(&mut line) {
+            Ok(0) if unread(&stdin) => Answer::Untaken,
             Ok(0) => Answer::End,
             Ok(_) => Answer::Line(line),
             Err(e) => Answer::ReadFailed(e),
@@ -163,6 +169,18 @@ fn serve(
             return;
         }
     }
+}
+
+/// Whether bytes written to the command's input are still unread there (a pipe's buffer
+/// outlives its reader while the writing end is open).
+#[cfg(unix)]
+fn unread(stdin: &std::process::ChildStdin) -> bool {
+    rustix::io::ioctl_fionread(stdin).is_ok_and(|n| n > 0)
+}
+
+#[cfg(not(unix))]
+fn unread(_: &std::process::ChildStdin) -> bool {
+    false
 }
 
 /// Linux's fixed unit of the times in `/proc/<pid>/stat` (`USER_HZ`).

@@ -217,10 +217,13 @@ fn every_fault_fails_its_trial_names_what_happened_and_the_run_goes_on() {
         rows.iter()
             .any(|r| r["planner"] == "hang" && r["failure"].ends_with("killed"))
     );
+    // It exits before reading: whether its input was closed before the request was written
+    // (the write fails) or after (it ends with the request unread), it did not take it.
     for row in rows.iter().filter(|r| r["planner"] == "quit") {
         assert_eq!(row["status"], "failed");
         assert!(
-            row["failure"].ends_with("exit status: 4"),
+            row["failure"].starts_with("external: did not take the request (")
+                && row["failure"].ends_with("exit status: 4"),
             "{}",
             row["failure"]
         );

@@ -97,3 +97,45 @@ fn events_that_do_not_replay_fail_the_trial_naming_the_event() {
     );
     assert!(!page.exists());
 }
+
+/// A run's report names what a planner that recorded no decisions must send, and promises no
+/// page `harness replay --html` would refuse to write.
+#[test]
+fn a_report_says_what_a_silent_command_must_send() {
+    let dir = scratch("report-external-silent");
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/forest-12.toml");
+    let experiment = dir.join("silent.toml");
+    let command = [env!("CARGO_BIN_EXE_pipe-planner"), "silent", "0"];
+    std::fs::write(
+        &experiment,
+        format!(
+            "name = \"silent\"\nseed = 3\ntrials = 2\nscenarios = [{:?}]\n\n[[planners]]\n\
+             id = \"external\"\ncommand = {command:?}\n",
+            scenario.display().to_string()
+        ),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let harness = |args: &[&std::ffi::OsStr]| {
+        let status = std::process::Command::new(env!("CARGO_BIN_EXE_pipe-harness"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+    };
+    harness(&["run".as_ref(), "--quiet".as_ref(), "--experiment".as_ref(), experiment.as_ref(),
+        "--out".as_ref(), out.as_ref()]);
+    harness(&["report".as_ref(), out.as_ref()]);
+    let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
+    let line = readme
+        .lines()
+        .find(|l| l.starts_with("Step-through views"))
+        .unwrap();
+    assert!(!line.contains("writes one on request"), "{line}");
+    assert!(
+        line.contains("No page for external: it recorded no decisions")
+            && line.contains(r#"when a request carries `"trace": true`"#),
+        "{line}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -300,3 +300,68 @@ fn arc_curve(from: DVec2, center: DVec2, radius: f64, sweep: f64) -> Curve {
     };
     Curve::new(start, radius, &[piece])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::visibility::optimal_length;
+    use geometry::{Aabb, Circle};
+    use planner_core::seed::trial_rng;
+
+    /// Three disks on the square [0, `side`]², from (5, 5) to (95, 95).
+    fn forest(side: f64) -> Problem {
+        let disks = [(30.0, 40.0, 8.0), (60.0, 55.0, 10.0), (45.0, 80.0, 6.0)];
+        Problem::new(&scenario::Problem {
+            bounds: Aabb::new(DVec2::ZERO, DVec2::splat(side)),
+            obstacles: disks
+                .iter()
+                .map(|&(x, y, r)| Obstacle::Circle(Circle {
+                    center: DVec2::new(x, y),
+                    radius: r,
+                }))
+                .collect(),
+            start: Pose::point(DVec2::new(5.0, 5.0)),
+            goal: Pose::point(DVec2::new(95.0, 95.0)),
+            goal_tolerance: 0.5,
+            turning_radius: None,
+            timing: None,
+        })
+    }
+
+    /// The harness's optimum and the planner's trials build one roadmap between them, and the
+    /// build is `prepare`'s, never a trial's `plan`'s.
+    #[test]
+    fn the_optimum_and_the_planners_trials_share_one_roadmap_built_before_plan() {
+        let problem = forest(100.0);
+        let cache = RoadmapCache::default();
+        let planner = Visibility {
+            roadmaps: cache.clone(),
+            ..Visibility::default()
+        };
+        let (start, goal) = (problem.start.position, problem.goal.position);
+        let optimum = optimal_length(&cache, &problem.world, start, goal, 0.5).unwrap();
+        assert_eq!(cache.built(), 1);
+        let options = PlanOptions::default();
+        planner.prepare(&problem, &options);
+        for seed in 0..3 {
+            let outcome = planner.plan(&problem, &mut trial_rng(seed), &options);
+            let length: f64 = outcome.curves.iter().map(Curve::length).sum::<f64>().max(
+                outcome
+                    .path
+                    .windows(2)
+                    .map(|w| (w[1].position - w[0].position).length())
+                    .sum(),
+            );
+            assert!((length - optimum).abs() < 1e-9, "{length} against {optimum}");
+        }
+        assert_eq!(cache.built(), 1, "a trial built the roadmap again");
+        // Another map: prepare builds its roadmap, plan finds it.
+        let other = forest(120.0);
+        planner.prepare(&other, &options);
+        assert_eq!(cache.built(), 2);
+        planner.plan(&other, &mut trial_rng(0), &options);
+        assert_eq!(cache.built(), 2);
+        // Built from its defaults, as the harness builds it, it uses the process's one cache.
+        assert!(Visibility::default().roadmaps.same_as(&RoadmapCache::shared()));
+    }
+}

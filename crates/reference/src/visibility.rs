@@ -795,7 +795,14 @@ type KeptRoadmap = (Aabb, Vec<Obstacle>, Shared<Roadmap>);
 /// keeps one so that the trials and problems of one map share its roadmap.
 /// Copies share their roadmaps.
 #[derive(Clone, Default)]
-pub struct RoadmapCache(Shared<Mutex<Vec<KeptRoadmap>>>);
+pub struct RoadmapCache(Shared<Kept>);
+
+/// What a cache and its copies share: the roadmaps kept, and how many were built.
+#[derive(Default)]
+struct Kept {
+    roadmaps: Mutex<Vec<KeptRoadmap>>,
+    built: std::sync::atomic::AtomicU64,
+}
 
 impl RoadmapCache {
     /// The process's one cache, which the `visibility` planner and the harness's optimum share,
@@ -820,6 +827,7 @@ impl RoadmapCache {
             return Some(kept.2.clone());
         }
         let built = Shared::new(Roadmap::build(world, margin, stop)?);
+        self.0.built.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let mut kept = self.lock();
         if kept.len() == KEPT_ROADMAPS {
             kept.remove(0);
@@ -828,8 +836,19 @@ impl RoadmapCache {
         Some(built)
     }
 
+    /// How many roadmaps this cache (and its copies) built: a map found kept builds none.
+    pub fn built(&self) -> u64 {
+        self.0.built.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    /// Whether `other` is this cache or a copy of it.
+    pub fn same_as(&self, other: &Self) -> bool {
+        Shared::ptr_eq(&self.0, &other.0)
+    }
+
     fn lock(&self) -> std::sync::MutexGuard<'_, Vec<KeptRoadmap>> {
         self.0
+            .roadmaps
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
