@@ -72,7 +72,7 @@ struct Measured {
 }
 
 fn read_criterion(root: &Path) -> anyhow::Result<Vec<Measured>> {
-    let base = root.join("target/criterion");
+    let base = crate::target_dir(root)?.join("criterion");
     let mut found = Vec::new();
     let mut stack = vec![base.clone()];
     while let Some(dir) = stack.pop() {
@@ -163,7 +163,7 @@ fn timed_run(root: &Path, args: &[&str], out: &Path) -> anyhow::Result<(f64, f64
     let mut all: Vec<&str> = args.to_vec();
     let out_text = out.to_string_lossy().into_owned();
     all.extend(["--out", &out_text, "--force", "--quiet"]);
-    let status = std::process::Command::new(root.join("target/release/harness"))
+    let status = std::process::Command::new(crate::target_dir(root)?.join("release/harness"))
         .current_dir(root)
         .args(&all)
         .status()
@@ -230,7 +230,7 @@ fn per_seed_medians<'a>(
     let mut runs: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
     for _ in 0..3 {
         timed_run(root, &["run", "--experiment", &exp, "--threads", "1"], &out)?;
-        let report = std::process::Command::new(root.join("target/release/harness"))
+        let report = std::process::Command::new(crate::target_dir(root)?.join("release/harness"))
             .args(["report", &out_text])
             .output()
             .context("cannot start target/release/harness")?;

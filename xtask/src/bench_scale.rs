@@ -23,7 +23,7 @@ struct Measured {
 fn measure(root: &Path, args: &[&str]) -> anyhow::Result<Measured> {
     let out = Command::new("/usr/bin/time")
         .args(["-f", "%e %M"])
-        .arg(root.join("target/release/harness"))
+        .arg(crate::target_dir(root)?.join("release/harness"))
         .args(args)
         .current_dir(root)
         .output()

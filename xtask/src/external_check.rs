@@ -18,7 +18,7 @@ const EXPERIMENT: &str = "examples/external/experiment.toml";
 const LABEL: &str = "python-rrt";
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
-    let scratch = root.join("target/xtask/external-check");
+    let scratch = crate::target_dir(root)?.join("xtask/external-check");
     let _ = std::fs::remove_dir_all(&scratch);
     let (two, one) = (scratch.join("threads-2"), scratch.join("threads-1"));
     for (dir, threads) in [(&two, "2"), (&one, "1")] {

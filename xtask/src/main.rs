@@ -187,6 +187,36 @@ pub(crate) fn cargo(root: &Path) -> Command {
     command
 }
 
+/// Cargo's target directory for the workspace at `root`, as cargo itself resolves it
+/// (`CARGO_TARGET_DIR`, `build.target-dir`, or `target/`), asked once.
+pub(crate) fn target_dir(root: &Path) -> anyhow::Result<PathBuf> {
+    static TARGET: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    if let Some(dir) = TARGET.get() {
+        return Ok(dir.clone());
+    }
+    let dir = ask_target_dir(cargo(root))?;
+    Ok(TARGET.get_or_init(|| dir).clone())
+}
+
+/// The `target_directory` that `cargo metadata` reports when run as `command`.
+fn ask_target_dir(mut command: Command) -> anyhow::Result<PathBuf> {
+    let out = command
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .output()
+        .context("cannot run cargo metadata")?;
+    if !out.status.success() {
+        bail!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let metadata: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+    metadata["target_directory"]
+        .as_str()
+        .map(PathBuf::from)
+        .context("cargo metadata names no target_directory")
+}
+
 /// Runs `command`, an error naming `what` unless it succeeds.
 pub(crate) fn run(command: &mut Command, what: &str) -> anyhow::Result<()> {
     let status = command
@@ -234,7 +264,7 @@ const OMPL: &str = "ompl==2.0.1";
 
 /// The project's Python: a virtual environment under target/xtask/venv with `packages`.
 fn venv_python(root: &Path, packages: &[&str]) -> anyhow::Result<PathBuf> {
-    let venv = root.join("target/xtask/venv");
+    let venv = crate::target_dir(root)?.join("xtask/venv");
     let python = venv.join("bin/python");
     if !python.is_file() {
         let mut make = Command::new("python3");
@@ -272,7 +302,7 @@ fn ompl_check(args: &[String]) -> anyhow::Result<()> {
     if !parser.is_file() {
         bail!("{} is missing: the ompl wheel changed", parser.display());
     }
-    let scratch = root.join("target/xtask/ompl-check");
+    let scratch = crate::target_dir(&root)?.join("xtask/ompl-check");
     for (k, dir) in dirs.iter().enumerate() {
         let out = scratch.join(format!("{k}"));
         let _ = std::fs::remove_dir_all(&out);
@@ -488,4 +518,42 @@ pub(crate) fn without_timing(file: &Path) -> anyhow::Result<String> {
         text.push('\n');
     }
     Ok(text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    }
+
+    /// Cargo, not a guess, says where the harness binary and the scratch folders are: with
+    /// `CARGO_TARGET_DIR` set, they are there (a SLURM task looking under `target/` found no
+    /// harness).
+    #[test]
+    fn the_target_directory_is_cargos_answer() {
+        let elsewhere = std::env::temp_dir().join("xtask-target-elsewhere");
+        let mut command = cargo(&root());
+        command.env("CARGO_TARGET_DIR", &elsewhere);
+        assert_eq!(ask_target_dir(command).unwrap(), elsewhere);
+        let mut command = cargo(&root());
+        command.env_remove("CARGO_TARGET_DIR");
+        command.env("CARGO_BUILD_TARGET_DIR", &elsewhere);
+        assert_eq!(ask_target_dir(command).unwrap(), elsewhere);
+    }
+
+    /// No chore names `target/` itself.
+    #[test]
+    fn no_chore_joins_a_fixed_target_folder() {
+        for entry in std::fs::read_dir(root().join("xtask/src")).unwrap() {
+            let path = entry.unwrap().path();
+            let text = std::fs::read_to_string(&path).unwrap();
+            assert!(
+                !text.contains(&format!("join(\"{}/", "target")),
+                "{} joins a fixed target folder",
+                path.display()
+            );
+        }
+    }
 }

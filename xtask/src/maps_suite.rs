@@ -98,7 +98,7 @@ fn derived_experiment(root: &Path, dir: &Path) -> anyhow::Result<String> {
         "\n[[planners]]\nid = \"dccppa\"\nlabel = \"dccppa budget=2000\"\nmax_samples = 2000\n\
          scenarios = [{listed}]"
     )?;
-    let target = root.join("target/xtask");
+    let target = crate::target_dir(root)?.join("xtask");
     std::fs::create_dir_all(&target)?;
     let file = target.join("maps.toml");
     std::fs::write(&file, text)?;

@@ -23,7 +23,7 @@ const JOB_TIMEOUT: Duration = Duration::from_secs(900);
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
     let started = Instant::now();
-    let scratch = root.join("target/xtask/slurm-check");
+    let scratch = crate::target_dir(root)?.join("xtask/slurm-check");
     let _ = std::fs::remove_dir_all(&scratch);
     std::fs::create_dir_all(scratch.join("slurm/state"))?;
     std::fs::create_dir_all(scratch.join("slurm/spool"))?;
@@ -144,7 +144,7 @@ fn build_harness(root: &Path) -> anyhow::Result<PathBuf> {
     let mut build = crate::cargo(root);
     build.args(["build", "--quiet", "--release", "--package", "harness"]);
     crate::run(&mut build, "cargo build --release -p harness")?;
-    Ok(root.join("target/release"))
+    Ok(crate::target_dir(root)?.join("release"))
 }
 
 /// The daemons this check started, stopped by process id when it ends (or fails).

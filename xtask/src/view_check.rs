@@ -42,8 +42,8 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     let mut build = crate::cargo(root);
     build.args(["build", "--quiet", "--release", "--package", "harness"]);
     crate::run(&mut build, "cargo build --release -p harness")?;
-    let harness = root.join("target/release/harness");
-    let dir = root.join("target/xtask/view-check");
+    let harness = crate::target_dir(root)?.join("release/harness");
+    let dir = crate::target_dir(root)?.join("xtask/view-check");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir)?;
     let shots = root.join("results/views");
