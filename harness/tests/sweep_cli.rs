@@ -327,3 +327,30 @@ fn a_moving_sweep_reports_arrival_against_obstacle_speed() {
         }
     }
 }
+
+/// The answer counts problems (a start and goal on a map) and maps apart: the six problems of
+/// one Moving AI map and forest-12 are seven problems on two maps.
+#[test]
+fn the_answer_counts_problems_and_maps_apart() {
+    let dir = scratch("problems-and-maps");
+    let fixtures = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/maps");
+    let experiment = format!(
+        "name = \"problems\"\nseed = 3\ntrials = 3\nscenarios = [{:?}, {:?}]\n\n[[planners]]\n\
+         id = \"rrt\"\n",
+        fixtures.join("rooms.map.scen").to_str().unwrap(),
+        common::scenario("forest-12").to_str().unwrap()
+    );
+    let (rows, readme) = run_and_report(&dir, &experiment, &[]);
+    assert_eq!(rows.len(), 7 * 3);
+    let answer = &readme[readme.find("## Answer").unwrap()..];
+    let fastest = answer
+        .lines()
+        .find(|l| l.starts_with("- **Fastest**"))
+        .unwrap();
+    assert!(!answer.contains("maps it ran on"), "{fastest}");
+    assert!(
+        fastest.contains("of the 7 problems it ran on (on ") && fastest.contains(" of its 2 maps; "),
+        "{fastest}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -80,8 +80,48 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
     out
 }
 
-/// `label on 3 of the 20 maps it ran on (a, b, c, ...)` for each label, most maps first.
-fn tally(scenarios: Vec<(&str, &str)>, ran_on: &BTreeMap<&str, usize>) -> String {
+/// The map a scenario's problem is on: the map files it reads (the problems of one Moving AI
+/// map share them), else the scenario itself (a map of its own).
+fn map_of(cx: &Inputs<'_>, scenario: &str) -> String {
+    cx.meta
+        .identity
+        .scenarios
+        .iter()
+        .find(|s| s.name == scenario)
+        .filter(|s| !s.files.is_empty())
+        .map_or_else(
+            || scenario.to_string(),
+            |s| format!("{:?}", s.files),
+        )
+}
+
+/// Per planner, the problems (scenarios) it ran on and their maps.
+struct RanOn<'a> {
+    problems: BTreeMap<&'a str, usize>,
+    maps: BTreeMap<&'a str, std::collections::BTreeSet<String>>,
+}
+
+impl<'a> RanOn<'a> {
+    fn of(cx: &'a Inputs<'_>) -> Self {
+        let mut ran = Self {
+            problems: BTreeMap::new(),
+            maps: BTreeMap::new(),
+        };
+        for si in 0..cx.scenarios.len() {
+            for (_, label) in cx.planners_on(si) {
+                *ran.problems.entry(label).or_default() += 1;
+                let map = map_of(cx, &cx.scenarios[si]);
+                ran.maps.entry(label).or_default().insert(map);
+            }
+        }
+        ran
+    }
+}
+
+/// `label on 3 of the 20 problems it ran on (on 2 of its 4 maps; a, b, c, ...)` for each
+/// label, most problems first. A problem is a start and goal on a map, and a Moving AI map
+/// holds many, so maps are counted apart.
+fn tally(cx: &Inputs<'_>, scenarios: Vec<(&str, &str)>, ran_on: &RanOn<'_>) -> String {
     let mut by: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
     for (label, scenario) in scenarios {
         by.entry(label).or_default().push(scenario);
@@ -92,10 +132,14 @@ fn tally(scenarios: Vec<(&str, &str)>, ran_on: &BTreeMap<&str, usize>) -> String
         .map(|(label, list)| {
             let examples: Vec<&str> = list.iter().take(3).copied().collect();
             let more = if list.len() > 3 { ", ..." } else { "" };
+            let maps: std::collections::BTreeSet<String> =
+                list.iter().map(|s| map_of(cx, s)).collect();
             format!(
-                "{label} on {} of the {} maps it ran on ({}{more})",
+                "{label} on {} of the {} problems it ran on (on {} of its {} maps; {}{more})",
                 list.len(),
-                ran_on.get(label).copied().unwrap_or(0),
+                ran_on.problems.get(label).copied().unwrap_or(0),
+                maps.len(),
+                ran_on.maps.get(label).map_or(0, std::collections::BTreeSet::len),
                 examples.join(", ")
             )
         })
@@ -145,12 +189,7 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             lines.push(format!("- **{}**: {}.", s.scenario, parts.join("; ")));
         }
     } else {
-        let mut ran_on: BTreeMap<&str, usize> = BTreeMap::new();
-        for si in 0..cx.scenarios.len() {
-            for (_, label) in cx.planners_on(si) {
-                *ran_on.entry(label).or_default() += 1;
-            }
-        }
+        let ran_on = RanOn::of(cx);
         let fastest = standings
             .iter()
             .filter_map(|s| Some((s.fastest?.0, s.scenario)));
@@ -159,11 +198,11 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             .filter_map(|s| Some((s.shortest?.0, s.scenario)));
         lines.push(format!(
             "- **Fastest**: {}.",
-            tally(fastest.collect(), &ran_on)
+            tally(cx, fastest.collect(), &ran_on)
         ));
         lines.push(format!(
             "- **Shortest valid paths**: {}.",
-            tally(shortest.collect(), &ran_on)
+            tally(cx, shortest.collect(), &ran_on)
         ));
         let earliest: Vec<(&str, &str)> = standings
             .iter()
@@ -172,7 +211,7 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
         if !earliest.is_empty() {
             lines.push(format!(
                 "- **Earliest arrival**: {}.",
-                tally(earliest, &ran_on)
+                tally(cx, earliest, &ran_on)
             ));
         }
         let failing: Vec<(&str, &str)> = standings
@@ -184,7 +223,7 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             if failing.is_empty() {
                 "none".to_string()
             } else {
-                tally(failing, &ran_on)
+                tally(cx, failing, &ran_on)
             }
         ));
     }
@@ -193,7 +232,8 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
         "Fastest is the lowest median CPU time of `plan` (machine-dependent) and shortest the \
          lowest median length of valid paths, both among the planners with a valid path in at \
          least {:.0} % of their trials; failing means a valid path in fewer than {:.0} %. \
-         Reference planners, the yardstick, are left out.{}\n",
+         Reference planners, the yardstick, are left out. Each scenario is a problem, a start \
+         and goal on a map (a Moving AI map holds many), so maps are counted apart.{}\n",
         RELIABLE * 100.0,
         FAILING * 100.0,
         if standings.iter().any(|s| s.earliest.is_some()) {
