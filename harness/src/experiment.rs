@@ -239,9 +239,8 @@ impl ScenarioEntry {
         let until = Instant::now() + limit;
         let p = &self.problem;
         let ends = (p.start.position, p.goal.position, p.goal_tolerance);
-        let found = visibility::optimal_length_within(roadmaps, &p.world, ends, || {
-            Instant::now() >= until
-        });
+        let found =
+            visibility::optimal_length_within(roadmaps, &p.world, ends, || Instant::now() >= until);
         let _ = self.optimum.set(found.flatten());
         found.is_none().then(|| {
             format!(
@@ -288,7 +287,10 @@ impl Experiment {
             return;
         };
         for planner in &mut self.planners {
-            if let Some(value) = planner.params.get_mut(crate::registry::EXPERIMENT_TIME_LIMIT) {
+            if let Some(value) = planner
+                .params
+                .get_mut(crate::registry::EXPERIMENT_TIME_LIMIT)
+            {
                 *value = toml::Value::Integer(ms);
             }
         }

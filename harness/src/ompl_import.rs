@@ -154,7 +154,15 @@ pub fn import(
     }
     let identity = identity_of(&logs, &used, planners);
     let notes = Notes { warnings, unmapped };
-    write_results(out, &identity, (&records, &traces), &used, &logs, command, notes)?;
+    write_results(
+        out,
+        &identity,
+        (&records, &traces),
+        &used,
+        &logs,
+        command,
+        notes,
+    )?;
     Ok(ImportReport {
         experiments: logs.len(),
         planners: identity.planners.len(),

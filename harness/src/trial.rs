@@ -461,7 +461,10 @@ mod tests {
             optimal_length: None,
         };
         let cpu = run_trial(&input).record.cpu_us.unwrap();
-        assert!(cpu < PREPARE_CPU.as_secs_f64() * 1e6, "cpu_us {cpu} holds the preparation");
+        assert!(
+            cpu < PREPARE_CPU.as_secs_f64() * 1e6,
+            "cpu_us {cpu} holds the preparation"
+        );
     }
 
     #[test]

@@ -311,7 +311,10 @@ fn export_makes_its_folder_and_writes_the_limits_the_date_and_imported_times() {
     check(export(&ours, &log));
     let text = std::fs::read_to_string(&log).unwrap();
     let started = meta_of(&ours)["started"].as_str().unwrap().to_string();
-    assert!(started.starts_with("20") && started.ends_with('Z'), "{started}");
+    assert!(
+        started.starts_with("20") && started.ends_with('Z'),
+        "{started}"
+    );
     for line in [
         "2 seconds per run".to_string(),
         "inf MB per run".to_string(),
@@ -321,7 +324,11 @@ fn export_makes_its_folder_and_writes_the_limits_the_date_and_imported_times() {
     }
     // Without a time limit each planner stops at its own budget: no limit, not 0 s.
     let free = dir.join("free");
-    check(common::flag_run("forest-12", "rrt", 2, 9, &free).output().unwrap());
+    check(
+        common::flag_run("forest-12", "rrt", 2, 9, &free)
+            .output()
+            .unwrap(),
+    );
     check(export(&free, &dir.join("free.log")));
     let text = std::fs::read_to_string(dir.join("free.log")).unwrap();
     assert!(text.lines().any(|l| l == "inf seconds per run"));
@@ -331,19 +338,35 @@ fn export_makes_its_folder_and_writes_the_limits_the_date_and_imported_times() {
     check(import(&[&fixture()], &scenario("forest-12"), &imported));
     let both = dir.join("both");
     let mut merge = harness();
-    merge.arg("merge").args([&free, &imported]).arg("--out").arg(&both);
+    merge
+        .arg("merge")
+        .args([&free, &imported])
+        .arg("--out")
+        .arg(&both);
     check(merge.output().unwrap());
     check(export(&both, &dir.join("both.log")));
     let back = dir.join("back");
-    check(import(&[&dir.join("both.log")], &scenario("forest-12"), &back));
+    check(import(
+        &[&dir.join("both.log")],
+        &scenario("forest-12"),
+        &back,
+    ));
     let before = csv_rows(&both.join("trials.csv"));
     let after = csv_rows(&back.join("trials.csv"));
     for (b, a) in before.iter().zip(&after) {
         let wall: f64 = a["wall_us"].parse().unwrap();
-        let expected: f64 = b[if b["cpu_us"].is_empty() { "wall_us" } else { "cpu_us" }]
-            .parse()
-            .unwrap();
-        assert!((wall - expected).abs() < 1e-3, "{}: {wall} for {expected}", b["planner"]);
+        let expected: f64 = b[if b["cpu_us"].is_empty() {
+            "wall_us"
+        } else {
+            "cpu_us"
+        }]
+        .parse()
+        .unwrap();
+        assert!(
+            (wall - expected).abs() < 1e-3,
+            "{}: {wall} for {expected}",
+            b["planner"]
+        );
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -403,7 +426,10 @@ fn imported_planners_are_timed_by_wall_time_and_sampled_progress_is_not_unsolved
         .unwrap();
     assert!(!row.contains('–'), "{row}");
     assert_eq!(row.matches("*(wall)*").count(), 4, "{row}");
-    assert!(readme.contains("µs median wall time)"), "no fastest by wall time");
+    assert!(
+        readme.contains("µs median wall time)"),
+        "no fastest by wall time"
+    );
     let convergence = &readme[readme.find("## How the anytime planners converge").unwrap()..];
     let table: Vec<&str> = convergence
         .lines()
@@ -434,19 +460,25 @@ fn a_log_of_another_problem_is_refused_naming_both_values_unless_forced() {
     );
     let forced = dir.join("b");
     let mut c = harness();
-    c.args(["import", "ompl"]).arg(fixture()).arg("--scenario").arg(&other);
+    c.args(["import", "ompl"])
+        .arg(fixture())
+        .arg("--scenario")
+        .arg(&other);
     check(c.arg("--out").arg(&forced).arg("--force").output().unwrap());
     let warnings = meta_of(&forced)["warnings"].to_string();
     assert!(warnings.contains("start (5, 5)"), "{warnings}");
     check(harness().arg("report").arg(&forced).output().unwrap());
     let readme = std::fs::read_to_string(forced.join("README.md")).unwrap();
-    assert!(readme.contains("**Warning:** imported with --force"), "no warning");
+    assert!(
+        readme.contains("**Warning:** imported with --force"),
+        "no warning"
+    );
     // The log's own goal threshold against the scenario's tolerance.
     let loose = text.replacen("goal_tolerance = 0.5", "goal_tolerance = 1.0", 1);
     assert_ne!(loose, text);
     std::fs::write(&other, loose).unwrap();
-    let stderr = String::from_utf8_lossy(&import(&[&fixture()], &other, &dir.join("c")).stderr)
-        .into_owned();
+    let stderr =
+        String::from_utf8_lossy(&import(&[&fixture()], &other, &dir.join("c")).stderr).into_owned();
     assert!(
         stderr.contains("goal threshold 0.5 is not the scenario's goal_tolerance 1"),
         "{stderr}"

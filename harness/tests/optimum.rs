@@ -73,7 +73,11 @@ fn an_optimum_past_its_time_limit_is_left_empty_with_a_warning_naming_the_map() 
     let map = crowded(&dir);
     let file = experiment(
         &dir,
-        &format!("{:?}, {:?}", map.display().to_string(), scenario("forest-12").display().to_string()),
+        &format!(
+            "{:?}, {:?}",
+            map.display().to_string(),
+            scenario("forest-12").display().to_string()
+        ),
         "optimum_time_limit_ms = 1\n",
     );
     let out = dir.join("out");
@@ -98,12 +102,20 @@ fn an_entry_or_the_command_line_can_turn_the_optimum_off() {
     let dir = scratch("optimum-off");
     let forest = scenario("forest-12").display().to_string();
     let paper = scenario("paper-code").display().to_string();
-    let file = experiment(&dir, &format!("{{ file = {forest:?}, optimum = false }}, {paper:?}"), "");
+    let file = experiment(
+        &dir,
+        &format!("{{ file = {forest:?}, optimum = false }}, {paper:?}"),
+        "",
+    );
     let out = dir.join("out");
     let done = check(run(&file, &out, &[]));
     assert!(!String::from_utf8_lossy(&done.stderr).contains("warning"));
     assert_eq!(optima(&out, "forest-12"), ["", ""]);
-    assert!(optima(&out, "paper-code").iter().all(|o| o.parse::<f64>().is_ok()));
+    assert!(
+        optima(&out, "paper-code")
+            .iter()
+            .all(|o| o.parse::<f64>().is_ok())
+    );
     let meta = std::fs::read_to_string(out.join("meta.json")).unwrap();
     assert!(meta.contains("\"optimum\": false"), "{meta}");
 
@@ -111,10 +123,17 @@ fn an_entry_or_the_command_line_can_turn_the_optimum_off() {
     check(run(&file, &all_off, &["--no-optimum"]));
     assert_eq!(optima(&all_off, "paper-code"), ["", ""]);
 
-    let bad = experiment(&dir, &format!("{{ file = {forest:?}, optimum = \"no\" }}"), "");
+    let bad = experiment(
+        &dir,
+        &format!("{{ file = {forest:?}, optimum = \"no\" }}"),
+        "",
+    );
     let refused = run(&bad, &dir.join("bad"), &[]);
     assert!(!refused.status.success());
     let stderr = String::from_utf8_lossy(&refused.stderr);
-    assert!(stderr.contains("scenarios[0].optimum") && stderr.contains("must be true or false"), "{stderr}");
+    assert!(
+        stderr.contains("scenarios[0].optimum") && stderr.contains("must be true or false"),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -600,7 +600,10 @@ fn a_failed_trials_path_columns_are_empty_and_its_metrics_say_whom_they_cover() 
         .iter()
         .filter(|r| r["planner"] == "dccppa" && r["valid"] == "true")
         .count();
-    assert_eq!(over("path_length"), ("valid_paths".into(), valid.to_string()));
+    assert_eq!(
+        over("path_length"),
+        ("valid_paths".into(), valid.to_string())
+    );
     assert_eq!(over("cpu_us"), ("all_trials".into(), "6".into()));
     assert_eq!(over("success_rate"), ("all_trials_rate".into(), "6".into()));
     std::fs::remove_dir_all(&dir).unwrap();
@@ -614,7 +617,11 @@ fn read_rows(file: &Path) -> Vec<std::collections::HashMap<String, String>> {
         .records()
         .map(|r| {
             let r = r.unwrap();
-            header.iter().map(String::from).zip(r.iter().map(String::from)).collect()
+            header
+                .iter()
+                .map(String::from)
+                .zip(r.iter().map(String::from))
+                .collect()
         })
         .collect()
 }

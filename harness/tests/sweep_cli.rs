@@ -349,7 +349,8 @@ fn the_answer_counts_problems_and_maps_apart() {
         .unwrap();
     assert!(!answer.contains("maps it ran on"), "{fastest}");
     assert!(
-        fastest.contains("of the 7 problems it ran on (on ") && fastest.contains(" of its 2 maps; "),
+        fastest.contains("of the 7 problems it ran on (on ")
+            && fastest.contains(" of its 2 maps; "),
         "{fastest}"
     );
     std::fs::remove_dir_all(&dir).unwrap();

@@ -60,7 +60,11 @@ fn every_drawn_pair_gets_a_page_with_its_rows_counts_linked_from_the_report() {
         let page = std::fs::read_to_string(dir.join(&file)).unwrap();
         let doc = document(&page);
         for name in ["samples", "vertices", "edges", "collision_checks"] {
-            assert_eq!(doc["row"][name].as_str(), Some(row[name].as_str()), "{file}: {name}");
+            assert_eq!(
+                doc["row"][name].as_str(),
+                Some(row[name].as_str()),
+                "{file}: {name}"
+            );
         }
         let events = doc["events"].as_array().unwrap();
         let samples = events.iter().filter(|e| e["event"] == "sample").count();

@@ -201,7 +201,13 @@ pub(crate) fn target_dir(root: &Path) -> anyhow::Result<PathBuf> {
 /// The `target_directory` that `cargo metadata` reports when run as `command`.
 fn ask_target_dir(mut command: Command) -> anyhow::Result<PathBuf> {
     let out = command
-        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
         .output()
         .context("cannot run cargo metadata")?;
     if !out.status.success() {
@@ -525,7 +531,10 @@ mod tests {
     use super::*;
 
     fn root() -> PathBuf {
-        Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .unwrap()
+            .to_path_buf()
     }
 
     /// Cargo, not a guess, says where the harness binary and the scratch folders are: with

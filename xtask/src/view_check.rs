@@ -62,7 +62,10 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     }
     check_in_time(&harness, root, &dir)?;
     check_seeded(&harness, root, &dir, ("rrt", "forest-12"), WIDE_SEED)?;
-    check_before_the_end(&dir, &check(&harness, root, &dir, "dccppa", "paper-figure")?)?;
+    check_before_the_end(
+        &dir,
+        &check(&harness, root, &dir, "dccppa", "paper-figure")?,
+    )?;
     for (id, scenario, file) in SCREENSHOTS {
         let page = check(&harness, root, &dir, id, scenario)?;
         screenshot(&dir, &page, &shots.join(file))?;
@@ -336,7 +339,14 @@ fn replay(
     };
     let out = Command::new(harness)
         .current_dir(root)
-        .args(["replay", "--planner", id, "--seed", &seed.to_string(), "--scenario"])
+        .args([
+            "replay",
+            "--planner",
+            id,
+            "--seed",
+            &seed.to_string(),
+            "--scenario",
+        ])
         .arg(root.join(format!("scenarios/{scenario}.toml")))
         .args(params)
         .arg("--html")

@@ -116,7 +116,11 @@ fn problems(span: &Span<'_>, report: &str) -> Vec<String> {
     let whole = squeezed(report);
     for piece in quoted {
         if !whole.contains(&squeezed(&piece)) {
-            found.push(format!("\"{}\" is not in {}", squeezed(&piece), span.report));
+            found.push(format!(
+                "\"{}\" is not in {}",
+                squeezed(&piece),
+                span.report
+            ));
         }
     }
     let written: Vec<&str> = match span.key {
@@ -179,7 +183,8 @@ fn a_stale_or_rounded_figure_fails_and_the_reports_own_pass() {
     assert_eq!(check("needed 0.09 ms").len(), 1);
     assert_eq!(check("it \"found paths fast\"").len(), 1);
     assert!(spans("<!-- quote r.md -->no end").is_err());
-    assert_eq!(numbers("3.644-3.791, ρ = 1, 200 trials, 2x, forest-12"), [
-        "3.644", "3.791", "1", "200"
-    ]);
+    assert_eq!(
+        numbers("3.644-3.791, ρ = 1, 200 trials, 2x, forest-12"),
+        ["3.644", "3.791", "1", "200"]
+    );
 }

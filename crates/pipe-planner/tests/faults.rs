@@ -130,7 +130,10 @@ fn a_well_behaved_command_is_judged_like_any_planner_and_logs_its_stderr() {
         .filter_map(|l| l.strip_prefix("time_limit_ms "))
         .map(|ms| ms.parse().unwrap())
         .collect();
-    assert!(!sent.is_empty() && sent.iter().all(|&ms| (1..=300).contains(&ms)), "{sent:?}");
+    assert!(
+        !sent.is_empty() && sent.iter().all(|&ms| (1..=300).contains(&ms)),
+        "{sent:?}"
+    );
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("meta.json")).unwrap()).unwrap();
     let recorded = &meta["identity"]["planners"][0]["params"]["time_limit_ms"];

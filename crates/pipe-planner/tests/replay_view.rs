@@ -121,10 +121,20 @@ fn a_report_says_what_a_silent_command_must_send() {
             .args(args)
             .output()
             .unwrap();
-        assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+        assert!(
+            status.status.success(),
+            "{}",
+            String::from_utf8_lossy(&status.stderr)
+        );
     };
-    harness(&["run".as_ref(), "--quiet".as_ref(), "--experiment".as_ref(), experiment.as_ref(),
-        "--out".as_ref(), out.as_ref()]);
+    harness(&[
+        "run".as_ref(),
+        "--quiet".as_ref(),
+        "--experiment".as_ref(),
+        experiment.as_ref(),
+        "--out".as_ref(),
+        out.as_ref(),
+    ]);
     harness(&["report".as_ref(), out.as_ref()]);
     let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
     let line = readme

@@ -315,10 +315,12 @@ mod tests {
             bounds: Aabb::new(DVec2::ZERO, DVec2::splat(side)),
             obstacles: disks
                 .iter()
-                .map(|&(x, y, r)| Obstacle::Circle(Circle {
-                    center: DVec2::new(x, y),
-                    radius: r,
-                }))
+                .map(|&(x, y, r)| {
+                    Obstacle::Circle(Circle {
+                        center: DVec2::new(x, y),
+                        radius: r,
+                    })
+                })
                 .collect(),
             start: Pose::point(DVec2::new(5.0, 5.0)),
             goal: Pose::point(DVec2::new(95.0, 95.0)),
@@ -352,7 +354,10 @@ mod tests {
                     .map(|w| (w[1].position - w[0].position).length())
                     .sum(),
             );
-            assert!((length - optimum).abs() < 1e-9, "{length} against {optimum}");
+            assert!(
+                (length - optimum).abs() < 1e-9,
+                "{length} against {optimum}"
+            );
         }
         assert_eq!(cache.built(), 1, "a trial built the roadmap again");
         // Another map: prepare builds its roadmap, plan finds it.
@@ -362,6 +367,10 @@ mod tests {
         planner.plan(&other, &mut trial_rng(0), &options);
         assert_eq!(cache.built(), 2);
         // Built from its defaults, as the harness builds it, it uses the process's one cache.
-        assert!(Visibility::default().roadmaps.same_as(&RoadmapCache::shared()));
+        assert!(
+            Visibility::default()
+                .roadmaps
+                .same_as(&RoadmapCache::shared())
+        );
     }
 }

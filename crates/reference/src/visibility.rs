@@ -827,7 +827,9 @@ impl RoadmapCache {
             return Some(kept.2.clone());
         }
         let built = Shared::new(Roadmap::build(world, margin, stop)?);
-        self.0.built.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.0
+            .built
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let mut kept = self.lock();
         if kept.len() == KEPT_ROADMAPS {
             kept.remove(0);

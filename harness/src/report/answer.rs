@@ -89,10 +89,7 @@ fn map_of(cx: &Inputs<'_>, scenario: &str) -> String {
         .iter()
         .find(|s| s.name == scenario)
         .filter(|s| !s.files.is_empty())
-        .map_or_else(
-            || scenario.to_string(),
-            |s| format!("{:?}", s.files),
-        )
+        .map_or_else(|| scenario.to_string(), |s| format!("{:?}", s.files))
 }
 
 /// Per planner, the problems (scenarios) it ran on and their maps.
@@ -139,7 +136,10 @@ fn tally(cx: &Inputs<'_>, scenarios: Vec<(&str, &str)>, ran_on: &RanOn<'_>) -> S
                 list.len(),
                 ran_on.problems.get(label).copied().unwrap_or(0),
                 maps.len(),
-                ran_on.maps.get(label).map_or(0, std::collections::BTreeSet::len),
+                ran_on
+                    .maps
+                    .get(label)
+                    .map_or(0, std::collections::BTreeSet::len),
                 examples.join(", ")
             )
         })

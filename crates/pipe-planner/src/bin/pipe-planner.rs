@@ -16,10 +16,11 @@
 //! - `wait`: on every trial, wait TRIAL units of time at the start (a number, here), then drive
 //!   the straight line at the request's top speed, and reply with the times.
 //!
-//! Every trial also writes `trial N` and `time_limit_ms M` (the request's) to stderr. The counts in a reply are functions of the trial
-//! and seed alone (`samples` = seed mod 1000, `iterations` = trial), so reruns agree exactly.
-//! Asked for its events (`"trace": true`), it sends one `sample` per sample (at the goal), its
-//! one collision check (the straight line, free) and its path, so they tally to its counts.
+//! Every trial also writes `trial N` and `time_limit_ms M` (the request's) to stderr. The
+//! counts in a reply are functions of the trial and seed alone (`samples` = seed mod 1000,
+//! `iterations` = trial), so reruns agree exactly. Asked for its events (`"trace": true`), it
+//! sends one `sample` per sample (at the goal), its one collision check (the straight line,
+//! free) and its path, so they tally to its counts.
 
 use std::io::{BufRead, Write};
 use std::time::{Duration, Instant};
