@@ -434,33 +434,36 @@ mod tests {
         }
     }
 
-    fn paper_code() -> scenario::Scenario {
-        scenario::Scenario::load(
+    /// Trial 0 (seed 1) of `planner` on the original code's map, run with its path kept.
+    fn run_on_paper_code(planner: &dyn Planner, simplify_attempts: Option<u64>) -> TrialResult {
+        let scenario = scenario::Scenario::load(
             &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-code.toml"),
         )
-        .unwrap()
+        .unwrap();
+        run_trial(&TrialInput {
+            scenario: "paper-code",
+            spec: &scenario.problem,
+            problem: &Problem::new(&scenario.problem),
+            planner_label: "test",
+            planner,
+            simplify_attempts,
+            trial: 0,
+            seed: 1,
+            beta: 1.0,
+            time_limit: None,
+            keep_path: true,
+            optimal_length: Some(100.0),
+        })
     }
 
     /// `cpu_us` is `plan`'s alone: the 300 ms of CPU that `prepare` spends are outside it (a
     /// `plan` that does nothing cannot take them).
     #[test]
     fn a_planners_preparation_is_outside_its_trials_timing() {
-        let scenario = paper_code();
-        let input = TrialInput {
-            scenario: "paper-code",
-            spec: &scenario.problem,
-            problem: &Problem::new(&scenario.problem),
-            planner_label: "slow-to-prepare",
-            planner: &SlowToPrepare,
-            simplify_attempts: None,
-            trial: 0,
-            seed: 1,
-            beta: 1.0,
-            time_limit: None,
-            keep_path: false,
-            optimal_length: None,
-        };
-        let cpu = run_trial(&input).record.cpu_us.unwrap();
+        let cpu = run_on_paper_code(&SlowToPrepare, None)
+            .record
+            .cpu_us
+            .unwrap();
         assert!(
             cpu < PREPARE_CPU.as_secs_f64() * 1e6,
             "cpu_us {cpu} holds the preparation"
@@ -469,22 +472,7 @@ mod tests {
 
     #[test]
     fn a_panicking_planner_becomes_a_failed_row() {
-        let scenario = paper_code();
-        let input = TrialInput {
-            scenario: "paper-code",
-            spec: &scenario.problem,
-            problem: &Problem::new(&scenario.problem),
-            planner_label: "panicky",
-            planner: &Panicky,
-            simplify_attempts: Some(10),
-            trial: 0,
-            seed: 1,
-            beta: 1.0,
-            time_limit: None,
-            keep_path: true,
-            optimal_length: Some(100.0),
-        };
-        let r = run_trial(&input);
+        let r = run_on_paper_code(&Panicky, Some(10));
         assert_eq!(r.record.status, TrialStatus::Failed);
         assert_eq!(
             r.record.failure,

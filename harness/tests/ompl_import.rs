@@ -8,7 +8,7 @@ mod common;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use common::{check, harness, scenario, scratch};
+use common::{check, csv_rows, harness, scenario, scratch};
 
 fn fixture() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/ompl/forest-12.log")
@@ -19,22 +19,6 @@ fn import(logs: &[&Path], scenario_file: &Path, out: &Path) -> std::process::Out
     c.args(["import", "ompl"]).args(logs);
     c.arg("--scenario").arg(scenario_file).arg("--out").arg(out);
     c.output().unwrap()
-}
-
-fn csv_rows(file: &Path) -> Vec<BTreeMap<String, String>> {
-    let mut reader = csv::Reader::from_path(file).unwrap();
-    let headers = reader.headers().unwrap().clone();
-    reader
-        .records()
-        .map(|r| {
-            let r = r.unwrap();
-            headers
-                .iter()
-                .zip(r.iter())
-                .map(|(h, v)| (h.to_string(), v.to_string()))
-                .collect()
-        })
-        .collect()
 }
 
 /// The log's run lines of `planner`, each split into its property values by name, read here by

@@ -7,7 +7,8 @@ use std::process::{Output, Stdio};
 mod common;
 
 use common::{
-    check, flag_run, harness, rows_written, scenario, scratch, wait_while_running, without_timing,
+    check, csv_rows, flag_run, harness, rows_written, scenario, scratch, wait_while_running,
+    without_timing,
 };
 
 /// An experiment over two scenarios and four planners, written into `dir`.
@@ -556,7 +557,7 @@ fn a_failed_trials_path_columns_are_empty_and_its_metrics_say_whom_they_cover() 
     let out = dir.join("out");
     run_into(&experiment, &out, &[]);
     check(harness().arg("report").arg(&out).output().unwrap());
-    let rows = read_rows(&out.join("trials.csv"));
+    let rows = csv_rows(&out.join("trials.csv"));
     let failed: Vec<_> = rows.iter().filter(|r| r["status"] == "failed").collect();
     assert!(!failed.is_empty(), "no trial ran out of samples");
     let path_columns = [
@@ -578,7 +579,7 @@ fn a_failed_trials_path_columns_are_empty_and_its_metrics_say_whom_they_cover() 
         }
         assert_eq!(row["valid"], "false");
     }
-    let paths = read_rows(&out.join("paths.csv"));
+    let paths = csv_rows(&out.join("paths.csv"));
     for row in &failed {
         assert!(
             !paths
@@ -588,7 +589,7 @@ fn a_failed_trials_path_columns_are_empty_and_its_metrics_say_whom_they_cover() 
             row["trial"]
         );
     }
-    let summary = read_rows(&out.join("summary.csv"));
+    let summary = csv_rows(&out.join("summary.csv"));
     let over = |metric: &str| {
         summary
             .iter()
@@ -607,23 +608,6 @@ fn a_failed_trials_path_columns_are_empty_and_its_metrics_say_whom_they_cover() 
     assert_eq!(over("cpu_us"), ("all_trials".into(), "6".into()));
     assert_eq!(over("success_rate"), ("all_trials_rate".into(), "6".into()));
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-/// The rows of a CSV file, each a map from its header's names.
-fn read_rows(file: &Path) -> Vec<std::collections::HashMap<String, String>> {
-    let mut reader = csv::Reader::from_path(file).unwrap();
-    let header = reader.headers().unwrap().clone();
-    reader
-        .records()
-        .map(|r| {
-            let r = r.unwrap();
-            header
-                .iter()
-                .map(String::from)
-                .zip(r.iter().map(String::from))
-                .collect()
-        })
-        .collect()
 }
 
 /// `--quiet` hides the progress bar, not the closing summary (docs/cli.md).

@@ -114,3 +114,20 @@ pub fn with_budgets(
         .collect();
     spec.build(&params).unwrap()
 }
+
+/// The rows of a CSV file, each a map from its header's names to the row's values.
+pub fn csv_rows(file: &Path) -> Vec<std::collections::BTreeMap<String, String>> {
+    let mut reader = csv::Reader::from_path(file).unwrap();
+    let headers = reader.headers().unwrap().clone();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            headers
+                .iter()
+                .zip(r.iter())
+                .map(|(h, v)| (h.to_string(), v.to_string()))
+                .collect()
+        })
+        .collect()
+}
