@@ -34,8 +34,8 @@ Commands:
         Moving AI map there (the shared test data; its map files are never committed).
         moving: run scenarios/moving.toml (crossing and traffic maps swept over the obstacles'
         speed; static, replanned and space-time planners; N trials, default 10) into DIR/
-        (default results/moving), without step-through pages (they do not play obstacles
-        moving yet).
+        (default results/moving), with the step-through pages, which play the obstacles and
+        the robot in time.
         Each directory gets its report (README.md, summary.csv, comparisons.csv, SVG charts).
   bench-report [--skip-harness]
         Write results/bench/README.md from criterion's output (run `cargo bench --workspace`
