@@ -92,6 +92,13 @@ fn map_of(cx: &Inputs<'_>, scenario: &str) -> String {
         .map_or_else(|| scenario.to_string(), |s| format!("{:?}", s.files))
 }
 
+/// Whether two of the scenarios are problems on one map.
+fn shares_maps(cx: &Inputs<'_>) -> bool {
+    let maps: std::collections::BTreeSet<String> =
+        cx.scenarios.iter().map(|s| map_of(cx, s)).collect();
+    maps.len() < cx.scenarios.len()
+}
+
 /// Per planner, the problems (scenarios) it ran on and their maps.
 struct RanOn<'a> {
     problems: BTreeMap<&'a str, usize>,
@@ -232,10 +239,15 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
         "Fastest is the lowest median CPU time of `plan` (machine-dependent) and shortest the \
          lowest median length of valid paths, both among the planners with a valid path in at \
          least {:.0} % of their trials; failing means a valid path in fewer than {:.0} %. \
-         Reference planners, the yardstick, are left out. Each scenario is a problem, a start \
-         and goal on a map (a Moving AI map holds many), so maps are counted apart.{}\n",
+         Reference planners, the yardstick, are left out.{}{}\n",
         RELIABLE * 100.0,
         FAILING * 100.0,
+        if shares_maps(cx) {
+            " Each scenario is a problem, a start and goal on a map, and a Moving AI map holds \
+             many, so maps are counted apart."
+        } else {
+            ""
+        },
         if standings.iter().any(|s| s.earliest.is_some()) {
             " Where obstacles move, earliest is the lowest median arrival time of valid paths \
              among the same planners."
