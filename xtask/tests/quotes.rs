@@ -4,8 +4,8 @@
 //!
 //! A span opens with `<!-- quote PATH -->` or `<!-- quote PATH: KEY -->` and closes with
 //! `<!-- /quote -->`. Inside it, text in double quotes ("…") must appear in the report word for
-//! word (whitespace aside); every other number must be a cell of one of the report's table rows
-//! that has a cell equal to KEY, or, without a KEY, a number the report writes. So a stale
+//! word (whitespace aside); every other number must be in a cell of one of the report's table
+//! rows that has a cell naming KEY, or, without a KEY, a number the report writes. So a stale
 //! figure (0.13 where the report now says 0.089) or a rounded one (3.66 for 3.644) fails.
 
 use std::path::{Path, PathBuf};
@@ -98,13 +98,20 @@ fn split_quoted(text: &str) -> (String, Vec<String>) {
     (outside, quoted)
 }
 
-/// The cells of every table row of `report` that has a cell equal to `key`.
+/// Whether a table cell names `key`: is it, bold or not, or begins with it and a space
+/// ("**rrt-connect-dubins** (ours)").
+fn names(cell: &str, key: &str) -> bool {
+    let plain = cell.replace('*', "");
+    plain == key || plain.starts_with(&format!("{key} "))
+}
+
+/// The cells of every table row of `report` that has a cell naming `key` ([`names`]).
 fn row_cells<'a>(report: &'a str, key: &str) -> Vec<&'a str> {
     report
         .lines()
         .filter(|l| l.trim_start().starts_with('|'))
         .map(|l| l.split('|').map(|c| c.trim()).collect::<Vec<_>>())
-        .filter(|cells| cells.iter().any(|c| c.trim_matches('*') == key))
+        .filter(|cells| cells.iter().any(|c| names(c, key)))
         .flatten()
         .collect()
 }
