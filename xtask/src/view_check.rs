@@ -278,7 +278,7 @@ fn check_before_the_end(dir: &Path, page: &Path) -> anyhow::Result<()> {
     let end = dump_dom(dir, page)?;
     let verdict = |dom: &str| text_of(dom, "verdict").unwrap_or_default();
     ensure!(
-        !verdict(&start).starts_with("The judge"),
+        verdict(&start).starts_with("No path yet"),
         "at step 0 the page says {:?}",
         verdict(&start)
     );

@@ -101,7 +101,7 @@ fn split_quoted(text: &str) -> (String, Vec<String>) {
 /// Whether a table cell names `key`: is it, bold or not, or begins with it and a space
 /// ("**rrt-connect-dubins** (ours)").
 fn names(cell: &str, key: &str) -> bool {
-    let plain = cell.replace('*', "");
+    let plain = cell.replace("**", "");
     plain == key || plain.starts_with(&format!("{key} "))
 }
 
