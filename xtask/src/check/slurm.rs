@@ -23,7 +23,7 @@ const JOB_TIMEOUT: Duration = Duration::from_secs(900);
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
     let started = Instant::now();
-    let scratch = crate::target_dir(root)?.join("xtask/slurm-check");
+    let scratch = crate::tools::target_dir(root)?.join("xtask/slurm-check");
     let _ = std::fs::remove_dir_all(&scratch);
     std::fs::create_dir_all(scratch.join("slurm/state"))?;
     std::fs::create_dir_all(scratch.join("slurm/spool"))?;
@@ -52,7 +52,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         .args(["-c", &merge])
         .current_dir(&scratch)
         .env("PATH", &path);
-    crate::run(
+    crate::tools::run(
         &mut merging,
         &format!("the README's merge command `{merge}`"),
     )?;
@@ -64,11 +64,11 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         .arg("--out")
         .arg(&whole)
         .current_dir(&scratch);
-    crate::run(&mut single, "the same experiment run whole")?;
+    crate::tools::run(&mut single, "the same experiment run whole")?;
     let big = scratch.join("results/big");
-    let merged = crate::without_timing(&big.join("trials.csv"))?;
+    let merged = crate::tools::without_timing(&big.join("trials.csv"))?;
     ensure!(
-        merged == crate::without_timing(&whole.join("trials.csv"))?,
+        merged == crate::tools::without_timing(&whole.join("trials.csv"))?,
         "the merged shards' trials.csv differs from the whole run's (timing aside)"
     );
     let figures = |dir: &Path| std::fs::read(dir.join("figures.json"));
@@ -137,14 +137,14 @@ fn install_when_missing() -> anyhow::Result<()> {
         "munged",
         "munge",
     ];
-    crate::apt_install_missing(&programs, &["slurm-wlm", "munge"])
+    crate::tools::apt_install_missing(&programs, &["slurm-wlm", "munge"])
 }
 
 fn build_harness(root: &Path) -> anyhow::Result<PathBuf> {
-    let mut build = crate::cargo(root);
+    let mut build = crate::tools::cargo(root);
     build.args(["build", "--quiet", "--release", "--package", "harness"]);
-    crate::run(&mut build, "cargo build --release -p harness")?;
-    Ok(crate::target_dir(root)?.join("release"))
+    crate::tools::run(&mut build, "cargo build --release -p harness")?;
+    Ok(crate::tools::target_dir(root)?.join("release"))
 }
 
 /// The daemons this check started, stopped by process id when it ends (or fails).
@@ -159,7 +159,7 @@ impl Daemons {
     fn start(&mut self, name: &str, conf: &Path, pid_file: &Path) -> anyhow::Result<()> {
         let mut daemon = Command::new(name);
         daemon.arg("-f").arg(conf);
-        crate::run(&mut daemon, name)?;
+        crate::tools::run(&mut daemon, name)?;
         let pid = read_pid(pid_file).with_context(|| format!("{name} wrote no process id"))?;
         self.started.push((name.to_string(), pid));
         Ok(())
@@ -218,23 +218,23 @@ fn start_munge(daemons: &mut Daemons) -> anyhow::Result<()> {
         return Ok(());
     }
     ensure!(
-        crate::is_root(),
+        crate::tools::is_root(),
         "no munged answers and starting one needs root"
     );
     std::fs::create_dir_all("/run/munge")?;
     let mut own = Command::new("chown");
     own.args(["munge:munge", "/run/munge"]);
-    crate::run(&mut own, "chown munge:munge /run/munge")?;
+    crate::tools::run(&mut own, "chown munge:munge /run/munge")?;
     if !Path::new("/etc/munge/munge.key").exists() {
         let mut key = Command::new("runuser");
         key.args(["-u", "munge", "--", "mungekey", "--create"]);
-        crate::run(&mut key, "mungekey --create")?;
+        crate::tools::run(&mut key, "mungekey --create")?;
     }
     let pid_file = Path::new("/run/munge/munged.pid");
     let _ = std::fs::remove_file(pid_file);
     let mut munged = Command::new("runuser");
     munged.args(["-u", "munge", "--", "munged"]);
-    crate::run(&mut munged, "munged")?;
+    crate::tools::run(&mut munged, "munged")?;
     let pid = read_pid(pid_file).context("munged wrote no process id")?;
     daemons.started.push(("munged".to_string(), pid));
     ensure!(munge_answers(), "munged started but does not answer");

@@ -23,7 +23,7 @@ struct Measured {
 fn measure(root: &Path, args: &[&str]) -> anyhow::Result<Measured> {
     let out = Command::new("/usr/bin/time")
         .args(["-f", "%e %M"])
-        .arg(crate::target_dir(root)?.join("release/harness"))
+        .arg(crate::tools::target_dir(root)?.join("release/harness"))
         .args(args)
         .current_dir(root)
         .output()
@@ -93,7 +93,7 @@ fn row(md: &mut String, what: &str, m: &Measured, max_s: Option<f64>, max_mb: Op
 
 /// Measures the harness at scale and writes `results/bench/scale.md`.
 pub fn run(root: &Path) -> anyhow::Result<()> {
-    super::harness(root, &["--version"])?; // builds target/release/harness
+    crate::tools::harness(root, &["--version"])?; // builds target/release/harness
     let scratch = std::env::temp_dir().join(format!("bench-scale-{}", std::process::id()));
     std::fs::create_dir_all(&scratch)?;
     let mut md = String::new();
@@ -109,7 +109,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
 
 /// The scale tables, their runs in `scratch`.
 fn section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Result<()> {
-    let commit = super::bench_report::command_output("git", &["rev-parse", "HEAD"])
+    let commit = super::report::command_output("git", &["rev-parse", "HEAD"])
         .unwrap_or_else(|| "unknown".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let _ = writeln!(md, "# The harness at scale\n");
@@ -121,7 +121,7 @@ fn section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Result<()> {
          `harness run` streams its tables, so its memory should not grow with the number of \
          trials; `harness report` keeps every trial's row (exact medians, quartiles and rank \
          tests need every value), so its memory grows with them.\n",
-        super::bench_report::cpu_model()
+        super::report::cpu_model()
     );
     let _ = writeln!(md, "| measurement | wall | peak memory | target | met |");
     let _ = writeln!(md, "| --- | ---: | ---: | ---: | :---: |");

@@ -13,7 +13,7 @@ use std::path::Path;
 
 use anyhow::{Context, bail};
 
-use crate::{harness, workspace_root};
+use crate::tools::{harness, workspace_root};
 
 /// The problems taken from each shared `.scen` file: its name and the selection table's keys.
 /// Spread over difficulty where the file is short (a problem per bucket), a run of 8 problems of
@@ -98,7 +98,7 @@ fn derived_experiment(root: &Path, dir: &Path) -> anyhow::Result<String> {
         "\n[[planners]]\nid = \"dccppa\"\nlabel = \"dccppa budget=2000\"\nmax_samples = 2000\n\
          scenarios = [{listed}]"
     )?;
-    let target = crate::target_dir(root)?.join("xtask");
+    let target = crate::tools::target_dir(root)?.join("xtask");
     std::fs::create_dir_all(&target)?;
     let file = target.join("maps.toml");
     std::fs::write(&file, text)?;

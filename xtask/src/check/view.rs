@@ -38,12 +38,12 @@ const SCREENSHOTS: [(&str, &str, &str); 8] = [
 ];
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
-    crate::apt_install_missing(&["chromium", "python3"], &["chromium", "python3"])?;
-    let mut build = crate::cargo(root);
+    crate::tools::apt_install_missing(&["chromium", "python3"], &["chromium", "python3"])?;
+    let mut build = crate::tools::cargo(root);
     build.args(["build", "--quiet", "--release", "--package", "harness"]);
-    crate::run(&mut build, "cargo build --release -p harness")?;
-    let harness = crate::target_dir(root)?.join("release/harness");
-    let dir = crate::target_dir(root)?.join("xtask/view-check");
+    crate::tools::run(&mut build, "cargo build --release -p harness")?;
+    let harness = crate::tools::target_dir(root)?.join("release/harness");
+    let dir = crate::tools::target_dir(root)?.join("xtask/view-check");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir)?;
     let shots = root.join("results/views");

@@ -12,13 +12,13 @@ use std::path::Path;
 
 use anyhow::{Context, bail, ensure};
 
-use crate::harness;
+use crate::tools::harness;
 
 const EXPERIMENT: &str = "examples/external/experiment.toml";
 const LABEL: &str = "python-rrt";
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
-    let scratch = crate::target_dir(root)?.join("xtask/external-check");
+    let scratch = crate::tools::target_dir(root)?.join("xtask/external-check");
     let _ = std::fs::remove_dir_all(&scratch);
     let (two, one) = (scratch.join("threads-2"), scratch.join("threads-1"));
     for (dir, threads) in [(&two, "2"), (&one, "1")] {
@@ -30,8 +30,8 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     let rows = read_rows(&two.join("trials.csv"))?;
     check_rows(&rows)?;
     ensure!(
-        crate::without_timing(&two.join("trials.csv"))?
-            == crate::without_timing(&one.join("trials.csv"))?,
+        crate::tools::without_timing(&two.join("trials.csv"))?
+            == crate::tools::without_timing(&one.join("trials.csv"))?,
         "the rerun on one thread differs from the run on two (timing aside)"
     );
     let log =

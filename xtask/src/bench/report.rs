@@ -72,7 +72,7 @@ struct Measured {
 }
 
 fn read_criterion(root: &Path) -> anyhow::Result<Vec<Measured>> {
-    let base = crate::target_dir(root)?.join("criterion");
+    let base = crate::tools::target_dir(root)?.join("criterion");
     let mut found = Vec::new();
     let mut stack = vec![base.clone()];
     while let Some(dir) = stack.pop() {
@@ -163,11 +163,12 @@ fn timed_run(root: &Path, args: &[&str], out: &Path) -> anyhow::Result<(f64, f64
     let mut all: Vec<&str> = args.to_vec();
     let out_text = out.to_string_lossy().into_owned();
     all.extend(["--out", &out_text, "--force", "--quiet"]);
-    let status = std::process::Command::new(crate::target_dir(root)?.join("release/harness"))
-        .current_dir(root)
-        .args(&all)
-        .status()
-        .context("cannot start target/release/harness")?;
+    let status =
+        std::process::Command::new(crate::tools::target_dir(root)?.join("release/harness"))
+            .current_dir(root)
+            .args(&all)
+            .status()
+            .context("cannot start target/release/harness")?;
     let wall = started.elapsed().as_secs_f64();
     if !status.success() {
         bail!("harness {} failed", all.join(" "));
@@ -230,10 +231,11 @@ fn per_seed_medians<'a>(
     let mut runs: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
     for _ in 0..3 {
         timed_run(root, &["run", "--experiment", &exp, "--threads", "1"], &out)?;
-        let report = std::process::Command::new(crate::target_dir(root)?.join("release/harness"))
-            .args(["report", &out_text])
-            .output()
-            .context("cannot start target/release/harness")?;
+        let report =
+            std::process::Command::new(crate::tools::target_dir(root)?.join("release/harness"))
+                .args(["report", &out_text])
+                .output()
+                .context("cannot start target/release/harness")?;
         if !report.status.success() {
             bail!(
                 "harness report {out_text} failed: {}",
@@ -331,7 +333,7 @@ fn harness_section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Resu
 /// 100 000 `dccppa-code` trials on 2 threads, end to end: the median wall time of three runs and
 /// the largest peak memory, MB.
 fn end_to_end(root: &Path, scratch: &Path) -> anyhow::Result<(f64, Option<f64>)> {
-    let mut dccppa = super::bench_scale::DCCPPA_CODE_RUN.to_vec();
+    let mut dccppa = super::scale::DCCPPA_CODE_RUN.to_vec();
     dccppa.extend(["--trials", "100000"]);
     let mut walls = Vec::new();
     let mut rss = Vec::new();
@@ -370,13 +372,8 @@ fn thread_scaling(root: &Path, scratch: &Path) -> anyhow::Result<[f64; 2]> {
     Ok(per_threads)
 }
 
-/// Entry point.
-pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
-    let skip_harness = match args {
-        [] => false,
-        [flag] if flag == "--skip-harness" => true,
-        _ => bail!("usage: cargo xtask bench-report [--skip-harness]"),
-    };
+/// Entry point: the report, with the harness's own timed runs unless `skip_harness`.
+pub fn run(root: &Path, skip_harness: bool) -> anyhow::Result<()> {
     let goals = read_goals(root)?;
     let measured = read_criterion(root)?;
     let by_id: BTreeMap<&str, f64> = measured
@@ -388,7 +385,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     let per_seed = if skip_harness {
         BTreeMap::new()
     } else {
-        super::harness(root, &["--version"])?; // builds target/release/harness
+        crate::tools::harness(root, &["--version"])?; // builds target/release/harness
         std::fs::create_dir_all(&scratch)?;
         per_seed_medians(root, &goals, &scratch)?
     };
@@ -403,7 +400,7 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<()> {
     } else {
         harness_section(root, &scratch, &mut md)?;
         let _ = std::fs::remove_dir_all(&scratch);
-        super::bench_scale::run(root)?;
+        super::scale::run(root)?;
         let _ = writeln!(
             md,
             "Run, merge and report at 10^5 to 4·10^6 trials, with peak memory: \
@@ -649,11 +646,11 @@ fn scaling_charts(by_id: &BTreeMap<&str, f64>, out: &Path, md: &mut String) -> a
             "points in the structure (log scale)",
         ),
     ] {
-        let lines = super::bench_charts::lines(by_id, family);
+        let lines = super::charts::lines(by_id, family);
         if lines.is_empty() {
             continue;
         }
-        super::bench_charts::draw(&out.join(file), caption, x_desc, &lines)?;
+        super::charts::draw(&out.join(file), caption, x_desc, &lines)?;
         let _ = writeln!(md, "![{caption}]({file})\n");
     }
     Ok(())
