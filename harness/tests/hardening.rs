@@ -2,6 +2,9 @@
 //! trials with `timeout`, and a run killed at many moments (of a thousand trials, of a million)
 //! and resumed each time ends with the same files as an uninterrupted run and no temporary file
 //! left.
+//!
+//! `cargo test` runs 500 seeded mutations and the thousand-trial run; `cargo xtask stress-check`
+//! (in CI) runs 10 000 mutations (`FUZZ_CASES`) and the million trials, which take minutes.
 
 mod common;
 
@@ -29,9 +32,17 @@ fn base_experiment() -> String {
     )
 }
 
+/// Seeded mutations per fuzz test: `FUZZ_CASES`, else 500.
+fn fuzz_cases() -> u32 {
+    std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(500)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 10_000,
+        cases: fuzz_cases(),
         rng_seed: RngSeed::Fixed(0xE4E),
         failure_persistence: None,
         ..ProptestConfig::default()
@@ -58,8 +69,16 @@ proptest! {
         std::fs::write(&file, &bytes).unwrap();
         if let Err(errors) = Experiment::load(&file) {
             prop_assert!(!errors.is_empty());
+            // Each error opens with the file it is about: the experiment, or its scenario.
+            let named = [file.clone(), scenario("paper-code")]
+                .map(|f| format!("{}:", f.display()));
             for e in errors {
-                prop_assert!(!e.to_string().is_empty());
+                let text = e.to_string();
+                prop_assert!(
+                    named.iter().any(|n| text.starts_with(n.as_str())),
+                    "the error names no file: {}",
+                    text
+                );
             }
         }
     }
@@ -166,6 +185,7 @@ fn killed_ten_times_and_resumed_matches_an_uninterrupted_run() {
 /// and resumed each time: the tables are streamed, so every resume continues from the last
 /// checkpoint, and the files end identical to an uninterrupted run's.
 #[test]
+#[ignore = "a million trials take minutes: `cargo xtask stress-check` runs it, in CI"]
 fn a_million_trials_killed_four_times_and_resumed_match_an_uninterrupted_run() {
     let dir = scratch("million");
     let run = |out: &Path| {

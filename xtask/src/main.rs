@@ -126,6 +126,11 @@ enum Command {
     /// its last step shows the trial's trials.csv counts; screenshots of one planner per family
     /// into results/views/.
     ViewCheck,
+    /// The tests too long for `cargo test`, at full strength.
+    ///
+    /// 10 000 seeded mutations each of experiment and scenario files, and a million trials
+    /// killed four times and resumed, which must end byte-identical to an uninterrupted run.
+    StressCheck,
     /// Every check above on its defaults, in order, as CI runs them.
     CheckAll,
 }
@@ -147,6 +152,7 @@ fn main() -> ExitCode {
         Command::ExternalCheck => check::external::run(&root),
         Command::SlurmCheck => check::slurm::run(&root),
         Command::ViewCheck => check::view::run(&root),
+        Command::StressCheck => check::stress::run(),
         Command::CheckAll => check::all(&root),
     };
     match result {

@@ -47,6 +47,7 @@ fn the_help_lists_every_chore() {
         "external-check",
         "slurm-check",
         "view-check",
+        "stress-check",
         "check-all",
     ] {
         assert!(stdout.contains(chore), "{chore} is not in the help");

@@ -245,9 +245,18 @@ fn every_fault_fails_its_trial_names_what_happened_and_the_run_goes_on() {
 fn cpu_time_is_the_commands_own() {
     let dir = scratch("cpu");
     let file = experiment(&dir, 3, &[("busy", &["busy", "40"])], "");
+    // 40 ms of the command's own CPU may take far longer on a loaded machine: a limit of 10 s,
+    // not the faults' 300 ms, so only the accounting is under test.
+    let text = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(
+        &file,
+        text.replace("time_limit_ms = 300", "time_limit_ms = 10000"),
+    )
+    .unwrap();
     let out = dir.join("out");
     run(&file, &out, &["--threads", "1"]);
     for row in rows(&out) {
+        assert_eq!(row["status"], "solved", "{row:?}");
         let cpu: f64 = row["cpu_us"].parse().unwrap();
         let wall: f64 = row["wall_us"].parse().unwrap();
         // 40 ms spun in the command; the harness's thread only waited. The account is exact

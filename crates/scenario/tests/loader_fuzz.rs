@@ -1,6 +1,7 @@
 //! Fuzzing the scenario loader: mutated scenario files (bytes flipped, inserted, deleted, lines
 //! duplicated or dropped, numbers replaced by extreme values) must load or fail with an error,
-//! never panic. 10 000 seeded cases.
+//! never panic. 500 seeded cases under `cargo test`; `cargo xtask stress-check` (in CI) runs
+//! 10 000 (`FUZZ_CASES`).
 
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -120,9 +121,17 @@ fn apply(text: &str, edit: &Edit) -> Vec<u8> {
     bytes
 }
 
+/// Seeded mutations: `FUZZ_CASES`, else 500.
+fn fuzz_cases() -> u32 {
+    std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(500)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 10_000,
+        cases: fuzz_cases(),
         rng_seed: RngSeed::Fixed(0xF022),
         failure_persistence: None,
         ..ProptestConfig::default()
