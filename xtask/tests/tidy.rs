@@ -1,6 +1,7 @@
 //! Tidiness the compiler does not check, over every file of the repository: every Rust module
 //! opens with a `//!` paragraph saying what it is for; no Rust line is longer than 100
-//! characters; every repository file a comment, a doc or a Markdown page names exists.
+//! characters; every repository file a comment, a doc or a Markdown page names exists; the
+//! crates' dependencies `docs/architecture.md` states are their manifests'.
 
 use std::path::{Path, PathBuf};
 
@@ -145,4 +146,82 @@ fn names_are_found_in_prose_and_patterns_are_not() {
         named_paths(text),
         ["crates/judge/src/validity.rs", "docs/formats.md"]
     );
+}
+
+/// The crates of the workspace, by package name, with their manifests.
+fn workspace_crates() -> Vec<(String, toml::Table)> {
+    let root = root();
+    let workspace: toml::Table =
+        toml::from_str(&std::fs::read_to_string(root.join("Cargo.toml")).unwrap()).unwrap();
+    workspace["workspace"]["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            let manifest = root.join(m.as_str().unwrap()).join("Cargo.toml");
+            let table: toml::Table =
+                toml::from_str(&std::fs::read_to_string(manifest).unwrap()).unwrap();
+            let name = table["package"]["name"].as_str().unwrap().to_string();
+            (name, table)
+        })
+        .collect()
+}
+
+/// `docs/architecture.md` names each crate's dependencies among ours as `**name** (a, b)` (or
+/// "depends on nothing of ours"); they must be its manifest's.
+#[test]
+fn the_architectures_dependencies_are_the_manifests() {
+    let crates = workspace_crates();
+    let ours: Vec<&str> = crates.iter().map(|(n, _)| n.as_str()).collect();
+    let text = std::fs::read_to_string(root().join("docs/architecture.md")).unwrap();
+    let mut checked = 0;
+    let mut wrong = Vec::new();
+    let mut rest = text.as_str();
+    while let Some(open) = rest.find("**").map(|at| at + 2) {
+        let Some(close) = rest[open..].find("**").map(|c| open + c) else {
+            break;
+        };
+        let names: Vec<&str> = rest[open..close].split(", ").collect();
+        let after = &rest[close + 2..];
+        rest = after;
+        let said: Option<Vec<&str>> = if after.starts_with(" depends on nothing of ours") {
+            Some(Vec::new())
+        } else if let Some(list) = after.strip_prefix(" (") {
+            let list = &list[..list.find(')').unwrap_or(0)];
+            let list = list.split(':').next().unwrap_or("");
+            Some(list.split(", ").map(str::trim).collect())
+        } else {
+            None
+        };
+        let Some(mut said) = said else { continue };
+        if !names.iter().all(|n| ours.contains(n)) || !said.iter().all(|d| ours.contains(d)) {
+            continue;
+        }
+        said.sort_unstable();
+        for name in names {
+            let manifest = &crates.iter().find(|(n, _)| n == name).unwrap().1;
+            let mut deps: Vec<&str> = manifest
+                .get("dependencies")
+                .and_then(toml::Value::as_table)
+                .map(|t| {
+                    t.keys()
+                        .map(String::as_str)
+                        .filter(|d| ours.contains(d))
+                        .collect()
+                })
+                .unwrap_or_default();
+            deps.sort_unstable();
+            checked += 1;
+            if deps != said {
+                wrong.push(format!(
+                    "{name}: the doc says {said:?}, Cargo.toml has {deps:?}"
+                ));
+            }
+        }
+    }
+    assert!(
+        checked >= 10,
+        "only {checked} crates' dependencies found in the doc"
+    );
+    assert!(wrong.is_empty(), "{wrong:#?}");
 }
