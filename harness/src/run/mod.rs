@@ -1,5 +1,7 @@
 //! `harness run`: every (scenario, planner, trial) of an experiment, in parallel, into a results
-//! directory that survives interruption.
+//! directory that survives interruption. The directory itself (file names, identity and
+//! `meta.json`, atomic writes, reading it back) is [`directory`]'s; its lock [`lock`]'s; the
+//! tables of an unfinished run [`tables`]'s.
 //!
 //! Design choices:
 //! - The tables stream: worker threads take chunks of trials in the experiment's order
@@ -18,8 +20,7 @@
 //!   shard, scenario digests, every planner parameter), which decides whether a directory may be
 //!   resumed, must be replaced (`--force`), or is refused.
 
-use std::fs::{self, File, OpenOptions};
-use std::io::{BufWriter, Write};
+use std::fs::{self};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -30,34 +31,30 @@ use planner_core::seed::trial_seed;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::experiment::{Experiment, PlannerEntry};
+use crate::experiment::Experiment;
 use crate::figures::{
     DRAWN_TRIALS, FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, later_trial,
     write_figures,
 };
-use crate::ordered::{
-    Journal, OrderedChunks, PARTIAL_SUFFIX, PartialTables, Reorder, last_checkpoint,
-};
-use crate::record::{
-    PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, TrialStatus,
-    csv_lines, read_csv, write_csv,
-};
+use crate::ordered::{Journal, OrderedChunks, PartialTables, Reorder};
+use crate::record::{TRACE_HEADER, TrialStatus, csv_lines};
 use crate::registry;
 use crate::trial::{TrialInput, run_trial};
 use reference::visibility::RoadmapCache;
 
-/// Names of the files a run owns in its directory.
-pub const TRIALS_FILE: &str = "trials.csv";
-/// Path points, with `--paths`.
-pub const PATHS_FILE: &str = "paths.csv";
-/// Best-cost improvements of anytime planners, written when any planner records them.
-pub const CONVERGENCE_FILE: &str = "convergence.csv";
-/// Run description and experiment identity.
-pub const META_FILE: &str = "meta.json";
-/// Finished trials of a run in progress.
-pub const JOURNAL_FILE: &str = "journal.jsonl";
-/// Files derived from `trials.csv` by `harness report`; a new run removes them.
-pub const DERIVED_FILES: [&str; 2] = ["summary.csv", "comparisons.csv"];
+mod directory;
+mod lock;
+mod tables;
+
+use tables::{
+    CHECKPOINT_EVERY, header_line, move_tables_into_place, partial_names, reopen_tables,
+    start_tables,
+};
+
+pub use directory::*;
+use directory::{clear_temporaries, read_meta};
+use lock::DirLock;
+pub use lock::LOCK_FILE;
 
 /// Which part of the trials a run does: `K/N` runs trials with `i % N == K − 1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -120,111 +117,6 @@ pub struct RunOptions {
     pub command: Vec<String>,
 }
 
-/// What defines the results of a run; two runs with equal identities write identical files
-/// (timing aside).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Identity {
-    /// Experiment name.
-    pub name: String,
-    /// Master seed.
-    pub seed: u64,
-    /// Trials per (scenario, planner).
-    pub trials: u64,
-    /// β of the objective J.
-    pub beta: f64,
-    /// Per-trial time limit.
-    pub time_limit_ms: Option<u64>,
-    /// How long each map's optimum may take (absent in older results: the default then).
-    #[serde(default = "default_optimum_limit")]
-    pub optimum_time_limit_ms: u64,
-    /// Whether `paths.csv` is written.
-    pub paths: bool,
-    /// The shard, if only part of the trials run.
-    pub shard: Option<Shard>,
-    /// Scenario names and digests of their files, in order.
-    pub scenarios: Vec<ScenarioIdentity>,
-    /// Planners with every parameter, in order.
-    pub planners: Vec<PlannerEntry>,
-}
-
-/// A scenario as far as results depend on it.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ScenarioIdentity {
-    /// Name.
-    pub name: String,
-    /// Digest of the file and the files it reads (`experiment::scenario_digest`).
-    pub digest: String,
-    /// The map files it reads, relative to its file's folder (absent when none).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub files: Vec<PathBuf>,
-    /// For a generated map of a `[[families]]` sweep: its family and swept values.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub sweep: Option<crate::sweep::Sweep>,
-    /// Whether its trials get an `optimal_length` (written only when they do not).
-    #[serde(default = "yes", skip_serializing_if = "is_yes")]
-    pub optimum: bool,
-}
-
-fn default_optimum_limit() -> u64 {
-    crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS
-}
-
-fn yes() -> bool {
-    true
-}
-
-#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
-fn is_yes(b: &bool) -> bool {
-    *b
-}
-
-/// The contents of `meta.json`.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Meta {
-    /// What the results depend on.
-    pub identity: Identity,
-    /// The command line that made them.
-    pub command: Vec<String>,
-    /// Worker threads.
-    pub threads: usize,
-    /// `harness` version.
-    pub harness_version: String,
-    /// The source tree's git commit, when it could be read (with `-dirty` for local changes
-    /// outside `results/` and Markdown files).
-    pub git_commit: Option<String>,
-    /// Scenario files as given.
-    pub scenario_files: Vec<PathBuf>,
-    /// The report's optional sections the experiment asks for (`paper`, `peers`).
-    #[serde(default)]
-    pub report: Vec<String>,
-    /// Trials this run (or shard) holds in all.
-    pub trials_total: u64,
-    /// Whether every trial is done and the tables are written.
-    pub complete: bool,
-    /// Wall time of this invocation's trials, seconds (not of resumed ones).
-    #[serde(default)]
-    pub trials_seconds: f64,
-    /// The process's peak resident memory when the run finished, KiB (Linux only).
-    #[serde(default)]
-    pub peak_rss_kib: Option<u64>,
-    /// When the run began (its first invocation, for a resumed run), UTC, RFC 3339; for rows
-    /// imported from OMPL, the log's own date as it writes it. Absent in older results.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub started: Option<String>,
-    /// What was accepted against the rules, to be said wherever the results are shown (a log
-    /// imported with `--force` though its problem is not its scenario's).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub warnings: Vec<String>,
-    /// For rows imported from another tool: the run properties its files hold that no column
-    /// does (they stay in those files).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub unmapped: Vec<String>,
-    /// For rows imported from another tool: each file read, with the tool and version that
-    /// wrote it (`forest-12.log (OMPL 2.0.1)`).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub imported: Vec<String>,
-}
-
 impl Meta {
     /// The description of a run of `experiment` that has not finished its `trials` yet.
     fn unfinished(
@@ -256,11 +148,6 @@ impl Meta {
             imported: Vec::new(),
         }
     }
-}
-
-/// This moment, UTC, to the second, in RFC 3339 (`2026-12-23T19:03:13Z`).
-pub fn now_utc() -> String {
-    humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string()
 }
 
 /// The process's peak resident set size (`VmHWM` in `/proc/self/status`), where the platform
@@ -391,100 +278,6 @@ impl TrialOrder {
     }
 }
 
-/// Writes `bytes` to `dir/name` through a temporary file and a rename.
-pub fn write_atomically(
-    dir: &Path,
-    name: &str,
-    write: impl FnOnce(&mut BufWriter<File>) -> anyhow::Result<()>,
-) -> anyhow::Result<()> {
-    let tmp = dir.join(format!(".{name}.tmp"));
-    let target = dir.join(name);
-    let result = (|| {
-        let mut out = BufWriter::new(
-            File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?,
-        );
-        write(&mut out)?;
-        let file = out.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        fs::rename(&tmp, &target)
-            .with_context(|| format!("cannot move {} into place", target.display()))
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result.with_context(|| format!("writing {}", target.display()))
-}
-
-fn read_meta(dir: &Path) -> anyhow::Result<Option<Meta>> {
-    let path = dir.join(META_FILE);
-    match fs::read_to_string(&path) {
-        Ok(text) => serde_json::from_str(&text)
-            .map(Some)
-            .with_context(|| format!("{} is not a harness meta.json", path.display())),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
-    }
-}
-
-/// Reads `meta.json` of a results directory.
-pub fn load_meta(dir: &Path) -> anyhow::Result<Meta> {
-    read_meta(dir)?.with_context(|| {
-        format!(
-            "{} has no {META_FILE}: it is not a harness results directory",
-            dir.display()
-        )
-    })
-}
-
-/// Writes `meta.json` atomically.
-pub fn write_meta(dir: &Path, meta: &Meta) -> anyhow::Result<()> {
-    write_atomically(dir, META_FILE, |out| {
-        serde_json::to_writer_pretty(&mut *out, meta)?;
-        writeln!(out)?;
-        Ok(())
-    })
-}
-
-/// The commit the harness was built from (its source tree's `HEAD`), `-dirty` when code outside
-/// `results/` has uncommitted changes; `None` outside a git checkout.
-pub fn git_commit() -> Option<String> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .current_dir(dir)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    let commit = git(&["rev-parse", "HEAD"])?;
-    // Regenerated results are tracked too; rewriting them does not make the code dirty.
-    let dirty = git(&[
-        "status",
-        "--porcelain",
-        "--untracked-files=no",
-        "--",
-        ":(top)",
-        ":(top,exclude)results",
-    ])
-    .is_some_and(|s| !s.is_empty());
-    Some(if dirty {
-        format!("{commit}-dirty")
-    } else {
-        commit
-    })
-}
-
-pub(crate) fn remove_if_present(path: &Path) -> anyhow::Result<()> {
-    match fs::remove_file(path) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-            Err(e).with_context(|| format!("cannot remove {}", path.display()))
-        }
-        _ => Ok(()),
-    }
-}
-
 /// Removes every file a run owns, leaving other files in the directory alone.
 fn clear_results(dir: &Path) -> anyhow::Result<()> {
     for name in [
@@ -516,100 +309,6 @@ fn clear_results(dir: &Path) -> anyhow::Result<()> {
         }
         _ => Ok(()),
     }
-}
-
-/// Removes temporary files left by a crash during a final write, in the directory and in its
-/// scenario copies' folder.
-fn clear_temporaries(dir: &Path) -> anyhow::Result<()> {
-    let copies = dir.join(SCENARIOS_DIR);
-    if copies.is_dir() {
-        clear_temporaries_in(&copies)?;
-    }
-    clear_temporaries_in(dir)
-}
-
-fn clear_temporaries_in(dir: &Path) -> anyhow::Result<()> {
-    for entry in fs::read_dir(dir)? {
-        let path = entry?.path();
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        if name.starts_with('.') && name.ends_with(".tmp") {
-            remove_if_present(&path)?;
-        }
-    }
-    Ok(())
-}
-
-/// The lock file a run holds in its directory.
-pub const LOCK_FILE: &str = ".lock";
-
-/// Exclusive use of a results directory by one live run: a lock file holding the run's process
-/// id, created atomically, removed when the run ends. A lock left by a process that no longer
-/// runs (killed, crashed) is taken over with a warning.
-struct DirLock {
-    path: PathBuf,
-}
-
-impl DirLock {
-    fn acquire(dir: &Path) -> anyhow::Result<Self> {
-        let path = dir.join(LOCK_FILE);
-        for _ in 0..2 {
-            match OpenOptions::new().write(true).create_new(true).open(&path) {
-                Ok(mut file) => {
-                    write!(file, "{}", std::process::id())?;
-                    return Ok(Self { path });
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                    let holder = fs::read_to_string(&path)
-                        .ok()
-                        .and_then(|t| t.trim().parse::<u32>().ok());
-                    match holder {
-                        Some(pid) if process_is_harness(pid) => bail!(
-                            "{} is in use by another harness run (process {pid}); wait for it, or \
-                                choose another --out",
-                            dir.display()
-                        ),
-                        _ => {
-                            eprintln!(
-                                "warning: {} was locked by a run that is no longer running ({}); \
-                                    taking it over",
-                                dir.display(),
-                                holder.map_or("unreadable lock".to_string(), |p| format!(
-                                    "process {p}"
-                                ))
-                            );
-                            remove_if_present(&path)?;
-                        }
-                    }
-                }
-                Err(e) => {
-                    return Err(e).with_context(|| format!("cannot create {}", path.display()));
-                }
-            }
-        }
-        bail!(
-            "{} keeps being locked; is another run starting there?",
-            dir.display()
-        )
-    }
-}
-
-impl Drop for DirLock {
-    fn drop(&mut self) {
-        let _ = fs::remove_file(&self.path);
-    }
-}
-
-/// Whether process `pid` is alive and is a harness (so a reused pid is not mistaken for one).
-/// Where `/proc` is missing, any lock is taken as live.
-fn process_is_harness(pid: u32) -> bool {
-    if !Path::new("/proc/self").exists() {
-        return true;
-    }
-    fs::read(format!("/proc/{pid}/cmdline"))
-        .is_ok_and(|cmd| String::from_utf8_lossy(&cmd).contains("harness"))
 }
 
 /// How a run starts, given what its directory holds.
@@ -764,140 +463,6 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         ran: (total - resumed) as usize,
         elapsed,
     })
-}
-
-/// How often the tables are flushed and a checkpoint journaled.
-const CHECKPOINT_EVERY: Duration = Duration::from_millis(50);
-
-/// The names of the tables a run writes, in the order of [`PartialTables`].
-const TABLES: [&str; 3] = [TRIALS_FILE, PATHS_FILE, CONVERGENCE_FILE];
-
-/// The partial files the tables are written to until the run completes.
-fn partial_names(dir: &Path) -> [PathBuf; 3] {
-    TABLES.map(|name| dir.join(format!("{name}{PARTIAL_SUFFIX}")))
-}
-
-/// A CSV header line.
-fn header_line(header: &[&str]) -> String {
-    let mut line = header.join(",");
-    line.push('\n');
-    line
-}
-
-/// Starts the tables of a run from nothing, each with its header (the paths table empty
-/// without `paths`).
-fn start_tables(dir: &Path, paths: bool) -> anyhow::Result<PartialTables> {
-    let paths_header = if paths {
-        header_line(&PATH_HEADER)
-    } else {
-        String::new()
-    };
-    let headers = [
-        header_line(&TRIAL_HEADER),
-        paths_header,
-        header_line(&TRACE_HEADER),
-    ];
-    PartialTables::create(partial_names(dir), headers.each_ref().map(String::as_str))
-}
-
-/// The tables of an interrupted run cut back to its last checkpoint, with the trials they
-/// hold, and the trials the figures draw among them noted in `chosen`; `None`, with a warning,
-/// when they cannot be continued and the trials start over.
-fn reopen_tables(
-    dir: &Path,
-    order: &TrialOrder,
-    choice: &FigureChoice,
-    chosen: &mut Chosen,
-) -> anyhow::Result<Option<(PartialTables, u64)>> {
-    let journal_path = dir.join(JOURNAL_FILE);
-    let reopened = last_checkpoint(&journal_path)
-        .with_context(|| format!("cannot read {}", journal_path.display()))?
-        .context("it holds no checkpoint")
-        .and_then(|checkpoint| {
-            let tables = PartialTables::reopen(partial_names(dir), &checkpoint)?;
-            note_written_trials(
-                &partial_names(dir)[0],
-                order,
-                checkpoint.written,
-                choice,
-                chosen,
-            )?;
-            Ok((tables, checkpoint.written))
-        });
-    match reopened {
-        Ok(reopened) => Ok(Some(reopened)),
-        Err(e) => {
-            eprintln!(
-                "warning: cannot continue the interrupted run in {} ({e:#}); running its trials \
-                    again",
-                dir.display()
-            );
-            *chosen = Chosen::default();
-            Ok(None)
-        }
-    }
-}
-
-/// Reads the `written` rows of a partial trials table, checking that they are the run's first
-/// trials in order, and notes those the figures draw.
-fn note_written_trials(
-    path: &Path,
-    order: &TrialOrder,
-    written: u64,
-    choice: &FigureChoice,
-    chosen: &mut Chosen,
-) -> anyhow::Result<()> {
-    let mut reader =
-        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let mut row = csv::StringRecord::new();
-    let mut index = 0;
-    while reader
-        .read_record(&mut row)
-        .with_context(|| format!("{}: row {} is malformed", path.display(), index + 2))?
-    {
-        anyhow::ensure!(
-            index < written,
-            "{} has more rows than its checkpoint",
-            path.display()
-        );
-        let key = order.key(index);
-        let trial = key.trial.to_string();
-        anyhow::ensure!(
-            (&row[0], &row[1], &row[2]) == choice.names(key, &trial),
-            "{}: row {} is not the run's trial {index}",
-            path.display(),
-            index + 2
-        );
-        if choice.draws(key) {
-            chosen.note(key, &row[4] == "solved");
-        }
-        index += 1;
-    }
-    anyhow::ensure!(
-        index == written,
-        "{} holds {index} trials, not the {written} of its checkpoint",
-        path.display()
-    );
-    Ok(())
-}
-
-/// Renames the finished partial tables into place; a table not `kept` (paths not asked for, no
-/// convergence rows) is removed, with any older file of its name, as are the report's files.
-fn move_tables_into_place(dir: &Path, kept: [bool; 3]) -> anyhow::Result<()> {
-    for ((partial, name), keep) in partial_names(dir).iter().zip(TABLES).zip(kept) {
-        let target = dir.join(name);
-        if keep {
-            fs::rename(partial, &target)
-                .with_context(|| format!("cannot move {} into place", target.display()))?;
-        } else {
-            remove_if_present(partial)?;
-            remove_if_present(&target)?;
-        }
-    }
-    for name in DERIVED_FILES {
-        remove_if_present(&dir.join(name))?;
-    }
-    Ok(())
 }
 
 /// Every planner of the experiment, built with its recorded parameters, an external planner's
@@ -1199,69 +764,6 @@ impl Writer<'_> {
         }
         Ok(written)
     }
-}
-
-/// Writes `convergence.csv` when there are rows, and removes a stale one when there are none.
-pub fn write_traces(dir: &Path, traces: &[TraceRow]) -> anyhow::Result<()> {
-    if traces.is_empty() {
-        remove_if_present(&dir.join(CONVERGENCE_FILE))
-    } else {
-        write_atomically(dir, CONVERGENCE_FILE, |out| {
-            Ok(write_csv(traces, &TRACE_HEADER, out)?)
-        })
-    }
-}
-
-/// The rows of a complete results directory.
-pub struct Results {
-    /// `meta.json`.
-    pub meta: Meta,
-    /// `trials.csv`.
-    pub records: Vec<TrialRecord>,
-    /// `paths.csv`, when the run wrote paths.
-    pub paths: Option<Vec<PathRow>>,
-    /// `convergence.csv`, empty when no planner recorded its best cost.
-    pub traces: Vec<TraceRow>,
-}
-
-/// The rows of `convergence.csv` in `dir`, none when it has none.
-pub fn read_traces(dir: &Path) -> anyhow::Result<Vec<TraceRow>> {
-    let file = dir.join(CONVERGENCE_FILE);
-    if file.is_file() {
-        read_csv(&file)
-    } else {
-        Ok(Vec::new())
-    }
-}
-
-/// Reads `meta.json` of a results directory whose run is complete.
-pub fn load_complete_meta(dir: &Path) -> anyhow::Result<Meta> {
-    let meta = load_meta(dir)?;
-    if !meta.complete {
-        bail!(
-            "{} holds an unfinished run; finish it with `harness run ... --resume`",
-            dir.display()
-        );
-    }
-    Ok(meta)
-}
-
-/// Loads the rows of a complete results directory.
-pub fn load_results(dir: &Path) -> anyhow::Result<Results> {
-    let meta = load_complete_meta(dir)?;
-    let records = read_csv(&dir.join(TRIALS_FILE))?;
-    let paths = if meta.identity.paths {
-        Some(read_csv(&dir.join(PATHS_FILE))?)
-    } else {
-        None
-    };
-    let traces = read_traces(dir)?;
-    Ok(Results {
-        meta,
-        records,
-        paths,
-        traces,
-    })
 }
 
 #[cfg(test)]
