@@ -54,8 +54,7 @@ proptest! {
     fn mutated_experiments_load_or_fail_without_panicking(
         edits in prop::collection::vec((any::<usize>(), any::<u8>(), 0..3u8), 1..4),
     ) {
-        let dir = std::env::temp_dir().join(format!("harness-exp-fuzz-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = scratch("exp-fuzz");
         let mut bytes = base_experiment().into_bytes();
         for (at, byte, kind) in edits {
             let i = at % bytes.len();

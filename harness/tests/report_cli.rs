@@ -18,8 +18,9 @@ fn harness_in(args: &[&str], dir: &Path) {
     check(harness().args(args).current_dir(dir).output().unwrap());
 }
 
-/// Runs a 12-trial experiment on the two paper maps and reports it.
-fn reported(name: &str) -> PathBuf {
+/// Runs a 12-trial experiment on the two paper maps and reports it: the scratch directory (kept
+/// while it is held) and the results folder in it.
+fn reported(name: &str) -> (common::Scratch, PathBuf) {
     let dir = scratch(name);
     for name in ["paper-code", "paper-figure"] {
         std::fs::copy(scenario(name), dir.join(format!("{name}.toml"))).unwrap();
@@ -47,7 +48,8 @@ fn reported(name: &str) -> PathBuf {
         &dir,
     );
     harness_in(&["report", "out"], &dir);
-    dir.join("out")
+    let out = dir.join("out");
+    (dir, out)
 }
 
 fn texts(doc: &roxmltree::Document<'_>) -> Vec<String> {
@@ -64,7 +66,7 @@ fn uses_colour(doc: &roxmltree::Document<'_>, colour: &str) -> bool {
 
 #[test]
 fn every_chart_parses_and_shows_each_planner() {
-    let out = reported("charts");
+    let (_scratch, out) = reported("charts");
     let mut expected: BTreeMap<String, (&str, bool)> = BTreeMap::new();
     for s in ["paper-code", "paper-figure"] {
         expected.insert(format!("scenario-{s}.svg"), ("Scenario", false));
@@ -198,7 +200,7 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
 
 #[test]
 fn tables_have_every_row_and_reports_are_reproducible() {
-    let out = reported("tables");
+    let (_scratch, out) = reported("tables");
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     let metrics = harness::summary::METRICS.len();
     assert_eq!(summary.lines().count(), 1 + 2 * PLANNERS.len() * metrics);
@@ -448,8 +450,9 @@ max_iterations = 400
 /// aside).
 #[test]
 fn a_copied_results_directory_reports_identically() {
-    let out = reported("copied");
-    let far = scratch("copied-far").join("results");
+    let (_scratch, out) = reported("copied");
+    let far_scratch = scratch("copied-far");
+    let far = far_scratch.join("results");
     std::fs::create_dir_all(&far).unwrap();
     for entry in std::fs::read_dir(&out).unwrap() {
         let path = entry.unwrap().path();
