@@ -11,13 +11,14 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use crate::experiment::{DEFAULT_BETA, Experiment, ScenarioEntry, section_problem};
-use crate::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
 use crate::registry;
-use crate::run::{RunOptions, Shard};
+use crate::run::RunOptions;
 use crate::trial::{TrialInput, run_traced_trial, run_trial};
 use anyhow::Context;
 use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
 use reference::visibility::RoadmapCache;
+use results::directory::Shard;
+use results::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
 
 #[derive(Parser)]
 #[command(
@@ -253,7 +254,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Report { dir } => {
-            let output = crate::report::report(&dir)?;
+            let output = report::report(&dir)?;
             for warning in &output.warnings {
                 eprintln!("warning: {warning}");
             }
@@ -271,7 +272,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                 report.shards,
                 if report.combined { "runs" } else { "shards" },
                 report.trials,
-                target.join(crate::run::TRIALS_FILE).display()
+                target.join(results::directory::TRIALS_FILE).display()
             );
             Ok(ExitCode::SUCCESS)
         }
@@ -285,7 +286,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Command::Planners => list_planners(&mut out),
         Command::Export { dir, out: file, .. } => {
-            for written in crate::ompl_export::export(&dir, &file)? {
+            for written in results::ompl_export::export(&dir, &file)? {
                 writeln!(out, "wrote {}", written.display())?;
             }
             Ok(ExitCode::SUCCESS)
@@ -331,7 +332,7 @@ fn generate(args: &[String], out: &mut impl Write) -> anyhow::Result<ExitCode> {
     let request = crate::gen_cli::parse(args)?;
     let map = crate::gen_cli::generate(&request)?;
     if let Some(svg) = &request.svg {
-        crate::charts::scenario_map(svg, &map.scenario.name, &map.scenario.problem)?;
+        report::charts::scenario_map(svg, &map.scenario.name, &map.scenario.problem)?;
     }
     let text = map.text;
     match &request.out {
@@ -368,7 +369,7 @@ fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
         time_limit: None,
         keep_path: true,
         optimal_length: {
-            let limit = Duration::from_millis(crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS);
+            let limit = Duration::from_millis(results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS);
             if let Some(warning) = entry.compute_optimum(&RoadmapCache::shared(), limit) {
                 eprintln!("warning: {warning}");
             }
@@ -520,7 +521,7 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         report.resumed,
         report.elapsed.as_secs_f64(),
         rate,
-        args.out.join(crate::run::TRIALS_FILE).display()
+        args.out.join(results::directory::TRIALS_FILE).display()
     );
     Ok(ExitCode::SUCCESS)
 }

@@ -19,12 +19,16 @@ use rayon::prelude::*;
 use reference::visibility::{self, RoadmapCache};
 use scenario::source::Real;
 use scenario::{Diagnostic, LoadError, Scenario, SourceFile};
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use toml::Spanned;
 
-use crate::registry::{self, Kind, SteeringKind};
+use crate::registry;
 use crate::scen_entries::{self, ScenEntry, Selection};
-use crate::sweep::{self, Sweep};
+use crate::sweep;
+use results::PlannerEntry;
+use results::Sweep;
+use results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS;
+use results::scenarios::scenario_digest;
 
 /// The paper's default weight β of κ in the objective J.
 pub const DEFAULT_BETA: f64 = judge::metrics::DEFAULT_BETA;
@@ -79,38 +83,6 @@ pub struct ScenarioEntry {
     optimum: OnceLock<Option<f64>>,
 }
 
-/// How long the optimum of one map may take by default, ms ([`Experiment`]'s
-/// `optimum_time_limit_ms`).
-pub const DEFAULT_OPTIMUM_TIME_LIMIT_MS: u64 = 10_000;
-
-/// One planner of an experiment.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct PlannerEntry {
-    /// Registry id.
-    pub id: String,
-    /// Name in outputs (the `planner` column); defaults to the id, unique within an experiment.
-    pub label: String,
-    /// The registry's word on what it is: as coded, fair or reference.
-    pub kind: Kind,
-    /// Point or Dubins.
-    pub steering: SteeringKind,
-    /// Every parameter the planner runs with: the file's values over the defaults.
-    pub params: toml::Table,
-    /// The names of the scenarios it runs on; empty means every scenario of the experiment.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub scenarios: Vec<String>,
-    /// For a variant of a list-valued parameter: its base label and swept values.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub sweep: Option<Sweep>,
-}
-
-impl PlannerEntry {
-    /// Whether the planner runs on the scenario named `scenario`.
-    pub fn runs_on(&self, scenario: &str) -> bool {
-        self.scenarios.is_empty() || self.scenarios.iter().any(|s| s == scenario)
-    }
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawExperiment {
@@ -142,28 +114,6 @@ pub fn is_experiment(text: &str) -> bool {
                 .any(|k| t.contains_key(*k))
         })
         .unwrap_or(false)
-}
-
-/// FNV-1a, 64 bits: a stable digest (unlike std's hasher, it never changes between releases).
-pub fn fnv1a64(bytes: &[u8]) -> String {
-    let hash = bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    });
-    format!("{hash:016x}")
-}
-
-/// FNV-1a 64 digest of a scenario: of its text alone when it reads no other file, otherwise of
-/// the text and, for each file it reads, a zero byte, the file's relative path, a zero byte and
-/// the file's bytes.
-pub fn scenario_digest(text: &str, files: &[(PathBuf, Arc<[u8]>)]) -> String {
-    let mut bytes = text.as_bytes().to_vec();
-    for (relative, content) in files {
-        bytes.push(0);
-        bytes.extend_from_slice(relative.to_string_lossy().as_bytes());
-        bytes.push(0);
-        bytes.extend_from_slice(content);
-    }
-    fnv1a64(&bytes)
 }
 
 /// Reads the files a scenario names, relative to the folder of the scenario file at `path`.

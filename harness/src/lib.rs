@@ -19,7 +19,6 @@
 //! - [`input_check`]: the `harness validate` command over scenario and experiment files.
 //! - [`dubins_cli`]: the `harness dubins` command; [`gen_cli`]: the `harness gen` command.
 
-pub mod charts;
 pub mod cli;
 pub mod dubins_cli;
 pub mod experiment;
@@ -27,22 +26,11 @@ pub mod figures;
 pub mod gen_cli;
 pub mod input_check;
 pub mod merge;
-pub mod ompl_export;
 pub mod ompl_import;
-pub mod ompl_log;
 pub mod ordered;
-pub mod peers;
-pub mod progress;
-pub mod record;
 pub mod registry;
 pub mod replay_view;
-pub mod report;
 pub mod run;
 pub mod scen_entries;
-pub mod stats;
-pub mod summary;
 pub mod sweep;
-pub mod sweep_report;
 pub mod trial;
-pub mod trial_table;
-pub mod views;

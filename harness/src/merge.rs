@@ -23,14 +23,16 @@ use anyhow::{Context, bail};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use crate::figures::{Figures, copy_scenario_copies, read_figures, write_figures};
-use crate::record::{
+use crate::run::TrialOrder;
+use results::directory::{
+    CONVERGENCE_FILE, Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, load_complete_meta,
+    remove_if_present, write_atomically, write_meta,
+};
+use results::figures::{Figures, read_figures, write_figures};
+use results::record::{
     PATH_HEADER, PathRow, TRACE_HEADER, TRIAL_HEADER, TraceRow, TrialRecord, read_csv,
 };
-use crate::run::{
-    CONVERGENCE_FILE, Identity, META_FILE, Meta, PATHS_FILE, TRIALS_FILE, TrialOrder,
-    load_complete_meta, remove_if_present, write_atomically, write_meta,
-};
+use results::scenarios::copy_scenario_copies;
 
 /// What a merge wrote.
 #[derive(Debug, PartialEq, Eq)]
@@ -63,7 +65,7 @@ struct Input {
 /// Copies the step-through pages every input lists into `out/views/` (emptied first); a page
 /// listed but missing, or two inputs' pages of one name, is an error.
 fn copy_views(loaded: &[Input], out: &Path) -> anyhow::Result<()> {
-    crate::views::clear(out)?;
+    results::views::clear(out)?;
     let mut copied = std::collections::HashSet::new();
     for input in loaded {
         for file in input.figures.views.iter().filter_map(|v| v.file.as_ref()) {
@@ -119,7 +121,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         order: Order::of(&identity),
         combining,
     };
-    let bar = crate::progress::steps(4);
+    let bar = report::progress::steps(4);
     bar.set_message(format!("merging {TRIALS_FILE}"));
     let trials = tables.merge_trials(out, &identity)?;
     bar.inc(1);
@@ -512,6 +514,11 @@ impl Tables<'_> {
             first_trials: firsts.into_iter().map(|(_, f)| f).collect(),
             later_trials: laters.into_iter().map(|(_, f)| f).collect(),
             views: views.into_iter().map(|(_, v)| v).collect(),
+            maps: self
+                .loaded
+                .first()
+                .map(|input| input.figures.maps.clone())
+                .unwrap_or_default(),
         })
     }
 }

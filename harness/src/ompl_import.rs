@@ -17,19 +17,16 @@ use anyhow::{Context, bail};
 use planner_core::Failure;
 use reference::visibility::RoadmapCache;
 
-use crate::experiment::{DEFAULT_BETA, PlannerEntry, ScenarioEntry};
+use crate::experiment::{DEFAULT_BETA, ScenarioEntry};
 use crate::figures::copy_scenarios;
-use crate::ompl_log::{self, Log, LoggedPlanner};
-use crate::record::{TRIAL_HEADER, TraceRow, TrialRecord, TrialStatus, write_csv};
-use crate::registry::{Kind, SteeringKind};
-use crate::run::{
+use results::directory::{
     Identity, Meta, ScenarioIdentity, TRIALS_FILE, git_commit, write_atomically, write_meta,
     write_traces,
 };
-
-/// The `id` of an imported planner in `meta.json`: no planner of the registry, so such rows
-/// cannot be replayed, only reported.
-pub const IMPORTED_ID: &str = "ompl";
+use results::ompl_log::{self, Log, LoggedPlanner};
+use results::record::{TRIAL_HEADER, TraceRow, TrialRecord, TrialStatus, write_csv};
+use results::{IMPORTED_ID, PlannerEntry};
+use results::{Kind, SteeringKind};
 
 /// What an import wrote.
 #[derive(Debug, PartialEq, Eq)]
@@ -129,7 +126,7 @@ pub fn import(
             warnings.push(format!("imported with --force: {said}"));
         }
         used.push(scenario.clone());
-        let limit = crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS;
+        let limit = results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS;
         warnings.extend(scenario.compute_optimum(&roadmaps, Duration::from_millis(limit)));
         let optimum = scenario.optimal_length(&roadmaps);
         let clearance_known = clearance_measured(log);
@@ -414,7 +411,7 @@ fn identity_of(
             .max()
             .unwrap_or(0),
         beta: DEFAULT_BETA,
-        optimum_time_limit_ms: crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS,
+        optimum_time_limit_ms: results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS,
         time_limit_ms: Some(first.time_limit_s * 1000.0)
             .filter(|ms| ms.is_finite() && *ms > 0.0)
             .map(|ms| ms.round() as u64),

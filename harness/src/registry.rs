@@ -22,55 +22,9 @@ use planner_core::{
 };
 use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
 use reference::{GridAstar, Visibility};
+pub use results::{Kind, SteeringKind};
 use rrt::{Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
-use serde::{Deserialize, Serialize};
-
-/// What a planner is there for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Kind {
-    /// The paper's original code, defects included, reporting the counts that code reports.
-    AsCoded,
-    /// One of the paper's planners as a fair planner: exact checks, a goal test, a budget.
-    Fair,
-    /// A planner the field uses, set beside the paper's (RRT-Connect, RRT*, PRM*, ...).
-    Standard,
-    /// An oracle: an exact planner whose answer is the optimum the others are measured against
-    /// (`grid-astar`, `visibility`), shown apart from the contestants.
-    Reference,
-}
-
-/// How a planner joins poses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SteeringKind {
-    /// Straight segments for a point robot.
-    Point,
-    /// Dubins curves for a car of the scenario's turning radius.
-    Dubins,
-}
-
-impl Kind {
-    /// The name `meta.json` and `harness planners` use.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::AsCoded => "as-coded",
-            Self::Fair => "fair",
-            Self::Standard => "standard",
-            Self::Reference => "reference",
-        }
-    }
-}
-
-impl SteeringKind {
-    /// The name `meta.json` and `harness planners` use.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Point => "point",
-            Self::Dubins => "dubins",
-        }
-    }
-}
+use serde::Serialize;
 
 /// One runnable planner.
 #[derive(Clone, Copy)]

@@ -13,8 +13,14 @@
 use planner_core::{Event, Pose, Problem};
 use serde_json::{Value, json};
 
-use crate::record::{TrialRecord, TrialStatus};
+use crate::trial::run_traced_trial;
 use crate::trial::{TracedTrial, TrialInput};
+use anyhow::Context;
+use results::directory::write_atomically;
+use results::record::{TrialRecord, TrialStatus};
+use results::views::{MAX_VIEW_EVENTS, VIEWS_DIR, View};
+use std::io::Write;
+use std::path::Path;
 
 /// The page template; `TITLE`, `HEADING` and `TRIAL_JSON` are filled in.
 const TEMPLATE: &str = include_str!("replay_view.html");
@@ -208,4 +214,26 @@ fn html_escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+/// Replays `input` traced and writes its page to `dir/views/name`, unless it recorded no events
+/// or more than [`MAX_VIEW_EVENTS`] (`results::views`).
+pub fn write_view(dir: &Path, name: &str, input: &TrialInput<'_>) -> anyhow::Result<View> {
+    let traced = run_traced_trial(input);
+    let events = traced.events.len() as u64;
+    let file = if events == 0 || events > MAX_VIEW_EVENTS {
+        None
+    } else {
+        let page = trial_page(input, &traced)?;
+        let views = dir.join(VIEWS_DIR);
+        std::fs::create_dir_all(&views)
+            .with_context(|| format!("cannot create {}", views.display()))?;
+        write_atomically(&views, name, |out| Ok(out.write_all(page.as_bytes())?))?;
+        Some(format!("{VIEWS_DIR}/{name}"))
+    };
+    Ok(View {
+        scenario: input.scenario.to_string(),
+        planner: input.planner_label.to_string(),
+        events,
+        file,
+    })
 }

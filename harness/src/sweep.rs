@@ -9,20 +9,9 @@
 //! their seeds across the swept values (map `m` of every density starts from the same seed), so
 //! a sweep compares like with like.
 
-use std::collections::BTreeMap;
-
 use families::Family;
 use planner_core::seed::trial_seed;
-use serde::{Deserialize, Serialize};
-
-/// What a swept planner or scenario stands for: its base name and its values of the swept keys.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Sweep {
-    /// The planner's label or the family's, without the swept values.
-    pub base: String,
-    /// Each swept key with its value here, in the order written.
-    pub values: Vec<(String, f64)>,
-}
+use results::Sweep;
 
 /// One combination of a cross product: each swept key with one of its values.
 pub type Combination = Vec<(String, toml::Value)>;
@@ -174,63 +163,8 @@ fn number(v: &toml::Value) -> f64 {
     }
 }
 
-/// Groups of swept entries for the report: for each base name and swept key that takes more
-/// than one value, the entries (by index) with their value of that key.
-pub fn axes(sweeps: &[Option<&Sweep>]) -> BTreeMap<(String, String), Vec<(usize, f64)>> {
-    let mut axes: BTreeMap<(String, String), Vec<(usize, f64)>> = BTreeMap::new();
-    for (i, sweep) in sweeps.iter().enumerate() {
-        let Some(sweep) = sweep else { continue };
-        for (key, value) in &sweep.values {
-            axes.entry((sweep.base.clone(), key.clone()))
-                .or_default()
-                .push((i, *value));
-        }
-    }
-    axes.retain(|_, points| {
-        let first = points[0].1;
-        points.iter().any(|&(_, v)| v != first)
-    });
-    axes
-}
-
-/// The series a scenario belongs to: its name without a trailing `-N` (`forest-density0.1-3`
-/// and `arena-12` are of the series `forest-density0.1` and `arena`; `forest-12` of `forest`).
-pub fn series_of(name: &str) -> &str {
-    match name.rsplit_once('-') {
-        Some((stem, index)) if !index.is_empty() && index.bytes().all(|b| b.is_ascii_digit()) => {
-            stem
-        }
-        _ => name,
-    }
-}
-
-/// Up to this many scenarios, each gets its own charts and tables in a report; past it, only
-/// the first of each series ([`series_of`]), the rest being in the CSVs and the sweep tables.
-pub const IN_FULL_UP_TO: usize = 12;
-
-/// Which of `scenarios` a report draws and tabulates one by one (and a run records trial-0
-/// figures for): all up to [`IN_FULL_UP_TO`], else the first of each series.
-pub fn in_full(scenarios: &[String]) -> Vec<bool> {
-    if scenarios.len() <= IN_FULL_UP_TO {
-        return vec![true; scenarios.len()];
-    }
-    let mut seen = std::collections::HashSet::new();
-    scenarios
-        .iter()
-        .map(|name| seen.insert(series_of(name)))
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
-    #[test]
-    fn series_drop_a_trailing_index() {
-        assert_eq!(super::series_of("forest-density0.1-3"), "forest-density0.1");
-        assert_eq!(super::series_of("arena-12"), "arena");
-        assert_eq!(super::series_of("paper-code"), "paper-code");
-        assert_eq!(super::series_of("x-"), "x-");
-    }
-
     use super::*;
 
     fn table(text: &str) -> (toml::Table, Vec<String>) {
@@ -300,24 +234,5 @@ mod tests {
         let (bad, order) = table("density = 0.9");
         let (_, message) = family_maps(forest, "f", &bad, &order, 1, 7, 0).unwrap_err();
         assert!(message.contains("[0, 0.5]"), "{message}");
-    }
-
-    #[test]
-    fn axes_keep_keys_that_vary() {
-        let s = |base: &str, values: &[(&str, f64)]| Sweep {
-            base: base.into(),
-            values: values.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
-        };
-        let (a, b, c) = (
-            s("f", &[("density", 0.1), ("gap", 1.0)]),
-            s("f", &[("density", 0.2), ("gap", 1.0)]),
-            s("g", &[("walls", 2.0)]),
-        );
-        let axes = axes(&[Some(&a), None, Some(&b), Some(&c)]);
-        assert_eq!(axes.len(), 1);
-        assert_eq!(
-            axes[&("f".into(), "density".into())],
-            vec![(0, 0.1), (2, 0.2)]
-        );
     }
 }

@@ -17,8 +17,8 @@ use judge::{PathMetrics, validate_untimed};
 use planner_core::seed::trial_rng;
 use planner_core::{ChaCha8Rng, Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
 
-use crate::record::{PathRow, TraceRow, TrialRecord, TrialStatus};
 use crate::registry::simplify;
+use results::record::{PathRow, TraceRow, TrialRecord, TrialStatus};
 
 /// Everything that identifies one trial and what it needs to run.
 pub struct TrialInput<'a> {

@@ -143,7 +143,7 @@ fn rrt_st_solves_the_crossing_with_paths_valid_in_time() {
             optimal_length: None,
         })
         .record;
-        if record.status == harness::record::TrialStatus::Solved {
+        if record.status == results::record::TrialStatus::Solved {
             solved += 1;
             assert!(record.valid, "seed {seed}");
             assert!(record.arrival_ratio.unwrap() >= 1.0, "seed {seed}");
@@ -183,7 +183,7 @@ fn replanning_planners_solve_the_crossing_with_valid_timed_paths() {
                 optimal_length: None,
             });
             let r = &result.record;
-            if r.status == harness::record::TrialStatus::Solved {
+            if r.status == results::record::TrialStatus::Solved {
                 valid += usize::from(r.valid);
                 assert_eq!(result.path[0].time, Some(0.0));
                 assert!(result.path.windows(2).all(|w| w[0].time <= w[1].time));
@@ -231,7 +231,7 @@ fn paths_among_moving_obstacles_are_not_shortcut() {
             optimal_length: None,
         })
         .record;
-        assert_eq!(record.status, harness::record::TrialStatus::Solved);
+        assert_eq!(record.status, results::record::TrialStatus::Solved);
         assert_eq!(record.path_length_simplified.is_some(), shortcut);
     }
 }

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use common::{check, harness, scenario, scratch};
-use harness::charts::{hex, planner_colour};
+use report::charts::{hex, planner_colour};
 
 const PLANNERS: [&str; 4] = ["dccppa-code", "rrt-code", "dccppa", "prm"];
 
@@ -202,7 +202,7 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
 fn tables_have_every_row_and_reports_are_reproducible() {
     let (_scratch, out) = reported("tables");
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
-    let metrics = harness::summary::METRICS.len();
+    let metrics = report::summary::METRICS.len();
     assert_eq!(summary.lines().count(), 1 + 2 * PLANNERS.len() * metrics);
     assert!(summary.starts_with(
         "scenario,planner,metric,n,mean,sd,median,q1,q3,min,max,ci_low,ci_high,ci_method,over\n"
@@ -244,9 +244,9 @@ fn tables_have_every_row_and_reports_are_reproducible() {
     // Without `simplify` no trial has a simplified length, on static maps none an arrival time,
     // and empty groups are not compared.
     let empty = ["path_length_simplified", "arrival_time", "arrival_ratio"];
-    let non_rate = harness::summary::METRICS
+    let non_rate = report::summary::METRICS
         .iter()
-        .filter(|m| m.over != harness::summary::Over::Rate && !empty.contains(&m.name))
+        .filter(|m| m.over != report::summary::Over::Rate && !empty.contains(&m.name))
         .count();
     assert_eq!(comparisons.lines().count(), 1 + 2 * pairs * non_rate);
 
@@ -492,4 +492,17 @@ fn a_copied_results_directory_reports_identically() {
         std::fs::read(out.join("summary.csv")).unwrap().len(),
         std::fs::read(far.join("summary.csv")).unwrap().len()
     );
+}
+
+/// Every peer figure the report quotes names a registered planner, so none can silently never
+/// match.
+#[test]
+fn every_peer_figure_names_a_registered_planner() {
+    for f in report::peer_figures::PEERS {
+        assert!(
+            harness::registry::find(f.planner).is_some(),
+            "{}",
+            f.planner
+        );
+    }
 }

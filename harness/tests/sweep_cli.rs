@@ -6,8 +6,8 @@
 mod common;
 
 use common::{check, harness, scratch};
-use harness::record::{TrialRecord, TrialStatus, read_csv};
 use planner_core::seed::trial_seed;
+use results::record::{TrialRecord, TrialStatus, read_csv};
 
 const EXPERIMENT: &str = r#"
 name = "sweep-test"

@@ -23,10 +23,11 @@ pub mod steer;
 pub mod trace;
 
 pub use geometry::{sampling, seed};
+pub use results::{EdgeKind, Failure, UnknownFailure};
 
 pub use planner::{
-    Budget, Counters, Deadline, Edge, EdgeKind, Failure, Graph, Improvement, Outcome, ParamError,
-    PlanOptions, Planner, PlannerConfig, Route, Status, UnknownFailure,
+    Budget, Counters, Deadline, Edge, Graph, Improvement, Outcome, ParamError, PlanOptions,
+    Planner, PlannerConfig, Route, Status,
 };
 pub use problem::Problem;
 pub use replan::Replanning;

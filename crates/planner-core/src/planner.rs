@@ -7,18 +7,17 @@
 //! seed). Everything a planner reports is data in [`Outcome`]; judging the path (validity,
 //! metrics) is left to the judge (`judge`), never to the planner itself.
 
-use std::fmt;
-use std::str::FromStr;
 use std::time::{Duration, Instant};
 
 use glam::DVec2;
 use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
 use serde::de::DeserializeOwned;
-use serde::{Deserialize, Serialize};
 
 use crate::problem::Problem;
 use geometry::Curve;
 use geometry::Pose;
+use results::{EdgeKind, Failure};
 
 /// A path planner. Implementations must be deterministic given the generator's state.
 pub trait Planner: Send + Sync {
@@ -158,93 +157,6 @@ pub enum Status {
     Failed(Failure),
 }
 
-/// Why a planner gave up.
-#[derive(Clone, Debug, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum Failure {
-    /// The iteration or sample budget ran out.
-    Budget,
-    /// A sampler exhausted its attempts without an acceptable sample.
-    NoSample,
-    /// The explored graph holds no path from start to goal and cannot grow further.
-    Disconnected,
-    /// The per-trial time limit passed.
-    Timeout,
-    /// No path exists: an exact planner searched every way and found none.
-    NoPath,
-    /// The planner panicked; the harness records the message.
-    Panic(String),
-    /// The problem lacks what the planner needs (a Dubins planner without a turning radius).
-    Unsupported(String),
-    /// A planner in another process failed to answer, or answered with its own reason: the
-    /// message says which.
-    External(String),
-}
-
-impl fmt::Display for Failure {
-    /// The `failure` column of `trials.csv`: `budget`, `no_sample`, `disconnected`, `timeout`,
-    /// `no_path`, `panic: <message>`, `unsupported: <message>` or `external: <message>`.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Budget => f.write_str("budget"),
-            Self::NoSample => f.write_str("no_sample"),
-            Self::Disconnected => f.write_str("disconnected"),
-            Self::Timeout => f.write_str("timeout"),
-            Self::NoPath => f.write_str("no_path"),
-            Self::Panic(message) => write!(f, "panic: {message}"),
-            Self::Unsupported(message) => write!(f, "unsupported: {message}"),
-            Self::External(message) => write!(f, "external: {message}"),
-        }
-    }
-}
-
-/// A `failure` column value that names no known reason.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error(
-    "unknown failure reason {0:?}; expected budget, no_sample, disconnected, timeout, no_path, \
-        panic: ..., unsupported: ... or external: ..."
-)]
-pub struct UnknownFailure(pub String);
-
-impl FromStr for Failure {
-    type Err = UnknownFailure;
-
-    /// Reads the `failure` column back: the inverse of `Display`.
-    fn from_str(text: &str) -> Result<Self, Self::Err> {
-        Ok(match text {
-            "budget" => Self::Budget,
-            "no_sample" => Self::NoSample,
-            "disconnected" => Self::Disconnected,
-            "timeout" => Self::Timeout,
-            "no_path" => Self::NoPath,
-            _ => {
-                if let Some(message) = text.strip_prefix("panic: ") {
-                    Self::Panic(message.to_string())
-                } else if let Some(message) = text.strip_prefix("unsupported: ") {
-                    Self::Unsupported(message.to_string())
-                } else if let Some(message) = text.strip_prefix("external: ") {
-                    Self::External(message.to_string())
-                } else {
-                    return Err(UnknownFailure(text.to_string()));
-                }
-            }
-        })
-    }
-}
-
-impl Serialize for Failure {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.collect_str(self)
-    }
-}
-
-impl<'de> Deserialize<'de> for Failure {
-    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let text = String::deserialize(deserializer)?;
-        text.parse().map_err(serde::de::Error::custom)
-    }
-}
-
 /// The planner's own work counters. Each counts events of the planner's run, not of any
 /// post-processing the harness does.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -259,19 +171,6 @@ pub struct Counters {
     pub collision_checks: u64,
     /// Iterations of the planner's main loop.
     pub iterations: u64,
-}
-
-/// What an edge of the explored graph is, for drawing; written `connection`, `local_step` or
-/// `jump`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EdgeKind {
-    /// A tree or roadmap connection.
-    Connection,
-    /// A DCCPPA local step toward the goal.
-    LocalStep,
-    /// A DCCPPA global-search jump.
-    Jump,
 }
 
 /// One edge of the explored graph, between vertex indices.
@@ -453,34 +352,6 @@ impl Budget {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn failure_reasons_print_as_the_csv_column() {
-        assert_eq!(Failure::Budget.to_string(), "budget");
-        assert_eq!(Failure::NoSample.to_string(), "no_sample");
-        assert_eq!(Failure::Disconnected.to_string(), "disconnected");
-        assert_eq!(Failure::Timeout.to_string(), "timeout");
-        assert_eq!(
-            Failure::Panic("index out of bounds".into()).to_string(),
-            "panic: index out of bounds"
-        );
-    }
-
-    #[test]
-    fn failure_reasons_read_back_as_written() {
-        for reason in [
-            Failure::Budget,
-            Failure::NoSample,
-            Failure::Disconnected,
-            Failure::Timeout,
-            Failure::Panic("at step 7: budget".into()),
-            Failure::Unsupported("the scenario has no `turning_radius`".into()),
-            Failure::External("exited with status 1 before replying".into()),
-        ] {
-            assert_eq!(reason.to_string().parse::<Failure>(), Ok(reason));
-        }
-        assert!("out of time".parse::<Failure>().is_err());
-    }
 
     #[test]
     fn a_budget_runs_out_at_its_limit_and_never_without_a_deadline() {

@@ -24,10 +24,11 @@ use std::cell::Cell;
 use geometry::{DVec2, Pose};
 use rand_chacha::ChaCha8Rng;
 
-use crate::planner::{Counters, Deadline, Failure, Outcome, PlanOptions, Planner, Status};
+use crate::planner::{Counters, Deadline, Outcome, PlanOptions, Planner, Status};
 use crate::problem::Problem;
 use crate::trace::{Checked, Event, Trace, xy};
 use collision::{TimedWorld, World};
+use results::Failure;
 
 /// The layer's own collision checks, counted and, while tracing, recorded.
 struct LayerChecks<'a> {

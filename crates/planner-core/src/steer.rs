@@ -23,12 +23,13 @@ use std::f64::consts::TAU;
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::planner::{Counters, Failure, Outcome};
+use crate::planner::{Counters, Outcome};
 use crate::problem::Problem;
 use collision::World;
 use geometry::curve::{Curve, Oriented, Segment, State};
 use geometry::dubins;
 use geometry::sampling::{uniform, uniform_point};
+use results::Failure;
 
 /// The steering `problem` gives `S`, or the failed outcome saying what the problem lacks
 /// ([`Failure::Unsupported`]), for a planner to return as it is.

@@ -18,8 +18,9 @@ use geometry::curve::Placed;
 use geometry::{Curve, DVec2, Pose};
 use serde::{Deserialize, Serialize};
 
-use crate::planner::{Counters, EdgeKind, PlanOptions};
+use crate::planner::{Counters, PlanOptions};
 use crate::steer::SteeringCurve;
+use results::EdgeKind;
 
 /// A point as the trace writes it.
 pub type Xy = [f64; 2];

@@ -29,21 +29,22 @@ use anyhow::{Context, bail};
 use indicatif::ProgressBar;
 use planner_core::seed::trial_seed;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 
 use crate::experiment::Experiment;
-use crate::figures::{
-    DRAWN_TRIALS, FIGURES_FILE, Figures, SCENARIOS_DIR, copy_scenarios, first_trial, later_trial,
-    write_figures,
-};
+use crate::figures::{copy_scenarios, first_trial, later_trial, map_facts};
 use crate::ordered::{Journal, OrderedChunks, PartialTables, Reorder};
-use crate::record::{TRACE_HEADER, TrialStatus, csv_lines};
 use crate::registry;
 use crate::trial::{TrialInput, run_trial};
 use reference::visibility::RoadmapCache;
+use results::directory::{
+    CONVERGENCE_FILE, DERIVED_FILES, Identity, JOURNAL_FILE, META_FILE, Meta, PATHS_FILE,
+    ScenarioIdentity, Shard, TRIALS_FILE, clear_temporaries, git_commit, read_meta,
+    remove_if_present, write_meta,
+};
+use results::figures::{DRAWN_TRIALS, FIGURES_FILE, Figures, write_figures};
+use results::record::{TRACE_HEADER, TrialStatus, csv_lines};
+use results::scenarios::SCENARIOS_DIR;
 
-mod directory;
-mod lock;
 mod tables;
 
 use tables::{
@@ -51,48 +52,7 @@ use tables::{
     start_tables,
 };
 
-pub use directory::*;
-use directory::{clear_temporaries, read_meta};
-use lock::DirLock;
-pub use lock::LOCK_FILE;
-
-/// Which part of the trials a run does: `K/N` runs trials with `i % N == K − 1`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Shard {
-    /// This shard, from 1.
-    pub index: u64,
-    /// Number of shards.
-    pub count: u64,
-}
-
-impl std::str::FromStr for Shard {
-    type Err = String;
-    fn from_str(text: &str) -> Result<Self, String> {
-        let err = || format!("expected K/N with 1 ≤ K ≤ N, for example 2/8; got {text:?}");
-        let (k, n) = text.split_once('/').ok_or_else(err)?;
-        let (index, count): (u64, u64) = (
-            k.trim().parse().map_err(|_| err())?,
-            n.trim().parse().map_err(|_| err())?,
-        );
-        if index == 0 || index > count {
-            return Err(err());
-        }
-        Ok(Self { index, count })
-    }
-}
-
-impl std::fmt::Display for Shard {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}/{}", self.index, self.count)
-    }
-}
-
-impl Shard {
-    /// Whether trial `trial` belongs to this shard.
-    pub fn holds(&self, trial: u64) -> bool {
-        trial % self.count == self.index - 1
-    }
-}
+use results::lock::DirLock;
 
 /// How to run.
 #[derive(Clone, Debug, Default)]
@@ -117,36 +77,34 @@ pub struct RunOptions {
     pub command: Vec<String>,
 }
 
-impl Meta {
-    /// The description of a run of `experiment` that has not finished its `trials` yet.
-    fn unfinished(
-        experiment: &Experiment,
-        options: &RunOptions,
-        identity: Identity,
-        threads: usize,
-        trials: u64,
-    ) -> Self {
-        Self {
-            identity,
-            command: options.command.clone(),
-            threads,
-            harness_version: env!("CARGO_PKG_VERSION").to_string(),
-            git_commit: git_commit(),
-            scenario_files: experiment
-                .scenarios
-                .iter()
-                .map(|s| s.path.clone())
-                .collect(),
-            report: experiment.report.clone(),
-            trials_total: trials,
-            complete: false,
-            trials_seconds: 0.0,
-            peak_rss_kib: None,
-            started: Some(now_utc()),
-            warnings: Vec::new(),
-            unmapped: Vec::new(),
-            imported: Vec::new(),
-        }
+/// The description of a run of `experiment` that has not finished its `trials` yet.
+fn unfinished_meta(
+    experiment: &Experiment,
+    options: &RunOptions,
+    identity: Identity,
+    threads: usize,
+    trials: u64,
+) -> Meta {
+    Meta {
+        identity,
+        command: options.command.clone(),
+        threads,
+        harness_version: env!("CARGO_PKG_VERSION").to_string(),
+        git_commit: git_commit(),
+        scenario_files: experiment
+            .scenarios
+            .iter()
+            .map(|s| s.path.clone())
+            .collect(),
+        report: experiment.report.clone(),
+        trials_total: trials,
+        complete: false,
+        trials_seconds: 0.0,
+        peak_rss_kib: None,
+        started: Some(now_utc()),
+        warnings: Vec::new(),
+        unmapped: Vec::new(),
+        imported: Vec::new(),
     }
 }
 
@@ -171,51 +129,38 @@ pub struct RunReport {
     pub elapsed: Duration,
 }
 
-impl Identity {
-    /// The identity of `experiment` run with `options`.
-    pub fn of(experiment: &Experiment, options: &RunOptions) -> Self {
-        Self {
-            name: experiment.name.clone(),
-            seed: experiment.seed,
-            trials: experiment.trials,
-            beta: experiment.beta,
-            time_limit_ms: experiment.time_limit_ms,
-            optimum_time_limit_ms: experiment.optimum_time_limit_ms,
-            paths: options.paths,
-            shard: options.shard,
-            scenarios: experiment
-                .scenarios
-                .iter()
-                .map(|s| ScenarioIdentity {
-                    name: s.scenario.name.clone(),
-                    digest: s.digest(),
-                    files: s
-                        .files
-                        .iter()
-                        .map(|(relative, _)| relative.clone())
-                        .collect(),
-                    sweep: s.sweep.clone(),
-                    optimum: s.optimum_wanted,
-                })
-                .collect(),
-            planners: experiment.planners.clone(),
-        }
-    }
+/// This moment, UTC, to the second, in RFC 3339 (`2026-12-23T19:03:13Z`).
+pub fn now_utc() -> String {
+    humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string()
+}
 
-    /// Whether planner `planner` runs on scenario `scenario` (indices).
-    pub fn runs(&self, scenario: usize, planner: usize) -> bool {
-        self.planners[planner].runs_on(&self.scenarios[scenario].name)
-    }
-
-    /// How many (scenario, planner) pairs run.
-    pub fn pairs(&self) -> usize {
-        (0..self.scenarios.len())
-            .map(|s| {
-                (0..self.planners.len())
-                    .filter(|&p| self.runs(s, p))
-                    .count()
+/// The identity of `experiment` run with `options`.
+pub fn identity_of(experiment: &Experiment, options: &RunOptions) -> Identity {
+    Identity {
+        name: experiment.name.clone(),
+        seed: experiment.seed,
+        trials: experiment.trials,
+        beta: experiment.beta,
+        time_limit_ms: experiment.time_limit_ms,
+        optimum_time_limit_ms: experiment.optimum_time_limit_ms,
+        paths: options.paths,
+        shard: options.shard,
+        scenarios: experiment
+            .scenarios
+            .iter()
+            .map(|s| ScenarioIdentity {
+                name: s.scenario.name.clone(),
+                digest: s.digest(),
+                files: s
+                    .files
+                    .iter()
+                    .map(|(relative, _)| relative.clone())
+                    .collect(),
+                sweep: s.sweep.clone(),
+                optimum: s.optimum_wanted,
             })
-            .sum()
+            .collect(),
+        planners: experiment.planners.clone(),
     }
 }
 
@@ -373,14 +318,14 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
         .with_context(|| format!("cannot create the results directory {}", dir.display()))?;
     let _lock = DirLock::acquire(dir)?;
     clear_temporaries(dir)?;
-    let identity = Identity::of(experiment, options);
+    let identity = identity_of(experiment, options);
     let start = prepare_directory(dir, &identity, options)?;
     let threads = options
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let order = TrialOrder::of(&identity);
     let total = order.len();
-    let mut meta = Meta::unfinished(experiment, options, identity, threads, total);
+    let mut meta = unfinished_meta(experiment, options, identity, threads, total);
     if start == Start::Continue {
         // A resumed run began when its first invocation did.
         meta.started = read_meta(dir)?.and_then(|m| m.started).or(meta.started);
@@ -419,7 +364,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions) -> anyhow::Result<RunR
     copy_scenarios(dir, &experiment.scenarios)?;
 
     let planners = build_planners(experiment, dir)?;
-    let bar = crate::progress::trials(total, resumed, options.quiet);
+    let bar = report::progress::trials(total, resumed, options.quiet);
     let started = Instant::now();
     let work = Work {
         experiment,
@@ -488,7 +433,7 @@ fn build_planners(experiment: &Experiment, dir: &Path) -> anyhow::Result<Vec<reg
 /// longer (its `optimal_length` is then empty), also printed on stderr.
 fn compute_optima(experiment: &Experiment, roadmaps: &RoadmapCache, quiet: bool) -> Vec<String> {
     let limit = Duration::from_millis(experiment.optimum_time_limit_ms);
-    let bar = crate::progress::optima(experiment.scenarios.len() as u64, quiet);
+    let bar = report::progress::optima(experiment.scenarios.len() as u64, quiet);
     let mut warnings = Vec::new();
     for scenario in &experiment.scenarios {
         bar.set_message(scenario.scenario.name.clone());
@@ -505,7 +450,7 @@ fn compute_optima(experiment: &Experiment, roadmaps: &RoadmapCache, quiet: bool)
 /// The file an external planner's stderr is appended to: `external-<label>.log`, with every
 /// character other than letters, digits, `.`, `-` and `_` written as `_`.
 pub fn external_log(label: &str) -> String {
-    format!("external-{}.log", crate::views::file_safe(label))
+    format!("external-{}.log", results::views::file_safe(label))
 }
 
 /// What every trial of a run shares: the experiment, its built planners, whether paths are kept.
@@ -540,7 +485,7 @@ impl Work<'_> {
 }
 
 /// Which trials the report's figures replay: trial 0 of every pair whose scenario the report
-/// draws ([`crate::sweep::in_full`]), and its solved trials below [`DRAWN_TRIALS`].
+/// draws ([`results::sweep::in_full`]), and its solved trials below [`DRAWN_TRIALS`].
 struct FigureChoice {
     drawn: Vec<bool>,
     scenarios: Vec<String>,
@@ -555,7 +500,7 @@ impl FigureChoice {
             .map(|s| s.scenario.name.clone())
             .collect();
         Self {
-            drawn: crate::sweep::in_full(&scenarios),
+            drawn: results::sweep::in_full(&scenarios),
             scenarios,
             planners: experiment
                 .planners
@@ -610,19 +555,19 @@ fn record_figures(
         .num_threads(threads)
         .build()
         .context("cannot start the figure threads")?;
-    crate::views::clear(dir)?;
+    results::views::clear(dir)?;
     let inputs = |keys: &[Key]| keys.iter().map(|&key| work.input(key)).collect::<Vec<_>>();
     let (firsts, laters) = (inputs(&chosen.firsts), inputs(&chosen.laters));
     let views = match views {
         false => Vec::new(),
         true => {
             let names =
-                crate::views::file_names(firsts.iter().map(|i| (i.scenario, i.planner_label)));
+                results::views::file_names(firsts.iter().map(|i| (i.scenario, i.planner_label)));
             pool.install(|| {
                 firsts
                     .par_iter()
                     .zip(&names)
-                    .map(|(input, name)| crate::views::write_view(dir, name, input))
+                    .map(|(input, name)| crate::replay_view::write_view(dir, name, input))
                     .collect::<anyhow::Result<Vec<_>>>()
             })?
         }
@@ -631,6 +576,7 @@ fn record_figures(
         first_trials: firsts.par_iter().filter_map(first_trial).collect(),
         later_trials: laters.par_iter().filter_map(later_trial).collect(),
         views,
+        maps: map_facts(&work.experiment.scenarios),
     }))
 }
 

@@ -8,12 +8,12 @@ use std::time::Duration;
 
 use anyhow::Context;
 
-use super::directory::{
-    CONVERGENCE_FILE, DERIVED_FILES, JOURNAL_FILE, PATHS_FILE, TRIALS_FILE, remove_if_present,
-};
 use super::{Chosen, FigureChoice, TrialOrder};
 use crate::ordered::{PARTIAL_SUFFIX, PartialTables, last_checkpoint};
-use crate::record::{PATH_HEADER, TRACE_HEADER, TRIAL_HEADER};
+use results::directory::{
+    CONVERGENCE_FILE, DERIVED_FILES, JOURNAL_FILE, PATHS_FILE, TRIALS_FILE, remove_if_present,
+};
+use results::record::{PATH_HEADER, TRACE_HEADER, TRIAL_HEADER};
 
 /// How often the tables are flushed and a checkpoint journaled.
 pub(super) const CHECKPOINT_EVERY: Duration = Duration::from_millis(50);

@@ -116,7 +116,7 @@ pub fn without_timing_of(csv_text: &[u8]) -> String {
     let mut reader = csv::Reader::from_reader(csv_text);
     let headers = reader.headers().unwrap().clone();
     let keep: Vec<usize> = (0..headers.len())
-        .filter(|&i| !harness::record::TIMING_COLUMNS.contains(&&headers[i]))
+        .filter(|&i| !results::record::TIMING_COLUMNS.contains(&&headers[i]))
         .collect();
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer

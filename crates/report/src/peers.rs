@@ -2,13 +2,13 @@
 //! figures from `docs/peers.md` under them.
 //!
 //! Design choice: a peer's figure is shown only beside a planner of ours that ran the same map
-//! with the parameters the figure was measured with ([`crate::peers::figures_for`]).
+//! with the parameters the figure was measured with ([`crate::peer_figures::figures_for`]).
 
 use std::fmt::Write as _;
 
-use super::format::{given, rate};
-use super::{Inputs, median_of, summary_row};
-use crate::peers::{OMPL_CONDITIONS, PeerFigure, figures_for};
+use crate::format::{given, rate};
+use crate::peer_figures::{OMPL_CONDITIONS, PeerFigure, figures_for};
+use crate::{Inputs, median_of, summary_row};
 
 /// Our planners that peers measured, per scenario: (scenario index, planner index, figures);
 /// none unless the experiment asks for the `peers` section.

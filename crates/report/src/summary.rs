@@ -13,12 +13,12 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::record::{TrialRecord, TrialStatus};
 use crate::stats::{
     BOOTSTRAP_MAX_N, BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd,
     normal_mean_ci, quantile, wilson,
 };
-use crate::trial_table::TrialTable;
+use results::record::{TrialRecord, TrialStatus};
+use results::trial_table::TrialTable;
 
 /// Which trials a metric is computed over.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -374,7 +374,7 @@ mod tests {
     fn trials(n: u64) -> Vec<TrialRecord> {
         let row = "s,p,0,1,solved,,2,2,1.0,1,1,0,1,1,true,0.5,0,0,0,1.0,0.0,1.0,,,";
         let template: TrialRecord =
-            crate::record::parse_csv_lines(row, &crate::record::TRIAL_HEADER)
+            results::record::parse_csv_lines(row, &results::record::TRIAL_HEADER)
                 .expect("a valid row")
                 .remove(0);
         (0..n)

@@ -3,7 +3,7 @@
 //! rows of a complete directory.
 //!
 //! Design choice: this is the contract every other tool reads (the report, merge, both OMPL
-//! modules), kept apart from how a run produces it, so that it can become a crate of its own.
+//! modules), kept apart from how a run produces it.
 
 use std::fs::{self, File};
 use std::io::{BufWriter, Write};
@@ -12,10 +12,10 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 
-use super::Shard;
-use crate::experiment::PlannerEntry;
-use crate::figures::SCENARIOS_DIR;
+use crate::planners::PlannerEntry;
 use crate::record::{PathRow, TRACE_HEADER, TraceRow, TrialRecord, read_csv, write_csv};
+use crate::scenarios::SCENARIOS_DIR;
+use crate::sweep::Sweep;
 
 /// Names of the files a run owns in its directory.
 pub const TRIALS_FILE: &str = "trials.csv";
@@ -29,6 +29,44 @@ pub const META_FILE: &str = "meta.json";
 pub const JOURNAL_FILE: &str = "journal.jsonl";
 /// Files derived from `trials.csv` by `harness report`; a new run removes them.
 pub const DERIVED_FILES: [&str; 2] = ["summary.csv", "comparisons.csv"];
+
+/// Which part of the trials a run does: `K/N` runs trials with `i % N == K − 1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    /// This shard, from 1.
+    pub index: u64,
+    /// Number of shards.
+    pub count: u64,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    fn from_str(text: &str) -> Result<Self, String> {
+        let err = || format!("expected K/N with 1 ≤ K ≤ N, for example 2/8; got {text:?}");
+        let (k, n) = text.split_once('/').ok_or_else(err)?;
+        let (index, count): (u64, u64) = (
+            k.trim().parse().map_err(|_| err())?,
+            n.trim().parse().map_err(|_| err())?,
+        );
+        if index == 0 || index > count {
+            return Err(err());
+        }
+        Ok(Self { index, count })
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl Shard {
+    /// Whether trial `trial` belongs to this shard.
+    pub fn holds(&self, trial: u64) -> bool {
+        trial % self.count == self.index - 1
+    }
+}
 
 /// What defines the results of a run; two runs with equal identities write identical files
 /// (timing aside).
@@ -57,26 +95,48 @@ pub struct Identity {
     pub planners: Vec<PlannerEntry>,
 }
 
+impl Identity {
+    /// Whether planner `planner` runs on scenario `scenario` (indices).
+    pub fn runs(&self, scenario: usize, planner: usize) -> bool {
+        self.planners[planner].runs_on(&self.scenarios[scenario].name)
+    }
+
+    /// How many (scenario, planner) pairs run.
+    pub fn pairs(&self) -> usize {
+        (0..self.scenarios.len())
+            .map(|s| {
+                (0..self.planners.len())
+                    .filter(|&p| self.runs(s, p))
+                    .count()
+            })
+            .sum()
+    }
+}
+
 /// A scenario as far as results depend on it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ScenarioIdentity {
     /// Name.
     pub name: String,
-    /// Digest of the file and the files it reads (`experiment::scenario_digest`).
+    /// Digest of the file and the files it reads ([`crate::scenarios::scenario_digest`]).
     pub digest: String,
     /// The map files it reads, relative to its file's folder (absent when none).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub files: Vec<PathBuf>,
     /// For a generated map of a `[[families]]` sweep: its family and swept values.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub sweep: Option<crate::sweep::Sweep>,
+    pub sweep: Option<Sweep>,
     /// Whether its trials get an `optimal_length` (written only when they do not).
     #[serde(default = "yes", skip_serializing_if = "is_yes")]
     pub optimum: bool,
 }
 
+/// How long the optimum of one map may take by default, ms (an experiment's
+/// `optimum_time_limit_ms`).
+pub const DEFAULT_OPTIMUM_TIME_LIMIT_MS: u64 = 10_000;
+
 fn default_optimum_limit() -> u64 {
-    crate::experiment::DEFAULT_OPTIMUM_TIME_LIMIT_MS
+    DEFAULT_OPTIMUM_TIME_LIMIT_MS
 }
 
 fn yes() -> bool {
@@ -135,11 +195,6 @@ pub struct Meta {
     pub imported: Vec<String>,
 }
 
-/// This moment, UTC, to the second, in RFC 3339 (`2026-12-23T19:03:13Z`).
-pub fn now_utc() -> String {
-    humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string()
-}
-
 /// Writes `bytes` to `dir/name` through a temporary file and a rename.
 pub fn write_atomically(
     dir: &Path,
@@ -165,7 +220,7 @@ pub fn write_atomically(
 }
 
 /// `meta.json` of `dir`, `None` when there is none.
-pub(super) fn read_meta(dir: &Path) -> anyhow::Result<Option<Meta>> {
+pub fn read_meta(dir: &Path) -> anyhow::Result<Option<Meta>> {
     let path = dir.join(META_FILE);
     match fs::read_to_string(&path) {
         Ok(text) => serde_json::from_str(&text)
@@ -226,7 +281,8 @@ pub fn git_commit() -> Option<String> {
     })
 }
 
-pub(crate) fn remove_if_present(path: &Path) -> anyhow::Result<()> {
+/// Removes `path`; a file that is not there is no error.
+pub fn remove_if_present(path: &Path) -> anyhow::Result<()> {
     match fs::remove_file(path) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
             Err(e).with_context(|| format!("cannot remove {}", path.display()))
@@ -300,7 +356,7 @@ pub fn write_traces(dir: &Path, traces: &[TraceRow]) -> anyhow::Result<()> {
 
 /// Removes temporary files left by a crash during a final write, in the directory and in its
 /// scenario copies' folder.
-pub(super) fn clear_temporaries(dir: &Path) -> anyhow::Result<()> {
+pub fn clear_temporaries(dir: &Path) -> anyhow::Result<()> {
     let copies = dir.join(SCENARIOS_DIR);
     if copies.is_dir() {
         clear_temporaries_in(&copies)?;

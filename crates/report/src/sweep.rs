@@ -16,10 +16,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::charts::{self, SweepLine, SweepPoint};
-use crate::record::{TrialRecord, TrialStatus};
-use crate::run::Identity;
 use crate::stats::{median_ci, quantile, wilson};
-use crate::trial_table::TrialTable;
+use results::directory::Identity;
+use results::record::{TrialRecord, TrialStatus};
+use results::trial_table::TrialTable;
 
 /// What is drawn against a swept value.
 struct Quantity {
@@ -168,12 +168,12 @@ impl Ord for Value {
 /// The axes of a run: each family key that takes several values (lines: planners), then each
 /// planner key (lines: base planners).
 fn axes<'a>(identity: &Identity, records: &'a TrialTable) -> Vec<Axis<'a>> {
-    let scenario_value: Vec<Option<&crate::sweep::Sweep>> = identity
+    let scenario_value: Vec<Option<&results::sweep::Sweep>> = identity
         .scenarios
         .iter()
         .map(|s| s.sweep.as_ref())
         .collect();
-    let planner_value: Vec<Option<&crate::sweep::Sweep>> =
+    let planner_value: Vec<Option<&results::sweep::Sweep>> =
         identity.planners.iter().map(|p| p.sweep.as_ref()).collect();
     let scenario_index: BTreeMap<&str, usize> = identity
         .scenarios
@@ -188,7 +188,7 @@ fn axes<'a>(identity: &Identity, records: &'a TrialTable) -> Vec<Axis<'a>> {
         .map(|(i, p)| (p.label.as_str(), i))
         .collect();
     let mut found = Vec::new();
-    for ((family, key), members) in crate::sweep::axes(&scenario_value) {
+    for ((family, key), members) in results::sweep::axes(&scenario_value) {
         let value_of: BTreeMap<usize, f64> = members.into_iter().collect();
         let mut lines: BTreeMap<usize, Points<'_>> = BTreeMap::new();
         for r in records.iter() {
@@ -217,7 +217,7 @@ fn axes<'a>(identity: &Identity, records: &'a TrialTable) -> Vec<Axis<'a>> {
         });
     }
     let mut by_key: BTreeMap<String, Vec<Line<'_>>> = BTreeMap::new();
-    for ((base, key), members) in crate::sweep::axes(&planner_value) {
+    for ((base, key), members) in results::sweep::axes(&planner_value) {
         let mut points: Points<'_> = BTreeMap::new();
         let value_of: BTreeMap<usize, f64> = members.iter().copied().collect();
         for r in records.iter() {
@@ -369,7 +369,7 @@ fn series_tables(
 ) -> (String, String) {
     let mut series: Vec<(&str, Vec<&str>)> = Vec::new();
     for s in identity.scenarios.iter().filter(|s| s.sweep.is_none()) {
-        let key = crate::sweep::series_of(&s.name);
+        let key = results::sweep::series_of(&s.name);
         match series.iter_mut().find(|(k, _)| *k == key) {
             Some((_, names)) => names.push(&s.name),
             None => series.push((key, vec![&s.name])),

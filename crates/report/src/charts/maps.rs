@@ -1,15 +1,18 @@
 //! Charts on the map: the scenario, DCCPPA's construction, and planners' paths over it.
 //!
 //! Design choice: obstacles are drawn as outlines sampled finely enough to look exact; that
-//! sampling is for the eye only, while edges marked as crossing an obstacle are decided by the
-//! judge's exact predicates. Many trials' paths are drawn translucent over each other, so where
-//! they agree the line darkens; a rejected path's pieces that meet an obstacle are marked.
+//! sampling is for the eye only, while the edges marked as crossing an obstacle are the ones the
+//! run recorded as such by the judge's exact predicates. Many trials' paths are drawn
+//! translucent over each other, so where they agree the line darkens; a rejected path's pieces
+//! that meet an obstacle are marked.
 
 use std::path::Path;
 
-use planner_core::{Aabb, DVec2, EdgeKind, Graph, Obstacle};
+use geometry::{Aabb, DVec2, Obstacle};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+use results::EdgeKind;
+use results::figures::Construction;
 use scenario::Problem;
 
 use super::{
@@ -172,27 +175,13 @@ pub fn scenario_map(file: &Path, name: &str, problem: &Problem) -> anyhow::Resul
     root.present().map_err(err)
 }
 
-/// The segments of a polyline that meet an obstacle, by the judge's exact test.
-fn crossing_segments(points: &[DVec2], problem: &Problem) -> Vec<(DVec2, DVec2)> {
-    points
-        .windows(2)
-        .map(|w| (w[0], w[1]))
-        .filter(|&(a, b)| {
-            problem
-                .obstacles
-                .iter()
-                .any(|o| judge::predicates::segment_meets(o, a, b))
-        })
-        .collect()
-}
-
 /// `dccppa-path-<name>.svg`: DCCPPA's path as constructed, one panel per variant, local steps and
 /// jumps drawn differently and edges through obstacles marked (the paper's Fig. 3).
 pub fn dccppa_construction(
     file: &Path,
     name: &str,
     problem: &Problem,
-    panels: &[(&str, &Graph)],
+    panels: &[(&str, &Construction)],
 ) -> anyhow::Result<()> {
     let mut entries = map_legend(problem);
     entries.extend([
@@ -232,29 +221,18 @@ fn construction_panel(
     panel: &Area<'_>,
     problem: &Problem,
     label: &str,
-    graph: &Graph,
+    graph: &Construction,
 ) -> anyhow::Result<()> {
-    let ends = |e: &planner_core::Edge| {
-        (
-            graph.vertices[e.from as usize],
-            graph.vertices[e.to as usize],
-        )
-    };
-    let crossing: Vec<(DVec2, DVec2)> = graph
-        .edges
+    let segments = graph.segments()?;
+    let crossing: Vec<([f64; 2], [f64; 2])> = graph
+        .crossing
         .iter()
-        .map(ends)
-        .filter(|&(a, b)| {
-            problem
-                .obstacles
-                .iter()
-                .any(|o| judge::predicates::segment_meets(o, a, b))
-        })
+        .filter_map(|&i| segments.get(i as usize))
+        .map(|&(a, b, _)| (a, b))
         .collect();
-    let jumps = graph
-        .edges
+    let jumps = segments
         .iter()
-        .filter(|e| e.kind == EdgeKind::Jump)
+        .filter(|&&(_, _, kind)| kind == EdgeKind::Jump)
         .count();
     let caption = format!(
         "{label}: {}, {}, {} through obstacles",
@@ -263,13 +241,13 @@ fn construction_panel(
         crossing.len()
     );
     let mut chart = map_chart(panel, problem, (&caption, planner_colour(label)))?;
-    let xy = |(a, b): (DVec2, DVec2)| [(a.x, a.y), (b.x, b.y)];
-    for e in &graph.edges {
-        let style = match e.kind {
+    let xy = |(a, b): ([f64; 2], [f64; 2])| [(a[0], a[1]), (b[0], b[1])];
+    for &(a, b, kind) in &segments {
+        let style = match kind {
             EdgeKind::Jump => {
                 chart
                     .draw_series(DashedLineSeries::new(
-                        xy(ends(e)),
+                        xy((a, b)),
                         7,
                         5,
                         JUMP_COLOUR.stroke_width(2),
@@ -281,7 +259,7 @@ fn construction_panel(
             _ => continue,
         };
         chart
-            .draw_series(LineSeries::new(xy(ends(e)), style))
+            .draw_series(LineSeries::new(xy((a, b)), style))
             .map_err(err)?;
     }
     for &c in &crossing {
@@ -295,7 +273,7 @@ fn construction_panel(
             graph
                 .vertices
                 .iter()
-                .map(|p| Circle::new((p.x, p.y), 2, colour.filled())),
+                .map(|p| Circle::new((p[0], p[1]), 2, colour.filled())),
         )
         .map_err(err)?;
     Ok(())
@@ -308,6 +286,9 @@ pub struct DrawnPath {
     pub points: Vec<DVec2>,
     /// Whether the judge accepts the path.
     pub valid: bool,
+    /// The pieces (`i`: from `points[i]` to `points[i + 1]`) the run recorded as meeting an
+    /// obstacle.
+    pub crossing: Vec<u32>,
 }
 
 /// The paths of one planner's first trials.
@@ -393,7 +374,11 @@ fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> a
         }
     }
     for path in planner.paths.iter().filter(|p| !p.valid) {
-        for (a, b) in crossing_segments(&path.points, problem) {
+        let pieces = path.crossing.iter().filter_map(|&i| {
+            let i = i as usize;
+            Some((*path.points.get(i)?, *path.points.get(i + 1)?))
+        });
+        for (a, b) in pieces {
             let mid = (a + b) / 2.0;
             chart
                 .draw_series([

@@ -12,10 +12,10 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use planner_core::Failure;
+use crate::Failure;
 
+use crate::directory::{Results, load_results};
 use crate::record::{TraceRow, TrialRecord, TrialStatus};
-use crate::run::{Results, load_results};
 
 /// OMPL's `ompl::base::PlannerStatus` values, in its order: the parser stores them in its
 /// `enums` table by position.
@@ -195,7 +195,7 @@ pub fn log_of(results: &Results, scenario: &str) -> String {
             .filter(|r| r.scenario == scenario && r.planner == label)
             .collect()
     };
-    let planners: Vec<&crate::experiment::PlannerEntry> = id
+    let planners: Vec<&crate::PlannerEntry> = id
         .planners
         .iter()
         .filter(|p| !rows(&p.label).is_empty())

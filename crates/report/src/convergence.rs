@@ -7,11 +7,11 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use super::format::num;
-use super::{Inputs, rows_of};
 use crate::charts;
-use crate::record::TrialRecord;
+use crate::format::num;
 use crate::stats::quantile;
+use crate::{Inputs, rows_of};
+use results::record::TrialRecord;
 
 pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
     let rows: Vec<(usize, usize, charts::Convergence)> = (0..cx.scenarios.len())
@@ -73,7 +73,7 @@ pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {
 /// first solution on: the median over its trials of the iteration of each one's first sample.
 /// `None` for every planner of ours, whose first row is its first solution.
 fn first_sampled(cx: &Inputs<'_>, si: usize, pi: usize) -> Option<u64> {
-    if cx.meta.identity.planners[pi].id != crate::ompl_import::IMPORTED_ID {
+    if cx.meta.identity.planners[pi].id != results::IMPORTED_ID {
         return None;
     }
     let mut first: BTreeMap<u64, u64> = BTreeMap::new();
@@ -181,7 +181,7 @@ fn traces_of<'a>(
     cx: &'a Inputs<'_>,
     si: usize,
     pi: usize,
-) -> impl Iterator<Item = &'a crate::record::TraceRow> {
+) -> impl Iterator<Item = &'a results::record::TraceRow> {
     let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
     cx.traces
         .iter()

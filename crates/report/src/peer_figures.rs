@@ -197,12 +197,4 @@ mod tests {
             0
         );
     }
-
-    /// Every figure names a registered planner, so none can silently never match.
-    #[test]
-    fn every_figure_names_a_registered_planner() {
-        for f in PEERS {
-            assert!(crate::registry::find(f.planner).is_some(), "{}", f.planner);
-        }
-    }
 }

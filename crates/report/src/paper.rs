@@ -6,10 +6,9 @@
 
 use std::fmt::Write as _;
 
-use super::draw::scenario_of;
-use super::format::{BOOTSTRAP_MIN_N, mean_ci, num};
-use super::{Inputs, id_of, summary_row};
-use crate::record::TrialStatus;
+use crate::format::{BOOTSTRAP_MIN_N, mean_ci, num};
+use crate::{Inputs, id_of, summary_row};
+use results::record::TrialStatus;
 
 /// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
 pub const PAPER_TABLE3: [[f64; 3]; 10] = [
@@ -93,21 +92,14 @@ fn what_table3_is(cx: &Inputs<'_>, paper_means: &[f64], md: &mut String) {
         .and_then(|p| p.params.get("threshold")?.as_float());
     let mut degenerate = Vec::new();
     let mut jumps = Vec::new();
-    for (si, name) in cx.scenarios.iter().enumerate() {
-        let Ok(scenario) = scenario_of(cx, si) else {
+    for name in &cx.scenarios {
+        let Some(facts) = cx.map_facts(name) else {
             continue;
         };
-        let problem = &scenario.problem;
-        let (start, goal) = (problem.start.position, problem.goal.position);
-        let kappa = judge::metrics::paper_kappa(start, &problem.obstacles);
-        if threshold.is_some_and(|t| kappa > t) {
-            jumps.push(format!("{} on {name}", num(kappa)));
+        if threshold.is_some_and(|t| facts.start_kappa > t) {
+            jumps.push(format!("{} on {name}", num(facts.start_kappa)));
         }
-        let free = !problem
-            .obstacles
-            .iter()
-            .any(|o| judge::predicates::segment_meets(o, start, goal));
-        if free {
+        if facts.straight_line_free {
             degenerate.push(name.as_str());
         }
     }
@@ -155,7 +147,7 @@ pub(super) fn code_counts_table(
         .map(|&label| {
             let v = (0..shown)
                 .map(|t| {
-                    super::rows_of(cx, scenario, label)
+                    crate::rows_of(cx, scenario, label)
                         .iter()
                         .find(|r| r.trial == t)
                         .map_or(f64::NAN, |r| r.reported_nodes as f64)
@@ -238,7 +230,7 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
         for t in 0..shown {
             let mut line = format!("| {t} |");
             for label in &fair {
-                let cell = super::rows_of(cx, scenario, label)
+                let cell = crate::rows_of(cx, scenario, label)
                     .iter()
                     .find(|r| r.trial == t)
                     .map_or("–".to_string(), |r| {

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use super::remove_if_present;
+use crate::directory::remove_if_present;
 
 /// The lock file a run holds in its directory.
 pub const LOCK_FILE: &str = ".lock";
@@ -14,12 +14,13 @@ pub const LOCK_FILE: &str = ".lock";
 /// Exclusive use of a results directory by one live run: a lock file holding the run's process
 /// id, created atomically, removed when the run ends. A lock left by a process that no longer
 /// runs (killed, crashed) is taken over with a warning.
-pub(super) struct DirLock {
+pub struct DirLock {
     path: PathBuf,
 }
 
 impl DirLock {
-    pub(super) fn acquire(dir: &Path) -> anyhow::Result<Self> {
+    /// Takes the lock of `dir`, or says which live run holds it.
+    pub fn acquire(dir: &Path) -> anyhow::Result<Self> {
         let path = dir.join(LOCK_FILE);
         for _ in 0..2 {
             match OpenOptions::new().write(true).create_new(true).open(&path) {

@@ -5,7 +5,7 @@
 //! Numbers are written in Rust's shortest round-trip form, so a value read back and written again
 //! is byte-identical.
 
-use planner_core::Failure;
+use crate::Failure;
 use serde::{Deserialize, Serialize};
 
 /// The `status` column: whether the planner claims a solution (the `valid` column says whether
@@ -213,10 +213,8 @@ pub fn csv_lines<T: Serialize>(rows: &[T]) -> String {
         .expect("CSV of UTF-8 fields")
 }
 
-/// Parses header-less CSV text whose columns are `header` (the inverse of [`csv_lines`], for
-/// tests).
-#[cfg(test)]
-pub(crate) fn parse_csv_lines<T: serde::de::DeserializeOwned>(
+/// Parses header-less CSV text whose columns are `header` (the inverse of [`csv_lines`]).
+pub fn parse_csv_lines<T: serde::de::DeserializeOwned>(
     text: &str,
     header: &[&str],
 ) -> csv::Result<Vec<T>> {

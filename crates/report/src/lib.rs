@@ -1,11 +1,18 @@
 //! `harness report DIR`: statistics, charts and a Markdown report from a results directory.
 //!
+//! - [`stats`]: intervals, tests and their corrections; [`summary`]: `summary.csv` and
+//!   `comparisons.csv`; [`charts`]: the SVG charts; [`sweep`]: the tables and charts of swept
+//!   parameters and maps; [`peer_figures`]: the peers' measured figures it quotes;
+//!   [`progress`]: progress bars on a terminal (shared with the run's commands).
+//!
 //! Design choices: the report only reads DIR: `trials.csv`, `meta.json`, `convergence.csv`, and
-//! what the run recorded for the charts ([`crate::figures`]: the scenario files' copies and trial
-//! 0's path and construction); it runs no planner and needs no file outside DIR, so a copied
-//! results directory reports identically. Every number in the report's prose and tables is
-//! computed here, never typed in; the only typed numbers are the paper's own Table III and the
-//! peers' figures ([`crate::peers`]), quoted as data. The optional sections appear because the
+//! what the run recorded for the charts (`results::figures`: the scenario files' copies, trial
+//! 0's path and construction, which pieces meet an obstacle); it runs no planner and needs no
+//! file outside DIR, so a copied results directory reports identically. Cargo enforces it: this
+//! crate depends on `results` and the scenario format, never on a planner, the judge or
+//! collision. Every number in the report's prose and tables is computed here, never typed in;
+//! the only typed numbers are the paper's own Table III and the peers' figures
+//! ([`crate::peer_figures`]), quoted as data. The optional sections appear because the
 //! experiment asks for them (`report = ["paper", "peers"]`), never because of planner ids.
 //! Timing, which differs between machines and runs, is kept to its own section and charts, so
 //! the rest of the report is reproduced byte for byte.
@@ -16,14 +23,13 @@ use std::path::Path;
 
 use anyhow::Context;
 
-use crate::charts;
-use crate::figures::{Figures, FirstTrial, read_figures};
-use crate::record::{TraceRow, TrialRecord, write_csv};
-use crate::run::{Meta, TRIALS_FILE, load_complete_meta, read_traces, write_atomically};
 use crate::summary::{
     COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, summarize,
 };
-use crate::trial_table::TrialTable;
+use results::directory::{Meta, TRIALS_FILE, load_complete_meta, read_traces, write_atomically};
+use results::figures::{Figures, FirstTrial, MapFacts, read_figures};
+use results::record::{TraceRow, TrialRecord, write_csv};
+use results::trial_table::TrialTable;
 
 use answer::answer;
 use claim::claim;
@@ -33,6 +39,13 @@ use format::{NOISE, given, num};
 use paper::{differences, table3};
 use peers::{beside_peers, peer_pairs};
 use tables::{planners_table, summary_tables};
+
+pub mod charts;
+pub mod peer_figures;
+pub mod progress;
+pub mod stats;
+pub mod summary;
+pub mod sweep;
 
 mod answer;
 mod claim;
@@ -62,7 +75,7 @@ struct Inputs<'a> {
     planners: Vec<String>,
     summary: Vec<SummaryRow>,
     comparisons: Vec<ComparisonRow>,
-    /// Whether each scenario gets its own charts and tables ([`crate::sweep::in_full`]).
+    /// Whether each scenario gets its own charts and tables ([`results::sweep::in_full`]).
     in_full: Vec<bool>,
 }
 
@@ -94,6 +107,11 @@ impl Inputs<'_> {
     /// Whether the experiment asks for the optional section `name`.
     fn asks_for(&self, name: &str) -> bool {
         self.meta.report.iter().any(|s| s == name)
+    }
+
+    /// What the run recorded about scenario `name`'s map.
+    fn map_facts(&self, name: &str) -> Option<&MapFacts> {
+        self.figures?.maps.iter().find(|m| m.scenario == name)
     }
 
     /// Trial 0 of a pair as the run recorded it for the charts.
@@ -148,7 +166,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         planners,
         summary,
         comparisons,
-        in_full: crate::sweep::in_full(&scenario_names),
+        in_full: results::sweep::in_full(&scenario_names),
     };
     let mut warnings = Vec::new();
     let mut charts_of: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
@@ -166,7 +184,7 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         bar.inc(1);
     }
     bar.set_message("sweeps and README.md");
-    let sweeps = crate::sweep_report::section(dir, &meta.identity, &trials)?;
+    let sweeps = crate::sweep::section(dir, &meta.identity, &trials)?;
     files.extend(sweeps.files.iter().cloned());
     let text = markdown(&cx, &charts_of, &sweeps, &warnings);
     write_atomically(dir, "README.md", |w| {
@@ -290,7 +308,7 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
 /// Which commit ran the trials and which wrote this report: one sentence when they are the same.
 fn provenance(meta: &Meta) -> String {
     let ran = meta.git_commit.as_deref().unwrap_or("unknown");
-    let reported = crate::run::git_commit();
+    let reported = results::directory::git_commit();
     let reported = reported.as_deref().unwrap_or("unknown");
     let imported = if meta.imported.is_empty() {
         String::new()
@@ -298,7 +316,7 @@ fn provenance(meta: &Meta) -> String {
         format!(
             "Rows of `{}` planners imported by `harness import` from {} (their wall-clock `time` \
              as `wall_us`; no CPU time, samples or collision checks). ",
-            crate::ompl_import::IMPORTED_ID,
+            results::IMPORTED_ID,
             meta.imported.join(", ")
         )
     };
@@ -331,7 +349,7 @@ fn machine_dependent(file: &str) -> bool {
 fn markdown(
     cx: &Inputs<'_>,
     charts_of: &BTreeMap<String, Vec<(String, String)>>,
-    sweeps: &crate::sweep_report::SweepSection,
+    sweeps: &crate::sweep::SweepSection,
     warnings: &[String],
 ) -> String {
     let mut md = String::new();
@@ -405,7 +423,7 @@ fn views_line(cx: &Inputs<'_>, scenario: &str) -> String {
             None if events == 0 => silent.push(planner.as_str()),
             None => long.push(format!(
                 "{planner} ({events} events, over the {} a page holds)",
-                crate::views::MAX_VIEW_EVENTS
+                results::views::MAX_VIEW_EVENTS
             )),
         }
     }

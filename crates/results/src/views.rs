@@ -1,6 +1,5 @@
 //! The step-through pages a run writes for its report: trial 0 of every (scenario, planner) pair
-//! the report draws, replayed with its decisions traced, one page each in `views/`
-//! ([`crate::replay_view`]).
+//! the report draws, replayed with its decisions traced, one page each in `views/`.
 //!
 //! Design choices: the pages are written by the run, which holds the built planners (an external
 //! command is asked again, for its events), beside `figures.json`, which lists them ([`View`]),
@@ -9,14 +8,10 @@
 //! when asked. The folder is the run's: it is emptied whenever the run writes its figures.
 
 use std::collections::HashSet;
-use std::io::Write;
 use std::path::Path;
 
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
-
-use crate::run::write_atomically;
-use crate::trial::{TrialInput, run_traced_trial};
 
 /// The folder of a results directory holding the pages.
 pub const VIEWS_DIR: &str = "views";
@@ -77,29 +72,6 @@ pub fn clear(dir: &Path) -> anyhow::Result<()> {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
         Err(e) => Err(e).with_context(|| format!("cannot remove {}", views.display())),
     }
-}
-
-/// Replays `input` traced and writes its page to `dir/views/name`, unless it recorded no events
-/// or more than [`MAX_VIEW_EVENTS`].
-pub fn write_view(dir: &Path, name: &str, input: &TrialInput<'_>) -> anyhow::Result<View> {
-    let traced = run_traced_trial(input);
-    let events = traced.events.len() as u64;
-    let file = if events == 0 || events > MAX_VIEW_EVENTS {
-        None
-    } else {
-        let page = crate::replay_view::trial_page(input, &traced)?;
-        let views = dir.join(VIEWS_DIR);
-        std::fs::create_dir_all(&views)
-            .with_context(|| format!("cannot create {}", views.display()))?;
-        write_atomically(&views, name, |out| Ok(out.write_all(page.as_bytes())?))?;
-        Some(format!("{VIEWS_DIR}/{name}"))
-    };
-    Ok(View {
-        scenario: input.scenario.to_string(),
-        planner: input.planner_label.to_string(),
-        events,
-        file,
-    })
 }
 
 #[cfg(test)]

@@ -8,8 +8,8 @@
 //! are small, and otherwise the normal approximation with tie and continuity corrections. The
 //! bootstrap is seeded, so a report is reproduced exactly.
 
-use planner_core::ChaCha8Rng;
-use planner_core::seed::trial_rng;
+use geometry::ChaCha8Rng;
+use geometry::seed::trial_rng;
 use rand::RngExt;
 
 /// Two-sided 95 % critical value of the standard normal distribution.
@@ -74,7 +74,7 @@ pub fn normal_mean_ci(mean: f64, sd: f64, n: usize) -> (f64, f64) {
 /// master seed so that every interval of a report is reproducible and independent of the others.
 pub fn bootstrap_rng(master: u64, scenario: usize, planner: usize, metric: usize) -> ChaCha8Rng {
     let stream = ((scenario as u64) << 40) ^ ((planner as u64) << 20) ^ metric as u64;
-    trial_rng(planner_core::seed::trial_seed(master ^ 0xB007_57A9, stream))
+    trial_rng(geometry::seed::trial_seed(master ^ 0xB007_57A9, stream))
 }
 
 /// The Wilson score interval at 95 % for `successes` of `n` (NaN for n = 0).
@@ -410,7 +410,7 @@ mod tests {
         // the sample mean. The bootstrap's own error at 1000 resamples is a few per cent of that.
         let mut rng = trial_rng(1);
         let values: Vec<f64> = (0..2000)
-            .map(|_| planner_core::sampling::uniform(&mut rng, -3f64.sqrt(), 3f64.sqrt()))
+            .map(|_| geometry::sampling::uniform(&mut rng, -3f64.sqrt(), 3f64.sqrt()))
             .collect();
         let (mean, sd) = mean_sd(&values);
         let (lo, hi) =

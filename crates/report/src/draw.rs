@@ -8,16 +8,16 @@
 use anyhow::Context;
 use scenario::{Scenario, SourceFile};
 
-use super::convergence::{Axis, convergence_of};
-use super::paper::PAPER_TABLE3;
-use super::peers::peer_pairs;
-use super::{Inputs, id_of, rows_of, summary_row};
 use crate::charts::{self, Scale};
-use crate::experiment::{read_scenario_files, scenario_digest};
-use crate::figures::scenario_copy;
-use crate::record::TrialStatus;
-use crate::registry::Kind;
+use crate::convergence::{Axis, convergence_of};
+use crate::paper::PAPER_TABLE3;
+use crate::peers::peer_pairs;
 use crate::summary::{Metric, invalid_values, metric, values};
+use crate::{Inputs, id_of, rows_of, summary_row};
+use results::Kind;
+use results::figures::FirstTrial;
+use results::record::TrialStatus;
+use results::scenarios::verified_copy;
 
 /// Metrics that get a box plot, with their titles and axis descriptions.
 pub(super) const BOXES: [(&str, &str, &str); 4] = [
@@ -42,18 +42,10 @@ pub(super) const BOXES: [(&str, &str, &str); 4] = [
 /// The scenario of the run, from the copy in the results directory, if it is there and is the
 /// file the run read (its digest is the one in `meta.json`).
 pub(super) fn scenario_of(cx: &Inputs<'_>, si: usize) -> Result<Scenario, String> {
-    let recorded = &cx.meta.identity.scenarios[si];
-    let path = scenario_copy(cx.dir, &recorded.name);
+    let path = verified_copy(cx.dir, &cx.meta.identity.scenarios[si])?;
     let source =
         SourceFile::read(&path).map_err(|e| format!("no copy of the scenario file: {e}"))?;
-    let scenario = Scenario::from_source(&source)
-        .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
-    let files = read_scenario_files(&path, &scenario)
-        .map_err(|e| format!("no copy of a map file it reads: {e}"))?;
-    if scenario_digest(source.text(), &files) != recorded.digest {
-        return Err(format!("{} is not the file the run read", path.display()));
-    }
-    Ok(scenario)
+    Scenario::from_source(&source).map_err(|e| format!("cannot load {}: {e}", path.display()))
 }
 
 /// Draws the charts of scenario `si`; returns (file, caption) pairs.
@@ -92,7 +84,7 @@ fn convergence_charts(
     out: &mut Vec<(String, String)>,
 ) -> anyhow::Result<()> {
     let name = &cx.scenarios[si];
-    let timed = super::convergence::recorded_times(cx, si);
+    let timed = crate::convergence::recorded_times(cx, si);
     let (time_desc, time_words) = if timed {
         (
             "time since planning began (µs, log scale; recorded at each improvement)",
@@ -199,7 +191,7 @@ fn imported(cx: &Inputs<'_>, label: &str) -> bool {
         .identity
         .planners
         .iter()
-        .any(|p| p.label == label && p.id == crate::ompl_import::IMPORTED_ID)
+        .any(|p| p.label == label && p.id == results::IMPORTED_ID)
 }
 
 /// The map, DCCPPA's construction and the recorded trials' paths of every planner on scenario
@@ -225,19 +217,15 @@ pub(super) fn map_charts(
             }
             continue;
         };
-        paths.push(drawn_paths(cx, name, label, &first.drawn));
+        paths.push(drawn_paths(cx, name, label, first));
         if let Some(construction) = &first.construction {
-            let graph = construction
-                .graph()
-                .with_context(|| format!("the recorded construction of {label} on {name}"))?;
-            panels.push((label.to_string(), graph));
+            panels.push((label, construction));
         }
     }
     if !panels.is_empty() {
         let file = format!("dccppa-path-{name}.svg");
-        let refs: Vec<(&str, &planner_core::Graph)> =
-            panels.iter().map(|(l, g)| (l.as_str(), g)).collect();
-        charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &refs)?;
+        charts::dccppa_construction(&cx.dir.join(&file), name, &scenario.problem, &panels)
+            .with_context(|| format!("the recorded constructions on {name}"))?;
         out.push((file, format!("DCCPPA's trial 0 on {name} as constructed")));
     }
     let file = format!("paths-{name}.svg");
@@ -254,26 +242,27 @@ fn drawn_paths(
     cx: &Inputs<'_>,
     scenario: &str,
     label: &str,
-    first: &[[f64; 2]],
+    first: &FirstTrial,
 ) -> charts::PlannerPaths {
     let rows = rows_of(cx, scenario, label);
     let record = |trial: u64| rows.iter().find(|r| r.trial == trial);
     let mut paths = Vec::new();
     // A failed trial's partial path is no answer: only solved trials are drawn.
-    let mut push = |trial: u64, points: &[[f64; 2]]| {
+    let mut push = |trial: u64, points: &[[f64; 2]], crossing: &[u32]| {
         if let Some(r) = record(trial).filter(|r| r.status == TrialStatus::Solved)
             && !points.is_empty()
         {
             paths.push(charts::DrawnPath {
                 points: points.iter().map(|&p| p.into()).collect(),
                 valid: r.valid,
+                crossing: crossing.to_vec(),
             });
         }
     };
-    push(0, first);
+    push(0, &first.drawn, &first.crossing);
     for later in cx.figures.iter().flat_map(|f| &f.later_trials) {
         if later.scenario == scenario && later.planner == label {
-            push(later.trial, &later.drawn);
+            push(later.trial, &later.drawn, &later.crossing);
         }
     }
     charts::PlannerPaths {

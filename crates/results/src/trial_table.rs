@@ -11,8 +11,8 @@ use std::path::Path;
 
 use anyhow::{Context, bail};
 
+use crate::directory::Identity;
 use crate::record::TrialRecord;
-use crate::run::Identity;
 
 /// Fewer bytes than any `trials.csv` row takes (its 25 fields, one-letter names, empty options).
 const SHORTEST_ROW_BYTES: u64 = 32;
