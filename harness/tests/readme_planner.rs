@@ -1,6 +1,7 @@
-//! The README's example planner, compiled and run: the code between the markers below is the
-//! README's "Adding a planner" block, character for character (the last test checks it), so the
-//! README cannot drift from what compiles.
+//! The documentation's example planner, compiled and run: the code between the markers below is
+//! the "Adding a planner to this repository" block of `docs/planners.md`, character for character
+//! (a test checks it), so the page cannot drift from what compiles; and the README's own-planner
+//! program is `examples/own-planner/src/main.rs`'s `main`, character for character.
 
 // README example begin
 
@@ -78,14 +79,26 @@ fn the_example_solves_a_free_map_and_fails_a_blocked_one() {
 }
 
 #[test]
-fn the_readme_shows_this_code() {
+fn the_planners_page_shows_this_code() {
     let here = include_str!("readme_planner.rs");
     let begin = here.find("// README example begin\n").unwrap() + "// README example begin\n".len();
     let end = here.find("// README example end").unwrap();
     let code = &here[begin..end];
+    let page = include_str!("../../docs/planners.md");
+    assert!(
+        page.contains(code),
+        "docs/planners.md's example planner differs from this file's"
+    );
+}
+
+#[test]
+fn the_readme_shows_the_own_planner_examples_main() {
+    let example = include_str!("../../examples/own-planner/src/main.rs");
+    let main = &example[example.find("fn main()").unwrap()..];
+    let main = &main[..main.find("\n}\n").unwrap() + 3];
     let readme = include_str!("../../README.md");
     assert!(
-        readme.contains(code),
-        "the README's example planner differs from this file's"
+        readme.contains(&format!("```rust\n{main}```")),
+        "the README's own-planner program differs from examples/own-planner/src/main.rs:\n{main}"
     );
 }

@@ -112,11 +112,11 @@ enum Command {
     /// solved passes the judge, it solves nothing on walled-goal and >= 90 % elsewhere, and a
     /// rerun on one thread gives the same rows.
     ExternalCheck,
-    /// The README's SLURM array job through a real one-node SLURM.
+    /// The SLURM array job of docs/cluster.md through a real one-node SLURM.
     ///
     /// Installs slurm-wlm and munge when missing (root), starts munged, slurmctld and slurmd
-    /// for a one-node cluster of this machine, submits the README's job script with sbatch,
-    /// waits with squeue, runs the README's merge, checks it equals the experiment run whole,
+    /// for a one-node cluster of this machine, submits that page's job script with sbatch,
+    /// waits with squeue, runs its merge, checks it equals the experiment run whole,
     /// and stops the daemons it started.
     SlurmCheck,
     /// Every planner's step-through page in a real headless Chromium.

@@ -1,7 +1,8 @@
 //! Tidiness the compiler does not check, over every file of the repository: every Rust module
 //! opens with a `//!` paragraph saying what it is for; no Rust line is longer than 100
 //! characters; every repository file a comment, a doc or a Markdown page names exists; the
-//! crates' dependencies `docs/architecture.md` states are their manifests'.
+//! crates' dependencies `docs/architecture.md` states are their manifests'; the README stays a
+//! front door of at most 200 lines.
 
 use std::path::{Path, PathBuf};
 
@@ -224,4 +225,15 @@ fn the_architectures_dependencies_are_the_manifests() {
         "only {checked} crates' dependencies found in the doc"
     );
     assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
+/// The README is the front door: at most 200 lines, everything else in `docs/`.
+#[test]
+fn the_readme_is_a_front_door() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let lines = text.lines().count();
+    assert!(lines <= 200, "README.md has {lines} lines; move detail to docs/");
+    for page in ["docs/cli.md", "docs/formats.md", "docs/guarantees.md", "docs/cluster.md"] {
+        assert!(text.contains(&format!("]({page})")), "README.md links no {page}");
+    }
 }

@@ -1,11 +1,11 @@
-//! `cargo xtask slurm-check`: the README's SLURM array job, scheduled by a real SLURM.
+//! `cargo xtask slurm-check`: the SLURM array job of docs/cluster.md, scheduled by a real SLURM.
 //!
 //! It installs Debian's `slurm-wlm` and `munge` when they are missing (as root), starts `munged`
 //! unless a working one answers, writes a one-node configuration for this machine (its hostname
 //! and CPUs; process tracking by `/proc` and no task plugin, so neither systemd nor cgroups are
 //! needed) under `target/xtask/slurm-check/`, starts `slurmctld` and `slurmd` on ports of their
-//! own, submits the README's job script with `sbatch`, waits for it with `squeue`, checks every
-//! array task completed (`scontrol`), runs the README's merge command, and checks the merged
+//! own, submits that page's job script with `sbatch`, waits for it with `squeue`, checks every
+//! array task completed (`scontrol`), runs its merge command, and checks the merged
 //! `trials.csv` (timing aside) and `figures.json` equal the same experiment run whole. The
 //! daemons it started are stopped by their process ids, on failure too. Nothing runs the shards
 //! but SLURM: a job that is not scheduled fails the check.
@@ -16,8 +16,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail, ensure};
 
-/// The README section the job script and the merge command are read from.
-const SECTION: &str = "### Running across machines (shards)";
+/// The page, and its section, the job script and the merge command are read from.
+const PAGE: &str = "docs/cluster.md";
+const SECTION: &str = "## Running across machines (shards)";
 /// How long the array job may take, queueing included.
 const JOB_TIMEOUT: Duration = Duration::from_secs(900);
 
@@ -27,7 +28,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     let _ = std::fs::remove_dir_all(&scratch);
     std::fs::create_dir_all(scratch.join("slurm/state"))?;
     std::fs::create_dir_all(scratch.join("slurm/spool"))?;
-    let (script, merge) = readme_commands(&root.join("README.md"))?;
+    let (script, merge) = page_commands(&root.join(PAGE))?;
     install_when_missing()?;
     let bin = build_harness(root)?;
     let mut daemons = Daemons::default();
@@ -52,10 +53,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         .args(["-c", &merge])
         .current_dir(&scratch)
         .env("PATH", &path);
-    crate::tools::run(
-        &mut merging,
-        &format!("the README's merge command `{merge}`"),
-    )?;
+    crate::tools::run(&mut merging, &format!("{PAGE}'s merge command `{merge}`"))?;
 
     let whole = scratch.join("whole");
     let mut single = Command::new(bin.join("harness"));
@@ -85,13 +83,13 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The job script (the first `sh` block of the README's shards section) and the merge command
+/// The job script (the first `sh` block of the page's shards section) and the merge command
 /// (the second).
-fn readme_commands(readme: &Path) -> anyhow::Result<(String, String)> {
-    let text = std::fs::read_to_string(readme)?;
+fn page_commands(page: &Path) -> anyhow::Result<(String, String)> {
+    let text = std::fs::read_to_string(page)?;
     let section = text
         .split_once(SECTION)
-        .with_context(|| format!("README.md has no section {SECTION:?}"))?
+        .with_context(|| format!("{PAGE} has no section {SECTION:?}"))?
         .1;
     let section = section.split("\n## ").next().unwrap_or(section);
     let blocks: Vec<&str> = section
@@ -101,7 +99,7 @@ fn readme_commands(readme: &Path) -> anyhow::Result<(String, String)> {
         .collect();
     match blocks[..] {
         [script, merge, ..] => Ok((script.to_string(), merge.trim().to_string())),
-        _ => bail!("README.md's section {SECTION:?} needs a job script and a merge command"),
+        _ => bail!("{PAGE}'s section {SECTION:?} needs a job script and a merge command"),
     }
 }
 
