@@ -232,8 +232,19 @@ fn the_architectures_dependencies_are_the_manifests() {
 fn the_readme_is_a_front_door() {
     let text = std::fs::read_to_string(root().join("README.md")).unwrap();
     let lines = text.lines().count();
-    assert!(lines <= 200, "README.md has {lines} lines; move detail to docs/");
-    for page in ["docs/cli.md", "docs/formats.md", "docs/guarantees.md", "docs/cluster.md"] {
-        assert!(text.contains(&format!("]({page})")), "README.md links no {page}");
+    assert!(
+        lines <= 200,
+        "README.md has {lines} lines; move detail to docs/"
+    );
+    for page in [
+        "docs/cli.md",
+        "docs/formats.md",
+        "docs/guarantees.md",
+        "docs/cluster.md",
+    ] {
+        assert!(
+            text.contains(&format!("]({page})")),
+            "README.md links no {page}"
+        );
     }
 }

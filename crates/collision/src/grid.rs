@@ -14,7 +14,9 @@ use std::ops::RangeInclusive;
 
 use geometry::arc::Arc;
 use geometry::grid::Grid;
-use geometry::primitives::{Aabb, segment_intersects_aabb};
+use geometry::primitives::Aabb;
+
+use crate::segments::segment_intersects_aabb;
 use glam::DVec2;
 
 use crate::predicates::rect_meets_arc;

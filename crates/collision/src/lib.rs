@@ -1,6 +1,8 @@
 //! The collision world planners query: every fast path of curvature-bench, behind narrow
 //! interfaces.
 //!
+//! - [`segments`], [`arcs`]: the exact tests of a segment against a segment or a box, and of an
+//!   arc against a point or a segment (out of the judge's reach: `geometry` holds only data).
 //! - [`predicates`]: the exact segment and arc tests of each obstacle ([`Intersects`]) and the
 //!   batched disk screen.
 //! - `grid`: the column walk behind the occupancy-grid tests.
@@ -13,9 +15,11 @@
 //! questions with plain predicates of its own, so a bug here is committed by a planner and caught
 //! by the judge; the agreement tests in `tests/judge_agreement.rs` hold the two against each other.
 
+pub mod arcs;
 mod grid;
 pub mod nearest;
 pub mod predicates;
+pub mod segments;
 pub mod timed;
 pub mod world;
 

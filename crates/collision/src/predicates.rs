@@ -7,7 +7,10 @@
 //! and tests hold the two against each other.
 
 use geometry::arc::Arc;
-use geometry::primitives::{Aabb, segment_intersects_aabb, segments_intersect};
+use geometry::primitives::Aabb;
+
+use crate::arcs::ArcTests;
+use crate::segments::{segment_intersects_aabb, segments_intersect};
 use geometry::shape::{Circle, Obstacle, Polygon};
 use glam::{DVec2, Vec4};
 

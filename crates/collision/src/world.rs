@@ -21,7 +21,9 @@ use crate::predicates::{CircleBatch, Intersects, reach_of};
 use geometry::arc::Arc;
 use geometry::curve::{Curve, Placed};
 use geometry::grid::Grid;
-use geometry::primitives::{Aabb, segment_intersects_aabb};
+use geometry::primitives::Aabb;
+
+use crate::segments::segment_intersects_aabb;
 use geometry::shape::Obstacle;
 
 /// From this many obstacles on, queries go through the broad-phase grid.

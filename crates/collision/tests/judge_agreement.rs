@@ -16,6 +16,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+use collision::arcs::ArcTests;
 use collision::{Intersects, World};
 use geometry::arc::Arc;
 use geometry::sampling::{uniform, uniform_point};

@@ -1,15 +1,12 @@
-//! Circular arcs and their exact predicates: the curved pieces of a Dubins path.
+//! Circular arcs: the curved pieces of a Dubins path, as data (centre, radius, start angle,
+//! sweep), with their points, length and box.
 //!
 //! An arc is a centre, a radius, the angle (around the centre) where it starts and a signed sweep:
-//! positive turns counter-clockwise (a left turn), negative clockwise. Like the segment predicates
-//! in [`crate::primitives`], every predicate here is analytic (the closest point of a circle, the
-//! roots of a quadratic), never a sampling of points along the arc, and treats sets as closed.
+//! positive turns counter-clockwise (a left turn), negative clockwise. The planners' exact tests
+//! of an arc against points and segments are `collision::arcs`'s, out of the judge's reach.
 //!
-//! Design choice: whether a point of the arc's circle lies on the arc is decided by its angle
-//! from the start, with a tolerance of [`ANGLE_SLACK`] radians on the generous side, and every
-//! predicate also tests the two end points directly. Rounding can therefore only make an arc
-//! seem to touch a little more than it does, never less: a planner may lose a path that grazes
-//! an obstacle by 1e-12, but never accepts one that crosses it.
+//! Design choice: the box counts an axis extreme as swept with a tolerance of [`ANGLE_SLACK`]
+//! radians on the generous side, so rounding can only make a box larger, never smaller.
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -17,11 +14,8 @@ use glam::DVec2;
 
 use crate::primitives::Aabb;
 
-/// Angular tolerance of [`Arc::spans`], in radians.
+/// Angular tolerance of the sweep: an angle within this of the arc counts as on it, radians.
 pub const ANGLE_SLACK: f64 = 1e-12;
-
-/// Relative tolerance of the root finding in [`Arc::meets_segment`].
-const SLACK: f64 = 1e-12;
 
 /// A circular arc.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,16 +52,9 @@ impl Arc {
         self.radius * self.sweep.abs()
     }
 
-    /// Whether the direction from the centre toward `p` falls within the sweep (to within
-    /// [`ANGLE_SLACK`]); `p` need not lie on the circle. The centre itself is in every direction.
-    pub fn spans(&self, p: DVec2) -> bool {
-        let v = p - self.center;
-        v == DVec2::ZERO || self.spans_angle(crate::trig::atan2(v.y, v.x))
-    }
-
     /// Whether the direction at `angle` (radians, any value) from the centre falls within the
     /// sweep, to within [`ANGLE_SLACK`].
-    fn spans_angle(&self, angle: f64) -> bool {
+    pub fn sweeps_over(&self, angle: f64) -> bool {
         if self.sweep.abs() >= TAU - ANGLE_SLACK {
             return true;
         }
@@ -81,39 +68,6 @@ impl Arc {
         turned <= self.sweep.abs() + ANGLE_SLACK || turned >= TAU - ANGLE_SLACK
     }
 
-    /// Distance from `p` to the nearest point of the arc.
-    pub fn distance_to_point(&self, p: DVec2) -> f64 {
-        if self.spans(p) {
-            ((p - self.center).length() - self.radius).abs()
-        } else {
-            (p - self.start()).length().min((p - self.end()).length())
-        }
-    }
-
-    /// Whether the arc shares a point with the closed segment `a b`.
-    pub fn meets_segment(&self, a: DVec2, b: DVec2) -> bool {
-        let r2 = self.radius * self.radius;
-        let e = b - a;
-        let f = a - self.center;
-        let (aa, half_b, c) = (e.length_squared(), f.dot(e), f.length_squared() - r2);
-        if aa == 0.0 {
-            // The segment is a point: on the arc when at the radius in a spanned direction.
-            return c.abs() <= r2 * SLACK && self.spans(a);
-        }
-        // |f + u e|² = r² for u in [0, 1]: aa u² + 2 half_b u + c = 0. A tangent line's
-        // discriminant is zero, so rounding below zero by a relative hair still counts, and so do
-        // roots a hair outside [0, 1]: an end point on the circle.
-        let disc = half_b * half_b - aa * c;
-        if disc < -SLACK * (half_b * half_b + (aa * c).abs()) {
-            return false;
-        }
-        let root = disc.max(0.0).sqrt();
-        [(-half_b - root) / aa, (-half_b + root) / aa]
-            .into_iter()
-            .filter(|u| (-SLACK..=1.0 + SLACK).contains(u))
-            .any(|u| self.spans(a + e * u.clamp(0.0, 1.0)))
-    }
-
     /// The smallest box holding the arc: its end points and every axis extreme it sweeps over.
     pub fn bbox(&self) -> Aabb {
         let ends = Aabb::around(&[self.start(), self.end()]);
@@ -122,7 +76,7 @@ impl Arc {
         [DVec2::X, DVec2::Y, DVec2::NEG_X, DVec2::NEG_Y]
             .into_iter()
             .enumerate()
-            .filter(|&(k, _)| self.spans_angle(k as f64 * FRAC_PI_2))
+            .filter(|&(k, _)| self.sweeps_over(k as f64 * FRAC_PI_2))
             .map(|(_, axis)| self.center + axis * self.radius)
             .fold(ends, |b, p| Aabb::new(b.min.min(p), b.max.max(p)))
     }
@@ -207,54 +161,11 @@ mod tests {
     }
 
     #[test]
-    fn ends_length_and_span() {
+    fn ends_and_length() {
         let arc = upper();
         assert!((arc.start() - v(1.0, 0.0)).length() < 1e-15);
         assert!((arc.end() - v(-1.0, 0.0)).length() < 1e-15);
         assert_eq!(arc.length(), PI);
-        assert!(arc.spans(v(0.0, 5.0)));
-        assert!(!arc.spans(v(0.0, -5.0)));
-        // The same half traversed clockwise from (-1, 0).
-        let back = Arc {
-            start_angle: PI,
-            sweep: -PI,
-            ..arc
-        };
-        assert!(back.spans(v(0.0, 5.0)) && !back.spans(v(0.0, -5.0)));
-        // A start angle given outside [0, 2π).
-        let shifted = Arc {
-            start_angle: -3.0 * TAU,
-            ..arc
-        };
-        assert!(shifted.spans(v(0.0, 5.0)) && !shifted.spans(v(0.0, -5.0)));
-    }
-
-    #[test]
-    fn distances_by_hand() {
-        let arc = upper();
-        // Above: straight to the circle. Below: to the nearer end point.
-        assert!((arc.distance_to_point(v(0.0, 3.0)) - 2.0).abs() < 1e-15);
-        assert!((arc.distance_to_point(v(0.0, -1.0)) - 2f64.sqrt()).abs() < 1e-15);
-        assert!((arc.distance_to_point(v(0.0, 0.0)) - 1.0).abs() < 1e-15);
-    }
-
-    #[test]
-    fn segments_by_hand() {
-        let arc = upper();
-        // Crosses the top; tangent at the top; below the arc (meets only the lower half).
-        assert!(arc.meets_segment(v(-2.0, 0.5), v(2.0, 0.5)));
-        assert!(arc.meets_segment(v(-2.0, 1.0), v(2.0, 1.0)));
-        assert!(!arc.meets_segment(v(-2.0, -0.5), v(2.0, -0.5)));
-        // Inside the circle and short of it; ending exactly on the arc.
-        assert!(!arc.meets_segment(v(-0.5, 0.1), v(0.5, 0.1)));
-        assert!(arc.meets_segment(v(0.0, 0.0), v(0.0, 1.0)));
-        // Through an end point, from below.
-        assert!(arc.meets_segment(v(1.0, -1.0), v(1.0, 0.0)));
-        // Just past it.
-        assert!(!arc.meets_segment(v(1.0, -1.0), v(1.0, -1e-9)));
-        // A point on the arc, and one off it.
-        assert!(arc.meets_segment(v(0.0, 1.0), v(0.0, 1.0)));
-        assert!(!arc.meets_segment(v(0.0, -1.0), v(0.0, -1.0)));
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Pure geometry: the vocabulary every other crate of curvature-bench speaks, with no collision
 //! fast path and no planner in it.
 //!
-//! - [`primitives`]: poses, boxes and segment primitives on `glam::DVec2`.
+//! - [`primitives`]: poses and boxes on `glam::DVec2`.
 //! - [`arc`]: circular arcs.
 //! - [`curve`]: curves of straight runs and arcs, the edges every planner draws.
 //! - [`dubins`]: shortest paths of bounded curvature (all six Dubins words).
@@ -14,7 +14,8 @@
 //!
 //! Design choice: the crates that decide collisions (the planners' `collision` and the `judge`)
 //! both build on these types, and neither shares its predicates with the other, so this crate
-//! holds what a shape *is*, not how a planner tests it quickly.
+//! holds what a shape *is* (its validation, box and point containment), never how a segment or
+//! an arc is tested against it: those tests are `collision`'s, out of the judge's reach.
 
 pub mod arc;
 pub mod curve;

@@ -11,7 +11,7 @@
 use glam::DVec2;
 
 use crate::grid::Grid;
-use crate::primitives::{Aabb, orient, point_on_segment, segments_intersect};
+use crate::primitives::Aabb;
 
 /// A closed disk.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -240,6 +240,44 @@ impl Obstacle {
 /// A box's centre and half its diagonal.
 fn enclosing_disk(r: &Aabb) -> (DVec2, f64) {
     (r.center(), r.size().length() * 0.5)
+}
+
+// The segment tests a polygon's validation and point containment need, private to this module:
+// the planners' (`collision::segments`) and the judge's are their own.
+
+/// Twice the signed area of triangle `(a, b, c)`: positive when `c` lies left of `a → b`,
+/// negative when right, zero when the three points are collinear.
+fn orient(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    (b - a).perp_dot(c - a)
+}
+
+/// Whether `p`, known to be collinear with `a` and `b`, lies within the closed segment's box.
+fn within_segment_box(a: DVec2, b: DVec2, p: DVec2) -> bool {
+    p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
+}
+
+/// Whether `p` lies on the closed segment `a b` (a degenerate segment is the single point `a`).
+fn point_on_segment(p: DVec2, a: DVec2, b: DVec2) -> bool {
+    orient(a, b, p) == 0.0 && within_segment_box(a, b, p)
+}
+
+/// Whether the closed segments `p1 p2` and `q1 q2` share a point.
+///
+/// Proper crossings, an endpoint on the other segment, collinear overlap and zero-length
+/// segments are all handled.
+fn segments_intersect(p1: DVec2, p2: DVec2, q1: DVec2, q2: DVec2) -> bool {
+    let d1 = orient(q1, q2, p1);
+    let d2 = orient(q1, q2, p2);
+    let d3 = orient(p1, p2, q1);
+    let d4 = orient(p1, p2, q2);
+    let opposite = |u: f64, v: f64| (u > 0.0 && v < 0.0) || (u < 0.0 && v > 0.0);
+    if opposite(d1, d2) && opposite(d3, d4) {
+        return true;
+    }
+    (d1 == 0.0 && within_segment_box(q1, q2, p1))
+        || (d2 == 0.0 && within_segment_box(q1, q2, p2))
+        || (d3 == 0.0 && within_segment_box(p1, p2, q1))
+        || (d4 == 0.0 && within_segment_box(p1, p2, q2))
 }
 
 #[cfg(test)]
