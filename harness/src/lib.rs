@@ -1,36 +1,37 @@
-//! The harness: experiments (scenarios × planners × trials), the planner registry and the
-//! commands of the `harness` binary.
+//! The harness: experiments (scenarios × planners × trials), the planner registry, the runs
+//! that write a results directory, and the commands of the `harness` binary.
 //!
-//! - [`registry`]: every planner the harness can run, by id, with its parameters.
-//! - [`experiment`]: experiment files and their validation.
-//! - [`trial`]: one seeded, timed, validated trial.
-//! - [`record`]: the `trials.csv` and `paths.csv` rows.
-//! - [`figures`]: what the report draws of trial 0, recorded at run time.
-//! - [`run`]: parallel, resumable, shardable experiment runs, their tables streamed to disk
-//!   ([`ordered`]: the trials' order, partial tables, checkpoints).
-//! - [`merge`]: shard directories into one result, k-way.
-//! - [`trial_table`]: `trials.csv` read as a stream into its (scenario, planner) pairs.
-//! - [`stats`], [`summary`], [`charts`], [`report`]: statistics, tables, SVG charts and the
-//!   Markdown report of a results directory; [`peers`]: the peers' figures it quotes.
-//! - [`ompl_export`], [`ompl_log`], [`ompl_import`]: OMPL's benchmark logs written from our
-//!   results, read, and imported as results.
-//! - [`progress`]: progress bars with time estimates on a terminal.
-//! - [`replay_view`]: one trial played back, decision by decision, as a self-contained page.
-//! - [`input_check`]: the `harness validate` command over scenario and experiment files.
-//! - [`dubins_cli`]: the `harness dubins` command; [`gen_cli`]: the `harness gen` command.
+//! Its public surface is what a program built on it needs: [`cli::main`] (the whole command
+//! line), [`registry`] (to add planners), [`experiment`] and [`trial`] (to load an experiment
+//! and run one trial as a run does), [`replay_view`] (a trial's step-through page and the
+//! document inside it), and the planner API re-exported from `planner-core`. The rest is
+//! private:
+//!
+//! - `scenario_entry`, `scen_entries`, `sweep`: an experiment's scenarios as loaded, Moving AI
+//!   `.scen` problems, and sweeps expanded into entries.
+//! - `run`: parallel, resumable, shardable experiment runs, their tables streamed to disk
+//!   (`ordered`: the trials' order, partial tables, checkpoints); `figures`: what the report
+//!   draws, recorded at the end of a run.
+//! - `merge`: shard directories into one result, k-way; `ompl_import`: OMPL's benchmark logs
+//!   as a results directory.
+//!
+//! The results directory itself is the `results` crate's; its report, the `report` crate's.
 
 pub mod cli;
-pub mod dubins_cli;
 pub mod experiment;
-pub mod figures;
-pub mod gen_cli;
-pub mod input_check;
-pub mod merge;
-pub mod ompl_import;
-pub mod ordered;
+mod figures;
+mod merge;
+mod ompl_import;
+mod ordered;
 pub mod registry;
 pub mod replay_view;
-pub mod run;
-pub mod scen_entries;
-pub mod sweep;
+mod run;
+mod scen_entries;
+mod scenario_entry;
+mod sweep;
 pub mod trial;
+
+pub use planner_core::{
+    ChaCha8Rng, Counters, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Probe,
+    Problem,
+};

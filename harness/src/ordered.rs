@@ -100,8 +100,9 @@ impl<T> Reorder<T> {
         self.next
     }
 
-    /// How many items wait for an earlier one.
-    pub fn waiting(&self) -> usize {
+    /// How many items wait for an earlier one (for the tests' checks that none is left).
+    #[cfg(test)]
+    fn waiting(&self) -> usize {
         self.waiting.len()
     }
 }

@@ -23,7 +23,7 @@ use scenario::movingai::{
     DEFAULT_GOAL_TOLERANCE, GridMap, ScenProblem, check_fits, load_scen, scen_scenario,
 };
 
-use crate::experiment::ScenarioEntry;
+use crate::scenario_entry::ScenarioEntry;
 
 /// Which problems of a `.scen` file an entry takes.
 #[derive(Clone, Debug, PartialEq)]

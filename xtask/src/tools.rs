@@ -1,6 +1,6 @@
 //! What every chore shares: the workspace root and cargo's target directory, running a command
-//! (the harness, cargo, apt, Python in a virtual environment) with an error naming it, and a
-//! results table without its timing columns.
+//! (the harness, cargo, apt, Python in a virtual environment) with an error naming it, what the
+//! machine is, and a results table without its timing columns.
 //!
 //! Design choice: the target directory is cargo's answer (`cargo metadata`), never `target/`
 //! assumed, so `CARGO_TARGET_DIR` and `build.target-dir` are honoured everywhere.
@@ -152,6 +152,29 @@ pub(crate) fn without_timing(file: &Path) -> anyhow::Result<String> {
         text.push('\n');
     }
     Ok(text)
+}
+
+/// The standard output of `program args`, trimmed, when it ran and succeeded.
+pub(crate) fn command_output(program: &str, args: &[&str]) -> Option<String> {
+    let out = std::process::Command::new(program)
+        .args(args)
+        .output()
+        .ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+}
+
+/// The machine's CPU model (`/proc/cpuinfo`), or `unknown`.
+pub(crate) fn cpu_model() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".to_string())
 }
 
 #[cfg(test)]

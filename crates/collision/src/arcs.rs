@@ -1,5 +1,5 @@
 //! The planners' exact tests of a circular arc: whether it spans a direction, its distance to a
-//! point, whether it meets a segment.
+//! point, whether it meets a segment or a box, and the box that screens it.
 //!
 //! Design choice: like the segment tests in [`crate::segments`], every test is analytic (the
 //! closest point of a circle, the roots of a quadratic), never a sampling of points along the
@@ -10,6 +10,7 @@
 //! path that grazes an obstacle by 1e-12, but never accepts one that crosses it. They live here,
 //! not in `geometry`, so the judge (which has its own) cannot call them.
 
+use geometry::Aabb;
 use geometry::arc::Arc;
 use glam::DVec2;
 
@@ -66,6 +67,29 @@ impl ArcTests for Arc {
             .filter(|u| (-SLACK..=1.0 + SLACK).contains(u))
             .any(|u| self.spans(a + e * u.clamp(0.0, 1.0)))
     }
+}
+
+/// Whether the arc meets the closed box: an end inside it, or the arc crossing an edge.
+pub(crate) fn rect_meets_arc(r: &Aabb, arc: &Arc) -> bool {
+    let [a, b, c, d] = r.corners();
+    reach_of(arc).overlaps(r)
+        && (r.contains(arc.start())
+            || r.contains(arc.end())
+            || [(a, b), (b, c), (c, d), (d, a)]
+                .into_iter()
+                .any(|(p, q)| arc.meets_segment(p, q)))
+}
+
+/// The arc's box grown by a rounding margin, for screening obstacles before the exact tests.
+///
+/// The box comes from the arc's end points, which the sine and cosine put a few ulps off the
+/// ideal arc; an arc that touches an obstacle at its very end could then miss it by its box
+/// alone (found by the judge-agreement test: an end at (4, 6 + 5e-16) on a box whose top is
+/// y = 6). The margin keeps the screen on the side of "maybe touching"; the exact tests decide.
+pub fn reach_of(arc: &Arc) -> Aabb {
+    let b = arc.bbox();
+    let margin = 1e-9 * (arc.radius + arc.center.abs().max_element());
+    Aabb::new(b.min - margin, b.max + margin)
 }
 
 #[cfg(test)]

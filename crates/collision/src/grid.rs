@@ -19,7 +19,7 @@ use geometry::primitives::Aabb;
 use crate::segments::segment_intersects_aabb;
 use glam::DVec2;
 
-use crate::predicates::rect_meets_arc;
+use crate::arcs::{reach_of, rect_meets_arc};
 
 /// Candidate padding of a segment's heights, in cells, per unit of its coordinates' magnitude.
 const SEGMENT_PAD: f64 = 1e-9;
@@ -61,7 +61,7 @@ pub(crate) fn meets_segment(grid: &Grid, a: DVec2, b: DVec2) -> bool {
 
 /// Whether the arc meets a blocked cell.
 pub(crate) fn meets_arc(grid: &Grid, arc: &Arc) -> bool {
-    if !crate::predicates::reach_of(arc).overlaps(&grid.extent()) {
+    if !reach_of(arc).overlaps(&grid.extent()) {
         return false;
     }
     let center = in_cells(grid, arc.center);

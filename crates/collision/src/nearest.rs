@@ -19,7 +19,7 @@ mod screen;
 use glam::DVec2;
 
 use geometry::primitives::Aabb;
-use screen::{NONE, Screen};
+use screen::{LINEAR_LIMIT, NONE, Screen};
 
 /// At most this many cells.
 const MAX_CELLS: usize = 1 << 16;
@@ -27,12 +27,6 @@ const MAX_CELLS: usize = 1 << 16;
 /// The grid is refined (cells halved in width) when it holds more than this many points per cell
 /// on average, so cells stay about as wide as the typical gap between points.
 const POINTS_PER_CELL: usize = 2;
-
-/// Up to this many points nearest and radius queries scan them all: cheaper than walking rings
-/// of mostly empty cells while a tree is small (measured: 55 against 80 µs for RRT on
-/// forest-12), and than filing the points in cells at all (for radius queries, which read only
-/// the cells the disk spans: 66.6 against 71.5 µs for RRT* to its first solution there).
-const LINEAR_LIMIT: usize = 256;
 
 /// The same for k-nearest queries, whose sorted insertions make a plain scan costlier sooner.
 const LINEAR_LIMIT_K: usize = 32;

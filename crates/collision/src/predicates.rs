@@ -7,9 +7,8 @@
 //! and tests hold the two against each other.
 
 use geometry::arc::Arc;
-use geometry::primitives::Aabb;
 
-use crate::arcs::ArcTests;
+use crate::arcs::{ArcTests, reach_of, rect_meets_arc};
 use crate::segments::{segment_intersects_aabb, segments_intersect};
 use geometry::shape::{Circle, Obstacle, Polygon};
 use glam::{DVec2, Vec4};
@@ -56,29 +55,6 @@ impl Intersects for Obstacle {
             Self::Grid(g) => crate::grid::meets_arc(g, arc),
         }
     }
-}
-
-/// Whether the arc meets the closed box: an end inside it, or the arc crossing an edge.
-pub(crate) fn rect_meets_arc(r: &Aabb, arc: &Arc) -> bool {
-    let [a, b, c, d] = r.corners();
-    reach_of(arc).overlaps(r)
-        && (r.contains(arc.start())
-            || r.contains(arc.end())
-            || [(a, b), (b, c), (c, d), (d, a)]
-                .into_iter()
-                .any(|(p, q)| arc.meets_segment(p, q)))
-}
-
-/// The arc's box grown by a rounding margin, for screening obstacles before the exact tests.
-///
-/// The box comes from the arc's end points, which the sine and cosine put a few ulps off the
-/// ideal arc; an arc that touches an obstacle at its very end could then miss it by its box
-/// alone (found by the judge-agreement test: an end at (4, 6 + 5e-16) on a box whose top is
-/// y = 6). The margin keeps the screen on the side of "maybe touching"; the exact tests decide.
-pub fn reach_of(arc: &Arc) -> Aabb {
-    let b = arc.bbox();
-    let margin = 1e-9 * (arc.radius + arc.center.abs().max_element());
-    Aabb::new(b.min - margin, b.max + margin)
 }
 
 /// Whether the closed disk meets the closed segment `a b`, without division or square root:

@@ -17,7 +17,8 @@
 
 use glam::DVec2;
 
-use crate::predicates::{CircleBatch, Intersects, reach_of};
+use crate::arcs::reach_of;
+use crate::predicates::{CircleBatch, Intersects};
 use geometry::arc::Arc;
 use geometry::curve::{Curve, Placed};
 use geometry::grid::Grid;

@@ -63,7 +63,7 @@ impl Planner for DccppaCode {
         let kappa = KappaField::new(problem.world.obstacles());
         let goal = problem.goal.position;
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut probe = Probe::new(&problem.world, options);
+        let mut probe = Probe::new(&problem.world, options.trace.as_ref());
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
         path.push(Pose::point(current));

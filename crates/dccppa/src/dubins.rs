@@ -64,7 +64,7 @@ impl Planner for DccppaDubins {
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal.position || kappa.at(p) <= params.threshold;
         let mut budget = Budget::new(params.max_iterations, options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut states = Vec::with_capacity(128);
         states.push(State::of(problem.start));
         probe.vertex(0, problem.start.position);

@@ -118,7 +118,7 @@ impl Planner for Dccppa {
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal || kappa.at(p) <= self.threshold;
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
         path.push(Pose::point(current));

@@ -2,7 +2,7 @@
 //! speed from t = 0, judged in space and time, and its least distance to the obstacles over time.
 //!
 //! Design choice: an obstacle translates at constant velocity between its knots, so relative to
-//! it a straight run is a straight segment (decided exactly, as in [`crate::spacetime`]) and an
+//! it a straight run is a straight segment (decided exactly, as in [`crate::relative`]) and an
 //! arc is a trochoid, for which the judge knows no closed form. It decides arcs by a certified
 //! search instead. Over a stretch of duration `w` in which the obstacle keeps one velocity, the
 //! relative place `q(t)` has the arc's acceleration, `speed² / ρ`, so it strays from its chord
@@ -20,7 +20,7 @@ use geometry::{Curve, DVec2, Obstacle, Pose, Trajectory};
 use scenario::Problem;
 
 use crate::predicates::{arc_distance, segment_distance, segment_meets};
-use crate::spacetime::{first_contact, relative_stretches, steady_stretches};
+use crate::relative::{first_contact, relative_stretches, steady_stretches};
 use crate::validity::{Violation, validate_route};
 
 /// Resolution of the least distance over time on an arc, relative to the map's size.

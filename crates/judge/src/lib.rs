@@ -4,6 +4,7 @@
 //! - [`validity`]: the path validator ([`validate_path`], [`validate_route`]).
 //! - [`metrics`]: path metrics ([`PathMetrics`]).
 //! - [`predicates`]: the judge's own collision predicates and distances.
+//! - [`relative`]: a straight leg as seen from a moving obstacle, shared by the next two.
 //! - [`spacetime`]: timed paths among moving obstacles ([`validate_timed`]).
 //! - [`curves_in_time`]: a car's curves among moving obstacles ([`validate_curves_in_time`]).
 //!
@@ -37,6 +38,7 @@
 pub mod curves_in_time;
 pub mod metrics;
 pub mod predicates;
+pub mod relative;
 pub mod spacetime;
 pub mod validity;
 

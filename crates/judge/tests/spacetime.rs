@@ -9,7 +9,7 @@
 use geometry::curve::{Motion, Piece, Placed};
 use geometry::{Aabb, Curve, DVec2, Obstacle, Polygon, Pose, State, Trajectory};
 use judge::predicates::{point_meets, segment_distance};
-use judge::spacetime::relative_stretches;
+use judge::relative::relative_stretches;
 use judge::{Violation, clearance_over_time, validate_timed};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

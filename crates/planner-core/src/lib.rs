@@ -1,7 +1,8 @@
 //! The planner API of curvature-bench: what a planner implements, what it is given and what it
 //! returns.
 //!
-//! - [`planner`]: the [`Planner`] trait, its parameters ([`PlannerConfig`]) and its [`Outcome`].
+//! - [`planner`]: the [`Planner`] trait, its parameters ([`PlannerConfig`]), options and budget.
+//! - [`outcome`]: the [`Outcome`] a planner returns, with its counters, graph and improvements.
 //! - [`problem`]: the [`Problem`] a planner solves, with its collision [`World`].
 //! - [`steer`]: how planners connect poses: straight or Dubins.
 //! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
@@ -15,6 +16,7 @@
 //! nearest-neighbour structures) and `geometry`, never on the judge: a planner reports what it
 //! did and found; whether that is a valid path, and how good, is the judge's to say.
 
+pub mod outcome;
 pub mod planner;
 pub mod problem;
 pub mod replan;
@@ -25,10 +27,8 @@ pub mod trace;
 pub use geometry::{sampling, seed};
 pub use results::{EdgeKind, Failure, UnknownFailure};
 
-pub use planner::{
-    Budget, Counters, Deadline, Edge, Graph, Improvement, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Route, Status,
-};
+pub use outcome::{Counters, Edge, Graph, Improvement, Outcome, Route, Status};
+pub use planner::{Budget, Deadline, ParamError, PlanOptions, Planner, PlannerConfig};
 pub use problem::Problem;
 pub use replan::Replanning;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};

@@ -24,7 +24,8 @@ use std::cell::Cell;
 use geometry::{DVec2, Pose};
 use rand_chacha::ChaCha8Rng;
 
-use crate::planner::{Counters, Deadline, Outcome, PlanOptions, Planner, Status};
+use crate::outcome::{Counters, Outcome, Status};
+use crate::planner::{Deadline, PlanOptions, Planner};
 use crate::problem::Problem;
 use crate::trace::{Checked, Event, Trace, xy};
 use collision::{TimedWorld, World};

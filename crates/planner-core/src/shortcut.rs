@@ -10,7 +10,7 @@
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::planner::Route;
+use crate::outcome::Route;
 use crate::steer::{Dubins, Steering, SteeringCurve, Straight};
 use collision::World;
 use geometry::Pose;

@@ -23,7 +23,7 @@ use std::f64::consts::TAU;
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::planner::{Counters, Outcome};
+use crate::outcome::{Counters, Outcome};
 use crate::problem::Problem;
 use collision::World;
 use geometry::curve::{Curve, Oriented, Segment, State};

@@ -18,7 +18,7 @@ use geometry::curve::Placed;
 use geometry::{Curve, DVec2, Pose};
 use serde::{Deserialize, Serialize};
 
-use crate::planner::{Counters, PlanOptions};
+use crate::outcome::Counters;
 use crate::steer::SteeringCurve;
 use results::EdgeKind;
 
@@ -242,12 +242,13 @@ pub struct Probe<'a> {
 }
 
 impl<'a> Probe<'a> {
-    /// A probe over `world`, tracing when `options` asks for it.
-    pub fn new(world: &'a World, options: &'a PlanOptions) -> Self {
+    /// A probe over `world`, recording into `trace` when there is one (a call's
+    /// `PlanOptions::trace`).
+    pub fn new(world: &'a World, trace: Option<&'a Trace>) -> Self {
         Self {
             counters: Counters::default(),
             world,
-            trace: options.trace.as_ref(),
+            trace,
         }
     }
 
@@ -382,7 +383,7 @@ impl<'a> Probe<'a> {
     /// Records a path found or improved: `path` joined by `curves` (none: straight segments).
     pub fn found(&self, path: &[Pose], curves: &[Curve]) {
         self.emit(|| {
-            let route = crate::planner::Route {
+            let route = crate::outcome::Route {
                 path: path.to_vec(),
                 curves: curves.to_vec(),
             };
@@ -480,6 +481,7 @@ fn first_hit_along(world: &World, points: &[DVec2]) -> DVec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::PlanOptions;
     use geometry::{Aabb, Obstacle};
 
     fn world() -> World {
@@ -506,7 +508,7 @@ mod tests {
         let untraced = PlanOptions::default();
         let mut counts = Vec::new();
         for options in [&traced, &untraced] {
-            let mut probe = Probe::new(&world, options);
+            let mut probe = Probe::new(&world, options.trace.as_ref());
             probe.sample(DVec2::new(1.0, 1.0));
             assert!(probe.segment_free(DVec2::new(0.0, 0.0), DVec2::new(1.0, 1.0)));
             assert!(!probe.segment_free(DVec2::new(0.0, 5.0), DVec2::new(10.0, 5.0)));

@@ -51,7 +51,7 @@ impl Planner for PrmCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let mut deadline = Deadline::new(options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut points = vec![problem.start.position, problem.goal.position];
         for _ in 0..self.samples {
             if deadline.passed() {

@@ -116,7 +116,7 @@ impl Planner for Prm {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         if (start - goal).length() <= problem.goal_tolerance {
             probe.vertex(0, start);
             probe.found(&[problem.start], &[]);

@@ -51,7 +51,7 @@ impl Planner for PrmStar {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut budget = Budget::new(self.max_samples, options);
         let mut roadmap = Roadmap::new(world.bounds(), 1);
         let k_of = |n: usize| (self.k_factor * E * 1.5 * (n.max(2) as f64).ln()).ceil() as usize;

@@ -113,7 +113,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut budget = Budget::new(self.max_samples, options);
         let mut roadmap = Roadmap {
             steering: steering.clone(),

@@ -76,7 +76,7 @@ impl Planner for GridAstar {
             return Outcome::failed(Failure::Unsupported(why.into()), counters);
         };
         let mut deadline = Deadline::new(options);
-        let mut probe = Probe::new(&problem.world, options);
+        let mut probe = Probe::new(&problem.world, options.trace.as_ref());
         let id = |(col, row): (i64, i64)| (row * grid.width() as i64 + col) as u32;
         let centre = |(col, row): (i64, i64)| grid.cell_box(col, row).center();
         let found = search(grid, from, to, |next| {
@@ -180,7 +180,7 @@ impl Planner for Visibility {
         };
         counters.vertices = roadmap.node_count() as u64;
         counters.edges = roadmap.edge_count() as u64;
-        let probe = Probe::new(&problem.world, options);
+        let probe = Probe::new(&problem.world, options.trace.as_ref());
         if probe.tracing() {
             trace_roadmap(&probe, &roadmap);
         }

@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 
 use crate::claim::claim_verdict;
 use crate::format::num;
-use crate::{Inputs, summary_row};
+use crate::inputs::{Inputs, summary_row};
 use results::Kind;
 
 /// A planner counts for "fastest" and "shortest" with valid paths in at least this share of
@@ -61,7 +61,7 @@ fn standing<'a>(cx: &'a Inputs<'_>, si: usize) -> Standing<'a> {
             continue;
         }
         let better = |best: Option<(&str, f64)>, x: f64| best.is_none_or(|(_, b)| x < b);
-        if let Some((time, wall)) = crate::median_time(cx, scenario, label)
+        if let Some((time, wall)) = crate::inputs::median_time(cx, scenario, label)
             && out.fastest.is_none_or(|(_, best, _)| time < best)
         {
             out.fastest = Some((label, time, wall));

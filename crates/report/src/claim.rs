@@ -11,10 +11,10 @@
 use std::fmt::Write as _;
 
 use crate::format::{Direction, direction, num, p_text, verdict, words};
+use crate::inputs::{Inputs, id_of, summary_row};
 use crate::paper::PAPER_TABLE3;
 use crate::stats::{mann_whitney, quantile};
 use crate::summary::ComparisonRow;
-use crate::{Inputs, id_of, summary_row};
 
 /// The fair planners' measures in the claim's table: (metric, how the table names it).
 const FAIR_MEASURES: [(&str, &str); 6] = [

@@ -9,8 +9,8 @@ use std::fmt::Write as _;
 
 use crate::charts;
 use crate::format::num;
+use crate::inputs::{Inputs, rows_of};
 use crate::stats::quantile;
-use crate::{Inputs, rows_of};
 use results::record::TrialRecord;
 
 pub(super) fn convergence_table(cx: &Inputs<'_>, md: &mut String) {

@@ -10,10 +10,10 @@ use scenario::{Scenario, SourceFile};
 
 use crate::charts::{self, Scale};
 use crate::convergence::{Axis, convergence_of};
+use crate::inputs::{Inputs, id_of, rows_of, summary_row};
 use crate::paper::PAPER_TABLE3;
 use crate::peers::peer_pairs;
 use crate::summary::{Metric, invalid_values, metric, values};
-use crate::{Inputs, id_of, rows_of, summary_row};
 use results::Kind;
 use results::figures::FirstTrial;
 use results::record::TrialStatus;

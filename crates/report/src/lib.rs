@@ -23,12 +23,10 @@ use std::path::Path;
 
 use anyhow::Context;
 
-use crate::summary::{
-    COMPARISON_HEADER, ComparisonRow, METRICS, SUMMARY_HEADER, SummaryRow, compare, summarize,
-};
+use crate::summary::{COMPARISON_HEADER, METRICS, SUMMARY_HEADER, compare, summarize};
 use results::directory::{Meta, TRIALS_FILE, load_complete_meta, read_traces, write_atomically};
-use results::figures::{Figures, FirstTrial, MapFacts, read_figures};
-use results::record::{TraceRow, TrialRecord, write_csv};
+use results::figures::read_figures;
+use results::record::write_csv;
 use results::trial_table::TrialTable;
 
 use answer::answer;
@@ -36,6 +34,7 @@ use claim::claim;
 use convergence::convergence_table;
 use draw::draw_scenario_charts;
 use format::{NOISE, given, num};
+use inputs::{Inputs, median_time, summary_row};
 use paper::{differences, table3};
 use peers::{beside_peers, peer_pairs};
 use tables::{planners_table, summary_tables};
@@ -52,6 +51,7 @@ mod claim;
 mod convergence;
 mod draw;
 mod format;
+mod inputs;
 mod paper;
 mod peers;
 mod tables;
@@ -63,64 +63,6 @@ pub struct ReportOutput {
     pub files: Vec<String>,
     /// Things that could not be drawn, and why.
     pub warnings: Vec<String>,
-}
-
-struct Inputs<'a> {
-    dir: &'a Path,
-    meta: &'a Meta,
-    trials: &'a TrialTable,
-    traces: &'a [TraceRow],
-    figures: Option<&'a Figures>,
-    scenarios: Vec<String>,
-    planners: Vec<String>,
-    summary: Vec<SummaryRow>,
-    comparisons: Vec<ComparisonRow>,
-    /// Whether each scenario gets its own charts and tables ([`results::sweep::in_full`]).
-    in_full: Vec<bool>,
-}
-
-impl Inputs<'_> {
-    /// The note on which scenarios the per-scenario parts show, when not all.
-    fn in_full_note(&self) -> Option<String> {
-        let shown = self.in_full.iter().filter(|&&f| f).count();
-        (shown < self.scenarios.len()).then(|| {
-            format!(
-                "This run has {} scenarios; per-scenario charts and tables show the first of each \
-                 series ({shown} scenarios: a series is the scenarios named alike but for a \
-                 trailing `-N`, such as the maps of one swept value or the problems of one Moving \
-                 AI map). `summary.csv` and `comparisons.csv` hold every scenario.\n",
-                self.scenarios.len()
-            )
-        })
-    }
-
-    /// The planners that run on scenario `si`, as (index, label).
-    fn planners_on(&self, si: usize) -> Vec<(usize, &str)> {
-        self.planners
-            .iter()
-            .enumerate()
-            .filter(|&(pi, _)| self.meta.identity.runs(si, pi))
-            .map(|(pi, label)| (pi, label.as_str()))
-            .collect()
-    }
-
-    /// Whether the experiment asks for the optional section `name`.
-    fn asks_for(&self, name: &str) -> bool {
-        self.meta.report.iter().any(|s| s == name)
-    }
-
-    /// What the run recorded about scenario `name`'s map.
-    fn map_facts(&self, name: &str) -> Option<&MapFacts> {
-        self.figures?.maps.iter().find(|m| m.scenario == name)
-    }
-
-    /// Trial 0 of a pair as the run recorded it for the charts.
-    fn first_trial(&self, scenario: &str, planner: &str) -> Option<&FirstTrial> {
-        self.figures?
-            .first_trials
-            .iter()
-            .find(|f| f.scenario == scenario && f.planner == planner)
-    }
 }
 
 /// Builds `summary.csv`, `comparisons.csv`, the charts and `README.md` in `dir`.
@@ -194,36 +136,6 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
     files.push("README.md".to_string());
     bar.finish_and_clear();
     Ok(ReportOutput { files, warnings })
-}
-
-/// The rows of `planner` on `scenario` (none for names the run does not have).
-fn rows_of<'a>(cx: &Inputs<'a>, scenario: &str, planner: &str) -> &'a [TrialRecord] {
-    let si = cx.scenarios.iter().position(|s| s == scenario);
-    let pi = cx.planners.iter().position(|p| p == planner);
-    match (si, pi) {
-        (Some(si), Some(pi)) => cx.trials.pair(si, pi),
-        _ => &[],
-    }
-}
-
-fn summary_row<'a>(
-    cx: &'a Inputs<'_>,
-    scenario: &str,
-    planner: &str,
-    metric: &str,
-) -> Option<&'a SummaryRow> {
-    cx.summary
-        .iter()
-        .find(|r| r.scenario == scenario && r.planner == planner && r.metric == metric)
-}
-
-fn id_of<'a>(cx: &'a Inputs<'_>, id: &str) -> Option<&'a str> {
-    cx.meta
-        .identity
-        .planners
-        .iter()
-        .find(|p| p.id == id)
-        .map(|p| p.label.as_str())
 }
 
 /// The trials of each (scenario, planner) pair, counted in `trials.csv`: `200`, or `20–200`
@@ -454,21 +366,6 @@ fn views_line(cx: &Inputs<'_>, scenario: &str) -> String {
         );
     }
     line
-}
-
-/// A planner's median time of `plan` on `scenario`, µs: its CPU time, or, for runs that have
-/// none (imported from OMPL, which records wall-clock time), its wall time, `true` then.
-fn median_time(cx: &Inputs<'_>, scenario: &str, planner: &str) -> Option<(f64, bool)> {
-    let median = |metric| summary_row(cx, scenario, planner, metric).and_then(|r| r.median);
-    median("cpu_us")
-        .map(|cpu| (cpu, false))
-        .or_else(|| median("wall_us").map(|wall| (wall, true)))
-}
-
-fn median_of(cx: &Inputs<'_>, scenario: &str, planner: &str, metric: &str) -> String {
-    summary_row(cx, scenario, planner, metric)
-        .and_then(|r| r.median)
-        .map_or("–".into(), num)
 }
 
 fn definitions(md: &mut String) {

@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 
 use crate::format::{BOOTSTRAP_MIN_N, mean_ci, num};
-use crate::{Inputs, id_of, summary_row};
+use crate::inputs::{Inputs, id_of, summary_row};
 use results::record::TrialStatus;
 
 /// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
@@ -147,7 +147,7 @@ pub(super) fn code_counts_table(
         .map(|&label| {
             let v = (0..shown)
                 .map(|t| {
-                    crate::rows_of(cx, scenario, label)
+                    crate::inputs::rows_of(cx, scenario, label)
                         .iter()
                         .find(|r| r.trial == t)
                         .map_or(f64::NAN, |r| r.reported_nodes as f64)
@@ -230,7 +230,7 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
         for t in 0..shown {
             let mut line = format!("| {t} |");
             for label in &fair {
-                let cell = crate::rows_of(cx, scenario, label)
+                let cell = crate::inputs::rows_of(cx, scenario, label)
                     .iter()
                     .find(|r| r.trial == t)
                     .map_or("–".to_string(), |r| {

@@ -7,8 +7,8 @@
 use std::fmt::Write as _;
 
 use crate::format::{given, rate};
+use crate::inputs::{Inputs, median_of, summary_row};
 use crate::peer_figures::{OMPL_CONDITIONS, PeerFigure, figures_for};
-use crate::{Inputs, median_of, summary_row};
 
 /// Our planners that peers measured, per scenario: (scenario index, planner index, figures);
 /// none unless the experiment asks for the `peers` section.

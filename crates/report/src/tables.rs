@@ -9,9 +9,9 @@
 use std::fmt::Write as _;
 
 use crate::format::{BOOTSTRAP_MIN_N, mean_ci, num, rate};
+use crate::inputs::{Inputs, summary_row};
 use crate::stats::BOOTSTRAP_MAX_N;
 use crate::summary::{invalid_values, metric};
-use crate::{Inputs, summary_row};
 use results::PlannerEntry;
 
 /// Parameters that shape a planner's figures (step, goal bias, threshold, budgets, neighbours,
@@ -194,7 +194,7 @@ fn quality_table(cx: &Inputs<'_>, si: usize, md: &mut String) {
     let length = metric("path_length").expect("path_length is summarized");
     for (_, planner) in cx.planners_on(si) {
         let get = |m: &str| summary_row(cx, scenario, planner, m);
-        let mut rejected = invalid_values(length, crate::rows_of(cx, scenario, planner));
+        let mut rejected = invalid_values(length, crate::inputs::rows_of(cx, scenario, planner));
         rejected.sort_by(f64::total_cmp);
         let rejected = if rejected.is_empty() {
             "–".to_string()

@@ -14,7 +14,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::planners::PlannerEntry;
 use crate::record::{PathRow, TRACE_HEADER, TraceRow, TrialRecord, read_csv, write_csv};
-use crate::scenarios::SCENARIOS_DIR;
 use crate::sweep::Sweep;
 
 /// Names of the files a run owns in its directory.
@@ -27,6 +26,8 @@ pub const CONVERGENCE_FILE: &str = "convergence.csv";
 pub const META_FILE: &str = "meta.json";
 /// Finished trials of a run in progress.
 pub const JOURNAL_FILE: &str = "journal.jsonl";
+/// The folder holding the scenario files' copies (`crate::scenarios`).
+pub const SCENARIOS_DIR: &str = "scenarios";
 /// Files derived from `trials.csv` by `harness report`; a new run removes them.
 pub const DERIVED_FILES: [&str; 2] = ["summary.csv", "comparisons.csv"];
 

@@ -11,10 +11,8 @@ use std::sync::Arc;
 
 use anyhow::Context;
 
+pub use crate::directory::SCENARIOS_DIR;
 use crate::directory::{ScenarioIdentity, write_atomically};
-
-/// The folder holding the scenario files' copies.
-pub const SCENARIOS_DIR: &str = "scenarios";
 
 /// FNV-1a, 64 bits: a stable digest (unlike std's hasher, it never changes between releases).
 pub fn fnv1a64(bytes: &[u8]) -> String {

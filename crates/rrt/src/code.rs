@@ -68,7 +68,7 @@ impl Planner for RrtCode {
         let world = &problem.world;
         let goal = problem.goal.position;
         let mut deadline = Deadline::new(options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut tree = Tree::new(problem.start.position, &probe);
         let mut timed_out = false;
 

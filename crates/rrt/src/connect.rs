@@ -71,7 +71,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         // Traces number the start tree's vertices 2v and the goal tree's 2v + 1.
         let mut trees = [
             SteeredTree::new(start, steering.clone(), world.bounds()).numbered(0, 2),

@@ -57,7 +57,7 @@ impl Planner for Rrt {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut tree = Tree::new(start, &probe);
         let mut grid = PointGrid::with_capacity(world.bounds(), crate::tree::INITIAL_CAPACITY);
         grid.insert(start);

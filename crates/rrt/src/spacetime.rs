@@ -114,7 +114,7 @@ fn extend((from, t0): (DVec2, f64), (to, t1): (DVec2, f64), step: f64) -> (DVec2
 
 impl Planner for RrtSpaceTime {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
-        let mut probe = Probe::new(&problem.world, options);
+        let mut probe = Probe::new(&problem.world, options.trace.as_ref());
         let Some(speed) = problem.speed else {
             return Outcome::failed(Failure::Unsupported(NEEDS_SPEED.into()), probe.counters);
         };

@@ -65,7 +65,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::new(self.max_iterations, options);
-        let mut probe = Probe::new(world, options);
+        let mut probe = Probe::new(world, options.trace.as_ref());
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
         tree.record_root(&probe);
         let reaches_goal = |s: State| at_goal(&steering, problem, s);

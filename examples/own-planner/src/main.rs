@@ -43,7 +43,7 @@ impl Planner for OneWaypoint {
         let (start, goal) = (problem.start.position, problem.goal.position);
         // The probe counts samples and collision checks and, when the step-through view asks
         // (`harness replay --html`, the run's `views/`), records each as an event.
-        let mut probe = Probe::new(&problem.world, options);
+        let mut probe = Probe::new(&problem.world, options.trace.as_ref());
         probe.counters.vertices = 2;
         probe.vertex(0, start);
         probe.vertex(1, goal);

@@ -41,11 +41,15 @@ use results::directory::{
     ScenarioIdentity, Shard, TRIALS_FILE, clear_temporaries, git_commit, read_meta,
     remove_if_present, write_meta,
 };
-use results::figures::{DRAWN_TRIALS, FIGURES_FILE, Figures, write_figures};
+use results::figures::{FIGURES_FILE, Figures, write_figures};
 use results::record::{TRACE_HEADER, TrialStatus, csv_lines};
 use results::scenarios::SCENARIOS_DIR;
 
+mod order;
 mod tables;
+
+pub(crate) use order::TrialOrder;
+use order::{Chosen, FigureChoice, Key};
 
 use tables::{
     CHECKPOINT_EVERY, header_line, move_tables_into_place, partial_names, reopen_tables,
@@ -161,65 +165,6 @@ pub fn identity_of(experiment: &Experiment, options: &RunOptions) -> Identity {
             })
             .collect(),
         planners: experiment.planners.clone(),
-    }
-}
-
-/// The (scenario, planner, trial) coordinates of a trial, as indices into the experiment.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-struct Key {
-    scenario: usize,
-    planner: usize,
-    trial: u64,
-}
-
-/// The trials of a run (or shard) in the experiment's order, by position: each (scenario,
-/// planner) pair that runs, in order, with its trials, so no list of every trial is held.
-pub(crate) struct TrialOrder {
-    pairs: Vec<(usize, usize)>,
-    per_pair: u64,
-    first_trial: u64,
-    trial_step: u64,
-}
-
-impl TrialOrder {
-    pub(crate) fn of(identity: &Identity) -> Self {
-        let pairs = (0..identity.scenarios.len())
-            .flat_map(|s| {
-                (0..identity.planners.len())
-                    .filter(move |&p| identity.runs(s, p))
-                    .map(move |p| (s, p))
-            })
-            .collect();
-        let (first_trial, trial_step) = identity.shard.map_or((0, 1), |s| (s.index - 1, s.count));
-        Self {
-            pairs,
-            per_pair: identity
-                .trials
-                .saturating_sub(first_trial)
-                .div_ceil(trial_step),
-            first_trial,
-            trial_step,
-        }
-    }
-
-    pub(crate) fn len(&self) -> u64 {
-        self.pairs.len() as u64 * self.per_pair
-    }
-
-    /// The (scenario, planner, trial) indices of the trial at position `index`.
-    pub(crate) fn place(&self, index: u64) -> (usize, usize, u64) {
-        let key = self.key(index);
-        (key.scenario, key.planner, key.trial)
-    }
-
-    /// The trial at position `index` (below [`Self::len`]).
-    fn key(&self, index: u64) -> Key {
-        let (scenario, planner) = self.pairs[(index / self.per_pair) as usize];
-        Key {
-            scenario,
-            planner,
-            trial: self.first_trial + index % self.per_pair * self.trial_step,
-        }
     }
 }
 
@@ -480,64 +425,6 @@ impl Work<'_> {
             time_limit: self.experiment.time_limit_ms.map(Duration::from_millis),
             keep_path: self.keep_paths,
             optimal_length: scenario.optimal_length(&self.roadmaps),
-        }
-    }
-}
-
-/// Which trials the report's figures replay: trial 0 of every pair whose scenario the report
-/// draws ([`results::sweep::in_full`]), and its solved trials below [`DRAWN_TRIALS`].
-struct FigureChoice {
-    drawn: Vec<bool>,
-    scenarios: Vec<String>,
-    planners: Vec<String>,
-}
-
-impl FigureChoice {
-    fn of(experiment: &Experiment) -> Self {
-        let scenarios: Vec<String> = experiment
-            .scenarios
-            .iter()
-            .map(|s| s.scenario.name.clone())
-            .collect();
-        Self {
-            drawn: results::sweep::in_full(&scenarios),
-            scenarios,
-            planners: experiment
-                .planners
-                .iter()
-                .map(|p| p.label.clone())
-                .collect(),
-        }
-    }
-
-    /// Whether the figures may replay trial `key` (if it is trial 0 or solved).
-    fn draws(&self, key: Key) -> bool {
-        self.drawn[key.scenario] && key.trial < DRAWN_TRIALS
-    }
-
-    /// The scenario, planner and trial columns of trial `key`'s row.
-    fn names<'a>(&'a self, key: Key, trial: &'a str) -> (&'a str, &'a str, &'a str) {
-        (
-            &self.scenarios[key.scenario],
-            &self.planners[key.planner],
-            trial,
-        )
-    }
-}
-
-/// The trials chosen for the figures so far.
-#[derive(Default)]
-struct Chosen {
-    firsts: Vec<Key>,
-    laters: Vec<Key>,
-}
-
-impl Chosen {
-    fn note(&mut self, key: Key, solved: bool) {
-        if key.trial == 0 {
-            self.firsts.push(key);
-        } else if solved {
-            self.laters.push(key);
         }
     }
 }

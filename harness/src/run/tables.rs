@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use anyhow::Context;
 
-use super::{Chosen, FigureChoice, TrialOrder};
+use super::order::{Chosen, FigureChoice, TrialOrder};
 use crate::ordered::{PARTIAL_SUFFIX, PartialTables, last_checkpoint};
 use results::directory::{
     CONVERGENCE_FILE, DERIVED_FILES, JOURNAL_FILE, PATHS_FILE, TRIALS_FILE, remove_if_present,

@@ -136,27 +136,6 @@ fn time_text(ns: f64) -> String {
     }
 }
 
-pub(crate) fn command_output(program: &str, args: &[&str]) -> Option<String> {
-    let out = std::process::Command::new(program)
-        .args(args)
-        .output()
-        .ok()?;
-    out.status
-        .success()
-        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
-}
-
-pub(crate) fn cpu_model() -> String {
-    std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown".to_string())
-}
-
 /// One timed harness run: (wall seconds end to end, trial-phase seconds, peak RSS KiB).
 fn timed_run(root: &Path, args: &[&str], out: &Path) -> anyhow::Result<(f64, f64, Option<u64>)> {
     let started = Instant::now();
@@ -420,7 +399,8 @@ pub fn run(root: &Path, skip_harness: bool) -> anyhow::Result<()> {
 
 /// The title, the machine and commit, and how to rerun.
 fn header(md: &mut String) {
-    let commit = command_output("git", &["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
+    let commit = crate::tools::command_output("git", &["rev-parse", "HEAD"])
+        .unwrap_or_else(|| "unknown".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let _ = writeln!(md, "# Benchmarks\n");
     let _ = writeln!(
@@ -430,7 +410,7 @@ fn header(md: &mut String) {
          ({cores} cores). Commit `{commit}`. Criterion's medians, single thread unless stated, \
          release build. These \
          machines are noisy: compare figures measured in one run.\n",
-        cpu_model()
+        crate::tools::cpu_model()
     );
     let _ = writeln!(
         md,

@@ -109,7 +109,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
 
 /// The scale tables, their runs in `scratch`.
 fn section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Result<()> {
-    let commit = super::report::command_output("git", &["rev-parse", "HEAD"])
+    let commit = crate::tools::command_output("git", &["rev-parse", "HEAD"])
         .unwrap_or_else(|| "unknown".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let _ = writeln!(md, "# The harness at scale\n");
@@ -121,7 +121,7 @@ fn section(root: &Path, scratch: &Path, md: &mut String) -> anyhow::Result<()> {
          `harness run` streams its tables, so its memory should not grow with the number of \
          trials; `harness report` keeps every trial's row (exact medians, quartiles and rank \
          tests need every value), so its memory grows with them.\n",
-        super::report::cpu_model()
+        crate::tools::cpu_model()
     );
     let _ = writeln!(md, "| measurement | wall | peak memory | target | met |");
     let _ = writeln!(md, "| --- | ---: | ---: | ---: | :---: |");

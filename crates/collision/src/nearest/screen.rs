@@ -19,6 +19,12 @@
 
 use glam::{DVec2, Vec4};
 
+/// Up to this many points nearest and radius queries scan them all: cheaper than walking rings
+/// of mostly empty cells while a tree is small (measured: 55 against 80 µs for RRT on
+/// forest-12), and than filing the points in cells at all (for radius queries, which read only
+/// the cells the disk spans: 66.6 against 71.5 µs for RRT* to its first solution there).
+pub(super) const LINEAR_LIMIT: usize = 256;
+
 /// Points per block of the screen: two vectors of four on the baseline x86-64 target, so that the
 /// running minima form two independent chains.
 const LANES: usize = 8;
@@ -75,10 +81,7 @@ impl Screen {
         if points.len() > self.xs.len() {
             // Room for as many points as the grid scans, so the columns are allocated once;
             // entries past `len` stay infinite.
-            let room = points
-                .len()
-                .next_multiple_of(LANES)
-                .max(super::LINEAR_LIMIT);
+            let room = points.len().next_multiple_of(LANES).max(LINEAR_LIMIT);
             self.xs.resize(room, f32::INFINITY);
             self.ys.resize(room, f32::INFINITY);
             self.squared.resize(room, 0.0);

@@ -5,6 +5,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::process::ExitCode;
 
 use scenario::{LoadError, Scenario, SourceFile};
 
@@ -85,4 +86,22 @@ pub fn run(paths: &[PathBuf], out: &mut impl Write, err: &mut impl Write) -> std
         }
     }
     Ok(all_valid)
+}
+
+/// The files `harness validate` checks.
+#[derive(clap::Args)]
+pub(super) struct ValidateArgs {
+    /// Scenario or experiment files (TOML).
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+}
+
+/// `harness validate`: exit code 0 when every file is valid, 1 otherwise.
+pub(super) fn validate(args: &ValidateArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
+    let valid = run(&args.files, out, &mut std::io::stderr())?;
+    Ok(if valid {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }

@@ -1,5 +1,5 @@
-//! The `harness gen` command: one map of a family, from its options and a seed, as a scenario
-//! file.
+//! `harness gen`: one map of a family, from its options and a seed, as a scenario file (and,
+//! with `--svg`, its picture).
 //!
 //! Design choice: a family's options are data (`families::Param`), so this command reads them
 //! as `--name value` pairs checked against that table, and its help is generated from it,
@@ -7,6 +7,7 @@
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
+use std::process::ExitCode;
 
 use anyhow::{Context, bail};
 use families::{FAMILIES, Family};
@@ -113,7 +114,7 @@ pub fn parse(args: &[String]) -> anyhow::Result<GenRequest> {
 }
 
 /// Generates the requested map.
-pub fn generate(request: &GenRequest) -> anyhow::Result<families::Generated> {
+pub fn generate_map(request: &GenRequest) -> anyhow::Result<families::Generated> {
     let options = request.family.options(&request.given)?;
     let name = request.name.clone().unwrap_or_else(|| match &request.out {
         Some(path) => path
@@ -123,4 +124,32 @@ pub fn generate(request: &GenRequest) -> anyhow::Result<families::Generated> {
         None => format!("{}-{}", request.family.name, request.seed),
     });
     Ok(request.family.generate(&options, request.seed, &name)?)
+}
+
+/// `harness gen`: a family's map to `--out` or stdout; `--help` anywhere prints the families.
+pub(super) fn generate(args: &[String], out: &mut impl std::io::Write) -> anyhow::Result<ExitCode> {
+    if args.is_empty() || args.iter().any(|a| a == "--help" || a == "-h") {
+        let help = match args.first().map(|f| families::find(f)) {
+            Some(Ok(family)) => family_help(family),
+            _ => help(),
+        };
+        write!(out, "{help}")?;
+        return Ok(if args.is_empty() {
+            ExitCode::FAILURE
+        } else {
+            ExitCode::SUCCESS
+        });
+    }
+    let request = parse(args)?;
+    let map = generate_map(&request)?;
+    if let Some(svg) = &request.svg {
+        report::charts::scenario_map(svg, &map.scenario.name, &map.scenario.problem)?;
+    }
+    let text = map.text;
+    match &request.out {
+        Some(path) => std::fs::write(path, &text)
+            .with_context(|| format!("cannot write {}", path.display()))?,
+        None => write!(out, "{text}")?,
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -9,26 +9,23 @@
 //! experiment's (a car's planners on the car's maps, say); a planner that cannot run on one of
 //! its scenarios is an error, never silently skipped.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, OnceLock};
-use std::time::{Duration, Instant};
 
-use planner_core::Problem;
 use rayon::prelude::*;
-use reference::visibility::{self, RoadmapCache};
 use scenario::source::Real;
-use scenario::{Diagnostic, LoadError, Scenario, SourceFile};
+use scenario::{Diagnostic, LoadError, SourceFile};
 use serde::Deserialize;
 use toml::Spanned;
 
 use crate::registry;
 use crate::scen_entries::{self, ScenEntry, Selection};
+pub use crate::scenario_entry::ScenarioEntry;
 use crate::sweep;
+use planners::{RawPlanner, load_planners, unsupported};
 use results::PlannerEntry;
-use results::Sweep;
 use results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS;
-use results::scenarios::scenario_digest;
+
+mod planners;
 
 /// The paper's default weight β of κ in the objective J.
 pub const DEFAULT_BETA: f64 = judge::metrics::DEFAULT_BETA;
@@ -60,29 +57,6 @@ pub struct Experiment {
 /// differences from it; `peers`, this run's figures beside the peers' published ones.
 pub const REPORT_SECTIONS: [&str; 2] = ["paper", "peers"];
 
-/// One scenario of an experiment.
-#[derive(Debug, Clone)]
-pub struct ScenarioEntry {
-    /// The scenario file, as resolved.
-    pub path: PathBuf,
-    /// The file's text, as read (results directories keep a copy).
-    pub text: String,
-    /// The files its grids were read from, relative to the scenario file's folder, with their
-    /// bytes as read (copied beside the scenario's copy).
-    pub files: Vec<(PathBuf, Arc<[u8]>)>,
-    /// The loaded scenario.
-    pub scenario: Scenario,
-    /// The planners' view of its problem, with the collision world built once for every trial.
-    pub problem: Problem,
-    /// For a generated map of a `[[families]]` sweep: its family and swept values.
-    pub sweep: Option<Sweep>,
-    /// Whether its trials get an `optimal_length` (an entry's `optimum = false`, or
-    /// `--no-optimum`, turns it off).
-    pub optimum_wanted: bool,
-    /// The `optimal_length` of its trials, computed when first asked for.
-    optimum: OnceLock<Option<f64>>,
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawExperiment {
@@ -101,9 +75,6 @@ struct RawExperiment {
     report: Vec<Spanned<String>>,
 }
 
-/// A `[[planners]]` table with the position of every key and value.
-type RawPlanner = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
-
 /// Whether a TOML document looks like an experiment file rather than a scenario file: it has a
 /// top-level `planners`, `scenarios` or `trials` key.
 pub fn is_experiment(text: &str) -> bool {
@@ -114,117 +85,6 @@ pub fn is_experiment(text: &str) -> bool {
                 .any(|k| t.contains_key(*k))
         })
         .unwrap_or(false)
-}
-
-/// Reads the files a scenario names, relative to the folder of the scenario file at `path`.
-pub fn read_scenario_files(
-    path: &Path,
-    scenario: &Scenario,
-) -> std::io::Result<Vec<(PathBuf, Arc<[u8]>)>> {
-    let dir = path.parent().unwrap_or(Path::new(""));
-    scenario
-        .files
-        .iter()
-        .map(|relative| Ok((relative.clone(), std::fs::read(dir.join(relative))?.into())))
-        .collect()
-}
-
-impl ScenarioEntry {
-    /// The scenario's digest ([`scenario_digest`]), in hex.
-    pub fn digest(&self) -> String {
-        scenario_digest(&self.text, &self.files)
-    }
-
-    /// Loads and validates a scenario file.
-    pub fn load(path: &Path) -> Result<Self, LoadError> {
-        let source = SourceFile::read(path)?;
-        let scenario = Scenario::from_source(&source)?;
-        let files = read_scenario_files(path, &scenario).map_err(|e| {
-            source.invalid(vec![scenario::Diagnostic {
-                location: None,
-                field: None,
-                message: format!("cannot read a map file it names: {e}"),
-            }])
-        })?;
-        Ok(Self::new(
-            path.to_path_buf(),
-            source.text().to_string(),
-            files,
-            scenario,
-        ))
-    }
-
-    /// An entry for a scenario already read.
-    pub fn new(
-        path: PathBuf,
-        text: String,
-        files: Vec<(PathBuf, Arc<[u8]>)>,
-        scenario: Scenario,
-    ) -> Self {
-        Self {
-            path,
-            text,
-            files,
-            problem: Problem::new(&scenario.problem),
-            scenario,
-            sweep: None,
-            optimum_wanted: true,
-            optimum: OnceLock::new(),
-        }
-    }
-
-    /// Its trials get no `optimal_length`.
-    pub fn without_optimum(mut self) -> Self {
-        self.optimum_wanted = false;
-        self.optimum = OnceLock::from(None);
-        self
-    }
-
-    /// Computes the optimum ([`Self::optimal_length`]) unless known, giving up after `limit`:
-    /// then it stays empty, and the warning naming the map is returned.
-    pub fn compute_optimum(&self, roadmaps: &RoadmapCache, limit: Duration) -> Option<String> {
-        if self.optimum.get().is_some() {
-            return None;
-        }
-        let until = Instant::now() + limit;
-        let p = &self.problem;
-        let ends = (p.start.position, p.goal.position, p.goal_tolerance);
-        let found =
-            visibility::optimal_length_within(roadmaps, &p.world, ends, || Instant::now() >= until);
-        let _ = self.optimum.set(found.flatten());
-        found.is_none().then(|| {
-            format!(
-                "the optimum of {} took longer than its {} ms (optimum_time_limit_ms), so its \
-                 optimal_length and length_ratio are empty",
-                self.scenario.name,
-                limit.as_millis()
-            )
-        })
-    }
-
-    /// An entry for a generated map, its optimum already known from the generator's check.
-    pub fn generated(path: PathBuf, map: families::Generated, sweep: Option<Sweep>) -> Self {
-        let mut entry = Self::new(path, map.text, Vec::new(), map.scenario);
-        entry.sweep = sweep;
-        entry.optimum = OnceLock::from(Some(map.optimal_length));
-        entry
-    }
-
-    /// The length of the point robot's shortest path from the start to the goal region (the
-    /// `visibility` optimum, a lower bound for a car), computed once; `None` without a path.
-    /// `roadmaps` lets scenarios of one map share its obstacle graph.
-    pub fn optimal_length(&self, roadmaps: &RoadmapCache) -> Option<f64> {
-        *self.optimum.get_or_init(|| {
-            let p = &self.problem;
-            visibility::optimal_length(
-                roadmaps,
-                &p.world,
-                p.start.position,
-                p.goal.position,
-                p.goal_tolerance,
-            )
-        })
-    }
 }
 
 impl Experiment {
@@ -291,7 +151,13 @@ impl Experiment {
             &mut diagnostics,
             &mut scenario_errors,
         );
-        let planners = load_planners(&source, &raw, &listed, &scenarios, &mut diagnostics);
+        let planners = load_planners(
+            &source,
+            &raw.planners,
+            &listed,
+            &scenarios,
+            &mut diagnostics,
+        );
         let report = report_sections(&source, &raw.report, &mut diagnostics);
 
         let mut errors = Vec::new();
@@ -676,47 +542,6 @@ fn with_optimum(entries: Vec<ScenarioEntry>, wanted: bool) -> Vec<ScenarioEntry>
         .collect()
 }
 
-/// Checks and builds the experiment's planners.
-fn load_planners(
-    source: &SourceFile,
-    raw: &RawExperiment,
-    listed: &[(&str, Vec<String>)],
-    scenarios: &[ScenarioEntry],
-    diagnostics: &mut Vec<Diagnostic>,
-) -> Vec<PlannerEntry> {
-    if raw.planners.get_ref().is_empty() {
-        diagnostics.push(source.diagnostic(&raw.planners, "planners", "names no planner"));
-    }
-    let mut planners: Vec<PlannerEntry> = Vec::new();
-    for (i, table) in raw.planners.get_ref().iter().enumerate() {
-        let variants = match planner_entry(source, table, i, listed) {
-            Ok(variants) => variants,
-            Err(d) => {
-                diagnostics.push(d);
-                continue;
-            }
-        };
-        for p in variants {
-            if planners.iter().any(|q| q.label == p.label) {
-                diagnostics.push(source.diagnostic(
-                    table,
-                    format!("planners[{i}].label"),
-                    format!(
-                        "a second planner named {:?}; give each entry a distinct `label`",
-                        p.label
-                    ),
-                ));
-                continue;
-            }
-            if let Some(problem) = unsupported(&p, scenarios) {
-                diagnostics.push(source.diagnostic(table, format!("planners[{i}].id"), problem));
-            }
-            planners.push(p);
-        }
-    }
-    planners
-}
-
 /// What is wrong with asking for the report section `name` after `earlier`: not one of
 /// [`REPORT_SECTIONS`], or named twice.
 pub fn section_problem(name: &str, earlier: &[String]) -> Option<String> {
@@ -751,25 +576,6 @@ fn report_sections(
     sections
 }
 
-/// The first scenario `planner` is to run on but cannot, as a message naming both and what is
-/// missing.
-fn unsupported(planner: &PlannerEntry, scenarios: &[ScenarioEntry]) -> Option<String> {
-    let spec = registry::find(&planner.id)?;
-    let mut assigned = scenarios
-        .iter()
-        .filter(|s| planner.runs_on(&s.scenario.name));
-    assigned.find_map(|s| {
-        spec.supports(&s.problem).err().map(|why| {
-            format!(
-                "{:?} cannot run on scenario {:?} ({}): {why}",
-                planner.id,
-                s.scenario.name,
-                s.path.display()
-            )
-        })
-    })
-}
-
 fn whole_number(
     source: &SourceFile,
     value: &Spanned<i64>,
@@ -789,158 +595,4 @@ fn whole_number(
             None
         }
     }
-}
-
-/// A `[[planners]]` table as its entries: one, or one per combination of its list-valued
-/// parameters ([`sweep`]). `listed` is the experiment's `scenarios` as written, each with its
-/// scenario's name once loaded: a planner's own `scenarios` names some of those entries.
-fn planner_entry(
-    source: &SourceFile,
-    table: &Spanned<RawPlanner>,
-    index: usize,
-    listed: &[(&str, Vec<String>)],
-) -> Result<Vec<PlannerEntry>, Diagnostic> {
-    let field = format!("planners[{index}]");
-    let mut id = None;
-    let mut label = None;
-    let mut scenarios = Vec::new();
-    let mut params = toml::Table::new();
-    let mut spans = BTreeMap::new();
-    for (key, value) in table.get_ref() {
-        let name = key.get_ref().as_str();
-        let as_string = || match value.get_ref() {
-            toml::Value::String(s) => Ok(s.clone()),
-            other => Err(source.diagnostic(
-                value,
-                format!("{field}.{name}"),
-                format!("must be a string, got {other}"),
-            )),
-        };
-        match name {
-            "id" => id = Some((as_string()?, value.span())),
-            "label" => label = Some(as_string()?),
-            "scenarios" => scenarios = assigned_scenarios(source, value, &field, listed)?,
-            _ => {
-                params.insert(name.to_string(), value.get_ref().clone());
-                spans.insert(name.to_string(), key.span());
-            }
-        }
-    }
-    let Some((id, id_span)) = id else {
-        return Err(source.diagnostic(table, format!("{field}.id"), "every planner needs an `id`"));
-    };
-    let Some(spec) = registry::find(&id) else {
-        return Err(source.diagnostic_at(
-            id_span,
-            format!("{field}.id"),
-            format!(
-                "unknown planner {id:?}; known planners: {}",
-                registry::known_ids()
-            ),
-        ));
-    };
-    if spec.id == registry::EXTERNAL.id && !params.contains_key(WORKING_DIR) {
-        params.insert(WORKING_DIR.to_string(), experiment_dir(source).into());
-    }
-    let keys: Vec<String> = params
-        .keys()
-        .filter(|k| !spec.list_params.contains(&k.as_str()))
-        .cloned()
-        .collect();
-    let product = sweep::combinations(&params, &keys).map_err(|message| {
-        let key = message.split(':').next().unwrap_or_default().to_string();
-        let span = spans.get(&key).cloned().unwrap_or_else(|| table.span());
-        source.diagnostic_at(span, format!("{field}.{key}"), message)
-    })?;
-    let base = label.unwrap_or_else(|| id.clone());
-    let mut variants = Vec::new();
-    for combination in &product {
-        let built = spec
-            .build(&sweep::with_values(&params, combination))
-            .map_err(|problem| {
-                let span = spans
-                    .get(problem.param())
-                    .cloned()
-                    .unwrap_or_else(|| table.span());
-                source.diagnostic_at(
-                    span,
-                    format!("{field}.{}", problem.param()),
-                    problem.to_string(),
-                )
-            })?;
-        variants.push(PlannerEntry {
-            label: sweep::variant_label(&base, combination),
-            id: id.clone(),
-            kind: spec.kind,
-            steering: built.steering.unwrap_or(spec.steering),
-            params: built.params,
-            scenarios: scenarios.clone(),
-            sweep: sweep::sweep_of(&base, combination),
-        });
-    }
-    Ok(variants)
-}
-
-/// The external planner's parameter naming the directory its command runs in.
-const WORKING_DIR: &str = "working_dir";
-
-/// The experiment file's directory, absolute, as an external planner's default `working_dir`:
-/// its `command` is relative to the experiment file.
-fn experiment_dir(source: &SourceFile) -> String {
-    let dir = source.path().parent().unwrap_or(Path::new("."));
-    let dir = if dir.as_os_str().is_empty() {
-        Path::new(".")
-    } else {
-        dir
-    };
-    std::path::absolute(dir)
-        .unwrap_or_else(|_| dir.to_path_buf())
-        .display()
-        .to_string()
-}
-
-/// A planner's `scenarios`: a non-empty list of entries of the experiment's own `scenarios`, as
-/// their scenario names (entries whose file did not load, already reported, are left out).
-fn assigned_scenarios(
-    source: &SourceFile,
-    value: &Spanned<toml::Value>,
-    field: &str,
-    listed: &[(&str, Vec<String>)],
-) -> Result<Vec<String>, Diagnostic> {
-    let field = format!("{field}.scenarios");
-    let written: Vec<String> = listed.iter().map(|(w, _)| format!("{w:?}")).collect();
-    let problem = |message: String| source.diagnostic(value, field.clone(), message);
-    let toml::Value::Array(items) = value.get_ref() else {
-        return Err(problem(format!(
-            "must be a list of this experiment's scenarios, some of {}",
-            written.join(", ")
-        )));
-    };
-    if items.is_empty() {
-        return Err(problem(
-            "names no scenario (leave it out to run on every scenario)".to_string(),
-        ));
-    }
-    let mut names = Vec::new();
-    for (k, item) in items.iter().enumerate() {
-        let found = item
-            .as_str()
-            .and_then(|text| listed.iter().find(|(w, _)| *w == text));
-        let Some((_, name)) = found else {
-            return Err(source.diagnostic(
-                value,
-                format!("{field}[{k}]"),
-                format!(
-                    "{item} is not one of this experiment's scenarios: {}",
-                    written.join(", ")
-                ),
-            ));
-        };
-        for name in name {
-            if !names.contains(name) {
-                names.push(name.clone());
-            }
-        }
-    }
-    Ok(names)
 }

@@ -1,6 +1,9 @@
 //! The `harness dubins` command: the core's shortest Dubins path between two poses, printed so
 //! other tools (or another Dubins implementation) can check it from outside.
 
+use std::io::Write;
+use std::process::ExitCode;
+
 use anyhow::bail;
 use geometry::dubins;
 use planner_core::{Curve, DVec2, State};
@@ -52,6 +55,37 @@ pub fn render(curve: &Curve, csv: bool) -> String {
             parts.join(", ")
         )
     }
+}
+
+/// The poses and radius of `harness dubins`.
+#[derive(clap::Args)]
+pub(super) struct DubinsArgs {
+    #[arg(allow_negative_numbers = true)]
+    x0: f64,
+    #[arg(allow_negative_numbers = true)]
+    y0: f64,
+    #[arg(allow_negative_numbers = true)]
+    th0: f64,
+    #[arg(allow_negative_numbers = true)]
+    x1: f64,
+    #[arg(allow_negative_numbers = true)]
+    y1: f64,
+    #[arg(allow_negative_numbers = true)]
+    th1: f64,
+    /// Minimum turning radius (positive).
+    #[arg(long, allow_negative_numbers = true)]
+    radius: f64,
+    /// Print `word,length,seg1,seg2,seg3` (a header line, then the row).
+    #[arg(long)]
+    csv: bool,
+}
+
+/// `harness dubins`: prints the shortest word, its length and its pieces.
+pub(super) fn dubins(args: &DubinsArgs, out: &mut impl Write) -> anyhow::Result<ExitCode> {
+    let (from, to) = ([args.x0, args.y0, args.th0], [args.x1, args.y1, args.th1]);
+    let curve = shortest(from, to, args.radius)?;
+    write!(out, "{}", render(&curve, args.csv))?;
+    Ok(ExitCode::SUCCESS)
 }
 
 #[cfg(test)]
