@@ -10,7 +10,6 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use crate::claim::claim_verdict;
 use crate::format::num;
 use crate::inputs::{Inputs, summary_row};
 use results::Kind;
@@ -157,10 +156,10 @@ fn tally(cx: &Inputs<'_>, scenarios: Vec<(&str, &str)>, ran_on: &RanOn<'_>) -> S
 pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
     let standings: Vec<Standing<'_>> = (0..cx.scenarios.len()).map(|si| standing(cx, si)).collect();
     let _ = writeln!(md, "## Answer\n");
-    if cx.asks_for("paper")
-        && let Some(verdict) = claim_verdict(cx)
-    {
-        let _ = writeln!(md, "{verdict}\n");
+    for section in crate::sections::active(cx) {
+        if let Some(sentence) = section.answer(cx) {
+            let _ = writeln!(md, "{sentence}\n");
+        }
     }
     let mut lines = Vec::new();
     if standings.len() <= NAMED {

@@ -12,9 +12,9 @@ use std::fmt::Write as _;
 
 use crate::format::{Direction, direction, num, p_text, verdict, words};
 use crate::inputs::{Inputs, id_of, summary_row};
-use crate::paper::PAPER_TABLE3;
 use crate::stats::{mann_whitney, quantile};
 use crate::summary::ComparisonRow;
+use crate::table3::PAPER_TABLE3;
 
 /// The fair planners' measures in the claim's table: (metric, how the table names it).
 const FAIR_MEASURES: [(&str, &str); 6] = [

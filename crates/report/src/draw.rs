@@ -10,11 +10,8 @@ use scenario::{Scenario, SourceFile};
 
 use crate::charts::{self, Scale};
 use crate::convergence::{Axis, convergence_of};
-use crate::inputs::{Inputs, id_of, rows_of, summary_row};
-use crate::paper::PAPER_TABLE3;
-use crate::peers::peer_pairs;
+use crate::inputs::{Inputs, rows_of, summary_row};
 use crate::summary::{Metric, invalid_values, metric, values};
-use results::Kind;
 use results::figures::FirstTrial;
 use results::record::TrialStatus;
 use results::scenarios::verified_copy;
@@ -61,8 +58,8 @@ pub(super) fn draw_scenario_charts(
         Ok(scenario) => map_charts(cx, si, scenario, warnings, &mut out)?,
         Err(why) => warnings.push(format!("no map charts for {name}: {why}")),
     }
-    if cx.asks_for("paper") {
-        table3_chart(cx, si, &mut out)?;
+    for section in crate::sections::active(cx) {
+        section.charts(cx, si, &mut out)?;
     }
     rates_chart(cx, si, &mut out)?;
     box_plots(cx, si, &mut out)?;
@@ -168,19 +165,8 @@ fn references(
             });
         }
     }
-    for (psi, pi, figures) in peer_pairs(cx) {
-        if psi != si || !plotted.contains(&cx.planners[pi].as_str()) {
-            continue;
-        }
-        for f in figures {
-            if let Some(value) = f.path_length {
-                out.push(charts::Reference {
-                    label: format!("{} ({})", f.peer, cx.planners[pi]),
-                    value,
-                    planner: None,
-                });
-            }
-        }
+    for section in crate::sections::active(cx) {
+        section.references(cx, si, plotted, &mut out);
     }
     out
 }
@@ -269,85 +255,6 @@ fn drawn_paths(
         label: label.to_string(),
         paths,
     }
-}
-
-/// The Table III chart: a panel per count definition, the paper's column beside the `-code`
-/// planner that prints that count, and a panel of the fair planners' path nodes.
-fn table3_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
-    let name = &cx.scenarios[si];
-    let shown = cx.meta.identity.trials.min(10);
-    let counts = |label: &str| -> Vec<Option<f64>> {
-        let rows = rows_of(cx, name, label);
-        (0..shown)
-            .map(|t| {
-                rows.iter()
-                    .find(|r| r.trial == t && r.status == TrialStatus::Solved)
-                    .map(|r| r.reported_nodes as f64)
-            })
-            .collect()
-    };
-    let mut panels = Vec::new();
-    for (id, column, title) in [
-        ("dccppa-code", 0, "DCCPPA: the points of its path"),
-        ("rrt-code", 2, "RRT: the edges of its tree"),
-        (
-            "prm-code",
-            1,
-            "PRM: the directed edges of its roadmap, self-loops included",
-        ),
-    ] {
-        let Some(label) = id_of(cx, id) else { continue };
-        let paper = PAPER_TABLE3
-            .iter()
-            .take(shown as usize)
-            .map(|r| Some(r[column]));
-        panels.push(charts::Table3Panel {
-            title: title.to_string(),
-            bars: vec![
-                charts::Bars {
-                    label: "the paper's Table III".to_string(),
-                    paper: true,
-                    values: paper.collect(),
-                },
-                charts::Bars {
-                    label: label.to_string(),
-                    paper: false,
-                    values: counts(label),
-                },
-            ],
-        });
-    }
-    let fair: Vec<charts::Bars> = cx
-        .planners_on(si)
-        .into_iter()
-        .filter(|&(pi, _)| cx.meta.identity.planners[pi].kind == Kind::Fair)
-        .map(|(_, label)| charts::Bars {
-            label: label.to_string(),
-            paper: false,
-            values: counts(label),
-        })
-        .collect();
-    if !fair.is_empty() {
-        panels.push(charts::Table3Panel {
-            title: "Fair planners: the points of the returned path".to_string(),
-            bars: fair,
-        });
-    }
-    if panels.is_empty() {
-        return Ok(());
-    }
-    let file = format!("trials-{name}.svg");
-    let last = shown.saturating_sub(1);
-    charts::table3_panels(
-        &cx.dir.join(&file),
-        &format!("Table III beside our counts on {name}, trials 0-{last}, one panel per count"),
-        &panels,
-    )?;
-    out.push((
-        file,
-        format!("Table III as bars on {name}: the paper's counts beside ours, trials 0-{last}"),
-    ));
-    Ok(())
 }
 
 /// The success and validity rates of every planner on scenario `si`, with Wilson intervals.

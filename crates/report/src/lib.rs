@@ -30,13 +30,10 @@ use results::record::write_csv;
 use results::trial_table::TrialTable;
 
 use answer::answer;
-use claim::claim;
 use convergence::convergence_table;
 use draw::draw_scenario_charts;
-use format::{NOISE, given, num};
-use inputs::{Inputs, median_time, summary_row};
-use paper::{differences, table3};
-use peers::{beside_peers, peer_pairs};
+use format::{NOISE, num};
+use inputs::{Inputs, median_time};
 use tables::{planners_table, summary_tables};
 
 pub mod charts;
@@ -54,6 +51,9 @@ mod format;
 mod inputs;
 mod paper;
 mod peers;
+mod section;
+mod sections;
+mod table3;
 mod tables;
 
 /// What a report wrote.
@@ -177,15 +177,11 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
     } else {
         format!("{pairs} (scenario, planner) pairs")
     };
-    let peers = !peer_pairs(cx).is_empty();
-    let typed = match (cx.asks_for("paper"), peers) {
-        (true, true) => {
-            "the only numbers typed in are the paper's own Table III and the peers' figures \
-             (from `docs/peers.md`)"
-        }
-        (true, false) => "the only numbers typed in are the paper's own Table III",
-        (false, true) => "the only numbers typed in are the peers' figures (from `docs/peers.md`)",
-        (false, false) => "none is typed in",
+    let typed: Vec<&str> = sections::active(cx).iter().map(|s| s.typed()).collect();
+    let typed = if typed.is_empty() {
+        "none is typed in".to_string()
+    } else {
+        format!("the only numbers typed in are {}", typed.join(" and "))
     };
     let _ = writeln!(
         md,
@@ -266,19 +262,15 @@ fn markdown(
 ) -> String {
     let mut md = String::new();
     preamble(cx, &mut md);
-    if cx.asks_for("paper") {
-        table3(cx, &mut md);
-        claim(cx, &mut md);
-    }
-    if !peer_pairs(cx).is_empty() {
-        beside_peers(cx, &mut md);
+    for section in sections::active(cx) {
+        section.results(cx, &mut md);
     }
     convergence_table(cx, &mut md);
     md.push_str(&sweeps.results);
     summary_tables(cx, &mut md);
     definitions(&mut md);
-    if cx.asks_for("paper") {
-        differences(&mut md);
+    for section in sections::active(cx) {
+        section.after_definitions(&mut md);
     }
 
     let _ = writeln!(md, "## Charts\n");
@@ -493,42 +485,8 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         }
     }
     md.push('\n');
-    let pairs = peer_pairs(cx);
-    if !pairs.is_empty() {
-        let _ = writeln!(
-            md,
-            "Beside the peers (their medians as `docs/peers.md` gives them, measured on another \
-             run of a machine of the same kind; ratio = peer's time / ours, above 1 when ours is \
-             faster). The ratios are not like-for-like: ours is this run's CPU time of `plan`, \
-             theirs what `docs/peers.md` says each peer measured (its note says how), on another \
-             run, and each planner does its own work to solve the map (the vertices each built \
-             are in the table beside the peers).\n"
-        );
-        let _ = writeln!(
-            md,
-            "| scenario | planner | ours (ms) | peer | peer (ms) | ratio (not like-for-like) | \
-             note |"
-        );
-        let _ = writeln!(md, "| --- | --- | ---: | --- | ---: | ---: | --- |");
-        for (si, pi, figures) in pairs {
-            let (scenario, label) = (&cx.scenarios[si], &cx.planners[pi]);
-            let ours = summary_row(cx, scenario, label, "cpu_us")
-                .and_then(|r| r.median)
-                .map(|us| us / 1000.0);
-            for f in figures.iter().filter(|f| f.time_ms.is_some()) {
-                let ratio = ours.zip(f.time_ms).map(|(o, p)| p / o);
-                let _ = writeln!(
-                    md,
-                    "| {scenario} | {label} | {} | {} | {} | {} | {} |",
-                    given(ours),
-                    f.peer,
-                    given(f.time_ms),
-                    ratio.map_or("–".into(), |r| format!("{r:.2}")),
-                    f.time_note
-                );
-            }
-        }
-        md.push('\n');
+    for section in crate::sections::active(cx) {
+        section.timing(cx, md);
     }
     for list in charts_of.values() {
         for (file, caption) in list.iter().filter(|(f, _)| machine_dependent(f)) {

@@ -2,29 +2,57 @@
 //! differs from it.
 //!
 //! Design choice: the paper's own numbers are data ([`PAPER_TABLE3`]), tested like ours; every
-//! other number here comes from `trials.csv`.
+//! other number here comes from `trials.csv`. It is the `paper` [`Section`]: its table and the
+//! claim's test after the preamble, the claim's verdict in the answer, a Table III chart per
+//! scenario, and the differences after the definitions.
 
 use std::fmt::Write as _;
 
+use crate::charts;
+use crate::claim::{claim, claim_verdict};
 use crate::format::{BOOTSTRAP_MIN_N, mean_ci, num};
-use crate::inputs::{Inputs, id_of, summary_row};
+use crate::inputs::{Inputs, id_of, rows_of, summary_row};
+use crate::section::Section;
+use crate::table3::PAPER_TABLE3;
+use results::Kind;
 use results::record::TrialStatus;
 
-/// The paper's Table III, scenario I: nodes per trial for DCCPPA, PRM and RRT, as printed.
-pub const PAPER_TABLE3: [[f64; 3]; 10] = [
-    [47.0, 204.0, 37.0],
-    [28.0, 321.0, 53.0],
-    [23.0, 318.0, 37.0],
-    [78.0, 184.0, 44.0],
-    [50.0, 264.0, 88.0],
-    [74.0, 261.0, 40.0],
-    [33.0, 417.0, 50.0],
-    [60.0, 287.0, 55.0],
-    [44.0, 293.0, 49.0],
-    [43.0, 294.0, 78.0],
-];
+/// The `paper` section.
+pub(crate) struct Paper;
 
-pub(super) fn table3(cx: &Inputs<'_>, md: &mut String) {
+impl Section for Paper {
+    fn active(&self, cx: &Inputs<'_>) -> bool {
+        cx.asks_for("paper")
+    }
+
+    fn typed(&self) -> &'static str {
+        "the paper's own Table III"
+    }
+
+    fn answer(&self, cx: &Inputs<'_>) -> Option<String> {
+        claim_verdict(cx)
+    }
+
+    fn results(&self, cx: &Inputs<'_>, md: &mut String) {
+        table3(cx, md);
+        claim(cx, md);
+    }
+
+    fn charts(
+        &self,
+        cx: &Inputs<'_>,
+        si: usize,
+        out: &mut Vec<(String, String)>,
+    ) -> anyhow::Result<()> {
+        table3_chart(cx, si, out)
+    }
+
+    fn after_definitions(&self, md: &mut String) {
+        differences(md);
+    }
+}
+
+fn table3(cx: &Inputs<'_>, md: &mut String) {
     let code = [
         id_of(cx, "dccppa-code"),
         id_of(cx, "prm-code"),
@@ -255,7 +283,7 @@ pub(super) fn path_nodes_tables(cx: &Inputs<'_>, shown: u64, md: &mut String) {
     );
 }
 
-pub(super) fn differences(md: &mut String) {
+fn differences(md: &mut String) {
     let _ = writeln!(md, "## What differs from the paper\n");
     for line in [
         "The map: the original code's map (`paper-code`: three unit circles, the straight line \
@@ -276,4 +304,83 @@ pub(super) fn differences(md: &mut String) {
         let _ = writeln!(md, "- {line}");
     }
     md.push('\n');
+}
+
+/// The Table III chart: a panel per count definition, the paper's column beside the `-code`
+/// planner that prints that count, and a panel of the fair planners' path nodes.
+fn table3_chart(cx: &Inputs<'_>, si: usize, out: &mut Vec<(String, String)>) -> anyhow::Result<()> {
+    let name = &cx.scenarios[si];
+    let shown = cx.meta.identity.trials.min(10);
+    let counts = |label: &str| -> Vec<Option<f64>> {
+        let rows = rows_of(cx, name, label);
+        (0..shown)
+            .map(|t| {
+                rows.iter()
+                    .find(|r| r.trial == t && r.status == TrialStatus::Solved)
+                    .map(|r| r.reported_nodes as f64)
+            })
+            .collect()
+    };
+    let mut panels = Vec::new();
+    for (id, column, title) in [
+        ("dccppa-code", 0, "DCCPPA: the points of its path"),
+        ("rrt-code", 2, "RRT: the edges of its tree"),
+        (
+            "prm-code",
+            1,
+            "PRM: the directed edges of its roadmap, self-loops included",
+        ),
+    ] {
+        let Some(label) = id_of(cx, id) else { continue };
+        let paper = PAPER_TABLE3
+            .iter()
+            .take(shown as usize)
+            .map(|r| Some(r[column]));
+        panels.push(charts::Table3Panel {
+            title: title.to_string(),
+            bars: vec![
+                charts::Bars {
+                    label: "the paper's Table III".to_string(),
+                    paper: true,
+                    values: paper.collect(),
+                },
+                charts::Bars {
+                    label: label.to_string(),
+                    paper: false,
+                    values: counts(label),
+                },
+            ],
+        });
+    }
+    let fair: Vec<charts::Bars> = cx
+        .planners_on(si)
+        .into_iter()
+        .filter(|&(pi, _)| cx.meta.identity.planners[pi].kind == Kind::Fair)
+        .map(|(_, label)| charts::Bars {
+            label: label.to_string(),
+            paper: false,
+            values: counts(label),
+        })
+        .collect();
+    if !fair.is_empty() {
+        panels.push(charts::Table3Panel {
+            title: "Fair planners: the points of the returned path".to_string(),
+            bars: fair,
+        });
+    }
+    if panels.is_empty() {
+        return Ok(());
+    }
+    let file = format!("trials-{name}.svg");
+    let last = shown.saturating_sub(1);
+    charts::table3_panels(
+        &cx.dir.join(&file),
+        &format!("Table III beside our counts on {name}, trials 0-{last}, one panel per count"),
+        &panels,
+    )?;
+    out.push((
+        file,
+        format!("Table III as bars on {name}: the paper's counts beside ours, trials 0-{last}"),
+    ));
+    Ok(())
 }
