@@ -80,7 +80,8 @@ enum Command {
     ///
     /// Checks that the octile grid A* (crates/reference) reproduces the published optimum of
     /// every problem of every Moving AI .scen file in DIR (default ../shared/data/movingai,
-    /// beside the repository): the files are test data this repository may not ship.
+    /// beside the repository), and that results/maps, given the maps its scenarios read,
+    /// reports as committed: the files are test data this repository may not ship.
     MovingaiCheck {
         /// The folder of .map and .scen files.
         dir: Option<PathBuf>,

@@ -6,6 +6,11 @@
 //!
 //! So a change to the report, the trial table or the figures the run records shows up here until
 //! `cargo xtask bench-trials` regenerates the committed folders with it.
+//!
+//! The Moving AI maps the `maps/` folder's scenarios read are test data this repository may not
+//! ship (`.gitignore`), so a fresh checkout lacks their copies; the first test holds every folder
+//! whose copies are complete and checks that nothing but those maps is missing, and the second,
+//! which `cargo xtask movingai-check` runs with the maps (`MOVINGAI_DIR`), holds the rest.
 
 use std::path::{Path, PathBuf};
 
@@ -78,40 +83,103 @@ fn the_provenance_sentence_is_compared_without_the_reports_commit() {
     assert_ne!(provenance(whole), provenance(other));
 }
 
+/// The map files a folder's scenarios read that its copies lack.
+fn missing_copies(dir: &Path) -> Vec<PathBuf> {
+    let meta = results::directory::load_meta(dir).unwrap();
+    let copies = dir.join(results::scenarios::SCENARIOS_DIR);
+    let mut missing: Vec<PathBuf> = meta
+        .identity
+        .scenarios
+        .iter()
+        .flat_map(|s| s.files.iter())
+        .filter(|f| !copies.join(f).is_file())
+        .cloned()
+        .collect();
+    missing.sort();
+    missing.dedup();
+    missing
+}
+
+/// The files of `dir`'s report that differ from the committed ones when `dir` is copied, given
+/// `extra` files (relative to the copy, with their bytes), and reported again.
+fn differences(dir: &Path, copy: &Path, extra: &[(PathBuf, Vec<u8>)]) -> Vec<String> {
+    copy_tree(dir, copy);
+    for (relative, bytes) in extra {
+        std::fs::write(copy.join(relative), bytes).unwrap();
+    }
+    let output = report::report(copy).unwrap_or_else(|e| panic!("{}: {e:#}", dir.display()));
+    let mut differ = Vec::new();
+    for file in &output.files {
+        let (ours, theirs) = (
+            std::fs::read(copy.join(file)),
+            std::fs::read(dir.join(file)),
+        );
+        let same = match (ours, theirs) {
+            (Ok(a), Ok(b)) if file == "README.md" => {
+                provenance(&String::from_utf8_lossy(&a)) == provenance(&String::from_utf8_lossy(&b))
+            }
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        };
+        if !same {
+            differ.push(format!("{}/{file}", dir.display()));
+        }
+    }
+    differ
+}
+
+fn scratch(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("committed-{name}-{}", std::process::id()))
+}
+
 #[test]
 fn every_committed_results_folder_reports_as_committed() {
     let mut found = Vec::new();
     runs(&repository().join("results"), &mut found);
     found.sort();
     assert!(found.len() >= 4, "found only {found:?}");
-    let scratch = std::env::temp_dir().join(format!("committed-reports-{}", std::process::id()));
-    let mut differ = Vec::new();
+    let scratch = scratch("reports");
+    let (mut differ, mut held) = (Vec::new(), 0);
     for (n, dir) in found.iter().enumerate() {
-        let copy = scratch.join(n.to_string());
-        copy_tree(dir, &copy);
-        let output = report::report(&copy).unwrap_or_else(|e| panic!("{}: {e:#}", dir.display()));
-        for file in &output.files {
-            let (ours, theirs) = (
-                std::fs::read(copy.join(file)),
-                std::fs::read(dir.join(file)),
-            );
-            let same = match (ours, theirs) {
-                (Ok(a), Ok(b)) if file == "README.md" => {
-                    let (a, b) = (String::from_utf8_lossy(&a), String::from_utf8_lossy(&b));
-                    provenance(&a) == provenance(&b)
-                }
-                (Ok(a), Ok(b)) => a == b,
-                _ => false,
-            };
-            if !same {
-                differ.push(format!("{}/{file}", dir.display()));
-            }
+        let missing = missing_copies(dir);
+        if !missing.is_empty() {
+            // Only the unshipped Moving AI maps may be absent; the next test reports with them.
+            let unshipped = dir.ends_with("results/maps")
+                && missing
+                    .iter()
+                    .all(|f| f.extension().is_some_and(|e| e == "map"));
+            assert!(unshipped, "{}: copies missing {missing:?}", dir.display());
+            continue;
         }
+        held += 1;
+        differ.extend(differences(dir, &scratch.join(n.to_string()), &[]));
     }
-    std::fs::remove_dir_all(&scratch).unwrap();
+    let _ = std::fs::remove_dir_all(&scratch);
+    assert!(held >= 4, "only {held} folders had every copy");
     assert!(
         differ.is_empty(),
         "reported again, these differ from the committed files (regenerate with `cargo xtask \
          bench-trials`): {differ:#?}"
     );
+}
+
+/// `results/maps/` with the Moving AI maps its scenarios read, from `MOVINGAI_DIR`.
+#[test]
+#[ignore = "needs the Moving AI maps (MOVINGAI_DIR); run by `cargo xtask movingai-check`"]
+fn the_maps_folder_reports_as_committed_with_the_moving_ai_maps() {
+    let maps = std::env::var_os("MOVINGAI_DIR").expect("MOVINGAI_DIR names the Moving AI maps");
+    let dir = repository().join("results/maps");
+    let copies = Path::new(results::scenarios::SCENARIOS_DIR);
+    let extra: Vec<(PathBuf, Vec<u8>)> = missing_copies(&dir)
+        .into_iter()
+        .map(|f| {
+            let bytes = std::fs::read(Path::new(&maps).join(f.file_name().unwrap()))
+                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            (copies.join(&f), bytes)
+        })
+        .collect();
+    let scratch = scratch("maps");
+    let differ = differences(&dir, &scratch, &extra);
+    let _ = std::fs::remove_dir_all(&scratch);
+    assert!(differ.is_empty(), "{differ:#?}");
 }
