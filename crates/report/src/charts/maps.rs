@@ -8,7 +8,7 @@
 
 use std::path::Path;
 
-use geometry::{Aabb, DVec2, Obstacle};
+use geometry::{Aabb, DVec2, Grid, Obstacle};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use results::EdgeKind;
@@ -33,8 +33,9 @@ fn map_size(bounds: &Aabb, width: u32) -> (u32, u32) {
     (width, (plot * size.y / size.x) as u32 + 110)
 }
 
-/// The obstacle as filled outlines: one for a shape, one per horizontal run of blocked cells
-/// for a grid (so a 512 x 512 map draws as runs, not as each of its cells).
+/// The obstacle as filled outlines: one for a shape, one per rectangle of blocked cells for a
+/// grid ([`blocked_rectangles`]: a 512 x 512 map draws as hundreds of rectangles, not as each
+/// of its cells or rows).
 fn outlines(obstacle: &Obstacle) -> Vec<Vec<(f64, f64)>> {
     let corners = |r: &Aabb| r.corners().iter().map(|p| (p.x, p.y)).collect();
     match obstacle {
@@ -49,27 +50,58 @@ fn outlines(obstacle: &Obstacle) -> Vec<Vec<(f64, f64)>> {
         ],
         Obstacle::Rect(r) => vec![corners(r)],
         Obstacle::Polygon(p) => vec![p.points().iter().map(|p| (p.x, p.y)).collect()],
-        Obstacle::Grid(g) => {
-            let mut runs = Vec::new();
-            for row in 0..g.height() as i64 {
-                let mut col = 0;
-                while col < g.width() as i64 {
-                    if !g.is_blocked(col, row) {
-                        col += 1;
-                        continue;
-                    }
-                    let first = col;
-                    while g.is_blocked(col, row) {
-                        col += 1;
-                    }
-                    runs.push(corners(
-                        &g.cell_box(first, row).union(&g.cell_box(col - 1, row)),
-                    ));
-                }
-            }
-            runs
-        }
+        Obstacle::Grid(g) => blocked_rectangles(g).iter().map(corners).collect(),
     }
+}
+
+/// The horizontal runs of blocked cells of each row, as (first, last) columns.
+fn blocked_runs(g: &Grid, row: i64) -> Vec<(i64, i64)> {
+    let mut runs = Vec::new();
+    let mut col = 0;
+    while col < g.width() as i64 {
+        if !g.is_blocked(col, row) {
+            col += 1;
+            continue;
+        }
+        let first = col;
+        while g.is_blocked(col, row) {
+            col += 1;
+        }
+        runs.push((first, col - 1));
+    }
+    runs
+}
+
+/// The blocked cells of a grid as rectangles covering exactly them: each row's runs, a run
+/// carried down while the next row has the same run. A wall one cell wide is then one
+/// rectangle, however long.
+fn blocked_rectangles(g: &Grid) -> Vec<Aabb> {
+    let close = |(first, last, top): (i64, i64, i64), bottom: i64| {
+        g.cell_box(first, top).union(&g.cell_box(last, bottom))
+    };
+    let mut done = Vec::new();
+    let mut open: Vec<(i64, i64, i64)> = Vec::new();
+    for row in 0..g.height() as i64 {
+        let runs = blocked_runs(g, row);
+        let mut next = Vec::with_capacity(runs.len());
+        for (first, last) in runs {
+            let top = open
+                .iter()
+                .find(|&&(f, l, _)| (f, l) == (first, last))
+                .map_or(row, |&(_, _, top)| top);
+            next.push((first, last, top));
+        }
+        for &ended in open
+            .iter()
+            .filter(|o| !next.iter().any(|n| (n.0, n.1) == (o.0, o.1)))
+        {
+            done.push(close(ended, row - 1));
+        }
+        open = next;
+    }
+    let last_row = g.height() as i64 - 1;
+    done.extend(open.into_iter().map(|o| close(o, last_row)));
+    done
 }
 
 /// A chart of the map on `area`: bounds as axes, obstacles, start, goal and its tolerance, under
@@ -390,4 +422,48 @@ fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> a
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::RngExt;
+
+    use super::*;
+
+    /// Every blocked cell lies in exactly one rectangle and no free cell in any, on seeded
+    /// random grids of every density.
+    #[test]
+    fn rectangles_cover_exactly_the_blocked_cells() {
+        let mut rng = geometry::seed::trial_rng(7);
+        for case in 0..60 {
+            let (w, h) = (1 + case % 13, 1 + case % 7 * 3);
+            let density = f64::from(case as u32 % 5) / 4.0;
+            let blocked: Vec<bool> = (0..w * h).map(|_| rng.random::<f64>() < density).collect();
+            let g = Grid::new(DVec2::new(-2.0, 3.0), 0.5, w, h, blocked).unwrap();
+            let rects = blocked_rectangles(&g);
+            for row in 0..h as i64 {
+                for col in 0..w as i64 {
+                    let centre = g.cell_box(col, row).center();
+                    let covering = rects.iter().filter(|r| r.contains(centre)).count();
+                    let want = usize::from(g.is_blocked(col, row));
+                    assert_eq!(covering, want, "case {case}: cell ({col}, {row})");
+                }
+            }
+            assert!(rects.len() <= g.blocked_count(), "case {case}");
+        }
+    }
+
+    /// A wall one cell wide and many long is one rectangle.
+    #[test]
+    fn a_long_wall_is_one_rectangle() {
+        let (w, h) = (5, 40);
+        let blocked = (0..w * h).map(|i| i % w == 2).collect();
+        let g = Grid::new(DVec2::ZERO, 1.0, w, h, blocked).unwrap();
+        let rects = blocked_rectangles(&g);
+        assert_eq!(rects.len(), 1);
+        assert_eq!(
+            rects[0],
+            Aabb::new(DVec2::new(2.0, 0.0), DVec2::new(3.0, 40.0))
+        );
+    }
 }
