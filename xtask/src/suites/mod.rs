@@ -62,6 +62,8 @@ fn paper(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
             "--out",
             &table3,
             "--paths",
+            // Its trials 0 are the statistical run's (the same seeds): their pages are there.
+            "--no-views",
             "--force",
         ],
     )?;
