@@ -33,25 +33,40 @@ fn map_size(bounds: &Aabb, width: u32) -> (u32, u32) {
     (width, (plot * size.y / size.x) as u32 + 110)
 }
 
-/// The obstacle as filled outlines: one for a shape, one per rectangle of blocked cells for a
-/// grid ([`blocked_rectangles`]: a 512 x 512 map draws as hundreds of rectangles, not as each
-/// of its cells or rows).
-fn outlines(obstacle: &Obstacle) -> Vec<Vec<(f64, f64)>> {
+/// The obstacle as filled outlines at `px_per_unit` pixels a world unit: one for a shape (a disk
+/// as a polygon whose sides stray a quarter of a pixel from the circle at most,
+/// [`circle_vertices`]), one per rectangle of blocked cells for a grid ([`blocked_rectangles`]:
+/// a 512 x 512 map draws as hundreds of rectangles, not as each of its cells or rows).
+fn outlines(obstacle: &Obstacle, px_per_unit: f64) -> Vec<Vec<(f64, f64)>> {
     let corners = |r: &Aabb| r.corners().iter().map(|p| (p.x, p.y)).collect();
     match obstacle {
-        Obstacle::Circle(c) => vec![
-            (0..96)
-                .map(|i| {
-                    let p = c.center
-                        + c.radius * DVec2::from_angle(i as f64 / 96.0 * std::f64::consts::TAU);
-                    (p.x, p.y)
-                })
-                .collect(),
-        ],
+        Obstacle::Circle(c) => {
+            let n = circle_vertices(c.radius * px_per_unit);
+            vec![
+                (0..n)
+                    .map(|i| {
+                        let turn = i as f64 / n as f64 * std::f64::consts::TAU;
+                        let p = c.center + c.radius * DVec2::from_angle(turn);
+                        (p.x, p.y)
+                    })
+                    .collect(),
+            ]
+        }
         Obstacle::Rect(r) => vec![corners(r)],
         Obstacle::Polygon(p) => vec![p.points().iter().map(|p| (p.x, p.y)).collect()],
         Obstacle::Grid(g) => blocked_rectangles(g).iter().map(corners).collect(),
     }
+}
+
+/// How far a drawn disk's sides may stray inside its circle, pixels: below what the eye sees.
+const SAGITTA_PX: f64 = 0.25;
+
+/// The vertices of a regular polygon drawing a circle of `radius_px` pixels whose sides stray
+/// at most [`SAGITTA_PX`] from it: r (1 − cos(π/n)) ≈ r π² / (2 n²) ≤ s, so n ≥ π √(r / 2s);
+/// between 12 (a dot still reads as round) and 96.
+fn circle_vertices(radius_px: f64) -> usize {
+    let n = (std::f64::consts::PI * (radius_px / (2.0 * SAGITTA_PX)).sqrt()).ceil();
+    (n as usize).clamp(12, 96)
 }
 
 /// The horizontal runs of blocked cells of each row, as (first, last) columns.
@@ -134,7 +149,13 @@ fn map_chart<'a, 'b>(
     // Filled and outlined, so a wall one cell thick on a 512-cell map still shows as a line.
     let fill = OBSTACLE_FILL.mix(0.55).filled();
     let edge = OBSTACLE_FILL.stroke_width(1);
-    for outline in problem.obstacles.iter().flat_map(outlines) {
+    let (plot_width, _) = chart.plotting_area().dim_in_pixel();
+    let px_per_unit = f64::from(plot_width) / b.size().x;
+    for outline in problem
+        .obstacles
+        .iter()
+        .flat_map(|o| outlines(o, px_per_unit))
+    {
         let mut closed = outline.clone();
         closed.extend(outline.first().copied());
         chart
@@ -465,5 +486,20 @@ mod tests {
             rects[0],
             Aabb::new(DVec2::new(2.0, 0.0), DVec2::new(3.0, 40.0))
         );
+    }
+
+    /// A disk's polygon strays from the circle by at most the sagitta it is built for, and
+    /// keeps between 12 and 96 sides.
+    #[test]
+    fn drawn_disks_stay_within_a_quarter_pixel() {
+        for radius_px in [0.5, 3.0, 12.0, 50.0, 200.0, 5000.0] {
+            let n = circle_vertices(radius_px);
+            assert!((12..=96).contains(&n), "{radius_px}: {n}");
+            let sagitta = radius_px * (1.0 - (std::f64::consts::PI / n as f64).cos());
+            assert!(
+                sagitta <= SAGITTA_PX || n == 96,
+                "{radius_px} px: {sagitta} px"
+            );
+        }
     }
 }
