@@ -16,8 +16,9 @@ use serde::{Deserialize, Serialize};
 /// The folder of a results directory holding the pages.
 pub const VIEWS_DIR: &str = "views";
 
-/// The most events a page is written for: about 15-20 MB of page.
-pub const MAX_VIEW_EVENTS: u64 = 100_000;
+/// The most events a page is written for: about 1 MB of page (some 75 bytes an event), so a
+/// results folder stays light; `harness replay --html` writes a longer trace's page on request.
+pub const MAX_VIEW_EVENTS: u64 = 12_000;
 
 /// The page of one pair's trial 0, as `figures.json` lists it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -12,7 +12,7 @@ use geometry::{Aabb, DVec2, Grid, Obstacle};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use results::EdgeKind;
-use results::figures::Construction;
+use results::figures::{Construction, DrawnEdge};
 use scenario::Problem;
 
 use super::{
@@ -121,11 +121,15 @@ fn blocked_rectangles(g: &Grid) -> Vec<Aabb> {
 
 /// A chart of the map on `area`: bounds as axes, obstacles, start, goal and its tolerance, under
 /// its caption (text and colour: a planner's panel is captioned in the planner's colour).
+/// A chart over a map's bounds, in world units.
+type MapChart<'a, 'b> =
+    ChartContext<'b, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
 fn map_chart<'a, 'b>(
     area: &'b Area<'a>,
     problem: &Problem,
     caption: (&str, RGBColor),
-) -> anyhow::Result<ChartContext<'b, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>> {
+) -> anyhow::Result<MapChart<'a, 'b>> {
     let b = &problem.bounds;
     let mut chart = ChartBuilder::on(area)
         .caption(caption.0, (FONT, 18).into_font().color(&caption.1))
@@ -294,25 +298,24 @@ fn construction_panel(
         crossing.len()
     );
     let mut chart = map_chart(panel, problem, (&caption, planner_colour(label)))?;
+    let pixel = world_per_pixel(&chart, problem);
     let xy = |(a, b): ([f64; 2], [f64; 2])| [(a[0], a[1]), (b[0], b[1])];
-    for &(a, b, kind) in &segments {
-        let style = match kind {
-            EdgeKind::Jump => {
-                chart
-                    .draw_series(DashedLineSeries::new(
-                        xy((a, b)),
-                        7,
-                        5,
-                        JUMP_COLOUR.stroke_width(2),
-                    ))
-                    .map_err(err)?;
-                continue;
-            }
-            EdgeKind::LocalStep => STEP_COLOUR.stroke_width(3),
-            _ => continue,
-        };
+    for &(a, b, _) in segments.iter().filter(|s| s.2 == EdgeKind::Jump) {
         chart
-            .draw_series(LineSeries::new(xy((a, b)), style))
+            .draw_series(DashedLineSeries::new(
+                xy((a, b)),
+                7,
+                5,
+                JUMP_COLOUR.stroke_width(2),
+            ))
+            .map_err(err)?;
+    }
+    for walk in walks(&segments) {
+        chart
+            .draw_series(LineSeries::new(
+                thinned(&walk, pixel),
+                STEP_COLOUR.stroke_width(3),
+            ))
             .map_err(err)?;
     }
     for &c in &crossing {
@@ -321,15 +324,55 @@ fn construction_panel(
             .map_err(err)?;
     }
     let colour = planner_colour(label);
+    let points: Vec<(f64, f64)> = graph.vertices.iter().map(|p| (p[0], p[1])).collect();
     chart
         .draw_series(
-            graph
-                .vertices
-                .iter()
-                .map(|p| Circle::new((p[0], p[1]), 2, colour.filled())),
+            thinned(&points, pixel)
+                .into_iter()
+                .map(|p| Circle::new(p, 2, colour.filled())),
         )
         .map_err(err)?;
     Ok(())
+}
+
+/// How many world units one pixel of `chart`'s plotting area spans.
+fn world_per_pixel(chart: &MapChart<'_, '_>, problem: &Problem) -> f64 {
+    let (width, _) = chart.plotting_area().dim_in_pixel();
+    problem.bounds.size().x / f64::from(width.max(1))
+}
+
+/// The local steps as polylines: each run of steps where one ends as the next begins.
+fn walks(segments: &[DrawnEdge]) -> Vec<Vec<(f64, f64)>> {
+    let mut walks: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut end = None;
+    for &(a, b, kind) in segments {
+        if kind != EdgeKind::LocalStep {
+            end = None;
+            continue;
+        }
+        match (end, walks.last_mut()) {
+            (Some(e), Some(walk)) if e == a => walk.push((b[0], b[1])),
+            _ => walks.push(vec![(a[0], a[1]), (b[0], b[1])]),
+        }
+        end = Some(b);
+    }
+    walks
+}
+
+/// `points` without those within `pixel` of the last one kept (the last point always kept):
+/// what a chart can show of a line, without the points a pixel apart that only weigh the file.
+fn thinned(points: &[(f64, f64)], pixel: f64) -> Vec<(f64, f64)> {
+    let mut kept: Vec<(f64, f64)> = Vec::with_capacity(points.len());
+    for (i, &p) in points.iter().enumerate() {
+        let last = i + 1 == points.len();
+        let far = kept
+            .last()
+            .is_none_or(|&(x, y)| (p.0 - x).hypot(p.1 - y) >= pixel);
+        if far || last {
+            kept.push(p);
+        }
+    }
+    kept
 }
 
 /// One trial's path as drawn (through points along its curves, for a curved path), with the
@@ -406,7 +449,11 @@ fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> a
     let colour = planner_colour(&planner.label);
     // One path is drawn solid; many translucent, so agreement shows as depth of colour.
     let alpha = if planner.paths.len() > 1 { 0.3 } else { 1.0 };
-    let xy = |points: &[DVec2]| points.iter().map(|p| (p.x, p.y)).collect::<Vec<_>>();
+    let pixel = world_per_pixel(&chart, problem);
+    let xy = |points: &[DVec2]| {
+        let points: Vec<(f64, f64)> = points.iter().map(|p| (p.x, p.y)).collect();
+        thinned(&points, pixel)
+    };
     for path in &planner.paths {
         if path.valid {
             chart
@@ -501,5 +548,39 @@ mod tests {
                 "{radius_px} px: {sagitta} px"
             );
         }
+    }
+
+    /// Thinning keeps the ends and drops only points within a pixel of the last one kept.
+    #[test]
+    fn thinning_keeps_the_ends_and_points_a_pixel_apart() {
+        let line: Vec<(f64, f64)> = (0..=100).map(|i| (f64::from(i) * 0.1, 0.0)).collect();
+        let kept = thinned(&line, 1.0);
+        assert_eq!(kept.first(), Some(&(0.0, 0.0)));
+        assert_eq!(kept.last(), Some(&(10.0, 0.0)));
+        assert!(kept.len() <= 12, "{}", kept.len());
+        assert!(
+            kept.windows(2)
+                .rev()
+                .skip(1)
+                .all(|w| (w[1].0 - w[0].0) >= 1.0 - 1e-12)
+        );
+        assert_eq!(thinned(&line, 0.01), line);
+    }
+
+    /// Chained local steps are one walk; a jump or a gap starts another.
+    #[test]
+    fn local_steps_chain_into_walks() {
+        let (a, b, c, d) = ([0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [5.0, 5.0]);
+        let step = EdgeKind::LocalStep;
+        let edges = [
+            (a, b, step),
+            (b, c, step),
+            (c, d, EdgeKind::Jump),
+            (d, a, step),
+        ];
+        let walks = walks(&edges);
+        assert_eq!(walks.len(), 2);
+        assert_eq!(walks[0], [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)]);
+        assert_eq!(walks[1], [(5.0, 5.0), (0.0, 0.0)]);
     }
 }
