@@ -12,7 +12,7 @@ use geometry::{Aabb, DVec2, Grid, Obstacle};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use results::EdgeKind;
-use results::figures::{Construction, DrawnEdge};
+use results::figures::Construction;
 use scenario::Problem;
 
 use super::{
@@ -35,8 +35,8 @@ fn map_size(bounds: &Aabb, width: u32) -> (u32, u32) {
 
 /// The obstacle as filled outlines at `px_per_unit` pixels a world unit: one for a shape (a disk
 /// as a polygon whose sides stray a quarter of a pixel from the circle at most,
-/// [`circle_vertices`]), one per rectangle of blocked cells for a grid ([`blocked_rectangles`]:
-/// a 512 x 512 map draws as hundreds of rectangles, not as each of its cells or rows).
+/// [`circle_vertices`]); none for a grid, which the map draws as rectangles of blocked cells
+/// ([`blocked_rectangles`]: a 512 x 512 map as hundreds of them, not as each cell or row).
 fn outlines(obstacle: &Obstacle, px_per_unit: f64) -> Vec<Vec<(f64, f64)>> {
     let corners = |r: &Aabb| r.corners().iter().map(|p| (p.x, p.y)).collect();
     match obstacle {
@@ -54,7 +54,8 @@ fn outlines(obstacle: &Obstacle, px_per_unit: f64) -> Vec<Vec<(f64, f64)>> {
         }
         Obstacle::Rect(r) => vec![corners(r)],
         Obstacle::Polygon(p) => vec![p.points().iter().map(|p| (p.x, p.y)).collect()],
-        Obstacle::Grid(g) => blocked_rectangles(g).iter().map(corners).collect(),
+        // Drawn as rectangles of blocked cells by the map itself.
+        Obstacle::Grid(_) => Vec::new(),
     }
 }
 
@@ -155,6 +156,18 @@ fn map_chart<'a, 'b>(
     let edge = OBSTACLE_FILL.stroke_width(1);
     let (plot_width, _) = chart.plotting_area().dim_in_pixel();
     let px_per_unit = f64::from(plot_width) / b.size().x;
+    for g in problem.obstacles.iter().filter_map(|o| match o {
+        Obstacle::Grid(g) => Some(g),
+        _ => None,
+    }) {
+        // Rectangles, not polygons: `<rect>` is the shortest an SVG says a box in.
+        for r in blocked_rectangles(g) {
+            let corners = [(r.min.x, r.min.y), (r.max.x, r.max.y)];
+            chart
+                .draw_series([Rectangle::new(corners, fill), Rectangle::new(corners, edge)])
+                .map_err(err)?;
+        }
+    }
     for outline in problem
         .obstacles
         .iter()
@@ -310,7 +323,8 @@ fn construction_panel(
             ))
             .map_err(err)?;
     }
-    for walk in walks(&segments) {
+    let steps = segments.iter().filter(|s| s.2 == EdgeKind::LocalStep);
+    for walk in walks(steps.map(|&(a, b, _)| (a, b))) {
         chart
             .draw_series(LineSeries::new(
                 thinned(&walk, pixel),
@@ -318,16 +332,20 @@ fn construction_panel(
             ))
             .map_err(err)?;
     }
-    for &c in &crossing {
+    for walk in walks(crossing.iter().copied()) {
         chart
-            .draw_series(LineSeries::new(xy(c), CROSSING.mix(0.6).stroke_width(6)))
+            .draw_series(LineSeries::new(
+                thinned(&walk, pixel),
+                CROSSING.mix(0.6).stroke_width(6),
+            ))
             .map_err(err)?;
     }
     let colour = planner_colour(label);
     let points: Vec<(f64, f64)> = graph.vertices.iter().map(|p| (p[0], p[1])).collect();
     chart
         .draw_series(
-            thinned(&points, pixel)
+            // Dots 2 px in radius: one every two pixels shows the walk as it is.
+            thinned(&points, 2.0 * pixel)
                 .into_iter()
                 .map(|p| Circle::new(p, 2, colour.filled())),
         )
@@ -341,17 +359,13 @@ fn world_per_pixel(chart: &MapChart<'_, '_>, problem: &Problem) -> f64 {
     problem.bounds.size().x / f64::from(width.max(1))
 }
 
-/// The local steps as polylines: each run of steps where one ends as the next begins.
-fn walks(segments: &[DrawnEdge]) -> Vec<Vec<(f64, f64)>> {
+/// Pieces as polylines: each run of pieces where one ends as the next begins.
+fn walks(pieces: impl IntoIterator<Item = ([f64; 2], [f64; 2])>) -> Vec<Vec<(f64, f64)>> {
     let mut walks: Vec<Vec<(f64, f64)>> = Vec::new();
     let mut end = None;
-    for &(a, b, kind) in segments {
-        if kind != EdgeKind::LocalStep {
-            end = None;
-            continue;
-        }
-        match (end, walks.last_mut()) {
-            (Some(e), Some(walk)) if e == a => walk.push((b[0], b[1])),
+    for (a, b) in pieces {
+        match walks.last_mut() {
+            Some(walk) if end == Some(a) => walk.push((b[0], b[1])),
             _ => walks.push(vec![(a[0], a[1]), (b[0], b[1])]),
         }
         end = Some(b);
@@ -567,18 +581,11 @@ mod tests {
         assert_eq!(thinned(&line, 0.01), line);
     }
 
-    /// Chained local steps are one walk; a jump or a gap starts another.
+    /// Pieces that chain are one walk; a gap (where a jump was) starts another.
     #[test]
     fn local_steps_chain_into_walks() {
         let (a, b, c, d) = ([0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [5.0, 5.0]);
-        let step = EdgeKind::LocalStep;
-        let edges = [
-            (a, b, step),
-            (b, c, step),
-            (c, d, EdgeKind::Jump),
-            (d, a, step),
-        ];
-        let walks = walks(&edges);
+        let walks = walks([(a, b), (b, c), (d, a)]);
         assert_eq!(walks.len(), 2);
         assert_eq!(walks[0], [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)]);
         assert_eq!(walks[1], [(5.0, 5.0), (0.0, 0.0)]);
