@@ -160,11 +160,13 @@ fn map_chart<'a, 'b>(
         Obstacle::Grid(g) => Some(g),
         _ => None,
     }) {
-        // Rectangles, not polygons: `<rect>` is the shortest an SVG says a box in.
+        // Rectangles, not polygons: `<rect>` is the shortest an SVG says a box in. One under
+        // two pixels across is outlined, so a wall one cell thick shows; the rest are filled.
         for r in blocked_rectangles(g) {
             let corners = [(r.min.x, r.min.y), (r.max.x, r.max.y)];
+            let thin = r.size().min_element() * px_per_unit < 2.0;
             chart
-                .draw_series([Rectangle::new(corners, fill), Rectangle::new(corners, edge)])
+                .draw_series([Rectangle::new(corners, if thin { edge } else { fill })])
                 .map_err(err)?;
         }
     }
