@@ -4,6 +4,9 @@
 //! equal the committed one byte for byte. The only words allowed to differ are the commit the
 //! report names itself written at, since the copy is reported by whatever commit runs the test.
 //!
+//! A derived table the repository leaves out for its weight (listed in `.gitignore`) may be
+//! absent from a checkout; where it is present (a folder just regenerated) it is compared too.
+//!
 //! So a change to the report, the trial table or the figures the run records shows up here until
 //! `cargo xtask bench-trials` regenerates the committed folders with it.
 //!
@@ -100,6 +103,31 @@ fn missing_copies(dir: &Path) -> Vec<PathBuf> {
     missing
 }
 
+/// The files under `results/` the repository's `.gitignore` leaves out by name (no pattern).
+fn left_out() -> Vec<PathBuf> {
+    let ignore = std::fs::read_to_string(repository().join(".gitignore")).unwrap();
+    ignore
+        .lines()
+        .filter_map(|line| line.strip_prefix('/'))
+        .filter(|path| path.starts_with("results/") && !path.contains('*'))
+        .map(|path| repository().join(path))
+        .collect()
+}
+
+#[test]
+fn only_derived_tables_are_left_out() {
+    let left_out = left_out();
+    assert!(!left_out.is_empty());
+    for path in left_out {
+        let name = path.file_name().unwrap().to_str().unwrap();
+        assert!(
+            results::directory::DERIVED_FILES.contains(&name),
+            "{} is left out but is not a table the report derives",
+            path.display()
+        );
+    }
+}
+
 /// The files of `dir`'s report that differ from the committed ones when `dir` is copied, given
 /// `extra` files (relative to the copy, with their bytes), and reported again.
 fn differences(dir: &Path, copy: &Path, extra: &[(PathBuf, Vec<u8>)]) -> Vec<String> {
@@ -108,8 +136,11 @@ fn differences(dir: &Path, copy: &Path, extra: &[(PathBuf, Vec<u8>)]) -> Vec<Str
         std::fs::write(copy.join(relative), bytes).unwrap();
     }
     let output = report::report(copy).unwrap_or_else(|e| panic!("{}: {e:#}", dir.display()));
-    let mut differ = Vec::new();
+    let (left_out, mut differ) = (left_out(), Vec::new());
     for file in &output.files {
+        if left_out.contains(&dir.join(file)) && !dir.join(file).exists() {
+            continue;
+        }
         let (ours, theirs) = (
             std::fs::read(copy.join(file)),
             std::fs::read(dir.join(file)),

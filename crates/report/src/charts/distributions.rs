@@ -14,8 +14,8 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::{
-    Area, CROSSING, FONT, Mark, PAPER_COLOUR, Scale, err, log_axis, planner_colour, scaled_tick,
-    side_legend, value_range, with_legend,
+    Area, CROSSING, FONT, Mark, PAPER_COLOUR, Scale, err, finish, log_axis, planner_colour,
+    scaled_tick, side_legend, value_range, with_legend,
 };
 
 /// Below this many values a distribution is drawn as its dots, not as a box.
@@ -64,7 +64,7 @@ pub fn table3_panels(file: &Path, caption: &str, panels: &[Table3Panel]) -> anyh
         table3_panel(area, panel)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 fn bar_colour(bars: &Bars) -> RGBColor {
@@ -247,7 +247,7 @@ pub fn box_plot(
         draw_boxes(&mut chart, series)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 fn box_builder<'a, 'b>(
@@ -453,5 +453,5 @@ pub fn rates(file: &Path, caption: &str, series: &[RateSeries]) -> anyhow::Resul
         chart.draw_series(shapes).map_err(err)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }

@@ -11,7 +11,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::{
-    FONT, Mark, err, log_axis, needs_log, planner_colour, side_legend, tick, value_range,
+    FONT, Mark, err, finish, log_axis, needs_log, planner_colour, side_legend, tick, value_range,
     with_legend,
 };
 
@@ -111,7 +111,7 @@ pub fn convergence(
         draw_convergence(&mut chart, (x_desc, last), series, references)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 /// The grey shade of the `k`-th reference line.
@@ -251,7 +251,7 @@ pub fn sweep(
         draw_sweep_lines(&mut chart, (x_desc, y_desc), lines, pad)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 /// The mesh with its axis descriptions, then every line with its points and intervals.

@@ -16,7 +16,7 @@ use results::figures::Construction;
 use scenario::Problem;
 
 use super::{
-    Area, CROSSING, FONT, GOAL, Mark, OBSTACLE_FILL, START, err, planner_colour, plural,
+    Area, CROSSING, FONT, GOAL, Mark, OBSTACLE_FILL, START, err, finish, planner_colour, plural,
     side_legend, tick, with_legend,
 };
 
@@ -244,7 +244,7 @@ pub fn scenario_map(file: &Path, name: &str, problem: &Problem) -> anyhow::Resul
     let (root, plot, side) = with_legend(file, map_size(&problem.bounds, 620), &entries)?;
     map_chart(&plot, problem, (&format!("Scenario {name}"), BLACK))?;
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 /// `dccppa-path-<name>.svg`: DCCPPA's path as constructed, one panel per variant, local steps and
@@ -286,7 +286,7 @@ pub fn dccppa_construction(
         construction_panel(panel, problem, label, graph)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 fn construction_panel(
@@ -329,7 +329,7 @@ fn construction_panel(
     for walk in walks(steps.map(|&(a, b, _)| (a, b))) {
         chart
             .draw_series(LineSeries::new(
-                thinned(&walk, pixel),
+                simplified(&walk, STRAY_PX * pixel),
                 STEP_COLOUR.stroke_width(3),
             ))
             .map_err(err)?;
@@ -337,7 +337,7 @@ fn construction_panel(
     for walk in walks(crossing.iter().copied()) {
         chart
             .draw_series(LineSeries::new(
-                thinned(&walk, pixel),
+                simplified(&walk, STRAY_PX * pixel),
                 CROSSING.mix(0.6).stroke_width(6),
             ))
             .map_err(err)?;
@@ -376,7 +376,7 @@ fn walks(pieces: impl IntoIterator<Item = ([f64; 2], [f64; 2])>) -> Vec<Vec<(f64
 }
 
 /// `points` without those within `pixel` of the last one kept (the last point always kept):
-/// what a chart can show of a line, without the points a pixel apart that only weigh the file.
+/// enough dots to show a walk, without the dots a pixel apart that only weigh the file.
 fn thinned(points: &[(f64, f64)], pixel: f64) -> Vec<(f64, f64)> {
     let mut kept: Vec<(f64, f64)> = Vec::with_capacity(points.len());
     for (i, &p) in points.iter().enumerate() {
@@ -389,6 +389,49 @@ fn thinned(points: &[(f64, f64)], pixel: f64) -> Vec<(f64, f64)> {
         }
     }
     kept
+}
+
+/// How far a drawn line may stray from the line it draws, pixels: half a pixel, less than the
+/// width of the thinnest line drawn.
+const STRAY_PX: f64 = 0.5;
+
+/// A line through some of `points` that strays from the polyline through all of them by at
+/// most `tolerance` (Ramer-Douglas-Peucker: keep the point farthest from the chord of a stretch
+/// if it lies beyond `tolerance`, and split there). The ends are always kept.
+fn simplified(points: &[(f64, f64)], tolerance: f64) -> Vec<(f64, f64)> {
+    if points.len() < 3 {
+        return points.to_vec();
+    }
+    let mut keep = vec![false; points.len()];
+    keep[0] = true;
+    keep[points.len() - 1] = true;
+    let mut stretches = vec![(0, points.len() - 1)];
+    while let Some((first, last)) = stretches.pop() {
+        let farthest = (first + 1..last)
+            .map(|i| (i, distance_to_piece(points[i], points[first], points[last])))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((i, _)) = farthest.filter(|&(_, d)| d > tolerance) {
+            keep[i] = true;
+            stretches.extend([(first, i), (i, last)]);
+        }
+    }
+    points
+        .iter()
+        .zip(keep)
+        .filter_map(|(&p, k)| k.then_some(p))
+        .collect()
+}
+
+/// Distance from `p` to the piece from `a` to `b` (to `a` when the piece is a point).
+fn distance_to_piece(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let length2 = dx * dx + dy * dy;
+    let t = if length2 > 0.0 {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / length2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p.0 - a.0 - t * dx).hypot(p.1 - a.1 - t * dy)
 }
 
 /// One trial's path as drawn (through points along its curves, for a curved path), with the
@@ -451,7 +494,7 @@ pub fn paths_overlay(
         paths_panel(panel, problem, planner)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
 
 fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> anyhow::Result<()> {
@@ -468,7 +511,7 @@ fn paths_panel(panel: &Area<'_>, problem: &Problem, planner: &PlannerPaths) -> a
     let pixel = world_per_pixel(&chart, problem);
     let xy = |points: &[DVec2]| {
         let points: Vec<(f64, f64)> = points.iter().map(|p| (p.x, p.y)).collect();
-        thinned(&points, pixel)
+        simplified(&points, STRAY_PX * pixel)
     };
     for path in &planner.paths {
         if path.valid {
@@ -581,6 +624,44 @@ mod tests {
                 .all(|w| (w[1].0 - w[0].0) >= 1.0 - 1e-12)
         );
         assert_eq!(thinned(&line, 0.01), line);
+    }
+
+    /// Every point left out lies within the tolerance of the simplified line, the ends are
+    /// kept, a straight run shrinks to its ends and a zigzag wider than the tolerance stays.
+    #[test]
+    fn simplified_lines_stray_at_most_the_tolerance() {
+        let mut rng = geometry::seed::trial_rng(11);
+        for case in 0..200 {
+            let n = 2 + case % 60;
+            let line: Vec<(f64, f64)> = (0..n)
+                .map(|i| {
+                    (
+                        i as f64 * 0.3,
+                        rng.random::<f64>() * f64::from(case as u32 % 4),
+                    )
+                })
+                .collect();
+            let tolerance = 0.05 + f64::from(case as u32 % 7) * 0.1;
+            let kept = simplified(&line, tolerance);
+            assert_eq!(kept.first(), line.first(), "case {case}");
+            assert_eq!(kept.last(), line.last(), "case {case}");
+            for &p in &line {
+                let near = kept
+                    .windows(2)
+                    .map(|w| distance_to_piece(p, w[0], w[1]))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    near <= tolerance + 1e-12,
+                    "case {case}: {p:?} is {near} away"
+                );
+            }
+        }
+        let straight: Vec<(f64, f64)> = (0..100)
+            .map(|i| (f64::from(i), 2.0 * f64::from(i)))
+            .collect();
+        assert_eq!(simplified(&straight, 0.5), [(0.0, 0.0), (99.0, 198.0)]);
+        let zigzag: Vec<(f64, f64)> = (0..20).map(|i| (f64::from(i), f64::from(i % 2))).collect();
+        assert_eq!(simplified(&zigzag, 0.4), zigzag);
     }
 
     /// Pieces that chain are one walk; a gap (where a jump was) starts another.

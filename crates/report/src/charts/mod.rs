@@ -13,6 +13,7 @@ use plotters::coord::Shift;
 use plotters::coord::combinators::{BindKeyPoints, LogCoord, WithKeyPoints};
 use plotters::prelude::*;
 
+mod compact;
 mod distributions;
 mod lines;
 mod maps;
@@ -342,6 +343,16 @@ fn with_legend<'a>(
     root.fill(&WHITE).map_err(err)?;
     let (plot, side) = root.split_horizontally(size.0);
     Ok((root, plot, side))
+}
+
+/// Writes the figure `root` draws to `file`, then rewrites it lighter ([`compact::compacted`]).
+fn finish(root: Area<'_>, file: &Path) -> anyhow::Result<()> {
+    root.present().map_err(err)?;
+    drop(root);
+    let svg = std::fs::read_to_string(file)
+        .map_err(|e| anyhow!("reading back {}: {e}", file.display()))?;
+    std::fs::write(file, compact::compacted(&svg))
+        .map_err(|e| anyhow!("writing {}: {e}", file.display()))
 }
 
 fn plural(n: usize, one: &str, many: &str) -> String {

@@ -9,7 +9,7 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use super::{
-    FONT, Mark, err, log_axis, planner_colour, side_legend, tick, value_range, with_legend,
+    FONT, Mark, err, finish, log_axis, planner_colour, side_legend, tick, value_range, with_legend,
 };
 
 /// Quartiles of one quantity.
@@ -81,5 +81,5 @@ pub fn effort_quality(
             .map_err(err)?;
     }
     side_legend(&side, &entries)?;
-    root.present().map_err(err)
+    finish(root, file)
 }
