@@ -149,7 +149,7 @@ fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
             "path_nodes": r.path_nodes.map(exact),
             "valid": r.valid,
         },
-        "events": rounded(serde_json::to_value(view.events)?),
+        "events": event_table(rounded(serde_json::to_value(view.events)?)),
         "path": rounded(serde_json::to_value(xy(&view.drawn))?),
         "path_poses": rounded(serde_json::to_value(xy(view.path))?),
         "verdict": view.verdict.as_ref().map(|v| json!({
@@ -167,13 +167,13 @@ fn trial_json(view: &TrialView<'_>) -> anyhow::Result<String> {
 }
 
 /// κ at the centres of a [`KAPPA_CELLS`]-square grid over the bounds, row by row from the
-/// bottom, to 4 decimals.
+/// bottom, one character a cell ([`kappa_level`]).
 fn kappa_grid(problem: &Problem, threshold: f64) -> Value {
     let field = dccppa::KappaField::new(problem.world.obstacles());
     let bounds = problem.world.bounds();
     let size = bounds.max - bounds.min;
     let n = KAPPA_CELLS;
-    let values: Vec<f64> = (0..n * n)
+    let levels: String = (0..n * n)
         .map(|k| {
             let (i, j) = (k % n, k / n);
             let at = bounds.min
@@ -181,12 +181,82 @@ fn kappa_grid(problem: &Problem, threshold: f64) -> Value {
                     (i as f64 + 0.5) * size.x / n as f64,
                     (j as f64 + 0.5) * size.y / n as f64,
                 );
-            // κ is infinite on an obstacle's boundary; the page shades anything past 2× the
-            // threshold alike.
-            round_to(field.at(at).min(1e6), 1e4)
+            char::from(KAPPA_ALPHABET[kappa_level(field.at(at), threshold)])
         })
         .collect();
-    json!({ "threshold": threshold, "nx": n, "ny": n, "values": values })
+    json!({ "threshold": threshold, "nx": n, "ny": n, "levels": levels })
+}
+
+/// The characters of κ's 64 levels, level 0 first.
+const KAPPA_ALPHABET: &[u8; 64] =
+    b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz-_";
+
+/// κ as one of 64 levels of [0, 2 × threshold] (the page shades anything past 2× the threshold
+/// alike): 0 to 31 at or below the threshold, 32 to 63 above it, so the page's contour (level
+/// 32 and up) is the exact comparison, and its shading within 1/64 of the range.
+fn kappa_level(kappa: f64, threshold: f64) -> usize {
+    let bucket = |x: f64| ((x * 32.0).floor().max(0.0) as usize).min(31);
+    if kappa > threshold {
+        32 + bucket((kappa - threshold) / threshold)
+    } else {
+        bucket(kappa / threshold)
+    }
+}
+
+/// Events as the page holds them: `{"shapes": [[name, key, ...], ...], "rows": [[shape, value,
+/// ...], ...]}`, each event a row of its values in the order of its shape's keys, its shape
+/// naming the event. Key and event names would otherwise be most of an event's bytes.
+/// [`events_of`] reads it back.
+fn event_table(events: Value) -> Value {
+    let mut shapes: Vec<Vec<Value>> = Vec::new();
+    let rows: Vec<Value> = match events {
+        Value::Array(events) => events
+            .into_iter()
+            .map(|e| event_row(e, &mut shapes))
+            .collect(),
+        _ => Vec::new(),
+    };
+    json!({ "shapes": shapes, "rows": rows })
+}
+
+fn event_row(event: Value, shapes: &mut Vec<Vec<Value>>) -> Value {
+    let Value::Object(mut fields) = event else {
+        return json!([]);
+    };
+    let name = fields.remove("event").unwrap_or(Value::Null);
+    let shape: Vec<Value> = std::iter::once(name)
+        .chain(fields.keys().map(|k| json!(k)))
+        .collect();
+    let index = shapes.iter().position(|s| *s == shape).unwrap_or_else(|| {
+        shapes.push(shape);
+        shapes.len() - 1
+    });
+    std::iter::once(json!(index))
+        .chain(fields.into_iter().map(|(_, v)| v))
+        .collect()
+}
+
+/// The events of a page's trial document as objects, as the page's script reads them from
+/// [`event_table`]'s rows.
+pub fn events_of(document: &Value) -> Vec<Value> {
+    let shapes = document["events"]["shapes"].as_array();
+    let rows = document["events"]["rows"].as_array();
+    let (Some(shapes), Some(rows)) = (shapes, rows) else {
+        return Vec::new();
+    };
+    rows.iter()
+        .filter_map(|row| {
+            let row = row.as_array()?;
+            let shape = shapes.get(usize::try_from(row.first()?.as_u64()?).ok()?)?;
+            let (name, keys) = shape.as_array()?.split_first()?;
+            let fields = keys.iter().zip(&row[1..]);
+            let mut event: serde_json::Map<String, Value> = fields
+                .filter_map(|(k, v)| Some((k.as_str()?.to_string(), v.clone())))
+                .collect();
+            event.insert("event".to_string(), name.clone());
+            Some(Value::Object(event))
+        })
+        .collect()
 }
 
 /// Every number of `value` to 5 decimals: the view draws them, and a trial of 10⁴ events then
@@ -236,4 +306,44 @@ pub fn write_view(dir: &Path, name: &str, input: &TrialInput<'_>) -> anyhow::Res
         events,
         file,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table holds each event's fields in rows of shared shapes and reads back to the same
+    /// objects, in order.
+    #[test]
+    fn events_read_back_from_their_table_as_written() {
+        let events = json!([
+            {"event": "sample", "at": [1.0, 2.0]},
+            {"event": "check", "from": [1.0, 2.0], "to": [3.0, 4.0], "free": true, "shape": "segment"},
+            {"event": "sample", "at": [5.5, 6.0]},
+            {"event": "round", "at": [0.0, 0.0], "t": 0.5},
+        ]);
+        let document = json!({ "events": event_table(events.clone()) });
+        assert_eq!(document["events"]["shapes"].as_array().unwrap().len(), 3);
+        assert_eq!(document["events"]["shapes"][0], json!(["sample", "at"]));
+        assert_eq!(document["events"]["rows"][2], json!([0, [5.5, 6.0]]));
+        assert_eq!(Value::Array(events_of(&document)), events);
+    }
+
+    /// κ's level is above 31 exactly when κ exceeds the threshold, rises with κ, and stays
+    /// within 0 to 63 for κ of 0, past twice the threshold and infinite.
+    #[test]
+    fn kappa_levels_split_exactly_at_the_threshold() {
+        let threshold = 0.5;
+        assert_eq!(kappa_level(threshold, threshold), 31);
+        assert_eq!(kappa_level(threshold + 1e-12, threshold), 32);
+        assert_eq!(kappa_level(0.0, threshold), 0);
+        assert_eq!(kappa_level(2.0 * threshold, threshold), 63);
+        assert_eq!(kappa_level(f64::INFINITY, threshold), 63);
+        let levels: Vec<usize> = (0..=400)
+            .map(|i| kappa_level(f64::from(i) * 0.005, threshold))
+            .collect();
+        assert!(levels.windows(2).all(|w| w[0] <= w[1]));
+        assert_eq!(levels[100], 31);
+        assert_eq!(levels[101], 32);
+    }
 }

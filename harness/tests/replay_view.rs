@@ -84,7 +84,7 @@ fn a_page_stands_alone_with_the_rows_counts_and_every_event() {
     for name in ["samples", "vertices", "edges", "collision_checks"] {
         assert_eq!(doc["row"][name].as_str(), Some(column(name)), "{name}");
     }
-    let events = doc["events"].as_array().unwrap();
+    let events = harness::replay_view::events_of(&doc);
     let samples = events.iter().filter(|e| e["event"] == "sample").count();
     assert_eq!(samples.to_string(), column("samples"));
     assert!(events.len() >= 10_000, "{} events", events.len());
@@ -94,7 +94,10 @@ fn a_page_stands_alone_with_the_rows_counts_and_every_event() {
         page.len(),
         events.len()
     );
-    assert!(doc["kappa"]["values"].as_array().unwrap().len() == 120 * 120);
+    assert_eq!(
+        doc["kappa"]["levels"].as_str().unwrap().chars().count(),
+        120 * 120
+    );
 }
 
 #[test]
@@ -214,7 +217,7 @@ fn waypoint_motion_is_given_from_where_the_map_draws_the_obstacle() {
         serde_json::json!([[1.0, 0.0, 0.0], [3.0, 0.0, 4.0]])
     );
     // rrt-st places its vertices in time, from t = 0.
-    let events = doc["events"].as_array().unwrap();
+    let events = harness::replay_view::events_of(&doc);
     let timed: Vec<f64> = events
         .iter()
         .filter(|e| e["event"] == "vertex")

@@ -66,7 +66,7 @@ fn every_drawn_pair_gets_a_page_with_its_rows_counts_linked_from_the_report() {
                 "{file}: {name}"
             );
         }
-        let events = doc["events"].as_array().unwrap();
+        let events = harness::replay_view::events_of(&doc);
         let samples = events.iter().filter(|e| e["event"] == "sample").count();
         assert_eq!(samples.to_string(), row["samples"], "{file}");
         let link = format!("[{planner}]({file}) ({} events)", events.len());

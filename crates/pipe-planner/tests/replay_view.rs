@@ -60,7 +60,7 @@ fn an_external_planners_events_reach_its_page_and_tally_to_its_row() {
         ),
         (Some("123"), Some("1"))
     );
-    let events = doc["events"].as_array().unwrap();
+    let events = harness::replay_view::events_of(&doc);
     let kind = |name: &str| events.iter().filter(|e| e["event"] == name).count();
     assert_eq!((kind("sample"), kind("check"), kind("path")), (123, 1, 1));
     assert_eq!(events.len(), 125);

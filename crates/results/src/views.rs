@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 /// The folder of a results directory holding the pages.
 pub const VIEWS_DIR: &str = "views";
 
-/// The most events a page is written for: about 1 MB of page (some 75 bytes an event), so a
+/// The most events a page is written for: about 0.6 MB of page (some 50 bytes an event), so a
 /// results folder stays light; `harness replay --html` writes a longer trace's page on request.
 pub const MAX_VIEW_EVENTS: u64 = 12_000;
 

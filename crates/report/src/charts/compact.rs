@@ -1,10 +1,14 @@
 //! An SVG as plotters writes it, lighter: each run of consecutive opaque strokes of one colour
 //! and width (lines, polylines, unfilled rectangles) becomes one `<path>`, and each run of
-//! opaque filled rectangles of one colour one filled `<path>`, with a subpath per element.
+//! opaque filled rectangles and polygons of one colour one filled `<path>`, with a subpath per
+//! element.
 //!
 //! Design choice: only opaque elements merge, and only neighbours, so the picture is the same:
 //! drawing order is kept, and where opaque shapes of one colour overlap the result is that
 //! colour however many times it is painted (translucent ones would darken, so they stay apart).
+//! A filled path paints by the nonzero rule, so every filled subpath turns the same way (a
+//! polygon turning the other way is written backwards): where two overlap, their windings add
+//! and the overlap stays filled, as when each was painted alone.
 //! plotters writes one element a line; any line this does not recognise is kept as it is. A
 //! dashed line of a thousand dashes is then one element, not a thousand.
 
@@ -86,6 +90,13 @@ fn piece(line: &str) -> Option<Piece> {
                 get("y2")?
             ),
         }),
+        "polygon" if get("fill")? != "none" => {
+            let points = get("points")?;
+            Some(Piece {
+                style: Style::Fill(get("fill")?.to_string()),
+                subpath: format!("M{}z", turning_as_rectangles(points)?.join(" ")),
+            })
+        }
         "rect" => {
             let (x, y, w, h) = (get("x")?, get("y")?, get("width")?, get("height")?);
             let subpath = format!("M{x},{y}h{w}v{h}h-{w}z");
@@ -102,6 +113,28 @@ fn piece(line: &str) -> Option<Piece> {
         }
         _ => None,
     }
+}
+
+/// A polygon's `x,y` points in the order that turns as [`piece`]'s rectangles do (clockwise on
+/// the screen, y down: a positive shoelace sum).
+fn turning_as_rectangles(points: &str) -> Option<Vec<&str>> {
+    let mut pairs: Vec<&str> = points.split_whitespace().collect();
+    let xy: Vec<(f64, f64)> = pairs
+        .iter()
+        .map(|p| {
+            let (x, y) = p.split_once(',')?;
+            Some((x.parse().ok()?, y.parse().ok()?))
+        })
+        .collect::<Option<_>>()?;
+    let twice_area: f64 = xy
+        .iter()
+        .zip(xy.iter().cycle().skip(1))
+        .map(|(a, b)| a.0 * b.1 - b.0 * a.1)
+        .sum();
+    if twice_area < 0.0 {
+        pairs.reverse();
+    }
+    Some(pairs)
 }
 
 /// A self-closing element alone on its line: its name and attribute text.
@@ -155,6 +188,25 @@ mod tests {
             "<path fill=\"#DDDDDD\" d=\"M0,0h10v5h-10zM20,0h1v8h-1z\"/>\n\
              <path fill=\"none\" stroke=\"#9A9A9A\" stroke-width=\"1\" d=\"M30,2h4v1h-4z\"/>\n"
         );
+    }
+
+    /// Polygons join the fills of their colour, each turning as a rectangle does: one drawn the
+    /// other way round is written backwards.
+    #[test]
+    fn polygons_join_fills_turning_one_way() {
+        let svg = r##"<rect x="0" y="0" width="2" height="2" opacity="1" fill="#C7C7C7" stroke="none"/>
+<polygon opacity="1" fill="#C7C7C7" points="0,0 4,0 4,4 "/>
+<polygon opacity="1" fill="#C7C7C7" points="0,0 4,4 4,0 "/>
+<polygon opacity="0.5" fill="#C7C7C7" points="0,0 4,4 4,0 "/>
+"##;
+        let out = compacted(svg);
+        let lines: Vec<&str> = out.lines().collect();
+        assert_eq!(
+            lines[0],
+            "<path fill=\"#C7C7C7\" d=\"M0,0h2v2h-2zM0,0 4,0 4,4zM4,0 4,4 0,0z\"/>"
+        );
+        assert!(lines[1].starts_with("<polygon opacity=\"0.5\""));
+        assert_eq!(lines.len(), 2);
     }
 
     /// Translucent elements, other colours or widths, and anything unrecognised end a run and

@@ -14,8 +14,8 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::{
-    Area, CROSSING, FONT, Mark, PAPER_COLOUR, Scale, err, finish, log_axis, planner_colour,
-    scaled_tick, side_legend, value_range, with_legend,
+    Area, BOLD_GRID, CROSSING, FONT, LIGHT_GRID, Mark, PAPER_COLOUR, Scale, err, finish, log_axis,
+    planner_colour, scaled_tick, side_legend, value_range, with_legend,
 };
 
 /// Below this many values a distribution is drawn as its dots, not as a box.
@@ -91,6 +91,8 @@ fn table3_panel(area: &Area<'_>, panel: &Table3Panel) -> anyhow::Result<()> {
         .map_err(err)?;
     chart
         .configure_mesh()
+        .bold_line_style(BOLD_GRID)
+        .light_line_style(LIGHT_GRID)
         .label_style((FONT, 12))
         .axis_desc_style((FONT, 13))
         .x_desc("trial")
@@ -272,6 +274,8 @@ fn mesh<Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
     let labels = labels.to_vec();
     chart
         .configure_mesh()
+        .bold_line_style(BOLD_GRID)
+        .light_line_style(LIGHT_GRID)
         .label_style((FONT, 13))
         .axis_desc_style((FONT, 15))
         .x_desc("planner")

@@ -11,8 +11,8 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::{
-    FONT, Mark, err, finish, log_axis, needs_log, planner_colour, side_legend, tick, value_range,
-    with_legend,
+    BOLD_GRID, FONT, LIGHT_GRID, Mark, err, finish, log_axis, needs_log, planner_colour,
+    side_legend, tick, value_range, with_legend,
 };
 
 /// One anytime planner's best cost over its iterations: at each point of a grid, the quartiles
@@ -131,6 +131,8 @@ fn draw_convergence<X: Ranged<ValueType = f64> + ValueFormatter<f64>>(
 ) -> anyhow::Result<()> {
     chart
         .configure_mesh()
+        .bold_line_style(BOLD_GRID)
+        .light_line_style(LIGHT_GRID)
         .label_style((FONT, 13))
         .axis_desc_style((FONT, 15))
         .x_desc(x_desc)
@@ -267,6 +269,8 @@ fn draw_sweep_lines<Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::Valu
 ) -> anyhow::Result<()> {
     chart
         .configure_mesh()
+        .bold_line_style(BOLD_GRID)
+        .light_line_style(LIGHT_GRID)
         .label_style((FONT, 13))
         .axis_desc_style((FONT, 15))
         .x_desc(x_desc)

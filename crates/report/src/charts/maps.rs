@@ -16,8 +16,8 @@ use results::figures::Construction;
 use scenario::Problem;
 
 use super::{
-    Area, CROSSING, FONT, GOAL, Mark, OBSTACLE_FILL, START, err, finish, planner_colour, plural,
-    side_legend, tick, with_legend,
+    Area, CROSSING, FONT, GOAL, Mark, OBSTACLE_FILL, OBSTACLE_SHADE, START, err, finish,
+    planner_colour, plural, side_legend, tick, with_legend,
 };
 
 /// DCCPPA's construction: local steps and jumps, in greys (no planner's colour), its points in
@@ -152,38 +152,58 @@ fn map_chart<'a, 'b>(
         .draw()
         .map_err(err)?;
     // Filled and outlined, so a wall one cell thick on a 512-cell map still shows as a line.
-    let fill = OBSTACLE_FILL.mix(0.55).filled();
+    // Opaque, so the compacted SVG draws every obstacle's fill as one path and every outline
+    // as another: all fills first, then all outlines, each over the map's white.
+    let fill = OBSTACLE_SHADE.filled();
     let edge = OBSTACLE_FILL.stroke_width(1);
     let (plot_width, _) = chart.plotting_area().dim_in_pixel();
     let px_per_unit = f64::from(plot_width) / b.size().x;
-    for g in problem.obstacles.iter().filter_map(|o| match o {
-        Obstacle::Grid(g) => Some(g),
-        _ => None,
-    }) {
-        // Rectangles, not polygons: `<rect>` is the shortest an SVG says a box in. One under
-        // two pixels across is outlined, so a wall one cell thick shows; the rest are filled.
-        for r in blocked_rectangles(g) {
-            let corners = [(r.min.x, r.min.y), (r.max.x, r.max.y)];
-            let thin = r.size().min_element() * px_per_unit < 2.0;
-            chart
-                .draw_series([Rectangle::new(corners, if thin { edge } else { fill })])
-                .map_err(err)?;
-        }
-    }
-    for outline in problem
+    // Rectangles of blocked cells, not polygons: `<rect>` is the shortest an SVG says a box in.
+    // One under two pixels across is outlined, so a wall one cell thick shows; the rest are
+    // filled.
+    let cells: Vec<(Aabb, bool)> = problem
+        .obstacles
+        .iter()
+        .filter_map(|o| match o {
+            Obstacle::Grid(g) => Some(blocked_rectangles(g)),
+            _ => None,
+        })
+        .flatten()
+        .map(|r| (r, r.size().min_element() * px_per_unit < 2.0))
+        .collect();
+    let shapes: Vec<Vec<(f64, f64)>> = problem
         .obstacles
         .iter()
         .flat_map(|o| outlines(o, px_per_unit))
-    {
-        let mut closed = outline.clone();
-        closed.extend(outline.first().copied());
-        chart
-            .draw_series([
-                Polygon::new(outline, fill).into_dyn(),
-                PathElement::new(closed, edge).into_dyn(),
-            ])
-            .map_err(err)?;
-    }
+        .collect();
+    let rectangle =
+        |r: &Aabb, style| Rectangle::new([(r.min.x, r.min.y), (r.max.x, r.max.y)], style);
+    chart
+        .draw_series(
+            cells
+                .iter()
+                .filter(|c| !c.1)
+                .map(|(r, _)| rectangle(r, fill)),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(shapes.iter().map(|o| Polygon::new(o.clone(), fill)))
+        .map_err(err)?;
+    chart
+        .draw_series(
+            cells
+                .iter()
+                .filter(|c| c.1)
+                .map(|(r, _)| rectangle(r, edge)),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(shapes.iter().map(|o| {
+            let mut closed = o.clone();
+            closed.extend(o.first().copied());
+            PathElement::new(closed, edge)
+        }))
+        .map_err(err)?;
     let (s, g) = (problem.start.position, problem.goal.position);
     let tolerance: Vec<(f64, f64)> = (0..=64)
         .map(|i| {
@@ -228,7 +248,7 @@ fn map_chart<'a, 'b>(
 
 fn map_legend(problem: &Problem) -> Vec<(String, Mark)> {
     let mut entries = vec![
-        ("obstacle".to_string(), Mark::Fill(OBSTACLE_FILL.mix(0.55))),
+        ("obstacle".to_string(), Mark::Fill(OBSTACLE_SHADE.into())),
         ("start".to_string(), Mark::Dot(START)),
         ("goal (circle: tolerance)".to_string(), Mark::Triangle(GOAL)),
     ];

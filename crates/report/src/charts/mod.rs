@@ -182,6 +182,8 @@ pub fn planner_colour(label: &str) -> RGBColor {
 }
 
 const OBSTACLE_FILL: RGBColor = RGBColor(0x9a, 0x9a, 0x9a);
+/// An obstacle's inside: [`OBSTACLE_FILL`] at 55 % on white, opaque.
+const OBSTACLE_SHADE: RGBColor = RGBColor(0xc7, 0xc7, 0xc7);
 
 const START: RGBColor = RGBColor(0x1b, 0x9e, 0x3e);
 
@@ -193,6 +195,10 @@ const CROSSING: RGBColor = RGBColor(0xd0, 0x00, 0x00);
 const PAPER_COLOUR: RGBColor = RGBColor(0x80, 0x80, 0x80);
 
 const FONT: &str = "sans-serif";
+/// Grid lines as the greys plotters' default black at 20 % and 10 % makes on white, but opaque,
+/// so a chart's grid is one path ([`compact`]) rather than a line element each.
+const BOLD_GRID: RGBColor = RGBColor(0xcc, 0xcc, 0xcc);
+const LIGHT_GRID: RGBColor = RGBColor(0xe6, 0xe6, 0xe6);
 
 /// A value axis: linear or logarithmic, for a count (integer ticks) or a measurement.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -9,7 +9,8 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use super::{
-    FONT, Mark, err, finish, log_axis, planner_colour, side_legend, tick, value_range, with_legend,
+    BOLD_GRID, FONT, LIGHT_GRID, Mark, err, finish, log_axis, planner_colour, side_legend, tick,
+    value_range, with_legend,
 };
 
 /// Quartiles of one quantity.
@@ -60,6 +61,8 @@ pub fn effort_quality(
         .map_err(err)?;
     chart
         .configure_mesh()
+        .bold_line_style(BOLD_GRID)
+        .light_line_style(LIGHT_GRID)
         .label_style((FONT, 13))
         .axis_desc_style((FONT, 15))
         .x_desc("CPU time of plan per trial (µs, log scale; machine-dependent)")
