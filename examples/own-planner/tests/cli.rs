@@ -112,8 +112,13 @@ fn runs_replays_and_reports_its_planner() {
     // It records its decisions through a probe, so trial 0 has a step-through page: the start
     // is its first vertex, and its sample events number the row's samples.
     let page = std::fs::read_to_string(out.join("views/paper-figure--one-waypoint.html")).unwrap();
-    assert!(page.contains(r#"{"at":[1.0,1.0],"event":"vertex","id":0}"#));
-    let samples = page.matches(r#""event":"sample""#).count();
+    let document = harness::replay_view::embedded_document(&page).expect("a trial document");
+    let events = harness::replay_view::events_of(&document);
+    assert_eq!(
+        events[0],
+        serde_json::json!({"at": [1.0, 1.0], "event": "vertex", "id": 0})
+    );
+    let samples = events.iter().filter(|e| e["event"] == "sample").count();
     assert_eq!(samples.to_string(), own[0][at("samples")]);
     assert!(report.contains("[one-waypoint](views/paper-figure--one-waypoint.html)"));
 }
