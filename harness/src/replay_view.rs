@@ -318,7 +318,8 @@ mod tests {
     fn events_read_back_from_their_table_as_written() {
         let events = json!([
             {"event": "sample", "at": [1.0, 2.0]},
-            {"event": "check", "from": [1.0, 2.0], "to": [3.0, 4.0], "free": true, "shape": "segment"},
+            {"event": "check", "from": [1.0, 2.0], "to": [3.0, 4.0], "free": true,
+             "shape": "segment"},
             {"event": "sample", "at": [5.5, 6.0]},
             {"event": "round", "at": [0.0, 0.0], "t": 0.5},
         ]);

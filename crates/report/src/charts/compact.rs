@@ -161,10 +161,14 @@ fn attribute<'a>(attributes: &'a str, key: &str) -> Option<&'a str> {
 mod tests {
     use super::*;
 
-    const DASHES: &str = r##"<polyline fill="none" opacity="1" stroke="#2171B5" stroke-width="1" points="1,2 3,4 "/>
-<polyline fill="none" opacity="1" stroke="#2171B5" stroke-width="1" points="5,6 7,8 "/>
-<line opacity="1" stroke="#2171B5" stroke-width="1" x1="9" y1="10" x2="11" y2="12"/>
-"##;
+    const DASHES: &str = concat!(
+        r##"<polyline fill="none" opacity="1" stroke="#2171B5" stroke-width="1" "##,
+        "points=\"1,2 3,4 \"/>\n",
+        r##"<polyline fill="none" opacity="1" stroke="#2171B5" stroke-width="1" "##,
+        "points=\"5,6 7,8 \"/>\n",
+        r##"<line opacity="1" stroke="#2171B5" stroke-width="1" "##,
+        "x1=\"9\" y1=\"10\" x2=\"11\" y2=\"12\"/>\n",
+    );
 
     /// Neighbouring opaque strokes of one style become one path through the same points.
     #[test]
@@ -179,10 +183,17 @@ mod tests {
     /// Rectangles become closed subpaths; outlines and fills of each colour merge apart.
     #[test]
     fn rectangles_become_closed_subpaths_by_style() {
-        let svg = r##"<rect x="0" y="0" width="10" height="5" opacity="1" fill="#DDDDDD" stroke="none"/>
-<rect x="20" y="0" width="1" height="8" opacity="1" fill="#DDDDDD" stroke="none"/>
-<rect x="30" y="2" width="4" height="1" opacity="1" fill="none" stroke="#9A9A9A"/>
-"##;
+        let svg = concat!(
+            r##"<rect x="0" y="0" width="10" height="5" "##,
+            r##"opacity="1" fill="#DDDDDD" stroke="none"/>"##,
+            "\n",
+            r##"<rect x="20" y="0" width="1" height="8" "##,
+            r##"opacity="1" fill="#DDDDDD" stroke="none"/>"##,
+            "\n",
+            r##"<rect x="30" y="2" width="4" height="1" "##,
+            r##"opacity="1" fill="none" stroke="#9A9A9A"/>"##,
+            "\n",
+        );
         assert_eq!(
             compacted(svg),
             "<path fill=\"#DDDDDD\" d=\"M0,0h10v5h-10zM20,0h1v8h-1z\"/>\n\
@@ -194,11 +205,15 @@ mod tests {
     /// other way round is written backwards.
     #[test]
     fn polygons_join_fills_turning_one_way() {
-        let svg = r##"<rect x="0" y="0" width="2" height="2" opacity="1" fill="#C7C7C7" stroke="none"/>
-<polygon opacity="1" fill="#C7C7C7" points="0,0 4,0 4,4 "/>
+        let svg = concat!(
+            r##"<rect x="0" y="0" width="2" height="2" "##,
+            r##"opacity="1" fill="#C7C7C7" stroke="none"/>"##,
+            "\n",
+            r##"<polygon opacity="1" fill="#C7C7C7" points="0,0 4,0 4,4 "/>
 <polygon opacity="1" fill="#C7C7C7" points="0,0 4,4 4,0 "/>
 <polygon opacity="0.5" fill="#C7C7C7" points="0,0 4,4 4,0 "/>
-"##;
+"##,
+        );
         let out = compacted(svg);
         let lines: Vec<&str> = out.lines().collect();
         assert_eq!(
@@ -213,8 +228,14 @@ mod tests {
     /// are kept as written, in order.
     #[test]
     fn translucent_and_unknown_elements_stay_and_keep_the_order() {
-        let translucent = r##"<polyline fill="none" opacity="0.3" stroke="#2171B5" stroke-width="2" points="0,0 1,1 "/>"##;
-        let wider = r##"<line opacity="1" stroke="#2171B5" stroke-width="2" x1="0" y1="0" x2="1" y2="1"/>"##;
+        let translucent = concat!(
+            r##"<polyline fill="none" opacity="0.3" stroke="#2171B5" "##,
+            r##"stroke-width="2" points="0,0 1,1 "/>"##
+        );
+        let wider = concat!(
+            r##"<line opacity="1" stroke="#2171B5" stroke-width="2" "##,
+            r##"x1="0" y1="0" x2="1" y2="1"/>"##
+        );
         let text = "<text x=\"1\" y=\"2\">\nlabel\n</text>";
         let svg = format!("{DASHES}{translucent}\n{text}\n{DASHES}{wider}\n");
         let out = compacted(&svg);
