@@ -235,6 +235,16 @@ fn combined_identity(loaded: &[Input]) -> anyhow::Result<Identity> {
                 first.beta
             );
         }
+        if id.budget != first.budget {
+            bail!(
+                "{} shares the budget {:?} among its planners, {} {:?}: set side by side, \
+                    their planners would not have run on equal terms",
+                shard.dir.display(),
+                id.budget.describe(),
+                loaded[0].dir.display(),
+                first.budget.describe()
+            );
+        }
         if id.time_limit_ms != first.time_limit_ms {
             identity.time_limit_ms = None;
         }

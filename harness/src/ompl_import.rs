@@ -335,6 +335,7 @@ fn record_of(
             TrialStatus::Failed
         },
         failure,
+        stopped_by: None,
         reported_nodes: nodes.unwrap_or(0),
         path_nodes: nodes,
         path_length: length,
@@ -390,6 +391,8 @@ fn progress_of(planner: &LoggedPlanner, run: usize, scenario: &str, label: &str)
                 iteration: i.max(0.0) as u64,
                 cost: c,
                 elapsed_us: time.and_then(read).map(|s| (s * 1e9).round() / 1e3),
+                collision_checks: None,
+                samples: None,
             });
         }
     }
@@ -412,6 +415,7 @@ fn identity_of(
             .unwrap_or(0),
         beta: DEFAULT_BETA,
         optimum_time_limit_ms: results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS,
+        budget: results::Limits::default(),
         time_limit_ms: Some(first.time_limit_s * 1000.0)
             .filter(|ms| ms.is_finite() && *ms > 0.0)
             .map(|ms| ms.round() as u64),

@@ -15,7 +15,9 @@ use std::time::{Duration, Instant};
 
 use judge::{PathMetrics, validate_untimed};
 use planner_core::seed::trial_rng;
-use planner_core::{ChaCha8Rng, Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status};
+use planner_core::{
+    ChaCha8Rng, Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status, StoppedBy,
+};
 
 use crate::registry::simplify;
 use results::record::{PathRow, TraceRow, TrialRecord, TrialStatus};
@@ -42,6 +44,8 @@ pub struct TrialInput<'a> {
     pub beta: f64,
     /// Per-trial time limit.
     pub time_limit: Option<Duration>,
+    /// The limits every planner of the experiment shares.
+    pub limits: planner_core::Limits,
     /// Whether to keep the path rows.
     pub keep_path: bool,
     /// The scenario's optimum, for the `optimal_length` and `length_ratio` columns.
@@ -170,6 +174,7 @@ fn plan_isolated(
     quiet_trial_panics();
     let options = |trace| PlanOptions {
         deadline: input.time_limit.map(|limit| Instant::now() + limit),
+        limits: input.limits,
         record_graph,
         trial: input.trial,
         seed: input.seed,
@@ -306,6 +311,7 @@ fn measure(
         seed,
         status,
         failure,
+        stopped_by: Some(stopped_by(outcome)),
         reported_nodes: outcome.reported_nodes,
         path_nodes: solved.then_some(outcome.path.len() as u64),
         path_length: metrics.map(|m| m.length),
@@ -356,8 +362,7 @@ fn measure(
     } else {
         Vec::new()
     };
-    let trace = outcome
-        .cost_trace
+    let trace = progress(outcome, cpu_us)
         .iter()
         .map(|improvement| TraceRow {
             scenario: input.scenario.to_string(),
@@ -366,6 +371,8 @@ fn measure(
             iteration: improvement.iteration,
             cost: improvement.cost,
             elapsed_us: Some(improvement.elapsed.as_nanos() as f64 / 1000.0),
+            collision_checks: Some(improvement.collision_checks),
+            samples: Some(improvement.samples),
         })
         .collect();
     TrialResult {
@@ -373,6 +380,36 @@ fn measure(
         path,
         trace,
     }
+}
+
+/// What ended the planning of `outcome`: the limit it names, else its answer or its failure.
+fn stopped_by(outcome: &Outcome) -> StoppedBy {
+    match (&outcome.status, outcome.limit) {
+        (_, Some(limit)) => StoppedBy::Limit(limit),
+        (Status::Solved, None) => StoppedBy::Solution,
+        (Status::Failed(Failure::Timeout), None) => StoppedBy::TimeLimit,
+        (Status::Failed(_), None) => StoppedBy::Failure,
+    }
+}
+
+/// The planner's progress for `convergence.csv`: its own improvements, or for a planner that
+/// stops at its first solution that solution, with the counts and CPU time `plan` ended with.
+fn progress(outcome: &Outcome, cpu_us: Option<f64>) -> Vec<planner_core::Improvement> {
+    if !outcome.cost_trace.is_empty() || outcome.status != Status::Solved {
+        return outcome.cost_trace.clone();
+    }
+    let c = &outcome.counters;
+    let route = planner_core::Route {
+        path: outcome.path.clone(),
+        curves: outcome.curves.clone(),
+    };
+    vec![planner_core::Improvement {
+        iteration: c.iterations,
+        cost: route.length(),
+        elapsed: Duration::from_secs_f64(cpu_us.unwrap_or(0.0).max(0.0) / 1e6),
+        collision_checks: c.collision_checks,
+        samples: c.samples,
+    }]
 }
 
 /// Path points per turning radius along a curved path in `paths.csv`.
@@ -451,6 +488,7 @@ mod tests {
             seed: 1,
             beta: 1.0,
             time_limit: None,
+            limits: Default::default(),
             keep_path: true,
             optimal_length: Some(100.0),
         })

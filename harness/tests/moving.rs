@@ -53,6 +53,7 @@ fn trial(scenario: &Scenario, wait: Option<f64>) -> harness::trial::TrialResult 
         seed: 1,
         beta: 1.0,
         time_limit: None,
+        limits: Default::default(),
         keep_path: true,
         optimal_length: None,
     })
@@ -139,6 +140,7 @@ fn rrt_st_solves_the_crossing_with_paths_valid_in_time() {
             seed,
             beta: 1.0,
             time_limit: None,
+            limits: Default::default(),
             keep_path: false,
             optimal_length: None,
         })
@@ -179,6 +181,7 @@ fn replanning_planners_solve_the_crossing_with_valid_timed_paths() {
                 seed,
                 beta: 1.0,
                 time_limit: None,
+                limits: Default::default(),
                 keep_path: true,
                 optimal_length: None,
             });
@@ -227,6 +230,7 @@ fn paths_among_moving_obstacles_are_not_shortcut() {
             seed: 3,
             beta: 1.0,
             time_limit: None,
+            limits: Default::default(),
             keep_path: false,
             optimal_length: None,
         })
@@ -345,6 +349,7 @@ fn a_cars_curves_among_moving_disks_are_judged_as_sampling_sees_them() {
             seed,
             beta: 1.0,
             time_limit: None,
+            limits: Default::default(),
             keep_path: true,
             optimal_length: None,
         });

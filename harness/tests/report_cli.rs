@@ -427,8 +427,11 @@ max_iterations = 400
     // trial without a solution counting as infinite, computed here from convergence.csv.
     let mut last: BTreeMap<u64, f64> = (0..9).map(|t| (t, f64::INFINITY)).collect();
     let mut reader = csv::Reader::from_path(out.join("convergence.csv")).unwrap();
+    // Every planner records its first solution there; the table is of the anytime one.
     for row in reader.records().map(Result::unwrap) {
-        last.insert(row[2].parse().unwrap(), row[4].parse().unwrap());
+        if (&row[0], &row[1]) == ("forest-12", "rrt-star") {
+            last.insert(row[2].parse().unwrap(), row[4].parse().unwrap());
+        }
     }
     let mut finals: Vec<f64> = last.into_values().collect();
     finals.sort_by(f64::total_cmp);

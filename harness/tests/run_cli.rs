@@ -107,6 +107,85 @@ fn one_and_two_threads_write_identical_files() {
     );
 }
 
+/// Under a shared budget of counts, a run's rows are the same on one thread, on two, and from
+/// merged shards; `meta.json` records the budget and the planners' own caps as unbounded (but
+/// a cap the file sets, and the as-coded planner's counts).
+#[test]
+fn a_budgeted_run_is_the_same_on_any_threads_and_shards() {
+    let dir = scratch("budgeted");
+    let text = format!(
+        r#"name = "budgeted"
+seed = 5
+trials = 6
+scenarios = ["{}", "{}"]
+
+[budget]
+collision_checks = 300
+samples = 200
+
+[[planners]]
+id = "rrt-star"
+
+[[planners]]
+id = "prm"
+
+[[planners]]
+id = "dccppa"
+max_iterations = 50
+
+[[planners]]
+id = "rrt-code"
+"#,
+        scenario("walled-goal").display(),
+        scenario("paper-figure").display()
+    );
+    let experiment = dir.join("budgeted.toml");
+    std::fs::write(&experiment, text).unwrap();
+    run_into(&experiment, &dir.join("one"), &["--threads", "1"]);
+    run_into(&experiment, &dir.join("two"), &["--threads", "2"]);
+    assert_same_results(&dir.join("one"), &dir.join("two"));
+    for k in 1..=2 {
+        let shard = ["--shard", &format!("{k}/2")];
+        run_into(&experiment, &dir.join(format!("shard{k}")), &shard);
+    }
+    let merged = dir.join("merged");
+    check(
+        harness()
+            .arg("merge")
+            .args((1..=2).map(|k| dir.join(format!("shard{k}"))))
+            .arg("--out")
+            .arg(&merged)
+            .output()
+            .unwrap(),
+    );
+    assert_same_results(&dir.join("one"), &merged);
+
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("one/meta.json")).unwrap()).unwrap();
+    let identity = &meta["identity"];
+    assert_eq!(
+        identity["budget"],
+        serde_json::json!({"collision_checks": 300, "samples": 200})
+    );
+    let params = |i: usize, name: &str| identity["planners"][i]["params"][name].clone();
+    assert_eq!(params(0, "max_iterations"), serde_json::json!(i64::MAX));
+    assert_eq!(params(1, "max_samples"), serde_json::json!(i64::MAX));
+    assert_eq!(params(2, "max_iterations"), serde_json::json!(50));
+    assert_eq!(params(3, "iterations"), serde_json::json!(1000));
+    // On the walled map nothing solves: each stops by a shared count, dccppa and rrt-code
+    // perhaps by their own iterations first.
+    for row in csv_rows(&dir.join("one/trials.csv")) {
+        let expected: &[&str] = match (row["scenario"].as_str(), row["planner"].as_str()) {
+            ("walled-goal", "dccppa" | "rrt-code") => {
+                &["iterations", "samples", "collision_checks"]
+            }
+            ("walled-goal", _) => &["samples", "collision_checks"],
+            _ => continue,
+        };
+        assert!(expected.contains(&row["stopped_by"].as_str()), "{row:?}");
+    }
+}
+
 #[test]
 fn a_killed_run_resumed_matches_an_uninterrupted_one() {
     let dir = scratch("resume");
@@ -478,8 +557,10 @@ fn planners_run_only_on_their_own_scenarios_and_such_shards_merge() {
     assert!(!summary.contains("paper-code,rrt-connect-dubins,"));
 }
 
-/// Every trial of an anytime planner in `dir/convergence.csv` falls strictly and ends at the
-/// length of the path its `trials.csv` row reports (to rounding); no other planner has rows.
+/// Every solved trial has its progress in `dir/convergence.csv` and no failed one does: its
+/// cost falls strictly while its iterations, checks and samples never fall, and it ends at the
+/// length of the path its `trials.csv` row reports (to rounding); a planner that stops at its
+/// first solution has that one row.
 fn assert_traces_end_at_the_paths(dir: &Path) {
     let mut lengths = std::collections::BTreeMap::new();
     let mut trials = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
@@ -487,28 +568,34 @@ fn assert_traces_end_at_the_paths(dir: &Path) {
         if &row[4] == "solved" {
             lengths.insert(
                 (row[0].to_string(), row[1].to_string(), row[2].to_string()),
-                row[8].to_string(),
+                row[9].to_string(),
             );
         }
     }
-    let mut traces: std::collections::BTreeMap<_, Vec<(u64, f64)>> = Default::default();
+    type Progress = (u64, f64, u64, u64);
+    let mut traces: std::collections::BTreeMap<_, Vec<Progress>> = Default::default();
     let mut reader = csv::Reader::from_path(dir.join("convergence.csv")).unwrap();
     for row in reader.records().map(Result::unwrap) {
-        assert_eq!(
-            &row[1], "rrt-star",
-            "only the anytime planner records its cost"
-        );
+        let number = |i: usize| row[i].parse::<u64>().unwrap();
         traces
             .entry((row[0].to_string(), row[1].to_string(), row[2].to_string()))
             .or_default()
-            .push((row[3].parse().unwrap(), row[4].parse().unwrap()));
+            .push((number(3), row[4].parse().unwrap(), number(6), number(7)));
     }
-    assert!(!traces.is_empty());
+    assert_eq!(
+        traces.keys().collect::<Vec<_>>(),
+        lengths.keys().collect::<Vec<_>>(),
+        "the trials with progress are the solved ones"
+    );
     for (key, trace) in &traces {
+        let rises = |w: &[Progress]| w[0].0 < w[1].0 && w[0].2 <= w[1].2 && w[0].3 <= w[1].3;
         assert!(
-            trace.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 > w[1].1),
+            trace.windows(2).all(|w| rises(w) && w[0].1 > w[1].1),
             "{key:?}: {trace:?}"
         );
+        if key.1 != "rrt-star" {
+            assert_eq!(trace.len(), 1, "{key:?} stops at its first solution");
+        }
         // The planner sums its edges' lengths, the row its path's segments: equal to rounding.
         let length: f64 = lengths[key].parse().unwrap();
         assert!(

@@ -62,7 +62,7 @@ impl Planner for DccppaCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let kappa = KappaField::new(problem.world.obstacles());
         let goal = problem.goal.position;
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(&problem.world, options.trace.as_ref());
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
@@ -76,7 +76,7 @@ impl Planner for DccppaCode {
             if d <= problem.goal_tolerance {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+            if let Some(reason) = budget.exhausted(&probe.counters) {
                 break Some(reason);
             }
             probe.counters.iterations += 1;
@@ -128,5 +128,6 @@ impl Planner for DccppaCode {
         };
 
         walk_outcome(path, Vec::new(), &jumps, failure, &probe, options)
+            .with_limit(budget.reached())
     }
 }

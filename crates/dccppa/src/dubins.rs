@@ -30,7 +30,7 @@ use crate::kappa::KappaField;
 use planner_core::steer::steering_for;
 use planner_core::trace::xy;
 use planner_core::{
-    Budget, ChaCha8Rng, Curve, DVec2, Dubins, EdgeKind, Event, Failure, Outcome, ParamError,
+    Budget, ChaCha8Rng, Curve, DVec2, Dubins, EdgeKind, Event, Failure, Limit, Outcome, ParamError,
     PlanOptions, Planner, PlannerConfig, Probe, Problem, State, Steering, World,
 };
 use serde::{Deserialize, Serialize};
@@ -63,7 +63,8 @@ impl Planner for DccppaDubins {
         let goal = State::of(problem.goal);
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal.position || kappa.at(p) <= params.threshold;
-        let mut budget = Budget::new(params.max_iterations, options);
+        let mut budget = Budget::iterations(params.max_iterations, options)
+            .capped(Limit::Samples, params.max_samples);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let mut states = Vec::with_capacity(128);
         states.push(State::of(problem.start));
@@ -79,7 +80,7 @@ impl Planner for DccppaDubins {
             if remaining == 0.0 {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+            if let Some(reason) = budget.exhausted(&probe.counters) {
                 break Some(reason);
             }
             probe.counters.iterations += 1;
@@ -119,7 +120,7 @@ impl Planner for DccppaDubins {
                 rng,
                 (current, goal),
                 (&acceptable, &kappa),
-                &mut probe,
+                (&mut probe, &mut budget),
             ) {
                 Ok(found) => found,
                 Err(reason) => break 'search Some(reason),
@@ -150,13 +151,13 @@ impl Planner for DccppaDubins {
         };
 
         let path = states.iter().map(|s| s.pose()).collect();
-        walk_outcome(path, curves, &jumps, failure, &probe, options)
+        walk_outcome(path, curves, &jumps, failure, &probe, options).with_limit(budget.reached())
     }
 }
 
 impl DccppaDubins {
     /// The global search from `current`: up to `attempts` candidates facing the goal, the first
-    /// acceptable one joined by a free Dubins curve; `Err` when the sample budget runs out.
+    /// acceptable one joined by a free Dubins curve; `Err` when the budget runs out.
     fn jump(
         &self,
         steering: &Dubins,
@@ -164,15 +165,15 @@ impl DccppaDubins {
         rng: &mut ChaCha8Rng,
         (current, goal): (State, State),
         (acceptable, kappa): (&impl Fn(DVec2) -> bool, &KappaField),
-        probe: &mut Probe,
+        (probe, budget): (&mut Probe, &mut Budget),
     ) -> Result<Option<(State, Curve)>, Failure> {
         let params = &self.0;
         let toward_goal = goal.position - current.position;
         let d = toward_goal.length();
         let direction = geometry::trig::atan2(toward_goal.y, toward_goal.x);
         for attempt in 0..params.attempts {
-            if probe.counters.samples >= params.max_samples {
-                return Err(Failure::Budget);
+            if let Some(reason) = budget.exhausted(&probe.counters) {
+                return Err(reason);
             }
             let position = params.jump_candidate(rng, current.position, direction, d, attempt);
             probe.sample(position);

@@ -34,7 +34,7 @@ use std::f64::consts::PI;
 use crate::kappa::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
-    Budget, ChaCha8Rng, DVec2, EdgeKind, Event, Failure, Outcome, ParamError, PlanOptions, Planner,
+    Budget, ChaCha8Rng, DVec2, EdgeKind, Event, Limit, Outcome, ParamError, PlanOptions, Planner,
     PlannerConfig, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
@@ -117,7 +117,8 @@ impl Planner for Dccppa {
         let goal = problem.goal.position;
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal || kappa.at(p) <= self.threshold;
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options)
+            .capped(Limit::Samples, self.max_samples);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let mut current = problem.start.position;
         let mut path = Vec::with_capacity(128);
@@ -137,7 +138,7 @@ impl Planner for Dccppa {
             if d <= problem.goal_tolerance {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+            if let Some(reason) = budget.exhausted(&probe.counters) {
                 break Some(reason);
             }
             probe.counters.iterations += 1;
@@ -160,8 +161,8 @@ impl Planner for Dccppa {
             let heading = geometry::trig::atan2(to_goal.y, to_goal.x);
             let mut found = None;
             for attempt in 0..self.attempts {
-                if probe.counters.samples >= self.max_samples {
-                    break 'search Some(Failure::Budget);
+                if let Some(reason) = budget.exhausted(&probe.counters) {
+                    break 'search Some(reason);
                 }
                 let candidate = self.jump_candidate(rng, current, heading, d, attempt);
                 probe.sample(candidate);
@@ -206,6 +207,7 @@ impl Planner for Dccppa {
         };
 
         walk_outcome(path, Vec::new(), &jumps, failure, &probe, options)
+            .with_limit(budget.reached())
     }
 }
 

@@ -25,7 +25,7 @@ pub mod steer;
 pub mod trace;
 
 pub use geometry::{sampling, seed};
-pub use results::{EdgeKind, Failure, UnknownFailure};
+pub use results::{EdgeKind, Failure, Limit, Limits, StoppedBy, UnknownFailure};
 
 pub use outcome::{Counters, Edge, Graph, Improvement, Outcome, Route, Status};
 pub use planner::{Budget, Deadline, ParamError, PlanOptions, Planner, PlannerConfig};

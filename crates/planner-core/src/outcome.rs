@@ -12,7 +12,7 @@ use glam::DVec2;
 
 use geometry::Curve;
 use geometry::Pose;
-use results::{EdgeKind, Failure};
+use results::{EdgeKind, Failure, Limit};
 
 /// Whether a planner found a path.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -87,17 +87,25 @@ pub struct Outcome {
     /// For a planner that plans in time: when the robot is at each pose of `path`, from 0.
     /// Empty for an untimed path, which the judge drives at the problem's top speed from t = 0.
     pub times: Vec<f64>,
+    /// The limit that ended planning ([`crate::Budget::reached`]), if one did: for an anytime
+    /// planner's solution as for a failure.
+    pub limit: Option<Limit>,
 }
 
-/// One improvement of an anytime planner's best solution.
+/// One improvement of an anytime planner's best solution (the first solution included), with
+/// the planner's counts when it happened ([`crate::Budget::progress`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Improvement {
     /// The planner's iteration when it happened.
     pub iteration: u64,
     /// The best cost (path length) from then on.
     pub cost: f64,
-    /// Wall-clock time from the start of `plan` (machine-dependent, unlike the other two).
+    /// CPU time from the start of `plan` (machine-dependent, unlike the counts).
     pub elapsed: Duration,
+    /// Collision checks made by then.
+    pub collision_checks: u64,
+    /// Samples drawn by then.
+    pub samples: u64,
 }
 
 /// A path as poses and the curves joining them (none: straight segments), as in [`Outcome`].
@@ -138,6 +146,7 @@ impl Outcome {
             simplified: None,
             process_cpu: None,
             times: Vec::new(),
+            limit: None,
         }
     }
 
@@ -167,6 +176,11 @@ impl Outcome {
     /// The same outcome with the time at each pose of its path.
     pub fn with_times(self, times: Vec<f64>) -> Self {
         Self { times, ..self }
+    }
+
+    /// The same outcome stopped by `limit` (none: by its answer or its own reason).
+    pub fn with_limit(self, limit: Option<Limit>) -> Self {
+        Self { limit, ..self }
     }
 
     /// The same outcome with the best cost's improvements.

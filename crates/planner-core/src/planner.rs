@@ -8,16 +8,16 @@
 //! seed). Everything a planner reports is data in [`Outcome`]; judging the path (validity,
 //! metrics) is left to the judge (`judge`), never to the planner itself.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use crate::outcome::Outcome;
+use crate::outcome::{Counters, Improvement, Outcome};
 use crate::problem::Problem;
 use crate::trace::Trace;
-use results::Failure;
+use results::{Failure, Limit, Limits};
 
 /// A path planner. Implementations must be deterministic given the generator's state.
 pub trait Planner: Send + Sync {
@@ -136,6 +136,8 @@ impl Deadline {
 pub struct PlanOptions {
     /// Give up with [`Failure::Timeout`] once this instant has passed.
     pub deadline: Option<Instant>,
+    /// The limits every planner of the experiment shares ([`Budget`] checks them).
+    pub limits: Limits,
     /// Fill [`Outcome::graph`] with the explored vertices and edges (costs memory).
     pub record_graph: bool,
     /// The trial's index in its experiment, for planners that pass it on (an external process).
@@ -148,33 +150,145 @@ pub struct PlanOptions {
     pub trace: Option<Trace>,
 }
 
-/// A planner's hard budget: a cap on a count it keeps (iterations or samples) and the trial's
-/// deadline, checked together at the top of its main loop.
+/// The CPU time this thread has used since the clock was made.
+#[derive(Clone, Debug)]
+struct CpuClock(Option<Duration>);
+
+impl CpuClock {
+    fn start() -> Self {
+        Self(thread_cpu())
+    }
+
+    fn elapsed(&self) -> Duration {
+        self.0
+            .zip(thread_cpu())
+            .map_or(Duration::ZERO, |(start, now)| now.saturating_sub(start))
+    }
+}
+
+fn thread_cpu() -> Option<Duration> {
+    cpu_time::ThreadTime::try_now()
+        .ok()
+        .map(|t| t.as_duration())
+}
+
+/// A planner's hard budget: its own caps on counts it keeps (iterations, samples), the
+/// experiment's shared [`Limits`] and the trial's deadline, checked together at the top of its
+/// main loop. Planning stops at the first reached, and the budget remembers which
+/// ([`Budget::reached`]) for the `stopped_by` column. It also stamps the planner's progress
+/// ([`Budget::progress`]) with the CPU time since it was made.
 #[derive(Clone, Debug)]
 pub struct Budget {
-    limit: u64,
+    /// Each count's cap: the lower of the planner's own and the shared one.
+    caps: [(Limit, Option<u64>); 3],
+    cpu_limit: Option<Duration>,
     deadline: Deadline,
+    clock: CpuClock,
+    calls: u32,
+    reached: Option<Limit>,
 }
 
 impl Budget {
-    /// At most `limit` of the counted units, and the deadline of `options`.
-    pub fn new(limit: u64, options: &PlanOptions) -> Self {
+    /// The limits and deadline of `options` alone: for a planner without a cap of its own.
+    pub fn shared(options: &PlanOptions) -> Self {
+        let limits = options.limits;
         Self {
-            limit,
+            caps: [
+                (Limit::Iterations, limits.iterations),
+                (Limit::Samples, limits.samples),
+                (Limit::CollisionChecks, limits.collision_checks),
+            ],
+            cpu_limit: limits
+                .time_ms
+                .map(|ms| Duration::from_secs_f64(ms / 1000.0)),
             deadline: Deadline::new(options),
+            clock: CpuClock::start(),
+            calls: 0,
+            reached: None,
         }
     }
 
-    /// Why the planner must stop having used `used` units, if it must: [`Failure::Budget`] once
-    /// `used` reaches the limit, else [`Failure::Timeout`] once the deadline has passed.
+    /// At most `cap` iterations of the planner's own, the limits and deadline of `options`.
+    pub fn iterations(cap: u64, options: &PlanOptions) -> Self {
+        Self::shared(options).capped(Limit::Iterations, cap)
+    }
+
+    /// At most `cap` samples of the planner's own, the limits and deadline of `options`.
+    pub fn samples(cap: u64, options: &PlanOptions) -> Self {
+        Self::shared(options).capped(Limit::Samples, cap)
+    }
+
+    /// The same budget with at most `cap` of `limit`'s count, besides its other caps.
+    pub fn capped(mut self, limit: Limit, cap: u64) -> Self {
+        for (kind, current) in &mut self.caps {
+            if *kind == limit {
+                *current = Some(current.map_or(cap, |c| c.min(cap)));
+            }
+        }
+        self
+    }
+
+    /// Why the planner must stop having done `used`, if it must: [`Failure::Budget`] once a
+    /// count reaches its cap (iterations, then samples, then collision checks, when several
+    /// are reached at once) or the CPU time its limit, else [`Failure::Timeout`] once the
+    /// deadline has passed. The clocks are read on every 64th call.
     #[inline]
-    pub fn exhausted(&mut self, used: u64) -> Option<Failure> {
-        if used >= self.limit {
-            Some(Failure::Budget)
-        } else if self.deadline.passed() {
-            Some(Failure::Timeout)
-        } else {
-            None
+    pub fn exhausted(&mut self, used: &Counters) -> Option<Failure> {
+        let count = |limit| match limit {
+            Limit::Iterations => used.iterations,
+            Limit::Samples => used.samples,
+            Limit::CollisionChecks => used.collision_checks,
+            Limit::CpuTime => 0,
+        };
+        let reached = self
+            .caps
+            .iter()
+            .find(|&&(limit, cap)| cap.is_some_and(|cap| count(limit) >= cap))
+            .map(|&(limit, _)| limit);
+        if let Some(limit) = reached.or_else(|| self.out_of_cpu()) {
+            self.reached = Some(limit);
+            return Some(Failure::Budget);
+        }
+        self.deadline.passed().then_some(Failure::Timeout)
+    }
+
+    fn out_of_cpu(&mut self) -> Option<Limit> {
+        let limit = self.cpu_limit?;
+        self.calls = self.calls.wrapping_add(1);
+        (self.calls.is_multiple_of(64) && self.clock.elapsed() >= limit).then_some(Limit::CpuTime)
+    }
+
+    /// The shared limits left after `used` (and the CPU time spent so far): what a planner
+    /// called within this one (a replanning round) may still use.
+    pub fn remaining(&self, used: &Counters) -> Limits {
+        let left = |limit: Limit, count: u64| {
+            let cap = self.caps.iter().find(|c| c.0 == limit).and_then(|c| c.1)?;
+            Some(cap.saturating_sub(count))
+        };
+        Limits {
+            time_ms: self
+                .cpu_limit
+                .map(|l| l.saturating_sub(self.clock.elapsed()).as_secs_f64() * 1000.0),
+            collision_checks: left(Limit::CollisionChecks, used.collision_checks),
+            samples: left(Limit::Samples, used.samples),
+            iterations: left(Limit::Iterations, used.iterations),
+        }
+    }
+
+    /// The limit that stopped the planner, if one did.
+    pub fn reached(&self) -> Option<Limit> {
+        self.reached
+    }
+
+    /// The planner's progress now: its best cost `cost`, its counts and the CPU time since
+    /// the budget was made.
+    pub fn progress(&self, used: &Counters, cost: f64) -> Improvement {
+        Improvement {
+            iteration: used.iterations,
+            cost,
+            elapsed: self.clock.elapsed(),
+            collision_checks: used.collision_checks,
+            samples: used.samples,
         }
     }
 }
@@ -187,16 +301,78 @@ mod tests {
 
     #[test]
     fn a_budget_runs_out_at_its_limit_and_never_without_a_deadline() {
-        let mut budget = Budget::new(3, &PlanOptions::default());
-        assert_eq!((0..3).filter_map(|used| budget.exhausted(used)).count(), 0);
-        assert_eq!(budget.exhausted(3), Some(Failure::Budget));
+        let mut budget = Budget::iterations(3, &PlanOptions::default());
+        let used = |iterations| Counters {
+            iterations,
+            ..Counters::default()
+        };
+        assert_eq!((0..3).filter_map(|n| budget.exhausted(&used(n))).count(), 0);
+        assert_eq!(budget.reached(), None);
+        assert_eq!(budget.exhausted(&used(3)), Some(Failure::Budget));
+        assert_eq!(budget.reached(), Some(Limit::Iterations));
         let past = PlanOptions {
             deadline: Some(Instant::now()),
             ..PlanOptions::default()
         };
-        let mut late = Budget::new(u64::MAX, &past);
-        let first = (0..1000).find_map(|used| late.exhausted(used));
-        assert_eq!(first, Some(Failure::Timeout));
+        let mut late = Budget::iterations(u64::MAX, &past);
+        let first = (0..1000).find_map(|n| late.exhausted(&used(n)));
+        assert_eq!((first, late.reached()), (Some(Failure::Timeout), None));
+    }
+
+    /// A shared limit stops a planner whose own cap is far off, and names its kind; with two
+    /// reached at once, iterations are named before samples and samples before checks.
+    #[test]
+    fn shared_limits_stop_at_the_first_reached_and_say_which() {
+        let options = PlanOptions {
+            limits: Limits {
+                collision_checks: Some(10),
+                samples: Some(100),
+                ..Limits::default()
+            },
+            ..PlanOptions::default()
+        };
+        let mut budget = Budget::iterations(1000, &options);
+        let mut used = Counters::default();
+        while budget.exhausted(&used).is_none() {
+            used.iterations += 1;
+            used.collision_checks += 2;
+            used.samples += 1;
+        }
+        assert_eq!(
+            (used.iterations, budget.reached()),
+            (5, Some(Limit::CollisionChecks))
+        );
+        let mut both = Budget::samples(5, &options);
+        let at_once = Counters {
+            samples: 100,
+            collision_checks: 10,
+            ..Counters::default()
+        };
+        assert_eq!(both.exhausted(&at_once), Some(Failure::Budget));
+        assert_eq!(both.reached(), Some(Limit::Samples));
+    }
+
+    /// A CPU-time limit stops a busy loop once the thread has spent it.
+    #[test]
+    fn a_cpu_limit_stops_a_busy_loop() {
+        let options = PlanOptions {
+            limits: Limits {
+                time_ms: Some(5.0),
+                ..Limits::default()
+            },
+            ..PlanOptions::default()
+        };
+        let mut budget = Budget::shared(&options);
+        let mut used = Counters::default();
+        let mut spin = 0u64;
+        while budget.exhausted(&used).is_none() {
+            used.iterations += 1;
+            for k in 0..1000u64 {
+                spin = spin.wrapping_mul(31).wrapping_add(k);
+            }
+        }
+        assert_eq!(budget.reached(), Some(Limit::CpuTime), "{spin}");
+        assert!(budget.progress(&used, 1.0).elapsed >= Duration::from_millis(5));
     }
 
     #[test]

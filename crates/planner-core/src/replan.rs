@@ -25,7 +25,7 @@ use geometry::{DVec2, Pose};
 use rand_chacha::ChaCha8Rng;
 
 use crate::outcome::{Counters, Outcome, Status};
-use crate::planner::{Deadline, PlanOptions, Planner};
+use crate::planner::{Budget, PlanOptions, Planner};
 use crate::problem::Problem;
 use crate::trace::{Checked, Event, Trace, xy};
 use collision::{TimedWorld, World};
@@ -263,7 +263,8 @@ impl Replanning {
     ) -> Outcome {
         let mut counters = Counters::default();
         let moving = checks.moving;
-        let mut deadline = Deadline::new(options);
+        // The shared limits hold for the trial as a whole: each round gets what is left.
+        let mut budget = Budget::shared(options);
         let mut driven = Driven {
             poses: vec![problem.start],
             times: vec![0.0],
@@ -276,8 +277,8 @@ impl Replanning {
                 return Outcome::solved(driven.poses, Vec::new(), counters)
                     .with_times(driven.times);
             }
-            if deadline.passed() {
-                return Outcome::failed(Failure::Timeout, counters);
+            if let Some(reason) = budget.exhausted(&counters) {
+                return Outcome::failed(reason, counters).with_limit(budget.reached());
             }
             if let Some(trace) = checks.trace {
                 trace.push(Event::Round {
@@ -296,7 +297,11 @@ impl Replanning {
                 speed: problem.speed,
                 moving: None,
             };
-            let round = self.inner.plan(&frozen, rng, options);
+            let left = PlanOptions {
+                limits: budget.remaining(&counters),
+                ..options.clone()
+            };
+            let round = self.inner.plan(&frozen, rng, &left);
             add(&mut counters, &round.counters);
             // What is left of the last plan stands when it is still free and no longer.
             let kept_free = kept.len() > 1
@@ -317,7 +322,7 @@ impl Replanning {
                 Status::Failed(reason) => {
                     failed_rounds += 1;
                     if failed_rounds >= MAX_FAILED_ROUNDS {
-                        return Outcome::failed(reason, counters);
+                        return Outcome::failed(reason, counters).with_limit(round.limit);
                     }
                     Vec::new()
                 }

@@ -14,7 +14,7 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    ChaCha8Rng, Deadline, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions,
+    Budget, ChaCha8Rng, Edge, EdgeKind, Failure, Graph, Limit, Outcome, ParamError, PlanOptions,
     Planner, PlannerConfig, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
@@ -50,12 +50,13 @@ impl PlannerConfig for PrmCode {
 impl Planner for PrmCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
-        let mut deadline = Deadline::new(options);
+        // The script draws all its samples; only a shared budget or the deadline ends it sooner.
+        let mut budget = Budget::shared(options);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let mut points = vec![problem.start.position, problem.goal.position];
         for _ in 0..self.samples {
-            if deadline.passed() {
-                return Outcome::failed(Failure::Timeout, probe.counters);
+            if let Some(reason) = budget.exhausted(&probe.counters) {
+                return Outcome::failed(reason, probe.counters).with_limit(budget.reached());
             }
             probe.counters.iterations += 1;
             let p = uniform_point(rng, world.bounds());
@@ -130,6 +131,7 @@ impl Planner for PrmCode {
         Outcome::of(route, counters)
             .reporting(edges)
             .with_graph(graph)
+            .with_limit(Some(Limit::Samples))
     }
 }
 

@@ -124,7 +124,7 @@ impl Planner for Prm {
             counters.vertices = 1;
             return Outcome::solved(vec![problem.start], Vec::new(), counters);
         }
-        let mut budget = Budget::new(self.max_samples, options);
+        let mut budget = Budget::samples(self.max_samples, options);
         let mut roadmap = Roadmap::new(world.bounds(), self.neighbors as usize);
         roadmap.insert(start, &mut probe);
         roadmap.insert(goal, &mut probe);
@@ -133,7 +133,7 @@ impl Planner for Prm {
             if roadmap.components.find(0) == roadmap.components.find(1) {
                 break Ok(());
             }
-            if let Some(reason) = budget.exhausted(probe.counters.samples) {
+            if let Some(reason) = budget.exhausted(&probe.counters) {
                 break Err(reason);
             }
             probe.counters.iterations += 1;
@@ -159,7 +159,9 @@ impl Planner for Prm {
         let graph = options
             .record_graph
             .then(|| roadmap_graph(points, &roadmap.adjacency));
-        Outcome::of(route, counters).with_graph(graph)
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_limit(budget.reached())
     }
 }
 

@@ -52,13 +52,13 @@ impl Planner for PrmStar {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
         let mut probe = Probe::new(world, options.trace.as_ref());
-        let mut budget = Budget::new(self.max_samples, options);
+        let mut budget = Budget::samples(self.max_samples, options);
         let mut roadmap = Roadmap::new(world.bounds(), 1);
         let k_of = |n: usize| (self.k_factor * E * 1.5 * (n.max(2) as f64).ln()).ceil() as usize;
         roadmap.insert(start, &mut probe);
         roadmap.k = k_of(2);
         roadmap.insert(goal, &mut probe);
-        while budget.exhausted(probe.counters.samples).is_none() {
+        while budget.exhausted(&probe.counters).is_none() {
             probe.counters.iterations += 1;
             let p = uniform_point(rng, world.bounds());
             probe.sample(p);
@@ -91,6 +91,8 @@ impl Planner for PrmStar {
             probe.found(&path, &[]);
             Ok((path, Vec::new()))
         };
-        Outcome::of(route, counters).with_graph(graph)
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_limit(budget.reached())
     }
 }

@@ -114,7 +114,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut probe = Probe::new(world, options.trace.as_ref());
-        let mut budget = Budget::new(self.max_samples, options);
+        let mut budget = Budget::samples(self.max_samples, options);
         let mut roadmap = Roadmap {
             steering: steering.clone(),
             states: Vec::new(),
@@ -137,7 +137,7 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                 {
                     break Ok(found);
                 }
-                if let Some(reason) = budget.exhausted(probe.counters.samples) {
+                if let Some(reason) = budget.exhausted(&probe.counters) {
                     break Err(reason);
                 }
                 probe.counters.iterations += 1;
@@ -184,6 +184,8 @@ impl<S: Steering> Planner for SteeredPrm<S> {
                 })
                 .collect(),
         });
-        Outcome::of(route, counters).with_graph(graph)
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_limit(budget.reached())
     }
 }

@@ -17,8 +17,8 @@
 
 use geometry::curve::{Motion, Piece};
 use planner_core::{
-    ChaCha8Rng, Counters, Curve, DVec2, Deadline, EdgeKind, Failure, Obstacle, Outcome, ParamError,
-    PlanOptions, Planner, PlannerConfig, Pose, Probe, Problem, State,
+    Budget, ChaCha8Rng, Counters, Curve, DVec2, Deadline, EdgeKind, Failure, Obstacle, Outcome,
+    ParamError, PlanOptions, Planner, PlannerConfig, Pose, Probe, Problem, State,
 };
 use serde::{Deserialize, Serialize};
 
@@ -75,14 +75,18 @@ impl Planner for GridAstar {
             let why = "grid-astar needs the start and goal inside the grid";
             return Outcome::failed(Failure::Unsupported(why.into()), counters);
         };
-        let mut deadline = Deadline::new(options);
+        let mut budget = Budget::shared(options);
+        let mut stopped = None;
         let mut probe = Probe::new(&problem.world, options.trace.as_ref());
         let id = |(col, row): (i64, i64)| (row * grid.width() as i64 + col) as u32;
         let centre = |(col, row): (i64, i64)| grid.cell_box(col, row).center();
         let found = search(grid, from, to, |next| {
-            if deadline.passed() {
+            // Each expansion is an iteration.
+            stopped = budget.exhausted(&probe.counters);
+            if stopped.is_some() {
                 return true;
             }
+            probe.counters.iterations += 1;
             probe.counters.vertices += 1;
             probe.vertex(id(next.cell), centre(next.cell));
             if let Some(parent) = next.parent {
@@ -91,12 +95,14 @@ impl Planner for GridAstar {
             }
             false
         });
-        let mut counters = probe.counters;
-        counters.iterations = counters.vertices;
+        let counters = probe.counters;
         let cells = match found {
             Search::Found(path) => path.cells,
             Search::NoPath => return Outcome::failed(Failure::NoPath, counters),
-            Search::Stopped => return Outcome::failed(Failure::Timeout, counters),
+            Search::Stopped => {
+                let reason = stopped.unwrap_or(Failure::Timeout);
+                return Outcome::failed(reason, counters).with_limit(budget.reached());
+            }
         };
         let mut path = vec![Pose::point(start)];
         let inner = cells.len().saturating_sub(1);
@@ -171,11 +177,10 @@ impl Planner for Visibility {
         if let Err(why) = Self::supports(problem) {
             return Outcome::failed(Failure::Unsupported(why.into()), counters);
         }
-        let mut deadline = Deadline::new(options);
-        let Some(roadmap) = self
-            .roadmaps
-            .get(&problem.world, self.margin, || deadline.passed())
-        else {
+        let mut budget = Budget::shared(options);
+        let Some(roadmap) = self.roadmaps.get(&problem.world, self.margin, || {
+            budget.exhausted(&Counters::default()).is_some()
+        }) else {
             return Outcome::failed(Failure::Timeout, counters);
         };
         counters.vertices = roadmap.node_count() as u64;
@@ -185,11 +190,20 @@ impl Planner for Visibility {
             trace_roadmap(&probe, &roadmap);
         }
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let watch = TracedQuery {
-            deadline,
+        let mut watch = TracedQuery {
+            budget,
+            stopped: None,
             probe: &probe,
         };
-        match roadmap.query(&problem.world, start, goal, problem.goal_tolerance, watch) {
+        let query = roadmap.query(
+            &problem.world,
+            start,
+            goal,
+            problem.goal_tolerance,
+            &mut watch,
+        );
+        let (stopped, reached) = (watch.stopped, watch.budget.reached());
+        match query {
             Query::Found(path) => {
                 let effort = Effort {
                     expanded: path.expanded,
@@ -201,7 +215,10 @@ impl Planner for Visibility {
                 Outcome::solved(poses, curves, counters)
             }
             Query::NoPath(effort) => Outcome::failed(Failure::NoPath, with(counters, effort)),
-            Query::Stopped(effort) => Outcome::failed(Failure::Timeout, with(counters, effort)),
+            Query::Stopped(effort) => {
+                let reason = stopped.unwrap_or(Failure::Timeout);
+                Outcome::failed(reason, with(counters, effort)).with_limit(reached)
+            }
         }
     }
 }
@@ -232,15 +249,19 @@ fn trace_roadmap(probe: &Probe, roadmap: &Roadmap) {
     }
 }
 
-/// A query's watch: stops at the deadline, and records each collision test while tracing.
+/// A query's watch: stops at the budget (its expansions as iterations, its tests as collision
+/// checks), and records each collision test while tracing.
 struct TracedQuery<'a> {
-    deadline: Deadline,
+    budget: Budget,
+    stopped: Option<Failure>,
     probe: &'a Probe<'a>,
 }
 
-impl Watch for TracedQuery<'_> {
-    fn stop(&mut self, _expanded: u64) -> bool {
-        self.deadline.passed()
+impl Watch for &mut TracedQuery<'_> {
+    fn stop(&mut self, effort: Effort) -> bool {
+        let used = with(Counters::default(), effort);
+        self.stopped = self.budget.exhausted(&used);
+        self.stopped.is_some()
     }
 
     fn looking(&self) -> bool {

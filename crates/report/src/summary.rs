@@ -372,7 +372,7 @@ mod tests {
 
     /// `n` solved trials of one planner whose CPU times are 0, 1, 2, ... µs.
     fn trials(n: u64) -> Vec<TrialRecord> {
-        let row = "s,p,0,1,solved,,2,2,1.0,1,1,0,1,1,true,0.5,0,0,0,1.0,0.0,1.0,,,";
+        let row = "s,p,0,1,solved,,solution,2,2,1.0,1,1,0,1,1,true,0.5,0,0,0,1.0,0.0,1.0,,,";
         let template: TrialRecord =
             results::record::parse_csv_lines(row, &results::record::TRIAL_HEADER)
                 .expect("a valid row")

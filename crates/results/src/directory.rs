@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 
+use crate::budget::Limits;
 use crate::planners::PlannerEntry;
 use crate::record::{PathRow, TRACE_HEADER, TraceRow, TrialRecord, read_csv, write_csv};
 use crate::sweep::Sweep;
@@ -83,6 +84,9 @@ pub struct Identity {
     pub beta: f64,
     /// Per-trial time limit.
     pub time_limit_ms: Option<u64>,
+    /// The limits every planner shares (absent when none: each planner's own caps bind).
+    #[serde(default, skip_serializing_if = "Limits::is_empty")]
+    pub budget: Limits,
     /// How long each map's optimum may take (absent in older results: the default then).
     #[serde(default = "default_optimum_limit")]
     pub optimum_time_limit_ms: u64,

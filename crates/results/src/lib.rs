@@ -1,6 +1,8 @@
 //! The results directory of a run as a type: the contract between the run that writes it and
 //! every tool that reads it (the report, merge, OMPL's logs both ways, a user's notebook).
 //!
+//! - [`budget`]: the limits every planner of an experiment shares, and the `stopped_by`
+//!   column's vocabulary.
 //! - [`directory`]: its file names, the experiment's [`Identity`] and `meta.json` ([`Meta`]),
 //!   atomic writes, the commit that made them, and the rows of a complete directory;
 //!   [`lock`]: one live run per directory.
@@ -17,6 +19,7 @@
 //! Design choice: this crate knows files and rows, never planners, collision or the judge: a
 //! reader of results links nothing that could re-decide what the run decided.
 
+pub mod budget;
 pub mod directory;
 pub mod failure;
 pub mod figures;
@@ -30,6 +33,7 @@ pub mod sweep;
 pub mod trial_table;
 pub mod views;
 
+pub use budget::{Limit, Limits, StoppedBy};
 pub use directory::{Identity, Meta, ScenarioIdentity, Shard};
 pub use failure::{Failure, UnknownFailure};
 pub use figures::EdgeKind;

@@ -355,6 +355,7 @@ mod tests {
             seed: 1,
             status: TrialStatus::Failed,
             failure: Some(failure),
+            stopped_by: None,
             reported_nodes: 0,
             path_nodes: None,
             path_length: None,

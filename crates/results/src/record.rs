@@ -5,7 +5,7 @@
 //! Numbers are written in Rust's shortest round-trip form, so a value read back and written again
 //! is byte-identical.
 
-use crate::Failure;
+use crate::{Failure, StoppedBy};
 use serde::{Deserialize, Serialize};
 
 /// The `status` column: whether the planner claims a solution (the `valid` column says whether
@@ -35,6 +35,10 @@ pub struct TrialRecord {
     /// Why it failed (`budget`, `no_sample`, `disconnected`, `timeout`, `panic: ...`,
     /// `unsupported: ...`); empty when solved.
     pub failure: Option<Failure>,
+    /// What ended planning ([`StoppedBy`]: `solution`, a limit's kind, `time_limit` or
+    /// `failure`). Absent in files written before it existed.
+    #[serde(default)]
+    pub stopped_by: Option<StoppedBy>,
     /// The count the planner's own publication reports.
     pub reported_nodes: u64,
     /// Points in the returned path; empty without one (a failed trial).
@@ -111,7 +115,8 @@ pub struct PathRow {
     pub time: Option<f64>,
 }
 
-/// One row of `convergence.csv`: an anytime planner's best path cost improving during one trial.
+/// One row of `convergence.csv`: a planner's best path cost at its first solution and at each
+/// improvement during one trial, with its counts by then (a first-solution planner has one).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TraceRow {
     /// Scenario name.
@@ -124,10 +129,16 @@ pub struct TraceRow {
     pub iteration: u64,
     /// The best cost (path length) from then on.
     pub cost: f64,
-    /// Wall-clock microseconds from the start of planning (machine-dependent); empty in files
-    /// written before it was recorded.
+    /// CPU microseconds from the start of planning (machine-dependent; wall-clock in files
+    /// written before the shared budgets); empty in files written before it was recorded.
     #[serde(default)]
     pub elapsed_us: Option<f64>,
+    /// Collision checks made by then; empty in files written before it was recorded.
+    #[serde(default)]
+    pub collision_checks: Option<u64>,
+    /// Samples drawn by then; empty in files written before it was recorded.
+    #[serde(default)]
+    pub samples: Option<u64>,
 }
 
 /// The columns that depend on the machine, not on the experiment.
@@ -151,13 +162,14 @@ pub fn write_csv<T: Serialize>(
 }
 
 /// The `trials.csv` header.
-pub const TRIAL_HEADER: [&str; 27] = [
+pub const TRIAL_HEADER: [&str; 28] = [
     "scenario",
     "planner",
     "trial",
     "seed",
     "status",
     "failure",
+    "stopped_by",
     "reported_nodes",
     "path_nodes",
     "path_length",
@@ -182,13 +194,15 @@ pub const TRIAL_HEADER: [&str; 27] = [
 ];
 
 /// The `convergence.csv` header.
-pub const TRACE_HEADER: [&str; 6] = [
+pub const TRACE_HEADER: [&str; 8] = [
     "scenario",
     "planner",
     "trial",
     "iteration",
     "cost",
     "elapsed_us",
+    "collision_checks",
+    "samples",
 ];
 
 /// The `paths.csv` header.
@@ -254,6 +268,7 @@ mod tests {
             seed: 18_446_744_073_709_551_615,
             status: TrialStatus::Failed,
             failure: Some(Failure::Panic("a, b".into())),
+            stopped_by: Some(StoppedBy::Failure),
             reported_nodes: 0,
             path_nodes: None,
             path_length: None,
@@ -286,8 +301,8 @@ mod tests {
         let text = String::from_utf8(first.clone()).unwrap();
         assert_eq!(
             text.lines().nth(1).unwrap(),
-            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, \
-                b\",0,,,10,1,0,7,10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,"
+            "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, b\",failure,0,,,10,1,0,7,\
+                10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,"
         );
         let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

@@ -13,8 +13,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    ChaCha8Rng, DVec2, Deadline, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
-    Probe, Problem,
+    Budget, ChaCha8Rng, DVec2, Failure, Limit, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -67,14 +67,15 @@ impl Planner for RrtCode {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let goal = problem.goal.position;
-        let mut deadline = Deadline::new(options);
+        // The code runs all its iterations; only a shared budget or the deadline ends it sooner.
+        let mut budget = Budget::shared(options);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let mut tree = Tree::new(problem.start.position, &probe);
-        let mut timed_out = false;
+        let mut stopped = None;
 
         for _ in 0..self.iterations {
-            if deadline.passed() {
-                timed_out = true;
+            if let Some(reason) = budget.exhausted(&probe.counters) {
+                stopped = Some(reason);
                 break;
             }
             probe.counters.iterations += 1;
@@ -102,10 +103,11 @@ impl Planner for RrtCode {
             .points
             .iter()
             .position(|p| (*p - goal).length() <= problem.goal_tolerance);
-        let route = match (reached, timed_out) {
-            (_, true) => Err(Failure::Timeout),
-            (Some(end), false) => Ok((tree.path_to(end as u32), Vec::new())),
-            (None, false) => Err(Failure::Budget),
+        let ran_through = stopped.is_none();
+        let route = match (reached, stopped) {
+            (_, Some(reason)) => Err(reason),
+            (Some(end), None) => Ok((tree.path_to(end as u32), Vec::new())),
+            (None, None) => Err(Failure::Budget),
         };
         if let Ok((path, curves)) = &route {
             probe.found(path, curves);
@@ -114,6 +116,11 @@ impl Planner for RrtCode {
         Outcome::of(route, counters)
             .reporting(edges)
             .with_graph(options.record_graph.then(|| tree.graph()))
+            .with_limit(
+                budget
+                    .reached()
+                    .or(ran_through.then_some(Limit::Iterations)),
+            )
     }
 }
 

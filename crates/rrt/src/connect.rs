@@ -70,7 +70,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
         // Traces number the start tree's vertices 2v and the goal tree's 2v + 1.
         let mut trees = [
@@ -83,7 +83,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
             Ok(None)
         } else {
             'search: loop {
-                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+                if let Some(reason) = budget.exhausted(&probe.counters) {
                     break Err(reason);
                 }
                 probe.counters.iterations += 1;
@@ -95,7 +95,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
                     let other = 1 - grow;
                     let (mut from, mut rest) = trees[other].curve_from_nearest(target);
                     loop {
-                        if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+                        if let Some(reason) = budget.exhausted(&probe.counters) {
                             break 'search Err(reason);
                         }
                         probe.counters.iterations += 1;
@@ -131,7 +131,9 @@ impl<S: Steering> Planner for RrtConnect<S> {
         if let Ok((path, curves)) = &route {
             probe.found(path, curves);
         }
-        Outcome::of(route, counters).with_graph(graph)
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_limit(budget.reached())
     }
 }
 

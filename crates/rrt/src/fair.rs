@@ -56,7 +56,7 @@ impl Planner for Rrt {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
         let (start, goal) = (problem.start.position, problem.goal.position);
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let mut tree = Tree::new(start, &probe);
         let mut grid = PointGrid::with_capacity(world.bounds(), crate::tree::INITIAL_CAPACITY);
@@ -66,7 +66,7 @@ impl Planner for Rrt {
             Ok(0)
         } else {
             loop {
-                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+                if let Some(reason) = budget.exhausted(&probe.counters) {
                     break Err(reason);
                 }
                 probe.counters.iterations += 1;
@@ -102,6 +102,8 @@ impl Planner for Rrt {
         if let Ok((path, curves)) = &route {
             probe.found(path, curves);
         }
-        Outcome::of(route, counters).with_graph(graph)
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_limit(budget.reached())
     }
 }

@@ -129,7 +129,7 @@ impl Planner for RrtSpaceTime {
         };
         let (start, goal) = (problem.start.position, problem.goal.position);
         let horizon = self.horizon * ((goal - start).length() / speed).max(f64::MIN_POSITIVE);
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options);
         let mut tree = SpaceTimeTree {
             at: vec![(start, 0.0)],
             parent: vec![0],
@@ -139,7 +139,7 @@ impl Planner for RrtSpaceTime {
             Ok(0)
         } else {
             loop {
-                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+                if let Some(reason) = budget.exhausted(&probe.counters) {
                     break Err(reason);
                 }
                 probe.counters.iterations += 1;
@@ -187,7 +187,7 @@ impl Planner for RrtSpaceTime {
                 probe.found(&path, &[]);
                 Outcome::solved(path, Vec::new(), counters).with_times(times)
             }
-            Err(reason) => Outcome::failed(reason, counters),
+            Err(reason) => Outcome::failed(reason, counters).with_limit(budget.reached()),
         }
     }
 }

@@ -27,7 +27,6 @@
 
 use std::f64::consts::PI;
 use std::marker::PhantomData;
-use std::time::Instant;
 
 use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
@@ -382,7 +381,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let tree = SteeredTree::new(start, steering.clone(), world.bounds());
         tree.record_root(&probe);
@@ -403,7 +402,6 @@ impl<S: Steering> Planner for RrtStar<S> {
             near: Vec::new(),
             candidates: Vec::new(),
         };
-        let started = Instant::now();
         let mut trace: Vec<Improvement> = Vec::new();
         let mut best_cost = f64::INFINITY;
 
@@ -412,11 +410,7 @@ impl<S: Steering> Planner for RrtStar<S> {
                 && cost < best_cost
             {
                 best_cost = cost;
-                trace.push(Improvement {
-                    iteration: probe.counters.iterations,
-                    cost,
-                    elapsed: started.elapsed(),
-                });
+                trace.push(budget.progress(&probe.counters, cost));
                 if probe.tracing()
                     && let Ok((path, curves)) = g.route(goal, None)
                 {
@@ -428,7 +422,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             {
                 break None;
             }
-            if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+            if let Some(reason) = budget.exhausted(&probe.counters) {
                 break Some(reason);
             }
             probe.counters.iterations += 1;
@@ -465,6 +459,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         Outcome::of(g.route(goal, ended), counters)
             .with_graph(graph)
             .with_cost_trace(trace)
+            .with_limit(budget.reached())
     }
 }
 

@@ -64,7 +64,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut budget = Budget::new(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
         let mut tree = SteeredTree::new(start, steering.clone(), world.bounds());
         tree.record_root(&probe);
@@ -74,7 +74,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
             Ok(0)
         } else {
             loop {
-                if let Some(reason) = budget.exhausted(probe.counters.iterations) {
+                if let Some(reason) = budget.exhausted(&probe.counters) {
                     break Err(reason);
                 }
                 probe.counters.iterations += 1;
@@ -111,6 +111,8 @@ impl<S: Steering> Planner for SteeredRrt<S> {
         if let Ok((path, curves)) = &route {
             probe.found(path, curves);
         }
-        Outcome::of(route, counters).with_graph(graph)
+        Outcome::of(route, counters)
+            .with_graph(graph)
+            .with_limit(budget.reached())
     }
 }

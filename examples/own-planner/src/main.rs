@@ -55,10 +55,11 @@ impl Planner for OneWaypoint {
         if probe.segment_free(start, goal) {
             return solved(probe, &[start, goal]);
         }
-        let mut budget = Budget::new(self.attempts, options);
+        // Its own cap on samples, and the limits an experiment shares among its planners.
+        let mut budget = Budget::samples(self.attempts, options);
         loop {
-            if let Some(failure) = budget.exhausted(probe.counters.samples) {
-                return Outcome::failed(failure, probe.counters);
+            if let Some(failure) = budget.exhausted(&probe.counters) {
+                return Outcome::failed(failure, probe.counters).with_limit(budget.reached());
             }
             let waypoint = uniform_point(rng, problem.world.bounds());
             probe.sample(waypoint);

@@ -13,9 +13,10 @@ use anyhow::Context;
 use reference::visibility::RoadmapCache;
 use results::record::{PATH_HEADER, TRIAL_HEADER, write_csv};
 
-use crate::experiment::{DEFAULT_BETA, ScenarioEntry};
+use crate::experiment::{DEFAULT_BETA, OWN_CAPS, ScenarioEntry, UNBOUNDED};
 use crate::registry;
 use crate::trial::{TrialInput, run_traced_trial, run_trial};
+use results::Limits;
 
 #[derive(clap::Args)]
 pub(super) struct ReplayArgs {
@@ -37,6 +38,8 @@ pub(super) struct ReplayArgs {
     /// β of the objective J.
     #[arg(long, default_value_t = DEFAULT_BETA)]
     beta: f64,
+    #[command(flatten)]
+    budget: super::budget::BudgetArgs,
     /// Also write a page that plays the trial back, decision by decision (open FILE#end for its
     /// last step).
     #[arg(long, value_name = "FILE")]
@@ -53,8 +56,21 @@ pub(super) fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<
             registry::known_ids()
         )
     })?;
+    let limits = args
+        .budget
+        .over(Limits::default())
+        .map_err(|e| anyhow::anyhow!(e))?;
+    let mut params = param_table(&args.params)?;
+    // As in an experiment: under a shared budget, a cap not given is unbounded.
+    if !limits.is_empty() && spec.kind != results::Kind::AsCoded {
+        for cap in OWN_CAPS {
+            if spec.defaults().contains_key(cap) && !params.contains_key(cap) {
+                params.insert(cap.to_string(), toml::Value::Integer(UNBOUNDED));
+            }
+        }
+    }
     let built = spec
-        .build(&param_table(&args.params)?)
+        .build(&params)
         .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
     let input = TrialInput {
         scenario: &entry.scenario.name,
@@ -67,6 +83,7 @@ pub(super) fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<
         seed: args.seed,
         beta: args.beta,
         time_limit: None,
+        limits,
         keep_path: true,
         optimal_length: {
             let limit = Duration::from_millis(results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS);

@@ -75,6 +75,8 @@ pub(super) struct RunArgs {
     /// Per-trial time limit in milliseconds (overrides the experiment file's).
     #[arg(long, value_name = "MS")]
     time_limit_ms: Option<u64>,
+    #[command(flatten)]
+    budget: super::budget::BudgetArgs,
     /// Compute no scenario's optimum: `optimal_length` and `length_ratio` stay empty.
     #[arg(long)]
     no_optimum: bool,
@@ -116,6 +118,13 @@ pub(super) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     if args.time_limit_ms.is_some() {
         experiment.set_time_limit(args.time_limit_ms);
+    }
+    if args.budget.any() {
+        let budget = args
+            .budget
+            .over(experiment.budget)
+            .map_err(|e| usage_error(&e))?;
+        experiment.set_budget(budget);
     }
     if args.no_optimum {
         experiment.without_optima();

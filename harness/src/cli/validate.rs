@@ -17,14 +17,14 @@ pub enum Checked {
     /// A valid scenario.
     Scenario(Box<Scenario>),
     /// A valid experiment.
-    Experiment(Experiment),
+    Experiment(Box<Experiment>),
 }
 
 /// Loads one file as whichever kind it is.
 pub fn check_file(path: &Path) -> Result<Checked, Vec<LoadError>> {
     let source = SourceFile::read(path).map_err(|e| vec![e])?;
     if is_experiment(source.text()) {
-        Experiment::load(path).map(Checked::Experiment)
+        Experiment::load(path).map(|e| Checked::Experiment(Box::new(e)))
     } else {
         Scenario::from_source(&source)
             .map(|s| Checked::Scenario(Box::new(s)))

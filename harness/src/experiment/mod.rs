@@ -22,8 +22,8 @@ use crate::scen_entries::{self, ScenEntry, Selection};
 pub use crate::scenario_entry::ScenarioEntry;
 use crate::sweep;
 use planners::{RawPlanner, load_planners, unsupported};
-use results::PlannerEntry;
 use results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS;
+use results::{Kind, Limits, PlannerEntry};
 
 mod planners;
 
@@ -43,6 +43,11 @@ pub struct Experiment {
     pub beta: f64,
     /// Per-trial time limit in milliseconds, if any.
     pub time_limit_ms: Option<u64>,
+    /// The limits every planner shares (`[budget]`); see [`Experiment::set_budget`].
+    pub budget: Limits,
+    /// The parameters each planner's table names, in planner order: a planner's own cap that
+    /// is not among them is only its default, which a shared budget replaces.
+    given: Vec<Vec<String>>,
     /// How long each map's optimum may take, ms; past it `optimal_length` is left empty.
     pub optimum_time_limit_ms: u64,
     /// The scenarios, in file order.
@@ -66,6 +71,7 @@ struct RawExperiment {
     beta: Option<Spanned<Real>>,
     time_limit_ms: Option<Spanned<i64>>,
     optimum_time_limit_ms: Option<Spanned<i64>>,
+    budget: Option<Spanned<toml::Value>>,
     #[serde(default)]
     scenarios: Vec<Spanned<toml::Value>>,
     planners: Spanned<Vec<Spanned<RawPlanner>>>,
@@ -87,7 +93,39 @@ pub fn is_experiment(text: &str) -> bool {
         .unwrap_or(false)
 }
 
+/// What a planner's own cap is set to under a shared budget: as good as no cap (the largest
+/// integer a TOML file holds), so only the shared limits bind.
+pub const UNBOUNDED: i64 = i64::MAX;
+
+/// The parameters that are a planner's own cap on a count it keeps.
+pub const OWN_CAPS: [&str; 2] = ["max_iterations", "max_samples"];
+
 impl Experiment {
+    /// Sets the limits every planner shares. Under a shared budget a planner's own cap
+    /// ([`OWN_CAPS`]) that its table does not set is [`UNBOUNDED`], so no planner stops at a
+    /// default of its own first (and `meta.json` records it so); without one it is the
+    /// planner's default again. An as-coded planner keeps its code's counts.
+    pub fn set_budget(&mut self, budget: Limits) {
+        self.budget = budget;
+        for (planner, given) in self.planners.iter_mut().zip(&self.given) {
+            // The as-coded planners keep their code's own counts: they are the reproduction.
+            let Some(spec) = registry::find(&planner.id).filter(|s| s.kind != Kind::AsCoded) else {
+                continue;
+            };
+            let defaults = spec.defaults();
+            for cap in OWN_CAPS {
+                if given.iter().any(|g| g == cap) || !planner.params.contains_key(cap) {
+                    continue;
+                }
+                let value = match (budget.is_empty(), defaults.get(cap)) {
+                    (true, Some(default)) => default.clone(),
+                    _ => toml::Value::Integer(UNBOUNDED),
+                };
+                planner.params.insert(cap.to_string(), value);
+            }
+        }
+    }
+
     /// Sets the per-trial time limit. A planner whose own `time_limit_ms` is only its fallback
     /// when the experiment sets none (an external planner's, sent in each request) then records
     /// the limit it is given, so `meta.json` lists what was used.
@@ -159,6 +197,7 @@ impl Experiment {
             &mut diagnostics,
         );
         let report = report_sections(&source, &raw.report, &mut diagnostics);
+        let budget = budget_table(&source, raw.budget.as_ref(), &mut diagnostics);
 
         let mut errors = Vec::new();
         if !diagnostics.is_empty() {
@@ -167,18 +206,22 @@ impl Experiment {
         errors.extend(scenario_errors);
         match (seed, trials, time_limit_ms) {
             (Some(seed), Some(trials), Some(time_limit_ms)) if errors.is_empty() => {
+                let (planners, given) = planners.into_iter().unzip();
                 let mut experiment = Self {
                     name,
                     seed,
                     trials,
                     beta,
                     time_limit_ms: None,
+                    budget: Limits::default(),
+                    given,
                     optimum_time_limit_ms,
                     scenarios,
                     planners,
                     report,
                 };
                 experiment.set_time_limit(time_limit_ms);
+                experiment.set_budget(budget);
                 Ok(experiment)
             }
             _ => Err(errors),
@@ -256,6 +299,8 @@ impl Experiment {
             trials,
             beta: DEFAULT_BETA,
             time_limit_ms: None,
+            budget: Limits::default(),
+            given: vec![Vec::new(); planners.len()],
             optimum_time_limit_ms: DEFAULT_OPTIMUM_TIME_LIMIT_MS,
             scenarios,
             planners,
@@ -270,6 +315,28 @@ impl Experiment {
             .map(ScenarioEntry::without_optimum)
             .collect();
     }
+}
+
+/// The experiment's `[budget]` table, checked: each limit a positive count, or for `time_ms` a
+/// positive number of milliseconds; no other key.
+fn budget_table(
+    source: &SourceFile,
+    raw: Option<&Spanned<toml::Value>>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Limits {
+    let Some(raw) = raw else {
+        return Limits::default();
+    };
+    let parsed = raw
+        .get_ref()
+        .clone()
+        .try_into::<Limits>()
+        .map_err(|e| e.message().to_string())
+        .and_then(|limits| limits.check().map(|()| limits));
+    parsed.unwrap_or_else(|message| {
+        diagnostics.push(source.diagnostic(raw, "budget", message));
+        Limits::default()
+    })
 }
 
 /// The experiment's `scenarios`, each entry as written (a path) with the names of the scenarios

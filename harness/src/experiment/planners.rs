@@ -19,18 +19,19 @@ use results::PlannerEntry;
 /// A `[[planners]]` table with the position of every key and value.
 pub(super) type RawPlanner = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 
-/// Checks and builds the experiment's planners.
+/// Checks and builds the experiment's planners: each entry, with the parameters its table
+/// names (the rest being defaults).
 pub(super) fn load_planners(
     source: &SourceFile,
     raw: &Spanned<Vec<Spanned<RawPlanner>>>,
     listed: &[(&str, Vec<String>)],
     scenarios: &[ScenarioEntry],
     diagnostics: &mut Vec<Diagnostic>,
-) -> Vec<PlannerEntry> {
+) -> Vec<(PlannerEntry, Vec<String>)> {
     if raw.get_ref().is_empty() {
         diagnostics.push(source.diagnostic(raw, "planners", "names no planner"));
     }
-    let mut planners: Vec<PlannerEntry> = Vec::new();
+    let mut planners: Vec<(PlannerEntry, Vec<String>)> = Vec::new();
     for (i, table) in raw.get_ref().iter().enumerate() {
         let variants = match planner_entry(source, table, i, listed) {
             Ok(variants) => variants,
@@ -39,8 +40,8 @@ pub(super) fn load_planners(
                 continue;
             }
         };
-        for p in variants {
-            if planners.iter().any(|q| q.label == p.label) {
+        for (p, given) in variants {
+            if planners.iter().any(|(q, _)| q.label == p.label) {
                 diagnostics.push(source.diagnostic(
                     table,
                     format!("planners[{i}].label"),
@@ -54,7 +55,7 @@ pub(super) fn load_planners(
             if let Some(problem) = unsupported(&p, scenarios) {
                 diagnostics.push(source.diagnostic(table, format!("planners[{i}].id"), problem));
             }
-            planners.push(p);
+            planners.push((p, given));
         }
     }
     planners
@@ -87,7 +88,7 @@ fn planner_entry(
     table: &Spanned<RawPlanner>,
     index: usize,
     listed: &[(&str, Vec<String>)],
-) -> Result<Vec<PlannerEntry>, Diagnostic> {
+) -> Result<Vec<(PlannerEntry, Vec<String>)>, Diagnostic> {
     let field = format!("planners[{index}]");
     let mut id = None;
     let mut label = None;
@@ -156,7 +157,7 @@ fn planner_entry(
                     problem.to_string(),
                 )
             })?;
-        variants.push(PlannerEntry {
+        let entry = PlannerEntry {
             label: sweep::variant_label(&base, combination),
             id: id.clone(),
             kind: spec.kind,
@@ -164,7 +165,8 @@ fn planner_entry(
             params: built.params,
             scenarios: scenarios.clone(),
             sweep: sweep::sweep_of(&base, combination),
-        });
+        };
+        variants.push((entry, params.keys().cloned().collect()));
     }
     Ok(variants)
 }

@@ -146,6 +146,7 @@ pub fn identity_of(experiment: &Experiment, options: &RunOptions) -> Identity {
         trials: experiment.trials,
         beta: experiment.beta,
         time_limit_ms: experiment.time_limit_ms,
+        budget: experiment.budget,
         optimum_time_limit_ms: experiment.optimum_time_limit_ms,
         paths: options.paths,
         shard: options.shard,
@@ -423,6 +424,7 @@ impl Work<'_> {
             seed: trial_seed(self.experiment.seed, key.trial),
             beta: self.experiment.beta,
             time_limit: self.experiment.time_limit_ms.map(Duration::from_millis),
+            limits: self.experiment.budget,
             keep_path: self.keep_paths,
             optimal_length: scenario.optimal_length(&self.roadmaps),
         }

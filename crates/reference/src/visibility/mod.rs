@@ -121,8 +121,8 @@ pub enum Look {
 /// [`looking`](Watch::looking), told every collision test the query makes. A closure
 /// `FnMut(u64) -> bool` is a watch that only stops.
 pub trait Watch {
-    /// Whether to end the query, with the nodes expanded so far.
-    fn stop(&mut self, expanded: u64) -> bool;
+    /// Whether to end the query, with the nodes expanded and the tests made so far.
+    fn stop(&mut self, effort: Effort) -> bool;
     /// Whether to report tests to [`look`](Watch::look).
     fn looking(&self) -> bool {
         false
@@ -131,9 +131,9 @@ pub trait Watch {
     fn look(&mut self, _look: Look) {}
 }
 
-impl<F: FnMut(u64) -> bool> Watch for F {
-    fn stop(&mut self, expanded: u64) -> bool {
-        self(expanded)
+impl<F: FnMut(Effort) -> bool> Watch for F {
+    fn stop(&mut self, effort: Effort) -> bool {
+        self(effort)
     }
 }
 
@@ -484,7 +484,7 @@ impl Roadmap {
                 (path.expanded, path.checks) = (expanded, checks);
                 return Query::Found(path);
             }
-            if watch.stop(expanded) {
+            if watch.stop(Effort { expanded, checks }) {
                 return Query::Stopped(Effort { expanded, checks });
             }
             expanded += 1;
@@ -733,7 +733,7 @@ pub fn optimal_length_within(
     mut stop: impl FnMut() -> bool,
 ) -> Option<Option<f64>> {
     let roadmap = cache.get(world, DEFAULT_MARGIN, &mut stop)?;
-    match roadmap.query(world, start, goal, tolerance, |_: u64| stop()) {
+    match roadmap.query(world, start, goal, tolerance, |_: Effort| stop()) {
         Query::Found(path) => Some(Some(path.length)),
         Query::NoPath(_) => Some(None),
         Query::Stopped(_) => None,
