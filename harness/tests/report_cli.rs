@@ -85,6 +85,7 @@ fn every_chart_parses_and_shows_each_planner() {
         expected.insert(format!("box-path_length-{s}.svg"), ("Path length", true));
         expected.insert(format!("box-path_nodes-{s}.svg"), ("Path nodes", true));
         expected.insert(format!("box-cpu_us-{s}.svg"), ("CPU time of plan", true));
+        expected.insert(format!("arena-{s}.svg"), ("Success and cost against", true));
     }
     let found: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
@@ -508,4 +509,56 @@ fn every_peer_figure_names_a_registered_planner() {
             f.planner
         );
     }
+}
+
+/// The table at equal budgets, counted here from the files: at 10³ collision checks, a
+/// planner's share is its trials with a valid path whose first progress row in
+/// `convergence.csv` came within 10³ checks, with that planner's every trial stopped by its
+/// answer or its own failure (so known at every budget) or the cell a dash.
+#[test]
+fn the_equal_budget_table_counts_first_solutions_within_the_budget() {
+    let (_scratch, out) = reported("arena");
+    let md = std::fs::read_to_string(out.join("README.md")).unwrap();
+    let section = &md[md.find("## At equal budgets").expect("the section")..];
+    let trials = common::csv_rows(&out.join("trials.csv"));
+    let progress = common::csv_rows(&out.join("convergence.csv"));
+    let mut checked = 0;
+    for scenario in ["paper-code", "paper-figure"] {
+        let table = &section[section.find(&format!("### {scenario}\n")).unwrap()..];
+        for planner in PLANNERS {
+            let rows: Vec<_> = trials
+                .iter()
+                .filter(|r| r["scenario"] == scenario && r["planner"] == planner)
+                .collect();
+            let solved = rows
+                .iter()
+                .filter(|r| {
+                    r["valid"] == "true"
+                        && progress.iter().any(|p| {
+                            (&p["scenario"], &p["planner"], &p["trial"])
+                                == (&r["scenario"], &r["planner"], &r["trial"])
+                                && p["collision_checks"].parse::<f64>().unwrap() <= 1e3
+                        })
+                })
+                .count();
+            let limited = rows
+                .iter()
+                .any(|r| !["solution", "failure"].contains(&r["stopped_by"].as_str()));
+            let line = table
+                .lines()
+                .find(|l| l.starts_with(&format!("| {planner} |")))
+                .unwrap_or_else(|| panic!("{scenario}: no row for {planner}"));
+            let cell = line.split('|').map(str::trim).nth(5).unwrap();
+            if limited {
+                continue;
+            }
+            let share = format!("{:.2}", solved as f64 / rows.len() as f64);
+            assert!(
+                cell.starts_with(&share),
+                "{scenario} {planner}: {cell} vs {share}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 4, "only {checked} cells known at 10³ checks");
 }

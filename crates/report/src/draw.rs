@@ -68,6 +68,7 @@ pub(super) fn draw_scenario_charts(
         .as_ref()
         .is_ok_and(|s| s.problem.turning_radius.is_some());
     convergence_charts(cx, si, dubins, &mut out)?;
+    crate::arena::chart(cx, si, &mut out)?;
     Ok(out)
 }
 

@@ -44,6 +44,7 @@ pub mod summary;
 pub mod sweep;
 
 mod answer;
+mod arena;
 mod claim;
 mod convergence;
 mod draw;
@@ -281,6 +282,7 @@ fn markdown(
         section.results(cx, &mut md);
     }
     convergence_table(cx, &mut md);
+    arena::section(cx, &mut md);
     md.push_str(&sweeps.results);
     summary_tables(cx, &mut md);
     definitions(&mut md);

@@ -13,12 +13,14 @@ use plotters::coord::Shift;
 use plotters::coord::combinators::{BindKeyPoints, LogCoord, WithKeyPoints};
 use plotters::prelude::*;
 
+mod arena;
 mod compact;
 mod distributions;
 mod lines;
 mod maps;
 mod scatter;
 
+pub use arena::{BudgetLine, BudgetPanel, BudgetPoint, arena};
 pub use distributions::{
     Bars, BoxSeries, BoxStats, DOT_PLOT_BELOW, Estimate, RateSeries, Table3Panel, box_plot, rates,
     table3_panels,
