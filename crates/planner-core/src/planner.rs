@@ -183,7 +183,9 @@ pub struct Budget {
     caps: [(Limit, Option<u64>); 3],
     cpu_limit: Option<Duration>,
     deadline: Deadline,
-    clock: CpuClock,
+    /// Started only for a CPU limit or a planner that records its progress: reading a thread's
+    /// CPU clock is a system call, which a fast planner's every plan should not pay for.
+    clock: Option<CpuClock>,
     calls: u32,
     reached: Option<Limit>,
 }
@@ -202,7 +204,7 @@ impl Budget {
                 .time_ms
                 .map(|ms| Duration::from_secs_f64(ms / 1000.0)),
             deadline: Deadline::new(options),
-            clock: CpuClock::start(),
+            clock: limits.time_ms.map(|_| CpuClock::start()),
             calls: 0,
             reached: None,
         }
@@ -216,6 +218,13 @@ impl Budget {
     /// At most `cap` samples of the planner's own, the limits and deadline of `options`.
     pub fn samples(cap: u64, options: &PlanOptions) -> Self {
         Self::shared(options).capped(Limit::Samples, cap)
+    }
+
+    /// The same budget keeping the CPU time from now, for [`Budget::progress`]: an anytime
+    /// planner's (one that stops at its first solution has its progress stamped by the harness).
+    pub fn recording_progress(mut self) -> Self {
+        self.clock.get_or_insert_with(CpuClock::start);
+        self
     }
 
     /// The same budget with at most `cap` of `limit`'s count, besides its other caps.
@@ -255,7 +264,7 @@ impl Budget {
     fn out_of_cpu(&mut self) -> Option<Limit> {
         let limit = self.cpu_limit?;
         self.calls = self.calls.wrapping_add(1);
-        (self.calls.is_multiple_of(64) && self.clock.elapsed() >= limit).then_some(Limit::CpuTime)
+        (self.calls.is_multiple_of(64) && self.spent() >= limit).then_some(Limit::CpuTime)
     }
 
     /// The shared limits left after `used` (and the CPU time spent so far): what a planner
@@ -268,7 +277,7 @@ impl Budget {
         Limits {
             time_ms: self
                 .cpu_limit
-                .map(|l| l.saturating_sub(self.clock.elapsed()).as_secs_f64() * 1000.0),
+                .map(|l| l.saturating_sub(self.spent()).as_secs_f64() * 1000.0),
             collision_checks: left(Limit::CollisionChecks, used.collision_checks),
             samples: left(Limit::Samples, used.samples),
             iterations: left(Limit::Iterations, used.iterations),
@@ -280,13 +289,21 @@ impl Budget {
         self.reached
     }
 
+    /// The CPU time since the budget was made (zero unless it keeps it: a CPU limit, or
+    /// [`Budget::recording_progress`]).
+    fn spent(&self) -> Duration {
+        self.clock
+            .as_ref()
+            .map_or(Duration::ZERO, CpuClock::elapsed)
+    }
+
     /// The planner's progress now: its best cost `cost`, its counts and the CPU time since
-    /// the budget was made.
+    /// the budget was made ([`Budget::recording_progress`]).
     pub fn progress(&self, used: &Counters, cost: f64) -> Improvement {
         Improvement {
             iteration: used.iterations,
             cost,
-            elapsed: self.clock.elapsed(),
+            elapsed: self.spent(),
             collision_checks: used.collision_checks,
             samples: used.samples,
         }

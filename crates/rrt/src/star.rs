@@ -381,7 +381,7 @@ impl<S: Steering> Planner for RrtStar<S> {
         };
         let world = &problem.world;
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
-        let mut budget = Budget::iterations(self.max_iterations, options);
+        let mut budget = Budget::iterations(self.max_iterations, options).recording_progress();
         let mut probe = Probe::new(world, options.trace.as_ref());
         let tree = SteeredTree::new(start, steering.clone(), world.bounds());
         tree.record_root(&probe);
