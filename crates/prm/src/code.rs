@@ -14,8 +14,8 @@
 
 use planner_core::sampling::uniform_point;
 use planner_core::{
-    Budget, ChaCha8Rng, Edge, EdgeKind, Failure, Graph, Limit, Outcome, ParamError, PlanOptions,
-    Planner, PlannerConfig, Pose, Probe, Problem,
+    Budget, ChaCha8Rng, Edge, EdgeKind, Failure, Graph, Outcome, ParamError, PlanOptions, Planner,
+    PlannerConfig, Pose, Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -131,7 +131,6 @@ impl Planner for PrmCode {
         Outcome::of(route, counters)
             .reporting(edges)
             .with_graph(graph)
-            .with_limit(Some(Limit::Samples))
     }
 }
 

@@ -13,8 +13,8 @@
 
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
-    Budget, ChaCha8Rng, DVec2, Failure, Limit, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Probe, Problem,
+    Budget, ChaCha8Rng, DVec2, Failure, Outcome, ParamError, PlanOptions, Planner, PlannerConfig,
+    Probe, Problem,
 };
 use serde::{Deserialize, Serialize};
 
@@ -103,7 +103,6 @@ impl Planner for RrtCode {
             .points
             .iter()
             .position(|p| (*p - goal).length() <= problem.goal_tolerance);
-        let ran_through = stopped.is_none();
         let route = match (reached, stopped) {
             (_, Some(reason)) => Err(reason),
             (Some(end), None) => Ok((tree.path_to(end as u32), Vec::new())),
@@ -116,11 +115,7 @@ impl Planner for RrtCode {
         Outcome::of(route, counters)
             .reporting(edges)
             .with_graph(options.record_graph.then(|| tree.graph()))
-            .with_limit(
-                budget
-                    .reached()
-                    .or(ran_through.then_some(Limit::Iterations)),
-            )
+            .with_limit(budget.reached())
     }
 }
 
