@@ -412,7 +412,7 @@ max_iterations = 400
     assert!(md.contains("| | OMPL RRT* (1 s) | | – | 130.9 | – | | after a 1 s budget |"));
 
     // The anytime planner's convergence: its file is named and its chart drawn, only where it ran.
-    assert!(md.contains("`convergence.csv` (every improvement"));
+    assert!(md.contains("`convergence.csv` (every solved trial's progress"));
     assert!(
         md.contains("![How the anytime planners' best path shortens over iterations on forest-12")
     );

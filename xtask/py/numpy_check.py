@@ -1,5 +1,7 @@
 """Check summary.csv against numpy: for every (scenario, planner, metric) row, recompute n,
-mean, median, quartiles and extremes from trials.csv with numpy and compare.
+mean, median, quartiles and extremes from trials.csv with numpy and compare; and check
+comparisons.csv's Holm-adjusted p-values (`p_holm`, every test of the report one family)
+against statsmodels' multipletests(method="holm") on its `p_value` column.
 
 Which trials a metric covers is written here from its definition (docs/formats.md), not
 taken from the harness: path metrics over valid paths (solved and accepted by the judge),
@@ -11,6 +13,7 @@ import math
 import sys
 
 import numpy as np
+from statsmodels.stats.multitest import multipletests
 
 PATH_METRICS = {
     "path_nodes", "path_length", "min_clearance", "max_turn_deg", "max_curvature",
@@ -74,14 +77,34 @@ def check(directory):
     return checked, problems
 
 
+def check_holm(directory):
+    with open(f"{directory}/comparisons.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return 0, []
+    raw = np.array([float(r["p_value"]) for r in rows])
+    raw = np.where(np.isnan(raw), 1.0, raw)
+    want = multipletests(raw, method="holm")[1]
+    problems = [
+        f"{directory}: {r['scenario']} {r['metric']} {r['planner_a']} vs {r['planner_b']}: "
+        f"p_holm {r['p_holm']} != statsmodels {w!r}"
+        for r, w in zip(rows, want)
+        if not close(float(r["p_holm"]), float(w))
+    ]
+    return len(rows), problems
+
+
 def main():
     total, failed = 0, []
     for directory in sys.argv[1:]:
         checked, problems = check(directory)
         print(f"{directory}: {checked} summary rows agree with numpy {np.__version__}"
               if not problems else f"{directory}: {len(problems)} disagreements")
+        tests, holm_problems = check_holm(directory)
+        print(f"{directory}: {tests} Holm-adjusted p-values agree with statsmodels"
+              if not holm_problems else f"{directory}: {len(holm_problems)} Holm disagreements")
         total += checked
-        failed += problems
+        failed += problems + holm_problems
     for p in failed[:20]:
         print(p)
     if failed or total == 0:

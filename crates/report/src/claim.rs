@@ -61,7 +61,9 @@ pub(super) fn claim(cx: &Inputs<'_>, md: &mut String) {
         md,
         "The paper claims DCCPPA needs fewer nodes than RRT and far fewer than PRM. Each line \
          tests \"DCCPPA against the other\" with a two-sided Mann-Whitney U test at the 5 % \
-         level and reads \"DCCPPA is ... than the other\". The test compares whole \
+         level, its p adjusted by Holm's method over every test of this report as one family \
+         (`comparisons.csv`'s `p_holm`; the paper's own lines are tested alone), and reads \
+         \"DCCPPA is ... than the other\". The test compares whole \
          distributions, not means: \"fewer\" says a DCCPPA trial tends to need fewer than the \
          other's (stochastic order), and A12 is the probability that a DCCPPA trial is above \
          the other's (0.5: no difference; ≤ 0.29 or ≥ 0.71: a large effect). So the medians \
@@ -73,7 +75,7 @@ pub(super) fn claim(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(
         md,
         "| data | measure | comparison | n | median DCCPPA | median other | mean DCCPPA | mean \
-         other | A12 | p | verdict |"
+         other | A12 | p · Holm | verdict |"
     );
     let _ = writeln!(
         md,
@@ -115,7 +117,7 @@ pub(super) fn claim(cx: &Inputs<'_>, md: &mut String) {
             let _ = writeln!(
                 md,
                 "| {scenario}, {kind} | {measure} | {la} vs {lb} | {} / {} | {} | {} | {} | {} | \
-                 {:.3} | {} ({}) | {} |",
+                 {:.3} | {} · {} ({}) | {} |",
                 c.n_a,
                 c.n_b,
                 num(c.median_a),
@@ -124,8 +126,9 @@ pub(super) fn claim(cx: &Inputs<'_>, md: &mut String) {
                 mean(cx, scenario, lb, metric),
                 c.a12,
                 p_text(c.p_value),
+                p_text(c.p_holm),
                 c.method,
-                verdict(c.p_value, c.a12, metric)
+                verdict(c.p_holm, c.a12, metric)
             );
         }
     }
@@ -175,7 +178,7 @@ fn by_direction(cx: &Inputs<'_>, dccppa: &str, other: &str, metric: &str) -> Opt
         let Some(c) = test(cx, scenario, metric, dccppa, other) else {
             continue;
         };
-        let d = direction(c.p_value, c.a12);
+        let d = direction(c.p_holm, c.a12);
         match groups.iter_mut().find(|(g, _)| *g == d) {
             Some((_, list)) => list.push(scenario),
             None => groups.push((d, vec![scenario])),
@@ -211,7 +214,7 @@ fn everywhere(cx: &Inputs<'_>, a: &str, b: &str, metric: &str, wanted: Direction
         .iter()
         .filter_map(|s| test(cx, s, metric, a, b))
         .collect();
-    !tests.is_empty() && tests.iter().all(|c| direction(c.p_value, c.a12) == wanted)
+    !tests.is_empty() && tests.iter().all(|c| direction(c.p_holm, c.a12) == wanted)
 }
 
 /// The verdict on the paper's claim, from the fair planners' tests: which way it goes against
@@ -286,7 +289,7 @@ fn against_the_means(cx: &Inputs<'_>, dccppa: &str, others: &[&str]) -> Option<S
             let (Some(ma), Some(mb)) = (mean_of(dccppa), mean_of(other)) else {
                 continue;
             };
-            let against = match direction(c.p_value, c.a12) {
+            let against = match direction(c.p_holm, c.a12) {
                 Direction::Lower => ma > mb,
                 Direction::Higher => ma < mb,
                 Direction::Neither => false,
@@ -296,7 +299,7 @@ fn against_the_means(cx: &Inputs<'_>, dccppa: &str, others: &[&str]) -> Option<S
                     "A rank test compares distributions, not means: on {scenario} DCCPPA is \
                      \"{}\" than {other} in path nodes with medians {} against {} but means {} \
                      against {}.",
-                    verdict(c.p_value, c.a12, VERDICT_MEASURE),
+                    verdict(c.p_holm, c.a12, VERDICT_MEASURE),
                     num(c.median_a),
                     num(c.median_b),
                     num(ma),

@@ -203,14 +203,16 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
         "Files: `trials.csv` (one row per trial), `meta.json` (how the trials were run), {}\
          `figures.json` (what the run's judge decided for the charts), the SVG charts shown \
          below, and two tables derived from `trials.csv` alone: `summary.csv` (statistics per \
-         scenario, planner and metric) and `comparisons.csv` (Mann-Whitney U and A12 for every \
-         pair of planners on every metric). A repository may leave the derived tables out for \
-         their weight: `harness report DIR` writes them.\n",
+         scenario, planner and metric) and `comparisons.csv` (Mann-Whitney U, its p-value and \
+         Holm's adjustment over the whole file, and A12, for every pair of planners on every \
+         metric). A repository may leave the derived tables out for their weight: `harness \
+         report DIR` writes them.\n",
         if cx.traces.is_empty() {
             ""
         } else {
-            "`convergence.csv` (every improvement of an anytime planner's best path: trial, \
-                iteration, length, time since planning began), "
+            "`convergence.csv` (every solved trial's progress: its first solution and each \
+                improvement after it, with the iteration, length, CPU time and counts by then; \
+                older runs hold an anytime planner's improvements only), "
         }
     );
     planners_table(cx, md);

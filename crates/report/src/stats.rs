@@ -112,6 +112,24 @@ pub fn median_ci(sorted: &[f64]) -> Option<(f64, f64)> {
     Some((sorted[j - 1], sorted[n - j]))
 }
 
+/// Holm's step-down adjustment of `p` as one family (Holm 1979): with the values sorted
+/// ascending, the `i`-th (from 1) of `m` becomes `min(1, max over j ≤ i of (m − j + 1) p(j))`,
+/// returned in `p`'s order. It holds the chance of any false rejection in the family at the
+/// level, whatever the dependence between the tests. A NaN counts as 1.
+pub fn holm(p: &[f64]) -> Vec<f64> {
+    let m = p.len();
+    let value = |i: usize| if p[i].is_nan() { 1.0 } else { p[i] };
+    let mut order: Vec<usize> = (0..m).collect();
+    order.sort_by(|&a, &b| value(a).total_cmp(&value(b)).then(a.cmp(&b)));
+    let mut adjusted = vec![0.0; m];
+    let mut running = 0.0f64;
+    for (rank, &i) in order.iter().enumerate() {
+        running = running.max(((m - rank) as f64 * value(i)).min(1.0));
+        adjusted[i] = running;
+    }
+    adjusted
+}
+
 /// How a p-value was computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PMethod {
@@ -289,6 +307,20 @@ mod tests {
     }
 
     use super::*;
+
+    /// Holm by hand: p = (0.01, 0.04, 0.03, 0.5) over m = 4 sorts to 0.01, 0.03, 0.04, 0.5,
+    /// scaled by 4, 3, 2, 1 to 0.04, 0.09, 0.08, 0.5, made non-decreasing: 0.04, 0.09, 0.09,
+    /// 0.5; back in the given order.
+    #[test]
+    fn holm_matches_the_hand_computation() {
+        let adjusted = holm(&[0.01, 0.04, 0.03, 0.5]);
+        let want = [0.04, 0.09, 0.09, 0.5];
+        for (a, w) in adjusted.iter().zip(want) {
+            assert!((a - w).abs() < 1e-15, "{adjusted:?}");
+        }
+        assert_eq!(holm(&[0.6, f64::NAN]), [1.0, 1.0]);
+        assert!(holm(&[]).is_empty());
+    }
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
         (a - b).abs() <= rel * b.abs().max(1e-300)

@@ -14,8 +14,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::stats::{
-    BOOTSTRAP_MAX_N, BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, mann_whitney, mean_sd,
-    normal_mean_ci, quantile, wilson,
+    BOOTSTRAP_MAX_N, BOOTSTRAP_RESAMPLES, bootstrap_mean_ci, bootstrap_rng, holm, mann_whitney,
+    mean_sd, normal_mean_ci, quantile, wilson,
 };
 use results::record::{TrialRecord, TrialStatus};
 use results::trial_table::TrialTable;
@@ -299,6 +299,8 @@ pub struct ComparisonRow {
     pub u: f64,
     /// Two-sided p-value.
     pub p_value: f64,
+    /// `p_value` adjusted by Holm's method over every test of the report as one family.
+    pub p_holm: f64,
     /// `exact` or `normal`.
     pub method: String,
     /// Vargha-Delaney A12: P(A > B) + P(A = B)/2.
@@ -306,7 +308,7 @@ pub struct ComparisonRow {
 }
 
 /// The header of `comparisons.csv`.
-pub const COMPARISON_HEADER: [&str; 12] = [
+pub const COMPARISON_HEADER: [&str; 13] = [
     "scenario",
     "metric",
     "planner_a",
@@ -317,6 +319,7 @@ pub const COMPARISON_HEADER: [&str; 12] = [
     "median_b",
     "u",
     "p_value",
+    "p_holm",
     "method",
     "a12",
 ];
@@ -338,7 +341,8 @@ pub fn compare(
             }
         }
     }
-    jobs.par_iter()
+    let mut rows: Vec<ComparisonRow> = jobs
+        .par_iter()
         .filter_map(|&(si, scenario, metric, a, b)| {
             let mut va = values(metric, table.pair(si, a));
             let mut vb = values(metric, table.pair(si, b));
@@ -359,11 +363,17 @@ pub fn compare(
                 median_b: quantile(&vb, 0.5),
                 u: test.u,
                 p_value: test.p_value,
+                p_holm: f64::NAN,
                 method: test.method.name().to_string(),
                 a12: test.a12,
             })
         })
-        .collect()
+        .collect();
+    let adjusted = holm(&rows.iter().map(|r| r.p_value).collect::<Vec<_>>());
+    for (row, p) in rows.iter_mut().zip(adjusted) {
+        row.p_holm = p;
+    }
+    rows
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
 //! `cargo xtask numpy-check [DIR...]`: every row of each `summary.csv` (n, mean, median,
-//! quartiles, extremes, and which trials it covers) recomputed from its `trials.csv` by numpy
+//! quartiles, extremes, and which trials it covers) recomputed from its `trials.csv` by numpy,
+//! and every `p_holm` of its `comparisons.csv` by statsmodels' Holm adjustment
 //! (`xtask/py/numpy_check.py`), in the project's virtual environment. A folder whose derived
 //! tables the repository leaves out (`.gitignore`) is reported afresh into a scratch copy by
 //! `harness report`, and that copy's `summary.csv` is checked.
@@ -13,6 +14,8 @@ use crate::tools::{self, venv_python, workspace_root};
 
 /// The numpy release the summary check pins.
 const NUMPY: &str = "numpy==2.2.1";
+/// The statsmodels release whose Holm adjustment the comparisons are checked against.
+const STATSMODELS: &str = "statsmodels==0.14.4";
 
 /// Checks every `summary.csv` of `dirs` (default: every committed results folder).
 pub fn run(dirs: Vec<PathBuf>) -> anyhow::Result<()> {
@@ -70,7 +73,7 @@ fn copy_files(from: &Path, to: &Path) -> anyhow::Result<()> {
 }
 
 fn check(root: &Path, dirs: &[PathBuf]) -> anyhow::Result<()> {
-    let python = venv_python(root, &[NUMPY])?;
+    let python = venv_python(root, &[NUMPY, STATSMODELS])?;
     let mut check = Command::new(&python);
     check.arg(root.join("xtask/py/numpy_check.py")).args(dirs);
     tools::run(&mut check, "the numpy check of summary.csv")
