@@ -13,13 +13,14 @@
 //!   (`ordered`: the trials' order, partial tables, checkpoints); `figures`: what the report
 //!   draws, recorded at the end of a run.
 //! - `merge`: shard directories into one result, k-way; `ompl_import`: OMPL's benchmark logs
-//!   as a results directory.
+//!   as a results directory; `machine`: the machine a run records its timings on.
 //!
 //! The results directory itself is the `results` crate's; its report, the `report` crate's.
 
 pub mod cli;
 pub mod experiment;
 mod figures;
+mod machine;
 mod merge;
 mod ompl_import;
 mod ordered;

@@ -155,6 +155,11 @@ pub fn merge(inputs: &[PathBuf], out: &Path, command: Vec<String>) -> anyhow::Re
         peak_rss_kib: loaded.iter().filter_map(|s| s.meta.peak_rss_kib).max(),
         // The earliest shard's start (RFC 3339 in UTC sorts as time does).
         started: loaded.iter().filter_map(|s| s.meta.started.clone()).min(),
+        // One machine when every input names the same one; none when they differ.
+        machine: first
+            .machine
+            .clone()
+            .filter(|m| loaded.iter().all(|s| s.meta.machine.as_ref() == Some(m))),
         warnings: loaded
             .iter()
             .flat_map(|s| s.meta.warnings.iter().cloned())

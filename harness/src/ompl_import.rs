@@ -477,6 +477,7 @@ fn write_results(
         trials_seconds: records.iter().map(|r| r.wall_us).sum::<f64>() / 1e6,
         peak_rss_kib: None,
         started: logs.first().map(|(_, log)| log.started.clone()),
+        machine: None,
         warnings: notes.warnings,
         unmapped: notes.unmapped,
         imported: logs

@@ -362,7 +362,8 @@ pub(crate) fn section(cx: &Inputs<'_>, md: &mut String) {
          trial counts from its first solution in `convergence.csv`, its cost at a budget is its \
          best by then. `–`: past where the run tells, because a limit (the planner's own cap, the \
          shared budget or the time limit) stopped one of its trials sooner. CPU budgets are \
-         machine-dependent; collision checks are not. The charts `arena-*.svg` draw the whole \
+         machine-dependent (this run's machine is named under What was run); collision checks \
+         are not. The charts `arena-*.svg` draw the whole \
          curves.\n"
     );
     for (si, table) in tables {

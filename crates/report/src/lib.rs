@@ -191,11 +191,12 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
          `trials.csv`; {typed}. `harness report DIR` writes this README, the derived tables and \
          the charts again from the run's files, byte for byte; `{}` reruns the trials \
          (`meta.json` holds every planner parameter, and `cargo xtask bench-trials` reruns \
-         every committed folder).\n",
+         every committed folder). Every time below was measured on {}.\n",
         id.seed,
         id.beta,
         provenance(cx.meta),
         rerun_command(cx.meta),
+        machine_of(cx.meta),
     );
 
     let _ = writeln!(
@@ -216,6 +217,14 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
         }
     );
     planners_table(cx, md);
+}
+
+/// The machine the run's timings come from, as one phrase.
+fn machine_of(meta: &Meta) -> String {
+    meta.machine.as_ref().map_or_else(
+        || "a machine this run did not record".to_string(),
+        |m| m.describe(),
+    )
 }
 
 /// The command that ran the trials, as `meta.json` records it, with the binary as `harness`.
@@ -452,9 +461,9 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
     let _ = writeln!(md, "## Timing (machine-dependent)\n");
     let _ = writeln!(
         md,
-        "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({} \
-            threads); this section \
-         and the CPU-time charts change from run to run.{}\n",
+        "Median CPU time of `plan` per trial, µs, on the machine that ran the experiment ({}; \
+         {} threads); this section and the CPU-time charts change from run to run.{}\n",
+        machine_of(cx.meta),
         cx.meta.threads,
         if cx.meta.imported.is_empty() {
             ""

@@ -186,6 +186,10 @@ pub struct Meta {
     /// imported from OMPL, the log's own date as it writes it. Absent in older results.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub started: Option<String>,
+    /// The machine the timings were measured on (absent in older results, in imported ones,
+    /// and where merged shards ran on different machines).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub machine: Option<crate::machine::Machine>,
     /// What was accepted against the rules, to be said wherever the results are shown (a log
     /// imported with `--force` though its problem is not its scenario's).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

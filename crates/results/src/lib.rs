@@ -5,6 +5,7 @@
 //!   column's vocabulary.
 //! - [`directory`]: its file names, the experiment's [`Identity`] and `meta.json` ([`Meta`]),
 //!   atomic writes, the commit that made them, and the rows of a complete directory;
+//!   [`machine`]: where its timings were measured;
 //!   [`lock`]: one live run per directory.
 //! - [`record`]: the rows of `trials.csv`, `paths.csv` and `convergence.csv`;
 //!   [`failure`]: the `failure` column's reasons; [`trial_table`]: `trials.csv` read as a
@@ -24,6 +25,7 @@ pub mod directory;
 pub mod failure;
 pub mod figures;
 pub mod lock;
+pub mod machine;
 pub mod ompl_export;
 pub mod ompl_log;
 pub mod planners;

@@ -106,6 +106,7 @@ fn unfinished_meta(
         trials_seconds: 0.0,
         peak_rss_kib: None,
         started: Some(now_utc()),
+        machine: Some(crate::machine::this_machine()),
         warnings: Vec::new(),
         unmapped: Vec::new(),
         imported: Vec::new(),
