@@ -172,6 +172,21 @@ id = "rrt-code"
     assert_eq!(params(1, "max_samples"), serde_json::json!(i64::MAX));
     assert_eq!(params(2, "max_iterations"), serde_json::json!(50));
     assert_eq!(params(3, "iterations"), serde_json::json!(1000));
+    // The report says what was shared, and that a count budget keeps rows machine-free.
+    check(
+        harness()
+            .arg("report")
+            .arg(dir.join("one"))
+            .output()
+            .unwrap(),
+    );
+    let readme = std::fs::read_to_string(dir.join("one/README.md")).unwrap();
+    assert!(
+        readme.contains(
+            "Every planner shared one budget: 200 samples, 300 collision checks per trial"
+        ) && readme.contains("every row is the same on any machine"),
+        "{readme}"
+    );
     // On the walled map nothing solves: each stops by a shared count, dccppa and rrt-code
     // perhaps by their own iterations first.
     for row in csv_rows(&dir.join("one/trials.csv")) {

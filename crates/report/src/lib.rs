@@ -198,6 +198,20 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
         rerun_command(cx.meta),
         machine_of(cx.meta),
     );
+    if !id.budget.is_empty() {
+        let _ = writeln!(
+            md,
+            "Every planner shared one budget: {} per trial (`meta.json`'s `budget`), each \
+             stopping at the first reached (`stopped_by`), its own caps unbounded unless its \
+             parameters below set them.{}\n",
+            id.budget.describe(),
+            if id.budget.is_deterministic() {
+                " The budget counts work, so every row is the same on any machine."
+            } else {
+                " The CPU-time limit makes where trials stopped machine-dependent."
+            }
+        );
+    }
 
     let _ = writeln!(
         md,
