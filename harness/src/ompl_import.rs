@@ -355,6 +355,8 @@ fn record_of(
         wall_us: number(planner, run, "time")?.map_or(0.0, |s| (s * 1e9).round() / 1e3),
         path_length_simplified: path(number(planner, run, "simplified solution length")?),
         optimal_length: optimum,
+        // OMPL's logs hold no path, so no end point: the ratio is to the goal region's optimum.
+        endpoint_optimal_length: None,
         length_ratio: length.zip(optimum.filter(|&o| o > 0.0)).map(|(l, o)| l / o),
         arrival_time: None,
         arrival_ratio: None,

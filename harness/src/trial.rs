@@ -18,6 +18,7 @@ use planner_core::seed::trial_rng;
 use planner_core::{
     ChaCha8Rng, Failure, Outcome, PlanOptions, Planner, Pose, Problem, Status, StoppedBy,
 };
+use reference::visibility::{self, RoadmapCache};
 
 use crate::registry::simplify;
 use results::record::{PathRow, TraceRow, TrialRecord, TrialStatus};
@@ -48,8 +49,11 @@ pub struct TrialInput<'a> {
     pub limits: planner_core::Limits,
     /// Whether to keep the path rows.
     pub keep_path: bool,
-    /// The scenario's optimum, for the `optimal_length` and `length_ratio` columns.
+    /// The scenario's optimum, for the `optimal_length` column.
     pub optimal_length: Option<f64>,
+    /// The obstacle graphs the optimum came from, for the optimum to each path's own end
+    /// (`endpoint_optimal_length`, `length_ratio`); none: those columns stay empty.
+    pub roadmaps: Option<&'a RoadmapCache>,
 }
 
 /// A finished trial: its row and, when asked for, its path rows.
@@ -244,10 +248,20 @@ fn arrival_time(problem: &scenario::Problem, outcome: &Outcome) -> Option<f64> {
 
 /// The least time any path could arrive in: the straight-line distance from the start to the
 /// goal region over the top speed.
-fn arrival_bound(problem: &scenario::Problem) -> Option<f64> {
+/// The least time to the path's own last point: the straight line to it at the top speed.
+fn arrival_bound(problem: &scenario::Problem, outcome: &Outcome) -> Option<f64> {
     let speed = problem.timing.as_ref()?.speed;
-    let distance = (problem.goal.position - problem.start.position).length();
-    Some((distance - problem.goal_tolerance).max(0.0) / speed)
+    let end = outcome.path.last()?.position;
+    Some((end - problem.start.position).length() / speed)
+}
+
+/// The point robot's shortest path from the start to the path's own last point, where the
+/// map's optimum is known (its obstacle graph is then kept in `input.roadmaps`).
+fn endpoint_optimum(input: &TrialInput<'_>, outcome: &Outcome) -> Option<f64> {
+    input.optimal_length?;
+    let end = outcome.path.last()?.position;
+    let start = input.problem.start.position;
+    visibility::optimal_length(input.roadmaps?, &input.problem.world, start, end, 0.0)
 }
 
 /// The time at each drawn point of the path ([`drawn_poses`]) as the judge drives it: a
@@ -304,6 +318,7 @@ fn measure(
     .filter(|_| solved);
     let c = &outcome.counters;
     let arrival_time = arrival_time(input.spec, outcome).filter(|_| solved);
+    let endpoint_optimum = endpoint_optimum(input, outcome).filter(|_| solved);
     let record = TrialRecord {
         scenario: input.scenario.to_string(),
         planner: input.planner_label.to_string(),
@@ -334,12 +349,13 @@ fn measure(
             .filter(|_| solved)
             .map(|r| r.length()),
         optimal_length: input.optimal_length,
+        endpoint_optimal_length: endpoint_optimum,
         length_ratio: metrics
-            .zip(input.optimal_length.filter(|&o| o > 0.0))
+            .zip(endpoint_optimum.filter(|&o| o > 0.0))
             .map(|(m, optimum)| m.length / optimum),
         arrival_time,
         arrival_ratio: arrival_time
-            .zip(arrival_bound(input.spec).filter(|&b| b > 0.0))
+            .zip(arrival_bound(input.spec, outcome).filter(|&b| b > 0.0))
             .map(|(t, bound)| t / bound),
     };
     let path = if input.keep_path && solved {
@@ -491,6 +507,7 @@ mod tests {
             limits: Default::default(),
             keep_path: true,
             optimal_length: Some(100.0),
+            roadmaps: None,
         })
     }
 

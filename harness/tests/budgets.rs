@@ -113,6 +113,7 @@ fn trial(spec: &registry::PlannerSpec, entry: &ScenarioEntry, limits: Limits) ->
         limits,
         keep_path: false,
         optimal_length: None,
+        roadmaps: None,
     };
     run_trial(&input).record
 }

@@ -56,6 +56,7 @@ fn trial(scenario: &Scenario, wait: Option<f64>) -> harness::trial::TrialResult 
         limits: Default::default(),
         keep_path: true,
         optimal_length: None,
+        roadmaps: None,
     })
 }
 
@@ -107,8 +108,8 @@ fn a_timed_path_that_waits_for_the_obstacle_to_pass_is_valid_and_arrives_later()
     assert!(r.valid);
     assert!((r.min_clearance.unwrap() - (8f64.sqrt() - 1.0)).abs() < 1e-12);
     assert_eq!(r.arrival_time, Some(12.0));
-    // The bound: 8 to the goal less its 0.1 tolerance, at speed 1.
-    assert!((r.arrival_ratio.unwrap() - 12.0 / 7.9).abs() < 1e-12);
+    // The bound: the straight line to the path's own end, the goal 8 away, at speed 1.
+    assert!((r.arrival_ratio.unwrap() - 12.0 / 8.0).abs() < 1e-12);
     let times: Vec<Option<f64>> = result.path.iter().map(|p| p.time).collect();
     assert_eq!(times, [Some(0.0), Some(4.0), Some(12.0)]);
     // Waiting 4 but driving faster than the top speed of 1 is refused.
@@ -143,6 +144,7 @@ fn rrt_st_solves_the_crossing_with_paths_valid_in_time() {
             limits: Default::default(),
             keep_path: false,
             optimal_length: None,
+            roadmaps: None,
         })
         .record;
         if record.status == results::record::TrialStatus::Solved {
@@ -184,6 +186,7 @@ fn replanning_planners_solve_the_crossing_with_valid_timed_paths() {
                 limits: Default::default(),
                 keep_path: true,
                 optimal_length: None,
+                roadmaps: None,
             });
             let r = &result.record;
             if r.status == results::record::TrialStatus::Solved {
@@ -233,6 +236,7 @@ fn paths_among_moving_obstacles_are_not_shortcut() {
             limits: Default::default(),
             keep_path: false,
             optimal_length: None,
+            roadmaps: None,
         })
         .record;
         assert_eq!(record.status, results::record::TrialStatus::Solved);
@@ -352,6 +356,7 @@ fn a_cars_curves_among_moving_disks_are_judged_as_sampling_sees_them() {
             limits: Default::default(),
             keep_path: true,
             optimal_length: None,
+            roadmaps: None,
         });
         let arrival = result.record.arrival_time.unwrap();
         assert!((arrival - length).abs() < 1e-9);

@@ -137,3 +137,33 @@ fn an_entry_or_the_command_line_can_turn_the_optimum_off() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A path is measured against the optimum to its own end: PRM's straight line on paper-code
+/// ends at the goal's centre, 8√2 from the start, so it is optimal (ratio 1) though the goal
+/// region's optimum, a tolerance of 0.1 shorter, is below it. By hand: the start (1, 1), the
+/// goal (9, 9), nothing between them.
+#[test]
+fn a_path_is_measured_against_the_optimum_to_its_own_end() {
+    let out = check(
+        harness()
+            .args(["replay", "--planner", "prm", "--seed", "3", "--scenario"])
+            .arg(scenario("paper-code"))
+            .output()
+            .unwrap(),
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| -> f64 {
+        let at = header.iter().position(|h| *h == name).unwrap();
+        row[at]
+            .parse()
+            .unwrap_or_else(|e| panic!("{name} = {:?}: {e}", row[at]))
+    };
+    let line = 8.0 * 2f64.sqrt();
+    assert!((column("path_length") - line).abs() < 1e-9);
+    assert!((column("endpoint_optimal_length") - line).abs() < 1e-9);
+    assert!((column("optimal_length") - (line - 0.1)).abs() < 1e-9);
+    assert!((column("length_ratio") - 1.0).abs() < 1e-12);
+}

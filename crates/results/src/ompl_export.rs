@@ -374,6 +374,7 @@ mod tests {
             wall_us: 13.0,
             path_length_simplified: None,
             optimal_length: Some(9.5),
+            endpoint_optimal_length: None,
             length_ratio: Some(0.0),
             arrival_time: None,
             arrival_ratio: None,

@@ -79,7 +79,13 @@ pub struct TrialRecord {
     /// before the column existed.
     #[serde(default)]
     pub optimal_length: Option<f64>,
-    /// `path_length / optimal_length`, when both exist and the optimum is positive.
+    /// The optimum from the start to this path's own last point (the same reference, its
+    /// obstacle graph reused), so a path that ends at the goal's centre is not charged the
+    /// tolerance it did not use; empty without a path or where the map's optimum is.
+    #[serde(default)]
+    pub endpoint_optimal_length: Option<f64>,
+    /// `path_length / endpoint_optimal_length`, when both exist and the optimum is positive
+    /// (over `optimal_length` in results written before the endpoint optimum existed).
     #[serde(default)]
     pub length_ratio: Option<f64>,
     /// When the robot reaches its path's end, in the scenario's units of time: the path's own
@@ -87,7 +93,8 @@ pub struct TrialRecord {
     #[serde(default)]
     pub arrival_time: Option<f64>,
     /// `arrival_time` over its lower bound, the straight-line distance from the start to the
-    /// goal region over the top speed, when that bound is positive.
+    /// path's own last point over the top speed, when that bound is positive (to the goal
+    /// region in results written before the endpoint optimum existed).
     #[serde(default)]
     pub arrival_ratio: Option<f64>,
 }
@@ -162,7 +169,7 @@ pub fn write_csv<T: Serialize>(
 }
 
 /// The `trials.csv` header.
-pub const TRIAL_HEADER: [&str; 28] = [
+pub const TRIAL_HEADER: [&str; 29] = [
     "scenario",
     "planner",
     "trial",
@@ -188,6 +195,7 @@ pub const TRIAL_HEADER: [&str; 28] = [
     "wall_us",
     "path_length_simplified",
     "optimal_length",
+    "endpoint_optimal_length",
     "length_ratio",
     "arrival_time",
     "arrival_ratio",
@@ -287,6 +295,7 @@ mod tests {
             wall_us: 13.0,
             path_length_simplified: None,
             optimal_length: Some(9.5),
+            endpoint_optimal_length: None,
             length_ratio: None,
             arrival_time: None,
             arrival_ratio: None,
@@ -302,7 +311,7 @@ mod tests {
         assert_eq!(
             text.lines().nth(1).unwrap(),
             "paper-code,rrt,3,18446744073709551615,failed,\"panic: a, b\",failure,0,,,10,1,0,7,\
-                10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,"
+                10,false,inf,0.1,1e-7,1.0,11.313708498984761,12.5,13.0,,9.5,,,,"
         );
         let dir = std::env::temp_dir().join(format!("record-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

@@ -72,6 +72,7 @@ pub(super) fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<
     let built = spec
         .build(&params)
         .map_err(|e| anyhow::anyhow!("planner {planner:?}: {e}"))?;
+    let roadmaps = RoadmapCache::shared();
     let input = TrialInput {
         scenario: &entry.scenario.name,
         spec: &entry.scenario.problem,
@@ -87,11 +88,12 @@ pub(super) fn replay(args: &ReplayArgs, out: &mut impl Write) -> anyhow::Result<
         keep_path: true,
         optimal_length: {
             let limit = Duration::from_millis(results::directory::DEFAULT_OPTIMUM_TIME_LIMIT_MS);
-            if let Some(warning) = entry.compute_optimum(&RoadmapCache::shared(), limit) {
+            if let Some(warning) = entry.compute_optimum(&roadmaps, limit) {
                 eprintln!("warning: {warning}");
             }
-            entry.optimal_length(&RoadmapCache::shared())
+            entry.optimal_length(&roadmaps)
         },
+        roadmaps: Some(&roadmaps),
     };
     let result = match &args.html {
         None => run_trial(&input),

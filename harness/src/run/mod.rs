@@ -428,6 +428,7 @@ impl Work<'_> {
             limits: self.experiment.budget,
             keep_path: self.keep_paths,
             optimal_length: scenario.optimal_length(&self.roadmaps),
+            roadmaps: Some(&self.roadmaps),
         }
     }
 }
