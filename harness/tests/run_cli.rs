@@ -84,6 +84,25 @@ fn assert_same_results(a: &Path, b: &Path) {
     assert_eq!(copies(a), copies(b), "the scenario copies differ");
 }
 
+/// `experiment` run as `n` shards into `dir/shard1`, ... and merged into `dir/merged`.
+fn sharded_and_merged(experiment: &Path, dir: &Path, n: u32) -> PathBuf {
+    for k in 1..=n {
+        let shard = ["--shard", &format!("{k}/{n}")];
+        run_into(experiment, &dir.join(format!("shard{k}")), &shard);
+    }
+    let merged = dir.join("merged");
+    check(
+        harness()
+            .arg("merge")
+            .args((1..=n).map(|k| dir.join(format!("shard{k}"))))
+            .arg("--out")
+            .arg(&merged)
+            .output()
+            .unwrap(),
+    );
+    merged
+}
+
 #[test]
 fn one_and_two_threads_write_identical_files() {
     let dir = scratch("threads");
@@ -144,20 +163,7 @@ id = "rrt-code"
     run_into(&experiment, &dir.join("one"), &["--threads", "1"]);
     run_into(&experiment, &dir.join("two"), &["--threads", "2"]);
     assert_same_results(&dir.join("one"), &dir.join("two"));
-    for k in 1..=2 {
-        let shard = ["--shard", &format!("{k}/2")];
-        run_into(&experiment, &dir.join(format!("shard{k}")), &shard);
-    }
-    let merged = dir.join("merged");
-    check(
-        harness()
-            .arg("merge")
-            .args((1..=2).map(|k| dir.join(format!("shard{k}"))))
-            .arg("--out")
-            .arg(&merged)
-            .output()
-            .unwrap(),
-    );
+    let merged = sharded_and_merged(&experiment, &dir, 2);
     assert_same_results(&dir.join("one"), &merged);
 
     let meta: serde_json::Value =
@@ -244,23 +250,7 @@ fn merged_shards_match_the_whole_run_and_gaps_are_named() {
     let dir = scratch("shards");
     let experiment = small_experiment(&dir, 7);
     run_into(&experiment, &dir.join("whole"), &[]);
-    for k in 1..=3 {
-        run_into(
-            &experiment,
-            &dir.join(format!("shard{k}")),
-            &["--shard", &format!("{k}/3")],
-        );
-    }
-    let merged = dir.join("merged");
-    check(
-        harness()
-            .arg("merge")
-            .args((1..=3).map(|k| dir.join(format!("shard{k}"))))
-            .arg("--out")
-            .arg(&merged)
-            .output()
-            .unwrap(),
-    );
+    let merged = sharded_and_merged(&experiment, &dir, 3);
     assert_same_results(&dir.join("whole"), &merged);
 
     let gap = harness()
