@@ -38,7 +38,10 @@ pub fn run(dirs: Vec<PathBuf>) -> anyhow::Result<()> {
     let checked = dirs
         .iter()
         .enumerate()
-        .map(|(n, dir)| with_summary(&root, dir, &scratch.join(n.to_string())))
+        .map(|(n, dir)| {
+            let name = dir.file_name().unwrap_or_default().to_string_lossy();
+            with_summary(&root, dir, &scratch.join(format!("{n}-{name}")))
+        })
         .collect::<anyhow::Result<Vec<PathBuf>>>();
     let result = checked.and_then(|dirs| check(&root, &dirs));
     let _ = std::fs::remove_dir_all(&scratch);
