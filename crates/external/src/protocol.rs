@@ -25,7 +25,8 @@ pub enum Steering {
 }
 
 /// The request line (without its line end) for one trial; it asks for the planner's events
-/// (`"trace":true`) when `options` carries a trace.
+/// (`"trace":true`) when `options` carries a trace, and gives the limits every planner of the
+/// experiment shares (`"budget"`) when it sets any.
 pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms: u64) -> String {
     let mut line = String::with_capacity(512);
     let _ = write!(
@@ -33,6 +34,10 @@ pub fn request(problem: &Problem, options: &PlanOptions, params: &str, limit_ms:
         r#"{{"type":"plan","trial":{},"seed":{},"time_limit_ms":{limit_ms},"params":{params},"#,
         options.trial, options.seed
     );
+    if !options.limits.is_empty() {
+        let budget = serde_json::to_string(&options.limits).unwrap_or_default();
+        let _ = write!(line, r#""budget":{budget},"#);
+    }
     if options.trace.is_some() {
         line.push_str(r#""trace":true,"#);
     }
@@ -406,6 +411,27 @@ mod tests {
         );
         let parsed: serde_json::Value = serde_json::from_str(&line).unwrap();
         assert_eq!(parsed["problem"]["obstacles"][3]["rows"][1], "..@");
+    }
+
+    /// A shared budget goes into the request as its own object, only the limits set.
+    #[test]
+    fn a_shared_budget_is_sent_with_the_request() {
+        let options = PlanOptions {
+            limits: planner_core::Limits {
+                collision_checks: Some(1000),
+                time_ms: Some(2.5),
+                ..planner_core::Limits::default()
+            },
+            ..PlanOptions::default()
+        };
+        let line = request(&problem(Vec::new()), &options, "{}", 1000);
+        let parsed: serde_json::Value = serde_json::from_str(&line).unwrap();
+        assert_eq!(
+            parsed["budget"],
+            serde_json::json!({"time_ms": 2.5, "collision_checks": 1000})
+        );
+        let none = request(&problem(Vec::new()), &PlanOptions::default(), "{}", 1000);
+        assert!(!none.contains("budget"));
     }
 
     #[test]
