@@ -415,13 +415,9 @@ fn progress(outcome: &Outcome, cpu_us: Option<f64>) -> Vec<planner_core::Improve
         return outcome.cost_trace.clone();
     }
     let c = &outcome.counters;
-    let route = planner_core::Route {
-        path: outcome.path.clone(),
-        curves: outcome.curves.clone(),
-    };
     vec![planner_core::Improvement {
         iteration: c.iterations,
-        cost: route.length(),
+        cost: planner_core::outcome::length_of(&outcome.path, &outcome.curves),
         elapsed: Duration::from_secs_f64(cpu_us.unwrap_or(0.0).max(0.0) / 1e6),
         collision_checks: c.collision_checks,
         samples: c.samples,

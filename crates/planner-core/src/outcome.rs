@@ -120,14 +120,18 @@ pub struct Route {
 impl Route {
     /// Total length: the curves', or the polyline's.
     pub fn length(&self) -> f64 {
-        if self.curves.is_empty() {
-            self.path
-                .windows(2)
-                .map(|w| (w[1].position - w[0].position).length())
-                .sum()
-        } else {
-            self.curves.iter().map(Curve::length).sum()
-        }
+        length_of(&self.path, &self.curves)
+    }
+}
+
+/// The length of `path` joined by `curves`: the curves', or the polyline's when there are none.
+pub fn length_of(path: &[Pose], curves: &[Curve]) -> f64 {
+    if curves.is_empty() {
+        path.windows(2)
+            .map(|w| (w[1].position - w[0].position).length())
+            .sum()
+    } else {
+        curves.iter().map(Curve::length).sum()
     }
 }
 

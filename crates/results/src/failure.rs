@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Failure {
-    /// The iteration or sample budget ran out.
+    /// A limit ran out: the planner's own cap or the experiment's shared budget (`stopped_by`
+    /// says which).
     Budget,
     /// A sampler exhausted its attempts without an acceptable sample.
     NoSample,
