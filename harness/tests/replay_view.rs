@@ -137,10 +137,10 @@ fn crossing_disks(t: f64) -> [(f64, f64); 2] {
 
 #[test]
 fn a_page_on_a_moving_map_carries_motion_and_times() {
-    // rrt-connect plans on the map at t = 0 and drives at top speed: seed 1 is met by a disk.
+    // rrt-connect plans on the map at t = 0 and drives at top speed: seed 0 is met by a disk.
     let dir = scratch("replay-view-moving");
     let page_file = dir.join("rrt-connect.html");
-    check(replay_html("rrt-connect", 1, "moving-crossing", &page_file));
+    check(replay_html("rrt-connect", 0, "moving-crossing", &page_file));
     let doc = document(&std::fs::read_to_string(&page_file).unwrap());
     assert_eq!(doc["problem"]["speed"], 1.0);
     let obstacles = doc["problem"]["obstacles"].as_array().unwrap();

@@ -15,6 +15,8 @@
 //! each is one obstacle covering the whole map, already indexed by its own cells, so every query
 //! asks it once directly.
 
+use std::sync::OnceLock;
+
 use glam::DVec2;
 
 use crate::arcs::reach_of;
@@ -29,6 +31,9 @@ use geometry::shape::Obstacle;
 
 /// From this many obstacles on, queries go through the broad-phase grid.
 pub const BROAD_PHASE_MIN: usize = 32;
+
+/// The free area is measured on a lattice of this many cell centres a side.
+pub const FREE_AREA_LATTICE: usize = 128;
 
 /// At most this many broad-phase cells.
 const MAX_CELLS: usize = 1 << 18;
@@ -46,6 +51,8 @@ pub struct World {
     /// Without the broad phase: the disks, batched for the segment test, and every other obstacle.
     circles: CircleBatch,
     others: Vec<Obstacle>,
+    /// The free area, measured on first use ([`World::free_area`]).
+    free_area: OnceLock<f64>,
 }
 
 impl PartialEq for World {
@@ -190,7 +197,35 @@ impl World {
             index,
             circles,
             others,
+            free_area: OnceLock::new(),
         }
+    }
+
+    /// This world with its free area given instead of measured: for a map frozen in time,
+    /// whose obstacles keep the shapes of one already measured.
+    pub fn with_free_area(self, area: f64) -> Self {
+        let free_area = OnceLock::new();
+        free_area.get_or_init(|| area);
+        Self { free_area, ..self }
+    }
+
+    /// The area of the free space: the bounds' area times the share of a lattice of
+    /// [`FREE_AREA_LATTICE`]² cell centres that [`World::point_free`] finds free. Deterministic,
+    /// measured once per world on first use (`planner_core::Problem::new` asks for it, so no
+    /// trial pays for it); the measure Karaman and Frazzoli's neighbourhood constants need.
+    pub fn free_area(&self) -> f64 {
+        *self.free_area.get_or_init(|| {
+            let (min, size) = (self.bounds.min, self.bounds.size());
+            let n = FREE_AREA_LATTICE;
+            let cell = size / n as f64;
+            let free = (0..n * n)
+                .filter(|i| {
+                    let (x, y) = ((i % n) as f64 + 0.5, (i / n) as f64 + 0.5);
+                    self.point_free(min + DVec2::new(x, y) * cell)
+                })
+                .count();
+            size.x * size.y * free as f64 / (n * n) as f64
+        })
     }
 
     /// The closed region a path must stay in.
@@ -312,6 +347,8 @@ impl World {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
+
     use geometry::sampling::uniform_point;
     use geometry::seed::trial_rng;
     use scenario::generate::random_obstacle;
@@ -338,6 +375,25 @@ mod tests {
         assert!(!w.point_free(DVec2::new(5.0, 6.0)));
         assert!(!w.segment_free(DVec2::new(0.0, 6.0), DVec2::new(10.0, 6.0)));
         assert!(w.segment_free(DVec2::new(0.0, 6.5), DVec2::new(10.0, 6.5)));
+    }
+
+    /// The free area is exact where every cell lies wholly free or blocked (an empty world, a
+    /// rectangle on cell edges) and, for a disk, off the exact 100 − π r² by less than the area
+    /// of the cells its boundary crosses (perimeter × cell diagonal).
+    #[test]
+    fn free_area_is_the_measure_of_the_free_space() {
+        let bounds = Aabb::new(DVec2::ZERO, DVec2::splat(12.8));
+        assert_eq!(World::new(bounds, Vec::new()).free_area(), 12.8 * 12.8);
+        let cell = 12.8 / FREE_AREA_LATTICE as f64;
+        let rect = Obstacle::rect(DVec2::splat(10.0 * cell), DVec2::splat(50.0 * cell));
+        let want = 12.8 * 12.8 - (40.0 * cell) * (40.0 * cell);
+        assert!((World::new(bounds, vec![rect]).free_area() - want).abs() < 1e-9);
+        let w = world();
+        let exact = 100.0 - PI;
+        let cell_diagonal = 10.0 / FREE_AREA_LATTICE as f64 * 2f64.sqrt();
+        let error = (w.free_area() - exact).abs();
+        assert!(error < 2.0 * PI * cell_diagonal, "error {error}");
+        assert!(error > 0.0, "a disk is not a union of cells");
     }
 
     /// Below the broad phase, the disks' box screen and the other obstacles' own tests together

@@ -60,6 +60,7 @@ impl Planner for DccppaDubins {
         };
         let params = &self.0;
         let world = &problem.world;
+        let step = params.step.on(world, crate::fair::STEP_SHARE);
         let goal = State::of(problem.goal);
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal.position || kappa.at(p) <= params.threshold;
@@ -85,10 +86,10 @@ impl Planner for DccppaDubins {
             }
             probe.counters.iterations += 1;
 
-            let (step, step_end) = if remaining <= params.step {
+            let (step, step_end) = if remaining <= step {
                 (to_goal, goal)
             } else {
-                let step = to_goal.truncated(params.step);
+                let step = to_goal.truncated(step);
                 (step, step.end())
             };
             if !backed_up {
@@ -175,7 +176,8 @@ impl DccppaDubins {
             if let Some(reason) = budget.exhausted(&probe.counters) {
                 return Err(reason);
             }
-            let position = params.jump_candidate(rng, current.position, direction, d, attempt);
+            let position =
+                params.jump_candidate(rng, world, current.position, direction, d, attempt);
             probe.sample(position);
             let verdict = |accepted: bool, why: &str| Event::Candidate {
                 at: xy(position),
@@ -239,7 +241,7 @@ mod tests {
 
     /// With no obstacles (κ = 0 everywhere) every move is a local step, and the steps trace the
     /// shortest Dubins curve: their lengths add up to the Dubins distance, and the walk takes
-    /// ⌈L / step⌉ of them.
+    /// ⌈L / step⌉ of them, the step being 0.01 of the 40-wide map.
     #[test]
     fn on_an_open_map_the_steps_trace_the_shortest_curve() {
         let start = Pose::with_heading(DVec2::new(-3.0, -3.0), -0.78);
@@ -251,7 +253,7 @@ mod tests {
         let distance = Dubins { radius: 1.0 }.distance(State::of(start), State::of(goal));
         let total: f64 = out.curves.iter().map(Curve::length).sum();
         assert!((total - distance).abs() < 1e-9, "{total} vs {distance}");
-        assert_eq!(out.curves.len(), (distance / 0.1).ceil() as usize);
+        assert_eq!(out.curves.len(), (distance / 0.4).ceil() as usize);
         assert_eq!(out.counters.samples, 0, "no global search was needed");
         assert_eq!(*out.path.last().unwrap(), goal);
     }

@@ -35,7 +35,7 @@ use crate::kappa::KappaField;
 use planner_core::sampling::uniform;
 use planner_core::{
     Budget, ChaCha8Rng, DVec2, EdgeKind, Event, Limit, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Pose, Probe, Problem,
+    PlannerConfig, Pose, Probe, Problem, Step, World,
 };
 use serde::{Deserialize, Serialize};
 
@@ -47,8 +47,9 @@ use crate::{step_toward, walk_edge, walk_outcome};
 pub struct Dccppa {
     /// Largest κ allowed at a node other than start and goal (0.5).
     pub threshold: f64,
-    /// Local step length (0.1).
-    pub step: f64,
+    /// Local step length: a length, or `"auto"` for [`STEP_SHARE`] of the map's longest side
+    /// (`"auto"`: 0.1 on the paper's 10 × 10 map, the original code's value).
+    pub step: Step,
     /// Candidates per global search (100).
     pub attempts: u64,
     /// Initial half-angle of the search cone around the goal direction, degrees (30).
@@ -63,7 +64,7 @@ impl Default for Dccppa {
     fn default() -> Self {
         Self {
             threshold: 0.5,
-            step: 0.1,
+            step: Step::Auto,
             attempts: 100,
             cone_deg: 30.0,
             max_iterations: 100_000,
@@ -75,7 +76,7 @@ impl Default for Dccppa {
 impl PlannerConfig for Dccppa {
     fn check(&self) -> Result<(), ParamError> {
         ParamError::positive("threshold", self.threshold)?;
-        ParamError::positive("step", self.step)?;
+        self.step.check("step")?;
         ParamError::at_least_one("attempts", self.attempts)?;
         ParamError::within("cone_deg", self.cone_deg, 0.0, 180.0)?;
         ParamError::at_least_one("max_iterations", self.max_iterations)?;
@@ -83,13 +84,18 @@ impl PlannerConfig for Dccppa {
     }
 }
 
+/// The share of the map's longest side a step of `"auto"` is: the original code's 0.1 on the
+/// paper's 10 × 10 map.
+pub const STEP_SHARE: f64 = 0.01;
+
 impl Dccppa {
     /// The `attempt`-th candidate of a global search from `from`, whose goal lies `d` away in
     /// direction `toward` (radians): a direction within the cone around it, then a distance
-    /// uniform in `[min(step, d), d]`.
+    /// uniform in `[min(step, d), d]`, the step being the one on `world`.
     pub(crate) fn jump_candidate(
         &self,
         rng: &mut ChaCha8Rng,
+        world: &World,
         from: DVec2,
         toward: f64,
         d: f64,
@@ -97,7 +103,7 @@ impl Dccppa {
     ) -> DVec2 {
         let half = self.cone_half_angle(attempt);
         let angle = toward + uniform(rng, -half, half);
-        let r = uniform(rng, self.step.min(d), d);
+        let r = uniform(rng, self.step.on(world, STEP_SHARE).min(d), d);
         from + r * DVec2::from_angle(angle)
     }
 
@@ -114,6 +120,7 @@ impl Dccppa {
 impl Planner for Dccppa {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
+        let step = self.step.on(world, STEP_SHARE);
         let goal = problem.goal.position;
         let kappa = KappaField::new(world.obstacles());
         let acceptable = |p: DVec2| p == goal || kappa.at(p) <= self.threshold;
@@ -143,7 +150,7 @@ impl Planner for Dccppa {
             }
             probe.counters.iterations += 1;
 
-            let step_end = step_toward(current, goal, to_goal, d, self.step);
+            let step_end = step_toward(current, goal, to_goal, d, step);
             probe.emit(|| Event::LocalStep {
                 from: [current.x, current.y],
                 to: [step_end.x, step_end.y],
@@ -164,7 +171,7 @@ impl Planner for Dccppa {
                 if let Some(reason) = budget.exhausted(&probe.counters) {
                     break 'search Some(reason);
                 }
-                let candidate = self.jump_candidate(rng, current, heading, d, attempt);
+                let candidate = self.jump_candidate(rng, world, current, heading, d, attempt);
                 probe.sample(candidate);
                 if !world.bounds().contains(candidate) {
                     probe.emit(|| candidate_event(candidate, false, "outside the bounds"));

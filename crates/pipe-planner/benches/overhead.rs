@@ -17,7 +17,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use external::{External, ExternalParams, Steering, protocol};
 use judge::{PathMetrics, validate_route};
 use planner_core::seed::trial_rng;
-use planner_core::{PlanOptions, Planner, Problem};
+use planner_core::{PlanOptions, Planner, Problem, Step};
 use scenario::Scenario;
 
 fn forest() -> (scenario::Problem, Problem) {
@@ -32,7 +32,7 @@ fn forest() -> (scenario::Problem, Problem) {
 /// The reply a planner returning the fair RRT's path for `seed` would write.
 fn rrt_reply(problem: &Problem, seed: u64) -> String {
     let rrt = rrt::Rrt {
-        step: 5.0,
+        step: Step::Fixed(5.0),
         ..rrt::Rrt::default()
     };
     let out = rrt.plan(problem, &mut trial_rng(seed), &PlanOptions::default());

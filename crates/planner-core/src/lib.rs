@@ -5,6 +5,7 @@
 //! - [`outcome`]: the [`Outcome`] a planner returns, with its counters, graph and improvements.
 //! - [`problem`]: the [`Problem`] a planner solves, with its collision [`World`].
 //! - [`steer`]: how planners connect poses: straight or Dubins.
+//! - [`step`]: steps and ranges given outright or as a share of the map's extent.
 //! - [`shortcut`]: random shortcutting of a found path with the planner's own steering.
 //! - [`replan`]: any planner among moving obstacles, replanned on the map frozen in time.
 //! - [`trace`]: a planner's decisions as events ([`Probe`] counts and records them), for the
@@ -22,6 +23,7 @@ pub mod problem;
 pub mod replan;
 pub mod shortcut;
 pub mod steer;
+pub mod step;
 pub mod trace;
 
 pub use geometry::{sampling, seed};
@@ -32,6 +34,7 @@ pub use planner::{Budget, Deadline, ParamError, PlanOptions, Planner, PlannerCon
 pub use problem::Problem;
 pub use replan::Replanning;
 pub use steer::{Dubins, Steering, SteeringCurve, Straight};
+pub use step::Step;
 pub use trace::{Event, Probe, Trace};
 
 pub use collision::{PointGrid, TimedWorld, World};

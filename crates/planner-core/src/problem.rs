@@ -39,8 +39,11 @@ impl Problem {
         let obstacles = (0..spec.obstacles.len())
             .map(|i| spec.obstacle_at(i, 0.0))
             .collect();
+        let world = World::new(spec.bounds, obstacles);
+        // Measured here, once per scenario, so no trial's timing includes it.
+        world.free_area();
         Self {
-            world: World::new(spec.bounds, obstacles),
+            world,
             start: spec.start,
             goal: spec.goal,
             goal_tolerance: spec.goal_tolerance,

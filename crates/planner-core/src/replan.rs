@@ -287,9 +287,12 @@ impl Replanning {
                 });
             }
             // The map as it stands: static to the planner asked (no time, no copy of the
-            // moving world).
+            // moving world). Its free area is taken as the map's at t = 0, measured once, since
+            // moving obstacles keep their shapes.
             let frozen = Problem {
-                world: moving.frozen_at(now),
+                world: moving
+                    .frozen_at(now)
+                    .with_free_area(problem.world.free_area()),
                 start: Pose::point(here),
                 goal: problem.goal,
                 goal_tolerance: problem.goal_tolerance,

@@ -7,13 +7,13 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use planner_core::sampling::uniform_point;
 use planner_core::seed::{trial_rng, trial_seed};
-use planner_core::{DVec2, PlanOptions, Planner, Problem};
+use planner_core::{DVec2, PlanOptions, Planner, Problem, Step};
 use rrt::Rrt;
 use scenario::generate::forest_problem;
 
 fn scaling(c: &mut Criterion) {
     let rrt = Rrt {
-        step: 1.0,
+        step: Step::Fixed(1.0),
         goal_bias: 0.05,
         ..Rrt::default()
     };

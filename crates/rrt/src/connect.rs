@@ -23,7 +23,7 @@ use std::marker::PhantomData;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
     Budget, ChaCha8Rng, Curve, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Pose,
-    Probe, Problem, State, Steering, SteeringCurve,
+    Probe, Problem, State, Steering, SteeringCurve, Step,
 };
 use serde::{Deserialize, Serialize};
 
@@ -33,8 +33,8 @@ use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 #[derive(Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields, bound = "")]
 pub struct RrtConnect<S> {
-    /// Largest extension, along the steering curve (0.5, as `rrt`).
-    pub step: f64,
+    /// Largest extension, along the steering curve (`"auto"`, as `rrt`).
+    pub step: Step,
     /// Extensions (a draw's, and each step of a connection) before giving up (100 000).
     pub max_iterations: u64,
     #[serde(skip)]
@@ -44,7 +44,7 @@ pub struct RrtConnect<S> {
 impl<S> Default for RrtConnect<S> {
     fn default() -> Self {
         Self {
-            step: 0.5,
+            step: Step::Auto,
             max_iterations: 100_000,
             steering: PhantomData,
         }
@@ -53,7 +53,7 @@ impl<S> Default for RrtConnect<S> {
 
 impl<S: Steering> PlannerConfig for RrtConnect<S> {
     fn check(&self) -> Result<(), ParamError> {
-        ParamError::positive("step", self.step)?;
+        self.step.check("step")?;
         ParamError::at_least_one("max_iterations", self.max_iterations)
     }
 
@@ -69,6 +69,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
             Err(failed) => return *failed,
         };
         let world = &problem.world;
+        let step = self.step.on(world, crate::STEP_SHARE);
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
@@ -89,7 +90,7 @@ impl<S: Steering> Planner for RrtConnect<S> {
                 probe.counters.iterations += 1;
                 let sample = random_state::<S>(rng, problem);
                 probe.sample(sample.position);
-                if let Some((new, _)) = trees[grow].extend(&mut probe, sample, self.step) {
+                if let Some((new, _)) = trees[grow].extend(&mut probe, sample, step) {
                     // The same place facing the other way is the other tree's frame.
                     let target = trees[grow].state(new).flipped();
                     let other = 1 - grow;
@@ -99,10 +100,10 @@ impl<S: Steering> Planner for RrtConnect<S> {
                             break 'search Err(reason);
                         }
                         probe.counters.iterations += 1;
-                        let (piece, tail) = if rest.length() <= self.step {
+                        let (piece, tail) = if rest.length() <= step {
                             (rest, None)
                         } else {
-                            let (piece, tail) = rest.split(self.step);
+                            let (piece, tail) = rest.split(step);
                             (piece, Some(tail))
                         };
                         if !probe.curve_free(&piece) {

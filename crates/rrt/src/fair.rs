@@ -15,7 +15,7 @@
 use planner_core::sampling::{chance, uniform_point};
 use planner_core::{
     Budget, ChaCha8Rng, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, PointGrid, Probe,
-    Problem,
+    Problem, Step,
 };
 use serde::{Deserialize, Serialize};
 
@@ -26,8 +26,9 @@ use crate::tree::Tree;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Rrt {
-    /// Largest extension (0.5).
-    pub step: f64,
+    /// Largest extension: a length, or `"auto"` for [`crate::STEP_SHARE`] of the map's longest
+    /// side (`"auto"`).
+    pub step: Step,
     /// Probability of drawing the goal as the sample (0.1).
     pub goal_bias: f64,
     /// Iterations before giving up (100 000).
@@ -37,7 +38,7 @@ pub struct Rrt {
 impl Default for Rrt {
     fn default() -> Self {
         Self {
-            step: 0.5,
+            step: Step::Auto,
             goal_bias: 0.1,
             max_iterations: 100_000,
         }
@@ -46,7 +47,7 @@ impl Default for Rrt {
 
 impl PlannerConfig for Rrt {
     fn check(&self) -> Result<(), ParamError> {
-        ParamError::positive("step", self.step)?;
+        self.step.check("step")?;
         ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
         ParamError::at_least_one("max_iterations", self.max_iterations)
     }
@@ -55,6 +56,7 @@ impl PlannerConfig for Rrt {
 impl Planner for Rrt {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let world = &problem.world;
+        let step = self.step.on(world, crate::STEP_SHARE);
         let (start, goal) = (problem.start.position, problem.goal.position);
         let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
@@ -78,7 +80,7 @@ impl Planner for Rrt {
                 probe.sample(sample);
                 let (nearest, _) = grid.nearest(sample).expect("the tree has its root");
                 let from = tree.points[nearest as usize];
-                let new = steer(from, sample, self.step);
+                let new = steer(from, sample, step);
                 if !probe.segment_free(from, new) {
                     continue;
                 }
@@ -88,7 +90,7 @@ impl Planner for Rrt {
                 if to_goal <= problem.goal_tolerance {
                     break Ok(v);
                 }
-                if to_goal <= self.step && probe.segment_free(new, goal) {
+                if to_goal <= step && probe.segment_free(new, goal) {
                     break Ok(tree.add(goal, v, &probe));
                 }
             }

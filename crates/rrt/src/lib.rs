@@ -35,6 +35,10 @@ pub use steered_rrt::SteeredRrt;
 
 use planner_core::DVec2;
 
+/// The share of the map's longest side a step of `"auto"` is, for every fair planner of the
+/// family: OMPL's default range (0.2 of the space's maximum extent), taken of the longest side.
+pub const STEP_SHARE: f64 = 0.2;
+
 /// The point at most `step` from `from` toward `toward`: `toward` itself when it is closer than
 /// `step`, else the point `step` along the segment.
 pub fn steer(from: DVec2, toward: DVec2, step: f64) -> DVec2 {

@@ -18,7 +18,7 @@ use planner_core::sampling::{chance, uniform, uniform_point};
 use planner_core::trace::{Checked, Event, xy};
 use planner_core::{
     Budget, ChaCha8Rng, DVec2, EdgeKind, Failure, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Pose, Probe, Problem, TimedWorld,
+    PlannerConfig, Pose, Probe, Problem, Step, TimedWorld,
 };
 use serde::{Deserialize, Serialize};
 
@@ -26,8 +26,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RrtSpaceTime {
-    /// Largest extension in space (0.5).
-    pub step: f64,
+    /// Largest extension in space (`"auto"`, as `rrt`).
+    pub step: Step,
     /// Probability of drawing the goal's position as the sample (0.1).
     pub goal_bias: f64,
     /// Iterations before giving up (5000).
@@ -39,7 +39,7 @@ pub struct RrtSpaceTime {
 impl Default for RrtSpaceTime {
     fn default() -> Self {
         Self {
-            step: 0.5,
+            step: Step::Auto,
             goal_bias: 0.1,
             max_iterations: 5000,
             horizon: 4.0,
@@ -51,7 +51,7 @@ const NEEDS_SPEED: &str = "rrt-st plans in time: the scenario needs the robot's 
 
 impl PlannerConfig for RrtSpaceTime {
     fn check(&self) -> Result<(), ParamError> {
-        ParamError::positive("step", self.step)?;
+        self.step.check("step")?;
         ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
         ParamError::at_least_one("max_iterations", self.max_iterations)?;
         ParamError::positive("horizon", self.horizon)
@@ -115,6 +115,7 @@ fn extend((from, t0): (DVec2, f64), (to, t1): (DVec2, f64), step: f64) -> (DVec2
 impl Planner for RrtSpaceTime {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let mut probe = Probe::new(&problem.world, options.trace.as_ref());
+        let step = self.step.on(&problem.world, crate::STEP_SHARE);
         let Some(speed) = problem.speed else {
             return Outcome::failed(Failure::Unsupported(NEEDS_SPEED.into()), probe.counters);
         };
@@ -154,7 +155,7 @@ impl Planner for RrtSpaceTime {
                     continue;
                 };
                 let from = tree.at[near];
-                let new = extend(from, sample, self.step);
+                let new = extend(from, sample, step);
                 probe.counters.collision_checks += 1;
                 let free = world.leg_free(from, new);
                 probe.emit(|| Event::Check {

@@ -8,8 +8,10 @@
 //!   length at most r, driving *from* the new vertex, since the Dubins distance is not symmetric)
 //!   takes the new vertex as its parent, and its subtree's costs drop with it.
 //!
-//! r = min(`step`, γ √(ln n / n)) with γ = `rewire_factor` · 2 √(1.5 · area / π), the bound of the
-//! paper for the plane (`rewire_factor` 1.1 as in OMPL), the area being the bounds'. Candidate
+//! r = γ √(ln n / n) with γ = `rewire_factor` · √(3 μ / π), Karaman and Frazzoli's bound for the
+//! plane (2011, Theorem 38; `rewire_factor` 1.1 as in OMPL), μ the free area
+//! ([`planner_core::World::free_area`]); no step caps it. A step of `"auto"` is
+//! [`crate::STEP_SHARE`] of the map's longest side. Candidate
 //! vertices come from a Euclidean query of radius r (the steering distance is never shorter).
 //! With straight steering the nearest query also bounds every other vertex's distance from the
 //! sample (in a small tree, by the runner-up's), and when the disk around the new vertex lies
@@ -32,7 +34,7 @@ use planner_core::sampling::chance;
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
     Budget, ChaCha8Rng, Curve, Failure, Improvement, Outcome, ParamError, PlanOptions, Planner,
-    PlannerConfig, Probe, Problem, State, Steering, SteeringCurve,
+    PlannerConfig, Probe, Problem, State, Steering, SteeringCurve, Step,
 };
 use serde::{Deserialize, Serialize};
 
@@ -43,8 +45,8 @@ use crate::tree::with_root;
 #[derive(Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields, bound = "")]
 pub struct RrtStar<S> {
-    /// Largest extension along the steering curve, and the largest rewiring radius (0.5).
-    pub step: f64,
+    /// Largest extension along the steering curve (`"auto"`, as `rrt`).
+    pub step: Step,
     /// Probability of drawing the goal (0.05, as OMPL).
     pub goal_bias: f64,
     /// Iterations before the run ends (5000).
@@ -60,7 +62,7 @@ pub struct RrtStar<S> {
 impl<S> Default for RrtStar<S> {
     fn default() -> Self {
         Self {
-            step: 0.5,
+            step: Step::Auto,
             goal_bias: 0.05,
             max_iterations: 5000,
             rewire_factor: 1.1,
@@ -72,7 +74,7 @@ impl<S> Default for RrtStar<S> {
 
 impl<S: Steering> PlannerConfig for RrtStar<S> {
     fn check(&self) -> Result<(), ParamError> {
-        ParamError::positive("step", self.step)?;
+        self.step.check("step")?;
         ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
         ParamError::at_least_one("max_iterations", self.max_iterations)?;
         ParamError::positive("rewire_factor", self.rewire_factor)
@@ -153,40 +155,24 @@ impl Costs {
     }
 }
 
-/// The rewiring radius r = min(`step`, γ √(ln n / n)) of a tree of n vertices, without the
-/// logarithm while r is surely `step`.
-///
-/// For n ≥ 3, ln n ≥ 1, so γ √(ln n / n) ≥ γ √(1 / n); rounding is monotone, so the computed
-/// values keep that order. The bound falls as n grows, so up to the last n where it is still at
-/// least `step`, found once, r is `step`, bit for bit what the formula gives.
+/// The rewiring radius r(n) = γ √(ln n / n) of a tree of n vertices (n ≥ 2), with
+/// γ = `rewire_factor` · (2 (1 + 1/d) μ / ζ_d)^(1/d) for the plane (d = 2, ζ_2 = π): the bound of
+/// Karaman and Frazzoli (2011, Theorem 38), μ the free area, as OMPL computes it. No step caps it,
+/// so the neighbourhood does not depend on how far one extension goes.
 struct RewireRadius {
-    step: f64,
     gamma: f64,
-    /// r is `step` for every n in 3..=this (none when below 3).
-    step_up_to: f64,
 }
 
 impl RewireRadius {
-    fn new(step: f64, gamma: f64) -> Self {
-        let bound = |n: f64| gamma * (1.0 / n).sqrt();
-        // The bound reaches `step` near n = (γ / step)²; rounding moves that by a few at most.
-        let mut step_up_to = ((gamma / step) * (gamma / step)).floor().min(1e15);
-        while step_up_to >= 3.0 && bound(step_up_to) < step {
-            step_up_to -= 1.0;
-        }
+    fn new(rewire_factor: f64, free_area: f64) -> Self {
         Self {
-            step,
-            gamma,
-            step_up_to,
+            gamma: rewire_factor * (3.0 * free_area / PI).sqrt(),
         }
     }
 
     #[inline]
     fn at(&self, n: f64) -> f64 {
-        if (3.0..=self.step_up_to).contains(&n) {
-            return self.step;
-        }
-        self.step.min(self.gamma * (n.ln() / n).sqrt())
+        self.gamma * (n.ln() / n).sqrt()
     }
 }
 
@@ -380,14 +366,13 @@ impl<S: Steering> Planner for RrtStar<S> {
             Err(failed) => return *failed,
         };
         let world = &problem.world;
+        let step = self.step.on(world, crate::STEP_SHARE);
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::iterations(self.max_iterations, options).recording_progress();
         let mut probe = Probe::new(world, options.trace.as_ref());
         let tree = SteeredTree::new(start, steering.clone(), world.bounds());
         tree.record_root(&probe);
-        let size = world.bounds().size();
-        let gamma = self.rewire_factor * 2.0 * (1.5 * size.x * size.y / PI).sqrt();
-        let rewire_radius = RewireRadius::new(self.step, gamma);
+        let rewire_radius = RewireRadius::new(self.rewire_factor, world.free_area());
         let reaches = |s: State| steer::at_goal(&steering, problem, s);
         let goal_prepared = steering.prepare(goal);
         let mut g = Growth {
@@ -432,7 +417,7 @@ impl<S: Steering> Planner for RrtStar<S> {
                 random_state::<S>(rng, problem)
             };
             probe.sample(sample.position);
-            let Some((added, new_prepared)) = g.grow(sample, self.step, &rewire_radius, &mut probe)
+            let Some((added, new_prepared)) = g.grow(sample, step, &rewire_radius, &mut probe)
             else {
                 continue;
             };
@@ -440,13 +425,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             if reaches(new) {
                 g.at_goal.push((added.0, None));
             } else {
-                g.join_goal(
-                    added.0,
-                    &new_prepared,
-                    &goal_prepared,
-                    self.step,
-                    &mut probe,
-                );
+                g.join_goal(added.0, &new_prepared, &goal_prepared, step, &mut probe);
             }
         };
 
@@ -467,30 +446,19 @@ impl<S: Steering> Planner for RrtStar<S> {
 mod tests {
     use super::*;
 
-    /// The shortcut gives the formula's radius bit for bit, for every tree size up to 20 000,
-    /// with radii clamped at first and later not (forest-12's γ with steps 0.5 and 5), clamped
-    /// throughout, and never clamped.
+    /// On 100 units² of free space with factor 1: γ² = 300 / π, and at n = 100,
+    /// r = √(300 / π · ln 100 / 100) = 2.09704 (by hand); the factor scales it.
     #[test]
-    fn rewire_radius_is_the_formula() {
-        let forest_gamma = 1.1 * 2.0 * (1.5 * 100.0 * 100.0 / PI).sqrt();
-        for (step, gamma) in [
-            (0.5, forest_gamma),
-            (5.0, forest_gamma),
-            (1e9, 1.0),
-            (1e-9, 1e3),
-        ] {
-            let radius = RewireRadius::new(step, gamma);
-            for n in 1..20_000u32 {
-                let n = f64::from(n);
-                let want = step.min(gamma * (n.ln() / n).sqrt());
-                assert_eq!(
-                    radius.at(n).to_bits(),
-                    want.to_bits(),
-                    "step {step}, γ {gamma}, n {n}"
-                );
-            }
-        }
-        // The shortcut is taken: forest-12 at step 5 stays clamped for thousands of vertices.
-        assert!(RewireRadius::new(5.0, forest_gamma).step_up_to > 900.0);
+    fn rewire_radius_follows_the_free_area() {
+        let radius = RewireRadius::new(1.0, 100.0);
+        assert!(
+            (radius.at(100.0) - 2.09704).abs() < 1e-5,
+            "{}",
+            radius.at(100.0)
+        );
+        let wider = RewireRadius::new(1.1, 100.0);
+        assert!((wider.at(100.0) - 1.1 * radius.at(100.0)).abs() < 1e-12);
+        let quarter = RewireRadius::new(1.0, 25.0);
+        assert!((quarter.at(100.0) - radius.at(100.0) / 2.0).abs() < 1e-12);
     }
 }

@@ -13,7 +13,7 @@ use planner_core::sampling::chance;
 use planner_core::steer::{at_goal, random_state, steering_for};
 use planner_core::{
     Budget, ChaCha8Rng, Outcome, ParamError, PlanOptions, Planner, PlannerConfig, Probe, Problem,
-    State, Steering, SteeringCurve,
+    State, Steering, SteeringCurve, Step,
 };
 use serde::{Deserialize, Serialize};
 
@@ -23,8 +23,8 @@ use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 #[derive(Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields, bound = "")]
 pub struct SteeredRrt<S> {
-    /// Largest extension along the steering curve (0.5).
-    pub step: f64,
+    /// Largest extension along the steering curve (`"auto"`, as `rrt`).
+    pub step: Step,
     /// Probability of drawing the goal as the sample (0.1).
     pub goal_bias: f64,
     /// Iterations before giving up (100 000).
@@ -36,7 +36,7 @@ pub struct SteeredRrt<S> {
 impl<S> Default for SteeredRrt<S> {
     fn default() -> Self {
         Self {
-            step: 0.5,
+            step: Step::Auto,
             goal_bias: 0.1,
             max_iterations: 100_000,
             steering: PhantomData,
@@ -46,7 +46,7 @@ impl<S> Default for SteeredRrt<S> {
 
 impl<S: Steering> PlannerConfig for SteeredRrt<S> {
     fn check(&self) -> Result<(), ParamError> {
-        ParamError::positive("step", self.step)?;
+        self.step.check("step")?;
         ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
         ParamError::at_least_one("max_iterations", self.max_iterations)
     }
@@ -63,6 +63,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
             Err(failed) => return *failed,
         };
         let world = &problem.world;
+        let step = self.step.on(world, crate::STEP_SHARE);
         let (start, goal) = (State::of(problem.start), State::of(problem.goal));
         let mut budget = Budget::iterations(self.max_iterations, options);
         let mut probe = Probe::new(world, options.trace.as_ref());
@@ -84,7 +85,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
                     random_state::<S>(rng, problem)
                 };
                 probe.sample(sample.position);
-                let Some((v, _)) = tree.extend(&mut probe, sample, self.step) else {
+                let Some((v, _)) = tree.extend(&mut probe, sample, step) else {
                     continue;
                 };
                 let new = tree.state(v);
@@ -92,7 +93,7 @@ impl<S: Steering> Planner for SteeredRrt<S> {
                     break Ok(v);
                 }
                 let to_goal = steering.connect(new, goal);
-                if to_goal.length() <= self.step && probe.curve_free(&to_goal) {
+                if to_goal.length() <= step && probe.curve_free(&to_goal) {
                     break Ok(tree.add_recorded(to_goal, v, &probe));
                 }
             }

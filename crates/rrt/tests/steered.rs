@@ -8,7 +8,7 @@ use geometry::arc::signed_angle;
 use judge::validate_path;
 use judge::validate_route;
 use planner_core::seed::trial_rng;
-use planner_core::{Dubins, PlanOptions, Planner, Problem, Status, Straight};
+use planner_core::{Dubins, PlanOptions, Planner, Problem, Status, Step, Straight};
 use rrt::{RrtConnect, SteeredRrt};
 use scenario::Scenario;
 
@@ -21,9 +21,9 @@ fn scenario(name: &str) -> Scenario {
 
 fn planners() -> Vec<(&'static str, Box<dyn Planner>)> {
     let mut connect = RrtConnect::<Dubins>::default();
-    connect.step = 5.0;
+    connect.step = Step::Fixed(5.0);
     let mut rrt = SteeredRrt::<Dubins>::default();
-    rrt.step = 5.0;
+    rrt.step = Step::Fixed(5.0);
     rrt.goal_bias = 0.05;
     vec![
         ("rrt-connect-dubins", Box::new(connect)),
@@ -81,7 +81,7 @@ fn dubins_paths_end_at_the_goal_pose_and_respect_the_radius() {
 fn straight_rrt_connect_solves_forest_12() {
     let s = scenario("forest-12");
     let mut planner = RrtConnect::<Straight>::default();
-    planner.step = 5.0;
+    planner.step = Step::Fixed(5.0);
     for seed in 0..40 {
         let out = planner.plan(
             &Problem::new(&s.problem),
@@ -100,14 +100,14 @@ fn straight_rrt_connect_solves_forest_12() {
     }
 }
 
-/// RRT* with range 5 run for 1500 iterations, and again to its first solution only.
+/// RRT* with range 5 run for its default 5000 iterations, and again to its first solution only.
 fn full_and_first<S: planner_core::Steering>(
     s: &Scenario,
     seed: u64,
 ) -> (planner_core::Outcome, planner_core::Outcome) {
     let mut p = rrt::RrtStar::<S>::default();
-    p.step = 5.0;
-    p.max_iterations = 1500;
+    p.step = Step::Fixed(5.0);
+    p.max_iterations = 5000;
     let full = p.plan(
         &Problem::new(&s.problem),
         &mut trial_rng(seed),
