@@ -137,8 +137,14 @@ impl Costs {
         self.next_sibling[at as usize] = after;
     }
 
-    /// Moves `v` under `new_parent` at cost `cost`, lowering its subtree's costs by as much.
-    fn reparent(&mut self, v: u32, old_parent: u32, new_parent: u32, cost: f64) {
+    /// Moves `v` under `new_parent` at cost `cost`, lowering its subtree's costs by as much;
+    /// `lowered` sees each vertex whose cost fell.
+    fn reparent(
+        &mut self,
+        (v, old_parent, new_parent): (u32, u32, u32),
+        cost: f64,
+        mut lowered: impl FnMut(u32, f64),
+    ) {
         self.unlink(v, old_parent);
         self.link(v, new_parent);
         let drop = self.cost[v as usize] - cost;
@@ -146,6 +152,7 @@ impl Costs {
         self.stack.push(v);
         while let Some(u) = self.stack.pop() {
             self.cost[u as usize] -= drop;
+            lowered(u, self.cost[u as usize]);
             let mut child = self.first_child[u as usize];
             while child != NONE {
                 self.stack.push(child);
@@ -176,22 +183,29 @@ impl RewireRadius {
     }
 }
 
-/// The cheapest way to the goal among the vertices that reach it, as (cost, vertex, the curve
-/// on from it); ties to the earlier vertex.
-fn best_solution<C: SteeringCurve>(
-    at_goal: &[(u32, Option<C>)],
-    costs: &Costs,
-) -> Option<(f64, u32, Option<C>)> {
-    at_goal
-        .iter()
-        .map(|(v, c)| {
-            (
-                costs.cost[*v as usize] + c.map_or(0.0, |c| c.length()),
-                *v,
-                *c,
-            )
-        })
-        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+/// The cheapest way to the goal so far, kept as it changes: costs only fall, so comparing each
+/// new goal connection and each lowered cost with it keeps it the minimum over every vertex that
+/// reaches the goal without scanning them (thousands, when the step is long).
+#[derive(Clone, Copy)]
+struct Best {
+    /// Cost-to-come plus the curve on to the goal (infinite while there is none).
+    cost: f64,
+    vertex: u32,
+}
+
+impl Best {
+    const NONE: Self = Self {
+        cost: f64::INFINITY,
+        vertex: NONE,
+    };
+
+    /// Takes `vertex` at `cost` when cheaper, ties to the earlier vertex.
+    #[inline]
+    fn offer(&mut self, vertex: u32, cost: f64) {
+        if cost < self.cost || (cost == self.cost && vertex < self.vertex) {
+            *self = Self { cost, vertex };
+        }
+    }
 }
 
 /// The tree as RRT* grows it: its vertices with their costs-to-come, the goal's connections, and
@@ -202,6 +216,10 @@ struct Growth<S: Steering> {
     costs: Costs,
     /// Vertices that reach the goal, with the curve that does it (none: within tolerance).
     at_goal: Vec<(u32, Option<S::Curve>)>,
+    /// Per vertex, the length of its curve on to the goal (0 within tolerance, infinite when
+    /// it does not reach the goal).
+    goal_tail: Vec<f64>,
+    best: Best,
     near: Vec<u32>,
     candidates: Vec<(f64, u32)>,
 }
@@ -257,6 +275,7 @@ impl<S: Steering> Growth<S> {
         let (cost, parent, into) = chosen.expect("the nearest vertex's piece is free");
         let v = self.tree.add_recorded(into, parent, probe);
         self.costs.push(parent, cost);
+        self.goal_tail.push(f64::INFINITY);
         (v, parent, cost)
     }
 
@@ -281,7 +300,10 @@ impl<S: Steering> Growth<S> {
                 if probe.curve_free(&c) {
                     let old = self.tree.parent(u);
                     self.tree.reparent(u, v, c, probe);
-                    self.costs.reparent(u, old, v, through);
+                    let (tails, best) = (&self.goal_tail, &mut self.best);
+                    self.costs.reparent((u, old, v), through, |w, cost| {
+                        best.offer(w, cost + tails[w as usize]);
+                    });
                 }
             }
         }
@@ -290,7 +312,7 @@ impl<S: Steering> Growth<S> {
     /// One RRT* extension toward `sample`: at most `step` from the nearest vertex, checked; the
     /// new vertex with its cheapest free parent; its neighbours rewired through it. Returns the
     /// vertex (with its parent and cost-to-come) and its prepared state, or `None` when the
-    /// extension collides.
+    /// extension collides or the sample is a vertex already.
     #[inline]
     fn grow(
         &mut self,
@@ -300,6 +322,11 @@ impl<S: Steering> Growth<S> {
         probe: &mut Probe,
     ) -> Option<((u32, u32, f64), S::Prepared)> {
         let (nearest, curve, clearance) = self.tree.curve_from_nearest_with_clearance(sample);
+        if curve.length() == 0.0 {
+            // The sample is a vertex already (the goal, drawn again): a copy of it would add
+            // nothing but a neighbour to every later query near it.
+            return None;
+        }
         let piece = if curve.length() <= step {
             curve
         } else {
@@ -319,7 +346,15 @@ impl<S: Steering> Growth<S> {
     /// The cost of the best solution so far.
     #[inline]
     fn best_cost(&self) -> Option<f64> {
-        best_solution(&self.at_goal, &self.costs).map(|(cost, ..)| cost)
+        self.best.cost.is_finite().then_some(self.best.cost)
+    }
+
+    /// Records that `v` reaches the goal, by `curve` (none: within tolerance).
+    fn reach_goal(&mut self, v: u32, curve: Option<S::Curve>) {
+        let tail = curve.map_or(0.0, |c| c.length());
+        self.goal_tail[v as usize] = tail;
+        self.at_goal.push((v, curve));
+        self.best.offer(v, self.costs.cost[v as usize] + tail);
     }
 
     /// Joins `v` to the goal when its curve there is at most `step` long and free.
@@ -335,7 +370,7 @@ impl<S: Steering> Growth<S> {
         if self.steering.prepared_distance(new, goal) <= step {
             let to_goal = self.steering.prepared_connect(new, goal);
             if probe.curve_free(&to_goal) {
-                self.at_goal.push((v, Some(to_goal)));
+                self.reach_goal(v, Some(to_goal));
             }
         }
     }
@@ -346,8 +381,15 @@ impl<S: Steering> Growth<S> {
         goal: State,
         ended: Option<Failure>,
     ) -> Result<(Vec<planner_core::Pose>, Vec<Curve>), Failure> {
-        let (_, v, last) =
-            best_solution(&self.at_goal, &self.costs).ok_or(ended.unwrap_or(Failure::Budget))?;
+        if self.best_cost().is_none() {
+            return Err(ended.unwrap_or(Failure::Budget));
+        }
+        let v = self.best.vertex;
+        let last = self
+            .at_goal
+            .iter()
+            .find(|(u, _)| *u == v)
+            .and_then(|(_, curve)| *curve);
         let (mut path, mut curves) = forward_path(&self.tree, v);
         if let Some(last) = last {
             path.push(pose_of::<S>(goal));
@@ -377,16 +419,17 @@ impl<S: Steering> Planner for RrtStar<S> {
         let goal_prepared = steering.prepare(goal);
         let mut g = Growth {
             costs: Costs::new(tree.capacity()),
-            at_goal: if reaches(start) {
-                vec![(0, None)]
-            } else {
-                Vec::new()
-            },
+            at_goal: Vec::new(),
+            goal_tail: with_root(f64::INFINITY, tree.capacity()),
+            best: Best::NONE,
             steering: steering.clone(),
             tree,
             near: Vec::new(),
             candidates: Vec::new(),
         };
+        if reaches(start) {
+            g.reach_goal(0, None);
+        }
         let mut trace: Vec<Improvement> = Vec::new();
         let mut best_cost = f64::INFINITY;
 
@@ -402,9 +445,7 @@ impl<S: Steering> Planner for RrtStar<S> {
                     probe.found(&path, &curves);
                 }
             }
-            if best_cost.is_finite()
-                && (self.stop_at_first || g.at_goal.iter().any(|(v, _)| *v == 0))
-            {
+            if best_cost.is_finite() && (self.stop_at_first || g.goal_tail[0] == 0.0) {
                 break None;
             }
             if let Some(reason) = budget.exhausted(&probe.counters) {
@@ -423,7 +464,7 @@ impl<S: Steering> Planner for RrtStar<S> {
             };
             let new = S::state_of(&new_prepared);
             if reaches(new) {
-                g.at_goal.push((added.0, None));
+                g.reach_goal(added.0, None);
             } else {
                 g.join_goal(added.0, &new_prepared, &goal_prepared, step, &mut probe);
             }
