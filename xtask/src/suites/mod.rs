@@ -1,4 +1,4 @@
-//! `cargo xtask bench-trials [--suite paper|curvature|maps|moving]`: each suite's experiment
+//! `cargo xtask bench-trials [--suite paper|curvature|maps|moving|sensitivity]`: each suite's experiment
 //! run by the harness into its results folder, with its report.
 //!
 //! Design choice: a suite is only the harness's command line (`run --force`, then `report`), so
@@ -23,6 +23,8 @@ pub enum Suite {
     Maps,
     /// Crossing and traffic maps swept over the obstacles' speed.
     Moving,
+    /// RRT, RRT-Connect and RRT* swept over step and goal bias on three maps.
+    Sensitivity,
 }
 
 /// Runs `suite` with `trials` (else its own count) into `out` (else its results folder).
@@ -42,11 +44,13 @@ pub fn run(
         Suite::Curvature => curvature(trials, out.unwrap_or("results/curvature")),
         Suite::Maps => maps::run(trials, out.unwrap_or("results/maps"), movingai),
         Suite::Moving => moving(trials, out.unwrap_or("results/moving")),
+        Suite::Sensitivity => sensitivity(trials, out.unwrap_or("results/sensitivity")),
     }
 }
 
-/// The paper's experiment: its 10 trials as in Table III into `out/table3` (with paths), and a
-/// statistical run of `trials` (default 1000) into `out`, each with its report.
+/// The paper's experiment: its 10 trials as in Table III into `out/table3` (with paths), a
+/// statistical run of `trials` (default 1000) into `out`, and its maps with every planner on one
+/// shared budget into `out/budget` (`scenarios/paper-budget.toml`), each with its report.
 fn paper(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     let trials = trials.unwrap_or("1000");
     let root = workspace_root();
@@ -81,7 +85,20 @@ fn paper(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
             "--force",
         ],
     )?;
-    for dir in [table3.as_str(), out] {
+    let budget = format!("{out}/budget");
+    println!("Shared budget: scenarios/paper-budget.toml -> {budget}/");
+    harness(
+        &root,
+        &[
+            "run",
+            "--experiment",
+            "scenarios/paper-budget.toml",
+            "--out",
+            &budget,
+            "--force",
+        ],
+    )?;
+    for dir in [table3.as_str(), out, budget.as_str()] {
         harness(&root, &["report", dir])?;
     }
     println!(
@@ -89,6 +106,7 @@ fn paper(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     );
     println!("  {out}/trials.csv, summary.csv, comparisons.csv  ({trials} trials)");
     println!("  {table3}/  (the paper's 10 trials, with paths.csv and its own report)");
+    println!("  {budget}/  (every planner on one budget of collision checks)");
     println!("Each directory's meta.json records the command, seed, parameters and commit.");
     Ok(())
 }
@@ -120,6 +138,21 @@ fn moving(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
         "\nResults:\n  {out}/README.md  (the report: validity and arrival against obstacle speed)"
     );
     println!("  {out}/trials.csv, summary.csv, comparisons.csv");
+    Ok(())
+}
+
+/// The sensitivity sweep: one run of `scenarios/sensitivity.toml` and its report, without
+/// step-through pages (84 settings would write 84 of them).
+fn sensitivity(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
+    run_and_report(
+        ("Sensitivity sweep", "scenarios/sensitivity.toml", "50"),
+        trials,
+        out,
+        &["--no-views"],
+    )?;
+    println!(
+        "\nResults:\n  {out}/README.md  (the report: each verdict against step and goal bias)"
+    );
     Ok(())
 }
 
