@@ -153,7 +153,16 @@ fn every_planner_stops_at_each_kind_of_shared_limit() {
             assert_ne!(row.stopped_by, Some(StoppedBy::TimeLimit), "{why}");
             if row.stopped_by == Some(StoppedBy::Limit(kind)) {
                 stopped_by_each[k] += 1;
-                assert!(count >= cap, "stopped before the limit: {why}");
+                // A planner may stop short of the checks' cap by at most its next step's
+                // checks, as PRM* does so its answer comes within the budget: a point test and
+                // ⌈e · 1.5 · ln n⌉ edges.
+                let next_step = match kind {
+                    Limit::CollisionChecks => {
+                        (std::f64::consts::E * 1.5 * (row.vertices as f64 + 1.0).ln()).ceil() + 1.0
+                    }
+                    _ => 0.0,
+                };
+                assert!(count + next_step >= cap, "stopped before the limit: {why}");
                 if kind == Limit::Iterations {
                     assert_eq!(count, cap, "iterations are checked before each: {why}");
                 }

@@ -261,6 +261,22 @@ impl Budget {
         self.deadline.passed().then_some(Failure::Timeout)
     }
 
+    /// As [`Budget::exhausted`], and also when the next step, which may make up to
+    /// `next_checks` collision checks, could pass the checks' cap: for a planner whose only
+    /// answer comes after its last step (PRM*), so that the answer comes within the budget.
+    pub fn exhausted_before(&mut self, used: &Counters, next_checks: u64) -> Option<Failure> {
+        let cap = self
+            .caps
+            .iter()
+            .find(|c| c.0 == Limit::CollisionChecks)
+            .and_then(|c| c.1);
+        if cap.is_some_and(|cap| used.collision_checks.saturating_add(next_checks) > cap) {
+            self.reached = Some(Limit::CollisionChecks);
+            return Some(Failure::Budget);
+        }
+        self.exhausted(used)
+    }
+
     fn out_of_cpu(&mut self) -> Option<Limit> {
         let limit = self.cpu_limit?;
         self.calls = self.calls.wrapping_add(1);

@@ -4,8 +4,9 @@
 //! at a time, each new vertex joined by every exactly checked edge to its nearest vertices; but
 //! the number of neighbours grows with the roadmap, k(n) = ⌈`k_factor` · e (1 + 1/2) ln n⌉ (the
 //! paper's k-nearest PRM* for the plane; `k_factor` 1 is its bound), and it does not stop at the
-//! first connection: it draws all `max_samples` (or until the trial's time limit), then answers
-//! the query with A* over the roadmap. With start and goal connected that is `solved` with the
+//! first connection: it draws all `max_samples` (or until the trial's time limit, or while the
+//! next sample's checks fit in a shared budget of checks), then answers the query with A* over
+//! the roadmap. With start and goal connected that is `solved` with the
 //! shortest roadmap path; without, a `budget` failure. Cost: O(k log n) per sample for the
 //! neighbour query and k exact edge tests.
 
@@ -58,7 +59,12 @@ impl Planner for PrmStar {
         roadmap.insert(start, &mut probe);
         roadmap.k = k_of(2);
         roadmap.insert(goal, &mut probe);
-        while budget.exhausted(&probe.counters).is_none() {
+        // A sample costs a point check and at most k edge checks; stopping short of passing the
+        // checks' cap keeps the answer, which comes after the last sample, within the budget.
+        while budget
+            .exhausted_before(&probe.counters, k_of(roadmap.grid.len() + 1) as u64 + 1)
+            .is_none()
+        {
             probe.counters.iterations += 1;
             let p = uniform_point(rng, world.bounds());
             probe.sample(p);

@@ -10,8 +10,10 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
+use crate::arena::{Group, Measure, NAMED as NAMED_BUDGETS};
 use crate::format::num;
 use crate::inputs::{Inputs, summary_row};
+use crate::verdicts::{self, Verdicts};
 use results::Kind;
 
 /// A planner counts for "fastest" and "shortest" with valid paths in at least this share of
@@ -161,6 +163,19 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
             let _ = writeln!(md, "{sentence}\n");
         }
     }
+    let at_budgets: Option<Vec<Verdicts>> = (0..cx.scenarios.len())
+        .map(|si| {
+            let group = Group {
+                name: cx.scenarios[si].clone(),
+                members: vec![si],
+            };
+            verdicts::of(cx, &group)
+        })
+        .collect();
+    if let Some(at_budgets) = at_budgets {
+        answer_at_budgets(cx, &standings, &at_budgets, md);
+        return;
+    }
     let mut lines = Vec::new();
     if standings.len() <= NAMED {
         for s in &standings {
@@ -258,4 +273,104 @@ pub(super) fn answer(cx: &Inputs<'_>, md: &mut String) {
         let _ = writeln!(md, "{line}");
     }
     md.push('\n');
+}
+
+/// The paragraph of a run whose every planner recorded its progress: verdicts at named budgets
+/// only ([`verdicts`]), per scenario when there are few, else tallied over the scenarios at the
+/// budgets of collision checks (the CPU budgets are in the tables).
+fn answer_at_budgets(
+    cx: &Inputs<'_>,
+    standings: &[Standing<'_>],
+    at_budgets: &[Verdicts],
+    md: &mut String,
+) {
+    let earliest = standings.iter().any(|s| s.earliest.is_some());
+    let _ = writeln!(
+        md,
+        "{}{}{}\n",
+        verdicts::criteria(),
+        if shares_maps(cx) {
+            " Each scenario is a problem, a start and goal on a map, and a Moving AI map holds \
+             many, so maps are counted apart."
+        } else {
+            ""
+        },
+        if earliest {
+            " Where obstacles move, earliest is the lowest median arrival time of valid paths \
+             among the planners with a valid path in at least 90 % of their trials, whatever \
+             they spent."
+        } else {
+            ""
+        }
+    );
+    if standings.len() <= NAMED {
+        for (s, v) in standings.iter().zip(at_budgets) {
+            let mut sentence = v.sentence();
+            if let Some((p, arrival)) = s.earliest {
+                let _ = write!(
+                    sentence,
+                    "; earliest arrival {p} (median arrival time {})",
+                    num(arrival)
+                );
+            }
+            if sentence.is_empty() {
+                sentence = "no planner's run tells of a named budget".into();
+            }
+            let _ = writeln!(md, "- **{}**: {sentence}.", s.scenario);
+        }
+        md.push('\n');
+        return;
+    }
+    let ran_on = RanOn::of(cx);
+    let checks = NAMED_BUDGETS
+        .iter()
+        .filter(|(m, ..)| *m == Measure::Checks)
+        .map(|(_, _, name)| *name);
+    for budget in checks {
+        let mut most = Vec::new();
+        let mut cheapest = Vec::new();
+        for (s, v) in standings.iter().zip(at_budgets) {
+            let Some(a) = v.at.iter().find(|a| a.budget == budget) else {
+                continue;
+            };
+            most.extend(a.most_solved.0.iter().map(|p| (p.as_str(), s.scenario)));
+            cheapest.extend(a.cheapest.iter().map(|(p, _)| (p.as_str(), s.scenario)));
+        }
+        let _ = writeln!(
+            md,
+            "- **At {budget}**: most solved {}; cheapest {}.",
+            tally_or_none(cx, most, &ran_on),
+            tally_or_none(cx, cheapest, &ran_on)
+        );
+    }
+    let failing: Vec<(&str, &str)> = standings
+        .iter()
+        .zip(at_budgets)
+        .flat_map(|(s, v)| v.failing.iter().map(|(p, ..)| (p.as_str(), s.scenario)))
+        .collect();
+    let _ = writeln!(
+        md,
+        "- **Failing**: {}.",
+        tally_or_none(cx, failing, &ran_on)
+    );
+    let arrivals: Vec<(&str, &str)> = standings
+        .iter()
+        .filter_map(|s| Some((s.earliest?.0, s.scenario)))
+        .collect();
+    if !arrivals.is_empty() {
+        let _ = writeln!(
+            md,
+            "- **Earliest arrival**: {}.",
+            tally(cx, arrivals, &ran_on)
+        );
+    }
+    md.push('\n');
+}
+
+fn tally_or_none(cx: &Inputs<'_>, list: Vec<(&str, &str)>, ran_on: &RanOn<'_>) -> String {
+    if list.is_empty() {
+        "none".into()
+    } else {
+        tally(cx, list, ran_on)
+    }
 }

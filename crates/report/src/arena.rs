@@ -8,6 +8,11 @@
 //! `stopped_by` a count, the CPU time or the time limit) says nothing past where it stopped, so
 //! a planner's curve ends at the least effort any of its limit-stopped trials spent: past that
 //! point its share is not known. A trial that stopped by its answer or its own failure is final.
+//!
+//! Curves are drawn per scenario and per series of problems (the maps of a family at one value,
+//! the problems of one Moving AI map), a series pooling its problems' trials; a pooled figure's
+//! band is the two-stage bootstrap over problems, then trials ([`crate::cluster`]), a single
+//! problem's the Wilson interval (success) and the sign-test interval (median).
 
 use std::collections::BTreeMap;
 
@@ -16,7 +21,10 @@ use results::record::{TraceRow, TrialRecord};
 
 use std::fmt::Write as _;
 
+use rayon::prelude::*;
+
 use crate::charts::{self, BudgetLine, BudgetPanel, BudgetPoint};
+use crate::cluster;
 use crate::format::num;
 use crate::inputs::{Inputs, rows_of};
 use crate::stats::{median_ci, wilson};
@@ -65,10 +73,14 @@ impl Measure {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct Trials {
     trials: Vec<TrialProgress>,
+    /// How many problems the trials come from (numbered from 0).
+    problems: usize,
 }
 
 #[derive(Clone, Debug, PartialEq)]
 struct TrialProgress {
+    /// The problem (scenario) of the trial, among the pooled ones.
+    problem: usize,
     progress: Vec<(f64, f64)>,
     valid: bool,
     optimum: Option<f64>,
@@ -94,6 +106,7 @@ impl Trials {
                     Some(StoppedBy::Limit(_) | StoppedBy::TimeLimit)
                 );
                 TrialProgress {
+                    problem: 0,
                     progress: by_trial.remove(&r.trial).unwrap_or_default(),
                     valid: r.valid,
                     optimum: r.optimal_length.filter(|&o| o > 0.0),
@@ -101,7 +114,41 @@ impl Trials {
                 }
             })
             .collect();
-        Some(Self { trials })
+        Some(Self {
+            trials,
+            problems: 1,
+        })
+    }
+
+    /// The trials of several problems, pooled, each remembering its problem.
+    pub(crate) fn pooled(parts: Vec<Trials>) -> Self {
+        let mut out = Self::default();
+        for part in parts {
+            let offset = out.problems;
+            out.problems += part.problems;
+            out.trials
+                .extend(part.trials.into_iter().map(|t| TrialProgress {
+                    problem: offset + t.problem,
+                    ..t
+                }));
+        }
+        out
+    }
+
+    /// A value per trial, grouped by problem.
+    fn by_problem(&self, value: impl Fn(&TrialProgress) -> Option<f64>) -> Vec<Vec<f64>> {
+        let mut clusters = vec![Vec::new(); self.problems];
+        for t in &self.trials {
+            if let Some(v) = value(t) {
+                clusters[t.problem].push(v);
+            }
+        }
+        clusters
+    }
+
+    /// Whether the trial is solved with a valid path within `budget`.
+    fn solved_by(t: &TrialProgress, budget: f64) -> bool {
+        t.valid && t.progress.first().is_some_and(|p| p.0 <= budget)
     }
 
     /// How many trials.
@@ -135,32 +182,40 @@ impl Trials {
     pub(crate) fn solved_within(&self, budget: f64) -> usize {
         self.trials
             .iter()
-            .filter(|t| t.valid && t.progress.first().is_some_and(|p| p.0 <= budget))
+            .filter(|t| Self::solved_by(t, budget))
             .count()
     }
 
-    /// The share solved within `budget`, with its Wilson 95 % interval.
+    /// The share solved within `budget`, with its 95 % interval: Wilson's for one problem, the
+    /// two-stage bootstrap's for several.
     pub(crate) fn success(&self, budget: f64) -> (f64, (f64, f64)) {
         let (k, n) = (self.solved_within(budget), self.len());
-        (k as f64 / n.max(1) as f64, wilson(k as u64, n as u64))
+        let interval = if self.problems > 1 {
+            let solved = |t: &TrialProgress| Some(f64::from(u8::from(Self::solved_by(t, budget))));
+            pooled_interval(&self.by_problem(solved), cluster::mean)
+        } else {
+            wilson(k as u64, n as u64)
+        };
+        (k as f64 / n.max(1) as f64, interval)
     }
 
     /// The median over the trials solved within `budget` of their best cost by then over their
     /// optimum (the cost itself where a trial has none), with a distribution-free 95 % interval;
     /// `None` when none is solved.
     pub(crate) fn cost(&self, budget: f64) -> Option<(f64, (f64, f64))> {
-        let mut ratios: Vec<f64> = self
-            .trials
-            .iter()
-            .filter(|t| t.valid)
-            .filter_map(|t| {
-                let best = t.progress.iter().take_while(|p| p.0 <= budget).last()?;
-                Some(t.optimum.map_or(best.1, |o| best.1 / o))
-            })
-            .collect();
+        let ratio = |t: &TrialProgress| {
+            let best = t.progress.iter().take_while(|p| p.0 <= budget).last()?;
+            t.valid.then(|| t.optimum.map_or(best.1, |o| best.1 / o))
+        };
+        let clusters = self.by_problem(ratio);
+        let mut ratios: Vec<f64> = clusters.concat();
         ratios.sort_by(f64::total_cmp);
-        let interval = median_ci(&ratios)?;
-        Some((crate::stats::quantile(&ratios, 0.5), interval))
+        let interval = if clusters.iter().filter(|c| !c.is_empty()).count() > 1 {
+            pooled_interval(&clusters, cluster::median)
+        } else {
+            median_ci(&ratios)?
+        };
+        (!ratios.is_empty()).then(|| (crate::stats::quantile(&ratios, 0.5), interval))
     }
 
     /// Whether every solved trial has an optimum, so costs are ratios to it.
@@ -170,6 +225,12 @@ impl Trials {
             .filter(|t| t.valid && !t.progress.is_empty())
             .all(|t| t.optimum.is_some())
     }
+}
+
+/// The two-stage bootstrap interval of `statistic` over problems' values.
+fn pooled_interval(clusters: &[Vec<f64>], statistic: cluster::Statistic) -> (f64, f64) {
+    let (mut problems, mut trials) = cluster::generators();
+    cluster::pooled_ci(clusters, statistic, (&mut problems, &mut trials))
 }
 
 /// `points` budgets spaced evenly on a log scale from `lo` to `hi` (both included).
@@ -201,23 +262,80 @@ pub(crate) fn pair(cx: &Inputs<'_>, si: usize, pi: usize, measure: Measure) -> O
     Trials::of(rows_of(cx, scenario, label), &traces, measure)
 }
 
-/// Each planner on scenario `si` with its trials by `measure`, or `None` when the run lacks
-/// the progress the curves read (every solved trial's, with its counts).
-fn planners_by(cx: &Inputs<'_>, si: usize, measure: Measure) -> Option<Vec<(String, Trials)>> {
-    let all: Vec<(String, Trials)> = cx
-        .planners_on(si)
-        .into_iter()
-        .map(|(pi, label)| Some((label.to_string(), pair(cx, si, pi, measure)?)))
-        .collect::<Option<_>>()?;
+/// What one arena chart and table is drawn for: a scenario, or a series of problems pooled.
+pub(crate) struct Group {
+    /// The scenario's name, or the series'.
+    pub(crate) name: String,
+    /// Its scenarios' indices.
+    pub(crate) members: Vec<usize>,
+}
+
+/// The groups a report draws curves for: each scenario drawn in full, except one that stands
+/// first for a series of several problems in a run too large to draw every scenario, and each
+/// series of several problems ([`results::sweep::series_of`]) after its first member.
+pub(crate) fn groups(cx: &Inputs<'_>) -> Vec<Group> {
+    let mut series: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
+    for (si, name) in cx.scenarios.iter().enumerate() {
+        series
+            .entry(results::sweep::series_of(name))
+            .or_default()
+            .push(si);
+    }
+    let every = cx.in_full.iter().all(|&f| f);
+    let mut out = Vec::new();
+    for (si, name) in cx.scenarios.iter().enumerate() {
+        let members = &series[results::sweep::series_of(name)];
+        if cx.in_full[si] && (every || members.len() == 1) {
+            out.push(Group {
+                name: name.clone(),
+                members: vec![si],
+            });
+        }
+        if members.len() > 1 && members[0] == si {
+            out.push(Group {
+                name: results::sweep::series_of(name).to_string(),
+                members: members.clone(),
+            });
+        }
+    }
+    out
+}
+
+/// Each planner on `group`'s scenarios with its trials by `measure`, pooled over the ones it
+/// ran on, or `None` when the run lacks the progress the curves read (every solved trial's,
+/// with its counts).
+pub(crate) fn planners_by(
+    cx: &Inputs<'_>,
+    group: &Group,
+    measure: Measure,
+) -> Option<Vec<(String, Trials)>> {
+    let mut all: Vec<(usize, String, Vec<Trials>)> = Vec::new();
+    for &si in &group.members {
+        for (pi, label) in cx.planners_on(si) {
+            let trials = pair(cx, si, pi, measure)?;
+            match all.iter_mut().find(|(p, ..)| *p == pi) {
+                Some((.., parts)) => parts.push(trials),
+                None => all.push((pi, label.to_string(), vec![trials])),
+            }
+        }
+    }
+    all.sort_by_key(|(pi, ..)| *pi);
     // A run from before every planner recorded its progress has solved trials without any.
-    let scenario = &cx.scenarios[si];
-    let solved_without_progress = cx.planners_on(si).iter().any(|&(_, label)| {
-        rows_of(cx, scenario, label).iter().any(|r| {
-            let recorded =
-                |t: &&TraceRow| &t.scenario == scenario && t.planner == label && t.trial == r.trial;
-            r.valid && !cx.traces.iter().any(|t| recorded(&t))
+    let solved_without_progress = group.members.iter().any(|&si| {
+        let scenario = &cx.scenarios[si];
+        cx.planners_on(si).iter().any(|&(_, label)| {
+            rows_of(cx, scenario, label).iter().any(|r| {
+                let recorded = |t: &&TraceRow| {
+                    &t.scenario == scenario && t.planner == label && t.trial == r.trial
+                };
+                r.valid && !cx.traces.iter().any(|t| recorded(&t))
+            })
         })
     });
+    let all: Vec<(String, Trials)> = all
+        .into_iter()
+        .map(|(_, label, parts)| (label, Trials::pooled(parts)))
+        .collect();
     (!solved_without_progress && all.iter().any(|(_, t)| t.spread().is_some())).then_some(all)
 }
 
@@ -226,34 +344,39 @@ const CURVE_POINTS: usize = 48;
 
 /// Where `trials`' curve ends: where a limit cut one of its trials off; a planner whose trials
 /// all ended by their answer or their own failure is known at every budget.
-fn end_of(trials: &Trials) -> f64 {
+pub(crate) fn end_of(trials: &Trials) -> f64 {
     trials.known_up_to().unwrap_or(f64::INFINITY)
 }
 
-/// The most any trial of scenario `si` spent by `measure`: where the curves' axis ends.
-fn most_spent(cx: &Inputs<'_>, si: usize, measure: Measure) -> f64 {
-    cx.planners_on(si)
+/// The most any trial of `group` spent by `measure`: where the curves' axis ends.
+fn most_spent(cx: &Inputs<'_>, group: &Group, measure: Measure) -> f64 {
+    group
+        .members
         .iter()
-        .flat_map(|&(_, label)| rows_of(cx, &cx.scenarios[si], label))
+        .flat_map(|&si| {
+            cx.planners_on(si)
+                .into_iter()
+                .flat_map(move |(_, label)| rows_of(cx, &cx.scenarios[si], label))
+        })
         .filter_map(|r| measure.of(r))
         .fold(0.0, f64::max)
 }
 
-/// The success and cost panels of `measure` on scenario `si`.
-fn panels(cx: &Inputs<'_>, si: usize, measure: Measure) -> Option<[BudgetPanel; 2]> {
-    let planners = planners_by(cx, si, measure)?;
+/// The success and cost panels of `measure` on `group`.
+fn panels(cx: &Inputs<'_>, group: &Group, measure: Measure) -> Option<[BudgetPanel; 2]> {
+    let planners = planners_by(cx, group, measure)?;
     let ends: Vec<f64> = planners.iter().map(|(_, t)| end_of(t)).collect();
     let lo = planners
         .iter()
         .filter_map(|(_, t)| t.spread().map(|s| s.0))
         .filter(|&s| s > 0.0)
         .fold(f64::INFINITY, f64::min);
-    let hi = most_spent(cx, si, measure);
+    let hi = most_spent(cx, group, measure);
     let lo = if lo.is_finite() { lo.min(hi) } else { 1.0 };
     let grid = log_grid(lo, hi.max(lo * 10.0), CURVE_POINTS);
-    let line = |f: &dyn Fn(&Trials, f64) -> Option<BudgetPoint>| -> Vec<BudgetLine> {
+    let line = |f: &(dyn Fn(&Trials, f64) -> Option<BudgetPoint> + Sync)| -> Vec<BudgetLine> {
         planners
-            .iter()
+            .par_iter()
             .zip(&ends)
             .map(|((label, t), &end)| BudgetLine {
                 label: label.clone(),
@@ -288,9 +411,14 @@ fn panels(cx: &Inputs<'_>, si: usize, measure: Measure) -> Option<[BudgetPanel; 
         Measure::CpuTime => "CPU time",
         Measure::Checks => "collision checks",
     };
+    let band = if group.members.len() > 1 {
+        "two-stage bootstrap 95 % band"
+    } else {
+        "Wilson 95 % band"
+    };
     Some([
         BudgetPanel {
-            title: format!("Solved within a budget of {unit} (Wilson 95 % band)"),
+            title: format!("Solved within a budget of {unit} ({band})"),
             x_desc: measure.axis().into(),
             y_desc: "share of trials solved, valid path".into(),
             share: true,
@@ -311,44 +439,68 @@ fn panels(cx: &Inputs<'_>, si: usize, measure: Measure) -> Option<[BudgetPanel; 
 }
 
 /// `arena-<name>.svg`, when the run recorded every planner's progress: Planner Arena's curves
-/// of scenario `si`.
+/// of `group`, with its caption.
+fn group_chart(cx: &Inputs<'_>, group: &Group) -> anyhow::Result<Option<(String, String)>> {
+    let Some(by_cpu) = panels(cx, group, Measure::CpuTime) else {
+        return Ok(None);
+    };
+    let Some(by_checks) = panels(cx, group, Measure::Checks) else {
+        return Ok(None);
+    };
+    let name = &group.name;
+    let file = format!("arena-{name}.svg");
+    let [a, b] = by_cpu;
+    let [c, d] = by_checks;
+    let pooled = match group.members.len() {
+        1 => String::new(),
+        n => format!(", its {n} problems pooled"),
+    };
+    charts::arena(
+        &cx.dir.join(&file),
+        &format!("Success and cost against budget on {name}{pooled}, from one run"),
+        &[a, b, c, d],
+    )?;
+    let caption = format!(
+        "Planner Arena's curves on {name}{pooled}: the share of trials solved within each budget \
+         of CPU time and of collision checks, and the median path length over the optimum of \
+         those solved by then; a line ends where a limit cut one of its trials off"
+    );
+    Ok(Some((file, caption)))
+}
+
+/// Scenario `si`'s arena chart, among its charts, when it is a group of its own.
 pub(crate) fn chart(
     cx: &Inputs<'_>,
     si: usize,
     out: &mut Vec<(String, String)>,
 ) -> anyhow::Result<()> {
-    let Some(by_cpu) = panels(cx, si, Measure::CpuTime) else {
-        return Ok(());
-    };
-    let Some(by_checks) = panels(cx, si, Measure::Checks) else {
-        return Ok(());
-    };
-    let name = &cx.scenarios[si];
-    let file = format!("arena-{name}.svg");
-    let [a, b] = by_cpu;
-    let [c, d] = by_checks;
-    charts::arena(
-        &cx.dir.join(&file),
-        &format!("Success and cost against budget on {name}, every planner from one run"),
-        &[a, b, c, d],
-    )?;
-    out.push((
-        file,
-        format!(
-            "Planner Arena's curves on {name}: the share of trials solved within each budget of \
-             CPU time and of collision checks, and the median path length over the optimum of \
-             those solved by then; a line ends where a limit cut one of its trials off"
-        ),
-    ));
+    let group = groups(cx)
+        .into_iter()
+        .find(|g| g.members == [si] && g.name == cx.scenarios[si]);
+    if let Some(group) = group {
+        out.extend(group_chart(cx, &group)?);
+    }
     Ok(())
 }
 
-/// `## At equal budgets`: each scenario drawn in full, every planner at the [`NAMED`] budgets;
-/// nothing for a run from before every planner recorded its progress.
-pub(crate) fn section(cx: &Inputs<'_>, md: &mut String) {
-    let tables: Vec<(usize, String)> = (0..cx.scenarios.len())
-        .filter(|&si| cx.in_full[si])
-        .filter_map(|si| Some((si, table(cx, si)?)))
+/// The arena charts of every series of several problems, with their captions.
+pub(crate) fn series_charts(cx: &Inputs<'_>) -> anyhow::Result<Vec<(String, String)>> {
+    let mut out = Vec::new();
+    for group in groups(cx).iter().filter(|g| g.members.len() > 1) {
+        out.extend(group_chart(cx, group)?);
+    }
+    Ok(out)
+}
+
+/// `## At equal budgets`: every group, every planner at the [`NAMED`] budgets, each series with
+/// its chart; nothing for a run from before every planner recorded its progress.
+pub(crate) fn section(cx: &Inputs<'_>, series_charts: &[(String, String)], md: &mut String) {
+    let tables: Vec<(Group, String)> = groups(cx)
+        .into_iter()
+        .filter_map(|g| {
+            let table = table(cx, &g)?;
+            Some((g, table))
+        })
         .collect();
     if tables.is_empty() {
         return;
@@ -357,17 +509,26 @@ pub(crate) fn section(cx: &Inputs<'_>, md: &mut String) {
     let _ = writeln!(
         md,
         "Every planner read at the same budgets, as Planner Arena reads them, from this one run: \
-         each cell is the share of trials solved with a valid path within the budget [Wilson 95 \
-         % interval] · the median path length over the optimum of those solved by then. A \
+         each cell is the share of trials solved with a valid path within the budget [95 % \
+         interval] · the median path length over the optimum of those solved by then. A \
          trial counts from its first solution in `convergence.csv`, its cost at a budget is its \
          best by then. `–`: past where the run tells, because a limit (the planner's own cap, the \
          shared budget or the time limit) stopped one of its trials sooner. CPU budgets are \
          machine-dependent (this run's machine is named under What was run); collision checks \
-         are not. The charts `arena-*.svg` draw the whole \
+         are not. A scenario's interval is Wilson's; a series pools its problems' trials, and its \
+         interval is the two-stage bootstrap over problems, then trials (1000 resamples), since \
+         trials of one problem share its difficulty. The charts `arena-*.svg` draw the whole \
          curves.\n"
     );
-    for (si, table) in tables {
-        let _ = writeln!(md, "### {}\n\n{table}", cx.scenarios[si]);
+    for (group, table) in tables {
+        let _ = match group.members.len() {
+            1 => writeln!(md, "### {}\n\n{table}", group.name),
+            n => writeln!(md, "### Series {} ({n} problems)\n\n{table}", group.name),
+        };
+        let file = format!("arena-{}.svg", group.name);
+        if let Some((_, caption)) = series_charts.iter().find(|(f, _)| *f == file) {
+            let _ = writeln!(md, "![{caption}]({file})\n");
+        }
     }
 }
 
@@ -394,12 +555,12 @@ fn at_budget(trials: &Trials, end: f64, budget: f64) -> String {
     format!("{share:.2} [{low:.2}, {high:.2}]{cost}")
 }
 
-/// The table of every planner on scenario `si` at the [`NAMED`] budgets, or `None` when the
-/// run lacks the progress it reads.
-pub(crate) fn table(cx: &Inputs<'_>, si: usize) -> Option<String> {
+/// The table of every planner on `group` at the [`NAMED`] budgets, or `None` when the run
+/// lacks the progress it reads.
+pub(crate) fn table(cx: &Inputs<'_>, group: &Group) -> Option<String> {
     let by: Vec<Vec<(String, Trials)>> = Measure::ALL
         .iter()
-        .map(|&m| planners_by(cx, si, m))
+        .map(|&m| planners_by(cx, group, m))
         .collect::<Option<_>>()?;
     let mut md = String::new();
     let _ = write!(md, "| planner |");
@@ -505,6 +666,35 @@ mod tests {
         let mut old = traces[0].clone();
         old.collision_checks = None;
         assert_eq!(Trials::of(&rows, &[&old], Measure::Checks), None);
+    }
+
+    /// A series of two problems, one whose 40 trials are all solved at 10 checks and one whose
+    /// 40 never are: pooled, half are solved. Resampling the problems draws both solved, one of
+    /// each, or both unsolved (probabilities 1/4, 1/2, 1/4), so the two-stage interval is
+    /// [0, 1] exactly, where Wilson's over 80 independent trials would claim [0.39, 0.61].
+    #[test]
+    fn a_series_interval_resamples_its_problems() {
+        let problem = |solved: bool| {
+            let rows: Vec<TrialRecord> = (0..40)
+                .map(|i| row(i, solved, StoppedBy::Solution, 10.0, 10))
+                .collect();
+            let traces: Vec<TraceRow> = (0..40)
+                .filter(|_| solved)
+                .map(|i| progress(i, 10.0, 10, 2.0))
+                .collect();
+            let refs: Vec<&TraceRow> = traces.iter().collect();
+            Trials::of(&rows, &refs, Measure::Checks).unwrap()
+        };
+        let one = problem(true);
+        assert_eq!(Trials::pooled(vec![one.clone()]), one);
+        let series = Trials::pooled(vec![problem(true), problem(false)]);
+        assert_eq!((series.len(), series.solved_within(10.0)), (80, 40));
+        let (share, interval) = series.success(10.0);
+        assert_eq!((share, interval), (0.5, (0.0, 1.0)));
+        let (low, high) = wilson(40, 80);
+        assert!((low - 0.39).abs() < 0.01 && (high - 0.61).abs() < 0.01);
+        // Costs come from the solved problem alone: one problem's sign-test interval.
+        assert_eq!(series.cost(10.0).unwrap().0, 1.0);
     }
 
     #[test]

@@ -37,6 +37,7 @@ use inputs::{Inputs, median_time};
 use tables::{planners_table, summary_tables};
 
 pub mod charts;
+pub mod cluster;
 pub mod peer_figures;
 pub mod progress;
 pub mod stats;
@@ -56,6 +57,7 @@ mod section;
 mod sections;
 mod table3;
 mod tables;
+mod verdicts;
 
 /// What a report wrote.
 #[derive(Debug)]
@@ -126,10 +128,12 @@ pub fn report(dir: &Path) -> anyhow::Result<ReportOutput> {
         charts_of.insert(name.clone(), drawn);
         bar.inc(1);
     }
-    bar.set_message("sweeps and README.md");
+    bar.set_message("series curves, sweeps and README.md");
+    let series_charts = arena::series_charts(&cx).context("drawing the series' arena charts")?;
+    files.extend(series_charts.iter().map(|(f, _)| f.clone()));
     let sweeps = crate::sweep::section(dir, &meta.identity, &trials)?;
     files.extend(sweeps.files.iter().cloned());
-    let text = markdown(&cx, &charts_of, &sweeps, &warnings);
+    let text = markdown(&cx, (&charts_of, &series_charts), &sweeps, &warnings);
     write_atomically(dir, "README.md", |w| {
         use std::io::Write;
         Ok(w.write_all(text.as_bytes())?)
@@ -297,7 +301,10 @@ fn machine_dependent(file: &str) -> bool {
 
 fn markdown(
     cx: &Inputs<'_>,
-    charts_of: &BTreeMap<String, Vec<(String, String)>>,
+    (charts_of, series_charts): (
+        &BTreeMap<String, Vec<(String, String)>>,
+        &[(String, String)],
+    ),
     sweeps: &crate::sweep::SweepSection,
     warnings: &[String],
 ) -> String {
@@ -307,7 +314,7 @@ fn markdown(
         section.results(cx, &mut md);
     }
     convergence_table(cx, &mut md);
-    arena::section(cx, &mut md);
+    arena::section(cx, series_charts, &mut md);
     md.push_str(&sweeps.results);
     summary_tables(cx, &mut md);
     definitions(&mut md);

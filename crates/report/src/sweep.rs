@@ -9,13 +9,16 @@
 //! with like); a planner parameter's sweep pools a variant's trials over the scenarios it runs
 //! on, one line per base planner. Success is the share of trials with a valid path, with the
 //! Wilson interval; CPU time and length ratio are medians with the sign-test interval
-//! ([`median_ci`]), the length ratio over valid paths only.
+//! ([`median_ci`]), the length ratio over valid paths only. Where a point pools several
+//! problems, its interval is instead the two-stage bootstrap over problems, then trials
+//! ([`crate::cluster`]): trials of one map share its difficulty and are not independent draws.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::charts::{self, SweepLine, SweepPoint};
+use crate::cluster;
 use crate::stats::{median_ci, quantile, wilson};
 use results::directory::Identity;
 use results::record::{TrialRecord, TrialStatus};
@@ -89,25 +92,54 @@ fn shown_quantities(records: &TrialTable) -> Vec<&'static Quantity> {
 }
 
 fn success(rows: &[&TrialRecord]) -> Option<SweepPoint> {
-    let n = rows.len() as u64;
-    let good = rows
+    let solved = |r: &&TrialRecord| f64::from(u8::from(r.status == TrialStatus::Solved && r.valid));
+    let clusters: Vec<Vec<f64>> = by_problem(rows)
         .iter()
-        .filter(|r| r.status == TrialStatus::Solved && r.valid)
-        .count() as u64;
-    let (low, high) = wilson(good, n);
+        .map(|trials| trials.iter().map(solved).collect())
+        .collect();
+    let n = rows.len() as u64;
+    let good = clusters.iter().flatten().sum::<f64>();
+    let (low, high) = match clusters.len() {
+        1 => wilson(good as u64, n),
+        _ => pooled(&clusters, cluster::mean),
+    };
     (n > 0).then(|| SweepPoint {
         x: 0.0,
-        y: good as f64 / n as f64,
+        y: good / n as f64,
         low,
         high,
     })
 }
 
-fn median_point(mut values: Vec<f64>) -> Option<SweepPoint> {
-    values.retain(|v| v.is_finite());
+/// `rows` grouped by the problem (scenario) they were run on, in name order.
+fn by_problem<'a>(rows: &[&'a TrialRecord]) -> Vec<Vec<&'a TrialRecord>> {
+    let mut groups: BTreeMap<&str, Vec<&TrialRecord>> = BTreeMap::new();
+    for r in rows {
+        groups.entry(r.scenario.as_str()).or_default().push(r);
+    }
+    groups.into_values().collect()
+}
+
+/// The two-stage bootstrap interval of `statistic` over problems' values ([`cluster`]).
+fn pooled(clusters: &[Vec<f64>], statistic: cluster::Statistic) -> (f64, f64) {
+    let (mut problems, mut trials) = cluster::generators();
+    cluster::pooled_ci(clusters, statistic, (&mut problems, &mut trials))
+}
+
+/// The median of the values pooled over problems, with the sign-test interval for one problem
+/// and the two-stage bootstrap's for several.
+fn median_point(mut clusters: Vec<Vec<f64>>) -> Option<SweepPoint> {
+    for values in &mut clusters {
+        values.retain(|v| v.is_finite());
+    }
+    clusters.retain(|values| !values.is_empty());
+    let mut values: Vec<f64> = clusters.concat();
     values.sort_by(f64::total_cmp);
-    let (low, high) = median_ci(&values)?;
-    Some(SweepPoint {
+    let (low, high) = match clusters.len() {
+        1 => median_ci(&values)?,
+        _ => pooled(&clusters, cluster::median),
+    };
+    (!values.is_empty()).then(|| SweepPoint {
         x: 0.0,
         y: quantile(&values, 0.5),
         low,
@@ -116,7 +148,12 @@ fn median_point(mut values: Vec<f64>) -> Option<SweepPoint> {
 }
 
 fn cpu(rows: &[&TrialRecord]) -> Option<SweepPoint> {
-    median_point(rows.iter().filter_map(|r| r.cpu_us).collect())
+    median_point(
+        by_problem(rows)
+            .iter()
+            .map(|trials| trials.iter().filter_map(|r| r.cpu_us).collect())
+            .collect(),
+    )
 }
 
 fn length_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
@@ -128,10 +165,15 @@ fn arrival_ratio(rows: &[&TrialRecord]) -> Option<SweepPoint> {
 }
 
 /// The median of a `summary.csv` metric over the trials it is defined on among `rows` (valid
-/// paths, for a path metric), as `summary.csv` counts them.
+/// paths, for a path metric), as `summary.csv` counts them, pooled over problems.
 fn summarized_median(name: &str, rows: &[&TrialRecord]) -> Option<SweepPoint> {
     let metric = crate::summary::metric(name)?;
-    median_point(crate::summary::values(metric, rows.iter().copied()))
+    median_point(
+        by_problem(rows)
+            .iter()
+            .map(|trials| crate::summary::values(metric, trials.iter().copied()))
+            .collect(),
+    )
 }
 
 /// A line's trials at each swept value.
@@ -276,7 +318,11 @@ pub fn section(
          point robot's optimum, valid paths only; for a Dubins planner the optimum is a lower \
          bound) is a median with a distribution-free 95 % interval (sign-test ranks). A map \
          family's value pools every map generated with it; maps share their seeds across \
-         values. CPU time against the same quantities is in the timing section.\n\n",
+         values. Where a point pools several problems (the maps of a family at one value, a \
+         parameter's setting over its maps), its interval is instead a two-stage bootstrap: \
+         problems resampled with replacement, then trials within each (1000 resamples, \
+         percentile interval), because trials of one map share its difficulty. CPU time \
+         against the same quantities is in the timing section.\n\n",
     );
     if quantities.iter().any(|q| q.optional) {
         out.results.push_str(
@@ -392,7 +438,8 @@ fn series_tables(
         } else {
             "## Series\n\nScenarios named alike but for a trailing `-N` (the problems of one \
              Moving AI map, the maps of one family), each planner's trials pooled over them; \
-             intervals as in the sweeps.\n\n"
+             intervals from the two-stage bootstrap over problems, then trials, as in the \
+             sweeps.\n\n"
         });
         let _ = writeln!(
             part,
