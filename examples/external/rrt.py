@@ -3,7 +3,7 @@
 One JSON request per line on stdin, one JSON reply per line on stdout; exits at end of input.
 Obstacles are closed sets, so touching one is a collision, as the judge decides.
 """
-import json, math, random, sys, time
+import itertools, json, math, random, sys, time
 
 
 def seg_point_dist(a, b, p):
@@ -50,6 +50,7 @@ def plan(req):
     start, goal, tol = prob["start"][:2], prob["goal"][:2], prob["goal_tolerance"]
     stop = time.monotonic() + req["time_limit_ms"] / 1000.0
     count = {"samples": 0, "collision_checks": 0, "iterations": 0}
+    budget, cpu_start = req.get("budget", {}), time.process_time()
     events = [] if req.get("trace") else None  # the decisions, when the harness asks for them
     nodes, parent = [start], [None]
 
@@ -72,10 +73,22 @@ def plan(req):
         note({"event": "check", "shape": "segment", "from": a, "to": b, "free": ok})
         return ok
 
+    def spent():  # the shared limit reached, if one is: stop at the first, as the harness's do
+        for key in ("iterations", "samples", "collision_checks"):
+            if key in budget and count[key] >= budget[key]:
+                return key
+        cpu_ms = (time.process_time() - cpu_start) * 1000.0
+        return "cpu_time" if "time_ms" in budget and cpu_ms >= budget["time_ms"] else None
+
     note({"event": "vertex", "id": 0, "at": start})
-    for it in range(par.get("max_iterations", 5000)):
+    # Under a shared budget the planner's own cap is off, as the harness's planners' are.
+    own_cap = par.get("max_iterations", None if budget else 5000)
+    for it in itertools.count() if own_cap is None else range(own_cap):
         if time.monotonic() > stop:
             return reply("failed", failure="timeout")
+        limit = spent()
+        if limit:
+            return reply("failed", failure="budget", stopped_by=limit)
         count["iterations"], count["samples"] = it + 1, count["samples"] + 1
         s = goal if rng.random() < bias else [rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1])]
         note({"event": "sample", "at": s})

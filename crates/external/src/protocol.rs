@@ -10,7 +10,7 @@ use std::fmt::Write;
 
 use geometry::{Curve, DVec2, Obstacle, Pose, State, Trajectory, dubins};
 use planner_core::trace::check_events;
-use planner_core::{Counters, Event, Failure, Outcome, PlanOptions, Problem};
+use planner_core::{Counters, Event, Failure, Limit, Outcome, PlanOptions, Problem, StoppedBy};
 use serde::Deserialize;
 
 /// How the harness joins the poses of a reply.
@@ -207,6 +207,9 @@ struct Reply {
     collision_checks: u64,
     #[serde(default)]
     iterations: u64,
+    /// Which of the request's `budget` limits stopped it, when one did: `iterations`,
+    /// `samples`, `collision_checks` or `cpu_time`, written to the `stopped_by` column.
+    stopped_by: Option<String>,
     /// The planner's decisions, when the request asked for them.
     #[serde(default)]
     events: Vec<Event>,
@@ -269,6 +272,27 @@ pub fn outcome(
         format!("wrote something that is not a reply ({e}): {shown:?}")
     })?;
     check_events(&reply.events).map_err(|why| format!("sent events that do not replay: {why}"))?;
+    let limit = reply.stopped_by.as_deref().map(limit_of).transpose()?;
+    let (outcome, events) = stated(reply, problem, steering)?;
+    Ok((outcome.with_limit(limit), events))
+}
+
+/// The limit a reply's `stopped_by` names, or why it names none.
+fn limit_of(text: &str) -> Result<Limit, String> {
+    match text.parse::<StoppedBy>() {
+        Ok(StoppedBy::Limit(limit)) => Ok(limit),
+        _ => Err(format!(
+            "gave stopped_by {text:?}; expected iterations, samples, collision_checks or cpu_time"
+        )),
+    }
+}
+
+/// The outcome a well-formed reply states, before its limit.
+fn stated(
+    reply: Reply,
+    problem: &Problem,
+    steering: Steering,
+) -> Result<(Outcome, Vec<Event>), String> {
     let events = reply.events;
     let counters = Counters {
         samples: reply.samples,
@@ -482,6 +506,23 @@ mod tests {
         let short = r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"times":[0]}"#;
         let why = outcome(short, &p, Steering::Point).unwrap_err();
         assert_eq!(why, "gave 1 times for a path of 2 points");
+    }
+
+    /// A reply may say which shared limit stopped it; only a limit's name is accepted.
+    #[test]
+    fn a_reply_names_the_limit_that_stopped_it() {
+        let p = problem(Vec::new());
+        let line = r#"{"status":"failed","failure":"budget","stopped_by":"collision_checks"}"#;
+        let stopped = outcome(line, &p, Steering::Point).unwrap().0;
+        assert_eq!(stopped.limit, Some(Limit::CollisionChecks));
+        let solved = r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"stopped_by":"cpu_time"}"#;
+        let anytime = outcome(solved, &p, Steering::Point).unwrap().0;
+        assert_eq!(anytime.limit, Some(Limit::CpuTime));
+        let unsaid = outcome(r#"{"status":"failed"}"#, &p, Steering::Point).unwrap().0;
+        assert_eq!(unsaid.limit, None);
+        let wrong = r#"{"status":"failed","stopped_by":"solution"}"#;
+        let why = outcome(wrong, &p, Steering::Point).unwrap_err();
+        assert!(why.contains("gave stopped_by \"solution\""), "{why}");
     }
 
     #[test]

@@ -5,7 +5,8 @@
 //! for every trial; every path it calls solved passes the judge; on a map with no path
 //! (walled-goal) it solves nothing; it solves nearly every trial of the two open maps; and a rerun
 //! on one thread gives the same rows, timing aside (the example seeds its generator from each
-//! request's seed). It needs `python3` (standard library only).
+//! request's seed); and under a shared budget of collision checks it stops there and says so. It
+//! needs `python3` (standard library only).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -29,6 +30,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
     harness(root, &["report", &two.to_string_lossy()])?;
     let rows = read_rows(&two.join("trials.csv"))?;
     check_rows(&rows)?;
+    check_budget(root, &scratch.join("budget"))?;
     ensure!(
         crate::tools::without_timing(&two.join("trials.csv"))?
             == crate::tools::without_timing(&one.join("trials.csv"))?,
@@ -99,6 +101,38 @@ fn check_rows(rows: &[Row]) -> anyhow::Result<()> {
             solved.len(),
             ours.len()
         );
+    }
+    Ok(())
+}
+
+/// Checks a shared budget reaches the Python planner: with `--budget-collision-checks`, on the
+/// walled map (no path, so every trial runs to a limit) each of its trials stops at exactly that
+/// many checks with `stopped_by` `collision_checks`, and no trial anywhere passes it.
+fn check_budget(root: &Path, dir: &Path) -> anyhow::Result<()> {
+    const CHECKS: u64 = 40;
+    let out = dir.to_string_lossy();
+    let checks = CHECKS.to_string();
+    let args = ["run", "--quiet", "--experiment", EXPERIMENT, "--out", &out];
+    harness(root, &[&args[..], &["--budget-collision-checks", &checks]].concat())?;
+    let rows = read_rows(&dir.join("trials.csv"))?;
+    let ours: Vec<&Row> = rows.iter().filter(|r| r["planner"] == LABEL).collect();
+    ensure!(!ours.is_empty(), "{LABEL} has no trials under the budget");
+    for r in &ours {
+        let used: u64 = r["collision_checks"].parse().context("collision_checks")?;
+        ensure!(
+            used <= CHECKS,
+            "{LABEL} trial {} on {} made {used} checks under a budget of {CHECKS}",
+            r["trial"],
+            r["scenario"]
+        );
+        if r["scenario"] == "walled-goal" {
+            ensure!(
+                used == CHECKS && r["stopped_by"] == "collision_checks",
+                "{LABEL} trial {} on walled-goal: {used} checks, stopped by {:?}",
+                r["trial"],
+                r["stopped_by"]
+            );
+        }
     }
     Ok(())
 }
