@@ -129,9 +129,8 @@ fn one_and_two_threads_write_identical_files() {
 /// Under a shared budget of counts, a run's rows are the same on one thread, on two, and from
 /// merged shards; `meta.json` records the budget and the planners' own caps as unbounded (but
 /// a cap the file sets, and the as-coded planner's counts).
-#[test]
-fn a_budgeted_run_is_the_same_on_any_threads_and_shards() {
-    let dir = scratch("budgeted");
+/// The experiment of the budgeted tests, written into `dir`.
+fn budgeted_experiment(dir: &Path) -> std::path::PathBuf {
     let text = format!(
         r#"name = "budgeted"
 seed = 5
@@ -160,6 +159,13 @@ id = "rrt-code"
     );
     let experiment = dir.join("budgeted.toml");
     std::fs::write(&experiment, text).unwrap();
+    experiment
+}
+
+#[test]
+fn a_budgeted_run_is_the_same_on_any_threads_and_shards() {
+    let dir = scratch("budgeted");
+    let experiment = budgeted_experiment(&dir);
     run_into(&experiment, &dir.join("one"), &["--threads", "1"]);
     run_into(&experiment, &dir.join("two"), &["--threads", "2"]);
     assert_same_results(&dir.join("one"), &dir.join("two"));
@@ -205,6 +211,41 @@ id = "rrt-code"
         };
         assert!(expected.contains(&row["stopped_by"].as_str()), "{row:?}");
     }
+}
+
+/// A budgeted run killed part way and resumed gives the rows of an uninterrupted one.
+#[test]
+fn a_budgeted_run_killed_and_resumed_matches_an_uninterrupted_one() {
+    let dir = scratch("budgeted-resume");
+    let experiment = budgeted_experiment(&dir);
+    let many = ["--trials", "600"];
+    run_into(&experiment, &dir.join("whole"), &many);
+    let cut = dir.join("cut");
+    let run = |resume: bool| {
+        let mut c = harness();
+        c.arg("run")
+            .arg("--experiment")
+            .arg(&experiment)
+            .arg("--out")
+            .arg(&cut);
+        c.args(["--paths", "--quiet"]).args(many);
+        if resume {
+            c.arg("--resume");
+        }
+        c
+    };
+    let mut child = run(false)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    wait_while_running(&mut child, "it could be interrupted", || {
+        rows_written(&cut) >= 100
+    });
+    child.kill().unwrap();
+    child.wait().unwrap();
+    check(run(true).output().unwrap());
+    assert_same_results(&dir.join("whole"), &cut);
 }
 
 #[test]

@@ -518,7 +518,9 @@ mod tests {
         let solved = r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"stopped_by":"cpu_time"}"#;
         let anytime = outcome(solved, &p, Steering::Point).unwrap().0;
         assert_eq!(anytime.limit, Some(Limit::CpuTime));
-        let unsaid = outcome(r#"{"status":"failed"}"#, &p, Steering::Point).unwrap().0;
+        let unsaid = outcome(r#"{"status":"failed"}"#, &p, Steering::Point)
+            .unwrap()
+            .0;
         assert_eq!(unsaid.limit, None);
         let wrong = r#"{"status":"failed","stopped_by":"solution"}"#;
         let why = outcome(wrong, &p, Steering::Point).unwrap_err();

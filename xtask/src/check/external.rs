@@ -113,7 +113,10 @@ fn check_budget(root: &Path, dir: &Path) -> anyhow::Result<()> {
     let out = dir.to_string_lossy();
     let checks = CHECKS.to_string();
     let args = ["run", "--quiet", "--experiment", EXPERIMENT, "--out", &out];
-    harness(root, &[&args[..], &["--budget-collision-checks", &checks]].concat())?;
+    harness(
+        root,
+        &[&args[..], &["--budget-collision-checks", &checks]].concat(),
+    )?;
     let rows = read_rows(&dir.join("trials.csv"))?;
     let ours: Vec<&Row> = rows.iter().filter(|r| r["planner"] == LABEL).collect();
     ensure!(!ours.is_empty(), "{LABEL} has no trials under the budget");
