@@ -206,13 +206,34 @@ pub struct SweepLine {
 }
 
 /// `sweep-<quantity>-<key>.svg`: a line per planner through its estimates at each swept value,
-/// each with its interval as a bar; a log axis when the values span orders of magnitude.
+/// each with its interval as a bar; a log axis, for the values and for the swept ones, where
+/// they span orders of magnitude (a step swept on maps of different sizes). A log swept axis is
+/// drawn as a linear one over log10 of the values, labelled with the values.
 pub fn sweep(
     file: &Path,
     caption: &str,
     (x_desc, y_desc): (&str, &str),
     lines: &[SweepLine],
 ) -> anyhow::Result<()> {
+    let log_x = needs_log(lines.iter().flat_map(|l| l.points.iter().map(|p| p.x)));
+    let logged: Vec<SweepLine>;
+    let (lines, x_desc) = if log_x {
+        logged = lines
+            .iter()
+            .map(|l| SweepLine {
+                label: l.label.clone(),
+                points: l
+                    .points
+                    .iter()
+                    .map(|p| SweepPoint { x: p.x.log10(), ..*p })
+                    .collect(),
+            })
+            .collect();
+        (&logged[..], format!("{x_desc} (log scale)"))
+    } else {
+        (lines, x_desc.to_string())
+    };
+    let x_desc = x_desc.as_str();
     let entries: Vec<(String, Mark)> = lines
         .iter()
         .map(|l| (l.label.clone(), Mark::Line(planner_colour(&l.label), 2)))
@@ -247,16 +268,17 @@ pub fn sweep(
     if log {
         let range = log_axis(lo.max(f64::MIN_POSITIVE), hi);
         let mut chart = builder.build_cartesian_2d(xs, range).map_err(err)?;
-        draw_sweep_lines(&mut chart, (x_desc, y_desc), lines, pad)?;
+        draw_sweep_lines(&mut chart, (x_desc, y_desc), lines, (pad, log_x))?;
     } else {
         let mut chart = builder.build_cartesian_2d(xs, lo..hi).map_err(err)?;
-        draw_sweep_lines(&mut chart, (x_desc, y_desc), lines, pad)?;
+        draw_sweep_lines(&mut chart, (x_desc, y_desc), lines, (pad, log_x))?;
     }
     side_legend(&side, &entries)?;
     finish(root, file)
 }
 
-/// The mesh with its axis descriptions, then every line with its points and intervals.
+/// The mesh with its axis descriptions, then every line with its points and intervals; with
+/// `log_x` the x values are log10 of the swept ones, and the labels show the swept ones.
 fn draw_sweep_lines<Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>>(
     chart: &mut ChartContext<
         '_,
@@ -265,7 +287,7 @@ fn draw_sweep_lines<Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::Valu
     >,
     (x_desc, y_desc): (&str, &str),
     lines: &[SweepLine],
-    pad: f64,
+    (pad, log_x): (f64, bool),
 ) -> anyhow::Result<()> {
     chart
         .configure_mesh()
@@ -275,7 +297,16 @@ fn draw_sweep_lines<Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::Valu
         .axis_desc_style((FONT, 15))
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .x_label_formatter(&|v| tick(*v))
+        .x_label_formatter(&|v| {
+            if log_x {
+                // Two significant digits of the value at a log10 position.
+                let x = 10f64.powf(*v);
+                let unit = 10f64.powf(x.log10().floor() - 1.0);
+                tick((x / unit).round() * unit)
+            } else {
+                tick(*v)
+            }
+        })
         .y_label_formatter(&|v| tick(*v))
         .draw()
         .map_err(err)?;
