@@ -299,12 +299,12 @@ fn machine_dependent(file: &str) -> bool {
     file.contains("cpu") || file.ends_with("-time.svg")
 }
 
+/// A chart's file and its caption.
+type Chart = (String, String);
+
 fn markdown(
     cx: &Inputs<'_>,
-    (charts_of, series_charts): (
-        &BTreeMap<String, Vec<(String, String)>>,
-        &[(String, String)],
-    ),
+    (charts_of, series_charts): (&BTreeMap<String, Vec<Chart>>, &[Chart]),
     sweeps: &crate::sweep::SweepSection,
     warnings: &[String],
 ) -> String {

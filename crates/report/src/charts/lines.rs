@@ -225,7 +225,10 @@ pub fn sweep(
                 points: l
                     .points
                     .iter()
-                    .map(|p| SweepPoint { x: p.x.log10(), ..*p })
+                    .map(|p| SweepPoint {
+                        x: p.x.log10(),
+                        ..*p
+                    })
                     .collect(),
             })
             .collect();
