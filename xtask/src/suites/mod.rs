@@ -1,5 +1,5 @@
-//! `cargo xtask bench-trials [--suite paper|curvature|maps|moving|sensitivity]`: each suite's experiment
-//! run by the harness into its results folder, with its report.
+//! `cargo xtask bench-trials [--suite paper|curvature|maps|moving|sensitivity]`: each suite's
+//! experiment run by the harness into its results folder, with its report.
 //!
 //! Design choice: a suite is only the harness's command line (`run --force`, then `report`), so
 //! everything it does a user can do with the harness directly.
