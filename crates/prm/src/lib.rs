@@ -5,8 +5,8 @@
 //! - [`Prm`] (`prm`): standard PRM with exact edge checks, a query and a budget.
 //! - [`SteeredPrm`] (`prm-dubins`): PRM for a car-like vehicle, through a
 //!   [`planner_core::Steering`], on a directed roadmap.
-//! - [`PrmStar`] (`prm-star`): PRM*, whose neighbour count grows with the roadmap, queried once
-//!   its whole sample budget is drawn.
+//! - [`PrmStar`] (`prm-star`): PRM*, whose neighbour count grows with the roadmap, answering
+//!   once its whole sample budget is drawn (and queried as it doubles, for its progress).
 //!
 //! All answer the query with A* over the roadmap and the Euclidean heuristic: [`shortest_path`]
 //! for undirected segment edges, [`shortest_path_by`] for `prm-dubins`' directed curve edges.
