@@ -343,15 +343,15 @@ fn the_answer_counts_problems_and_maps_apart() {
     let (rows, readme) = run_and_report(&dir, &experiment, &[]);
     assert_eq!(rows.len(), 7 * 3);
     let answer = &readme[readme.find("## Answer").unwrap()..];
-    let fastest = answer
+    // Every verdict names its budget; rrt solves every trial of all seven within 10⁵ checks.
+    let most = answer
         .lines()
-        .find(|l| l.starts_with("- **Fastest**"))
-        .unwrap();
-    assert!(!answer.contains("maps it ran on"), "{fastest}");
+        .find(|l| l.starts_with("- **At 10⁵ checks**"))
+        .unwrap_or_else(|| panic!("{answer}"));
+    assert!(!answer.contains("maps it ran on"), "{most}");
     assert!(
-        fastest.contains("of the 7 problems it ran on (on ")
-            && fastest.contains(" of its 2 maps; "),
-        "{fastest}"
+        most.contains("most solved rrt on 7 of the 7 problems it ran on (on 2 of its 2 maps; "),
+        "{most}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

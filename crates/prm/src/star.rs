@@ -6,10 +6,10 @@
 //! paper's k-nearest PRM* for the plane; `k_factor` 1 is its bound), and it does not stop at the
 //! first connection: it draws all `max_samples` (or until the trial's time limit, or while the
 //! next sample's checks fit in a shared budget of checks), then answers the query with A* over
-//! the roadmap. With start and goal connected that is `solved` with the
-//! shortest roadmap path; without, a `budget` failure. Its progress is that query's length when
-//! start and goal first connect and each time the roadmap doubles after, and the answer's. Cost: O(k log n) per sample for the
-//! neighbour query and k exact edge tests.
+//! the roadmap. With start and goal connected that is `solved` with the shortest roadmap path;
+//! without, a `budget` failure. Its progress is that query's length when start and goal first
+//! connect, each time the roadmap doubles after, and the answer's. Cost: O(k log n) per sample
+//! for the neighbour query and k exact edge tests.
 
 use std::f64::consts::E;
 
