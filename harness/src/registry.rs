@@ -23,7 +23,7 @@ use planner_core::{
 use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
 use reference::{GridAstar, Visibility};
 pub use results::{Kind, SteeringKind};
-use rrt::{Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
+use rrt::{InformedRrtStar, Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
 use serde::Serialize;
 
 /// One runnable planner.
@@ -205,6 +205,13 @@ pub const PLANNERS: &[PlannerSpec] = &[
         "RRT*: RRT that rewires its tree, improving the path until the iteration or time budget \
             ends",
     ),
+    spec::<InformedRrtStar<Straight>>(
+        "informed-rrt-star",
+        Kind::Standard,
+        SteeringKind::Point,
+        "Informed RRT*: RRT* that, once it has a path, samples only the ellipse where a shorter \
+            one can pass",
+    ),
     spec::<RrtSpaceTime>(
         "rrt-st",
         Kind::Standard,
@@ -236,6 +243,12 @@ pub const PLANNERS: &[PlannerSpec] = &[
         Kind::Standard,
         SteeringKind::Dubins,
         "RRT* with Dubins curves of the scenario's turning_radius",
+    ),
+    spec::<InformedRrtStar<Dubins>>(
+        "informed-rrt-star-dubins",
+        Kind::Standard,
+        SteeringKind::Dubins,
+        "Informed RRT* with Dubins curves: the straight-line ellipse bounds a car's shorter paths",
     ),
     spec::<SteeredPrm<Dubins>>(
         "prm-dubins",

@@ -6,7 +6,9 @@
 //!   [`planner_core::Steering`].
 //! - [`RrtConnect`] (`rrt-connect`, `rrt-connect-dubins`): two trees that grow toward each other.
 //! - [`RrtStar`] (`rrt-star`, `rrt-star-dubins`): RRT* with rewiring, improving its solution
-//!   until its budget ends.
+//!   until its budget ends; [`InformedRrtStar`] (`informed-rrt-star`,
+//!   `informed-rrt-star-dubins`) the same, sampling only where a shorter path can pass once it
+//!   has one ([`informed`]).
 //! - [`RrtSpaceTime`] (`rrt-st`): RRT over (x, y, t) among moving obstacles.
 //!
 //! `rrt-code` and `rrt` grow a tree from the start: draw a sample (the goal itself with
@@ -20,6 +22,7 @@
 mod code;
 mod connect;
 mod fair;
+pub mod informed;
 mod spacetime;
 mod star;
 mod steered;
@@ -30,7 +33,7 @@ pub use code::RrtCode;
 pub use connect::RrtConnect;
 pub use fair::Rrt;
 pub use spacetime::RrtSpaceTime;
-pub use star::RrtStar;
+pub use star::{Informed, InformedRrtStar, RrtStar, Sampling, Uniform};
 pub use steered_rrt::SteeredRrt;
 
 use planner_core::DVec2;

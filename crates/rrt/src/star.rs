@@ -30,7 +30,7 @@
 use std::f64::consts::PI;
 use std::marker::PhantomData;
 
-use planner_core::sampling::chance;
+use planner_core::sampling::{chance, uniform};
 use planner_core::steer::{self, random_state, steering_for};
 use planner_core::{
     Budget, ChaCha8Rng, Curve, Failure, Improvement, Outcome, ParamError, PlanOptions, Planner,
@@ -38,13 +38,40 @@ use planner_core::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::informed::Ellipse;
 use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 use crate::tree::with_root;
 
-/// Parameters of `rrt-star` and `rrt-star-dubins`.
+/// How RRT* draws its samples.
+pub trait Sampling: Send + Sync + 'static {
+    /// Whether, once a solution exists, samples come from its informed ellipse
+    /// ([`crate::informed`]) instead of the whole map.
+    const INFORMED: bool;
+}
+
+/// Samples uniform over the map: RRT*.
+pub struct Uniform;
+
+impl Sampling for Uniform {
+    const INFORMED: bool = false;
+}
+
+/// Samples from the informed ellipse once a solution exists: Informed RRT* (Gammell,
+/// Srinivasa and Barfoot 2014).
+pub struct Informed;
+
+impl Sampling for Informed {
+    const INFORMED: bool = true;
+}
+
+/// Informed RRT*: RRT* whose samples after its first solution can only improve it.
+pub type InformedRrtStar<S> = RrtStar<S, Informed>;
+
+/// Parameters of `rrt-star`, `rrt-star-dubins`, `informed-rrt-star` and
+/// `informed-rrt-star-dubins`.
 #[derive(Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields, bound = "")]
-pub struct RrtStar<S> {
+pub struct RrtStar<S, M = Uniform> {
     /// Largest extension along the steering curve (`"auto"`, as `rrt`).
     pub step: Step,
     /// Probability of drawing the goal (0.05, as OMPL).
@@ -56,10 +83,10 @@ pub struct RrtStar<S> {
     /// End at the first solution instead of improving it (false).
     pub stop_at_first: bool,
     #[serde(skip)]
-    steering: PhantomData<fn() -> S>,
+    steering: PhantomData<fn() -> (S, M)>,
 }
 
-impl<S> Default for RrtStar<S> {
+impl<S, M> Default for RrtStar<S, M> {
     fn default() -> Self {
         Self {
             step: Step::Auto,
@@ -72,7 +99,7 @@ impl<S> Default for RrtStar<S> {
     }
 }
 
-impl<S: Steering> PlannerConfig for RrtStar<S> {
+impl<S: Steering, M: Sampling> PlannerConfig for RrtStar<S, M> {
     fn check(&self) -> Result<(), ParamError> {
         self.step.check("step")?;
         ParamError::within("goal_bias", self.goal_bias, 0.0, 1.0)?;
@@ -401,7 +428,22 @@ impl<S: Steering> Growth<S> {
     }
 }
 
-impl<S: Steering> Planner for RrtStar<S> {
+/// A uniform state whose position lies in the informed ellipse of paths no longer than `cost`
+/// into the goal region (its tolerance added, so the set holds every such path), with a
+/// uniform heading for a steering that needs one.
+fn informed_state<S: Steering>(rng: &mut ChaCha8Rng, problem: &Problem, cost: f64) -> State {
+    let (start, goal) = (problem.start.position, problem.goal.position);
+    let ellipse = Ellipse::new(start, goal, cost + problem.goal_tolerance);
+    let position = ellipse.sample(rng, problem.world.bounds());
+    let heading = if S::NEEDS_HEADINGS {
+        uniform(rng, 0.0, std::f64::consts::TAU)
+    } else {
+        0.0
+    };
+    State { position, heading }
+}
+
+impl<S: Steering, M: Sampling> Planner for RrtStar<S, M> {
     fn plan(&self, problem: &Problem, rng: &mut ChaCha8Rng, options: &PlanOptions) -> Outcome {
         let steering: S = match steering_for(problem) {
             Ok(s) => s,
@@ -454,6 +496,8 @@ impl<S: Steering> Planner for RrtStar<S> {
             probe.counters.iterations += 1;
             let sample = if chance(rng, self.goal_bias) {
                 goal
+            } else if M::INFORMED && best_cost.is_finite() {
+                informed_state::<S>(rng, problem, best_cost)
             } else {
                 random_state::<S>(rng, problem)
             };
