@@ -20,7 +20,7 @@ use planner_core::{
     ChaCha8Rng, Dubins, Outcome, PlanOptions, Planner, PlannerConfig, Problem, Route, Status,
     Straight,
 };
-use prm::{Prm, PrmCode, PrmStar, SteeredPrm};
+use prm::{FmtStar, Prm, PrmCode, PrmStar, SteeredPrm};
 use reference::{GridAstar, Visibility};
 pub use results::{Kind, SteeringKind};
 use rrt::{InformedRrtStar, Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
@@ -225,6 +225,13 @@ pub const PLANNERS: &[PlannerSpec] = &[
         SteeringKind::Point,
         "PRM*: neighbours growing as log n, the whole sample budget drawn, then the shortest \
             roadmap path",
+    ),
+    spec::<FmtStar>(
+        "fmt-star",
+        Kind::Standard,
+        SteeringKind::Point,
+        "FMT*: a tree marched over a batch of samples in order of cost, checking only each \
+            point's cheapest connection",
     ),
     spec::<SteeredRrt<Dubins>>(
         "rrt-dubins",

@@ -52,7 +52,7 @@ fn quick_fair_planners() -> Vec<(&'static PlannerSpec, Box<dyn Planner>)> {
                 "rrt" | "prm" | "prm-star" => "",
                 "prm-dubins" => "max_samples = 1500",
                 // RRT* spends its whole budget improving; a small one keeps the suite quick.
-                id if id.starts_with("rrt-star") => "max_iterations = 600",
+                id if id.contains("rrt-star") => "max_iterations = 600",
                 _ => "max_iterations = 5000",
             };
             (spec, planner_with(spec.id, params))
@@ -187,9 +187,15 @@ fn fair_planners_run_to_their_budget_when_the_goal_is_walled_off() {
                 &mut trial_rng(seed),
                 &PlanOptions::default(),
             );
+            // FMT* draws its batch, then marches until nothing is open: every sample it
+            // reached explored, it says so rather than running out of a budget.
+            let expected = match spec.id {
+                "fmt-star" => Failure::Disconnected,
+                _ => Failure::Budget,
+            };
             assert_eq!(
                 out.status,
-                Status::Failed(Failure::Budget),
+                Status::Failed(expected),
                 "{}, seed {seed}",
                 spec.id
             );

@@ -145,7 +145,7 @@ fn moving(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
 /// step-through pages (84 settings would write 84 of them).
 fn sensitivity(trials: Option<&str>, out: &str) -> anyhow::Result<()> {
     run_and_report(
-        ("Sensitivity sweep", "scenarios/sensitivity.toml", "50"),
+        ("Sensitivity sweep", "scenarios/sensitivity.toml", "20"),
         trials,
         out,
         &["--no-views"],
