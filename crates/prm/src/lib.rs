@@ -10,8 +10,9 @@
 //! - [`FmtStar`] (`fmt-star`): FMT*, a tree marched over a batch of samples in order of
 //!   cost-to-come, checking only each point's cheapest connection.
 //!
-//! All but FMT* answer the query with A* over the roadmap and the Euclidean heuristic: [`shortest_path`]
-//! for undirected segment edges, [`shortest_path_by`] for `prm-dubins`' directed curve edges.
+//! All but FMT* answer the query with A* over the roadmap and the Euclidean heuristic:
+//! [`shortest_path`] for undirected segment edges, [`shortest_path_by`] for `prm-dubins`'
+//! directed curve edges.
 
 mod code;
 mod fair;
