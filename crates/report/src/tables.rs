@@ -53,8 +53,11 @@ pub(super) fn key_params(entry: &PlannerEntry) -> String {
     }
 }
 
+/// A parameter's value as a table shows it; an own cap a shared budget lifted (`i64::MAX`, as
+/// `meta.json` records it) reads `unbounded`.
 fn value(v: &toml::Value) -> String {
     match v {
+        toml::Value::Integer(i64::MAX) => "unbounded".to_string(),
         toml::Value::String(s) => s.clone(),
         toml::Value::Float(f) => f.to_string(),
         other => other.to_string(),
