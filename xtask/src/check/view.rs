@@ -24,18 +24,27 @@ const EXTERNAL_EXAMPLE: [&str; 4] = [
     "params={step = 5.0}",
 ];
 
-/// One planner of each family photographed at its last step, and a static planner met by a
-/// moving disk, at the judge's contact: planner, scenario, file.
-const SCREENSHOTS: [(&str, &str, &str); 8] = [
-    ("dccppa", "paper-figure", "dccppa.png"),
-    ("rrt-star", "forest-12", "rrt-star.png"),
-    ("prm", "forest-12", "prm.png"),
-    ("rrt-dubins", "forest-12-dubins", "rrt-dubins.png"),
-    ("visibility", "forest-12", "visibility.png"),
-    ("grid-astar", "grid-rooms", "grid-astar.png"),
-    ("external", "forest-12", "external.png"),
-    ("rrt-connect", "moving-crossing", "moving.png"),
+/// One planner of each family photographed at its last step (seed 1), and a static planner met
+/// by a moving disk, at the judge's contact: planner, scenario, seed, file.
+const SCREENSHOTS: [(&str, &str, u64, &str); 8] = [
+    ("dccppa", "paper-figure", 1, "dccppa.png"),
+    ("rrt-star", "forest-12", 1, "rrt-star.png"),
+    ("prm", "forest-12", 1, "prm.png"),
+    ("rrt-dubins", "forest-12-dubins", 1, "rrt-dubins.png"),
+    ("visibility", "forest-12", 1, "visibility.png"),
+    ("grid-astar", "grid-rooms", 1, "grid-astar.png"),
+    ("external", "forest-12", 1, "external.png"),
+    (
+        "rrt-connect",
+        "moving-crossing",
+        CROSSING_SEED,
+        "moving.png",
+    ),
 ];
+
+/// The seed whose `rrt-connect` trial on the moving crossing a disk meets (its step the
+/// default share of the map).
+const CROSSING_SEED: u64 = 0;
 
 pub fn run(root: &Path) -> anyhow::Result<()> {
     crate::tools::apt_install_missing(&["chromium", "python3"], &["chromium", "python3"])?;
@@ -66,8 +75,8 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         &dir,
         &check(&harness, root, &dir, "dccppa", "paper-figure")?,
     )?;
-    for (id, scenario, file) in SCREENSHOTS {
-        let page = check(&harness, root, &dir, id, scenario)?;
+    for (id, scenario, seed, file) in SCREENSHOTS {
+        let page = check_seeded(&harness, root, &dir, (id, scenario), seed)?;
         screenshot(&dir, &page, &shots.join(file))?;
     }
     ensure!(
@@ -211,13 +220,19 @@ fn page_document(page: &Path) -> anyhow::Result<serde_json::Value> {
     Ok(serde_json::from_str(&text[start..end])?)
 }
 
-/// The moving crossing in time: `rrt-connect` (seed 1) plans at t = 0 and is met by a disk, so
-/// at `#end` the page's clock stands at the judge's contact time with its robot on a disk's
-/// boundary; `rrt-st` (seed 1) arrives, and at nine instants up to its arrival the page's robot
-/// is clear of both disks, drawn where they are then.
+/// The moving crossing in time: `rrt-connect` ([`CROSSING_SEED`]) plans at t = 0 and is met by a
+/// disk, so at `#end` the page's clock stands at the judge's contact time with its robot on a
+/// disk's boundary; `rrt-st` (seed 1) arrives, and at nine instants up to its arrival the page's
+/// robot is clear of both disks, drawn where they are then.
 fn check_in_time(harness: &Path, root: &Path, dir: &Path) -> anyhow::Result<()> {
     let disks = crossing_disks(root)?;
-    let page = check(harness, root, dir, "rrt-connect", "moving-crossing")?;
+    let page = check_seeded(
+        harness,
+        root,
+        dir,
+        ("rrt-connect", "moving-crossing"),
+        CROSSING_SEED,
+    )?;
     let contact = page_document(&page)?["verdict"]["time"]
         .as_f64()
         .context("rrt-connect's path is not met in time on the crossing")?;
