@@ -247,15 +247,26 @@ fn machine_of(meta: &Meta) -> String {
 
 /// The command that ran the trials, as `meta.json` records it, with the binary as `harness`.
 fn rerun_command(meta: &Meta) -> String {
-    let mut words = meta.command.iter().map(String::as_str);
-    let binary = words
-        .next()
-        .map(|b| if b.ends_with("harness") { "harness" } else { b });
-    binary
-        .into_iter()
-        .chain(words)
-        .collect::<Vec<_>>()
-        .join(" ")
+    rerun_of(&meta.command)
+}
+
+/// The command that runs `command`'s trials again from scratch: the binary by its name, and a
+/// resumed run's `--resume` as `--force` (a rerun replaces the folder; it has nothing to resume).
+fn rerun_of(command: &[String]) -> String {
+    let mut words: Vec<&str> = command.iter().map(String::as_str).collect();
+    if let Some(binary) = words.first_mut()
+        && binary.ends_with("harness")
+    {
+        *binary = "harness";
+    }
+    if let Some(at) = words.iter().position(|&w| w == "--resume") {
+        if words.contains(&"--force") {
+            words.remove(at);
+        } else {
+            words[at] = "--force";
+        }
+    }
+    words.join(" ")
 }
 
 /// Which commit ran the trials and which wrote this report: one sentence when they are the same.
@@ -541,5 +552,24 @@ fn timing(cx: &Inputs<'_>, charts_of: &BTreeMap<String, Vec<(String, String)>>, 
         for (file, caption) in list.iter().filter(|(f, _)| machine_dependent(f)) {
             let _ = writeln!(md, "![{caption}]({file})\n");
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rerun_of;
+
+    fn words(line: &str) -> Vec<String> {
+        line.split(' ').map(str::to_string).collect()
+    }
+
+    #[test]
+    fn a_resumed_run_is_rerun_from_scratch() {
+        let resumed = words("target/release/harness run --out r --no-views --resume");
+        assert_eq!(rerun_of(&resumed), "harness run --out r --no-views --force");
+        let both = words("harness run --out r --force --resume");
+        assert_eq!(rerun_of(&both), "harness run --out r --force");
+        let plain = words("./my-harness run --out r");
+        assert_eq!(rerun_of(&plain), "harness run --out r");
     }
 }
