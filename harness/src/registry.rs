@@ -23,7 +23,7 @@ use planner_core::{
 use prm::{FmtStar, Prm, PrmCode, PrmStar, SteeredPrm};
 use reference::{GridAstar, Visibility};
 pub use results::{Kind, SteeringKind};
-use rrt::{InformedRrtStar, Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
+use rrt::{BitStar, InformedRrtStar, Rrt, RrtCode, RrtConnect, RrtSpaceTime, RrtStar, SteeredRrt};
 use serde::Serialize;
 
 /// One runnable planner.
@@ -211,6 +211,13 @@ pub const PLANNERS: &[PlannerSpec] = &[
         SteeringKind::Point,
         "Informed RRT*: RRT* that, once it has a path, samples only the ellipse where a shorter \
             one can pass",
+    ),
+    spec::<BitStar>(
+        "bit-star",
+        Kind::Standard,
+        SteeringKind::Point,
+        "BIT*: batches of informed samples searched in order of the solutions their edges could \
+            give, each edge checked only when it is the most promising",
     ),
     spec::<RrtSpaceTime>(
         "rrt-st",

@@ -2,6 +2,7 @@
 //! returns.
 //!
 //! - [`planner`]: the [`Planner`] trait, its parameters ([`PlannerConfig`]), options and budget.
+//! - [`order`]: a cost ordered totally, for priority queues.
 //! - [`outcome`]: the [`Outcome`] a planner returns, with its counters, graph and improvements.
 //! - [`problem`]: the [`Problem`] a planner solves, with its collision [`World`].
 //! - [`steer`]: how planners connect poses: straight or Dubins.
@@ -17,6 +18,7 @@
 //! nearest-neighbour structures) and `geometry`, never on the judge: a planner reports what it
 //! did and found; whether that is a valid path, and how good, is the judge's to say.
 
+pub mod order;
 pub mod outcome;
 pub mod planner;
 pub mod problem;

@@ -21,6 +21,7 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
 
+use planner_core::order::Cost;
 use planner_core::sampling::uniform_point;
 use planner_core::{
     Budget, ChaCha8Rng, DVec2, EdgeKind, Failure, Outcome, ParamError, PlanOptions, Planner,
@@ -103,7 +104,7 @@ pub(crate) fn march(
     };
     tree.cost[0] = 0.0;
     tree.stage[0] = Stage::Open;
-    let mut open = BinaryHeap::from([Reverse((Key(0.0), 0u32))]);
+    let mut open = BinaryHeap::from([Reverse((Cost(0.0), 0u32))]);
     let (mut near_z, mut near_x) = (Vec::new(), Vec::new());
     while let Some(Reverse((_, z))) = open.pop() {
         if tree.stage[z as usize] != Stage::Open {
@@ -150,29 +151,11 @@ pub(crate) fn march(
         }
         for x in joined {
             tree.stage[x as usize] = Stage::Open;
-            open.push(Reverse((Key(tree.cost[x as usize]), x)));
+            open.push(Reverse((Cost(tree.cost[x as usize]), x)));
         }
         tree.stage[z as usize] = Stage::Closed;
     }
     (tree, Err(Failure::Disconnected))
-}
-
-/// A cost ordered totally, for the heap.
-#[derive(Clone, Copy, PartialEq)]
-struct Key(f64);
-
-impl Eq for Key {}
-
-impl PartialOrd for Key {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl Ord for Key {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0)
-    }
 }
 
 impl Planner for FmtStar {

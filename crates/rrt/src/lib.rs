@@ -9,6 +9,8 @@
 //!   until its budget ends; [`InformedRrtStar`] (`informed-rrt-star`,
 //!   `informed-rrt-star-dubins`) the same, sampling only where a shorter path can pass once it
 //!   has one ([`informed`]).
+//! - [`BitStar`] (`bit-star`): BIT*, batches of informed samples searched in order of the
+//!   solutions their edges could give, each edge checked only when it is the most promising.
 //! - [`RrtSpaceTime`] (`rrt-st`): RRT over (x, y, t) among moving obstacles.
 //!
 //! `rrt-code` and `rrt` grow a tree from the start: draw a sample (the goal itself with
@@ -19,8 +21,10 @@
 //! [`planner_core::Steering`] (a point robot's segments or a car's Dubins curves) on the tree of
 //! the `steered` module, whose nearest vertex is exact under the steering's distance.
 
+mod bit;
 mod code;
 mod connect;
+mod costs;
 mod fair;
 pub mod informed;
 mod spacetime;
@@ -29,6 +33,7 @@ mod steered;
 mod steered_rrt;
 mod tree;
 
+pub use bit::BitStar;
 pub use code::RrtCode;
 pub use connect::RrtConnect;
 pub use fair::Rrt;

@@ -38,6 +38,7 @@ use planner_core::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::costs::{Costs, NONE};
 use crate::informed::Ellipse;
 use crate::steered::{SteeredTree, forward_path, graph_of, pose_of};
 use crate::tree::with_root;
@@ -109,83 +110,6 @@ impl<S: Steering, M: Sampling> PlannerConfig for RrtStar<S, M> {
 
     fn supports(problem: &Problem) -> Result<(), &'static str> {
         S::for_problem(problem).map(|_| ())
-    }
-}
-
-/// Costs and children beside the tree, so a rewired vertex's subtree can be updated. Children
-/// form linked lists through the vertices (first child, next sibling), so growing the tree
-/// allocates nothing per vertex.
-struct Costs {
-    cost: Vec<f64>,
-    first_child: Vec<u32>,
-    next_sibling: Vec<u32>,
-    /// The subtree walk's pending vertices, kept between walks.
-    stack: Vec<u32>,
-}
-
-/// The end of a child list.
-const NONE: u32 = u32::MAX;
-
-impl Costs {
-    /// The root alone, at cost 0, with room for `capacity` vertices before the lists grow.
-    fn new(capacity: usize) -> Self {
-        Self {
-            cost: with_root(0.0, capacity),
-            first_child: with_root(NONE, capacity),
-            next_sibling: with_root(NONE, capacity),
-            stack: Vec::new(),
-        }
-    }
-
-    /// Adds the next vertex, a child of `parent` at cost `cost`.
-    fn push(&mut self, parent: u32, cost: f64) {
-        let v = self.cost.len() as u32;
-        self.cost.push(cost);
-        self.first_child.push(NONE);
-        self.next_sibling.push(NONE);
-        self.link(v, parent);
-    }
-
-    fn link(&mut self, v: u32, parent: u32) {
-        self.next_sibling[v as usize] = self.first_child[parent as usize];
-        self.first_child[parent as usize] = v;
-    }
-
-    fn unlink(&mut self, v: u32, parent: u32) {
-        let after = self.next_sibling[v as usize];
-        if self.first_child[parent as usize] == v {
-            self.first_child[parent as usize] = after;
-            return;
-        }
-        let mut at = self.first_child[parent as usize];
-        while self.next_sibling[at as usize] != v {
-            at = self.next_sibling[at as usize];
-        }
-        self.next_sibling[at as usize] = after;
-    }
-
-    /// Moves `v` under `new_parent` at cost `cost`, lowering its subtree's costs by as much;
-    /// `lowered` sees each vertex whose cost fell.
-    fn reparent(
-        &mut self,
-        (v, old_parent, new_parent): (u32, u32, u32),
-        cost: f64,
-        mut lowered: impl FnMut(u32, f64),
-    ) {
-        self.unlink(v, old_parent);
-        self.link(v, new_parent);
-        let drop = self.cost[v as usize] - cost;
-        self.stack.clear();
-        self.stack.push(v);
-        while let Some(u) = self.stack.pop() {
-            self.cost[u as usize] -= drop;
-            lowered(u, self.cost[u as usize]);
-            let mut child = self.first_child[u as usize];
-            while child != NONE {
-                self.stack.push(child);
-                child = self.next_sibling[child as usize];
-            }
-        }
     }
 }
 

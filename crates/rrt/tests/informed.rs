@@ -1,7 +1,7 @@
-//! Informed RRT* on forest-12, for a point robot and for a car: after each solution, every
-//! sample lies in the ellipse of that solution's cost (the closed form |x − s| + |x − g| ≤ c plus
-//! the goal tolerance), its recorded cost never rises, and every path it returns is valid by the
-//! judge.
+//! Informed RRT* on forest-12, for a point robot and for a car, and BIT* for a point robot:
+//! after each solution, every sample lies in the ellipse of that solution's cost (the closed form
+//! |x − s| + |x − g| ≤ c plus the goal tolerance), its recorded cost never rises, and every path
+//! it returns is valid by the judge.
 
 use std::path::Path;
 
@@ -9,7 +9,7 @@ use judge::validate_route;
 use planner_core::seed::trial_rng;
 use planner_core::trace::{Event, Trace};
 use planner_core::{Dubins, PlanOptions, Planner, Problem, Status, Straight};
-use rrt::InformedRrtStar;
+use rrt::{BitStar, InformedRrtStar};
 use scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
@@ -56,6 +56,19 @@ fn check_informed(planner: &dyn Planner, s: &Scenario, seed: u64) -> usize {
         }
     }
     checked
+}
+
+/// BIT* draws its batches from the ellipse too, of the goal's centre, which the tolerance only
+/// widens: every sample after its first solution is checked so.
+#[test]
+fn bit_star_samples_after_a_solution_lie_in_its_ellipse() {
+    for seed in 0..3 {
+        let checked = check_informed(&BitStar::default(), &scenario("forest-12"), seed);
+        assert!(
+            checked > 1000,
+            "only {checked} samples after the first solution"
+        );
+    }
 }
 
 #[test]
