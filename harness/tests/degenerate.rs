@@ -169,10 +169,16 @@ fn tangent_circles_form_a_closed_wall() {
             // An exact oracle knows there is no path.
             assert_eq!(out.status, Status::Failed(Failure::NoPath), "{id}");
         } else if kind != Kind::AsCoded {
-            assert!(
-                matches!(out.status, Status::Failed(Failure::Budget)),
-                "{id} must not get through a closed wall: {:?}",
-                out.status
+            // FMT* marches over its one batch until nothing is open: it says the samples do
+            // not connect rather than running out of a budget.
+            let expected = match id {
+                "fmt-star" => Failure::Disconnected,
+                _ => Failure::Budget,
+            };
+            assert_eq!(
+                out.status,
+                Status::Failed(expected),
+                "{id} must not get through a closed wall"
             );
         }
     }
