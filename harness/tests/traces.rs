@@ -12,11 +12,15 @@ use planner_core::{Event, Outcome, PlanOptions, Planner, Problem, Route, Status,
 use scenario::Scenario;
 
 /// The planners that report their decisions.
-const TRACED: [&str; 17] = [
+const TRACED: [&str; 21] = [
     "rrt",
     "rrt-code",
     "rrt-connect",
     "rrt-star",
+    "informed-rrt-star",
+    "informed-rrt-star-dubins",
+    "bit-star",
+    "fmt-star",
     "rrt-dubins",
     "rrt-connect-dubins",
     "rrt-star-dubins",

@@ -28,6 +28,8 @@
 //! - **Budgets**: each draw counts a sample and its point check; each edge taken from the queue
 //!   an iteration; each edge check a collision check. Any limit reached ends the run, `solved`
 //!   with the best path by then, else a failure; `max_samples` (10⁴ draws) is its own cap.
+//!   `vertices` counts the start and every point joined to the tree, a point again when it
+//!   rejoins after pruning (each has its `vertex` event), `edges` the joins.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -112,6 +114,8 @@ struct Search {
     /// This batch's new samples (drawn, or vertices cut by pruning), and their indices.
     fresh: PointGrid,
     fresh_ids: Vec<u32>,
+    /// Points joined to the tree, a point again each time it rejoins after pruning.
+    joins: u64,
     vertex_queue: BinaryHeap<Reverse<(Cost, u32)>>,
     edge_queue: BinaryHeap<Reverse<(Cost, Cost, u32, u32)>>,
     rewire_factor: f64,
@@ -138,6 +142,7 @@ impl Search {
             expanded: vec![false, false],
             fresh: PointGrid::new(problem.world.bounds()),
             fresh_ids: Vec::new(),
+            joins: 0,
             vertex_queue: BinaryHeap::new(),
             edge_queue: BinaryHeap::new(),
             rewire_factor,
@@ -356,6 +361,7 @@ impl Search {
             }
             _ => {
                 self.role[x as usize] = Role::Vertex;
+                self.joins += 1;
                 self.costs.attach(x, v, through);
                 probe.vertex(x, self.point(x));
                 probe.edge(v, x, EdgeKind::Connection);
@@ -418,9 +424,8 @@ impl Planner for BitStar {
             search.process_edge(&mut probe);
         };
         let mut counters = probe.counters;
-        let vertices = search.role.iter().filter(|&&r| r == Role::Vertex).count() as u64;
-        counters.vertices = vertices;
-        counters.edges = vertices - 1;
+        counters.vertices = search.joins + 1;
+        counters.edges = search.joins;
         let route = if at_start {
             Ok(vec![Pose::point(problem.start.position)])
         } else if best.is_finite() {
