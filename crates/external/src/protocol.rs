@@ -7,10 +7,13 @@
 //! silent zero.
 
 use std::fmt::Write;
+use std::time::Duration;
 
 use geometry::{Curve, DVec2, Obstacle, Pose, State, Trajectory, dubins};
 use planner_core::trace::check_events;
-use planner_core::{Counters, Event, Failure, Limit, Outcome, PlanOptions, Problem, StoppedBy};
+use planner_core::{
+    Counters, Event, Failure, Improvement, Limit, Outcome, PlanOptions, Problem, StoppedBy,
+};
 use serde::Deserialize;
 
 /// How the harness joins the poses of a reply.
@@ -213,6 +216,54 @@ struct Reply {
     /// The planner's decisions, when the request asked for them.
     #[serde(default)]
     events: Vec<Event>,
+    /// An anytime planner's first solution and each improvement, for `convergence.csv`.
+    #[serde(default)]
+    progress: Vec<WireImprovement>,
+}
+
+/// One improvement as a reply writes it: the CPU time and counts by then, in the planner's own
+/// measure, and the new best cost.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WireImprovement {
+    elapsed_us: f64,
+    cost: f64,
+    #[serde(default)]
+    iterations: u64,
+    #[serde(default)]
+    collision_checks: u64,
+    #[serde(default)]
+    samples: u64,
+}
+
+/// The improvements a reply's `progress` states, or why they cannot be a planner's: each cost
+/// finite and below the one before, each time finite, not negative and not before the one
+/// before.
+fn improvements(progress: Vec<WireImprovement>) -> Result<Vec<Improvement>, String> {
+    let mut out: Vec<Improvement> = Vec::with_capacity(progress.len());
+    for (i, row) in progress.into_iter().enumerate() {
+        let fault = |why: &str| Err(format!("gave progress whose row {i} {why}"));
+        if !row.cost.is_finite() || !row.elapsed_us.is_finite() || row.elapsed_us < 0.0 {
+            return fault("has a cost that is not finite or an elapsed_us not finite and ≥ 0");
+        }
+        let elapsed = Duration::from_secs_f64(row.elapsed_us / 1e6);
+        if let Some(before) = out.last() {
+            if row.cost >= before.cost {
+                return fault("does not lower the cost");
+            }
+            if elapsed < before.elapsed {
+                return fault("is earlier than the row before it");
+            }
+        }
+        out.push(Improvement {
+            iteration: row.iterations,
+            cost: row.cost,
+            elapsed,
+            collision_checks: row.collision_checks,
+            samples: row.samples,
+        });
+    }
+    Ok(out)
 }
 
 /// A path point as a reply writes it, `[x, y]` or `[x, y, heading]`, read straight from the
@@ -267,14 +318,18 @@ pub fn outcome(
     problem: &Problem,
     steering: Steering,
 ) -> Result<(Outcome, Vec<Event>), String> {
-    let reply: Reply = serde_json::from_str(line).map_err(|e| {
+    let mut reply: Reply = serde_json::from_str(line).map_err(|e| {
         let shown: String = line.trim_end().chars().take(80).collect();
         format!("wrote something that is not a reply ({e}): {shown:?}")
     })?;
     check_events(&reply.events).map_err(|why| format!("sent events that do not replay: {why}"))?;
     let limit = reply.stopped_by.as_deref().map(limit_of).transpose()?;
+    let progress = improvements(std::mem::take(&mut reply.progress))?;
+    if !progress.is_empty() && matches!(reply.status, ReplyStatus::Failed) {
+        return Err("gave progress with a failed reply: it found no path to improve".into());
+    }
     let (outcome, events) = stated(reply, problem, steering)?;
-    Ok((outcome.with_limit(limit), events))
+    Ok((outcome.with_limit(limit).with_cost_trace(progress), events))
 }
 
 /// The limit a reply's `stopped_by` names, or why it names none.
@@ -525,6 +580,60 @@ mod tests {
         let wrong = r#"{"status":"failed","stopped_by":"solution"}"#;
         let why = outcome(wrong, &p, Steering::Point).unwrap_err();
         assert!(why.contains("gave stopped_by \"solution\""), "{why}");
+    }
+
+    /// An anytime planner's progress becomes its improvements, for `convergence.csv`; rows
+    /// that no planner could write are refused, naming the row and the fault.
+    #[test]
+    fn a_replys_progress_is_read_as_its_improvements() {
+        let p = problem(Vec::new());
+        let line = concat!(
+            r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"progress":["#,
+            r#"{"elapsed_us":120.5,"cost":12.0,"iterations":40,"collision_checks":90},"#,
+            r#"{"elapsed_us":800,"cost":9.9,"iterations":300,"samples":300}]}"#
+        );
+        let rows = outcome(line, &p, Steering::Point).unwrap().0.cost_trace;
+        let first = Improvement {
+            iteration: 40,
+            cost: 12.0,
+            elapsed: Duration::from_nanos(120_500),
+            collision_checks: 90,
+            samples: 0,
+        };
+        let then = Improvement {
+            iteration: 300,
+            cost: 9.9,
+            elapsed: Duration::from_micros(800),
+            collision_checks: 0,
+            samples: 300,
+        };
+        assert_eq!(rows, [first, then]);
+        let faults = [
+            (
+                r#"[{"elapsed_us":1,"cost":5},{"elapsed_us":2,"cost":5}]"#,
+                "row 1 does not lower",
+            ),
+            (
+                r#"[{"elapsed_us":9,"cost":5},{"elapsed_us":2,"cost":4}]"#,
+                "row 1 is earlier",
+            ),
+            (
+                r#"[{"elapsed_us":-1,"cost":5}]"#,
+                "row 0 has a cost that is not finite",
+            ),
+            (
+                r#"[{"elapsed_us":1,"cost":5,"iters":3}]"#,
+                "unknown field `iters`",
+            ),
+        ];
+        for (progress, fault) in faults {
+            let line = format!(r#"{{"status":"solved","path":[[0.5,0.5]],"progress":{progress}}}"#);
+            let why = outcome(&line, &p, Steering::Point).unwrap_err();
+            assert!(why.contains(fault), "{progress}: {why}");
+        }
+        let failed = r#"{"status":"failed","progress":[{"elapsed_us":1,"cost":5}]}"#;
+        let why = outcome(failed, &p, Steering::Point).unwrap_err();
+        assert!(why.contains("failed reply"), "{why}");
     }
 
     #[test]
