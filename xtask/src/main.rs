@@ -113,6 +113,19 @@ enum Command {
     /// solved passes the judge, it solves nothing on walled-goal and >= 90 % elsewhere, and a
     /// rerun on one thread gives the same rows.
     ExternalCheck,
+    /// Build examples/ompl-planner against Debian's libompl-dev; print the binary's path.
+    ///
+    /// Installs libompl-dev, nlohmann-json3-dev, pkg-config and g++ with apt when missing (as
+    /// root), compiles OMPL's planners behind the external-planner protocol, and prints the
+    /// built binary's path as the last line, for an experiment's `command`.
+    OmplPlanner,
+    /// OMPL's planners as contestants over the pipe, judged by our judge.
+    ///
+    /// Builds the adapter (as ompl-planner) and runs RRTConnect, RRTstar, InformedRRTstar,
+    /// BITstar, FMT and PRMstar on forest-12 through the harness: every request answered, each
+    /// planner with a path our judge accepts, RRTConnect's rows the same on a rerun, and an
+    /// unknown planner or parameter failing its trial with the name.
+    OmplPlannerCheck,
     /// The SLURM array job of docs/cluster.md through a real one-node SLURM.
     ///
     /// Installs slurm-wlm and munge when missing (root), starts munged, slurmctld and slurmd
@@ -151,6 +164,8 @@ fn main() -> ExitCode {
         Command::NumpyCheck { dirs } => check::numpy::run(dirs),
         Command::OmplCheck { dirs } => check::ompl::run(dirs),
         Command::ExternalCheck => check::external::run(&root),
+        Command::OmplPlanner => check::ompl_planner::build_and_print(&root),
+        Command::OmplPlannerCheck => check::ompl_planner::check(&root),
         Command::SlurmCheck => check::slurm::run(&root),
         Command::ViewCheck => check::view::run(&root),
         Command::StressCheck => check::stress::run(),

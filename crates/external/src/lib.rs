@@ -156,7 +156,9 @@ impl Planner for External {
         match protocol::outcome(&line, problem, self.params.steering) {
             Ok((mut outcome, events)) => {
                 self.put_back(process);
-                outcome.process_cpu = cpu;
+                // The planner's own account of its CPU time, when it gives one, else the
+                // process's as measured from outside.
+                outcome.process_cpu = outcome.process_cpu.or(cpu);
                 if let Some(trace) = &options.trace {
                     events.into_iter().for_each(|e| trace.push(e));
                 }

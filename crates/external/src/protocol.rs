@@ -219,6 +219,9 @@ struct Reply {
     /// An anytime planner's first solution and each improvement, for `convergence.csv`.
     #[serde(default)]
     progress: Vec<WireImprovement>,
+    /// The planner's own CPU time for the trial, microseconds, for `cpu_us` (else the
+    /// command's, as measured from outside).
+    cpu_us: Option<f64>,
 }
 
 /// One improvement as a reply writes it: the CPU time and counts by then, in the planner's own
@@ -328,7 +331,13 @@ pub fn outcome(
     if !progress.is_empty() && matches!(reply.status, ReplyStatus::Failed) {
         return Err("gave progress with a failed reply: it found no path to improve".into());
     }
-    let (outcome, events) = stated(reply, problem, steering)?;
+    let own_cpu = match reply.cpu_us {
+        Some(us) if us.is_finite() && us >= 0.0 => Some(Duration::from_secs_f64(us / 1e6)),
+        Some(us) => return Err(format!("gave cpu_us {us}, not a finite number ≥ 0")),
+        None => None,
+    };
+    let (mut outcome, events) = stated(reply, problem, steering)?;
+    outcome.process_cpu = own_cpu;
     Ok((outcome.with_limit(limit).with_cost_trace(progress), events))
 }
 
@@ -582,8 +591,8 @@ mod tests {
         assert!(why.contains("gave stopped_by \"solution\""), "{why}");
     }
 
-    /// An anytime planner's progress becomes its improvements, for `convergence.csv`; rows
-    /// that no planner could write are refused, naming the row and the fault.
+    /// An anytime planner's progress becomes its improvements, for `convergence.csv`, and its
+    /// own CPU time its `cpu_us`; rows no planner could write are refused, naming the fault.
     #[test]
     fn a_replys_progress_is_read_as_its_improvements() {
         let p = problem(Vec::new());
@@ -631,6 +640,12 @@ mod tests {
             let why = outcome(&line, &p, Steering::Point).unwrap_err();
             assert!(why.contains(fault), "{progress}: {why}");
         }
+        let timed = r#"{"status":"solved","path":[[0.5,0.5],[9.5,4.5]],"cpu_us":2500.5}"#;
+        let own = outcome(timed, &p, Steering::Point).unwrap().0.process_cpu;
+        assert_eq!(own, Some(Duration::from_nanos(2_500_500)));
+        let negative = r#"{"status":"solved","path":[[0.5,0.5]],"cpu_us":-3}"#;
+        let why = outcome(negative, &p, Steering::Point).unwrap_err();
+        assert!(why.contains("gave cpu_us -3"), "{why}");
         let failed = r#"{"status":"failed","progress":[{"elapsed_us":1,"cost":5}]}"#;
         let why = outcome(failed, &p, Steering::Point).unwrap_err();
         assert!(why.contains("failed reply"), "{why}");
