@@ -1,11 +1,12 @@
-//! The informed anytime planners reach the optimum. On forest-12, in 50 seeded trials on a
-//! shared budget of 2·10⁴ collision checks, Informed RRT* and BIT* each end within 1 % of the
-//! optimum in at least 45 (90 %). The optimum is the visibility graph's exact shortest path to
-//! the path's own end (`reference`, which shares no code with the planners). Every path must
-//! pass the judge.
+//! The asymptotically optimal planners the field cites reach the optimum. On forest-12, in 50
+//! seeded trials each, Informed RRT* and BIT* on a shared budget of 2·10⁴ collision checks, and
+//! FMT* on one batch of 160 000 samples, each end within 1 % of the optimum in at least 45
+//! (90 %). The optimum is the visibility graph's exact shortest path to the path's own end
+//! (`reference`, which shares no code with the planners). Every path must pass the judge.
 //!
-//! The budget is about twice the most any of 20 trials needed in a release run (BIT* 2 167
-//! checks, Informed RRT* 9 362), so the floor tests convergence, not luck.
+//! The check budget is about twice the most any of 20 trials needed in a release run (BIT*
+//! 2 167 checks, Informed RRT* 9 362). FMT* at 80 000 samples had 9 of 20 trials within 1 % and
+//! at 160 000 all 20. So the floor tests convergence, not luck.
 
 use std::path::Path;
 
@@ -19,7 +20,7 @@ const TRIALS: u64 = 50;
 const CHECKS: u64 = 20_000;
 
 #[test]
-fn informed_planners_end_within_one_percent_of_the_optimum() {
+fn optimal_planners_end_within_one_percent_of_the_optimum() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/forest-12.toml");
     let spec = Scenario::load(&file).unwrap().problem;
     let problem = Problem::new(&spec);
@@ -31,16 +32,19 @@ fn informed_planners_end_within_one_percent_of_the_optimum() {
         },
         ..PlanOptions::default()
     };
-    for (id, cap) in [
-        ("informed-rrt-star", "max_iterations"),
-        ("bit-star", "max_samples"),
+    let unlimited = PlanOptions::default();
+    // Under the shared budget the planner's own cap is lifted, as under an experiment's
+    // [budget]; FMT* draws one batch, its size its budget.
+    for (id, params, options) in [
+        ("informed-rrt-star", "max_iterations = 1000000000", &options),
+        ("bit-star", "max_samples = 1000000000", &options),
+        ("fmt-star", "samples = 160000", &unlimited),
     ] {
-        // The shared budget binds, as under an experiment's [budget]: the own cap is lifted.
-        let params: toml::Table = toml::from_str(&format!("{cap} = 1000000000")).unwrap();
+        let params: toml::Table = toml::from_str(params).unwrap();
         let planner = registry::find(id).unwrap().build(&params).unwrap().planner;
         let mut within = 0;
         for seed in 0..TRIALS {
-            let out = planner.plan(&problem, &mut trial_rng(seed), &options);
+            let out = planner.plan(&problem, &mut trial_rng(seed), options);
             assert_eq!(out.status, Status::Solved, "{id} seed {seed}");
             let verdict = judge::validate_route(&spec, &out.path, &out.curves);
             assert_eq!(verdict, Ok(()), "{id} seed {seed}");
