@@ -378,7 +378,7 @@ fn measure(
     } else {
         Vec::new()
     };
-    let trace = progress(outcome, cpu_us)
+    let trace = thinned(progress(outcome, cpu_us))
         .iter()
         .map(|improvement| TraceRow {
             scenario: input.scenario.to_string(),
@@ -406,6 +406,28 @@ fn stopped_by(outcome: &Outcome) -> StoppedBy {
         (Status::Failed(Failure::Timeout), None) => StoppedBy::TimeLimit,
         (Status::Failed(_), None) => StoppedBy::Failure,
     }
+}
+
+/// The least relative fall in cost for which `convergence.csv` keeps an improvement: 0.1 %.
+/// An anytime planner improves its path thousands of times by less (RRT* on a Moving AI map),
+/// rows a reader's curves cannot tell apart, which made up most of the committed results.
+pub const PROGRESS_RESOLUTION: f64 = 1e-3;
+
+/// `improvements` with only the first, each at least [`PROGRESS_RESOLUTION`] cheaper than the
+/// last one kept, and the last (the trial's own cost): a pure function of the sequence, so a
+/// rerun writes the same rows.
+fn thinned(improvements: Vec<planner_core::Improvement>) -> Vec<planner_core::Improvement> {
+    let n = improvements.len();
+    let mut kept: Vec<planner_core::Improvement> = Vec::with_capacity(n.min(64));
+    for (i, row) in improvements.into_iter().enumerate() {
+        let lower = kept
+            .last()
+            .is_none_or(|last| row.cost <= last.cost * (1.0 - PROGRESS_RESOLUTION));
+        if lower || i + 1 == n {
+            kept.push(row);
+        }
+    }
+    kept
 }
 
 /// The planner's progress for `convergence.csv`: its own improvements, or for a planner that
@@ -460,6 +482,29 @@ fn drawn_along(curves: &[planner_core::Curve]) -> Vec<(Pose, f64)> {
 mod tests {
     use super::*;
     use planner_core::ChaCha8Rng;
+
+    /// Costs 100, 99.95 (less than 0.1 % lower: dropped), 99.9 (0.1 % below 100: kept),
+    /// 99.85, 99.82 (both within 0.1 % of 99.9: the first dropped, the last kept as the last).
+    #[test]
+    fn progress_keeps_falls_of_a_tenth_of_a_percent_and_the_last() {
+        let row = |iteration: u64, cost: f64| planner_core::Improvement {
+            iteration,
+            cost,
+            elapsed: Duration::ZERO,
+            collision_checks: iteration,
+            samples: iteration,
+        };
+        let costs = [100.0, 99.95, 99.9, 99.85, 99.82];
+        let rows: Vec<_> = costs
+            .iter()
+            .enumerate()
+            .map(|(i, &c)| row(i as u64, c))
+            .collect();
+        let kept: Vec<u64> = thinned(rows).iter().map(|r| r.iteration).collect();
+        assert_eq!(kept, [0, 2, 4]);
+        assert!(thinned(Vec::new()).is_empty());
+        assert_eq!(thinned(vec![row(7, 3.0)]).len(), 1);
+    }
 
     struct Panicky;
     impl Planner for Panicky {
