@@ -46,6 +46,11 @@ pub(crate) fn apt_install_missing(programs: &[&str], packages: &[&str]) -> anyho
     if programs.iter().all(|p| found(p)) {
         return Ok(());
     }
+    apt_install(packages)
+}
+
+/// Installs `packages` with apt (as root; else an error naming them).
+pub(crate) fn apt_install(packages: &[&str]) -> anyhow::Result<()> {
     let names = packages.join(" ");
     anyhow::ensure!(
         is_root(),
@@ -60,6 +65,25 @@ pub(crate) fn apt_install_missing(programs: &[&str], packages: &[&str]) -> anyho
         .args(packages)
         .env("DEBIAN_FRONTEND", "noninteractive");
     run(&mut install, &format!("apt-get install {names}"))
+}
+
+/// The rows of the CSV file `file`, each a map from its header's names to the row's values.
+pub(crate) fn read_rows(
+    file: &Path,
+) -> anyhow::Result<Vec<std::collections::BTreeMap<String, String>>> {
+    let mut reader = csv::Reader::from_path(file)
+        .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", file.display()))?;
+    let headers = reader.headers()?.clone();
+    reader
+        .records()
+        .map(|r| {
+            Ok(headers
+                .iter()
+                .zip(r?.iter())
+                .map(|(h, v)| (h.into(), v.into()))
+                .collect())
+        })
+        .collect()
 }
 
 /// `cargo` (the one running this xtask) in the workspace root.

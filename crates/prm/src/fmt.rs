@@ -105,7 +105,7 @@ pub(crate) fn march(
     tree.cost[0] = 0.0;
     tree.stage[0] = Stage::Open;
     let mut open = BinaryHeap::from([Reverse((Cost(0.0), 0u32))]);
-    let (mut near_z, mut near_x) = (Vec::new(), Vec::new());
+    let (mut near_z, mut near_x, mut joined) = (Vec::new(), Vec::new(), Vec::new());
     while let Some(Reverse((_, z))) = open.pop() {
         if tree.stage[z as usize] != Stage::Open {
             continue;
@@ -122,7 +122,7 @@ pub(crate) fn march(
         near_z.sort_unstable();
         // Points joined now open only after z's expansion, as the paper's H_new: none of them
         // is the cheapest neighbour of another point of this expansion.
-        let mut joined = Vec::new();
+        joined.clear();
         for &x in &near_z {
             if tree.stage[x as usize] != Stage::Unvisited {
                 continue;
@@ -149,7 +149,7 @@ pub(crate) fn march(
                 joined.push(x);
             }
         }
-        for x in joined {
+        for &x in &joined {
             tree.stage[x as usize] = Stage::Open;
             open.push(Reverse((Cost(tree.cost[x as usize]), x)));
         }

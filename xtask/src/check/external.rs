@@ -28,7 +28,7 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
         harness(root, &[&args[..], &["--threads", threads]].concat())?;
     }
     harness(root, &["report", &two.to_string_lossy()])?;
-    let rows = read_rows(&two.join("trials.csv"))?;
+    let rows = crate::tools::read_rows(&two.join("trials.csv"))?;
     check_rows(&rows)?;
     check_budget(root, &scratch.join("budget"))?;
     ensure!(
@@ -48,23 +48,6 @@ pub fn run(root: &Path) -> anyhow::Result<()> {
 }
 
 type Row = BTreeMap<String, String>;
-
-fn read_rows(file: &Path) -> anyhow::Result<Vec<Row>> {
-    let mut reader =
-        csv::Reader::from_path(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let headers = reader.headers()?.clone();
-    reader
-        .records()
-        .map(|r| {
-            let r = r?;
-            Ok(headers
-                .iter()
-                .zip(r.iter())
-                .map(|(h, v)| (h.to_string(), v.to_string()))
-                .collect())
-        })
-        .collect()
-}
 
 fn check_rows(rows: &[Row]) -> anyhow::Result<()> {
     for scenario in ["forest-12", "paper-figure", "walled-goal"] {
@@ -117,7 +100,7 @@ fn check_budget(root: &Path, dir: &Path) -> anyhow::Result<()> {
         root,
         &[&args[..], &["--budget-collision-checks", &checks]].concat(),
     )?;
-    let rows = read_rows(&dir.join("trials.csv"))?;
+    let rows = crate::tools::read_rows(&dir.join("trials.csv"))?;
     let ours: Vec<&Row> = rows.iter().filter(|r| r["planner"] == LABEL).collect();
     ensure!(!ours.is_empty(), "{LABEL} has no trials under the budget");
     for r in &ours {

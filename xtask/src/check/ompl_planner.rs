@@ -43,7 +43,7 @@ pub fn build_and_print(root: &Path) -> anyhow::Result<()> {
 }
 
 fn build(root: &Path) -> anyhow::Result<PathBuf> {
-    install(root)?;
+    install()?;
     let out = crate::tools::target_dir(root)?.join("xtask/ompl-planner");
     std::fs::create_dir_all(&out)?;
     let binary = out.join("ompl-planner");
@@ -65,7 +65,7 @@ fn build(root: &Path) -> anyhow::Result<PathBuf> {
 }
 
 /// Installs the packages when OMPL's or nlohmann's headers or the compiler are missing.
-fn install(_root: &Path) -> anyhow::Result<()> {
+fn install() -> anyhow::Result<()> {
     let headers = [
         "/usr/include/ompl-1.5/ompl/base/Planner.h",
         "/usr/include/nlohmann/json.hpp",
@@ -74,24 +74,10 @@ fn install(_root: &Path) -> anyhow::Result<()> {
         && crate::tools::found("g++")
         && crate::tools::found("pkg-config");
     if have {
-        return Ok(());
+        Ok(())
+    } else {
+        crate::tools::apt_install(&PACKAGES)
     }
-    let names = PACKAGES.join(" ");
-    ensure!(
-        crate::tools::is_root(),
-        "{names} missing, and installing them needs root: run as root, or install {names}"
-    );
-    run(
-        Command::new("apt-get").args(["update", "-q"]),
-        "apt-get update",
-    )?;
-    run(
-        Command::new("apt-get")
-            .args(["install", "-y", "-q"])
-            .args(PACKAGES)
-            .env("DEBIAN_FRONTEND", "noninteractive"),
-        &format!("apt-get install {names}"),
-    )
 }
 
 type Row = BTreeMap<String, String>;
@@ -119,7 +105,7 @@ pub fn check(root: &Path) -> anyhow::Result<()> {
             ],
         )?;
     }
-    let rows = read_rows(&first.join("trials.csv"))?;
+    let rows = crate::tools::read_rows(&first.join("trials.csv"))?;
     check_rows(&rows)?;
     let rrt_connect = |dir: &Path| -> anyhow::Result<Vec<String>> {
         let text = without_timing(&dir.join("trials.csv"))?;
@@ -173,22 +159,6 @@ fn write_experiment(root: &Path, dir: &Path, binary: &Path) -> anyhow::Result<Pa
     let file = dir.join("experiment.toml");
     std::fs::write(&file, text)?;
     Ok(file)
-}
-
-fn read_rows(file: &Path) -> anyhow::Result<Vec<Row>> {
-    let mut reader =
-        csv::Reader::from_path(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let headers = reader.headers()?.clone();
-    reader
-        .records()
-        .map(|r| {
-            Ok(headers
-                .iter()
-                .zip(r?.iter())
-                .map(|(h, v)| (h.into(), v.into()))
-                .collect())
-        })
-        .collect()
 }
 
 fn check_rows(rows: &[Row]) -> anyhow::Result<()> {
