@@ -192,7 +192,7 @@ impl Trials {
         let (k, n) = (self.solved_within(budget), self.len());
         let interval = if self.problems > 1 {
             let solved = |t: &TrialProgress| Some(f64::from(u8::from(Self::solved_by(t, budget))));
-            pooled_interval(&self.by_problem(solved), cluster::mean)
+            cluster::pooled_ci(&self.by_problem(solved), cluster::mean)
         } else {
             wilson(k as u64, n as u64)
         };
@@ -211,7 +211,7 @@ impl Trials {
         let mut ratios: Vec<f64> = clusters.concat();
         ratios.sort_by(f64::total_cmp);
         let interval = if clusters.iter().filter(|c| !c.is_empty()).count() > 1 {
-            pooled_interval(&clusters, cluster::median)
+            cluster::pooled_ci(&clusters, cluster::median)
         } else {
             median_ci(&ratios)?
         };
@@ -225,12 +225,6 @@ impl Trials {
             .filter(|t| t.valid && !t.progress.is_empty())
             .all(|t| t.optimum.is_some())
     }
-}
-
-/// The two-stage bootstrap interval of `statistic` over problems' values.
-fn pooled_interval(clusters: &[Vec<f64>], statistic: cluster::Statistic) -> (f64, f64) {
-    let (mut problems, mut trials) = cluster::generators();
-    cluster::pooled_ci(clusters, statistic, (&mut problems, &mut trials))
 }
 
 /// `points` budgets spaced evenly on a log scale from `lo` to `hi` (both included).

@@ -8,8 +8,8 @@
 //! interval.
 //!
 //! Design choice: problems and trials are drawn from two separate generators, so with a single
-//! problem the trial draws are exactly those of the plain bootstrap ([`bootstrap_ci`]) from the
-//! same trial generator, and the two intervals are equal; a test holds them to that.
+//! problem the trial draws are exactly those of the plain bootstrap from the same trial
+//! generator, and the two intervals are equal; a test holds them to that.
 
 use geometry::ChaCha8Rng;
 use geometry::seed::{trial_rng, trial_seed};
@@ -33,7 +33,7 @@ pub fn median(values: &mut [f64]) -> f64 {
 
 /// The two generators of a report's pooled intervals: problems' draws, then trials' draws.
 /// Fixed, so a report is reproduced exactly.
-pub fn generators() -> (ChaCha8Rng, ChaCha8Rng) {
+fn generators() -> (ChaCha8Rng, ChaCha8Rng) {
     const SEED: u64 = 0xC1A5_7E55;
     (
         trial_rng(trial_seed(SEED, 0)),
@@ -41,33 +41,9 @@ pub fn generators() -> (ChaCha8Rng, ChaCha8Rng) {
     )
 }
 
-/// The 95 % percentile interval of `statistic` from `resamples` plain bootstrap resamples of
-/// `values`, drawn with `trials`. NaN bounds for no values.
-pub fn bootstrap_ci(
-    values: &[f64],
-    statistic: Statistic,
-    resamples: usize,
-    trials: &mut ChaCha8Rng,
-) -> (f64, f64) {
-    cluster_bootstrap_ci(
-        std::slice::from_ref(&values.to_vec()),
-        statistic,
-        resamples,
-        (&mut NoDraws, trials),
-    )
-}
-
 /// Where problems come from: the plain bootstrap has one problem and draws none.
 trait ProblemDraws {
     fn draw(&mut self, problems: usize) -> usize;
-}
-
-struct NoDraws;
-
-impl ProblemDraws for NoDraws {
-    fn draw(&mut self, _: usize) -> usize {
-        0
-    }
 }
 
 impl ProblemDraws for ChaCha8Rng {
@@ -78,14 +54,16 @@ impl ProblemDraws for ChaCha8Rng {
 
 /// The 95 % percentile interval of `statistic` over trials pooled from `clusters` (one list of
 /// values per problem; empty ones are left out), by the two-stage bootstrap: `clusters.len()`
-/// problems drawn with replacement with `problems`, then each drawn problem's trials with
-/// replacement with `trials`. NaN bounds when no problem has a value.
-pub fn pooled_ci(
-    clusters: &[Vec<f64>],
-    statistic: Statistic,
-    (problems, trials): (&mut ChaCha8Rng, &mut ChaCha8Rng),
-) -> (f64, f64) {
-    cluster_bootstrap_ci(clusters, statistic, BOOTSTRAP_RESAMPLES, (problems, trials))
+/// problems drawn with replacement, then each drawn problem's trials with replacement, from
+/// the two fixed [`generators`]. NaN bounds when no problem has a value.
+pub fn pooled_ci(clusters: &[Vec<f64>], statistic: Statistic) -> (f64, f64) {
+    let (mut problems, mut trials) = generators();
+    cluster_bootstrap_ci(
+        clusters,
+        statistic,
+        BOOTSTRAP_RESAMPLES,
+        (&mut problems, &mut trials),
+    )
 }
 
 fn cluster_bootstrap_ci(
@@ -117,6 +95,32 @@ fn cluster_bootstrap_ci(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The plain bootstrap has one problem and draws none.
+    struct NoDraws;
+
+    impl ProblemDraws for NoDraws {
+        fn draw(&mut self, _: usize) -> usize {
+            0
+        }
+    }
+
+    /// The 95 % percentile interval of `statistic` from `resamples` plain bootstrap resamples of
+    /// `values`, drawn with `trials`. NaN bounds for no values.
+    fn bootstrap_ci(
+        values: &[f64],
+        statistic: Statistic,
+        resamples: usize,
+        trials: &mut ChaCha8Rng,
+    ) -> (f64, f64) {
+        cluster_bootstrap_ci(
+            std::slice::from_ref(&values.to_vec()),
+            statistic,
+            resamples,
+            (&mut NoDraws, trials),
+        )
+    }
+
     use crate::stats::{Z_95, mean_sd};
 
     /// With one problem the two-stage bootstrap draws the same trials as the plain one, so the
@@ -125,12 +129,7 @@ mod tests {
     fn one_problem_is_the_plain_bootstrap() {
         let values: Vec<f64> = (0..37).map(|i| ((i * 7919) % 101) as f64 / 10.0).collect();
         for statistic in [mean as Statistic, median] {
-            let (mut problems, mut trials) = generators();
-            let pooled = pooled_ci(
-                std::slice::from_ref(&values),
-                statistic,
-                (&mut problems, &mut trials),
-            );
+            let pooled = pooled_ci(std::slice::from_ref(&values), statistic);
             let (_, mut trials) = generators();
             let plain = bootstrap_ci(&values, statistic, BOOTSTRAP_RESAMPLES, &mut trials);
             assert_eq!(pooled, plain);

@@ -101,7 +101,7 @@ fn success(rows: &[&TrialRecord]) -> Option<SweepPoint> {
     let good = clusters.iter().flatten().sum::<f64>();
     let (low, high) = match clusters.len() {
         1 => wilson(good as u64, n),
-        _ => pooled(&clusters, cluster::mean),
+        _ => cluster::pooled_ci(&clusters, cluster::mean),
     };
     (n > 0).then(|| SweepPoint {
         x: 0.0,
@@ -120,12 +120,6 @@ fn by_problem<'a>(rows: &[&'a TrialRecord]) -> Vec<Vec<&'a TrialRecord>> {
     groups.into_values().collect()
 }
 
-/// The two-stage bootstrap interval of `statistic` over problems' values ([`cluster`]).
-fn pooled(clusters: &[Vec<f64>], statistic: cluster::Statistic) -> (f64, f64) {
-    let (mut problems, mut trials) = cluster::generators();
-    cluster::pooled_ci(clusters, statistic, (&mut problems, &mut trials))
-}
-
 /// The median of the values pooled over problems, with the sign-test interval for one problem
 /// and the two-stage bootstrap's for several.
 fn median_point(mut clusters: Vec<Vec<f64>>) -> Option<SweepPoint> {
@@ -137,7 +131,7 @@ fn median_point(mut clusters: Vec<Vec<f64>>) -> Option<SweepPoint> {
     values.sort_by(f64::total_cmp);
     let (low, high) = match clusters.len() {
         1 => median_ci(&values)?,
-        _ => pooled(&clusters, cluster::median),
+        _ => cluster::pooled_ci(&clusters, cluster::median),
     };
     (!values.is_empty()).then(|| SweepPoint {
         x: 0.0,
