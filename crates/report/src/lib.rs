@@ -230,8 +230,9 @@ fn preamble(cx: &Inputs<'_>, md: &mut String) {
             ""
         } else {
             "`convergence.csv` (every solved trial's progress: its first solution and each \
-                improvement after it of at least 0.1 % and its last, with the iteration, length, \
-                CPU time and counts by then; older runs hold an anytime planner's improvements only), "
+                improvement after it of at least 0.1 % and its last, with the iteration, \
+                length, CPU time and counts by then; older runs hold an anytime planner's \
+                improvements only), "
         }
     );
     planners_table(cx, md);
